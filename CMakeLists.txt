@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.25)
+project(hatchlight VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HatchlightDependencies)
+include(EmbedShaders)
+
+option(HATCHLIGHT_BUILD_TESTS "Build the test suite" ON)
+
+add_subdirectory(render)
+add_subdirectory(firmware-host)
+
+if(HATCHLIGHT_BUILD_TESTS)
+  enable_testing()
+  include(HatchlightTesting)
+  add_subdirectory(tests)
+endif()
+
+hatchlight_print_feature_summary()

@@ -1,0 +1,7 @@
+# The input daemon. Each folder is one library; device backends compile only when their
+# library was found, the pure logic always.
+add_subdirectory(gpio)
+add_subdirectory(hid)
+add_subdirectory(sim)
+add_subdirectory(mapping)
+add_subdirectory(inputd)
