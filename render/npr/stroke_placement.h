@@ -1,0 +1,65 @@
+#pragma once
+// Hatch strokes for the tonal art map: their shape, how they are drawn into a
+// toroidal coverage image, and where the next one goes (best candidate).
+// Pure CPU; no GL.
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace hatchlight::npr {
+
+// Coverage at or above this counts as "inked" (gap search, nesting tests).
+inline constexpr float kInkedCoverage = 0.5f;
+
+// One straight pen stroke, roughly along +u. Positions and length are in
+// texture units so the same stroke can be drawn at every mip level; its width
+// is not stored because it is constant in texels at every level.
+struct HatchStroke {
+  float center_u = 0.0f;         // [0,1), wraps
+  float center_v = 0.0f;         // [0,1), wraps
+  float length_fraction = 0.0f;  // of the texture width
+  float angle_radians = 0.0f;    // from +u towards +v
+  int tone = 0;   // tone it was added to; also present in every darker tone (< tone)
+  int level = 0;  // mip level it was added at; also present at every finer level (< level)
+};
+
+// How strokes vary so the hatching looks hand-drawn.
+struct StrokeStyle {
+  float width_texels = 2.0f;                 // same at every level
+  float length_fraction = 0.5f;              // mean length, of the texture width
+  float length_jitter_fraction = 0.25f;      // length uniform in mean * (1 ± this)
+  float angle_jitter_radians = 0.04f;        // angle uniform in ± this
+};
+
+// Square ink-coverage image of one (tone, level) while it is being built:
+// 0 = paper, 1 = full ink, row-major ink[y * size + x], x along u, y along v.
+struct CoverageImage {
+  explicit CoverageImage(int size) : size_texels(size), ink(std::size_t(size) * size, 0.0f) {}
+  float at(int x, int y) const { return ink[std::size_t(y) * size_texels + x]; }
+  double mean() const;
+
+  int size_texels;
+  std::vector<float> ink;
+};
+
+// Stroke with uniformly random centre and the style's length/angle jitter
+// (tone and level left 0). Uses its own float mapping of the engine's output
+// so the result does not depend on the standard library's distributions.
+HatchStroke random_stroke(std::mt19937& rng, const StrokeStyle& style);
+
+// Ink the stroke would add to the image (sum over texels, in texels), without
+// drawing it.
+double stroke_ink_gain(const CoverageImage& image, const HatchStroke& stroke, float width_texels);
+
+// Draws the stroke (anti-aliased capsule, constant width in texels, wrapping
+// at both edges; max with existing ink) and returns the ink it added.
+double draw_stroke(CoverageImage& image, const HatchStroke& stroke, float width_texels);
+
+// Mitchell-style best candidate: of candidate_count random strokes, the one
+// whose centre line lies farthest, on average along its length, from existing
+// ink in the v direction (toroidal). Averaging along the stroke makes it fill
+// the largest gap rather than squeeze past one nearby stroke.
+HatchStroke best_candidate_stroke(const CoverageImage& image, std::mt19937& rng,
+                                  const StrokeStyle& style, int candidate_count);
+
+}  // namespace hatchlight::npr

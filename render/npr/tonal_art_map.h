@@ -1,0 +1,91 @@
+#pragma once
+// Tonal art map (Praun et al. 2001), generated on the CPU at start-up.
+//
+// Tones: index 0 = darkest hatching ... tone_count-1 = lightest; "bare paper"
+// is not an image, it is the tone value t = 1. Tone i sits at tone value
+// t_i = i / tone_count and its target mean ink coverage is
+//     target_i = darkest_ink_coverage * (1 - t_i)
+// i.e. ink evenly spaced from the lightest tone down to the darkest, and the
+// blend below makes the expected ink exactly darkest_ink_coverage * (1 - t).
+//
+// Mip chain: level 0 = size_texels (finest) ... the last level is 1x1; every
+// level is stored so the renderer uploads each one itself (never
+// glGenerateMipmap). Levels from size_texels down to
+// min_stroke_level_size_texels hold strokes drawn at constant width in texels;
+// smaller levels are 2x2 box means of the level above (a stroke there would be
+// wider than the texture's detail and overshoot the tone target).
+//
+// Nesting: every stroke of a tone is in all darker tones at the same level,
+// and a stroke added at a coarse level is in all finer levels of that tone,
+// so per texel the ink never decreases towards darker tones.
+//
+// Blend weights (GLSL-ready, N = tone_count; knot j < N is tone image j,
+// knot N is paper):
+//     float s = clamp(t, 0.0, 1.0) * float(N);
+//     int   k = min(int(floor(s)), N - 1);
+//     float f = s - float(k);
+//     weight[k] = 1.0 - f;  weight[k + 1] = f;   // all other weights 0
+//     ink = weight[k] * image_k + weight[k + 1] * (k + 1 == N ? 0.0 : image_k+1);
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "npr/stroke_placement.h"
+
+namespace hatchlight::npr {
+
+struct TonalArtMapParams {
+  int tone_count = 6;                         // >= 2; 6+ for a smooth ramp
+  int size_texels = 256;                      // finest level, power of two
+  int min_stroke_level_size_texels = 8;       // coarsest level with strokes, power of two
+  float darkest_ink_coverage = 0.92f;         // target of tone 0; t = 0 reads near black
+  StrokeStyle stroke;                         // width, length and jitter
+  int candidates_per_stroke = 16;             // best-candidate K
+  std::uint32_t seed = 0x4A7C11u;             // std::mt19937 seed
+};
+
+// One mip level: tone_count images of size_texels^2 texels back to back
+// (tone 0 first), each row-major [y * size + x], x along u, y along v;
+// 0 = paper, 255 = full ink. The layout matches one glTexImage3D call per
+// level of a GL_TEXTURE_2D_ARRAY with depth tone_count.
+struct TamMipLevel {
+  int size_texels = 0;
+  std::vector<std::uint8_t> coverage;
+};
+
+struct TonalArtMap {
+  TonalArtMapParams params;
+  std::vector<float> tone_target_ink;    // per tone, index 0 darkest
+  std::vector<TamMipLevel> levels;       // [0] finest ... last 1x1
+  std::vector<HatchStroke> strokes;      // every stroke, in the order added
+  // Per tone at the finest level: size^2 / (number of ink runs along v over
+  // all columns) - the mean centre-to-centre distance of strokes across the
+  // hatch direction, for choosing a blur sigma. Largest for the lightest tone.
+  std::vector<float> mean_stroke_spacing_texels;
+
+  int tone_count() const { return params.tone_count; }
+  int level_count() const { return int(levels.size()); }
+  std::span<const std::uint8_t> tone_image(int level, int tone) const;
+};
+
+// Target mean ink coverage per tone (index 0 darkest), as documented above.
+std::vector<float> tone_target_ink(const TonalArtMapParams& params);
+
+// Throws std::invalid_argument for sizes that are not powers of two,
+// min_stroke_level_size_texels > size_texels, tone_count < 2, or a
+// non-positive stroke width / length / candidate count.
+TonalArtMap generate_tonal_art_map(const TonalArtMapParams& params);
+
+struct ToneBlendWeights {
+  float paper = 0.0f;
+  std::vector<float> tone;  // index 0 darkest
+};
+
+// Weights of paper and the tone images for tone value t (clamped to [0,1]);
+// they sum to 1, at most two adjacent knots are non-zero, linear in between.
+ToneBlendWeights tone_blend_weights(float t, int tone_count);
+
+// Sum of weight * target (paper's target is 0): the mean ink the blend shows.
+float expected_ink(float t, std::span<const float> tone_target_ink);
+
+}  // namespace hatchlight::npr
