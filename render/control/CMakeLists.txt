@@ -1,1 +1,20 @@
-# (filled in by the owner of this folder)
+# hl_control: the contract between renderer and input daemon (vocabulary, state, protocol,
+# socket server and client). No GL, no devices, nothing else of the project.
+add_library(hl_control
+  vocabulary.cpp
+  assignment.cpp
+  control_state.cpp
+  protocol.cpp
+  line_reader.cpp
+  rate_limiter.cpp
+  peer_policy.cpp
+  socket_path.cpp
+  unique_fd.cpp
+  server.cpp
+  client.cpp)
+target_include_directories(hl_control PUBLIC ${PROJECT_SOURCE_DIR}/render)
+target_link_libraries(hl_control PUBLIC spdlog::spdlog)
+
+# hl_ctl: the `hatchlight ctl` subcommand, linked into the hatchlight executable.
+add_library(hl_ctl ${PROJECT_SOURCE_DIR}/render/app/ctl_command.cpp)
+target_link_libraries(hl_ctl PUBLIC hl_control CLI11::CLI11)

@@ -1,0 +1,62 @@
+#pragma once
+// The client side of the control socket, used by `hatchlight ctl` (blocking calls with a
+// timeout) and by hatchlight-inputd (non-blocking: it polls fd() in its own loop).
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/line_reader.h"
+#include "control/protocol.h"
+#include "control/result.h"
+#include "control/unique_fd.h"
+
+namespace hatchlight::control {
+
+struct Response {
+  Reply reply;
+  std::vector<std::uint8_t> png;  // the payload when reply.kind == Reply::Kind::Png
+};
+
+class ControlClient {
+ public:
+  explicit ControlClient(std::string socket_path);
+
+  // Connects (the socket stays non-blocking). Error field "socket" with the reason.
+  Status connect();
+  bool connected() const { return fd_.valid(); }
+  void close();  // also forgets unsent requests and partial replies
+  const std::string& path() const { return path_; }
+
+  // Blocking use: send `request` and wait for the reply carrying its seq (replies to other
+  // seqs are discarded). Error field "socket" on I/O failure, "timeout" when none came.
+  Result<Response> call(const Request& request, std::chrono::milliseconds timeout);
+
+  // Non-blocking use. queue() appends a request to the send buffer and writes what it can;
+  // the caller polls fd() for POLLIN (and POLLOUT while wants_write()) and calls on_ready().
+  // Any error means the connection is closed; reconnect and resend the full state.
+  Status queue(const Request& request);
+  bool wants_write() const { return !output_.empty(); }
+  int fd() const { return fd_.get(); }
+  // Writes pending bytes and reads every complete reply now available.
+  Result<std::vector<Response>> on_ready(short revents);
+
+ private:
+  Status flush();
+  Status fail(std::string message);
+  // Reads what is available into the line reader; false on EOF/error (connection closed).
+  Status read_available();
+  // Extracts complete responses from what has been read.
+  Result<std::vector<Response>> take_responses();
+
+  std::string path_;
+  UniqueFd fd_;
+  std::string output_;
+  LineReader lines_{kMaxLineBytes};
+  std::optional<Reply> awaiting_payload_;  // a png header whose bytes are still arriving
+  std::vector<std::uint8_t> payload_;
+  std::string payload_raw_;  // bytes read past the png header line
+};
+
+}  // namespace hatchlight::control
