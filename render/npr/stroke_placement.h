@@ -56,9 +56,10 @@ double stroke_ink_gain(const CoverageImage& image, const HatchStroke& stroke, fl
 double draw_stroke(CoverageImage& image, const HatchStroke& stroke, float width_texels);
 
 // Mitchell-style best candidate: of candidate_count random strokes, the one
-// whose centre line lies farthest, on average along its length, from existing
-// ink in the v direction (toroidal). Averaging along the stroke makes it fill
-// the largest gap rather than squeeze past one nearby stroke.
+// whose centre line lies farthest from existing ink in the v direction
+// (toroidal), scored by the mean squared gap at points along its length.
+// Scoring the whole length (not just its nearest point) makes it fill the
+// largest gap rather than squeeze past one nearby stroke.
 HatchStroke best_candidate_stroke(const CoverageImage& image, std::mt19937& rng,
                                   const StrokeStyle& style, int candidate_count);
 

@@ -12,8 +12,8 @@
 // level is stored so the renderer uploads each one itself (never
 // glGenerateMipmap). Levels from size_texels down to
 // min_stroke_level_size_texels hold strokes drawn at constant width in texels;
-// smaller levels are 2x2 box means of the level above (a stroke there would be
-// wider than the texture's detail and overshoot the tone target).
+// smaller levels are 2x2 box means of the level above (there one stroke would
+// span the texture and overshoot the tone target).
 //
 // Nesting: every stroke of a tone is in all darker tones at the same level,
 // and a stroke added at a coarse level is in all finer levels of that tone,
@@ -37,10 +37,10 @@ namespace hatchlight::npr {
 struct TonalArtMapParams {
   int tone_count = 6;                         // >= 2; 6+ for a smooth ramp
   int size_texels = 256;                      // finest level, power of two
-  int min_stroke_level_size_texels = 8;       // coarsest level with strokes, power of two
+  int min_stroke_level_size_texels = 16;      // coarsest level with strokes, power of two
   float darkest_ink_coverage = 0.92f;         // target of tone 0; t = 0 reads near black
   StrokeStyle stroke;                         // width, length and jitter
-  int candidates_per_stroke = 16;             // best-candidate K
+  int candidates_per_stroke = 32;             // best-candidate K
   std::uint32_t seed = 0x4A7C11u;             // std::mt19937 seed
 };
 
@@ -72,8 +72,10 @@ struct TonalArtMap {
 std::vector<float> tone_target_ink(const TonalArtMapParams& params);
 
 // Throws std::invalid_argument for sizes that are not powers of two,
-// min_stroke_level_size_texels > size_texels, tone_count < 2, or a
-// non-positive stroke width / length / candidate count.
+// min_stroke_level_size_texels > size_texels, tone_count < 2,
+// darkest_ink_coverage outside (0, 0.98], a non-positive stroke width /
+// length / candidate count, or strokes too long or wide to fit once inside
+// the coarsest stroke level (longest length * size + width + 3 > size).
 TonalArtMap generate_tonal_art_map(const TonalArtMapParams& params);
 
 struct ToneBlendWeights {
@@ -83,6 +85,7 @@ struct ToneBlendWeights {
 
 // Weights of paper and the tone images for tone value t (clamped to [0,1]);
 // they sum to 1, at most two adjacent knots are non-zero, linear in between.
+// Throws std::invalid_argument when tone_count < 1.
 ToneBlendWeights tone_blend_weights(float t, int tone_count);
 
 // Sum of weight * target (paper's target is 0): the mean ink the blend shows.

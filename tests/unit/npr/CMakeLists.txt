@@ -1,1 +1,1 @@
-# (filled in by the owner of this folder)
+hatchlight_add_gtest(test_tonal_art_map SOURCES test_tonal_art_map.cpp LIBS hl_tam)
