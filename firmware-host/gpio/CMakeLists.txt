@@ -1,1 +1,18 @@
-# (filled in by the owner of this folder)
+# Rotary encoder input: pure decoders and trace replay always; the libgpiod backend only
+# where libgpiod was found.
+add_library(hl_gpio STATIC
+  quadrature_decoder.cpp
+  edge_reorder_buffer.cpp
+  rotary_encoder.cpp
+  rotary_acceleration.cpp
+  button_debouncer.cpp
+  gpio_trace.cpp
+  replay_gpio_command.cpp)
+target_include_directories(hl_gpio PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
+target_link_libraries(hl_gpio PUBLIC CLI11::CLI11)
+
+if(HATCHLIGHT_HAVE_GPIOD)
+  target_sources(hl_gpio PRIVATE gpiod_encoder_lines.cpp)
+  target_link_libraries(hl_gpio PRIVATE PkgConfig::GPIOD)
+  target_compile_definitions(hl_gpio PUBLIC HATCHLIGHT_HAVE_GPIOD=1)
+endif()

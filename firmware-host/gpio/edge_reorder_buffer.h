@@ -1,0 +1,32 @@
+#pragma once
+// Restores time order among edges that arrive slightly out of order. Near-coincident
+// A and B edges can be delivered swapped (separate kernel queues, a recorder merging
+// two files); fed to the decoder in arrival order they would read as a reversal.
+// Each edge is held until an edge `window_ns` newer has been seen, or the caller's
+// clock passes it, and released in timestamp order. Edges that arrive later than the
+// window are released as they come: the decoder's resync handles them.
+#include <cstdint>
+#include <vector>
+
+#include "gpio/edge_event.h"
+
+namespace hatchlight::gpio {
+
+class EdgeReorderBuffer {
+ public:
+  explicit EdgeReorderBuffer(std::int64_t window_ns) : window_ns_(window_ns) {}
+
+  // Takes one edge; returns the edges now older than the window, oldest first.
+  std::vector<EdgeEvent> push(const EdgeEvent& event);
+  // Releases the edges with t_ns <= now_ns - window (for a live clock).
+  std::vector<EdgeEvent> release_until(std::int64_t now_ns);
+  // Releases everything (end of a trace).
+  std::vector<EdgeEvent> flush();
+
+ private:
+  std::int64_t window_ns_;
+  std::vector<EdgeEvent> held_;  // sorted by t_ns, ties in arrival order; a handful at most
+  std::int64_t newest_t_ns_ = INT64_MIN;
+};
+
+}  // namespace hatchlight::gpio
