@@ -9,6 +9,8 @@ add_library(hl_control
   rate_limiter.cpp
   peer_policy.cpp
   socket_path.cpp
+  unix_address.cpp
+  monotonic_clock.cpp
   unique_fd.cpp
   server.cpp
   client.cpp)

@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "control/line_reader.h"
 #include "control/protocol.h"
 #include "control/result.h"
 #include "control/unique_fd.h"
@@ -15,8 +14,8 @@
 namespace hatchlight::control {
 
 struct Response {
-  Reply reply;
-  std::vector<std::uint8_t> png;  // the payload when reply.kind == Reply::Kind::Png
+  Reply reply = {};
+  std::vector<std::uint8_t> png = {}; // the payload when reply.kind == Reply::Kind::Png
 };
 
 class ControlClient {
@@ -43,20 +42,18 @@ class ControlClient {
   Result<std::vector<Response>> on_ready(short revents);
 
  private:
+  Status fail(std::string message);  // closes the connection, error field "socket"
   Status flush();
-  Status fail(std::string message);
-  // Reads what is available into the line reader; false on EOF/error (connection closed).
-  Status read_available();
-  // Extracts complete responses from what has been read.
+  // Reads everything available; `closed` is set when the server hung up.
+  Status read_available(bool& closed);
+  // Splits what has been read into responses (header lines and png payloads).
   Result<std::vector<Response>> take_responses();
 
   std::string path_;
   UniqueFd fd_;
-  std::string output_;
-  LineReader lines_{kMaxLineBytes};
-  std::optional<Reply> awaiting_payload_;  // a png header whose bytes are still arriving
-  std::vector<std::uint8_t> payload_;
-  std::string payload_raw_;  // bytes read past the png header line
+  std::string output_;  // encoded requests not yet written
+  std::string input_;   // bytes read, not yet a complete response
+  std::optional<Reply> awaiting_payload_;  // a png header whose payload is still arriving
 };
 
 }  // namespace hatchlight::control

@@ -37,7 +37,7 @@ struct Request {
   std::uint64_t seq = 0;
   std::uint64_t t_ns = 0;
   Command command = Command::Status;
-  Update assignments;             // Set: validated against the vocabulary, no key twice
+  Update assignments = {};        // Set: validated against the vocabulary, no key twice
   std::vector<std::string> keys;  // Get: vocabulary keys
   bool operator==(const Request&) const = default;
 };
@@ -46,7 +46,7 @@ struct Request {
 // error reply can still be matched by the client.
 struct RequestError {
   std::uint64_t seq = 0;
-  Error error;
+  Error error = {};
 };
 
 // `line` excludes the '\n'. Rejects: over-long, non-printable bytes, wrong version, bad
@@ -66,8 +66,8 @@ struct Reply {
   enum class Kind { Ok, Error, Png };
   Kind kind = Kind::Ok;
   std::uint64_t seq = 0;
-  std::vector<ReplyField> fields;  // Ok: e.g. the values asked for by get, or status facts
-  Error error;                     // Error: the offending field and a human message
+  std::vector<ReplyField> fields = {};  // Ok: e.g. the values asked for by get, or status facts
+  Error error = {};                // Error: the offending field and a human message
   std::uint64_t png_bytes = 0;     // Png: size of the payload that follows the header line
 
   static Reply ok(std::uint64_t seq, std::vector<ReplyField> fields = {});

@@ -15,9 +15,11 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <poll.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 
 #include "control/protocol.h"
@@ -69,24 +71,29 @@ class ControlServer {
   void send_png(ClientId client, std::uint64_t seq, std::span<const std::uint8_t> png);
 
   bool connected(ClientId client) const;
-  std::size_t client_count() const { return clients_.size(); }
+  std::size_t client_count() const;  // live clients
   const std::string& path() const { return options_.socket_path; }
 
  private:
   struct Client;
 
-  void accept_clients(RequestHandler& handler);
+  Client* find(ClientId id) const;
+  void accept_clients();
   void read_from(Client& client, RequestHandler& handler);
-  void handle_line(Client& client, const std::string& line, RequestHandler& handler);
-  void queue(Client& client, std::string bytes);
+  void handle_line(Client& client, const std::string& line, bool too_long,
+                   RequestHandler& handler);
+  void queue(Client& client, std::string_view bytes);
   void flush(Client& client);
-  void drop(ClientId id, RequestHandler& handler);
+  // Removes clients marked dead (hung up, failed I/O, overflowing queue) and tells `handler`.
+  // A client that dies in send_reply() stays listed, dead, until the next service().
+  void sweep(RequestHandler& handler);
 
   ServerOptions options_;
   UniqueFd listener_;
+  dev_t socket_dev_ = 0;  // identity of our socket file, so we never unlink a successor's
+  ino_t socket_ino_ = 0;
   ClientId next_id_ = 1;
   std::map<ClientId, std::unique_ptr<Client>> clients_;
-  std::vector<ClientId> dropped_;  // closed by a send (no handler at hand), reported in service
 };
 
 }  // namespace hatchlight::control
