@@ -60,7 +60,9 @@ struct TonalArtMap {
   std::vector<HatchStroke> strokes;      // every stroke, in the order added
   // Per tone at the finest level: size^2 / (number of ink runs along v over
   // all columns) - the mean centre-to-centre distance of strokes across the
-  // hatch direction, for choosing a blur sigma. Largest for the lightest tone.
+  // hatch direction, for choosing a blur sigma. It grows towards the lightest
+  // tone; past about half ink the runs merge, so dark tones read large too and
+  // the light tones' figures are the ones that mean stroke spacing.
   std::vector<float> mean_stroke_spacing_texels;
 
   int tone_count() const { return params.tone_count; }
