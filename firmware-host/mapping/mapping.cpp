@@ -1,0 +1,313 @@
+#include "mapping/mapping.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace hatchlight::mapping {
+
+namespace {
+
+using control::KeySpec;
+using control::ValueType;
+
+// The value `raw` becomes under the binding's range rule, typed for its key.
+control::Value step_value(const Binding& binding, double raw) {
+  double value = raw;
+  if (binding.wrap) {
+    const double span = binding.hi - binding.lo;
+    value = binding.lo + std::fmod(value - binding.lo, span);
+    if (value < binding.lo) value += span;
+    if (value >= binding.hi) value = binding.lo;  // fmod rounding at the seam
+  } else {
+    value = std::clamp(value, binding.lo, binding.hi);
+  }
+  if (binding.spec->type == ValueType::Int) return static_cast<std::int64_t>(std::llround(value));
+  return value;
+}
+
+// Reads one [input.NAME] table; every error names the file, line and dotted field.
+class BindingReader {
+ public:
+  BindingReader(const std::string& file, const std::string& input, const toml::table& table)
+      : file_(file), input_(input), table_(table) {}
+
+  // The binding and its starting value.
+  control::Result<std::pair<Binding, control::Value>, SourceError> read() {
+    try {
+      check_known_fields();
+      Binding binding;
+      binding.input = input_;
+      binding.spec = &key_spec();
+      binding.action = action();
+      control::Value initial;
+      switch (binding.action) {
+        case Binding::Action::Step: initial = read_step(binding); break;
+        case Binding::Action::Cycle: initial = read_cycle(binding); break;
+        case Binding::Action::Toggle: initial = read_toggle(binding); break;
+      }
+      return std::pair{std::move(binding), std::move(initial)};
+    } catch (const SourceError& error) {
+      return error;
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const toml::node* at, std::string_view field, std::string message) const {
+    const toml::source_region& where = at ? at->source() : table_.source();
+    throw SourceError{file_, static_cast<int>(where.begin.line),
+                      "input." + input_ + (field.empty() ? "" : "." + std::string(field)),
+                      std::move(message)};
+  }
+
+  void check_known_fields() const {
+    static const std::vector<std::string_view> known = {"key", "action", "step", "mode",
+                                                        "range", "values", "initial"};
+    for (const auto& [name, node] : table_) {
+      if (std::find(known.begin(), known.end(), name.str()) == known.end()) {
+        fail(&node, name.str(), "unknown field (expected key, action, step, mode, range, values, initial)");
+      }
+    }
+  }
+
+  const KeySpec& key_spec() const {
+    const toml::node* node = table_.get("key");
+    if (!node) fail(nullptr, "key", "missing: which control key this input drives");
+    const std::optional<std::string> name = node->value<std::string>();
+    if (!name) fail(node, "key", "must be a string");
+    const KeySpec* spec = control::find_key(*name);
+    if (!spec) fail(node, "key", "unknown control key '" + *name + "'");
+    return *spec;
+  }
+
+  Binding::Action action() const {
+    const toml::node* node = table_.get("action");
+    if (!node) fail(nullptr, "action", "missing: step, cycle or toggle");
+    const std::optional<std::string> name = node->value<std::string>();
+    if (name == "step") return Binding::Action::Step;
+    if (name == "cycle") return Binding::Action::Cycle;
+    if (name == "toggle") return Binding::Action::Toggle;
+    fail(node, "action", "expected step, cycle or toggle");
+  }
+
+  void require_type(const KeySpec& spec, std::initializer_list<ValueType> types,
+                    std::string_view action) const {
+    if (std::find(types.begin(), types.end(), spec.type) != types.end()) return;
+    fail(table_.get("key"), "key", std::string(action) + " cannot drive " +
+                                       std::string(control::type_name(spec.type)) + " key '" +
+                                       std::string(spec.key) + "'");
+  }
+
+  void forbid(std::string_view field, std::string_view action) const {
+    if (const toml::node* node = table_.get(field)) {
+      fail(node, field, "not used by action " + std::string(action));
+    }
+  }
+
+  double number(const toml::node& node, std::string_view field) const {
+    const std::optional<double> value = node.value<double>();  // integers convert too
+    if (!value || !std::isfinite(*value)) fail(&node, field, "must be a finite number");
+    return *value;
+  }
+
+  control::Value read_step(Binding& binding) const {
+    const KeySpec& spec = *binding.spec;
+    require_type(spec, {ValueType::Float, ValueType::Int}, "step");
+    forbid("values", "step");
+    const toml::node* step = table_.get("step");
+    if (!step) fail(nullptr, "step", "missing: change per detent");
+    binding.step = number(*step, "step");
+    if (binding.step == 0.0) fail(step, "step", "must not be zero");
+    const bool integral = spec.type == ValueType::Int;
+    if (integral && binding.step != std::round(binding.step)) {
+      fail(step, "step", "must be a whole number for int key " + std::string(spec.key));
+    }
+
+    binding.wrap = spec.wraps;
+    if (const toml::node* mode = table_.get("mode")) {
+      const std::optional<std::string> name = mode->value<std::string>();
+      if (name != "wrap" && name != "clamp") fail(mode, "mode", "expected wrap or clamp");
+      binding.wrap = *name == "wrap";
+      if (binding.wrap && integral) fail(mode, "mode", "wrap needs a float key");
+    }
+
+    binding.lo = spec.min;
+    binding.hi = spec.max;
+    if (const toml::node* range = table_.get("range")) {
+      const toml::array* bounds = range->as_array();
+      if (!bounds || bounds->size() != 2) fail(range, "range", "expected [low, high]");
+      binding.lo = number(*bounds->get(0), "range");
+      binding.hi = number(*bounds->get(1), "range");
+      if (!(binding.lo < binding.hi)) fail(range, "range", "low must be below high");
+      if (binding.lo < spec.min || binding.hi > spec.max) {
+        fail(range, "range", "outside " + std::string(spec.key) + "'s range " +
+                                 control::describe_range(spec));
+      }
+    }
+
+    if (!binding.wrap && spec.max_exclusive && binding.hi >= spec.max) {
+      fail(table_.get("range"), "range", "clamping needs a high end below " +
+                                             control::format_value(spec.max) + " (or mode = \"wrap\")");
+    }
+
+    double initial = integral ? static_cast<double>(std::get<std::int64_t>(spec.default_value))
+                              : std::get<double>(spec.default_value);
+    if (const toml::node* given = table_.get("initial")) {
+      initial = number(*given, "initial");
+      const bool inside = initial >= binding.lo &&
+                          (binding.wrap ? initial < binding.hi : initial <= binding.hi);
+      if (!inside) fail(given, "initial", "outside the range of this input");
+      if (integral && initial != std::round(initial)) fail(given, "initial", "must be a whole number");
+    }
+    return step_value(binding, initial);
+  }
+
+  control::Value read_cycle(Binding& binding) const {
+    const KeySpec& spec = *binding.spec;
+    require_type(spec, {ValueType::Enum}, "cycle");
+    for (std::string_view field : {"step", "mode", "range"}) forbid(field, "cycle");
+    if (const toml::node* values = table_.get("values")) {
+      const toml::array* names = values->as_array();
+      if (!names || names->empty()) fail(values, "values", "expected a non-empty list of names");
+      for (const toml::node& entry : *names) {
+        const std::optional<std::string> name = entry.value<std::string>();
+        if (!name || std::find(spec.choices.begin(), spec.choices.end(), *name) == spec.choices.end()) {
+          fail(&entry, "values", "expected one of " + control::describe_range(spec));
+        }
+        if (std::find(binding.cycle.begin(), binding.cycle.end(), *name) != binding.cycle.end()) {
+          fail(&entry, "values", "'" + *name + "' listed twice");
+        }
+        binding.cycle.push_back(*name);
+      }
+    } else {
+      binding.cycle.assign(spec.choices.begin(), spec.choices.end());
+    }
+    std::string initial = std::get<std::string>(spec.default_value);
+    if (std::find(binding.cycle.begin(), binding.cycle.end(), initial) == binding.cycle.end()) {
+      initial = binding.cycle.front();
+    }
+    if (const toml::node* given = table_.get("initial")) {
+      const std::optional<std::string> name = given->value<std::string>();
+      if (!name || std::find(binding.cycle.begin(), binding.cycle.end(), *name) == binding.cycle.end()) {
+        fail(given, "initial", "must be one of the cycled values");
+      }
+      initial = *name;
+    }
+    return initial;
+  }
+
+  control::Value read_toggle(Binding& binding) const {
+    require_type(*binding.spec, {ValueType::Bool}, "toggle");
+    for (std::string_view field : {"step", "mode", "range", "values"}) forbid(field, "toggle");
+    if (const toml::node* given = table_.get("initial")) {
+      const std::optional<bool> value = given->value<bool>();
+      if (!value) fail(given, "initial", "must be true or false");
+      return *value;
+    }
+    return std::get<bool>(binding.spec->default_value);
+  }
+
+ private:
+  const std::string& file_;
+  const std::string& input_;
+  const toml::table& table_;
+};
+
+double as_double(const control::Value& value) {
+  if (const auto* integer = std::get_if<std::int64_t>(&value)) return static_cast<double>(*integer);
+  return std::get<double>(value);
+}
+
+}  // namespace
+
+control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
+                                                     const std::string& file) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, file);
+  } catch (const toml::parse_error& error) {
+    return SourceError{file, static_cast<int>(error.source().begin.line), "",
+                       std::string(error.description())};
+  }
+  for (const auto& [name, node] : root) {
+    if (name.str() != "input") {
+      return SourceError{file, static_cast<int>(node.source().begin.line), std::string(name.str()),
+                         "unknown section (expected [input.NAME] tables)"};
+    }
+  }
+  Mapping mapping;
+  const toml::table* inputs = root["input"].as_table();
+  if (!inputs) return mapping;
+  for (const auto& [name, node] : *inputs) {
+    const std::string input(name.str());
+    const toml::table* table = node.as_table();
+    if (!table) {
+      return SourceError{file, static_cast<int>(node.source().begin.line), "input." + input,
+                         "expected a table"};
+    }
+    auto read = BindingReader(file, input, *table).read();
+    if (!read) return read.error();
+    auto [binding, initial] = std::move(read).value();
+    const std::string key(binding.spec->key);
+    auto same_key = [&](const control::Assignment& a) { return a.key == key; };
+    if (std::none_of(mapping.values_.begin(), mapping.values_.end(), same_key)) {
+      mapping.values_.push_back({key, std::move(initial)});
+    }
+    mapping.bindings_.push_back(std::move(binding));
+  }
+  return mapping;
+}
+
+control::Result<Mapping, SourceError> Mapping::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return SourceError{path, 0, "", "cannot open"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path);
+}
+
+bool Mapping::maps(std::string_view input) const {
+  return std::any_of(bindings_.begin(), bindings_.end(),
+                     [&](const Binding& b) { return b.input == input; });
+}
+
+control::Update Mapping::full_state() const { return values_; }
+
+control::Update Mapping::apply(const InputEvent& event) {
+  auto binding = std::find_if(bindings_.begin(), bindings_.end(),
+                              [&](const Binding& b) { return b.input == event.input; });
+  if (binding == bindings_.end()) return {};
+  auto current = std::find_if(values_.begin(), values_.end(), [&](const control::Assignment& a) {
+    return a.key == binding->spec->key;
+  });
+  control::Value next = current->value;
+  using Kind = InputEvent::Kind;
+  switch (binding->action) {
+    case Binding::Action::Step:
+      if (event.kind != Kind::Turn) return {};
+      next = step_value(
+          *binding, as_double(current->value) + binding->step * static_cast<double>(event.detents));
+      break;
+    case Binding::Action::Cycle: {
+      if (event.kind != Kind::Press) return {};
+      const auto& cycle = binding->cycle;
+      auto at = std::find(cycle.begin(), cycle.end(), std::get<std::string>(current->value));
+      // A value outside the cycle (set by another binding) restarts it at the first entry.
+      next = (at == cycle.end() || at + 1 == cycle.end()) ? cycle.front() : *(at + 1);
+      break;
+    }
+    case Binding::Action::Toggle:
+      if (event.kind != Kind::Press) return {};
+      next = !std::get<bool>(current->value);
+      break;
+  }
+  if (next == current->value) return {};
+  current->value = std::move(next);
+  return {*current};
+}
+
+}  // namespace hatchlight::mapping

@@ -1,0 +1,55 @@
+#pragma once
+// Turns input events into absolute control updates. The mapping holds the current value of
+// every key it drives, so it always sends `light.azimuth=36`, never "+3": a lost or repeated
+// message cannot make the exhibit drift. Pure: no I/O except reading the config file.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "control/assignment.h"
+#include "control/result.h"
+#include "control/vocabulary.h"
+#include "mapping/input_event.h"
+#include "mapping/source_error.h"
+
+namespace hatchlight::mapping {
+
+// How one input drives one control key.
+struct Binding {
+  enum class Action {
+    Step,    // Turn: add `step` per detent (Float/Int keys), wrapping or clamping in [lo, hi]
+    Cycle,   // Press: advance an Enum key through `cycle`
+    Toggle,  // Press: flip a Bool key
+  };
+  std::string input;
+  const control::KeySpec* spec = nullptr;
+  Action action = Action::Step;
+  double step = 0.0;
+  bool wrap = false;
+  double lo = 0.0;
+  double hi = 0.0;
+  std::vector<std::string> cycle = {};
+};
+
+class Mapping {
+ public:
+  // Parses inputd.toml text; `file` is used in error messages only.
+  static control::Result<Mapping, SourceError> parse(std::string_view toml_text,
+                                                     const std::string& file);
+  static control::Result<Mapping, SourceError> load(const std::string& path);
+
+  // The absolute updates `event` causes; empty when nothing changes or the input is unmapped.
+  control::Update apply(const InputEvent& event);
+  // Every driven key with its current value: what a (re)connect sends first.
+  control::Update full_state() const;
+
+  bool maps(std::string_view input) const;
+  const std::vector<Binding>& bindings() const { return bindings_; }
+
+ private:
+  std::vector<Binding> bindings_;
+  control::Update values_;  // one entry per distinct driven key, in config order
+};
+
+}  // namespace hatchlight::mapping
