@@ -1,1 +1,16 @@
-# (filled in by the owner of this folder)
+# HID input: descriptor parser, report decoder and hid-recorder reader always; the
+# hidapi backend only where hidapi was found.
+add_library(hl_hid STATIC
+  descriptor_item_reader.cpp
+  report_descriptor.cpp
+  report_decoder.cpp
+  hid_recording.cpp
+  decode_hid_command.cpp)
+target_include_directories(hl_hid PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
+target_link_libraries(hl_hid PUBLIC CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+
+if(HATCHLIGHT_HAVE_HIDAPI)
+  target_sources(hl_hid PRIVATE hidapi_device.cpp)
+  target_link_libraries(hl_hid PRIVATE PkgConfig::HIDAPI)
+  target_compile_definitions(hl_hid PUBLIC HATCHLIGHT_HAVE_HIDAPI=1)
+endif()
