@@ -1,0 +1,168 @@
+#include "inputd/input_daemon.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <set>
+
+#include <poll.h>
+
+#include <spdlog/spdlog.h>
+
+#include "control/monotonic_clock.h"
+
+namespace hatchlight::inputd {
+
+namespace {
+
+std::uint64_t to_ns(std::chrono::nanoseconds duration) {
+  return static_cast<std::uint64_t>(duration.count());
+}
+
+// Folds `more` into `batch`: a later value for a key replaces the earlier one (messages are
+// absolute, and the protocol rejects a key given twice).
+void merge(control::Update& batch, const control::Update& more) {
+  for (const control::Assignment& assignment : more) {
+    auto same = std::find_if(batch.begin(), batch.end(),
+                             [&](const control::Assignment& a) { return a.key == assignment.key; });
+    if (same == batch.end()) {
+      batch.push_back(assignment);
+    } else {
+      same->value = assignment.value;
+    }
+  }
+}
+
+}  // namespace
+
+InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> timeline,
+                         DaemonOptions options)
+    : mapping_(std::move(mapping)),
+      options_(std::move(options)),
+      client_(options_.socket_path),
+      timeline_start_ns_(control::monotonic_ns()),
+      backoff_(options_.reconnect_min) {
+  if (timeline) {
+    std::set<std::string> unmapped;
+    for (const sim::TimelineEvent& event : timeline->events) {
+      if (!mapping_.maps(event.event.input) && unmapped.insert(event.event.input).second) {
+        spdlog::warn("{}:{}: input '{}' is not in the mapping; its events do nothing",
+                     timeline->file, event.line, event.event.input);
+      }
+    }
+    player_.emplace(std::move(*timeline));
+  }
+}
+
+bool InputDaemon::finished() const {
+  return player_ && !options_.loop && player_->finished() && client_.connected() &&
+         last_sent_seq_ != 0 && last_acked_seq_ >= last_sent_seq_;
+}
+
+void InputDaemon::step(std::chrono::milliseconds max_wait) {
+  std::uint64_t now = control::monotonic_ns();
+  if (!client_.connected() && now >= next_connect_ns_) try_connect(now);
+
+  pollfd entry{-1, 0, 0};
+  if (client_.connected()) {
+    entry = {client_.fd(), static_cast<short>(POLLIN | (client_.wants_write() ? POLLOUT : 0)), 0};
+  }
+  const int ready = poll(&entry, client_.connected() ? 1 : 0, poll_timeout_ms(now, max_wait));
+  if (ready < 0 && errno != EINTR) spdlog::warn("inputd: poll: {}", std::strerror(errno));
+  now = control::monotonic_ns();
+  if (ready > 0 && entry.revents != 0) read_replies(entry.revents, now);
+  play_due_events(now);
+}
+
+int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds max_wait) const {
+  std::uint64_t wait_ns = to_ns(max_wait);
+  if (player_) {
+    if (std::optional<std::chrono::nanoseconds> next = player_->next_at()) {
+      const std::uint64_t due = timeline_start_ns_ + to_ns(*next);
+      wait_ns = std::min(wait_ns, due > now_ns ? due - now_ns : 0);
+    } else if (options_.loop) {
+      const std::uint64_t restart = timeline_start_ns_ + to_ns(player_->duration()) +
+                                    to_ns(options_.loop_pause);
+      wait_ns = std::min(wait_ns, restart > now_ns ? restart - now_ns : 0);
+    }
+  }
+  if (!client_.connected()) {
+    wait_ns = std::min(wait_ns, next_connect_ns_ > now_ns ? next_connect_ns_ - now_ns : 0);
+  }
+  // Round up so we do not wake a little early and spin.
+  return static_cast<int>((wait_ns + 999'999) / 1'000'000);
+}
+
+void InputDaemon::try_connect(std::uint64_t now_ns) {
+  if (control::Status connected = client_.connect(); !connected) {
+    if (!warned_absent_) {
+      spdlog::warn("inputd: renderer not reachable ({}); retrying", connected.error().message);
+      warned_absent_ = true;
+    }
+    next_connect_ns_ = now_ns + to_ns(backoff_);
+    backoff_ = std::min(backoff_ * 2, options_.reconnect_max);
+    return;
+  }
+  spdlog::info("inputd: connected to {}", client_.path());
+  warned_absent_ = false;
+  backoff_ = options_.reconnect_min;
+  // No input caused the full state, so it carries t_ns 0.
+  send_set(mapping_.full_state(), 0);
+}
+
+void InputDaemon::lost_connection(const std::string& why, std::uint64_t now_ns) {
+  spdlog::warn("inputd: lost the renderer ({}); reconnecting", why);
+  client_.close();
+  last_sent_seq_ = 0;
+  next_connect_ns_ = now_ns + to_ns(options_.reconnect_min);
+}
+
+void InputDaemon::send_set(control::Update update, std::uint64_t t_ns) {
+  if (update.empty() || !client_.connected()) return;
+  control::Request request{.seq = next_seq_++, .t_ns = t_ns, .command = control::Command::Set,
+                           .assignments = std::move(update)};
+  if (control::Status queued = client_.queue(request); !queued) {
+    lost_connection(queued.error().message, control::monotonic_ns());
+    return;
+  }
+  last_sent_seq_ = request.seq;
+}
+
+void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
+  control::Result<std::vector<control::Response>> responses = client_.on_ready(revents);
+  if (!responses) {
+    lost_connection(responses.error().message, now_ns);
+    return;
+  }
+  for (const control::Response& response : responses.value()) {
+    const control::Reply& reply = response.reply;
+    if (reply.kind == control::Reply::Kind::Error) {
+      ++rejected_;
+      spdlog::error("inputd: renderer rejected message {}: {}: {}", reply.seq, reply.error.field,
+                    reply.error.message);
+    }
+    last_acked_seq_ = std::max(last_acked_seq_, reply.seq);
+  }
+  if (!client_.connected()) lost_connection("connection closed by the renderer", now_ns);
+}
+
+void InputDaemon::play_due_events(std::uint64_t now_ns) {
+  if (!player_) return;
+  if (player_->finished() && options_.loop) {
+    const std::uint64_t restart = timeline_start_ns_ + to_ns(player_->duration()) +
+                                  to_ns(options_.loop_pause);
+    if (now_ns < restart) return;
+    timeline_start_ns_ = restart;
+    player_->rewind();
+  }
+  if (now_ns < timeline_start_ns_) return;
+  const std::vector<sim::TimelineEvent> due =
+      player_->due(std::chrono::nanoseconds(now_ns - timeline_start_ns_));
+  if (due.empty()) return;
+  control::Update batch;
+  for (const sim::TimelineEvent& event : due) merge(batch, mapping_.apply(event.event));
+  // The batch's time is its oldest input's, so measured latency is the worst case.
+  send_set(std::move(batch), timeline_start_ns_ + to_ns(due.front().at));
+}
+
+}  // namespace hatchlight::inputd
