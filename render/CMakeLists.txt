@@ -1,0 +1,59 @@
+add_subdirectory(control)
+
+# Pure CPU pieces of the look: testable without GL.
+add_library(hl_tam STATIC npr/tonal_art_map.cpp npr/stroke_placement.cpp)
+target_include_directories(hl_tam PUBLIC ${PROJECT_SOURCE_DIR}/render)
+target_link_libraries(hl_tam PUBLIC glm::glm)
+
+# Scene description: meshes, procedural shapes, scene files. No GL.
+add_library(hl_scene STATIC scene/mesh.cpp scene/procedural.cpp scene/scene.cpp
+                            scene/scene_file.cpp)
+target_include_directories(hl_scene PUBLIC ${PROJECT_SOURCE_DIR}/render)
+target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE PkgConfig::TOMLPP)
+target_compile_definitions(hl_scene PRIVATE
+  HATCHLIGHT_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
+add_library(hl_image STATIC image/image_files.cpp)
+target_include_directories(hl_image PUBLIC ${PROJECT_SOURCE_DIR}/render)
+target_link_libraries(hl_image PRIVATE PNG::PNG)
+
+# Pass invalidation and frame statistics: pure logic of the frame.
+add_library(hl_frame_logic STATIC frame/pass_invalidation.cpp frame/frame_stats.cpp)
+target_include_directories(hl_frame_logic PUBLIC ${PROJECT_SOURCE_DIR}/render)
+target_link_libraries(hl_frame_logic PUBLIC hl_control spdlog::spdlog)
+
+# Everything that talks to GL and EGL.
+add_library(hl_render STATIC
+  gl/program.cpp
+  platform/egl_context.cpp
+  platform/surfaceless_platform.cpp
+  platform/device_platform.cpp
+  platform/open_platform.cpp
+  frame/gpu_scene.cpp
+  frame/render_targets.cpp
+  frame/gbuffer_pass.cpp
+  frame/renderer.cpp
+  shadows/light_frustum_fit.cpp
+  shadows/poisson_disc.cpp
+  shadows/shadow_map_technique.cpp
+  shadows/technique_registry.cpp
+  npr/style.cpp
+  npr/tam_textures.cpp
+  npr/hatching_pass.cpp
+  app/exhibit.cpp)
+target_include_directories(hl_render PUBLIC ${PROJECT_SOURCE_DIR}/render ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(hl_render PUBLIC hl_scene hl_tam hl_frame_logic hl_control hl_image
+                      PkgConfig::EGL PkgConfig::GLES glm::glm spdlog::spdlog)
+if(HATCHLIGHT_HAVE_GBM AND HATCHLIGHT_HAVE_DRM)
+  target_sources(hl_render PRIVATE platform/kms_platform.cpp)
+  target_compile_definitions(hl_render PRIVATE HATCHLIGHT_HAVE_KMS)
+  target_link_libraries(hl_render PRIVATE PkgConfig::GBM PkgConfig::DRM)
+endif()
+file(GLOB HATCHLIGHT_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
+     ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+hatchlight_embed_shaders(hl_render ${HATCHLIGHT_SHADERS})
+
+add_executable(hatchlight app/main.cpp app/render_command.cpp app/run_command.cpp
+                          app/kiosk_loop.cpp)
+target_link_libraries(hatchlight PRIVATE hl_render hl_ctl CLI11::CLI11)
+install(TARGETS hatchlight RUNTIME DESTINATION bin)

@@ -1,0 +1,36 @@
+#pragma once
+// What every rendering subcommand sets up the same way: the GL platform, the scene, the
+// control state (defaults ← scene's [controls] ← --set), the tonal art map and the renderer.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/control_state.h"
+#include "frame/renderer.h"
+#include "platform/display_platform.h"
+
+namespace hatchlight::app {
+
+struct ExhibitOptions {
+  std::string scene = "default";
+  std::vector<std::string> set;  // K=V
+  std::string technique;         // empty: keep the scene's / default
+  platform::PlatformKind platform = platform::PlatformKind::Surfaceless;
+  platform::OffscreenSize size;
+};
+
+struct Exhibit {
+  std::unique_ptr<platform::DisplayPlatform> display;
+  control::ControlState controls;
+  std::unique_ptr<frame::Renderer> renderer;
+};
+
+// Throws std::runtime_error (scene, control or platform errors) with a message for the user.
+Exhibit open_exhibit(const ExhibitOptions& options);
+
+// Applies "K=V" tokens (all or nothing); throws std::runtime_error naming the bad token.
+control::ChangeSet apply_assignments(control::ControlState& state,
+                                     const std::vector<std::string>& tokens,
+                                     const std::string& origin);
+
+}  // namespace hatchlight::app

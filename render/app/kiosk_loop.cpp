@@ -1,0 +1,164 @@
+#include "app/kiosk_loop.h"
+
+#include <signal.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "control/monotonic_clock.h"
+#include "image/image_files.h"
+
+namespace hatchlight::app {
+namespace {
+
+// SIGINT/SIGTERM end the loop; read through a descriptor so poll() sees them.
+int open_signal_fd() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  sigprocmask(SIG_BLOCK, &signals, nullptr);
+  return signalfd(-1, &signals, SFD_CLOEXEC | SFD_NONBLOCK);
+}
+
+}  // namespace
+
+KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
+    : exhibit_(std::move(exhibit)),
+      options_(std::move(options)),
+      server_([this] {
+        control::ServerOptions server_options;
+        server_options.socket_path = options_.socket_path;
+        return server_options;
+      }()),
+      started_ns_(control::monotonic_ns()) {
+  if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
+}
+
+std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
+                                                const control::Request& request) {
+  switch (request.command) {
+    case control::Command::Set: {
+      control::Result<control::ChangeSet> changes = exhibit_.controls.apply(request.assignments);
+      if (!changes) return control::Reply::failure(request.seq, changes.error());
+      exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
+      if (request.t_ns != 0 && !changes.value().empty()) input_times_ns_.push_back(request.t_ns);
+      return control::Reply::ok(request.seq);
+    }
+    case control::Command::Get:
+      return control::Reply::ok(request.seq,
+                                control::to_fields(exhibit_.controls.values(request.keys)));
+    case control::Command::Status:
+      return control::Reply::ok(request.seq, status_fields());
+    case control::Command::Screenshot:
+      screenshots_.push_back({client, request.seq});
+      return std::nullopt;  // answered with the next frame shown
+  }
+  return control::Reply::failure(request.seq, {"command", "unhandled command"});
+}
+
+void KioskLoop::on_disconnect(control::ClientId client) {
+  std::erase_if(screenshots_, [client](const PendingScreenshot& s) { return s.client == client; });
+}
+
+std::vector<control::ReplyField> KioskLoop::status_fields() const {
+  uint64_t now = control::monotonic_ns();
+  return {
+      {"fps", fmt::format("{}", recent_frame_end_ns_.size())},
+      {"frame_ms_median", fmt::format("{:.2f}", stats_.median_frame_ms())},
+      {"frame_ms_p95", fmt::format("{:.2f}", stats_.p95_frame_ms())},
+      {"frames", fmt::format("{}", stats_.frames())},
+      {"technique", std::string(exhibit_.renderer->active_technique())},
+      {"latency_ms_median", fmt::format("{:.2f}", stats_.median_latency_ms())},
+      {"latency_ms_p99", fmt::format("{:.2f}", stats_.p99_latency_ms())},
+      {"clients", fmt::format("{}", server_.client_count())},
+      {"platform", std::string(exhibit_.display->name())},
+      {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
+  };
+}
+
+void KioskLoop::draw_frame() {
+  frame::Renderer& renderer = *exhibit_.renderer;
+  uint64_t start_ns = control::monotonic_ns();
+  renderer.render(exhibit_.controls);
+  exhibit_.display->present(renderer.output_framebuffer());
+  glFinish();
+  uint64_t end_ns = control::monotonic_ns();
+  stats_.add_frame_ms(double(end_ns - start_ns) / 1e6);
+  for (uint64_t input_ns : input_times_ns_) {
+    if (input_ns <= end_ns) stats_.add_latency_ms(double(end_ns - input_ns) / 1e6);
+  }
+  input_times_ns_.clear();
+  recent_frame_end_ns_.push_back(end_ns);
+  while (!recent_frame_end_ns_.empty() && recent_frame_end_ns_.front() + 1000000000ull < end_ns) {
+    recent_frame_end_ns_.pop_front();
+  }
+  std::string technique(renderer.active_technique());
+  if (std::find(techniques_shown_.begin(), techniques_shown_.end(), technique) ==
+      techniques_shown_.end()) {
+    techniques_shown_.push_back(technique);
+  }
+  if (!options_.record_dir.empty()) {
+    image::write_file_atomically(
+        fmt::format("{}/frame-{:04d}.png", options_.record_dir, frames_recorded_++),
+        image::encode_png_rgb(renderer.read_output_rgba(), renderer.width_px(),
+                              renderer.height_px()));
+  }
+}
+
+void KioskLoop::answer_screenshots() {
+  if (screenshots_.empty()) return;
+  frame::Renderer& renderer = *exhibit_.renderer;
+  std::vector<uint8_t> png = image::encode_png_rgb(renderer.read_output_rgba(),
+                                                   renderer.width_px(), renderer.height_px());
+  for (const PendingScreenshot& shot : screenshots_) server_.send_png(shot.client, shot.seq, png);
+  screenshots_.clear();
+}
+
+std::string KioskLoop::techniques_shown() const {
+  std::string joined;
+  for (const std::string& technique : techniques_shown_) {
+    joined += (joined.empty() ? "" : ",") + technique;
+  }
+  return joined.empty() ? "none" : joined;
+}
+
+int KioskLoop::run() {
+  int signal_fd = open_signal_fd();
+  if (signal_fd < 0) throw std::runtime_error("signalfd failed");
+  spdlog::info("serving control socket {}", server_.path());
+  std::vector<pollfd> fds;
+  for (;;) {
+    const bool frame_due = exhibit_.renderer->has_stale_passes() &&
+                           exhibit_.display->ready_for_frame();
+    fds.clear();
+    fds.push_back({signal_fd, POLLIN, 0});
+    if (exhibit_.display->event_fd() >= 0) fds.push_back({exhibit_.display->event_fd(), POLLIN, 0});
+    server_.append_poll_fds(fds);
+    // Idle: sleep until a request or a signal arrives. Nothing changed = nothing drawn.
+    int timeout_ms = (frame_due || !screenshots_.empty()) ? 0 : -1;
+    if (poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
+      throw std::runtime_error("poll failed");
+    }
+    if (fds[0].revents & POLLIN) {
+      signalfd_siginfo info{};
+      (void)!read(signal_fd, &info, sizeof info);
+      spdlog::info("signal {}: stopping", info.ssi_signo);
+      close(signal_fd);
+      return 0;
+    }
+    if (exhibit_.display->event_fd() >= 0 && (fds[1].revents & POLLIN)) {
+      exhibit_.display->handle_events();
+    }
+    server_.service(fds, *this);
+    if (exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame()) draw_frame();
+    if (!exhibit_.renderer->has_stale_passes()) answer_screenshots();
+  }
+}
+
+}  // namespace hatchlight::app

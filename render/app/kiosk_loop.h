@@ -1,0 +1,54 @@
+#pragma once
+// The kiosk's event loop: control requests in, frames out, poll() in between. It never
+// draws a frame nobody asked for, and it keeps the last good control state whatever
+// clients send or however often they come and go.
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/exhibit.h"
+#include "control/server.h"
+#include "frame/frame_stats.h"
+
+namespace hatchlight::app {
+
+struct KioskOptions {
+  std::string socket_path;
+  std::string record_dir;  // when set, every drawn frame is also written as frame-NNNN.png
+};
+
+class KioskLoop final : public control::RequestHandler {
+ public:
+  KioskLoop(Exhibit exhibit, KioskOptions options);
+  // Runs until SIGINT or SIGTERM; returns the exit status.
+  int run();
+  const frame::FrameStats& stats() const { return stats_; }
+  std::string techniques_shown() const;
+
+  std::optional<control::Reply> handle(control::ClientId client,
+                                       const control::Request& request) override;
+  void on_disconnect(control::ClientId client) override;
+
+ private:
+  void draw_frame();
+  void answer_screenshots();
+  std::vector<control::ReplyField> status_fields() const;
+
+  Exhibit exhibit_;
+  KioskOptions options_;
+  control::ControlServer server_;
+  frame::FrameStats stats_;
+  uint64_t started_ns_;
+  std::deque<uint64_t> recent_frame_end_ns_;  // the last second's frames, for fps
+  std::vector<uint64_t> input_times_ns_;      // inputs applied since the last frame
+  struct PendingScreenshot {
+    control::ClientId client;
+    uint64_t seq;
+  };
+  std::vector<PendingScreenshot> screenshots_;
+  std::vector<std::string> techniques_shown_;
+  int frames_recorded_ = 0;
+};
+
+}  // namespace hatchlight::app

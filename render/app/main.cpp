@@ -1,0 +1,30 @@
+// hatchlight: the renderer. Subcommands in DESIGN.md's command-line surface.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "app/ctl_command.h"
+#include "app/render_command.h"
+#include "app/run_command.h"
+
+int main(int argc, char** argv) {
+  // Logs go to stderr (journald keeps them); stdout carries results only.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("hatchlight"));
+  spdlog::set_pattern("%^%l%$ %v");
+  CLI::App app("hatchlight: real-time pen-and-ink shadows for exhibits");
+  app.require_subcommand(1);
+  hatchlight::app::add_run_command(app);
+  hatchlight::app::add_render_command(app);
+  hatchlight::app::add_ctl_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  } catch (const std::exception& error) {
+    spdlog::error("{}", error.what());
+    return 1;
+  }
+  return 0;
+}

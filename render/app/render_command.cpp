@@ -1,0 +1,131 @@
+#include "app/render_command.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <spdlog/fmt/fmt.h>
+
+#include "app/exhibit.h"
+#include "control/monotonic_clock.h"
+#include "control/vocabulary.h"
+#include "frame/frame_stats.h"
+#include "image/image_files.h"
+
+namespace hatchlight::app {
+namespace {
+
+struct RenderOptions {
+  ExhibitOptions exhibit;
+  std::string platform = "surfaceless";
+  int frames = 1;
+  std::string aux;  // comma-separated: visibility
+  std::string out_dir;
+  std::string sweep;  // KEY=FROM:TO, linearly over the frames
+};
+
+struct Sweep {
+  std::string key;
+  double from = 0.0;
+  double to = 0.0;
+};
+
+Sweep parse_sweep(const std::string& text) {
+  size_t equals = text.find('='), colon = text.find(':');
+  if (equals == std::string::npos || colon == std::string::npos || colon < equals) {
+    throw std::runtime_error("--sweep " + text + ": expected KEY=FROM:TO");
+  }
+  Sweep sweep{text.substr(0, equals), 0.0, 0.0};
+  const control::KeySpec* spec = control::find_key(sweep.key);
+  if (spec == nullptr || spec->type != control::ValueType::Float) {
+    throw std::runtime_error("--sweep: " + sweep.key + ": not a float control key");
+  }
+  try {
+    sweep.from = std::stod(text.substr(equals + 1, colon - equals - 1));
+    sweep.to = std::stod(text.substr(colon + 1));
+  } catch (const std::exception&) {
+    throw std::runtime_error("--sweep " + text + ": FROM and TO must be numbers");
+  }
+  return sweep;
+}
+
+// The swept value for frame i, wrapped into range for wrapping keys (azimuth).
+std::string swept_value(const Sweep& sweep, int frame, int frames) {
+  double t = frames > 1 ? double(frame) / double(frames) : 0.0;
+  double value = sweep.from + (sweep.to - sweep.from) * t;
+  const control::KeySpec* spec = control::find_key(sweep.key);
+  if (spec->wraps) {
+    double span = spec->max - spec->min;
+    value = spec->min + std::fmod(std::fmod(value - spec->min, span) + span, span);
+  }
+  return sweep.key + "=" + fmt::format("{}", value);
+}
+
+int run_render(const RenderOptions& options) {
+  ExhibitOptions exhibit_options = options.exhibit;
+  exhibit_options.platform = platform::parse_platform_kind(options.platform);
+  Exhibit exhibit = open_exhibit(exhibit_options);
+  frame::Renderer& renderer = *exhibit.renderer;
+  const bool write_visibility = options.aux.find("visibility") != std::string::npos;
+  if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
+  std::optional<Sweep> sweep;
+  if (!options.sweep.empty()) sweep = parse_sweep(options.sweep);
+
+  frame::FrameStats stats;
+  for (int i = 0; i < options.frames; ++i) {
+    uint64_t start_ns = control::monotonic_ns();
+    if (sweep) {
+      control::ChangeSet changes = apply_assignments(
+          exhibit.controls, {swept_value(*sweep, i, options.frames)}, "--sweep");
+      renderer.invalidate(frame::passes_invalidated_by(changes));
+    }
+    renderer.render(exhibit.controls);
+    glFinish();
+    stats.add_frame_ms(double(control::monotonic_ns() - start_ns) / 1e6);
+    if (options.out_dir.empty()) continue;
+    std::string stem = fmt::format("{}/{{}}-{:04d}", options.out_dir, i);
+    image::write_file_atomically(
+        fmt::format(fmt::runtime(stem), "frame") + ".png",
+        image::encode_png_rgb(renderer.read_output_rgba(), renderer.width_px(),
+                              renderer.height_px()));
+    if (write_visibility) {
+      image::write_file_atomically(
+          fmt::format(fmt::runtime(stem), "visibility") + ".pfm",
+          image::encode_pfm(renderer.read_visibility(), renderer.width_px(), renderer.height_px()));
+    }
+  }
+  std::cout << stats.summary(std::string(renderer.active_technique()), frame::peak_rss_kb())
+            << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* command = app.add_subcommand("render", "render frames of a scene to PNG");
+  command->add_option("--scene", options->exhibit.scene, "scene name or .toml file")
+      ->capture_default_str();
+  command->add_option("--set", options->exhibit.set, "control K=V (repeatable)");
+  command->add_option("--technique", options->exhibit.technique, "shadow technique");
+  command->add_option("--width", options->exhibit.size.width_px, "width in pixels")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  command->add_option("--height", options->exhibit.size.height_px, "height in pixels")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  command->add_option("--frames", options->frames, "frames to render")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  command->add_option("--aux", options->aux, "extra buffers per frame: visibility");
+  command->add_option("--out", options->out_dir, "output folder (omit to only time frames)");
+  command->add_option("--sweep", options->sweep, "KEY=FROM:TO: move a control over the frames");
+  command->add_option("--platform", options->platform, "surfaceless or device")
+      ->check(CLI::IsMember({"surfaceless", "device"}))
+      ->capture_default_str();
+  command->callback([options] {
+    if (int code = run_render(*options); code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace hatchlight::app

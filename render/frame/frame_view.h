@@ -1,0 +1,31 @@
+#pragma once
+// What a shadow technique is given each frame: the camera, the light, the scene and the
+// framebuffer its visibility goes to. Techniques read this and nothing else of the frame.
+#include <glm/glm.hpp>
+
+#include "control/control_state.h"
+#include "frame/gpu_scene.h"
+#include "gl/gl.h"
+#include "scene/scene.h"
+
+namespace hatchlight::frame {
+
+// Occluder distances in the visibility texture are stored as a fraction of this range.
+inline constexpr float kOccluderRangeM = 8.0f;
+
+struct FrameView {
+  int width_px = 0;
+  int height_px = 0;
+  glm::mat4 view{1.0f};
+  glm::mat4 projection{1.0f};
+  glm::mat4 view_projection{1.0f};
+  scene::LightPose light;
+  const scene::Scene* scene = nullptr;
+  const GpuScene* gpu_scene = nullptr;
+  const control::ControlState* controls = nullptr;
+  // Visibility target (RGBA8) with the camera depth attached read-only: draw the scene with
+  // depth func LEQUAL and writes off, and only the visible surface is shaded.
+  GLuint visibility_framebuffer = 0;
+};
+
+}  // namespace hatchlight::frame

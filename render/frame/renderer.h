@@ -1,0 +1,67 @@
+#pragma once
+// The frame: G-buffer → shadow technique → visibility → ink. Each pass re-runs only when
+// its inputs changed; when nothing changed, render() draws nothing.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/control_state.h"
+#include "frame/gbuffer_pass.h"
+#include "frame/gpu_scene.h"
+#include "frame/pass_invalidation.h"
+#include "frame/render_targets.h"
+#include "npr/hatching_pass.h"
+#include "npr/style.h"
+#include "npr/tonal_art_map.h"
+#include "scene/scene.h"
+#include "shadows/shadow_technique.h"
+
+namespace hatchlight::frame {
+
+struct PassesRun {
+  bool gbuffer = false;
+  bool visibility = false;
+  bool shading = false;
+};
+
+class Renderer {
+ public:
+  Renderer(scene::Scene scene, int width_px, int height_px, npr::Style style,
+           const npr::TonalArtMap& tonal_art_map);
+
+  void invalidate(const StalePasses& stale) { stale_ |= stale; }
+  bool has_stale_passes() const { return stale_.any(); }
+  // Runs the stale passes with the given controls; returns what ran (nothing when idle).
+  PassesRun render(const control::ControlState& controls);
+
+  int width_px() const { return targets_.width_px(); }
+  int height_px() const { return targets_.height_px(); }
+  GLuint output_framebuffer() const { return targets_.output_framebuffer(); }
+  const scene::Scene& scene() const { return scene_; }
+  // The technique that produced the last visibility (a requested technique this build
+  // lacks falls back to pcf, said once in the log).
+  std::string_view active_technique() const { return active_technique_; }
+
+  // Rows bottom to top, as GL reads them.
+  std::vector<uint8_t> read_output_rgba() const;
+  // Visibility per pixel, rows bottom to top; -1 where no surface is.
+  std::vector<float> read_visibility() const;
+
+ private:
+  shadows::ShadowTechnique& technique_for(const std::string& requested);
+  FrameView frame_view(const control::ControlState& controls) const;
+
+  scene::Scene scene_;
+  npr::Style style_;
+  RenderTargets targets_;
+  GpuScene gpu_scene_;
+  GBufferPass gbuffer_pass_;
+  npr::HatchingPass hatching_pass_;
+  std::map<std::string, std::unique_ptr<shadows::ShadowTechnique>, std::less<>> techniques_;
+  std::vector<std::string> reported_missing_;
+  std::string active_technique_;
+  StalePasses stale_ = StalePasses::all();
+};
+
+}  // namespace hatchlight::frame

@@ -1,0 +1,28 @@
+#pragma once
+// PNG and PFM encoding, and writing files so a reader never sees half of one.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace hatchlight::image {
+
+// RGBA8 pixels with rows bottom to top (as glReadPixels gives them) → PNG bytes (RGB,
+// rows top to bottom). Fast compression: frames are written every frame.
+std::vector<uint8_t> encode_png_rgb(std::span<const uint8_t> rgba_bottom_up, int width, int height);
+
+// Greyscale PFM ("Pf"), little-endian, scale -1.0, rows bottom to top (DESIGN.md).
+std::vector<uint8_t> encode_pfm(std::span<const float> values_bottom_up, int width, int height);
+
+struct PfmImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> values;  // rows bottom to top
+};
+// Throws std::runtime_error naming the file and what is wrong.
+PfmImage read_pfm(const std::string& path);
+
+// Writes to PATH.tmp-PID in the same folder, then renames over PATH. Throws on failure.
+void write_file_atomically(const std::string& path, std::span<const uint8_t> bytes);
+
+}  // namespace hatchlight::image

@@ -1,0 +1,38 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace hatchlight::scene {
+
+// Hatch coordinates run in stroke units: one unit = one tonal-art-map tile, so a
+// stroke keeps its size on screen wherever the surface goes (strokes stick to it).
+struct Vertex {
+  glm::vec3 position_m;
+  glm::vec3 normal;
+  glm::vec2 hatch_uv;
+};
+
+struct Mesh {
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;  // triangles
+
+  glm::vec3 bounds_min() const;
+  glm::vec3 bounds_max() const;
+};
+
+struct Aabb {
+  glm::vec3 min_m{0.0f};
+  glm::vec3 max_m{0.0f};
+  glm::vec3 centre() const { return 0.5f * (min_m + max_m); }
+  float radius_m() const { return 0.5f * glm::length(max_m - min_m); }
+  void expand(const glm::vec3& point);
+  static Aabb empty();
+};
+
+// The eight corners transformed; the box of those.
+Aabb transform_bounds(const Aabb& box, const glm::mat4& transform);
+
+}  // namespace hatchlight::scene

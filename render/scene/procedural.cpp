@@ -1,0 +1,107 @@
+#include "scene/procedural.h"
+
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+
+namespace hatchlight::scene {
+namespace {
+
+glm::vec3 trefoil_point(float t) {
+  return {std::sin(t) + 2.0f * std::sin(2.0f * t), std::cos(t) - 2.0f * std::cos(2.0f * t),
+          -std::sin(3.0f * t)};
+}
+
+// Rounds a tile count so a closed parameter direction tiles the hatch texture exactly.
+float whole_tiles(float length_m, float strokes_per_m) {
+  return std::max(1.0f, std::round(length_m * strokes_per_m));
+}
+
+}  // namespace
+
+Mesh make_trefoil_knot(const TrefoilParams& params) {
+  const int along = params.segments_along;
+  const int around = params.segments_around;
+  const float two_pi = glm::two_pi<float>();
+
+  std::vector<glm::vec3> centre(static_cast<size_t>(along));
+  float curve_length_m = 0.0f;
+  for (int i = 0; i < along; ++i) {
+    centre[i] = params.knot_scale_m * trefoil_point(two_pi * float(i) / float(along));
+    if (i > 0) curve_length_m += glm::length(centre[i] - centre[i - 1]);
+  }
+  curve_length_m += glm::length(centre[0] - centre[along - 1]);
+
+  // Parallel transport frame; the leftover twist at the closing seam is spread evenly.
+  std::vector<glm::vec3> tangent(along), normal(along);
+  for (int i = 0; i < along; ++i) {
+    tangent[i] = glm::normalize(centre[(i + 1) % along] - centre[(i + along - 1) % along]);
+  }
+  glm::vec3 seed = std::abs(tangent[0].y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  normal[0] = glm::normalize(glm::cross(glm::cross(tangent[0], seed), tangent[0]));
+  for (int i = 1; i < along; ++i) {
+    glm::vec3 n = normal[i - 1] - tangent[i] * glm::dot(normal[i - 1], tangent[i]);
+    normal[i] = glm::normalize(n);
+  }
+  glm::vec3 closing = normal[along - 1] - tangent[0] * glm::dot(normal[along - 1], tangent[0]);
+  closing = glm::normalize(closing);
+  float twist = std::atan2(glm::dot(glm::cross(closing, normal[0]), tangent[0]),
+                           glm::dot(closing, normal[0]));
+
+  const float tiles_along = whole_tiles(curve_length_m, params.strokes_per_m);
+  const float tiles_around =
+      whole_tiles(two_pi * params.tube_radius_m, params.strokes_per_m);
+
+  Mesh mesh;
+  mesh.vertices.reserve(size_t(along + 1) * size_t(around + 1));
+  for (int i = 0; i <= along; ++i) {
+    int k = i % along;
+    float fraction = float(i) / float(along);
+    float roll = twist * fraction;
+    glm::vec3 n0 = normal[k] * std::cos(roll) + glm::cross(tangent[k], normal[k]) * std::sin(roll);
+    glm::vec3 b0 = glm::cross(tangent[k], n0);
+    for (int j = 0; j <= around; ++j) {
+      float angle = two_pi * float(j) / float(around);
+      glm::vec3 radial = n0 * std::cos(angle) + b0 * std::sin(angle);
+      mesh.vertices.push_back({centre[k] + params.tube_radius_m * radial, radial,
+                               {fraction * tiles_along, float(j) / float(around) * tiles_around}});
+    }
+  }
+  const uint32_t row = uint32_t(around + 1);
+  for (int i = 0; i < along; ++i) {
+    for (int j = 0; j < around; ++j) {
+      uint32_t a = uint32_t(i) * row + uint32_t(j), b = a + row;
+      mesh.indices.insert(mesh.indices.end(), {a, a + 1, b, a + 1, b + 1, b});
+    }
+  }
+  return mesh;
+}
+
+Mesh make_disc(const DiscParams& params) {
+  Mesh mesh;
+  const glm::vec3 up(0, 1, 0);
+  mesh.vertices.push_back({glm::vec3(0.0f), up, glm::vec2(0.0f)});
+  for (int r = 1; r <= params.rings; ++r) {
+    float radius = params.radius_m * float(r) / float(params.rings);
+    for (int s = 0; s < params.segments_around; ++s) {
+      float angle = glm::two_pi<float>() * float(s) / float(params.segments_around);
+      glm::vec3 p(radius * std::cos(angle), 0.0f, radius * std::sin(angle));
+      mesh.vertices.push_back({p, up, glm::vec2(p.x, p.z) * params.strokes_per_m});
+    }
+  }
+  const uint32_t n = uint32_t(params.segments_around);
+  auto ring_vertex = [n](int ring, uint32_t s) { return 1 + uint32_t(ring - 1) * n + (s % n); };
+  for (uint32_t s = 0; s < n; ++s) {
+    mesh.indices.insert(mesh.indices.end(), {0, ring_vertex(1, s + 1), ring_vertex(1, s)});
+  }
+  for (int r = 1; r < params.rings; ++r) {
+    for (uint32_t s = 0; s < n; ++s) {
+      uint32_t a = ring_vertex(r, s), b = ring_vertex(r, s + 1);
+      uint32_t c = ring_vertex(r + 1, s), d = ring_vertex(r + 1, s + 1);
+      mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
+    }
+  }
+  return mesh;
+}
+
+}  // namespace hatchlight::scene

@@ -1,0 +1,29 @@
+#pragma once
+// Meshes generated from parameters, so the default exhibit needs no mesh files.
+#include "scene/mesh.h"
+
+namespace hatchlight::scene {
+
+struct TrefoilParams {
+  float knot_scale_m = 0.45f;    // the curve (sin t + 2 sin 2t, ...) spans about ±3 units
+  float tube_radius_m = 0.32f;
+  int segments_along = 360;      // rings along the curve
+  int segments_around = 24;      // vertices per ring
+  float strokes_per_m = 2.2f;    // hatch tiles per metre of surface
+};
+
+struct DiscParams {
+  float radius_m = 4.0f;
+  int segments_around = 96;
+  int rings = 8;
+  float strokes_per_m = 2.2f;
+};
+
+// A tube along the trefoil knot, framed by parallel transport so it does not twist;
+// strokes run along the tube. Seam vertices are duplicated so hatch_uv tiles exactly.
+Mesh make_trefoil_knot(const TrefoilParams& params);
+
+// A flat disc in the xz-plane facing +y, centred at the origin; strokes run along x.
+Mesh make_disc(const DiscParams& params);
+
+}  // namespace hatchlight::scene

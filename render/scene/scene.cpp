@@ -1,0 +1,62 @@
+#include "scene/scene.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace hatchlight::scene {
+
+glm::mat4 Camera::view() const { return glm::lookAt(eye_m, target_m, up); }
+
+glm::mat4 Camera::projection(float aspect) const {
+  return glm::perspective(glm::radians(fov_y_deg), aspect, near_m, far_m);
+}
+
+LightPose light_pose(const LightRig& rig, float azimuth_deg, float elevation_deg,
+                     float distance_m) {
+  float azimuth = glm::radians(azimuth_deg);
+  float elevation = glm::radians(elevation_deg);
+  glm::vec3 towards_light(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                          std::cos(elevation) * std::cos(azimuth));
+  LightPose pose;
+  pose.type = rig.type;
+  pose.position_m = rig.orbit_centre_m + distance_m * towards_light;
+  pose.direction = -towards_light;
+  return pose;
+}
+
+Aabb Scene::bounds(bool casters, bool receivers) const {
+  Aabb box = Aabb::empty();
+  for (const SceneObject& object : objects) {
+    if ((casters && object.casts_shadow) || (receivers && object.receives_shadow)) {
+      Aabb local{object.mesh.bounds_min(), object.mesh.bounds_max()};
+      Aabb world = transform_bounds(local, object.model);
+      box.expand(world.min_m);
+      box.expand(world.max_m);
+    }
+  }
+  return box;
+}
+
+std::string resolve_scene_path(const std::string& name_or_path) {
+  namespace fs = std::filesystem;
+  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
+    return name_or_path;
+  }
+  std::vector<fs::path> roots;
+  if (const char* dir = std::getenv("HATCHLIGHT_CONFIG_DIR")) roots.emplace_back(dir);
+  roots.emplace_back(HATCHLIGHT_SOURCE_CONFIG_DIR);
+  roots.emplace_back("/etc/hatchlight");
+  roots.emplace_back("/usr/share/hatchlight");
+  for (const fs::path& root : roots) {
+    fs::path candidate = root / "scenes" / (name_or_path + ".toml");
+    if (fs::exists(candidate)) return candidate.string();
+  }
+  throw SceneError("scene '" + name_or_path + "': no scenes/" + name_or_path +
+                   ".toml in HATCHLIGHT_CONFIG_DIR, " HATCHLIGHT_SOURCE_CONFIG_DIR
+                   ", /etc/hatchlight or /usr/share/hatchlight");
+}
+
+}  // namespace hatchlight::scene

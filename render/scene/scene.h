@@ -1,0 +1,75 @@
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "control/assignment.h"
+#include "scene/mesh.h"
+
+namespace hatchlight::scene {
+
+// A scene file is wrong: the message names file, line and field.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Camera {
+  glm::vec3 eye_m{0.0f, 4.0f, 8.0f};
+  glm::vec3 target_m{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fov_y_deg = 40.0f;
+  float near_m = 0.1f;
+  float far_m = 60.0f;
+
+  glm::mat4 view() const;
+  glm::mat4 projection(float aspect) const;
+};
+
+enum class LightType { Point, Directional };
+
+// Where the light is comes from the controls (azimuth, elevation, distance); the scene
+// says what kind of light it is and which point it orbits.
+struct LightRig {
+  LightType type = LightType::Point;
+  glm::vec3 orbit_centre_m{0.0f};
+};
+
+struct LightPose {
+  LightType type = LightType::Point;
+  glm::vec3 position_m{0.0f};  // point light
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // towards the scene (directional), unit
+};
+
+// azimuth about +y from +z towards +x, elevation above the xz-plane.
+LightPose light_pose(const LightRig& rig, float azimuth_deg, float elevation_deg, float distance_m);
+
+struct SceneObject {
+  std::string name;
+  Mesh mesh;
+  glm::mat4 model{1.0f};
+  bool casts_shadow = true;
+  bool receives_shadow = true;
+};
+
+struct Scene {
+  std::string name;
+  std::string source_path;
+  Camera camera;
+  LightRig light;
+  std::vector<SceneObject> objects;
+  control::Update initial_controls;  // from the file's [controls] table, validated
+
+  Aabb bounds(bool casters, bool receivers) const;  // world space, objects matching either flag
+};
+
+// Parses a scene file. Throws SceneError "FILE:LINE: FIELD: message".
+Scene load_scene_file(const std::string& path);
+
+// `name_or_path`: a file path, or a name looked up as scenes/NAME.toml in the config
+// directories (HATCHLIGHT_CONFIG_DIR, the build's source config/, /etc/hatchlight, /usr/share/hatchlight).
+std::string resolve_scene_path(const std::string& name_or_path);
+
+}  // namespace hatchlight::scene

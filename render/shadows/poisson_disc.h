@@ -1,0 +1,13 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace hatchlight::shadows {
+
+// `count` points in the unit disc, each at least a near-maximal distance from the others
+// (best-candidate dart throwing), deterministic for a seed. Shared by the filtering techniques.
+std::vector<glm::vec2> poisson_disc(int count, uint32_t seed = 7u);
+
+}  // namespace hatchlight::shadows

@@ -1,0 +1,52 @@
+#pragma once
+// Techniques `map` (hard) and `pcf` (percentage-closer filtered) — one unit, two presets.
+//
+// Trade-offs: one depth render from the light plus one to N taps per receiver pixel.
+// `map` is the cheapest and sharpest but aliases (stair steps at texel size); `pcf` softens
+// edges with rotated Poisson taps, each tap a hardware 2×2 depth compare, at a cost that
+// grows with taps. Both fail where the fitted frustum is wide (a light inside the casters'
+// bounds: one map can cover at most a 120° cone) and at grazing light, where bias trades
+// acne for peter-panning.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gl/objects.h"
+#include "gl/program.h"
+#include "shadows/light_frustum_fit.h"
+#include "shadows/shadow_technique.h"
+
+namespace hatchlight::shadows {
+
+struct ShadowMapOptions {
+  bool filtered = true;              // pcf: Poisson taps with hardware 2×2 compare; map: 1 NEAREST tap
+  float constant_bias_m = 0.01f;     // towards the light
+  float normal_offset_texels = 1.5f; // along the normal, scaled by slope
+  float filter_radius_texels = 1.5f;
+};
+
+class ShadowMapTechnique final : public ShadowTechnique {
+ public:
+  explicit ShadowMapTechnique(ShadowMapOptions options);
+  std::string_view name() const override { return options_.filtered ? "pcf" : "map"; }
+  void render_visibility(const frame::FrameView& view) override;
+
+  // The frustum of the last frame (tests and the bench read it).
+  const LightFrustum& frustum() const { return frustum_; }
+
+ private:
+  void ensure_map(int size_texels);
+
+  ShadowMapOptions options_;
+  gl::Program depth_program_;
+  gl::Program visibility_program_;
+  gl::Texture depth_texture_;
+  gl::Framebuffer depth_framebuffer_;
+  gl::Sampler compare_sampler_;
+  gl::Sampler raw_sampler_;
+  int map_size_texels_ = 0;
+  std::vector<glm::vec2> taps_;
+  LightFrustum frustum_;
+};
+
+}  // namespace hatchlight::shadows

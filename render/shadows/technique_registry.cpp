@@ -1,0 +1,13 @@
+#include "shadows/technique_registry.h"
+
+#include "shadows/shadow_map_technique.h"
+
+namespace hatchlight::shadows {
+
+std::unique_ptr<ShadowTechnique> create_technique(std::string_view name) {
+  if (name == "map") return std::make_unique<ShadowMapTechnique>(ShadowMapOptions{.filtered = false});
+  if (name == "pcf") return std::make_unique<ShadowMapTechnique>(ShadowMapOptions{.filtered = true});
+  return nullptr;
+}
+
+}  // namespace hatchlight::shadows
