@@ -19,12 +19,12 @@ namespace {
 constexpr int kBadInputExitCode = 2;
 constexpr int kRejectedReportsExitCode = 1;
 
-nlohmann::json report_json(std::int64_t t_us, const DecodedReport& report) {
-  nlohmann::json fields = nlohmann::json::array();
+nlohmann::ordered_json report_json(std::int64_t t_us, const DecodedReport& report) {
+  nlohmann::ordered_json fields = nlohmann::ordered_json::array();
   for (const DecodedField& field : report.fields) {
     fields.push_back({{"page", field.page},
                       {"usage", field.usage},
-                      {"value", field.is_null ? nlohmann::json(nullptr) : nlohmann::json(field.value)},
+                      {"value", field.is_null ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(field.value)},
                       {"relative", field.relative}});
   }
   return {{"t", static_cast<double>(t_us) / 1e6}, {"report_id", report.report_id}, {"fields", std::move(fields)}};
