@@ -38,7 +38,7 @@ struct Request {
   std::uint64_t t_ns = 0;
   Command command = Command::Status;
   Update assignments = {};        // Set: validated against the vocabulary, no key twice
-  std::vector<std::string> keys;  // Get: vocabulary keys
+  std::vector<std::string> keys = {};  // Get: vocabulary keys
   bool operator==(const Request&) const = default;
 };
 

@@ -33,7 +33,7 @@ using ClientId = std::uint64_t;  // never reused within one server's life
 struct ServerOptions {
   std::string socket_path = default_socket_path();
   // Besides root and the server's own uid, members of this group may connect.
-  std::optional<gid_t> allowed_gid;
+  std::optional<gid_t> allowed_gid = std::nullopt;
   double rate_per_second = 1000.0;  // sustained requests per client
   double rate_burst = 1000.0;
   std::size_t max_clients = 32;

@@ -1,1 +1,5 @@
-# (filled in by the owner of this folder)
+hatchlight_add_gtest(control_protocol_test SOURCES protocol_test.cpp LIBS hl_control)
+hatchlight_add_gtest(control_state_test SOURCES control_state_test.cpp LIBS hl_control)
+hatchlight_add_gtest(control_transport_logic_test SOURCES transport_logic_test.cpp LIBS hl_control)
+hatchlight_add_gtest(control_server_client_test SOURCES server_client_test.cpp LIBS hl_control)
+hatchlight_add_gtest(control_ctl_command_test SOURCES ctl_command_test.cpp LIBS hl_ctl)
