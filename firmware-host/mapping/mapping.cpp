@@ -109,7 +109,8 @@ class BindingReader {
   }
 
   double number(const toml::node& node, std::string_view field) const {
-    const std::optional<double> value = node.value<double>();  // integers convert too
+    const std::optional<double> value =
+        node.is_number() ? node.value<double>() : std::nullopt;  // integers convert too
     if (!value || !std::isfinite(*value)) fail(&node, field, "must be a finite number");
     return *value;
   }
@@ -204,9 +205,10 @@ class BindingReader {
     require_type(*binding.spec, {ValueType::Bool}, "toggle");
     for (std::string_view field : {"step", "mode", "range", "values"}) forbid(field, "toggle");
     if (const toml::node* given = table_.get("initial")) {
-      const std::optional<bool> value = given->value<bool>();
+      // as_boolean, not value<bool>: toml++ would turn an integer into a bool.
+      const toml::value<bool>* value = given->as_boolean();
       if (!value) fail(given, "initial", "must be true or false");
-      return *value;
+      return value->get();
     }
     return std::get<bool>(binding.spec->default_value);
   }

@@ -1,0 +1,163 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mapping/mapping.h"
+
+namespace hatchlight::mapping {
+namespace {
+
+using control::Update;
+
+Mapping parse_ok(const std::string& text) {
+  auto mapping = Mapping::parse(text, "test.toml");
+  if (!mapping) ADD_FAILURE() << mapping.error().describe();
+  return std::move(mapping).value();
+}
+
+InputEvent turn(const std::string& input, std::int64_t detents) {
+  return {input, InputEvent::Kind::Turn, detents};
+}
+InputEvent press(const std::string& input) { return {input, InputEvent::Kind::Press, 0}; }
+
+TEST(Mapping, WrapsAzimuthBothWays) {
+  Mapping mapping = parse_ok(R"(
+[input.knob0]
+key = "light.azimuth"
+action = "step"
+step = 10.0
+initial = 350.0
+)");
+  EXPECT_EQ(mapping.full_state(), (Update{{"light.azimuth", 350.0}}));
+  EXPECT_EQ(mapping.apply(turn("knob0", 2)), (Update{{"light.azimuth", 10.0}}));
+  EXPECT_EQ(mapping.apply(turn("knob0", -3)), (Update{{"light.azimuth", 340.0}}));
+  EXPECT_EQ(mapping.apply(turn("knob0", 2)), (Update{{"light.azimuth", 0.0}}));  // never 360
+  EXPECT_EQ(mapping.apply(turn("knob0", 72)), Update{});  // two full turns: no change
+}
+
+TEST(Mapping, ClampsWithinConfiguredRangeAndReportsNoChangeAtTheEnd) {
+  Mapping mapping = parse_ok(R"(
+[input.knob1]
+key = "light.elevation"
+action = "step"
+step = 5
+mode = "clamp"
+range = [5.0, 85.0]
+)");
+  EXPECT_EQ(mapping.full_state(), (Update{{"light.elevation", 55.0}}));
+  EXPECT_EQ(mapping.apply(turn("knob1", 100)), (Update{{"light.elevation", 85.0}}));
+  EXPECT_EQ(mapping.apply(turn("knob1", 1)), Update{});
+  EXPECT_EQ(mapping.apply(turn("knob1", -1)), (Update{{"light.elevation", 80.0}}));
+  EXPECT_EQ(mapping.apply(turn("knob1", -1000)), (Update{{"light.elevation", 5.0}}));
+}
+
+TEST(Mapping, IntKeysStayIntegers) {
+  Mapping mapping = parse_ok("[input.knob2]\nkey = \"pcf.taps\"\naction = \"step\"\nstep = 4\n");
+  EXPECT_EQ(mapping.apply(turn("knob2", 2)), (Update{{"pcf.taps", std::int64_t{16}}}));
+  EXPECT_EQ(mapping.apply(turn("knob2", 100)), (Update{{"pcf.taps", std::int64_t{64}}}));
+}
+
+TEST(Mapping, ButtonCyclesEnumAndTogglesBool) {
+  Mapping mapping = parse_ok(R"(
+[input.button0]
+key = "technique"
+action = "cycle"
+values = ["pcf", "map", "pcss"]
+
+[input.button1]
+key = "glow.enabled"
+action = "toggle"
+)");
+  EXPECT_EQ(mapping.full_state(),
+            (Update{{"technique", std::string("pcf")}, {"glow.enabled", false}}));
+  EXPECT_EQ(mapping.apply(press("button0")), (Update{{"technique", std::string("map")}}));
+  EXPECT_EQ(mapping.apply({"button0", InputEvent::Kind::Release, 0}), Update{});
+  EXPECT_EQ(mapping.apply(press("button0")), (Update{{"technique", std::string("pcss")}}));
+  EXPECT_EQ(mapping.apply(press("button0")), (Update{{"technique", std::string("pcf")}}));
+  EXPECT_EQ(mapping.apply(turn("button0", 1)), Update{});
+  EXPECT_EQ(mapping.apply(press("button1")), (Update{{"glow.enabled", true}}));
+  EXPECT_EQ(mapping.apply(press("nothing")), Update{});
+}
+
+TEST(Mapping, TwoInputsOnOneKeyShareTheValue) {
+  Mapping mapping = parse_ok(R"(
+[input.knob0]
+key = "light.azimuth"
+action = "step"
+step = 1.0
+[input.dial0]
+key = "light.azimuth"
+action = "step"
+step = 0.5
+)");
+  ASSERT_EQ(mapping.full_state().size(), 1u);
+  mapping.apply(turn("knob0", 10));
+  EXPECT_EQ(mapping.apply(turn("dial0", 2)), (Update{{"light.azimuth", 41.0}}));
+}
+
+struct BadConfig {
+  std::string text;
+  int line;
+  std::string field;
+};
+
+class MappingRejects : public testing::TestWithParam<BadConfig> {};
+
+TEST_P(MappingRejects, NamingFileLineAndKey) {
+  auto mapping = Mapping::parse(GetParam().text, "conf/inputd.toml");
+  ASSERT_FALSE(mapping.ok()) << GetParam().text;
+  EXPECT_EQ(mapping.error().file, "conf/inputd.toml");
+  EXPECT_EQ(mapping.error().line, GetParam().line) << mapping.error().describe();
+  EXPECT_EQ(mapping.error().field, GetParam().field) << mapping.error().describe();
+  EXPECT_NE(mapping.error().describe().find("conf/inputd.toml:" + std::to_string(GetParam().line)),
+            std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, MappingRejects,
+    testing::Values(
+        BadConfig{"[input.knob0\nkey = 1\n", 1, ""},  // TOML syntax
+        BadConfig{"\n[knobs]\n", 2, "knobs"},
+        BadConfig{"[input]\nknob0 = 3\n", 2, "input.knob0"},
+        BadConfig{"[input.knob0]\naction = \"step\"\nstep = 1\n", 1, "input.knob0.key"},
+        BadConfig{"[input.knob0]\nkey = \"light.height\"\naction = \"step\"\n", 2, "input.knob0.key"},
+        BadConfig{"[input.knob0]\nkey = 7\n", 2, "input.knob0.key"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"spin\"\n", 3, "input.knob0.action"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\n", 1, "input.knob0.step"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\n\nstep = 0\n", 5, "input.knob0.step"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = \"x\"\n", 4, "input.knob0.step"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = nan\n", 4, "input.knob0.step"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\nspeed = 2\n", 5, "input.knob0.speed"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\nmode = \"bounce\"\n", 5, "input.knob0.mode"},
+        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\nrange = [0, 100]\n", 5, "input.knob0.range"},
+        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\nrange = [50, 10]\n", 5, "input.knob0.range"},
+        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\nrange = [10]\n", 5, "input.knob0.range"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\nmode = \"clamp\"\n", 1, "input.knob0.range"},
+        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\ninitial = 95\n", 5, "input.knob0.initial"},
+        BadConfig{"[input.knob0]\nkey = \"pcf.taps\"\naction = \"step\"\nstep = 1.5\n", 4, "input.knob0.step"},
+        BadConfig{"[input.knob0]\nkey = \"pcf.taps\"\naction = \"step\"\nstep = 1\nmode = \"wrap\"\n", 5, "input.knob0.mode"},
+        BadConfig{"[input.knob0]\nkey = \"technique\"\naction = \"step\"\nstep = 1\n", 2, "input.knob0.key"},
+        BadConfig{"[input.b]\nkey = \"light.azimuth\"\naction = \"cycle\"\n", 2, "input.b.key"},
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"pcf\", \"laser\"]\n", 4, "input.b.values"},
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"pcf\", \"pcf\"]\n", 4, "input.b.values"},
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = []\n", 4, "input.b.values"},
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nstep = 1\n", 4, "input.b.step"},
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"map\"]\ninitial = \"pcf\"\n", 5, "input.b.initial"},
+        BadConfig{"[input.b]\nkey = \"glow.enabled\"\naction = \"toggle\"\ninitial = 1\n", 4, "input.b.initial"},
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"toggle\"\n", 2, "input.b.key"}));
+
+TEST(Mapping, MissingFileIsNamed) {
+  auto mapping = Mapping::load("/nonexistent/inputd.toml");
+  ASSERT_FALSE(mapping.ok());
+  EXPECT_EQ(mapping.error().describe(), "/nonexistent/inputd.toml: cannot open");
+}
+
+TEST(ShippedConfig, LoadsAndDrivesTheDemoInputs) {
+  auto mapping = Mapping::load(HATCHLIGHT_SOURCE_DIR "/config/inputd.toml");
+  ASSERT_TRUE(mapping.ok()) << mapping.error().describe();
+  for (const char* input : {"knob0", "knob1", "button0"}) EXPECT_TRUE(mapping.value().maps(input)) << input;
+  EXPECT_EQ(mapping.value().apply(press("button0")), (Update{{"technique", std::string("map")}}));
+}
+
+}  // namespace
+}  // namespace hatchlight::mapping
