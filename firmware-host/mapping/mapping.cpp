@@ -261,6 +261,10 @@ control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
     }
     mapping.bindings_.push_back(std::move(binding));
   }
+  // Vocabulary order, so the full state reads the same whatever order the file uses.
+  const auto rank = [](const control::Assignment& a) { return control::find_key(a.key); };
+  std::sort(mapping.values_.begin(), mapping.values_.end(),
+            [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
   return mapping;
 }
 

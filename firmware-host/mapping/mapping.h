@@ -49,7 +49,7 @@ class Mapping {
 
  private:
   std::vector<Binding> bindings_;
-  control::Update values_;  // one entry per distinct driven key, in config order
+  control::Update values_;  // one entry per distinct driven key, in vocabulary order
 };
 
 }  // namespace hatchlight::mapping
