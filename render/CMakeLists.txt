@@ -50,7 +50,7 @@ if(HATCHLIGHT_HAVE_GBM AND HATCHLIGHT_HAVE_DRM)
   target_link_libraries(hl_render PRIVATE PkgConfig::GBM PkgConfig::DRM)
 endif()
 file(GLOB HATCHLIGHT_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
-     ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+     ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 hatchlight_embed_shaders(hl_render ${HATCHLIGHT_SHADERS})
 
 add_executable(hatchlight app/main.cpp app/render_command.cpp app/run_command.cpp

@@ -1,20 +1,39 @@
 #version 300 es
-// Camera G-buffer: view-independent world normal (for outlines and creases) and
-// linear depth; the depth buffer itself is kept for the later passes' depth test.
+// Camera G-buffer (layout in gbuffer_layout.glsl). Runs only when the camera, the scene or
+// the style changed. Hatch coordinates are stored already rotated per layer and the mip
+// level from their screen derivatives here, where the triangle is known, so full-screen
+// passes later sample the tonal art map exactly as a forward pass would.
 precision highp float;
+precision highp int;
+
+#include "gbuffer_layout.glsl"
 
 in highp vec3 v_world_position;
 in mediump vec3 v_world_normal;
 in highp vec2 v_hatch_uv;
 
-uniform highp vec3 u_eye_m;
-uniform highp float u_far_m;
-uniform float u_object_id;
+uniform mat2 u_light_hatch_rotation;
+uniform mat2 u_shadow_hatch_rotation;
+uniform float u_tam_size_texels;
+uniform float u_tam_max_lod;
+uniform uint u_object_id;
+uniform bool u_receives_shadow;
 
-layout(location = 0) out vec4 o_normal_id;
+layout(location = 0) out highp uvec4 o_gbuffer;
+
+float isotropic_lod(vec2 uv) {
+  vec2 dx = dFdx(uv) * u_tam_size_texels, dy = dFdy(uv) * u_tam_size_texels;
+  return clamp(0.5 * log2(max(dot(dx, dx), dot(dy, dy))), 0.0, u_tam_max_lod);
+}
 
 void main() {
   vec3 normal = normalize(v_world_normal);
   if (!gl_FrontFacing) normal = -normal;
-  o_normal_id = vec4(normal * 0.5 + 0.5, u_object_id);
+  vec2 light_uv = u_light_hatch_rotation * v_hatch_uv;
+  vec2 shadow_uv = u_shadow_hatch_rotation * v_hatch_uv;
+  uint lod = uint(isotropic_lod(light_uv) * kLodSteps + 0.5);
+  o_gbuffer = uvec4(packUnorm2x16(fract(light_uv)), packUnorm2x16(fract(shadow_uv)),
+                    packSnorm2x16(octahedral_encode(normal)),
+                    min(lod, 255u) | (u_object_id << 8) | (u_receives_shadow ? 0x10000u : 0u) |
+                        0x20000u);
 }

@@ -1,13 +1,14 @@
 #version 300 es
-// Pen-and-ink shading: tone from N.L drawn with the tonal art map along the surface;
-// where the visibility says shadow, a second hatch crosses it. Ink layers combine as
-// coverage, 1 - (1 - a)(1 - b), and the crossing layer is solved for the shadow's
-// target tone, so the sum is the tone asked for (never a product of darkened colours).
+// Pen-and-ink shading, full screen over the G-buffer: tone from N.L drawn with the tonal
+// art map along the surface; where the visibility says shadow, a second hatch crosses it.
+// Ink layers combine as coverage, 1 - (1 - a)(1 - b), and the crossing layer is solved for
+// the shadow's target tone, so the sum is the tone asked for (never a product of colours).
 precision highp float;
+precision highp int;
+precision highp usampler2D;
 
-in highp vec3 v_world_position;
-in mediump vec3 v_world_normal;
-in highp vec2 v_hatch_uv;
+#include "gbuffer_layout.glsl"
+#include "gbuffer_read.glsl"
 
 uniform highp sampler2D u_visibility;
 uniform mediump sampler2D u_tam_dark;   // tones 0,1,2,3 in r,g,b,a
@@ -17,8 +18,6 @@ uniform vec3 u_light_direction;
 uniform bool u_directional;
 uniform float u_ambient_tone;
 uniform float u_darkest_ink;
-uniform mat2 u_light_hatch_rotation;
-uniform mat2 u_shadow_hatch_rotation;
 uniform float u_shadow_ink_near;
 uniform float u_shadow_ink_far;
 uniform float u_occluder_range_m;
@@ -29,15 +28,15 @@ uniform vec3 u_paper_linear;
 layout(location = 0) out vec4 o_colour;
 
 // The tonal art map's blend at tone t (tonal_art_map.h: two adjacent knots, linear).
-float tam_ink(vec2 uv, float t) {
+float tam_ink(vec2 uv, float lod, float t) {
   float s = clamp(t, 0.0, 1.0) * 6.0;
   int k = min(int(floor(s)), 5);
   float f = s - float(k);
   if (k < 3) {
-    vec4 c = texture(u_tam_dark, uv);
+    vec4 c = textureLod(u_tam_dark, uv, lod);
     return mix(c[k], c[k + 1], f);
   }
-  vec4 c = texture(u_tam_light, uv);
+  vec4 c = textureLod(u_tam_light, uv, lod);
   return mix(c[k - 3], c[k - 2], f);
 }
 
@@ -48,16 +47,21 @@ vec3 linear_to_srgb(vec3 c) {
 }
 
 void main() {
-  vec3 normal = normalize(v_world_normal);
-  if (!gl_FrontFacing) normal = -normal;
-  vec3 to_light = u_directional ? -u_light_direction : normalize(u_light_position_m - v_world_position);
-  float lambert = max(dot(normal, to_light), 0.0);
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  Surface surface = read_surface(pixel);
+  if (!surface.present) {
+    o_colour = vec4(linear_to_srgb(u_paper_linear), 1.0);
+    return;
+  }
+  vec3 to_light = u_directional ? -u_light_direction
+                                : normalize(u_light_position_m - surface.position_m);
+  float lambert = max(dot(surface.normal, to_light), 0.0);
   float tone = u_ambient_tone + (1.0 - u_ambient_tone) * lambert;
 
-  float base_ink = tam_ink(u_light_hatch_rotation * v_hatch_uv, tone);
+  float base_ink = tam_ink(surface.light_uv, surface.lod, tone);
   float base_target = u_darkest_ink * (1.0 - tone);
 
-  vec4 visibility = texelFetch(u_visibility, ivec2(gl_FragCoord.xy), 0);
+  vec4 visibility = texelFetch(u_visibility, pixel, 0);
   float shadow = 1.0 - visibility.r;
   float cross_ink = 0.0;
   if (shadow > 0.0) {
@@ -66,9 +70,10 @@ void main() {
     float shadow_target = mix(u_shadow_ink_near, u_shadow_ink_far,
                               clamp(occluder_m / u_occluder_falloff_m, 0.0, 1.0));
     float total_target = base_target + shadow * max(shadow_target - base_target, 0.0);
-    float layer_target = clamp((total_target - base_target) / max(1.0 - base_target, 1e-3), 0.0, 1.0);
+    float layer_target =
+        clamp((total_target - base_target) / max(1.0 - base_target, 1e-3), 0.0, 1.0);
     if (layer_target > 0.0) {
-      cross_ink = tam_ink(u_shadow_hatch_rotation * v_hatch_uv, 1.0 - layer_target / u_darkest_ink);
+      cross_ink = tam_ink(surface.shadow_uv, surface.lod, 1.0 - layer_target / u_darkest_ink);
     }
   }
   float ink = 1.0 - (1.0 - base_ink) * (1.0 - cross_ink);

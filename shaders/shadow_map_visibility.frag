@@ -2,11 +2,12 @@
 // Shadow-map visibility (techniques `map` and `pcf`). Output R: light visibility
 // (1 lit ... 0 shadowed), G: distance receiver-occluder / u_occluder_range_m, A: 1.
 precision highp float;
+precision highp int;
 precision highp sampler2DShadow;
+precision highp usampler2D;
 
-in highp vec3 v_world_position;
-in mediump vec3 v_world_normal;
-in highp vec2 v_hatch_uv;
+#include "gbuffer_layout.glsl"
+#include "gbuffer_read.glsl"
 
 uniform highp sampler2DShadow u_shadow_compare;  // compare LEQUAL; LINEAR = 2x2 PCF per tap
 uniform highp sampler2D u_shadow_depth;          // the same depth, raw, NEAREST
@@ -14,7 +15,6 @@ uniform highp mat4 u_light_view_projection;
 uniform highp vec3 u_light_position_m;
 uniform vec3 u_light_direction;                  // towards the scene, unit
 uniform bool u_directional;
-uniform bool u_receives;
 uniform float u_constant_bias_m;
 uniform float u_normal_offset_texels;
 uniform float u_texel_m_at_unit_distance;        // perspective: texel size at 1 m; ortho: texel size
@@ -42,20 +42,25 @@ float rotation_angle() {
 }
 
 void main() {
-  if (!u_receives) {
+  Surface surface = read_surface(ivec2(gl_FragCoord.xy));
+  if (!surface.present) {
+    o_visibility = vec4(1.0, 0.0, 0.0, 0.0);
+    return;
+  }
+  if (!surface.receives_shadow) {
     o_visibility = vec4(1.0, 0.0, 0.0, 1.0);
     return;
   }
-  vec3 normal = normalize(v_world_normal);
-  if (!gl_FrontFacing) normal = -normal;
-  vec3 to_light = u_directional ? -u_light_direction : normalize(u_light_position_m - v_world_position);
+  vec3 normal = surface.normal;
+  vec3 position_m = surface.position_m;
+  vec3 to_light = u_directional ? -u_light_direction : normalize(u_light_position_m - position_m);
   float cos_angle = clamp(dot(normal, to_light), 0.0, 1.0);
   float sin_angle = sqrt(1.0 - cos_angle * cos_angle);
-  float distance_m = u_directional ? 1.0 : length(u_light_position_m - v_world_position);
+  float distance_m = u_directional ? 1.0 : length(u_light_position_m - position_m);
   float texel_m = u_texel_m_at_unit_distance * distance_m;
   // Bias in world units: a constant step towards the light plus a normal offset of a few
   // texels, grown with the slope (grazing surfaces need the most).
-  vec3 biased = v_world_position + to_light * u_constant_bias_m +
+  vec3 biased = position_m + to_light * u_constant_bias_m +
                 normal * (u_normal_offset_texels * texel_m * sin_angle);
   vec4 clip = u_light_view_projection * vec4(biased, 1.0);
   if (clip.w <= 0.0) {
@@ -82,9 +87,11 @@ void main() {
     visibility /= float(u_tap_count);
   }
   float occluder_m = 0.0;
-  float blocker_depth = texture(u_shadow_depth, coord.xy).r;
-  if (blocker_depth < coord.z) {
-    occluder_m = max(linear_light_depth_m(coord.z) - linear_light_depth_m(blocker_depth), 0.0);
+  if (visibility < 1.0) {
+    float blocker_depth = texture(u_shadow_depth, coord.xy).r;
+    if (blocker_depth < coord.z) {
+      occluder_m = max(linear_light_depth_m(coord.z) - linear_light_depth_m(blocker_depth), 0.0);
+    }
   }
   o_visibility = vec4(visibility, clamp(occluder_m / u_occluder_range_m, 0.0, 1.0), 0.0, 1.0);
 }

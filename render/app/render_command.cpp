@@ -22,6 +22,7 @@ struct RenderOptions {
   std::string aux;  // comma-separated: visibility
   std::string out_dir;
   std::string sweep;  // KEY=FROM:TO, linearly over the frames
+  bool pass_timing = false;
 };
 
 struct Sweep {
@@ -71,6 +72,7 @@ int run_render(const RenderOptions& options) {
   std::optional<Sweep> sweep;
   if (!options.sweep.empty()) sweep = parse_sweep(options.sweep);
 
+  renderer.set_pass_timing(options.pass_timing);
   frame::FrameStats stats;
   for (int i = 0; i < options.frames; ++i) {
     uint64_t start_ns = control::monotonic_ns();
@@ -79,8 +81,12 @@ int run_render(const RenderOptions& options) {
           exhibit.controls, {swept_value(*sweep, i, options.frames)}, "--sweep");
       renderer.invalidate(frame::passes_invalidated_by(changes));
     }
-    renderer.render(exhibit.controls);
+    frame::PassesRun ran = renderer.render(exhibit.controls);
     glFinish();
+    if (options.pass_timing) {
+      std::cerr << fmt::format("frame {}: gbuffer {:.1f} ms, visibility {:.1f} ms, shading {:.1f} ms\n",
+                               i, ran.gbuffer_ms, ran.visibility_ms, ran.shading_ms);
+    }
     stats.add_frame_ms(double(control::monotonic_ns() - start_ns) / 1e6);
     if (options.out_dir.empty()) continue;
     std::string stem = fmt::format("{}/{{}}-{:04d}", options.out_dir, i);
@@ -120,6 +126,8 @@ void add_render_command(CLI::App& app) {
   command->add_option("--aux", options->aux, "extra buffers per frame: visibility");
   command->add_option("--out", options->out_dir, "output folder (omit to only time frames)");
   command->add_option("--sweep", options->sweep, "KEY=FROM:TO: move a control over the frames");
+  command->add_flag("--pass-timing", options->pass_timing,
+                    "print each pass's time (stalls between passes)");
   command->add_option("--platform", options->platform, "surfaceless or device")
       ->check(CLI::IsMember({"surfaceless", "device"}))
       ->capture_default_str();

@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include "control/control_state.h"
+#include "frame/gbuffer_inputs.h"
 #include "frame/gpu_scene.h"
 #include "gl/gl.h"
 #include "scene/scene.h"
@@ -19,12 +20,14 @@ struct FrameView {
   glm::mat4 view{1.0f};
   glm::mat4 projection{1.0f};
   glm::mat4 view_projection{1.0f};
+  glm::mat4 inverse_view_projection{1.0f};
   scene::LightPose light;
   const scene::Scene* scene = nullptr;
   const GpuScene* gpu_scene = nullptr;
   const control::ControlState* controls = nullptr;
-  // Visibility target (RGBA8) with the camera depth attached read-only: draw the scene with
-  // depth func LEQUAL and writes off, and only the visible surface is shaded.
+  // The camera G-buffer (shaders/gbuffer_read.glsl reads it) ...
+  GBufferInputs gbuffer;
+  // ... and the RGBA8 visibility target, colour only.
   GLuint visibility_framebuffer = 0;
 };
 

@@ -1,29 +1,44 @@
 #include "frame/gbuffer_pass.h"
 
+#include <cmath>
+
 #include <glm/gtc/matrix_inverse.hpp>
 
 namespace hatchlight::frame {
+namespace {
+
+glm::mat2 rotation(float degrees) {
+  float r = glm::radians(degrees);
+  return glm::mat2(std::cos(r), std::sin(r), -std::sin(r), std::cos(r));
+}
+
+}  // namespace
 
 GBufferPass::GBufferPass() : program_(gl::Program::from_files("scene.vert", "gbuffer.frag")) {}
 
 void GBufferPass::draw(const GpuScene& scene, GLuint framebuffer, int width_px, int height_px,
-                       const glm::mat4& view_projection) {
+                       const GBufferSettings& settings) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, width_px, height_px);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
-  glClearColor(0.5f, 0.5f, 0.5f, 0.0f);
-  glClearDepthf(1.0f);
-  glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  program_.use();
-  program_.set("u_view_projection", view_projection);
+  const GLuint background[4] = {0, 0, 0, 0};  // "present" bit clear
+  glClearBufferuiv(GL_COLOR, 0, background);
+  glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+  const gl::Program& p = program_;
+  p.use();
+  p.set("u_view_projection", settings.view_projection);
+  p.set("u_light_hatch_rotation", rotation(settings.light_hatch_angle_deg));
+  p.set("u_shadow_hatch_rotation", rotation(settings.shadow_hatch_angle_deg));
+  p.set("u_tam_size_texels", float(settings.tam_size_texels));
+  p.set("u_tam_max_lod", float(settings.tam_level_count - 1));
   scene.draw(DrawSet::All, [&](const DrawnObject& object) {
-    program_.set("u_model", object.model);
-    program_.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(object.model)));
-    program_.set("u_object_id", float(object.index + 1) / 255.0f);
+    p.set("u_model", object.model);
+    p.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(object.model)));
+    glUniform1ui(glGetUniformLocation(p.get(), "u_object_id"), GLuint(object.index + 1));
+    p.set("u_receives_shadow", int(object.receives_shadow));
   });
 }
 

@@ -1,15 +1,25 @@
 #pragma once
-// Camera depth and world normals. Runs only when the camera or the scene changed.
+// Camera depth, normals, per-layer hatch coordinates and their mip level. Runs only when
+// the camera, the scene or the style changed.
 #include "frame/gpu_scene.h"
 #include "gl/program.h"
+#include "npr/style.h"
 
 namespace hatchlight::frame {
+
+struct GBufferSettings {
+  glm::mat4 view_projection{1.0f};
+  float light_hatch_angle_deg = 0.0f;
+  float shadow_hatch_angle_deg = 90.0f;
+  int tam_size_texels = 256;
+  int tam_level_count = 9;
+};
 
 class GBufferPass {
  public:
   GBufferPass();
   void draw(const GpuScene& scene, GLuint framebuffer, int width_px, int height_px,
-            const glm::mat4& view_projection);
+            const GBufferSettings& settings);
 
  private:
   gl::Program program_;

@@ -6,10 +6,10 @@
 namespace hatchlight::frame {
 namespace {
 
-gl::Texture colour_texture(int width, int height) {
+gl::Texture texture_2d(GLenum format, int width, int height) {
   gl::Texture texture = gl::Texture::create();
   glBindTexture(GL_TEXTURE_2D, texture.get());
-  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, width, height);
+  glTexStorage2D(GL_TEXTURE_2D, 1, format, width, height);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -18,12 +18,15 @@ gl::Texture colour_texture(int width, int height) {
   return texture;
 }
 
+// depth_stencil = 0: colour only.
 gl::Framebuffer framebuffer(GLuint colour, GLuint depth_stencil, const char* what) {
   gl::Framebuffer fbo = gl::Framebuffer::create();
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour, 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            depth_stencil);
+  if (depth_stencil != 0) {
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D,
+                           depth_stencil, 0);
+  }
   GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     throw std::runtime_error(std::string(what) + " framebuffer incomplete: 0x" +
@@ -38,16 +41,13 @@ gl::Framebuffer framebuffer(GLuint colour, GLuint depth_stencil, const char* wha
 RenderTargets::RenderTargets(int width_px, int height_px)
     : width_px_(width_px),
       height_px_(height_px),
-      depth_stencil_(gl::Renderbuffer::create()),
-      normal_(colour_texture(width_px, height_px)),
-      visibility_(colour_texture(width_px, height_px)),
-      output_(colour_texture(width_px, height_px)) {
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_stencil_.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width_px, height_px);
-  glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  gbuffer_fbo_ = framebuffer(normal_.get(), depth_stencil_.get(), "G-buffer");
-  visibility_fbo_ = framebuffer(visibility_.get(), depth_stencil_.get(), "visibility");
-  output_fbo_ = framebuffer(output_.get(), depth_stencil_.get(), "output");
+      depth_stencil_(texture_2d(GL_DEPTH24_STENCIL8, width_px, height_px)),
+      gbuffer_(texture_2d(GL_RGBA32UI, width_px, height_px)),
+      visibility_(texture_2d(GL_RGBA8, width_px, height_px)),
+      output_(texture_2d(GL_RGBA8, width_px, height_px)) {
+  gbuffer_fbo_ = framebuffer(gbuffer_.get(), depth_stencil_.get(), "G-buffer");
+  visibility_fbo_ = framebuffer(visibility_.get(), 0, "visibility");
+  output_fbo_ = framebuffer(output_.get(), 0, "output");
 }
 
 }  // namespace hatchlight::frame

@@ -1,7 +1,8 @@
 #pragma once
-// The camera-sized buffers of one frame. One depth-stencil renderbuffer is shared by the
-// G-buffer (which writes it) and the visibility and ink passes (which only test against
-// it), so the later passes shade exactly the visible surface and nothing behind it.
+// The camera-sized buffers of one frame: the G-buffer (depth texture + one RGBA32UI texel
+// of normal, hatch coordinates, mip level and flags per pixel, layout in
+// shaders/gbuffer_layout.glsl), the visibility a technique writes, and the inked output.
+// Full-screen passes read the G-buffer, so a moving light costs no camera geometry.
 #include "gl/objects.h"
 
 namespace hatchlight::frame {
@@ -12,8 +13,9 @@ class RenderTargets {
 
   int width_px() const { return width_px_; }
   int height_px() const { return height_px_; }
+  GLuint depth_texture() const { return depth_stencil_.get(); }
+  GLuint gbuffer_texture() const { return gbuffer_.get(); }
   GLuint gbuffer_framebuffer() const { return gbuffer_fbo_.get(); }
-  GLuint normal_texture() const { return normal_.get(); }
   GLuint visibility_framebuffer() const { return visibility_fbo_.get(); }
   GLuint visibility_texture() const { return visibility_.get(); }
   GLuint output_framebuffer() const { return output_fbo_.get(); }
@@ -21,8 +23,8 @@ class RenderTargets {
  private:
   int width_px_;
   int height_px_;
-  gl::Renderbuffer depth_stencil_;
-  gl::Texture normal_;
+  gl::Texture depth_stencil_;
+  gl::Texture gbuffer_;
   gl::Texture visibility_;
   gl::Texture output_;
   gl::Framebuffer gbuffer_fbo_;

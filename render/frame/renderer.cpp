@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "control/monotonic_clock.h"
 #include "shadows/technique_registry.h"
 
 namespace hatchlight::frame {
@@ -14,7 +15,9 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, npr::Style s
       style_(style),
       targets_(width_px, height_px),
       gpu_scene_(scene_),
-      hatching_pass_(tonal_art_map) {}
+      hatching_pass_(tonal_art_map),
+      tam_size_texels_(tonal_art_map.params.size_texels),
+      tam_level_count_(tonal_art_map.level_count()) {}
 
 shadows::ShadowTechnique& Renderer::technique_for(const std::string& requested) {
   // Created on first use and kept: switching back never recompiles.
@@ -41,12 +44,15 @@ FrameView Renderer::frame_view(const control::ControlState& controls) const {
   view.view = scene_.camera.view();
   view.projection = scene_.camera.projection(float(view.width_px) / float(view.height_px));
   view.view_projection = view.projection * view.view;
+  view.inverse_view_projection = glm::inverse(view.view_projection);
   view.light = scene::light_pose(scene_.light, float(controls.number("light.azimuth")),
                                  float(controls.number("light.elevation")),
                                  float(controls.number("light.distance")));
   view.scene = &scene_;
   view.gpu_scene = &gpu_scene_;
   view.controls = &controls;
+  view.gbuffer = {targets_.depth_texture(), targets_.gbuffer_texture(),
+                  view.inverse_view_projection, view.width_px, view.height_px};
   view.visibility_framebuffer = targets_.visibility_framebuffer();
   return view;
 }
@@ -54,22 +60,37 @@ FrameView Renderer::frame_view(const control::ControlState& controls) const {
 PassesRun Renderer::render(const control::ControlState& controls) {
   PassesRun ran;
   if (!stale_.any()) return ran;
+  uint64_t mark_ns = 0;
+  auto lap_ms = [&] {
+    if (!pass_timing_) return 0.0;
+    glFinish();
+    uint64_t now = control::monotonic_ns();
+    double ms = double(now - mark_ns) / 1e6;
+    mark_ns = now;
+    return ms;
+  };
+  lap_ms();
   FrameView view = frame_view(controls);
   if (stale_.gbuffer) {
+    GBufferSettings settings{view.view_projection, style_.light_hatch_angle_deg,
+                             style_.shadow_hatch_angle_deg, tam_size_texels_, tam_level_count_};
     gbuffer_pass_.draw(gpu_scene_, targets_.gbuffer_framebuffer(), view.width_px, view.height_px,
-                       view.view_projection);
+                       settings);
     ran.gbuffer = true;
+    ran.gbuffer_ms = lap_ms();
   }
   if (stale_.visibility || stale_.gbuffer) {
     shadows::ShadowTechnique& technique = technique_for(controls.text("technique"));
     technique.render_visibility(view);
     active_technique_ = std::string(technique.name());
     ran.visibility = true;
+    ran.visibility_ms = lap_ms();
   }
-  npr::HatchingInputs inputs{view.view_projection, view.light, targets_.visibility_texture(),
-                             targets_.output_framebuffer(), view.width_px, view.height_px};
-  hatching_pass_.draw(gpu_scene_, inputs, style_);
+  npr::HatchingInputs inputs{view.gbuffer, view.light, targets_.visibility_texture(),
+                             targets_.output_framebuffer()};
+  hatching_pass_.draw(inputs, style_);
   ran.shading = true;
+  ran.shading_ms = lap_ms();
   stale_ = {};
   return ran;
 }

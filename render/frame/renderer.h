@@ -23,6 +23,11 @@ struct PassesRun {
   bool gbuffer = false;
   bool visibility = false;
   bool shading = false;
+  // Per-pass wall time with glFinish between passes; measured only when pass timing is on
+  // (it stalls the pipeline, so frames are slower while it is).
+  double gbuffer_ms = 0.0;
+  double visibility_ms = 0.0;
+  double shading_ms = 0.0;
 };
 
 class Renderer {
@@ -31,6 +36,7 @@ class Renderer {
            const npr::TonalArtMap& tonal_art_map);
 
   void invalidate(const StalePasses& stale) { stale_ |= stale; }
+  void set_pass_timing(bool enabled) { pass_timing_ = enabled; }
   bool has_stale_passes() const { return stale_.any(); }
   // Runs the stale passes with the given controls; returns what ran (nothing when idle).
   PassesRun render(const control::ControlState& controls);
@@ -61,7 +67,10 @@ class Renderer {
   std::map<std::string, std::unique_ptr<shadows::ShadowTechnique>, std::less<>> techniques_;
   std::vector<std::string> reported_missing_;
   std::string active_technique_;
+  int tam_size_texels_;
+  int tam_level_count_;
   StalePasses stale_ = StalePasses::all();
+  bool pass_timing_ = false;
 };
 
 }  // namespace hatchlight::frame

@@ -16,19 +16,56 @@ std::string_view shader_source(std::string_view file_name) {
   throw ShaderError("shader " + std::string(file_name) + ": not embedded in this build");
 }
 
-std::string name_log_lines(std::string_view log, std::string_view file_name) {
-  // Mesa writes "0:12(7): error: ...", other drivers "ERROR: 0:12: ...".
-  static const std::regex reference(R"((ERROR: )?0:(\d+)(\(\d+\))?:?)");
-  return std::regex_replace(std::string(log), reference, std::string(file_name) + ":$2:");
+std::string name_log_lines(std::string_view log, const std::vector<std::string>& file_names) {
+  // Mesa writes "0:12(7): error: ...", other drivers "ERROR: 0:12: ..."; the number before
+  // the colon is the #line source-string number, an index into file_names.
+  static const std::regex reference(R"((ERROR: )?(\d+):(\d+)(\(\d+\))?:?)");
+  std::string text(log), out;
+  auto begin = std::sregex_iterator(text.begin(), text.end(), reference);
+  size_t copied = 0;
+  for (auto match = begin; match != std::sregex_iterator(); ++match) {
+    size_t index = std::stoul((*match)[2].str());
+    out += text.substr(copied, size_t(match->position()) - copied);
+    out += (index < file_names.size() ? file_names[index] : (*match)[2].str()) + ":" +
+           (*match)[3].str() + ":";
+    copied = size_t(match->position() + match->length());
+  }
+  return out + text.substr(copied);
+}
+
+ComposedSource compose_shader(std::string_view file_name) {
+  ComposedSource composed;
+  composed.file_names.emplace_back(file_name);
+  std::string_view source = shader_source(file_name);
+  size_t line_number = 0, start = 0;
+  while (start < source.size()) {
+    size_t end = source.find('\n', start);
+    if (end == std::string_view::npos) end = source.size();
+    std::string_view line = source.substr(start, end - start);
+    ++line_number;
+    constexpr std::string_view directive = "#include \"";
+    if (line.starts_with(directive) && line.ends_with("\"")) {
+      std::string_view included = line.substr(directive.size(), line.size() - directive.size() - 1);
+      int index = int(composed.file_names.size());
+      composed.file_names.emplace_back(included);
+      composed.text += "#line 1 " + std::to_string(index) + "\n";
+      composed.text += std::string(shader_source(included)) + "\n";
+      composed.text += "#line " + std::to_string(line_number + 1) + " 0\n";
+    } else {
+      composed.text += std::string(line) + "\n";
+    }
+    start = end + 1;
+  }
+  return composed;
 }
 
 namespace {
 
 GLuint compile(GLenum stage, std::string_view file_name) {
-  std::string_view source = shader_source(file_name);
+  ComposedSource composed = compose_shader(file_name);
   GLuint shader = glCreateShader(stage);
-  const char* text = source.data();
-  GLint length = static_cast<GLint>(source.size());
+  const char* text = composed.text.data();
+  GLint length = static_cast<GLint>(composed.text.size());
   glShaderSource(shader, 1, &text, &length);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
@@ -40,7 +77,7 @@ GLuint compile(GLenum stage, std::string_view file_name) {
   glGetShaderInfoLog(shader, log_length, nullptr, log.data());
   glDeleteShader(shader);
   throw ShaderError("shader " + std::string(file_name) + " failed to compile:\n" +
-                    name_log_lines(log, file_name));
+                    name_log_lines(log, composed.file_names));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -44,7 +45,16 @@ class Program {
 // Looks an embedded shader up by file name; throws ShaderError when absent.
 std::string_view shader_source(std::string_view file_name);
 
-// Rewrites a driver info log's "0:LINE(COL)" / "0:LINE:" references as "FILE:LINE".
-std::string name_log_lines(std::string_view log, std::string_view file_name);
+// A shader's text with its `#include "file"` lines (one level) replaced by that embedded
+// file between #line directives, so driver messages can name the file the line is in.
+struct ComposedSource {
+  std::string text;
+  std::vector<std::string> file_names;  // [0] the shader itself, then each included file
+};
+ComposedSource compose_shader(std::string_view file_name);
+
+// Rewrites a driver info log's "N:LINE(COL)" / "N:LINE:" references as "FILE:LINE", where N
+// indexes file_names.
+std::string name_log_lines(std::string_view log, const std::vector<std::string>& file_names);
 
 }  // namespace hatchlight::gl

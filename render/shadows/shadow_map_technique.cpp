@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include <glm/gtc/matrix_inverse.hpp>
-
 #include "shadows/poisson_disc.h"
 
 namespace hatchlight::shadows {
@@ -14,7 +12,7 @@ constexpr int kMaxTaps = 32;  // the shader's u_taps size
 ShadowMapTechnique::ShadowMapTechnique(ShadowMapOptions options)
     : options_(options),
       depth_program_(gl::Program::from_files("shadow_depth.vert", "shadow_depth.frag")),
-      visibility_program_(gl::Program::from_files("scene.vert", "shadow_map_visibility.frag")),
+      visibility_program_(gl::Program::from_files("fullscreen.vert", "shadow_map_visibility.frag")),
       compare_sampler_(gl::Sampler::create()),
       raw_sampler_(gl::Sampler::create()),
       taps_(poisson_disc(kMaxTaps)) {
@@ -71,15 +69,13 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
                          depth_program_.set("u_model", object.model);
                        });
 
-  // Pass 2: visibility of every visible surface pixel.
+  // Pass 2: visibility of every visible surface pixel, full screen over the G-buffer.
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   glViewport(0, 0, view.width_px, view.height_px);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  glClearColor(1.0f, 0.0f, 0.0f, 0.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_DEPTH_TEST);
   const gl::Program& p = visibility_program_;
   p.use();
+  frame::bind_gbuffer_inputs(p, view.gbuffer, 2);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, depth_texture_.get());
   glBindSampler(0, compare_sampler_.get());
@@ -88,7 +84,6 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   glBindSampler(1, raw_sampler_.get());
   p.set("u_shadow_compare", 0);
   p.set("u_shadow_depth", 1);
-  p.set("u_view_projection", view.view_projection);
   p.set("u_light_view_projection", frustum_.view_projection);
   p.set("u_light_position_m", view.light.position_m);
   p.set("u_light_direction", view.light.direction);
@@ -104,14 +99,9 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   p.set("u_filter_radius_texels", options_.filter_radius_texels);
   p.set("u_map_size_texels", float(map_size_texels_));
   p.set("u_occluder_range_m", frame::kOccluderRangeM);
-  view.gpu_scene->draw(frame::DrawSet::All, [&](const frame::DrawnObject& object) {
-    p.set("u_model", object.model);
-    p.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(object.model)));
-    p.set("u_receives", int(object.receives_shadow));
-  });
+  fullscreen_.draw();
   glBindSampler(0, 0);
   glBindSampler(1, 0);
-  glDepthMask(GL_TRUE);
 }
 
 }  // namespace hatchlight::shadows

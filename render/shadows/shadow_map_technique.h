@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "shadows/light_frustum_fit.h"
@@ -46,6 +47,7 @@ class ShadowMapTechnique final : public ShadowTechnique {
   gl::Sampler raw_sampler_;
   int map_size_texels_ = 0;
   std::vector<glm::vec2> taps_;
+  gl::FullscreenTriangle fullscreen_;
   LightFrustum frustum_;
 };
 

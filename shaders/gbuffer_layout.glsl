@@ -1,0 +1,18 @@
+// The camera G-buffer, one RGBA32UI texel per pixel (written by gbuffer.frag):
+//   x: light-hatch coordinates, fract, unorm16 x2   y: shadow-hatch coordinates, same
+//   z: world normal, octahedral, snorm16 x2          w: lod (u8, 1/32 steps) | object id << 8
+//                                                      | receives shadow << 16 | present << 17
+// World position comes from the depth texture and the inverse view-projection.
+const highp float kLodSteps = 32.0;
+
+highp vec2 octahedral_encode(highp vec3 n) {
+  n /= abs(n.x) + abs(n.y) + abs(n.z);
+  highp vec2 folded = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  return n.z >= 0.0 ? n.xy : folded;
+}
+
+highp vec3 octahedral_decode(highp vec2 e) {
+  highp vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  return normalize(n);
+}
