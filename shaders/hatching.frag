@@ -11,8 +11,7 @@ precision highp usampler2D;
 #include "gbuffer_read.glsl"
 
 uniform highp sampler2D u_visibility;
-uniform mediump sampler2D u_tam_dark;   // tones 0,1,2,3 in r,g,b,a
-uniform mediump sampler2D u_tam_light;  // tones 3,4,5 in r,g,b; a = 0 (bare paper)
+uniform mediump sampler2DArray u_tam;  // layer 0: tones 0,1,2,3; layer 1: tones 3,4,5, paper
 uniform highp vec3 u_light_position_m;
 uniform vec3 u_light_direction;
 uniform bool u_directional;
@@ -22,35 +21,30 @@ uniform float u_shadow_ink_near;
 uniform float u_shadow_ink_far;
 uniform float u_occluder_range_m;
 uniform float u_occluder_falloff_m;
-uniform vec3 u_ink_linear;
-uniform vec3 u_paper_linear;
+uniform mediump sampler2D u_ink_ramp;
 
 layout(location = 0) out vec4 o_colour;
 
-// The tonal art map's blend at tone t (tonal_art_map.h: two adjacent knots, linear).
+// The tonal art map's blend at tone t (tonal_art_map.h: hat weights on the knots 0..6,
+// knot 6 = paper). The two knots around t are in one layer; no branch (llvmpipe would run
+// both sides), one fetch.
 float tam_ink(vec2 uv, float lod, float t) {
   float s = clamp(t, 0.0, 1.0) * 6.0;
-  int k = min(int(floor(s)), 5);
-  float f = s - float(k);
-  if (k < 3) {
-    vec4 c = textureLod(u_tam_dark, uv, lod);
-    return mix(c[k], c[k + 1], f);
-  }
-  vec4 c = textureLod(u_tam_light, uv, lod);
-  return mix(c[k - 3], c[k - 2], f);
+  float layer = s >= 3.0 ? 1.0 : 0.0;
+  vec4 weights = max(1.0 - abs(s - 3.0 * layer - vec4(0.0, 1.0, 2.0, 3.0)), 0.0);
+  return dot(textureLod(u_tam, vec3(uv, layer), lod), weights);
 }
 
-vec3 linear_to_srgb(vec3 c) {
-  vec3 low = c * 12.92;
-  vec3 high = 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055;
-  return mix(low, high, step(vec3(0.0031308), c));
+// Ink coverage -> sRGB-encoded colour, from a 256-entry ramp made on the CPU.
+vec4 inked_colour(float ink) {
+  return textureLod(u_ink_ramp, vec2(ink * (255.0 / 256.0) + 0.5 / 256.0, 0.5), 0.0);
 }
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   Surface surface = read_surface(pixel);
   if (!surface.present) {
-    o_colour = vec4(linear_to_srgb(u_paper_linear), 1.0);
+    o_colour = inked_colour(0.0);
     return;
   }
   vec3 to_light = u_directional ? -u_light_direction
@@ -63,19 +57,13 @@ void main() {
 
   vec4 visibility = texelFetch(u_visibility, pixel, 0);
   float shadow = 1.0 - visibility.r;
-  float cross_ink = 0.0;
-  if (shadow > 0.0) {
-    // Martinec: the shadow's hatch thins with distance from its occluder.
-    float occluder_m = visibility.g * u_occluder_range_m;
-    float shadow_target = mix(u_shadow_ink_near, u_shadow_ink_far,
-                              clamp(occluder_m / u_occluder_falloff_m, 0.0, 1.0));
-    float total_target = base_target + shadow * max(shadow_target - base_target, 0.0);
-    float layer_target =
-        clamp((total_target - base_target) / max(1.0 - base_target, 1e-3), 0.0, 1.0);
-    if (layer_target > 0.0) {
-      cross_ink = tam_ink(surface.shadow_uv, surface.lod, 1.0 - layer_target / u_darkest_ink);
-    }
-  }
+  // Martinec: the shadow's hatch thins with distance from its occluder.
+  float occluder_m = visibility.g * u_occluder_range_m;
+  float shadow_target = mix(u_shadow_ink_near, u_shadow_ink_far,
+                            clamp(occluder_m / u_occluder_falloff_m, 0.0, 1.0));
+  float total_target = base_target + shadow * max(shadow_target - base_target, 0.0);
+  float layer_target = clamp((total_target - base_target) / max(1.0 - base_target, 1e-3), 0.0, 1.0);
+  float cross_ink = tam_ink(surface.shadow_uv, surface.lod, 1.0 - layer_target / u_darkest_ink);
   float ink = 1.0 - (1.0 - base_ink) * (1.0 - cross_ink);
-  o_colour = vec4(linear_to_srgb(mix(u_paper_linear, u_ink_linear, ink)), 1.0);
+  o_colour = inked_colour(ink);
 }

@@ -1,6 +1,7 @@
 #version 300 es
 // Shadow-map visibility (techniques `map` and `pcf`). Output R: light visibility
 // (1 lit ... 0 shadowed), G: distance receiver-occluder / u_occluder_range_m, A: 1.
+// TAP_COUNT (defined by the technique): 1 = one compare, else rotated Poisson taps.
 precision highp float;
 precision highp int;
 precision highp sampler2DShadow;
@@ -20,8 +21,7 @@ uniform float u_normal_offset_texels;
 uniform float u_texel_m_at_unit_distance;        // perspective: texel size at 1 m; ortho: texel size
 uniform float u_light_near_m;
 uniform float u_light_far_m;
-uniform int u_tap_count;
-uniform vec2 u_taps[32];                         // Poisson disc, unit radius
+uniform vec2 u_taps[TAP_COUNT];                  // Poisson disc, unit radius
 uniform float u_filter_radius_texels;
 uniform float u_map_size_texels;
 uniform float u_occluder_range_m;
@@ -73,25 +73,20 @@ void main() {
     o_visibility = vec4(1.0, 0.0, 0.0, 1.0);
     return;
   }
+#if TAP_COUNT == 1
+  float visibility = textureLod(u_shadow_compare, coord, 0.0);
+#else
+  float angle = rotation_angle();
+  mat2 rotation = mat2(cos(angle), sin(angle), -sin(angle), cos(angle)) *
+                  (u_filter_radius_texels / u_map_size_texels);
   float visibility = 0.0;
-  if (u_tap_count <= 1) {
-    visibility = texture(u_shadow_compare, coord);
-  } else {
-    float angle = rotation_angle();
-    mat2 rotation = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
-    float radius = u_filter_radius_texels / u_map_size_texels;
-    for (int i = 0; i < u_tap_count; ++i) {
-      vec2 offset = rotation * u_taps[i] * radius;
-      visibility += texture(u_shadow_compare, vec3(coord.xy + offset, coord.z));
-    }
-    visibility /= float(u_tap_count);
+  for (int i = 0; i < TAP_COUNT; ++i) {
+    visibility += textureLod(u_shadow_compare, vec3(coord.xy + rotation * u_taps[i], coord.z), 0.0);
   }
-  float occluder_m = 0.0;
-  if (visibility < 1.0) {
-    float blocker_depth = texture(u_shadow_depth, coord.xy).r;
-    if (blocker_depth < coord.z) {
-      occluder_m = max(linear_light_depth_m(coord.z) - linear_light_depth_m(blocker_depth), 0.0);
-    }
-  }
+  visibility *= 1.0 / float(TAP_COUNT);
+#endif
+  float blocker_depth = textureLod(u_shadow_depth, coord.xy, 0.0).r;
+  float occluder_m = blocker_depth < coord.z
+      ? max(linear_light_depth_m(coord.z) - linear_light_depth_m(blocker_depth), 0.0) : 0.0;
   o_visibility = vec4(visibility, clamp(occluder_m / u_occluder_range_m, 0.0, 1.0), 0.0, 1.0);
 }

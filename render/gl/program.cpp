@@ -33,7 +33,7 @@ std::string name_log_lines(std::string_view log, const std::vector<std::string>&
   return out + text.substr(copied);
 }
 
-ComposedSource compose_shader(std::string_view file_name) {
+ComposedSource compose_shader(std::string_view file_name, std::string_view defines) {
   ComposedSource composed;
   composed.file_names.emplace_back(file_name);
   std::string_view source = shader_source(file_name);
@@ -53,6 +53,9 @@ ComposedSource compose_shader(std::string_view file_name) {
       composed.text += "#line " + std::to_string(line_number + 1) + " 0\n";
     } else {
       composed.text += std::string(line) + "\n";
+      if (line_number == 1 && !defines.empty()) {  // after #version
+        composed.text += std::string(defines) + "\n#line 2 0\n";
+      }
     }
     start = end + 1;
   }
@@ -61,8 +64,8 @@ ComposedSource compose_shader(std::string_view file_name) {
 
 namespace {
 
-GLuint compile(GLenum stage, std::string_view file_name) {
-  ComposedSource composed = compose_shader(file_name);
+GLuint compile(GLenum stage, std::string_view file_name, std::string_view defines) {
+  ComposedSource composed = compose_shader(file_name, defines);
   GLuint shader = glCreateShader(stage);
   const char* text = composed.text.data();
   GLint length = static_cast<GLint>(composed.text.size());
@@ -82,11 +85,12 @@ GLuint compile(GLenum stage, std::string_view file_name) {
 
 }  // namespace
 
-Program Program::from_files(std::string_view vertex_file, std::string_view fragment_file) {
-  GLuint vertex = compile(GL_VERTEX_SHADER, vertex_file);
+Program Program::from_files(std::string_view vertex_file, std::string_view fragment_file,
+                            std::string_view defines) {
+  GLuint vertex = compile(GL_VERTEX_SHADER, vertex_file, defines);
   GLuint fragment = 0;
   try {
-    fragment = compile(GL_FRAGMENT_SHADER, fragment_file);
+    fragment = compile(GL_FRAGMENT_SHADER, fragment_file, defines);
   } catch (...) {
     glDeleteShader(vertex);
     throw;

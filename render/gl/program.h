@@ -21,8 +21,11 @@ class ShaderError : public std::runtime_error {
 class Program {
  public:
   Program() = default;
-  // Throws ShaderError naming the file and line of the first error.
-  static Program from_files(std::string_view vertex_file, std::string_view fragment_file);
+  // Throws ShaderError naming the file and line of the first error. `defines` ("#define
+  // TAPS 8\n" ...) go after #version in both stages: llvmpipe runs both sides of every
+  // branch, so variants are specialised at compile time rather than by uniforms.
+  static Program from_files(std::string_view vertex_file, std::string_view fragment_file,
+                            std::string_view defines = {});
 
   GLuint get() const { return program_.get(); }
   void use() const { glUseProgram(program_.get()); }
@@ -51,7 +54,7 @@ struct ComposedSource {
   std::string text;
   std::vector<std::string> file_names;  // [0] the shader itself, then each included file
 };
-ComposedSource compose_shader(std::string_view file_name);
+ComposedSource compose_shader(std::string_view file_name, std::string_view defines = {});
 
 // Rewrites a driver info log's "N:LINE(COL)" / "N:LINE:" references as "FILE:LINE", where N
 // indexes file_names.

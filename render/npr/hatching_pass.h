@@ -25,6 +25,8 @@ class HatchingPass {
 
  private:
   TamTextures tam_;
+  gl::Texture ink_ramp_;
+  Style ramp_style_;  // the style ink_ramp_ was made for
   gl::Program program_;
   gl::FullscreenTriangle fullscreen_;
 };

@@ -13,4 +13,13 @@ glm::vec3 srgb_to_linear(const glm::vec3& srgb) {
   return out;
 }
 
+glm::vec3 linear_to_srgb(const glm::vec3& linear) {
+  glm::vec3 out;
+  for (int i = 0; i < 3; ++i) {
+    float c = glm::clamp(linear[i], 0.0f, 1.0f);
+    out[i] = c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  }
+  return out;
+}
+
 }  // namespace hatchlight::npr

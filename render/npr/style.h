@@ -16,5 +16,6 @@ struct Style {
 };
 
 glm::vec3 srgb_to_linear(const glm::vec3& srgb);
+glm::vec3 linear_to_srgb(const glm::vec3& linear);
 
 }  // namespace hatchlight::npr

@@ -1,18 +1,18 @@
 #include "shadows/shadow_map_technique.h"
 
 #include <algorithm>
+#include <string>
 
 #include "shadows/poisson_disc.h"
 
 namespace hatchlight::shadows {
 namespace {
-constexpr int kMaxTaps = 32;  // the shader's u_taps size
+constexpr int kMaxTaps = 64;
 }
 
 ShadowMapTechnique::ShadowMapTechnique(ShadowMapOptions options)
     : options_(options),
       depth_program_(gl::Program::from_files("shadow_depth.vert", "shadow_depth.frag")),
-      visibility_program_(gl::Program::from_files("fullscreen.vert", "shadow_map_visibility.frag")),
       compare_sampler_(gl::Sampler::create()),
       raw_sampler_(gl::Sampler::create()),
       taps_(poisson_disc(kMaxTaps)) {
@@ -29,6 +29,18 @@ ShadowMapTechnique::ShadowMapTechnique(ShadowMapOptions options)
   glSamplerParameteri(raw, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glSamplerParameteri(raw, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glSamplerParameteri(raw, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+const gl::Program& ShadowMapTechnique::visibility_program(int taps) {
+  auto found = visibility_programs_.find(taps);
+  if (found == visibility_programs_.end()) {
+    std::string defines = "#define TAP_COUNT " + std::to_string(taps);
+    found = visibility_programs_
+                .emplace(taps, gl::Program::from_files("fullscreen.vert",
+                                                       "shadow_map_visibility.frag", defines))
+                .first;
+  }
+  return found->second;
 }
 
 void ShadowMapTechnique::ensure_map(int size_texels) {
@@ -73,7 +85,8 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   glViewport(0, 0, view.width_px, view.height_px);
   glDisable(GL_DEPTH_TEST);
-  const gl::Program& p = visibility_program_;
+  int taps = options_.filtered ? std::clamp(int(controls.integer("pcf.taps")), 1, kMaxTaps) : 1;
+  const gl::Program& p = visibility_program(taps);
   p.use();
   frame::bind_gbuffer_inputs(p, view.gbuffer, 2);
   glActiveTexture(GL_TEXTURE0);
@@ -93,9 +106,7 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   p.set("u_texel_m_at_unit_distance", frustum_.texel_m_at_unit_distance);
   p.set("u_light_near_m", frustum_.near_m);
   p.set("u_light_far_m", frustum_.far_m);
-  int taps = options_.filtered ? std::clamp(int(controls.integer("pcf.taps")), 1, kMaxTaps) : 1;
-  p.set("u_tap_count", taps);
-  p.set_array("u_taps", taps_.data(), kMaxTaps);
+  p.set_array("u_taps", taps_.data(), taps);
   p.set("u_filter_radius_texels", options_.filter_radius_texels);
   p.set("u_map_size_texels", float(map_size_texels_));
   p.set("u_occluder_range_m", frame::kOccluderRangeM);

@@ -7,6 +7,7 @@
 // grows with taps. Both fail where the fitted frustum is wide (a light inside the casters'
 // bounds: one map can cover at most a 120° cone) and at grazing light, where bias trades
 // acne for peter-panning.
+#include <map>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -37,10 +38,12 @@ class ShadowMapTechnique final : public ShadowTechnique {
 
  private:
   void ensure_map(int size_texels);
+  // One program per tap count, compiled on first use and kept.
+  const gl::Program& visibility_program(int taps);
 
   ShadowMapOptions options_;
   gl::Program depth_program_;
-  gl::Program visibility_program_;
+  std::map<int, gl::Program> visibility_programs_;
   gl::Texture depth_texture_;
   gl::Framebuffer depth_framebuffer_;
   gl::Sampler compare_sampler_;
