@@ -1,1 +1,5 @@
-# (filled in by the owner of this folder)
+# The kiosk end to end: daemon → control socket → renderer → frames.
+add_test(NAME e2e_sim_to_frame
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_to_frame.sh $<TARGET_FILE:hatchlight>
+                 $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e_sim_to_frame PROPERTIES LABELS e2e TIMEOUT 120)

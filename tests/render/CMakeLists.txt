@@ -1,1 +1,17 @@
-# (filled in by the owner of this folder)
+# Headless render tests on Mesa llvmpipe (EGL surfaceless); each runs twice: as the driver
+# comes, and held to GLES 3.0 with MESA_GLES_VERSION_OVERRIDE=3.0.
+add_library(hl_render_test_support STATIC render_test_support.cpp)
+target_link_libraries(hl_render_test_support PUBLIC hl_render)
+
+function(hatchlight_add_render_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hl_render_test_support GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HATCHLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  add_test(NAME ${name}_gles30 COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS render)
+  set_tests_properties(${name}_gles30 PROPERTIES LABELS render
+                       ENVIRONMENT "MESA_GLES_VERSION_OVERRIDE=3.0")
+endfunction()
+
+hatchlight_add_render_test(test_default_exhibit default_exhibit_test.cpp)

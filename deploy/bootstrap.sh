@@ -1,0 +1,33 @@
+#!/bin/bash
+# Installs the Debian 12 packages Hatchlight builds and tests with, only those missing.
+# usage: deploy/bootstrap.sh            (as root, or with sudo available)
+set -euo pipefail
+
+packages=(
+  # toolchain
+  cmake g++ make pkg-config
+  # renderer: EGL/GLES through Mesa (llvmpipe when there is no GPU), KMS/GBM, PNG, maths,
+  # config, CLI, logging, JSON
+  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libgbm-dev libdrm-dev
+  libpng-dev libglm-dev libtomlplusplus-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
+  # input daemon backends
+  libgpiod-dev libhidapi-dev libudev-dev
+  # tests and benchmarks
+  googletest libgtest-dev libbenchmark-dev
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \
+    || missing+=("$package")
+done
+if (( ${#missing[@]} == 0 )); then
+  echo "bootstrap: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "bootstrap: installing ${missing[*]}"
+as_root=()
+(( EUID == 0 )) || as_root=(sudo)
+"${as_root[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends \
+  "${missing[@]}"
