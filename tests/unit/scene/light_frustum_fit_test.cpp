@@ -1,0 +1,88 @@
+// The light frustum holds every caster and reaches the farthest receiver, for point and
+// directional lights, near and far.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "shadows/light_frustum_fit.h"
+
+namespace hatchlight::shadows {
+namespace {
+
+void expect_inside(const LightFrustum& frustum, const scene::Aabb& box, const char* what) {
+  for (int corner = 0; corner < 8; ++corner) {
+    glm::vec3 p((corner & 1) ? box.max_m.x : box.min_m.x, (corner & 2) ? box.max_m.y : box.min_m.y,
+                (corner & 4) ? box.max_m.z : box.min_m.z);
+    glm::vec4 clip = frustum.view_projection * glm::vec4(p, 1.0f);
+    ASSERT_GT(clip.w, 0.0f) << what;
+    glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    EXPECT_LE(std::abs(ndc.x), 1.0001f) << what << " corner " << corner;
+    EXPECT_LE(std::abs(ndc.y), 1.0001f) << what << " corner " << corner;
+    EXPECT_GE(ndc.z, -1.0001f) << what << " corner " << corner;
+    EXPECT_LE(ndc.z, 1.0001f) << what << " corner " << corner;
+  }
+}
+
+const scene::Aabb kKnot{{-1.4f, 1.0f, -1.4f}, {1.4f, 2.8f, 1.4f}};
+const scene::Aabb kFloor{{-4.2f, 0.0f, -4.2f}, {4.2f, 0.0f, 4.2f}};
+
+TEST(LightFrustumFit, PointLightHoldsCastersAndReachesReceivers) {
+  for (float azimuth : {0.0f, 35.0f, 170.0f, 300.0f}) {
+    for (float elevation : {15.0f, 60.0f, 89.0f}) {
+      scene::LightPose light = scene::light_pose({}, azimuth, elevation, 7.0f);
+      LightFrustum frustum = fit_light_frustum(light, kKnot, kFloor, 1024);
+      EXPECT_TRUE(frustum.perspective);
+      expect_inside(frustum, kKnot, "caster");
+      // The far plane reaches every receiver corner.
+      for (int corner = 0; corner < 8; ++corner) {
+        glm::vec3 p((corner & 1) ? kFloor.max_m.x : kFloor.min_m.x, 0.0f,
+                    (corner & 4) ? kFloor.max_m.z : kFloor.min_m.z);
+        glm::vec4 view = frustum.view * glm::vec4(p, 1.0f);
+        EXPECT_LE(-view.z, frustum.far_m) << "receiver beyond far plane";
+      }
+      EXPECT_GT(frustum.near_m, 0.0f);
+      EXPECT_GT(frustum.texel_m_at_unit_distance, 0.0f);
+    }
+  }
+}
+
+TEST(LightFrustumFit, TightAroundDistantCasters) {
+  // A caster of radius r at distance d spans a cone of half-angle asin(r/d).
+  scene::LightPose light = scene::light_pose({}, 0.0f, 60.0f, 40.0f);
+  LightFrustum frustum = fit_light_frustum(light, kKnot, kFloor, 1024);
+  float radius = kKnot.radius_m();
+  float distance = glm::length(kKnot.centre() - light.position_m);
+  float expected_texel = 2.0f * std::tan(std::asin(radius / distance)) / 1024.0f;
+  EXPECT_NEAR(frustum.texel_m_at_unit_distance, expected_texel, 1e-6f);
+}
+
+TEST(LightFrustumFit, LightInsideCasterBoundsGetsWidestCone) {
+  scene::LightPose light;
+  light.position_m = kKnot.centre();
+  LightFrustum frustum = fit_light_frustum(light, kKnot, kFloor, 512);
+  EXPECT_NEAR(frustum.texel_m_at_unit_distance, 2.0f * std::tan(glm::radians(60.0f)) / 512.0f,
+              1e-6f);
+  EXPECT_TRUE(std::isfinite(frustum.view_projection[0][0]));
+}
+
+TEST(LightFrustumFit, DirectionalLightHoldsCasters) {
+  scene::LightPose light;
+  light.type = scene::LightType::Directional;
+  light.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
+  LightFrustum frustum = fit_light_frustum(light, kKnot, kFloor, 1024);
+  EXPECT_FALSE(frustum.perspective);
+  expect_inside(frustum, kKnot, "caster");
+}
+
+TEST(LightFrustumFit, StraightDownHasAValidUpVector) {
+  scene::LightPose light;
+  light.position_m = {0.0f, 8.0f, 0.0f};
+  LightFrustum frustum = fit_light_frustum(light, kKnot, kFloor, 1024);
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(frustum.view_projection[c][r]));
+  }
+  expect_inside(frustum, kKnot, "caster");
+}
+
+}  // namespace
+}  // namespace hatchlight::shadows

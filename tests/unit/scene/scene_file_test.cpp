@@ -1,0 +1,90 @@
+// Scene files: the shipped ones load; every kind of mistake names file, line and field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "scene/scene.h"
+
+namespace hatchlight::scene {
+namespace {
+
+std::string write_scene(const std::string& text) {
+  static int counter = 0;
+  std::string path = (std::filesystem::temp_directory_path() /
+                      ("hatchlight_scene_" + std::to_string(getpid()) + "_" +
+                       std::to_string(counter++) + ".toml"))
+                         .string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string load_error(const std::string& text) {
+  std::string path = write_scene(text);
+  try {
+    load_scene_file(path);
+  } catch (const SceneError& error) {
+    std::string message = error.what();
+    EXPECT_EQ(message.rfind(path + ":", 0), 0u) << "error must start with the file: " << message;
+    return message.substr(path.size());
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+const std::string kMinimal = "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"disc\"\n";
+
+TEST(SceneFile, DefaultExhibitLoads) {
+  Scene scene = load_scene_file(resolve_scene_path("default"));
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(scene.objects[0].name, "knot");
+  EXPECT_TRUE(scene.objects[0].casts_shadow);
+  EXPECT_FALSE(scene.objects[1].casts_shadow);
+  EXPECT_GT(scene.objects[0].mesh.indices.size(), 3000u);
+  EXPECT_FALSE(scene.initial_controls.empty());
+}
+
+TEST(SceneFile, MinimalSceneGetsDefaults) {
+  Scene scene = load_scene_file(write_scene(kMinimal));
+  EXPECT_EQ(scene.light.type, LightType::Point);
+  EXPECT_FLOAT_EQ(scene.camera.fov_y_deg, 40.0f);
+}
+
+TEST(SceneFile, ErrorsNameLineAndField) {
+  struct Case {
+    std::string text;
+    std::string expected;  // after "PATH"
+  };
+  const Case cases[] = {
+      {"[camera]\neye_m = [0, 2]\n[[object]]\nmesh = \"disc\"\n", ":2: camera.eye_m: expected [x, y, z]"},
+      {"[camera]\nfov_y_deg = 500\n[[object]]\nmesh = \"disc\"\n", ":2: camera.fov_y_deg: must be"},
+      {"[camera]\nfov = 40\n[[object]]\nmesh = \"disc\"\n", ":2: camera.fov: unknown field"},
+      {kMinimal + "radius_m = -1\n", ":5: object[0].radius_m: must be"},
+      {kMinimal + "[[object]]\nmesh = \"teapot\"\n", ":6: object[1].mesh: expected"},
+      {kMinimal + "[controls]\n\"light.azimuth\" = 400\n", ":6: controls.light.azimuth:"},
+      {kMinimal + "[controls]\n\"light.colour\" = 1\n", ":6: controls.light.colour: unknown control key"},
+      {kMinimal + "[light]\ntype = \"spot\"\n", ":6: light.type: expected"},
+      {"[camera]\neye_m = [0, 2, 5\n", ":2:"},  // TOML syntax error
+      {"[camera]\neye_m = [0, 2, 5]\n", ": object: a scene needs at least one [[object]]"},
+      {"[camera]\neye_m = [0, 0, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
+       "camera.target_m: must differ from eye_m"},
+      {kMinimal + "colour = 3\n", ":5: object[0].colour: unknown field"},
+  };
+  for (const Case& c : cases) {
+    std::string error = load_error(c.text);
+    EXPECT_NE(error.find(c.expected), std::string::npos)
+        << "expected '" << c.expected << "' in '" << error << "'";
+  }
+}
+
+TEST(SceneFile, UnknownSceneNameSaysWhereItLooked) {
+  try {
+    resolve_scene_path("no-such-exhibit");
+    FAIL();
+  } catch (const SceneError& error) {
+    EXPECT_NE(std::string(error.what()).find("scenes/no-such-exhibit.toml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace hatchlight::scene
