@@ -54,6 +54,6 @@ file(GLOB HATCHLIGHT_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.v
 hatchlight_embed_shaders(hl_render ${HATCHLIGHT_SHADERS})
 
 add_executable(hatchlight app/main.cpp app/render_command.cpp app/run_command.cpp
-                          app/kiosk_loop.cpp)
-target_link_libraries(hatchlight PRIVATE hl_render hl_ctl CLI11::CLI11)
+                          app/kiosk_loop.cpp app/renderer_config.cpp)
+target_link_libraries(hatchlight PRIVATE hl_render hl_ctl CLI11::CLI11 PkgConfig::TOMLPP)
 install(TARGETS hatchlight RUNTIME DESTINATION bin)

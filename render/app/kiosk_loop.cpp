@@ -34,6 +34,7 @@ KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
       server_([this] {
         control::ServerOptions server_options;
         server_options.socket_path = options_.socket_path;
+        server_options.allowed_gid = options_.allowed_gid;
         return server_options;
       }()),
       started_ns_(control::monotonic_ns()) {

@@ -15,6 +15,7 @@ namespace hatchlight::app {
 
 struct KioskOptions {
   std::string socket_path;
+  std::optional<gid_t> allowed_gid;  // besides root and our own uid
   std::string record_dir;  // when set, every drawn frame is also written as frame-NNNN.png
 };
 

@@ -1,43 +1,79 @@
 #include "app/run_command.h"
 
+#include <grp.h>
+
+#include <filesystem>
 #include <iostream>
 
+#include <spdlog/spdlog.h>
+
 #include "app/kiosk_loop.h"
+#include "app/renderer_config.h"
 #include "control/socket_path.h"
 #include "frame/frame_stats.h"
 
 namespace hatchlight::app {
 namespace {
 
-struct RunOptions {
-  ExhibitOptions exhibit;
-  std::string platform = "auto";
-  std::string socket_path = control::default_socket_path();
+constexpr const char* kInstalledConfig = "/etc/hatchlight/hatchlight.toml";
+
+struct RunFlags {
+  std::string config_path;
+  std::string platform;
+  std::string scene;
+  std::vector<std::string> set;
+  std::string socket_path;
+  int width_px = 0;
+  int height_px = 0;
   std::string record_dir;
 };
+
+// Settings: built-in defaults ← the config file ← flags given on the command line.
+RendererConfig settings_from(const RunFlags& flags) {
+  RendererConfig config;
+  std::string path = flags.config_path;
+  if (path.empty() && std::filesystem::exists(kInstalledConfig)) path = kInstalledConfig;
+  if (!path.empty()) config = load_renderer_config(path);
+  if (!flags.platform.empty()) config.platform = flags.platform;
+  if (!flags.scene.empty()) config.scene = flags.scene;
+  if (!flags.socket_path.empty()) config.socket_path = flags.socket_path;
+  if (config.socket_path.empty()) config.socket_path = control::default_socket_path();
+  if (flags.width_px > 0) config.width_px = flags.width_px;
+  if (flags.height_px > 0) config.height_px = flags.height_px;
+  return config;
+}
+
+std::optional<gid_t> group_id(const std::string& name) {
+  if (name.empty()) return std::nullopt;
+  if (const group* entry = getgrnam(name.c_str())) return entry->gr_gid;
+  spdlog::warn("control group '{}' does not exist; only root and this user may connect", name);
+  return std::nullopt;
+}
 
 }  // namespace
 
 void add_run_command(CLI::App& app) {
-  auto options = std::make_shared<RunOptions>();
+  auto flags = std::make_shared<RunFlags>();
   CLI::App* command = app.add_subcommand("run", "the kiosk: fullscreen, driven by the control socket");
-  command->add_option("--platform", options->platform, "auto, kms, surfaceless or device")
-      ->check(CLI::IsMember({"auto", "kms", "surfaceless", "device"}))
-      ->capture_default_str();
-  command->add_option("--scene", options->exhibit.scene, "scene name or .toml file")
-      ->capture_default_str();
-  command->add_option("--set", options->exhibit.set, "initial control K=V (repeatable)");
-  command->add_option("--socket", options->socket_path, "control socket path")
-      ->capture_default_str();
-  command->add_option("--width", options->exhibit.size.width_px, "offscreen width (px)")
-      ->check(CLI::Range(16, 8192));
-  command->add_option("--height", options->exhibit.size.height_px, "offscreen height (px)")
-      ->check(CLI::Range(16, 8192));
-  command->add_option("--record", options->record_dir, "also write every frame drawn as PNG here");
-  command->callback([options] {
-    options->exhibit.platform = platform::parse_platform_kind(options->platform);
-    KioskLoop loop(open_exhibit(options->exhibit),
-                   KioskOptions{options->socket_path, options->record_dir});
+  command->add_option("--config", flags->config_path,
+                      std::string("settings file (default: ") + kInstalledConfig + " if present)");
+  command->add_option("--platform", flags->platform, "auto, kms, surfaceless or device")
+      ->check(CLI::IsMember({"auto", "kms", "surfaceless", "device"}));
+  command->add_option("--scene", flags->scene, "scene name or .toml file");
+  command->add_option("--set", flags->set, "initial control K=V (repeatable)");
+  command->add_option("--socket", flags->socket_path, "control socket path");
+  command->add_option("--width", flags->width_px, "offscreen width (px)")->check(CLI::Range(16, 8192));
+  command->add_option("--height", flags->height_px, "offscreen height (px)")->check(CLI::Range(16, 8192));
+  command->add_option("--record", flags->record_dir, "also write every frame drawn as PNG here");
+  command->callback([flags] {
+    RendererConfig config = settings_from(*flags);
+    ExhibitOptions exhibit;
+    exhibit.scene = config.scene;
+    exhibit.set = flags->set;
+    exhibit.platform = platform::parse_platform_kind(config.platform);
+    exhibit.size = {config.width_px, config.height_px};
+    KioskLoop loop(open_exhibit(exhibit),
+                   KioskOptions{config.socket_path, group_id(config.group), flags->record_dir});
     int code = loop.run();
     std::cout << loop.stats().summary(loop.techniques_shown(), frame::peak_rss_kb()) << std::endl;
     if (code != 0) throw CLI::RuntimeError(code);
