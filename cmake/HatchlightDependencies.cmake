@@ -28,6 +28,7 @@ hatchlight_optional_module(GPIOD libgpiod "GPIO encoder backend: libgpiod")
 hatchlight_optional_module(HIDAPI hidapi-hidraw "HID backend: hidapi")
 hatchlight_optional_module(UDEV libudev "hotplug: libudev")
 hatchlight_optional_module(LIBCAMERA libcamera "camera backend: libcamera")
+hatchlight_optional_module(SYSTEMD libsystemd "systemd readiness and watchdog: libsystemd")
 
 function(hatchlight_print_feature_summary)
   if(HATCHLIGHT_LEFT_OUT)

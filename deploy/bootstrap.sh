@@ -12,6 +12,8 @@ packages=(
   libpng-dev libglm-dev libtomlplusplus-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   # input daemon backends
   libgpiod-dev libhidapi-dev libudev-dev
+  # systemd readiness and watchdog
+  libsystemd-dev
   # tests and benchmarks
   googletest libgtest-dev libbenchmark-dev
 )

@@ -133,6 +133,7 @@ int KioskLoop::run() {
   int signal_fd = open_signal_fd();
   if (signal_fd < 0) throw std::runtime_error("signalfd failed");
   spdlog::info("serving control socket {}", server_.path());
+  service_.ready();
   std::vector<pollfd> fds;
   for (;;) {
     const bool frame_due = exhibit_.renderer->has_stale_passes() &&
@@ -141,8 +142,9 @@ int KioskLoop::run() {
     fds.push_back({signal_fd, POLLIN, 0});
     if (exhibit_.display->event_fd() >= 0) fds.push_back({exhibit_.display->event_fd(), POLLIN, 0});
     server_.append_poll_fds(fds);
-    // Idle: sleep until a request or a signal arrives. Nothing changed = nothing drawn.
-    int timeout_ms = (frame_due || !screenshots_.empty()) ? 0 : -1;
+    // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
+    // nothing drawn.
+    int timeout_ms = (frame_due || !screenshots_.empty()) ? 0 : service_.poll_timeout_ms();
     if (poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
       throw std::runtime_error("poll failed");
     }
@@ -150,6 +152,7 @@ int KioskLoop::run() {
       signalfd_siginfo info{};
       (void)!read(signal_fd, &info, sizeof info);
       spdlog::info("signal {}: stopping", info.ssi_signo);
+      service_.stopping();
       close(signal_fd);
       return 0;
     }
@@ -157,6 +160,7 @@ int KioskLoop::run() {
       exhibit_.display->handle_events();
     }
     server_.service(fds, *this);
+    service_.ping_if_due();
     if (exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame()) draw_frame();
     if (!exhibit_.renderer->has_stale_passes()) answer_screenshots();
   }

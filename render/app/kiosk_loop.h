@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/exhibit.h"
+#include "app/service_notifier.h"
 #include "control/server.h"
 #include "frame/frame_stats.h"
 
@@ -40,6 +41,7 @@ class KioskLoop final : public control::RequestHandler {
   KioskOptions options_;
   control::ControlServer server_;
   frame::FrameStats stats_;
+  ServiceNotifier service_;
   uint64_t started_ns_;
   std::deque<uint64_t> recent_frame_end_ns_;  // the last second's frames, for fps
   std::vector<uint64_t> input_times_ns_;      // inputs applied since the last frame
