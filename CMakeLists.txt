@@ -25,4 +25,5 @@ if(HATCHLIGHT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+include(Packaging)
 hatchlight_print_feature_summary()
