@@ -2,6 +2,8 @@
 # library was found, the pure logic always.
 add_subdirectory(gpio)
 add_subdirectory(hid)
+add_subdirectory(evdev)
+add_subdirectory(hotplug)
 add_subdirectory(sim)
 add_subdirectory(mapping)
 add_subdirectory(inputd)

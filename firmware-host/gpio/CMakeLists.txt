@@ -7,6 +7,7 @@ add_library(hl_gpio STATIC
   rotary_acceleration.cpp
   button_debouncer.cpp
   gpio_trace.cpp
+  gpio_knob_inputs.cpp
   replay_gpio_command.cpp)
 target_include_directories(hl_gpio PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
 target_link_libraries(hl_gpio PUBLIC CLI11::CLI11)

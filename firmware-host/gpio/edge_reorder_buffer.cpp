@@ -26,4 +26,9 @@ std::vector<EdgeEvent> EdgeReorderBuffer::flush() {
   return released;
 }
 
+std::optional<std::int64_t> EdgeReorderBuffer::next_release_ns() const {
+  if (held_.empty()) return std::nullopt;
+  return held_.front().t_ns + window_ns_;
+}
+
 }  // namespace hatchlight::gpio

@@ -6,6 +6,7 @@
 // clock passes it, and released in timestamp order. Edges that arrive later than the
 // window are released as they come: the decoder's resync handles them.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "gpio/edge_event.h"
@@ -20,6 +21,8 @@ class EdgeReorderBuffer {
   std::vector<EdgeEvent> push(const EdgeEvent& event);
   // Releases the edges with t_ns <= now_ns - window (for a live clock).
   std::vector<EdgeEvent> release_until(std::int64_t now_ns);
+  // When release_until() next has an edge to give, if one is held.
+  std::optional<std::int64_t> next_release_ns() const;
   // Releases everything (end of a trace).
   std::vector<EdgeEvent> flush();
 

@@ -22,15 +22,16 @@ std::runtime_error gpio_error(const std::string& what) {
 GpiodEncoderLines::GpiodEncoderLines(const EncoderPins& pins) {
   chip_ = gpiod_chip_open_lookup(pins.chip.c_str());
   if (chip_ == nullptr) throw gpio_error("cannot open chip '" + pins.chip + "'");
-  const std::array<unsigned, 3> offsets = {pins.a, pins.b, pins.sw};
+  const std::array<std::optional<unsigned>, 3> offsets = {pins.a, pins.b, pins.sw};
   const gpiod_line_request_config config = {kConsumer, GPIOD_LINE_REQUEST_EVENT_BOTH_EDGES,
                                             GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP};
-  std::array<int, 3> levels{};
+  std::array<int, 3> levels{1, 1, 1};  // an unwired switch reads as released (pulled up)
   for (std::size_t i = 0; i < offsets.size(); ++i) {
-    gpiod_line* line = gpiod_chip_get_line(chip_, offsets[i]);
+    if (!offsets[i]) continue;
+    gpiod_line* line = gpiod_chip_get_line(chip_, *offsets[i]);
     if (line == nullptr || gpiod_line_request(line, &config, 0) != 0 ||
         (levels[i] = gpiod_line_get_value(line)) < 0) {
-      const auto error = gpio_error("cannot request line " + std::to_string(offsets[i]) + " on '" + pins.chip + "'");
+      const auto error = gpio_error("cannot request line " + std::to_string(*offsets[i]) + " on '" + pins.chip + "'");
       gpiod_chip_close(chip_);  // also releases the lines requested so far
       throw error;
     }
@@ -43,13 +44,18 @@ GpiodEncoderLines::~GpiodEncoderLines() { gpiod_chip_close(chip_); }
 
 std::vector<int> GpiodEncoderLines::event_fds() const {
   std::vector<int> fds;
-  for (gpiod_line* line : lines_) fds.push_back(gpiod_line_event_get_fd(line));
+  for (gpiod_line* line : lines_) {
+    if (line != nullptr) fds.push_back(gpiod_line_event_get_fd(line));
+  }
   return fds;
 }
 
 std::vector<EdgeEvent> GpiodEncoderLines::wait_for_edges(int timeout_ms) {
   std::array<pollfd, 3> polls{};
-  for (std::size_t i = 0; i < lines_.size(); ++i) polls[i] = {gpiod_line_event_get_fd(lines_[i]), POLLIN, 0};
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    // poll() skips negative fds: an unwired switch is never ready.
+    polls[i] = {lines_[i] != nullptr ? gpiod_line_event_get_fd(lines_[i]) : -1, POLLIN, 0};
+  }
   if (poll(polls.data(), polls.size(), timeout_ms) < 0) {
     if (errno == EINTR) return {};
     throw gpio_error("poll");

@@ -2,6 +2,7 @@
 // libgpiod 1.6 backend: requests an encoder's A, B and SW lines for both-edge events
 // with pull-ups and hands out plain EdgeEvent values. Built only with libgpiod.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,7 @@ struct EncoderPins {
   std::string chip = "gpiochip0";  // name, path or number, as gpiod_chip_open_lookup takes it
   unsigned a = 0;
   unsigned b = 0;
-  unsigned sw = 0;
+  std::optional<unsigned> sw;  // the push switch, where the knob has one
 };
 
 class GpiodEncoderLines {
@@ -36,7 +37,7 @@ class GpiodEncoderLines {
 
  private:
   gpiod_chip* chip_ = nullptr;
-  std::array<gpiod_line*, 3> lines_{};  // indexed like EncoderLine
+  std::array<gpiod_line*, 3> lines_{};  // indexed like EncoderLine; sw nullptr when not wired
   LineLevels levels_at_start_;
 };
 

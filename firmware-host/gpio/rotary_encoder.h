@@ -3,6 +3,7 @@
 // line levels and feeds the quadrature decoder. Shared by the live GPIO backend and
 // trace replay.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -32,6 +33,8 @@ class RotaryEncoder {
   std::vector<EncoderStep> on_edge(const EdgeEvent& event);
   // Live use: decodes the edges the reorder window no longer holds back by now_ns.
   std::vector<EncoderStep> advance_to(std::int64_t now_ns);
+  // When advance_to() next has held edges to decode, if any.
+  std::optional<std::int64_t> next_deadline_ns() const { return reorder_.next_release_ns(); }
   // End of input: decodes every held edge.
   std::vector<EncoderStep> flush();
 

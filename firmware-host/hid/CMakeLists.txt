@@ -1,13 +1,17 @@
-# HID input: descriptor parser, report decoder and hid-recorder reader always; the
+# HID input: descriptor parser, report decoder, hid-recorder reader, usage names and the
+# report-to-input translation always; the hidraw node reader needs only kernel headers; the
 # hidapi backend only where hidapi was found.
 add_library(hl_hid STATIC
   descriptor_item_reader.cpp
   report_descriptor.cpp
   report_decoder.cpp
   hid_recording.cpp
+  hid_usage_name.cpp
+  hid_inputs.cpp
+  hidraw_node.cpp
   decode_hid_command.cpp)
 target_include_directories(hl_hid PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
-target_link_libraries(hl_hid PUBLIC CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hl_hid PUBLIC CLI11::CLI11 hl_control PRIVATE nlohmann_json::nlohmann_json)
 
 if(HATCHLIGHT_HAVE_HIDAPI)
   target_sources(hl_hid PRIVATE hidapi_device.cpp)

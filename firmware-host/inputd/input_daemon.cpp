@@ -4,6 +4,8 @@
 #include <cerrno>
 #include <cstring>
 #include <set>
+#include <span>
+#include <vector>
 
 #include <poll.h>
 
@@ -36,10 +38,12 @@ void merge(control::Update& batch, const control::Update& more) {
 }  // namespace
 
 InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> timeline,
-                         DaemonOptions options)
+                         DaemonOptions options, std::unique_ptr<LiveInputs> live)
     : mapping_(std::move(mapping)),
       options_(std::move(options)),
       client_(options_.socket_path),
+      live_(std::move(live)),
+      long_press_(to_ns(options_.long_press)),
       timeline_start_ns_(control::monotonic_ns()),
       backoff_(options_.reconnect_min) {
   if (timeline) {
@@ -63,15 +67,25 @@ void InputDaemon::step(std::chrono::milliseconds max_wait) {
   std::uint64_t now = control::monotonic_ns();
   if (!client_.connected() && now >= next_connect_ns_) try_connect(now);
 
-  pollfd entry{-1, 0, 0};
+  // Entry 0 is the control socket (fd -1 while disconnected: poll() skips it), then devices.
+  std::vector<pollfd> fds{{-1, 0, 0}};
   if (client_.connected()) {
-    entry = {client_.fd(), static_cast<short>(POLLIN | (client_.wants_write() ? POLLOUT : 0)), 0};
+    fds[0] = {client_.fd(), static_cast<short>(POLLIN | (client_.wants_write() ? POLLOUT : 0)), 0};
   }
-  const int ready = poll(&entry, client_.connected() ? 1 : 0, poll_timeout_ms(now, max_wait));
+  if (live_) live_->append_poll_fds(fds);
+  const int ready = poll(fds.data(), fds.size(), poll_timeout_ms(now, max_wait));
   if (ready < 0 && errno != EINTR) spdlog::warn("inputd: poll: {}", std::strerror(errno));
   now = control::monotonic_ns();
-  if (ready > 0 && entry.revents != 0) read_replies(entry.revents, now);
-  play_due_events(now);
+  if (ready > 0 && fds[0].revents != 0) read_replies(fds[0].revents, now);
+  std::vector<mapping::TimedInput> inputs = due_timeline_inputs(now);
+  if (live_) {
+    if (ready < 0) for (pollfd& entry : fds) entry.revents = 0;
+    for (mapping::TimedInput& input :
+         live_->service(std::span<const pollfd>(fds).subspan(1), static_cast<std::int64_t>(now))) {
+      inputs.push_back(std::move(input));
+    }
+  }
+  deliver(std::move(inputs), now);
 }
 
 int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds max_wait) const {
@@ -88,6 +102,12 @@ int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds
   }
   if (!client_.connected()) {
     wait_ns = std::min(wait_ns, next_connect_ns_ > now_ns ? next_connect_ns_ - now_ns : 0);
+  }
+  for (std::optional<std::int64_t> deadline :
+       {live_ ? live_->next_deadline_ns() : std::nullopt, long_press_.next_deadline_ns()}) {
+    if (!deadline) continue;
+    const auto due = static_cast<std::uint64_t>(std::max<std::int64_t>(*deadline, 0));
+    wait_ns = std::min(wait_ns, due > now_ns ? due - now_ns : 0);
   }
   // Round up so we do not wake a little early and spin.
   return static_cast<int>((wait_ns + 999'999) / 1'000'000);
@@ -146,23 +166,37 @@ void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
   if (!client_.connected()) lost_connection("connection closed by the renderer", now_ns);
 }
 
-void InputDaemon::play_due_events(std::uint64_t now_ns) {
-  if (!player_) return;
+std::vector<mapping::TimedInput> InputDaemon::due_timeline_inputs(std::uint64_t now_ns) {
+  if (!player_) return {};
   if (player_->finished() && options_.loop) {
     const std::uint64_t restart = timeline_start_ns_ + to_ns(player_->duration()) +
                                   to_ns(options_.loop_pause);
-    if (now_ns < restart) return;
+    if (now_ns < restart) return {};
     timeline_start_ns_ = restart;
     player_->rewind();
   }
-  if (now_ns < timeline_start_ns_) return;
-  const std::vector<sim::TimelineEvent> due =
-      player_->due(std::chrono::nanoseconds(now_ns - timeline_start_ns_));
-  if (due.empty()) return;
+  if (now_ns < timeline_start_ns_) return {};
+  std::vector<mapping::TimedInput> inputs;
+  for (sim::TimelineEvent& event : player_->due(std::chrono::nanoseconds(now_ns - timeline_start_ns_))) {
+    inputs.push_back({static_cast<std::int64_t>(timeline_start_ns_ + to_ns(event.at)), std::move(event.event)});
+  }
+  return inputs;
+}
+
+void InputDaemon::deliver(std::vector<mapping::TimedInput> inputs, std::uint64_t now_ns) {
+  for (const mapping::TimedInput& input : inputs) long_press_.observe(input);
+  for (mapping::TimedInput& held : long_press_.advance_to(static_cast<std::int64_t>(now_ns))) {
+    inputs.push_back(std::move(held));
+  }
+  if (inputs.empty()) return;
   control::Update batch;
-  for (const sim::TimelineEvent& event : due) merge(batch, mapping_.apply(event.event));
+  std::int64_t oldest_ns = inputs.front().t_ns;
+  for (const mapping::TimedInput& input : inputs) {
+    merge(batch, mapping_.apply(input.event));
+    oldest_ns = std::min(oldest_ns, input.t_ns);
+  }
   // The batch's time is its oldest input's, so measured latency is the worst case.
-  send_set(std::move(batch), timeline_start_ns_ + to_ns(due.front().at));
+  send_set(std::move(batch), static_cast<std::uint64_t>(std::max<std::int64_t>(oldest_ns, 1)));
 }
 
 }  // namespace hatchlight::inputd

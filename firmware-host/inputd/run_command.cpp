@@ -8,7 +8,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include "control/monotonic_clock.h"
 #include "control/socket_path.h"
+#include "inputd/device_config.h"
+#include "inputd/device_set.h"
 #include "inputd/input_daemon.h"
 #include "mapping/mapping.h"
 #include "sim/timeline.h"
@@ -47,6 +50,8 @@ void run(const RunOptions& options) {
   const std::string config = options.config.empty() ? default_config() : options.config;
   auto mapping = mapping::Mapping::load(config);
   if (!mapping) fail(mapping.error().describe());
+  auto devices = load_device_config(config);
+  if (!devices) fail(devices.error().describe());
   std::optional<sim::Timeline> timeline;
   if (!options.sim.empty()) {
     auto read = sim::read_timeline(options.sim);
@@ -62,8 +67,16 @@ void run(const RunOptions& options) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 
+  // A timeline stands in for the devices; without one the configured devices are opened.
+  std::unique_ptr<LiveInputs> live;
+  if (!timeline) {
+    if (devices.value().empty()) spdlog::warn("inputd: {} configures no [gpio], [hid] or [evdev] devices", config);
+    live = std::make_unique<DeviceSet>(std::move(devices).value(),
+                                       static_cast<std::int64_t>(control::monotonic_ns()));
+  }
   InputDaemon daemon(std::move(mapping).value(), std::move(timeline),
-                     DaemonOptions{.socket_path = options.socket_path, .loop = options.loop});
+                     DaemonOptions{.socket_path = options.socket_path, .loop = options.loop},
+                     std::move(live));
   while (!stop_requested && !daemon.finished()) daemon.step(kMaxWait);
   if (daemon.rejected() > 0) {
     fail("the renderer rejected " + std::to_string(daemon.rejected()) + " message(s)");

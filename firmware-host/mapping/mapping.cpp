@@ -5,6 +5,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include <toml++/toml.h>
 
@@ -14,6 +15,11 @@ namespace {
 
 using control::KeySpec;
 using control::ValueType;
+
+double as_double(const control::Value& value) {
+  if (const auto* integer = std::get_if<std::int64_t>(&value)) return static_cast<double>(*integer);
+  return std::get<double>(value);
+}
 
 // The value `raw` becomes under the binding's range rule, typed for its key.
 control::Value step_value(const Binding& binding, double raw) {
@@ -41,14 +47,20 @@ class BindingReader {
     try {
       check_known_fields();
       Binding binding;
-      binding.input = input_;
+      binding.input = input_name();
       binding.spec = &key_spec();
       binding.action = action();
+      if (binding.action != Binding::Action::Cycle && binding.action != Binding::Action::Toggle) {
+        forbid("trigger", "step or absolute");
+      } else {
+        binding.trigger = trigger();
+      }
       control::Value initial;
       switch (binding.action) {
         case Binding::Action::Step: initial = read_step(binding); break;
         case Binding::Action::Cycle: initial = read_cycle(binding); break;
         case Binding::Action::Toggle: initial = read_toggle(binding); break;
+        case Binding::Action::Absolute: initial = read_absolute(binding); break;
       }
       return std::pair{std::move(binding), std::move(initial)};
     } catch (const SourceError& error) {
@@ -65,12 +77,56 @@ class BindingReader {
   }
 
   void check_known_fields() const {
-    static const std::vector<std::string_view> known = {"key", "action", "step", "mode",
-                                                        "range", "values", "initial"};
+    static const std::vector<std::string_view> known = {
+        "input", "key", "action", "step", "mode", "range", "values", "initial", "trigger", "input_range"};
     for (const auto& [name, node] : table_) {
       if (std::find(known.begin(), known.end(), name.str()) == known.end()) {
-        fail(&node, name.str(), "unknown field (expected key, action, step, mode, range, values, initial)");
+        fail(&node, name.str(),
+             "unknown field (expected input, key, action, step, mode, range, values, initial, "
+             "trigger, input_range)");
       }
+    }
+  }
+
+  // The input this binding listens to: `input = "..."`, else the table's own name (so one
+  // button can have a short-press and a long-press binding under two table names).
+  std::string input_name() const {
+    const toml::node* node = table_.get("input");
+    if (!node) return input_;
+    const std::optional<std::string> name = node->value<std::string>();
+    if (!name || name->empty()) fail(node, "input", "must be a non-empty string");
+    return *name;
+  }
+
+  InputEvent::Kind trigger() const {
+    const toml::node* node = table_.get("trigger");
+    if (!node) return InputEvent::Kind::Press;
+    const std::optional<std::string> name = node->value<std::string>();
+    if (name == "press") return InputEvent::Kind::Press;
+    if (name == "long_press") return InputEvent::Kind::LongPress;
+    fail(node, "trigger", "expected press or long_press");
+  }
+
+  std::pair<double, double> read_range(const toml::node& range, std::string_view field) const {
+    const toml::array* bounds = range.as_array();
+    if (!bounds || bounds->size() != 2) fail(&range, field, "expected [low, high]");
+    const double lo = number(*bounds->get(0), field);
+    const double hi = number(*bounds->get(1), field);
+    if (!(lo < hi)) fail(&range, field, "low must be below high");
+    return {lo, hi};
+  }
+
+  // `range` within the key's own range; the key's range when absent.
+  void read_key_range(Binding& binding) const {
+    const KeySpec& spec = *binding.spec;
+    binding.lo = spec.min;
+    binding.hi = spec.max;
+    const toml::node* range = table_.get("range");
+    if (!range) return;
+    std::tie(binding.lo, binding.hi) = read_range(*range, "range");
+    if (binding.lo < spec.min || binding.hi > spec.max) {
+      fail(range, "range", "outside " + std::string(spec.key) + "'s range " +
+                               control::describe_range(spec));
     }
   }
 
@@ -86,12 +142,13 @@ class BindingReader {
 
   Binding::Action action() const {
     const toml::node* node = table_.get("action");
-    if (!node) fail(nullptr, "action", "missing: step, cycle or toggle");
+    if (!node) fail(nullptr, "action", "missing: step, cycle, toggle or absolute");
     const std::optional<std::string> name = node->value<std::string>();
     if (name == "step") return Binding::Action::Step;
     if (name == "cycle") return Binding::Action::Cycle;
     if (name == "toggle") return Binding::Action::Toggle;
-    fail(node, "action", "expected step, cycle or toggle");
+    if (name == "absolute") return Binding::Action::Absolute;
+    fail(node, "action", "expected step, cycle, toggle or absolute");
   }
 
   void require_type(const KeySpec& spec, std::initializer_list<ValueType> types,
@@ -119,6 +176,7 @@ class BindingReader {
     const KeySpec& spec = *binding.spec;
     require_type(spec, {ValueType::Float, ValueType::Int}, "step");
     forbid("values", "step");
+    forbid("input_range", "step");
     const toml::node* step = table_.get("step");
     if (!step) fail(nullptr, "step", "missing: change per detent");
     binding.step = number(*step, "step");
@@ -136,27 +194,20 @@ class BindingReader {
       if (binding.wrap && integral) fail(mode, "mode", "wrap needs a float key");
     }
 
-    binding.lo = spec.min;
-    binding.hi = spec.max;
-    if (const toml::node* range = table_.get("range")) {
-      const toml::array* bounds = range->as_array();
-      if (!bounds || bounds->size() != 2) fail(range, "range", "expected [low, high]");
-      binding.lo = number(*bounds->get(0), "range");
-      binding.hi = number(*bounds->get(1), "range");
-      if (!(binding.lo < binding.hi)) fail(range, "range", "low must be below high");
-      if (binding.lo < spec.min || binding.hi > spec.max) {
-        fail(range, "range", "outside " + std::string(spec.key) + "'s range " +
-                                 control::describe_range(spec));
-      }
-    }
+    read_key_range(binding);
 
     if (!binding.wrap && spec.max_exclusive && binding.hi >= spec.max) {
       fail(table_.get("range"), "range", "clamping needs a high end below " +
                                              control::format_value(spec.max) + " (or mode = \"wrap\")");
     }
 
-    double initial = integral ? static_cast<double>(std::get<std::int64_t>(spec.default_value))
-                              : std::get<double>(spec.default_value);
+    return numeric_initial(binding);
+  }
+
+  // `initial` (default: the key's default), checked against the binding's range.
+  control::Value numeric_initial(const Binding& binding) const {
+    const bool integral = binding.spec->type == ValueType::Int;
+    double initial = as_double(binding.spec->default_value);
     if (const toml::node* given = table_.get("initial")) {
       initial = number(*given, "initial");
       const bool inside = initial >= binding.lo &&
@@ -167,10 +218,25 @@ class BindingReader {
     return step_value(binding, initial);
   }
 
+  control::Value read_absolute(Binding& binding) const {
+    const KeySpec& spec = *binding.spec;
+    require_type(spec, {ValueType::Float, ValueType::Int}, "absolute");
+    for (std::string_view field : {"step", "mode", "values"}) forbid(field, "absolute");
+    read_key_range(binding);
+    if (spec.max_exclusive && binding.hi >= spec.max) {
+      fail(table_.get("range"), "range", "needs a high end below " + control::format_value(spec.max));
+    }
+    if (const toml::node* range = table_.get("input_range")) {
+      std::tie(binding.input_lo, binding.input_hi) = read_range(*range, "input_range");
+      binding.has_input_range = true;
+    }
+    return numeric_initial(binding);
+  }
+
   control::Value read_cycle(Binding& binding) const {
     const KeySpec& spec = *binding.spec;
     require_type(spec, {ValueType::Enum}, "cycle");
-    for (std::string_view field : {"step", "mode", "range"}) forbid(field, "cycle");
+    for (std::string_view field : {"step", "mode", "range", "input_range"}) forbid(field, "cycle");
     if (const toml::node* values = table_.get("values")) {
       const toml::array* names = values->as_array();
       if (!names || names->empty()) fail(values, "values", "expected a non-empty list of names");
@@ -203,7 +269,9 @@ class BindingReader {
 
   control::Value read_toggle(Binding& binding) const {
     require_type(*binding.spec, {ValueType::Bool}, "toggle");
-    for (std::string_view field : {"step", "mode", "range", "values"}) forbid(field, "toggle");
+    for (std::string_view field : {"step", "mode", "range", "values", "input_range"}) {
+      forbid(field, "toggle");
+    }
     if (const toml::node* given = table_.get("initial")) {
       // as_boolean, not value<bool>: toml++ would turn an integer into a bool.
       const toml::value<bool>* value = given->as_boolean();
@@ -219,9 +287,35 @@ class BindingReader {
   const toml::table& table_;
 };
 
-double as_double(const control::Value& value) {
-  if (const auto* integer = std::get_if<std::int64_t>(&value)) return static_cast<double>(*integer);
-  return std::get<double>(value);
+// What `binding` makes of `event` given the key's current value; nullopt when it does not react.
+std::optional<control::Value> next_value(const Binding& binding, const InputEvent& event,
+                                         const control::Value& current) {
+  using Kind = InputEvent::Kind;
+  switch (binding.action) {
+    case Binding::Action::Step:
+      if (event.kind != Kind::Turn) return std::nullopt;
+      return step_value(binding,
+                        as_double(current) + binding.step * static_cast<double>(event.detents));
+    case Binding::Action::Cycle: {
+      if (event.kind != binding.trigger) return std::nullopt;
+      const auto& cycle = binding.cycle;
+      auto at = std::find(cycle.begin(), cycle.end(), std::get<std::string>(current));
+      // A value outside the cycle (set by another binding) restarts it at the first entry.
+      return (at == cycle.end() || at + 1 == cycle.end()) ? cycle.front() : *(at + 1);
+    }
+    case Binding::Action::Toggle:
+      if (event.kind != binding.trigger) return std::nullopt;
+      return !std::get<bool>(current);
+    case Binding::Action::Absolute: {
+      if (event.kind != Kind::Position) return std::nullopt;
+      const double in_lo = binding.has_input_range ? binding.input_lo : static_cast<double>(event.position_min);
+      const double in_hi = binding.has_input_range ? binding.input_hi : static_cast<double>(event.position_max);
+      if (!(in_lo < in_hi)) return std::nullopt;  // no range known: nothing sensible to map
+      const double fraction = std::clamp((static_cast<double>(event.position) - in_lo) / (in_hi - in_lo), 0.0, 1.0);
+      return step_value(binding, binding.lo + fraction * (binding.hi - binding.lo));
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -236,9 +330,12 @@ control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
                        std::string(error.description())};
   }
   for (const auto& [name, node] : root) {
-    if (name.str() != "input") {
+    const bool device = std::find(std::begin(kDeviceSections), std::end(kDeviceSections),
+                                  name.str()) != std::end(kDeviceSections);
+    if (name.str() != "input" && !device) {
       return SourceError{file, static_cast<int>(node.source().begin.line), std::string(name.str()),
-                         "unknown section (expected [input.NAME] tables)"};
+                         "unknown section (expected [input.NAME], [gpio.NAME], [hid.NAME] or "
+                         "[evdev.NAME] tables)"};
     }
   }
   Mapping mapping;
@@ -284,36 +381,24 @@ bool Mapping::maps(std::string_view input) const {
 control::Update Mapping::full_state() const { return values_; }
 
 control::Update Mapping::apply(const InputEvent& event) {
-  auto binding = std::find_if(bindings_.begin(), bindings_.end(),
-                              [&](const Binding& b) { return b.input == event.input; });
-  if (binding == bindings_.end()) return {};
-  auto current = std::find_if(values_.begin(), values_.end(), [&](const control::Assignment& a) {
-    return a.key == binding->spec->key;
-  });
-  control::Value next = current->value;
-  using Kind = InputEvent::Kind;
-  switch (binding->action) {
-    case Binding::Action::Step:
-      if (event.kind != Kind::Turn) return {};
-      next = step_value(
-          *binding, as_double(current->value) + binding->step * static_cast<double>(event.detents));
-      break;
-    case Binding::Action::Cycle: {
-      if (event.kind != Kind::Press) return {};
-      const auto& cycle = binding->cycle;
-      auto at = std::find(cycle.begin(), cycle.end(), std::get<std::string>(current->value));
-      // A value outside the cycle (set by another binding) restarts it at the first entry.
-      next = (at == cycle.end() || at + 1 == cycle.end()) ? cycle.front() : *(at + 1);
-      break;
+  control::Update changed;
+  for (const Binding& binding : bindings_) {
+    if (binding.input != event.input) continue;
+    auto current = std::find_if(values_.begin(), values_.end(), [&](const control::Assignment& a) {
+      return a.key == binding.spec->key;
+    });
+    std::optional<control::Value> next = next_value(binding, event, current->value);
+    if (!next || *next == current->value) continue;
+    current->value = std::move(*next);
+    auto same = std::find_if(changed.begin(), changed.end(),
+                             [&](const control::Assignment& a) { return a.key == current->key; });
+    if (same == changed.end()) {
+      changed.push_back(*current);
+    } else {
+      same->value = current->value;
     }
-    case Binding::Action::Toggle:
-      if (event.kind != Kind::Press) return {};
-      next = !std::get<bool>(current->value);
-      break;
   }
-  if (next == current->value) return {};
-  current->value = std::move(next);
-  return {*current};
+  return changed;
 }
 
 }  // namespace hatchlight::mapping

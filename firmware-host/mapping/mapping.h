@@ -21,6 +21,7 @@ struct Binding {
     Step,    // Turn: add `step` per detent (Float/Int keys), wrapping or clamping in [lo, hi]
     Cycle,   // Press: advance an Enum key through `cycle`
     Toggle,  // Press: flip a Bool key
+    Absolute,  // Position: map the reading's range linearly onto [lo, hi] (Float/Int keys)
   };
   std::string input;
   const control::KeySpec* spec = nullptr;
@@ -30,7 +31,17 @@ struct Binding {
   double lo = 0.0;
   double hi = 0.0;
   std::vector<std::string> cycle = {};
+  // Cycle/Toggle: which press fires it (a short Press, or a LongPress of the same button).
+  mapping::InputEvent::Kind trigger = mapping::InputEvent::Kind::Press;
+  // Absolute: the reading's range; when not configured, the range the event carries.
+  bool has_input_range = false;
+  double input_lo = 0.0;
+  double input_hi = 0.0;
 };
+
+// Top-level tables of inputd.toml that describe devices, not bindings (read by the daemon's
+// device config); the mapping accepts and skips them.
+inline constexpr std::string_view kDeviceSections[] = {"gpio", "hid", "evdev"};
 
 class Mapping {
  public:
@@ -39,7 +50,8 @@ class Mapping {
                                                      const std::string& file);
   static control::Result<Mapping, SourceError> load(const std::string& path);
 
-  // The absolute updates `event` causes; empty when nothing changes or the input is unmapped.
+  // The absolute updates `event` causes, over every binding of its input; empty when nothing
+  // changes or the input is unmapped.
   control::Update apply(const InputEvent& event);
   // Every driven key with its current value: what a (re)connect sends first.
   control::Update full_state() const;

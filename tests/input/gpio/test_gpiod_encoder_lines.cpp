@@ -34,7 +34,9 @@ TEST(GpiodEncoderLines, RequestsWiredEncoderAndPollsIt) {
   const char* wiring = std::getenv("HATCHLIGHT_TEST_GPIO");
   if (wiring == nullptr) GTEST_SKIP() << "set HATCHLIGHT_TEST_GPIO=\"<chip> <A> <B> <SW>\" to test on this machine";
   EncoderPins pins;
-  std::istringstream(wiring) >> pins.chip >> pins.a >> pins.b >> pins.sw;
+  unsigned sw = 0;
+  std::istringstream(wiring) >> pins.chip >> pins.a >> pins.b >> sw;
+  pins.sw = sw;
   GpiodEncoderLines lines(pins);
   EXPECT_EQ(lines.event_fds().size(), 3u);
   // The knob at rest: pulled up, and no edges in 10 ms.

@@ -1,0 +1,170 @@
+#include "inputd/device_set.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+
+#include "hid/report_descriptor.h"
+#include "hotplug/device_nodes.h"
+#include "inputd/evdev_source.h"
+#include "inputd/hid_source.h"
+#ifdef HATCHLIGHT_HAVE_GPIOD
+#include "inputd/gpio_knob_source.h"
+#endif
+#ifdef HATCHLIGHT_HAVE_UDEV
+#include "hotplug/udev_monitor.h"
+#endif
+
+namespace hatchlight::inputd {
+
+namespace {
+// Without a udev monitor, how often to look again for a missing device.
+constexpr std::int64_t kRescanIntervalNs = 2'000'000'000;
+}  // namespace
+
+DeviceSet::DeviceSet(DeviceConfig config, std::int64_t now_ns) : config_(std::move(config)) {
+  for (const GpioKnobDevice& device : config_.gpio) slots_.push_back({"gpio." + device.name, nullptr});
+  for (const HidControllerDevice& device : config_.hid) slots_.push_back({"hid." + device.name, nullptr});
+  for (const EvdevInputDevice& device : config_.evdev) slots_.push_back({"evdev." + device.name, nullptr});
+#ifdef HATCHLIGHT_HAVE_UDEV
+  try {
+    monitor_ = std::make_unique<hotplug::UdevMonitor>();
+  } catch (const std::runtime_error& error) {
+    spdlog::warn("inputd: {}; looking for missing devices every {} s instead", error.what(),
+                 kRescanIntervalNs / 1'000'000'000);
+  }
+#endif
+  rescan(now_ns);
+}
+
+DeviceSet::~DeviceSet() = default;
+
+void DeviceSet::append_poll_fds(std::vector<pollfd>& fds) const {
+  for (const Slot& slot : slots_) {
+    if (!slot.source) continue;
+    for (int fd : slot.source->fds()) fds.push_back({fd, POLLIN, 0});
+  }
+#ifdef HATCHLIGHT_HAVE_UDEV
+  if (monitor_) fds.push_back({monitor_->fd(), POLLIN, 0});
+#endif
+}
+
+std::vector<mapping::TimedInput> DeviceSet::service(std::span<const pollfd> ready, std::int64_t now_ns) {
+  std::vector<mapping::TimedInput> out;
+  auto take = [&](std::vector<mapping::TimedInput> inputs) {
+    for (mapping::TimedInput& input : inputs) out.push_back(std::move(input));
+  };
+  std::size_t entry = 0;
+  bool lost = false;
+  for (Slot& slot : slots_) {
+    if (!slot.source) continue;
+    bool readable = false;
+    for (std::size_t i = 0; i < slot.source->fds().size(); ++i, ++entry) {
+      readable = readable || (entry < ready.size() && ready[entry].revents != 0);
+    }
+    if (readable) take(slot.source->on_readable(now_ns));
+    take(slot.source->advance_to(now_ns));
+    if (slot.source->gone()) {
+      if (presence_.observe(slot.label, false)) spdlog::warn("inputd: {} unplugged ({})", slot.label, slot.source->node());
+      slot.source.reset();
+      lost = true;
+    }
+  }
+  bool hotplugged = false;
+#ifdef HATCHLIGHT_HAVE_UDEV
+  if (monitor_ && entry < ready.size() && ready[entry].revents != 0) {
+    for (const hotplug::DeviceChange& change : monitor_->drain()) {
+      spdlog::debug("inputd: udev {} {} {}", change.action, change.subsystem, change.devnode);
+      hotplugged = hotplugged || change.action == "add";
+    }
+  }
+#endif
+  const bool periodic = !monitor_ && next_rescan_ns_ != 0 && now_ns >= next_rescan_ns_;
+  if (hotplugged || periodic || (lost && !monitor_)) rescan(now_ns);
+  return out;
+}
+
+std::optional<std::int64_t> DeviceSet::next_deadline_ns() const {
+  std::optional<std::int64_t> next;
+  auto earliest = [&](std::optional<std::int64_t> t) {
+    if (t && (!next || *t < *next)) next = t;
+  };
+  for (const Slot& slot : slots_) {
+    if (slot.source) earliest(slot.source->next_deadline_ns());
+  }
+  if (!monitor_ && next_rescan_ns_ != 0) earliest(next_rescan_ns_);
+  return next;
+}
+
+void DeviceSet::rescan(std::int64_t now_ns) {
+  std::size_t index = 0;
+  bool missing = false;
+  auto open_slot = [&](auto open, const auto& device) {
+    Slot& slot = slots_[index++];
+    if (slot.source) return;
+    slot.source = open(device);
+    const std::optional<hotplug::PresenceChange> change = presence_.observe(slot.label, slot.source != nullptr);
+    if (slot.source && change) spdlog::info("inputd: {} on {}", slot.label, slot.source->node());
+    if (!slot.source && change) spdlog::warn("inputd: {} absent; waiting for it", slot.label);
+    missing = missing || !slot.source;
+  };
+  for (const auto& device : config_.gpio) open_slot([&](const auto& d) { return open_gpio(d); }, device);
+  for (const auto& device : config_.hid) open_slot([&](const auto& d) { return open_hid(d); }, device);
+  for (const auto& device : config_.evdev) open_slot([&](const auto& d) { return open_evdev(d); }, device);
+  next_rescan_ns_ = missing ? now_ns + kRescanIntervalNs : 0;
+}
+
+bool DeviceSet::node_in_use(const std::string& node) const {
+  return std::any_of(slots_.begin(), slots_.end(),
+                     [&](const Slot& slot) { return slot.source && slot.source->node() == node; });
+}
+
+std::unique_ptr<EventSource> DeviceSet::open_gpio([[maybe_unused]] const GpioKnobDevice& device) const {
+#ifdef HATCHLIGHT_HAVE_GPIOD
+  try {
+    return std::make_unique<GpioKnobSource>(device);
+  } catch (const std::runtime_error& error) {
+    spdlog::debug("inputd: gpio.{}: {}", device.name, error.what());
+    return nullptr;
+  }
+#else
+  spdlog::debug("inputd: gpio.{}: built without libgpiod", device.name);
+  return nullptr;
+#endif
+}
+
+std::unique_ptr<EventSource> DeviceSet::open_hid(const HidControllerDevice& device) const {
+  for (const std::string& path : hotplug::list_device_nodes("/dev", "hidraw")) {
+    if (node_in_use(path)) continue;
+    try {
+      hid::HidrawNode node(path);
+      hid::ReportDescriptor descriptor = hid::parse_report_descriptor(node.info().report_descriptor);
+      std::optional<std::vector<hid::HidRoute>> routes =
+          hid_routes_for(device, descriptor, node.info().vendor_id, node.info().product_id);
+      if (!routes) continue;
+      return std::make_unique<HidSource>(std::move(node), std::move(descriptor), std::move(*routes));
+    } catch (const std::runtime_error& error) {  // no permission, or a descriptor we cannot parse
+      spdlog::debug("inputd: hid.{}: skipping {}: {}", device.name, path, error.what());
+    }
+  }
+  return nullptr;
+}
+
+std::unique_ptr<EventSource> DeviceSet::open_evdev(const EvdevInputDevice& device) const {
+  for (const std::string& path : hotplug::list_device_nodes("/dev/input", "event")) {
+    if (node_in_use(path)) continue;
+    try {
+      evdev::EvdevNode node(path);
+      if (!evdev_matches(device, node.info())) continue;
+      if (device.grab) node.grab();
+      evdev::EvdevRoutes routes = evdev_routes_for(device, node.info());
+      return std::make_unique<EvdevSource>(std::move(node), std::move(routes));
+    } catch (const std::runtime_error& error) {
+      spdlog::debug("inputd: evdev.{}: skipping {}: {}", device.name, path, error.what());
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace hatchlight::inputd

@@ -1,0 +1,49 @@
+#pragma once
+// The configured devices, live: enumerated at start, reopened when they come back (libudev
+// monitor where built with it, else a rescan every few seconds while one is missing), dropped
+// on a read error (an unplug). Absence is logged once per device, not every rescan. Losing a
+// device loses no control state: the mapping holds the absolute values.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hotplug/presence_reporter.h"
+#include "inputd/device_config.h"
+#include "inputd/event_source.h"
+#include "inputd/live_inputs.h"
+
+namespace hatchlight::hotplug {
+class UdevMonitor;
+}
+
+namespace hatchlight::inputd {
+
+class DeviceSet : public LiveInputs {
+ public:
+  DeviceSet(DeviceConfig config, std::int64_t now_ns);
+  ~DeviceSet() override;
+
+  void append_poll_fds(std::vector<pollfd>& fds) const override;
+  std::vector<mapping::TimedInput> service(std::span<const pollfd> ready, std::int64_t now_ns) override;
+  std::optional<std::int64_t> next_deadline_ns() const override;
+
+ private:
+  struct Slot {
+    std::string label;  // "hid.dial", for logs
+    std::unique_ptr<EventSource> source;
+  };
+  void rescan(std::int64_t now_ns);
+  std::unique_ptr<EventSource> open_gpio(const GpioKnobDevice& device) const;
+  std::unique_ptr<EventSource> open_hid(const HidControllerDevice& device) const;
+  std::unique_ptr<EventSource> open_evdev(const EvdevInputDevice& device) const;
+  bool node_in_use(const std::string& node) const;
+
+  DeviceConfig config_;
+  std::vector<Slot> slots_;  // gpio, then hid, then evdev tables, in file order
+  hotplug::PresenceReporter presence_;
+  std::unique_ptr<hotplug::UdevMonitor> monitor_;  // null without libudev
+  std::int64_t next_rescan_ns_ = 0;               // without a monitor, while a device is missing
+};
+
+}  // namespace hatchlight::inputd
