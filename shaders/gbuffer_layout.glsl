@@ -11,8 +11,11 @@ highp vec2 octahedral_encode(highp vec3 n) {
   return n.z >= 0.0 ? n.xy : folded;
 }
 
+// The inverse of octahedral_encode without a branch (Stubbe's form: the lower hemisphere's
+// fold is n.xy -= sign(n.xy) * max(-n.z, 0), the same mapping in fewer operations).
 highp vec3 octahedral_decode(highp vec2 e) {
   highp vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-  if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  highp float fold = max(-n.z, 0.0);
+  n.xy += mix(vec2(fold), vec2(-fold), greaterThanEqual(n.xy, vec2(0.0)));
   return normalize(n);
 }

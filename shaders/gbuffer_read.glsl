@@ -3,6 +3,10 @@ uniform highp sampler2D u_camera_depth;
 uniform highp usampler2D u_gbuffer;
 uniform highp mat4 u_inverse_view_projection;
 uniform highp vec2 u_viewport_px;
+// Window coordinates (pixel centre x, y, depth 0..1, 1) to world: the inverse
+// view-projection with the viewport transform folded in on the CPU
+// (frame::window_to_world in frame_view.h).
+uniform highp mat4 u_window_to_world;
 
 struct Surface {
   bool present;
@@ -15,17 +19,23 @@ struct Surface {
   bool receives_shadow;
 };
 
+// World position of the visible surface at gl_FragCoord (one fetch, one matrix).
+highp vec3 surface_position_m(ivec2 pixel) {
+  highp float depth = texelFetch(u_camera_depth, pixel, 0).r;
+  highp vec4 world = u_window_to_world * vec4(gl_FragCoord.xy, depth, 1.0);
+  return world.xyz / world.w;
+}
+
+highp vec3 gbuffer_normal(highp uvec4 texel) { return octahedral_decode(unpackSnorm2x16(texel.z)); }
+
 Surface read_surface(ivec2 pixel) {
   Surface s;
   highp uvec4 texel = texelFetch(u_gbuffer, pixel, 0);
   s.present = (texel.w & 0x20000u) != 0u;
-  highp float depth = texelFetch(u_camera_depth, pixel, 0).r;
-  highp vec4 ndc = vec4((vec2(pixel) + 0.5) / u_viewport_px * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
-  highp vec4 world = u_inverse_view_projection * ndc;
-  s.position_m = world.xyz / world.w;
+  s.position_m = surface_position_m(pixel);
   s.light_uv = unpackUnorm2x16(texel.x);
   s.shadow_uv = unpackUnorm2x16(texel.y);
-  s.normal = octahedral_decode(unpackSnorm2x16(texel.z));
+  s.normal = gbuffer_normal(texel);
   s.lod = float(texel.w & 0xFFu) / kLodSteps;
   s.object_id = int((texel.w >> 8) & 0xFFu);
   s.receives_shadow = (texel.w & 0x10000u) != 0u;

@@ -1,8 +1,11 @@
 #version 300 es
-// Pen-and-ink shading, full screen over the G-buffer: tone from N.L drawn with the tonal
-// art map along the surface; where the visibility says shadow, a second hatch crosses it.
+// Pen-and-ink shading over the G-buffer: tone from N.L drawn with the tonal art map along
+// the surface; where the visibility says shadow, a second hatch crosses it.
 // Ink layers combine as coverage, 1 - (1 - a)(1 - b), and the crossing layer is solved for
 // the shadow's target tone, so the sum is the tone asked for (never a product of colours).
+// Drawn only on surface pixels (stencil) inside the surfaces' screen bounds (scissor); the
+// background is cleared to paper. DIRECTIONAL_LIGHT (0 point, 1 directional) is defined by
+// the pass: llvmpipe runs both sides of every branch, so variants are compiled.
 precision highp float;
 precision highp int;
 precision highp usampler2D;
@@ -12,15 +15,17 @@ precision highp usampler2D;
 
 uniform highp sampler2D u_visibility;
 uniform mediump sampler2DArray u_tam;  // layer 0: tones 0,1,2,3; layer 1: tones 3,4,5, paper
+#if DIRECTIONAL_LIGHT
+uniform vec3 u_to_light;               // unit, towards the light
+#else
 uniform highp vec3 u_light_position_m;
-uniform vec3 u_light_direction;
-uniform bool u_directional;
+#endif
 uniform float u_ambient_tone;
 uniform float u_darkest_ink;
+uniform float u_inverse_darkest_ink;
 uniform float u_shadow_ink_near;
 uniform float u_shadow_ink_far;
-uniform float u_occluder_range_m;
-uniform float u_occluder_falloff_m;
+uniform float u_occluder_scale;        // visibility G -> fraction of the falloff distance
 uniform mediump sampler2D u_ink_ramp;
 
 layout(location = 0) out vec4 o_colour;
@@ -42,28 +47,28 @@ vec4 inked_colour(float ink) {
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  Surface surface = read_surface(pixel);
-  if (!surface.present) {
-    o_colour = inked_colour(0.0);
-    return;
-  }
-  vec3 to_light = u_directional ? -u_light_direction
-                                : normalize(u_light_position_m - surface.position_m);
-  float lambert = max(dot(surface.normal, to_light), 0.0);
+  highp uvec4 texel = texelFetch(u_gbuffer, pixel, 0);
+  vec3 normal = gbuffer_normal(texel);
+  float lod = float(texel.w & 0xFFu) * (1.0 / kLodSteps);
+#if DIRECTIONAL_LIGHT
+  vec3 to_light = u_to_light;
+#else
+  vec3 to_light = normalize(u_light_position_m - surface_position_m(pixel));
+#endif
+  float lambert = max(dot(normal, to_light), 0.0);
   float tone = u_ambient_tone + (1.0 - u_ambient_tone) * lambert;
 
-  float base_ink = tam_ink(surface.light_uv, surface.lod, tone);
+  float base_ink = tam_ink(unpackUnorm2x16(texel.x), lod, tone);
   float base_target = u_darkest_ink * (1.0 - tone);
 
-  vec4 visibility = texelFetch(u_visibility, pixel, 0);
+  vec2 visibility = texelFetch(u_visibility, pixel, 0).rg;
   float shadow = 1.0 - visibility.r;
   // Martinec: the shadow's hatch thins with distance from its occluder.
-  float occluder_m = visibility.g * u_occluder_range_m;
   float shadow_target = mix(u_shadow_ink_near, u_shadow_ink_far,
-                            clamp(occluder_m / u_occluder_falloff_m, 0.0, 1.0));
+                            clamp(visibility.g * u_occluder_scale, 0.0, 1.0));
   float total_target = base_target + shadow * max(shadow_target - base_target, 0.0);
   float layer_target = clamp((total_target - base_target) / max(1.0 - base_target, 1e-3), 0.0, 1.0);
-  float cross_ink = tam_ink(surface.shadow_uv, surface.lod, 1.0 - layer_target / u_darkest_ink);
+  float cross_ink = tam_ink(unpackUnorm2x16(texel.y), lod, 1.0 - layer_target * u_inverse_darkest_ink);
   float ink = 1.0 - (1.0 - base_ink) * (1.0 - cross_ink);
   o_colour = inked_colour(ink);
 }

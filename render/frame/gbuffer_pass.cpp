@@ -4,6 +4,8 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "frame/frame_view.h"
+
 namespace hatchlight::frame {
 namespace {
 
@@ -24,6 +26,10 @@ void GBufferPass::draw(const GpuScene& scene, GLuint framebuffer, int width_px, 
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
+  // Stencil: the kStencil* bits of the surface that wins the depth test.
+  glEnable(GL_STENCIL_TEST);
+  glStencilMask(0xFFu);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   const GLuint background[4] = {0, 0, 0, 0};  // "present" bit clear
   glClearBufferuiv(GL_COLOR, 0, background);
   glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
@@ -39,7 +45,11 @@ void GBufferPass::draw(const GpuScene& scene, GLuint framebuffer, int width_px, 
     p.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(object.model)));
     glUniform1ui(glGetUniformLocation(p.get(), "u_object_id"), GLuint(object.index + 1));
     p.set("u_receives_shadow", int(object.receives_shadow));
+    glStencilFunc(GL_ALWAYS,
+                  GLint(kStencilPresent | (object.receives_shadow ? kStencilReceiver : 0u)),
+                  0xFFu);
   });
+  glDisable(GL_STENCIL_TEST);
 }
 
 }  // namespace hatchlight::frame

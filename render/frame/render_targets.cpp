@@ -18,12 +18,24 @@ gl::Texture texture_2d(GLenum format, int width, int height) {
   return texture;
 }
 
-// depth_stencil = 0: colour only.
-gl::Framebuffer framebuffer(GLuint colour, GLuint depth_stencil, const char* what) {
+gl::Renderbuffer depth_stencil_renderbuffer(int width, int height) {
+  gl::Renderbuffer renderbuffer = gl::Renderbuffer::create();
+  glBindRenderbuffer(GL_RENDERBUFFER, renderbuffer.get());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  return renderbuffer;
+}
+
+// depth_stencil = 0: colour only; a texture, or a renderbuffer when `renderbuffer`.
+gl::Framebuffer framebuffer(GLuint colour, GLuint depth_stencil, const char* what,
+                            bool renderbuffer = false) {
   gl::Framebuffer fbo = gl::Framebuffer::create();
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour, 0);
-  if (depth_stencil != 0) {
+  if (depth_stencil != 0 && renderbuffer) {
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              depth_stencil);
+  } else if (depth_stencil != 0) {
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D,
                            depth_stencil, 0);
   }
@@ -44,10 +56,20 @@ RenderTargets::RenderTargets(int width_px, int height_px)
       depth_stencil_(texture_2d(GL_DEPTH24_STENCIL8, width_px, height_px)),
       gbuffer_(texture_2d(GL_RGBA32UI, width_px, height_px)),
       visibility_(texture_2d(GL_RGBA8, width_px, height_px)),
-      output_(texture_2d(GL_RGBA8, width_px, height_px)) {
+      output_(texture_2d(GL_RGBA8, width_px, height_px)),
+      pass_stencil_(depth_stencil_renderbuffer(width_px, height_px)) {
   gbuffer_fbo_ = framebuffer(gbuffer_.get(), depth_stencil_.get(), "G-buffer");
-  visibility_fbo_ = framebuffer(visibility_.get(), 0, "visibility");
-  output_fbo_ = framebuffer(output_.get(), 0, "output");
+  visibility_fbo_ = framebuffer(visibility_.get(), pass_stencil_.get(), "visibility", true);
+  output_fbo_ = framebuffer(output_.get(), pass_stencil_.get(), "output", true);
+}
+
+void RenderTargets::copy_gbuffer_stencil() const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gbuffer_fbo_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, visibility_fbo_.get());
+  glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_,
+                    GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
 }
 
 }  // namespace hatchlight::frame

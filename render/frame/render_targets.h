@@ -3,6 +3,10 @@
 // of normal, hatch coordinates, mip level and flags per pixel, layout in
 // shaders/gbuffer_layout.glsl), the visibility a technique writes, and the inked output.
 // Full-screen passes read the G-buffer, so a moving light costs no camera geometry.
+// The visibility and output framebuffers share a copy of the G-buffer's stencil (bits in
+// frame_view.h), so their passes stencil-test to the pixels they concern and llvmpipe skips
+// whole blocks of background; it is a copy because the G-buffer's own depth-stencil texture
+// is sampled by those passes (attaching it would be a feedback loop).
 #include "gl/objects.h"
 
 namespace hatchlight::frame {
@@ -19,6 +23,9 @@ class RenderTargets {
   GLuint visibility_framebuffer() const { return visibility_fbo_.get(); }
   GLuint visibility_texture() const { return visibility_.get(); }
   GLuint output_framebuffer() const { return output_fbo_.get(); }
+  // Copies the G-buffer's stencil into the visibility/output passes' stencil (once per
+  // G-buffer pass).
+  void copy_gbuffer_stencil() const;
 
  private:
   int width_px_;
@@ -27,6 +34,7 @@ class RenderTargets {
   gl::Texture gbuffer_;
   gl::Texture visibility_;
   gl::Texture output_;
+  gl::Renderbuffer pass_stencil_;
   gl::Framebuffer gbuffer_fbo_;
   gl::Framebuffer visibility_fbo_;
   gl::Framebuffer output_fbo_;

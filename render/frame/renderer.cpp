@@ -54,6 +54,10 @@ FrameView Renderer::frame_view(const control::ControlState& controls) const {
   view.gbuffer = {targets_.depth_texture(), targets_.gbuffer_texture(),
                   view.inverse_view_projection, view.width_px, view.height_px};
   view.visibility_framebuffer = targets_.visibility_framebuffer();
+  const scene::Aabb receivers = scene_.bounds(false, true);
+  view.receiver_rect = project_box_to_screen(receivers.min_m, receivers.max_m,
+                                             view.view_projection, view.width_px,
+                                             view.height_px);
   return view;
 }
 
@@ -76,6 +80,7 @@ PassesRun Renderer::render(const control::ControlState& controls) {
                              style_.shadow_hatch_angle_deg, tam_size_texels_, tam_level_count_};
     gbuffer_pass_.draw(gpu_scene_, targets_.gbuffer_framebuffer(), view.width_px, view.height_px,
                        settings);
+    targets_.copy_gbuffer_stencil();
     ran.gbuffer = true;
     ran.gbuffer_ms = lap_ms();
   }
@@ -86,8 +91,12 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     ran.visibility = true;
     ran.visibility_ms = lap_ms();
   }
+  const scene::Aabb surfaces = scene_.bounds(true, true);
   npr::HatchingInputs inputs{view.gbuffer, view.light, targets_.visibility_texture(),
-                             targets_.output_framebuffer()};
+                             targets_.output_framebuffer(),
+                             project_box_to_screen(surfaces.min_m, surfaces.max_m,
+                                                   view.view_projection, view.width_px,
+                                                   view.height_px)};
   hatching_pass_.draw(inputs, style_);
   ran.shading = true;
   ran.shading_ms = lap_ms();
@@ -104,12 +113,18 @@ std::vector<uint8_t> Renderer::read_output_rgba() const {
 
 std::vector<float> Renderer::read_visibility() const {
   const size_t count = size_t(width_px()) * size_t(height_px());
+  // Presence is the G-buffer's (techniques shade only receivers that can be in shadow and
+  // leave the rest cleared to lit).
+  std::vector<GLuint> gbuffer(count * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.gbuffer_framebuffer());
+  glReadPixels(0, 0, width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT, gbuffer.data());
   std::vector<uint8_t> texels(count * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.visibility_framebuffer());
   glReadPixels(0, 0, width_px(), height_px(), GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
   std::vector<float> visibility(count);
+  constexpr GLuint kPresentBit = 0x20000u;  // shaders/gbuffer_layout.glsl, w
   for (size_t i = 0; i < count; ++i) {
-    visibility[i] = texels[i * 4 + 3] == 0 ? -1.0f : float(texels[i * 4]) / 255.0f;
+    visibility[i] = (gbuffer[i * 4 + 3] & kPresentBit) == 0 ? -1.0f : float(texels[i * 4]) / 255.0f;
   }
   return visibility;
 }

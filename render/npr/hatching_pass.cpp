@@ -1,5 +1,7 @@
 #include "npr/hatching_pass.h"
 
+#include <array>
+#include <string>
 #include <vector>
 
 #include "frame/frame_view.h"
@@ -9,7 +11,8 @@ namespace {
 
 // Paper to ink in 256 steps, mixed in linear light and stored sRGB-encoded: the shader's
 // one fetch replaces a per-pixel pow().
-gl::Texture make_ink_ramp(const Style& style) {
+// `paper_rgba` gets entry 0, the colour of no ink, as stored.
+gl::Texture make_ink_ramp(const Style& style, std::array<uint8_t, 4>& paper_rgba) {
   constexpr int kSteps = 256;
   glm::vec3 paper = srgb_to_linear(style.paper_srgb), ink = srgb_to_linear(style.ink_srgb);
   std::vector<uint8_t> texels(kSteps * 4);
@@ -18,6 +21,7 @@ gl::Texture make_ink_ramp(const Style& style) {
     for (int c = 0; c < 3; ++c) texels[size_t(i * 4 + c)] = uint8_t(encoded[c] * 255.0f + 0.5f);
     texels[size_t(i * 4 + 3)] = 255;
   }
+  for (int c = 0; c < 4; ++c) paper_rgba[size_t(c)] = texels[size_t(c)];
   gl::Texture texture = gl::Texture::create();
   glBindTexture(GL_TEXTURE_2D, texture.get());
   glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, kSteps, 1);
@@ -33,14 +37,38 @@ gl::Texture make_ink_ramp(const Style& style) {
 }  // namespace
 
 HatchingPass::HatchingPass(const TonalArtMap& map)
-    : tam_(map), program_(gl::Program::from_files("fullscreen.vert", "hatching.frag")) {}
+    : tam_(map),
+      programs_{gl::Program::from_files("fullscreen.vert", "hatching.frag",
+                                        "#define DIRECTIONAL_LIGHT 0\n"),
+                gl::Program::from_files("fullscreen.vert", "hatching.frag",
+                                        "#define DIRECTIONAL_LIGHT 1\n")} {}
 
 void HatchingPass::draw(const HatchingInputs& inputs, const Style& style) {
+  // The ramp first: making it binds (and unbinds) a texture on the active unit.
+  if (!ink_ramp_ || style.ink_srgb != ramp_style_.ink_srgb ||
+      style.paper_srgb != ramp_style_.paper_srgb) {
+    ink_ramp_ = make_ink_ramp(style, paper_rgba_);
+    ramp_style_ = style;
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, inputs.target_framebuffer);
   glViewport(0, 0, inputs.gbuffer.width_px, inputs.gbuffer.height_px);
   glDisable(GL_DEPTH_TEST);
+  // Background: paper, exactly the ramp's no-ink entry.
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(float(paper_rgba_[0]) / 255.0f, float(paper_rgba_[1]) / 255.0f,
+               float(paper_rgba_[2]) / 255.0f, float(paper_rgba_[3]) / 255.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (inputs.surface_rect.empty()) return;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(inputs.surface_rect.x0, inputs.surface_rect.y0, inputs.surface_rect.width(),
+            inputs.surface_rect.height());
+  glEnable(GL_STENCIL_TEST);
+  glStencilMask(0u);
+  glStencilFunc(GL_EQUAL, GLint(frame::kStencilPresent), frame::kStencilPresent);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
 
-  const gl::Program& p = program_;
+  const bool directional = inputs.light.type == scene::LightType::Directional;
+  const gl::Program& p = programs_[directional ? 1 : 0];
   p.use();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, inputs.visibility_texture);
@@ -49,24 +77,26 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style) {
   p.set("u_visibility", 0);
   p.set("u_tam", 1);
   frame::bind_gbuffer_inputs(p, inputs.gbuffer, 3);
-  p.set("u_light_position_m", inputs.light.position_m);
-  p.set("u_light_direction", inputs.light.direction);
-  p.set("u_directional", int(inputs.light.type == scene::LightType::Directional));
+  p.set("u_window_to_world", frame::window_to_world(inputs.gbuffer.inverse_view_projection,
+                                                    inputs.gbuffer.width_px,
+                                                    inputs.gbuffer.height_px));
+  if (directional) {
+    p.set("u_to_light", -glm::normalize(inputs.light.direction));
+  } else {
+    p.set("u_light_position_m", inputs.light.position_m);
+  }
   p.set("u_ambient_tone", style.ambient_tone);
   p.set("u_darkest_ink", tam_.darkest_ink());
+  p.set("u_inverse_darkest_ink", 1.0f / tam_.darkest_ink());
   p.set("u_shadow_ink_near", style.shadow_ink_near);
   p.set("u_shadow_ink_far", style.shadow_ink_far);
-  p.set("u_occluder_range_m", frame::kOccluderRangeM);
-  p.set("u_occluder_falloff_m", style.occluder_falloff_m);
-  if (!ink_ramp_ || style.ink_srgb != ramp_style_.ink_srgb ||
-      style.paper_srgb != ramp_style_.paper_srgb) {
-    ink_ramp_ = make_ink_ramp(style);
-    ramp_style_ = style;
-  }
+  p.set("u_occluder_scale", frame::kOccluderRangeM / style.occluder_falloff_m);
   glActiveTexture(GL_TEXTURE5);
   glBindTexture(GL_TEXTURE_2D, ink_ramp_.get());
   p.set("u_ink_ramp", 5);
   fullscreen_.draw();
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace hatchlight::npr

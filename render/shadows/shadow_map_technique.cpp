@@ -31,13 +31,15 @@ ShadowMapTechnique::ShadowMapTechnique(ShadowMapOptions options)
   glSamplerParameteri(raw, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
-const gl::Program& ShadowMapTechnique::visibility_program(int taps) {
-  auto found = visibility_programs_.find(taps);
+const gl::Program& ShadowMapTechnique::visibility_program(int taps, bool directional) {
+  const int key = taps * 2 + (directional ? 1 : 0);
+  auto found = visibility_programs_.find(key);
   if (found == visibility_programs_.end()) {
-    std::string defines = "#define TAP_COUNT " + std::to_string(taps);
+    std::string defines = "#define TAP_COUNT " + std::to_string(taps) +
+                          "\n#define DIRECTIONAL_LIGHT " + (directional ? "1" : "0") + "\n";
     found = visibility_programs_
-                .emplace(taps, gl::Program::from_files("fullscreen.vert",
-                                                       "shadow_map_visibility.frag", defines))
+                .emplace(key, gl::Program::from_files("fullscreen.vert",
+                                                      "shadow_map_visibility.frag", defines))
                 .first;
   }
   return found->second;
@@ -81,14 +83,36 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
                          depth_program_.set("u_model", object.model);
                        });
 
-  // Pass 2: visibility of every visible surface pixel, full screen over the G-buffer.
+  // Pass 2: visibility. Cleared to lit; shaded only where a shadow can be: receiver pixels
+  // (stencil) inside the screen bounds of the light frustum — every receiver point outside
+  // it reads "outside the map", lit — intersected with the receivers' bounds.
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   glViewport(0, 0, view.width_px, view.height_px);
   glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(1.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const frame::ScreenRect rect = frame::intersect(
+      view.receiver_rect, frame::project_to_screen(frame::frustum_corners(frustum_.view_projection),
+                                                   view.view_projection, view.width_px,
+                                                   view.height_px));
+  shaded_rect_ = rect;
+  if (rect.empty()) return;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect.x0, rect.y0, rect.width(), rect.height());
+  glEnable(GL_STENCIL_TEST);
+  glStencilMask(0u);
+  const GLuint receiver = frame::kStencilPresent | frame::kStencilReceiver;
+  glStencilFunc(GL_EQUAL, GLint(receiver), receiver);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+
+  const bool directional = view.light.type == scene::LightType::Directional;
   int taps = options_.filtered ? std::clamp(int(controls.integer("pcf.taps")), 1, kMaxTaps) : 1;
-  const gl::Program& p = visibility_program(taps);
+  const gl::Program& p = visibility_program(taps, directional);
   p.use();
   frame::bind_gbuffer_inputs(p, view.gbuffer, 2);
+  p.set("u_window_to_world", frame::window_to_world(view.inverse_view_projection, view.width_px,
+                                                    view.height_px));
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, depth_texture_.get());
   glBindSampler(0, compare_sampler_.get());
@@ -97,22 +121,32 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   glBindSampler(1, raw_sampler_.get());
   p.set("u_shadow_compare", 0);
   p.set("u_shadow_depth", 1);
-  p.set("u_light_view_projection", frustum_.view_projection);
-  p.set("u_light_position_m", view.light.position_m);
-  p.set("u_light_direction", view.light.direction);
-  p.set("u_directional", int(view.light.type == scene::LightType::Directional));
+  // NDC -> [0, 1] folded into the light's matrix.
+  const glm::mat4 to_texture(0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 0.5f,
+                             0.0f, 0.5f, 0.5f, 0.5f, 1.0f);
+  p.set("u_light_texture_matrix", to_texture * frustum_.view_projection);
+  const float normal_offset_m = options_.normal_offset_texels * frustum_.texel_m_at_unit_distance;
+  const float near_m = frustum_.near_m, far_m = frustum_.far_m;
+  if (directional) {
+    p.set("u_to_light", -glm::normalize(view.light.direction));
+    p.set("u_normal_offset_m", normal_offset_m);
+    p.set("u_depth_to_m", glm::vec3(near_m, far_m, far_m - near_m));
+  } else {
+    p.set("u_light_position_m", view.light.position_m);
+    p.set("u_normal_offset_per_m", normal_offset_m);
+    p.set("u_depth_to_m", glm::vec3(near_m * far_m, far_m, far_m - near_m));
+  }
   p.set("u_constant_bias_m", options_.constant_bias_m);
-  p.set("u_normal_offset_texels", options_.normal_offset_texels);
-  p.set("u_texel_m_at_unit_distance", frustum_.texel_m_at_unit_distance);
-  p.set("u_light_near_m", frustum_.near_m);
-  p.set("u_light_far_m", frustum_.far_m);
-  p.set_array("u_taps", taps_.data(), taps);
-  p.set("u_filter_radius_texels", options_.filter_radius_texels);
-  p.set("u_map_size_texels", float(map_size_texels_));
-  p.set("u_occluder_range_m", frame::kOccluderRangeM);
+  if (taps > 1) {
+    p.set_array("u_taps", taps_.data(), taps);
+    p.set("u_filter_radius_uv", options_.filter_radius_texels / float(map_size_texels_));
+  }
+  p.set("u_inverse_occluder_range_m", 1.0f / frame::kOccluderRangeM);
   fullscreen_.draw();
   glBindSampler(0, 0);
   glBindSampler(1, 0);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace hatchlight::shadows

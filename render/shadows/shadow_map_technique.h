@@ -35,11 +35,13 @@ class ShadowMapTechnique final : public ShadowTechnique {
 
   // The frustum of the last frame (tests and the bench read it).
   const LightFrustum& frustum() const { return frustum_; }
+  // The screen rectangle the last visibility pass shaded (outside it: cleared to lit).
+  const frame::ScreenRect& shaded_rect() const { return shaded_rect_; }
 
  private:
   void ensure_map(int size_texels);
-  // One program per tap count, compiled on first use and kept.
-  const gl::Program& visibility_program(int taps);
+  // One program per tap count and light type, compiled on first use and kept.
+  const gl::Program& visibility_program(int taps, bool directional);
 
   ShadowMapOptions options_;
   gl::Program depth_program_;
@@ -52,6 +54,7 @@ class ShadowMapTechnique final : public ShadowTechnique {
   std::vector<glm::vec2> taps_;
   gl::FullscreenTriangle fullscreen_;
   LightFrustum frustum_;
+  frame::ScreenRect shaded_rect_;
 };
 
 }  // namespace hatchlight::shadows
