@@ -1,7 +1,7 @@
 #include "reference/light_visibility.h"
 
 #include <cmath>
-#include <limits>
+#include <vector>
 
 #include "reference/disc_sampling.h"
 

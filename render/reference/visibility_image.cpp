@@ -1,5 +1,6 @@
 #include "reference/visibility_image.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "reference/parallel_tiles.h"

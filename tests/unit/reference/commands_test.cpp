@@ -3,9 +3,12 @@
 // has the knot's shadow on the disc and background exactly where no geometry is.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 #include <glm/gtc/type_ptr.hpp>
