@@ -95,6 +95,49 @@ step = 0.5
   EXPECT_EQ(mapping.apply(turn("dial0", 2)), (Update{{"light.azimuth", 41.0}}));
 }
 
+TEST(Mapping, AbsoluteMapsTheInputRangeOntoTheKeyRange) {
+  Mapping mapping = parse_ok(R"(
+[input.slider0]
+key = "light.elevation"
+action = "absolute"
+range = [10.0, 80.0]
+initial = 10.0
+[input.slider1]
+key = "pcf.taps"
+action = "absolute"
+input_range = [0, 100]
+)");
+  auto position = [](const std::string& input, std::int64_t value) {
+    return InputEvent{.input = input, .kind = InputEvent::Kind::Position, .position = value,
+                      .position_min = 0, .position_max = 255};
+  };
+  EXPECT_EQ(mapping.apply(position("slider0", 255)), (Update{{"light.elevation", 80.0}}));
+  EXPECT_EQ(mapping.apply(position("slider0", 0)), (Update{{"light.elevation", 10.0}}));
+  EXPECT_EQ(mapping.apply(turn("slider0", 3)), Update{});
+  // input_range overrides the device's range; beyond it clamps.
+  const control::KeySpec& taps = *control::find_key("pcf.taps");
+  EXPECT_EQ(mapping.apply(position("slider1", 200)),
+            (Update{{"pcf.taps", static_cast<std::int64_t>(taps.max)}}));
+  EXPECT_EQ(mapping.apply(position("slider1", 0)), (Update{{"pcf.taps", static_cast<std::int64_t>(taps.min)}}));
+}
+
+TEST(Mapping, OneButtonShortAndLongPress) {
+  Mapping mapping = parse_ok(R"(
+[input.button0]
+key = "technique"
+action = "cycle"
+values = ["pcf", "map"]
+[input.button0_long]
+input = "button0"
+key = "glow.enabled"
+action = "toggle"
+trigger = "long_press"
+)");
+  EXPECT_EQ(mapping.apply(press("button0")), (Update{{"technique", std::string("map")}}));
+  EXPECT_EQ(mapping.apply({.input = "button0", .kind = InputEvent::Kind::LongPress}),
+            (Update{{"glow.enabled", true}}));
+}
+
 struct BadConfig {
   std::string text;
   int line;
@@ -144,7 +187,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nstep = 1\n", 4, "input.b.step"},
         BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"map\"]\ninitial = \"pcf\"\n", 5, "input.b.initial"},
         BadConfig{"[input.b]\nkey = \"glow.enabled\"\naction = \"toggle\"\ninitial = 1\n", 4, "input.b.initial"},
-        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"toggle\"\n", 2, "input.b.key"}));
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"toggle\"\n", 2, "input.b.key"},
+        BadConfig{"[input.s]\nkey = \"light.elevation\"\naction = \"absolute\"\nstep = 1\n", 4, "input.s.step"},
+        BadConfig{"[input.s]\nkey = \"light.elevation\"\naction = \"absolute\"\ninput_range = [5, 5]\n", 4, "input.s.input_range"},
+        BadConfig{"[input.s]\nkey = \"light.azimuth\"\naction = \"absolute\"\n", 1, "input.s.range"},
+        BadConfig{"[input.s]\nkey = \"technique\"\naction = \"absolute\"\n", 2, "input.s.key"},
+        BadConfig{"[input.k]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\ninput_range = [0, 1]\n", 5, "input.k.input_range"},
+        BadConfig{"[input.b]\nkey = \"glow.enabled\"\naction = \"toggle\"\ntrigger = \"double\"\n", 4, "input.b.trigger"},
+        BadConfig{"[input.k]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\ntrigger = \"press\"\n", 5, "input.k.trigger"},
+        BadConfig{"[input.b]\ninput = \"\"\nkey = \"glow.enabled\"\naction = \"toggle\"\n", 2, "input.b.input"}));
 
 TEST(Mapping, MissingFileIsNamed) {
   auto mapping = Mapping::load("/nonexistent/inputd.toml");
