@@ -1,4 +1,5 @@
 add_subdirectory(control)
+add_subdirectory(reference)
 
 # Pure CPU pieces of the look: testable without GL.
 add_library(hl_tam STATIC npr/tonal_art_map.cpp npr/stroke_placement.cpp)
@@ -7,7 +8,7 @@ target_link_libraries(hl_tam PUBLIC glm::glm)
 
 # Scene description: meshes, procedural shapes, scene files. No GL.
 add_library(hl_scene STATIC scene/mesh.cpp scene/procedural.cpp scene/scene.cpp
-                            scene/scene_file.cpp)
+                            scene/scene_file.cpp scene/scene_controls.cpp)
 target_include_directories(hl_scene PUBLIC ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE PkgConfig::TOMLPP)
 target_compile_definitions(hl_scene PRIVATE
@@ -55,7 +56,8 @@ hatchlight_embed_shaders(hl_render ${HATCHLIGHT_SHADERS})
 
 add_executable(hatchlight app/main.cpp app/render_command.cpp app/run_command.cpp
                           app/kiosk_loop.cpp app/renderer_config.cpp app/service_notifier.cpp)
-target_link_libraries(hatchlight PRIVATE hl_render hl_ctl CLI11::CLI11 PkgConfig::TOMLPP)
+target_link_libraries(hatchlight PRIVATE hl_render hl_ctl hl_reference_command CLI11::CLI11
+                      PkgConfig::TOMLPP)
 if(HATCHLIGHT_HAVE_SYSTEMD)
   target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_SYSTEMD)
   target_link_libraries(hatchlight PRIVATE PkgConfig::SYSTEMD)

@@ -28,9 +28,4 @@ struct Exhibit {
 // Throws std::runtime_error (scene, control or platform errors) with a message for the user.
 Exhibit open_exhibit(const ExhibitOptions& options);
 
-// Applies "K=V" tokens (all or nothing); throws std::runtime_error naming the bad token.
-control::ChangeSet apply_assignments(control::ControlState& state,
-                                     const std::vector<std::string>& tokens,
-                                     const std::string& origin);
-
 }  // namespace hatchlight::app

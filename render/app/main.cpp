@@ -6,6 +6,8 @@
 #include <spdlog/spdlog.h>
 
 #include "app/ctl_command.h"
+#include "app/export_command.h"
+#include "app/reference_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
 
@@ -18,6 +20,8 @@ int main(int argc, char** argv) {
   hatchlight::app::add_run_command(app);
   hatchlight::app::add_render_command(app);
   hatchlight::app::add_ctl_command(app);
+  hatchlight::app::add_reference_command(app);
+  hatchlight::app::add_export_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -11,6 +11,7 @@
 #include "control/vocabulary.h"
 #include "frame/frame_stats.h"
 #include "image/image_files.h"
+#include "scene/scene_controls.h"
 
 namespace hatchlight::app {
 namespace {
@@ -77,7 +78,7 @@ int run_render(const RenderOptions& options) {
   for (int i = 0; i < options.frames; ++i) {
     uint64_t start_ns = control::monotonic_ns();
     if (sweep) {
-      control::ChangeSet changes = apply_assignments(
+      control::ChangeSet changes = scene::apply_tokens(
           exhibit.controls, {swept_value(*sweep, i, options.frames)}, "--sweep");
       renderer.invalidate(frame::passes_invalidated_by(changes));
     }

@@ -28,11 +28,6 @@ struct SceneView {
 // Throws std::runtime_error (scene or control errors) naming the file, key or token.
 SceneView open_scene_view(const SceneViewOptions& options);
 
-// Applies "K=V" tokens (all or nothing); throws std::runtime_error "ORIGIN: KEY: message".
-control::ChangeSet apply_assignment_tokens(control::ControlState& state,
-                                           const std::vector<std::string>& tokens,
-                                           const std::string& origin);
-
 // The camera and light that `controls` put into `scene`, as the renderer computes them.
 CameraView camera_view(const scene::Scene& scene, int width_px, int height_px);
 ReferenceLight reference_light(const scene::Scene& scene, const control::ControlState& controls);

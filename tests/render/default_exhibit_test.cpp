@@ -3,9 +3,11 @@
 // says it falls.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "render_test_support.h"
+#include "scene/scene_controls.h"
 
 namespace hatchlight::testing {
 namespace {
@@ -81,14 +83,19 @@ TEST(DefaultExhibit, IsHatchedNotBlankNotSolid) {
   // pixels differ a lot (strokes and gaps), which a flat grey fill would not.
   size_t surface = 0, pairs = 0;
   double luminance_sum = 0.0, neighbour_difference = 0.0;
-  for (int y = 0; y < kHeight; ++y) {
+  for (int y = 0; y + 1 < kHeight; ++y) {
     for (int x = 0; x + 1 < kWidth; ++x) {
       size_t p = size_t(y) * kWidth + size_t(x);
       if (rendered.visibility[p] < 0.0f) continue;
       ++surface;
       luminance_sum += luminance(rendered.rgba, p);
-      if (rendered.visibility[p + 1] >= 0.0f) {
-        neighbour_difference += std::abs(luminance(rendered.rgba, p) - luminance(rendered.rgba, p + 1));
+      // Strokes run in many directions over the knot and disc: take the larger of the
+      // horizontal and vertical neighbour differences.
+      size_t right = p + 1, up = p + kWidth;
+      if (rendered.visibility[right] >= 0.0f && rendered.visibility[up] >= 0.0f) {
+        float here = luminance(rendered.rgba, p);
+        neighbour_difference += std::max(std::abs(here - luminance(rendered.rgba, right)),
+                                         std::abs(here - luminance(rendered.rgba, up)));
         ++pairs;
       }
     }
@@ -98,7 +105,7 @@ TEST(DefaultExhibit, IsHatchedNotBlankNotSolid) {
   double contrast = neighbour_difference / double(pairs);
   EXPECT_GT(mean, 0.35) << "surfaces are nearly solid ink";
   EXPECT_LT(mean, 0.92) << "surfaces are nearly blank paper";
-  EXPECT_GT(contrast, 0.04) << "no strokes: neighbouring pixels barely differ";
+  EXPECT_GT(contrast, 0.04) << "no strokes: neighbouring pixels barely differ (" << contrast << ")";
 }
 
 TEST(DefaultExhibit, KnotShadowFallsWhereTheLightProjectsIt) {
@@ -160,7 +167,7 @@ TEST(DefaultExhibit, NothingIsDrawnWhenNothingChanged) {
   frame::PassesRun idle = exhibit.renderer->render(exhibit.controls);
   EXPECT_FALSE(idle.gbuffer || idle.visibility || idle.shading);
   // Moving the light keeps the camera's G-buffer.
-  control::ChangeSet changes = app::apply_assignments(exhibit.controls, {"light.azimuth=90"}, "test");
+  control::ChangeSet changes = scene::apply_tokens(exhibit.controls, {"light.azimuth=90"}, "test");
   exhibit.renderer->invalidate(frame::passes_invalidated_by(changes));
   frame::PassesRun moved = exhibit.renderer->render(exhibit.controls);
   EXPECT_FALSE(moved.gbuffer);
