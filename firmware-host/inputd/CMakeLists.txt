@@ -18,6 +18,4 @@ if(HATCHLIGHT_HAVE_GPIOD)
 endif()
 
 add_executable(hatchlight-inputd main.cpp)
-target_link_libraries(hatchlight-inputd PRIVATE hl_inputd_core)
-target_compile_definitions(hatchlight-inputd PRIVATE HATCHLIGHT_HAVE_GPIO_COMMANDS HATCHLIGHT_HAVE_HID_COMMANDS)
-install(TARGETS hatchlight-inputd RUNTIME DESTINATION bin)
+target_link_libraries(hatchlight-inputd PRIVATE hl_inputd_core hl_gpio hl_hid)

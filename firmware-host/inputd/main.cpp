@@ -1,24 +1,21 @@
 // hatchlight-inputd: turns knobs, HID controllers and sim timelines into control messages.
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
-#include "inputd/run_command.h"
-#ifdef HATCHLIGHT_HAVE_GPIO_COMMANDS
 #include "gpio/replay_gpio_command.h"
-#endif
-#ifdef HATCHLIGHT_HAVE_HID_COMMANDS
 #include "hid/decode_hid_command.h"
-#endif
+#include "inputd/run_command.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"hatchlight-inputd"};
+  // Logs go to stderr (journald keeps them); stdout carries results only (replay-gpio,
+  // decode-hid print their output there).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("hatchlight-inputd"));
+  CLI::App app{"hatchlight-inputd: knobs, HID controllers and sim timelines into control messages"};
   app.require_subcommand(1);
   hatchlight::inputd::add_run_command(app);
-#ifdef HATCHLIGHT_HAVE_GPIO_COMMANDS
   hatchlight::gpio::add_replay_gpio_command(app);
-#endif
-#ifdef HATCHLIGHT_HAVE_HID_COMMANDS
   hatchlight::hid::add_decode_hid_command(app);
-#endif
   CLI11_PARSE(app, argc, argv);
   return 0;
 }
