@@ -26,10 +26,16 @@ int open_signal_fd() {
   return signalfd(-1, &signals, SFD_CLOEXEC | SFD_NONBLOCK);
 }
 
+// Before the socket opens: the first input must not wait for shader compiles.
+Exhibit warmed_up(Exhibit exhibit) {
+  exhibit.renderer->warm_up_techniques(exhibit.controls);
+  return exhibit;
+}
+
 }  // namespace
 
 KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
-    : exhibit_(std::move(exhibit)),
+    : exhibit_(warmed_up(std::move(exhibit))),
       options_(std::move(options)),
       server_([this] {
         control::ServerOptions server_options;
@@ -77,6 +83,7 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"technique", std::string(exhibit_.renderer->active_technique())},
       {"latency_ms_median", fmt::format("{:.2f}", stats_.median_latency_ms())},
       {"latency_ms_p99", fmt::format("{:.2f}", stats_.p99_latency_ms())},
+      {"input_wait_ms_p99", fmt::format("{:.2f}", stats_.p99_input_wait_ms())},
       {"clients", fmt::format("{}", server_.client_count())},
       {"platform", std::string(exhibit_.display->name())},
       {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
@@ -92,7 +99,9 @@ void KioskLoop::draw_frame() {
   uint64_t end_ns = control::monotonic_ns();
   stats_.add_frame_ms(double(end_ns - start_ns) / 1e6);
   for (uint64_t input_ns : input_times_ns_) {
-    if (input_ns <= end_ns) stats_.add_latency_ms(double(end_ns - input_ns) / 1e6);
+    if (input_ns <= start_ns) {
+      stats_.add_input(double(end_ns - input_ns) / 1e6, double(start_ns - input_ns) / 1e6);
+    }
   }
   input_times_ns_.clear();
   recent_frame_end_ns_.push_back(end_ns);

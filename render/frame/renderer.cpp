@@ -61,6 +61,16 @@ FrameView Renderer::frame_view(const control::ControlState& controls) const {
   return view;
 }
 
+void Renderer::warm_up_techniques(const control::ControlState& controls) {
+  render(controls);  // the G-buffer the techniques read
+  FrameView view = frame_view(controls);
+  for (std::string_view name : shadows::technique_names()) {
+    technique_for(std::string(name)).render_visibility(view);
+  }
+  stale_.visibility = true;
+  stale_.shading = true;
+}
+
 PassesRun Renderer::render(const control::ControlState& controls) {
   PassesRun ran;
   if (!stale_.any()) return ran;

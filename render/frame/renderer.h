@@ -40,6 +40,10 @@ class Renderer {
   bool has_stale_passes() const { return stale_.any(); }
   // Runs the stale passes with the given controls; returns what ran (nothing when idle).
   PassesRun render(const control::ControlState& controls);
+  // Creates every technique of the build and runs it once with these controls (programs
+  // compiled, maps allocated), so a visitor's first switch to one never stalls a frame.
+  // The next render() redoes the visibility with the requested technique.
+  void warm_up_techniques(const control::ControlState& controls);
 
   int width_px() const { return targets_.width_px(); }
   int height_px() const { return targets_.height_px(); }

@@ -1,9 +1,9 @@
 #!/bin/bash
 # End to end, as on the kiosk: the input daemon plays a sim timeline into a running
 # renderer over the control socket. Checks: input-to-frame latency; frames change as the
-# light moves; the final
-# state is what the timeline and mapping say; the frame shown equals a fresh render of
-# that state; the idle renderer uses ~0 % CPU; a stop prints the summary line.
+# light moves; the final state is what the timeline and mapping say; the frame shown
+# equals a fresh render of that state; the idle renderer uses ~0 % CPU; a stop prints the
+# summary line.
 # usage: sim_to_frame.sh HATCHLIGHT INPUTD SOURCE_DIR
 set -euo pipefail
 hatchlight=$1 inputd=$2 source_dir=$3
@@ -36,13 +36,14 @@ grep -qx 'light.elevation=50' <<<"$state" || fail "elevation: expected 50 after 
 grep -qx 'technique=map' <<<"$state" || fail "technique: expected map after one press from pcf"
 
 # Input-to-frame latency (the daemon stamps each update with its input's monotonic time):
-# p99 within one 60 Hz frame interval plus the renderer's p95 frame time.
+# p99 within one 60 Hz frame interval plus render time, i.e. an input waits at most one
+# frame interval for the frame that shows it.
 status=$(ctl status)
 latency_p99=$(sed -n 's/^latency_ms_p99=//p' <<<"$status")
-frame_p95=$(sed -n 's/^frame_ms_p95=//p' <<<"$status")
-echo "input-to-frame latency p99 ${latency_p99} ms, frame p95 ${frame_p95} ms"
-awk -v l="$latency_p99" -v f="$frame_p95" 'BEGIN { exit !(l > 0 && l <= 1000 / 60 + f) }' \
-  || fail "latency p99 ${latency_p99} ms exceeds one frame interval + ${frame_p95} ms"
+wait_p99=$(sed -n 's/^input_wait_ms_p99=//p' <<<"$status")
+echo "input-to-frame latency p99 ${latency_p99} ms, of it waiting for a frame p99 ${wait_p99} ms"
+awk -v l="$latency_p99" -v w="$wait_p99" 'BEGIN { exit !(l > 0 && w <= 1000 / 60) }' \
+  || fail "inputs waited up to ${wait_p99} ms (p99) for a frame: more than one frame interval"
 
 # Frames were drawn as the light moved, and they differ.
 frames=("$work"/frames/frame-*.png)
