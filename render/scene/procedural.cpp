@@ -104,4 +104,51 @@ Mesh make_disc(const DiscParams& params) {
   return mesh;
 }
 
+Mesh make_sphere(const SphereParams& params) {
+  Mesh mesh;
+  const int around = params.segments_around, rings = params.rings;
+  const float tiles_around = whole_tiles(glm::two_pi<float>() * params.radius_m, params.strokes_per_m);
+  const float tiles_up = std::max(1.0f, glm::pi<float>() * params.radius_m * params.strokes_per_m);
+  for (int r = 0; r <= rings; ++r) {
+    float polar = glm::pi<float>() * float(r) / float(rings);
+    for (int a = 0; a <= around; ++a) {
+      float azimuth = glm::two_pi<float>() * float(a) / float(around);
+      glm::vec3 n(std::sin(polar) * std::cos(azimuth), std::cos(polar),
+                  std::sin(polar) * std::sin(azimuth));
+      mesh.vertices.push_back({params.radius_m * n, n,
+                               {float(a) / float(around) * tiles_around,
+                                float(r) / float(rings) * tiles_up}});
+    }
+  }
+  const uint32_t row = uint32_t(around + 1);
+  for (int r = 0; r < rings; ++r) {
+    for (int a = 0; a < around; ++a) {
+      uint32_t i = uint32_t(r) * row + uint32_t(a), below = i + row;
+      // Counter-clockwise seen from outside.
+      mesh.indices.insert(mesh.indices.end(), {i, i + 1, below, i + 1, below + 1, below});
+    }
+  }
+  return mesh;
+}
+
+Mesh make_plane(const PlaneParams& params) {
+  Mesh mesh;
+  const int n = params.divisions;
+  for (int zi = 0; zi <= n; ++zi) {
+    for (int xi = 0; xi <= n; ++xi) {
+      glm::vec3 p((float(xi) / float(n) - 0.5f) * params.size_x_m, 0.0f,
+                  (float(zi) / float(n) - 0.5f) * params.size_z_m);
+      mesh.vertices.push_back({p, {0, 1, 0}, glm::vec2(p.x, p.z) * params.strokes_per_m});
+    }
+  }
+  const uint32_t row = uint32_t(n + 1);
+  for (int zi = 0; zi < n; ++zi) {
+    for (int xi = 0; xi < n; ++xi) {
+      uint32_t i = uint32_t(zi) * row + uint32_t(xi), next = i + row;
+      mesh.indices.insert(mesh.indices.end(), {i, next, i + 1, i + 1, next, next + 1});
+    }
+  }
+  return mesh;
+}
+
 }  // namespace hatchlight::scene

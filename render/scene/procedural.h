@@ -19,6 +19,26 @@ struct DiscParams {
   float strokes_per_m = 2.2f;
 };
 
+struct SphereParams {
+  float radius_m = 1.0f;
+  int segments_around = 48;
+  int rings = 24;
+  float strokes_per_m = 2.2f;
+};
+
+struct PlaneParams {
+  float size_x_m = 10.0f;
+  float size_z_m = 10.0f;
+  int divisions = 8;
+  float strokes_per_m = 2.2f;
+};
+
+// A UV sphere centred at the origin; strokes run along the parallels.
+Mesh make_sphere(const SphereParams& params);
+
+// A rectangle in the xz-plane facing +y, centred at the origin; strokes run along x.
+Mesh make_plane(const PlaneParams& params);
+
 // A tube along the trefoil knot, framed by parallel transport so it does not twist;
 // strokes run along the tube. Seam vertices are duplicated so hatch_uv tiles exactly.
 Mesh make_trefoil_knot(const TrefoilParams& params);

@@ -203,8 +203,22 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
     params.rings = fields.integer("rings", params.rings, 1, 1024);
     params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
     object.mesh = make_disc(params);
+  } else if (mesh == "sphere") {
+    SphereParams params;
+    params.radius_m = fields.number("radius_m", params.radius_m, 1e-6f, 1e6f);
+    params.segments_around = fields.integer("segments_around", params.segments_around, 3, 4096);
+    params.rings = fields.integer("rings", params.rings, 2, 4096);
+    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
+    object.mesh = make_sphere(params);
+  } else if (mesh == "plane") {
+    PlaneParams params;
+    params.size_x_m = fields.number("size_x_m", params.size_x_m, 1e-6f, 1e7f);
+    params.size_z_m = fields.number("size_z_m", params.size_z_m, 1e-6f, 1e7f);
+    params.divisions = fields.integer("divisions", params.divisions, 1, 1024);
+    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
+    object.mesh = make_plane(params);
   } else {
-    fields.fail(table.get("mesh"), "mesh", "expected \"trefoil\" or \"disc\"");
+    fields.fail(table.get("mesh"), "mesh", "expected \"trefoil\", \"disc\", \"sphere\" or \"plane\"");
   }
   fields.reject_unknown();
   object.model = glm::scale(glm::translate(glm::mat4(1.0f), translate), glm::vec3(scale));

@@ -126,5 +126,32 @@ TEST(ProceduralMeshes, DiscFacesUpAndHasItsRadius) {
   }
 }
 
+TEST(ProceduralMeshes, SphereHasItsRadiusAndFacesOut) {
+  scene::SphereParams params;
+  params.radius_m = 0.7f;
+  scene::Mesh sphere = scene::make_sphere(params);
+  for (const scene::Vertex& v : sphere.vertices) {
+    EXPECT_NEAR(glm::length(v.position_m), 0.7f, 1e-5f);
+  }
+  for (size_t t = 0; t + 2 < sphere.indices.size(); t += 3) {
+    const glm::vec3& a = sphere.vertices[sphere.indices[t]].position_m;
+    const glm::vec3& b = sphere.vertices[sphere.indices[t + 1]].position_m;
+    const glm::vec3& c = sphere.vertices[sphere.indices[t + 2]].position_m;
+    glm::vec3 face = glm::cross(b - a, c - a);
+    if (glm::length(face) < 1e-6f) continue;  // the pole rows are degenerate
+    EXPECT_GT(glm::dot(face, a + b + c), 0.0f) << "triangle " << t / 3;
+  }
+}
+
+TEST(ProceduralMeshes, PlaneFacesUp) {
+  scene::Mesh plane = scene::make_plane({});
+  for (size_t t = 0; t + 2 < plane.indices.size(); t += 3) {
+    const glm::vec3& a = plane.vertices[plane.indices[t]].position_m;
+    const glm::vec3& b = plane.vertices[plane.indices[t + 1]].position_m;
+    const glm::vec3& c = plane.vertices[plane.indices[t + 2]].position_m;
+    EXPECT_GT(glm::cross(b - a, c - a).y, 0.0f);
+  }
+}
+
 }  // namespace
 }  // namespace hatchlight
