@@ -2,9 +2,8 @@
 // that is not a software rasteriser when there is one, render offscreen.
 #include <vector>
 
-#include <spdlog/spdlog.h>
-
 #include "platform/egl_context.h"
+#include "platform/offscreen_platform.h"
 #include "platform/offscreen_platforms.h"
 
 namespace hatchlight::platform {
@@ -38,27 +37,10 @@ EGLDisplay open_device_display() {
   return get_platform_display(EGL_PLATFORM_DEVICE_EXT, chosen);
 }
 
-class DevicePlatform final : public DisplayPlatform {
- public:
-  explicit DevicePlatform(OffscreenSize size)
-      : size_(size), egl_(open_device_display(), EGL_PBUFFER_BIT, 0) {
-    egl_.make_current(EGL_NO_SURFACE);
-    spdlog::info("device platform: {}", reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
-  }
-  std::string_view name() const override { return "device"; }
-  int width_px() const override { return size_.width_px; }
-  int height_px() const override { return size_.height_px; }
-  void present(GLuint) override {}
-
- private:
-  OffscreenSize size_;
-  EglContext egl_;
-};
-
 }  // namespace
 
 std::unique_ptr<DisplayPlatform> open_device_platform(OffscreenSize size) {
-  return std::make_unique<DevicePlatform>(size);
+  return std::make_unique<OffscreenPlatform>("device", open_device_display(), size);
 }
 
 }  // namespace hatchlight::platform
