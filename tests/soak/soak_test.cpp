@@ -1,0 +1,117 @@
+// Soak: the default exhibit rendered for 20,000 frames at 160x90 with random control churn
+// (light, technique, shadow map size, taps, style). After a warm-up the process's resident
+// memory must stay within 5 MB, the number of live GL objects must not change, and no frame
+// may leave a GL error.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <string>
+#include <unistd.h>
+
+#include "render_test_support.h"
+#include "scene/scene_controls.h"
+
+namespace hatchlight::testing {
+namespace {
+
+constexpr int kFrames = 20000;
+constexpr int kWarmUpFrames = 2000;
+constexpr int kCheckEvery = 1000;
+
+long resident_kb() {
+  long pages_total = 0, pages_resident = 0;
+  FILE* statm = std::fopen("/proc/self/statm", "r");
+  if (statm == nullptr) return -1;
+  int read = std::fscanf(statm, "%ld %ld", &pages_total, &pages_resident);
+  std::fclose(statm);
+  return read == 2 ? pages_resident * (sysconf(_SC_PAGESIZE) / 1024) : -1;
+}
+
+// Live GL names of each kind, counted by asking the driver about every name up to a bound
+// (drivers hand out small consecutive names; the bound is far above what the renderer uses).
+struct GlObjectCount {
+  int textures = 0, buffers = 0, framebuffers = 0, renderbuffers = 0, programs = 0,
+      shaders = 0, vertex_arrays = 0, samplers = 0;
+  bool operator==(const GlObjectCount&) const = default;
+};
+
+GlObjectCount count_gl_objects() {
+  constexpr GLuint kMaxName = 4096;
+  GlObjectCount n;
+  for (GLuint name = 1; name <= kMaxName; ++name) {
+    n.textures += glIsTexture(name) == GL_TRUE;
+    n.buffers += glIsBuffer(name) == GL_TRUE;
+    n.framebuffers += glIsFramebuffer(name) == GL_TRUE;
+    n.renderbuffers += glIsRenderbuffer(name) == GL_TRUE;
+    n.programs += glIsProgram(name) == GL_TRUE;
+    n.shaders += glIsShader(name) == GL_TRUE;
+    n.vertex_arrays += glIsVertexArray(name) == GL_TRUE;
+    n.samplers += glIsSampler(name) == GL_TRUE;
+  }
+  return n;
+}
+
+std::string describe(const GlObjectCount& n) {
+  return "textures=" + std::to_string(n.textures) + " buffers=" + std::to_string(n.buffers) +
+         " framebuffers=" + std::to_string(n.framebuffers) +
+         " renderbuffers=" + std::to_string(n.renderbuffers) +
+         " programs=" + std::to_string(n.programs) + " shaders=" + std::to_string(n.shaders) +
+         " vertex_arrays=" + std::to_string(n.vertex_arrays) +
+         " samplers=" + std::to_string(n.samplers);
+}
+
+// One random absolute change, like a visitor on the knobs and buttons.
+std::vector<std::string> random_change(std::mt19937& rng) {
+  static const char* const techniques[] = {"planar", "volume", "map", "pcf", "pcss", "area", "auto"};
+  static const int map_sizes[] = {256, 512, 768, 1024};
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  std::vector<std::string> tokens{"light.azimuth=" + std::to_string(uniform(0.0, 359.9)),
+                                  "light.elevation=" + std::to_string(uniform(5.0, 85.0))};
+  switch (pick(8)) {
+    case 0: tokens.push_back(std::string("technique=") + techniques[pick(7)]); break;
+    case 1: tokens.push_back("shadow.map_size=" + std::to_string(map_sizes[pick(4)])); break;
+    case 2: tokens.push_back("pcf.taps=" + std::to_string(1 + pick(64))); break;
+    case 3: tokens.push_back("light.distance=" + std::to_string(uniform(2.0, 20.0))); break;
+    case 4: tokens.push_back(pick(2) ? "style=ink" : "style=copper"); break;
+    default: break;
+  }
+  return tokens;
+}
+
+TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
+  app::Exhibit exhibit = open_test_exhibit("default", 160, 90);
+  frame::Renderer& renderer = *exhibit.renderer;
+  renderer.warm_up_techniques(exhibit.controls);
+  std::mt19937 rng(20261213);
+  long warm_rss_kb = 0;
+  GlObjectCount warm_objects;
+  int frames_drawn = 0;
+  for (int frame = 0; frame < kFrames; ++frame) {
+    control::ChangeSet changes = scene::apply_tokens(exhibit.controls, random_change(rng), "soak");
+    renderer.invalidate(frame::passes_invalidated_by(changes));
+    frame::PassesRun ran = renderer.render(exhibit.controls);
+    frames_drawn += ran.shading;
+    GLenum error = glGetError();
+    ASSERT_EQ(error, GLenum(GL_NO_ERROR)) << "GL error 0x" << std::hex << error << " at frame " << std::dec << frame;
+    if (frame + 1 == kWarmUpFrames) {
+      warm_rss_kb = resident_kb();
+      warm_objects = count_gl_objects();
+      std::printf("after warm-up: rss=%ld kB %s\n", warm_rss_kb, describe(warm_objects).c_str());
+    } else if (frame + 1 > kWarmUpFrames && (frame + 1) % kCheckEvery == 0) {
+      GlObjectCount objects = count_gl_objects();
+      ASSERT_EQ(objects, warm_objects) << "frame " << frame + 1 << ": " << describe(objects)
+                                       << " (after warm-up: " << describe(warm_objects) << ")";
+    }
+  }
+  glFinish();
+  long final_rss_kb = resident_kb();
+  std::printf("frames=%d drawn=%d rss after warm-up=%ld kB final=%ld kB growth=%ld kB\n", kFrames,
+              frames_drawn, warm_rss_kb, final_rss_kb, final_rss_kb - warm_rss_kb);
+  EXPECT_GT(frames_drawn, kFrames * 9 / 10) << "the churn should redraw nearly every frame";
+  EXPECT_LT(final_rss_kb - warm_rss_kb, 5 * 1024) << "resident memory grew after warm-up";
+}
+
+}  // namespace
+}  // namespace hatchlight::testing
