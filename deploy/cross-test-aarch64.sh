@@ -1,0 +1,47 @@
+#!/bin/bash
+# Cross-builds Hatchlight for aarch64 (Raspberry Pi 4/5, Debian 12 arm64) into build-aarch64/
+# and runs the unit tests under qemu-aarch64 (qemu-user-static). Installs what is missing:
+# crossbuild-essential-arm64, qemu-user-static and the arm64 (:arm64) -dev libraries that
+# deploy/bootstrap.sh lists for the host.
+# usage: deploy/cross-test-aarch64.sh [extra ctest arguments]   (as root, or with sudo)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+as_root=()
+(( EUID == 0 )) || as_root=(sudo)
+
+# Same libraries as deploy/bootstrap.sh, for the target (header-only ones are
+# architecture-independent and come from the host list).
+target_libs=(
+  libegl-dev libgles-dev libgbm-dev libdrm-dev libpng-dev
+  libspdlog-dev libfmt-dev
+  libgpiod-dev libhidapi-dev libudev-dev libsystemd-dev
+  libgtest-dev libbenchmark-dev
+)
+host_tools=(crossbuild-essential-arm64 qemu-user-static cmake pkg-config
+  libglm-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev)
+
+missing=()
+for package in "${host_tools[@]}" "${target_libs[@]/%/:arm64}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \
+    || missing+=("$package")
+done
+if (( ${#missing[@]} > 0 )); then
+  echo "cross-test-aarch64: installing ${missing[*]}"
+  if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+    "${as_root[@]}" dpkg --add-architecture arm64
+  fi
+  # Third-party sources may not carry arm64; only the Debian archive has to answer.
+  "${as_root[@]}" apt-get update -qq || true
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}"
+fi
+
+jobs=${JOBS:-$(nproc)}
+cmake --preset aarch64 -S "$root" >/dev/null
+cmake --build "$root/build-aarch64" -j"$jobs"
+
+# Unit tests only: they need no GL, no devices. ctest runs the arm64 executables through
+# CMAKE_CROSSCOMPILING_EMULATOR (qemu-aarch64-static with the arm64 library root).
+start=$(date +%s)
+ctest --test-dir "$root/build-aarch64" -L unit --output-on-failure -j"$jobs" "$@"
+echo "cross-test-aarch64: unit tests under qemu-aarch64 took $(( $(date +%s) - start )) s"

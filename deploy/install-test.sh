@@ -1,0 +1,155 @@
+#!/bin/bash
+# Installs the built .deb packages into a clean Debian 12 root (debootstrap, chroot) and runs
+# the installed renderer there: what a technician's `apt install ./hatchlight-*.deb` does on
+# a fresh kiosk, minus the display.
+#
+# usage: deploy/install-test.sh [BUILD_DIR]        (as root; BUILD_DIR defaults to build/)
+#
+# 1. `cpack -G DEB` in BUILD_DIR makes hatchlight-renderer_*.deb and hatchlight-inputd_*.deb.
+# 2. A minimal bookworm root is made once with debootstrap from the mirror this machine's apt
+#    uses and cached as BUILD_DIR/install-test/bookworm-root.tar (reruns unpack it); the .debs'
+#    dependencies that apt downloads are cached in BUILD_DIR/install-test/apt-archives.
+# 3. In a chroot (with /proc and a minimal /dev, always unmounted on exit): apt-get install
+#    ./hatchlight-*.deb, then the checks: user and group `hatchlight`, /etc/hatchlight/*.toml,
+#    and `hatchlight render --scene default` (surfaceless llvmpipe) writes a PNG.
+#
+# Exit status: 0 passed, 1 failed, 77 skipped (not root, or the mirror can't be reached).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=$(cd "${1:-$root/build}" && pwd)
+work="$build/install-test"
+tarball="$work/bookworm-root.tar"
+archives="$work/apt-archives"
+chroot_dir="$work/root"
+skip=77
+started=$(date +%s)
+
+say() { echo "install-test: $*"; }
+skip() { say "SKIPPED: $*"; exit "$skip"; }
+
+(( EUID == 0 )) || skip "needs root (debootstrap, chroot, mount)"
+
+# The Debian mirror apt uses here (deb822 URIs: or one-line deb), else deb.debian.org.
+mirror=$(grep -hoE '^(URIs:[[:space:]]*|deb[[:space:]]+)(\[[^]]*\][[:space:]]*)?https?://[^[:space:]]+/debian/?([[:space:]]|$)' \
+           /etc/apt/sources.list /etc/apt/sources.list.d/*.list /etc/apt/sources.list.d/*.sources \
+           2>/dev/null | grep -oE 'https?://[^[:space:]]+' | head -n1 || true)
+mirror=${mirror:-http://deb.debian.org/debian}
+mirror=${mirror%/}
+curl -fsS --max-time 20 -o /dev/null "$mirror/dists/bookworm/Release" \
+  || skip "the Debian mirror $mirror can't be reached"
+
+if ! command -v debootstrap >/dev/null; then
+  say "installing debootstrap"
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends debootstrap \
+    || skip "debootstrap is missing and can't be installed"
+fi
+
+# --- the packages -----------------------------------------------------------------------
+say "building the .deb packages (cpack) in $build"
+cmake --build "$build" --target hatchlight hatchlight-inputd -j"${JOBS:-2}" >/dev/null
+rm -f "$build"/hatchlight-*.deb
+(cd "$build" && cpack -G DEB >/dev/null)
+debs=("$build"/hatchlight-renderer_*.deb "$build"/hatchlight-inputd_*.deb)
+for deb in "${debs[@]}"; do [[ -f $deb ]] || { say "FAILED: cpack made no $deb"; exit 1; }; done
+
+# --- the clean root, cached -------------------------------------------------------------
+mkdir -p "$work" "$archives"
+mounts=()
+cleanup() {
+  local i
+  for (( i=${#mounts[@]}-1; i>=0; i-- )); do
+    umount "${mounts[i]}" 2>/dev/null || umount -l "${mounts[i]}" 2>/dev/null || true
+  done
+  # Remove the root only once nothing is mounted in it (never delete through a bind mount).
+  if [[ -d $chroot_dir ]] && ! grep -q " $chroot_dir/" /proc/self/mounts; then
+    rm -rf "$chroot_dir"
+  fi
+}
+trap cleanup EXIT
+# A root left behind by a killed run: unmount what is still mounted there, then start over.
+for stale in $(grep -o " $chroot_dir/[^ ]*" /proc/self/mounts | sort -r); do
+  umount -l "$stale" || true
+done
+rm -rf "$chroot_dir"
+
+if [[ ! -f $tarball ]]; then
+  say "debootstrap bookworm from $mirror (once; cached as $tarball)"
+  debootstrap --variant=minbase bookworm "$chroot_dir.new" "$mirror" >"$work/debootstrap.log" 2>&1 || {
+    tail -n 20 "$work/debootstrap.log"
+    rm -rf "$chroot_dir.new"
+    if grep -qiE 'failed to download|unable to (fetch|connect)|could not resolve|connection (refused|timed out)' \
+         "$work/debootstrap.log"; then
+      skip "debootstrap can't download from $mirror"
+    fi
+    say "FAILED: debootstrap (log: $work/debootstrap.log)"; exit 1
+  }
+  chroot "$chroot_dir.new" apt-get update -qq
+  chroot "$chroot_dir.new" apt-get clean
+  tar -C "$chroot_dir.new" -cf "$tarball.tmp" . && mv "$tarball.tmp" "$tarball"
+  rm -rf "$chroot_dir.new"
+fi
+mkdir -p "$chroot_dir"
+tar -C "$chroot_dir" -xf "$tarball"
+
+# --- the chroot: /proc, a minimal /dev, the apt cache, the packages ---------------------
+mount -t proc proc "$chroot_dir/proc"; mounts+=("$chroot_dir/proc")
+mount -t tmpfs -o mode=0755,nosuid dev "$chroot_dir/dev"; mounts+=("$chroot_dir/dev")
+for node in null:1:3 zero:1:5 full:1:7 random:1:8 urandom:1:9 tty:5:0; do
+  IFS=: read -r name major minor <<<"$node"
+  mknod -m 666 "$chroot_dir/dev/$name" c "$major" "$minor"
+done
+mkdir -p "$chroot_dir/dev/shm" "$chroot_dir/dev/pts"
+mount --bind "$archives" "$chroot_dir/var/cache/apt/archives"
+mounts+=("$chroot_dir/var/cache/apt/archives")
+cp /etc/resolv.conf "$chroot_dir/etc/resolv.conf" 2>/dev/null || true
+printf '#!/bin/sh\nexit 101\n' >"$chroot_dir/usr/sbin/policy-rc.d"  # start no services
+chmod +x "$chroot_dir/usr/sbin/policy-rc.d"
+mkdir -p "$chroot_dir/tmp/debs"
+cp "${debs[@]}" "$chroot_dir/tmp/debs/"
+
+in_root() { chroot "$chroot_dir" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin \
+              DEBIAN_FRONTEND=noninteractive "$@"; }
+install_debs() { in_root apt-get install -y -qq --no-install-recommends /tmp/debs/*.deb; }
+say "apt-get install ${debs[*]##*/}"
+if ! install_debs >"$work/apt.log" 2>&1; then
+  # The cached package lists may be older than the mirror: refresh once and retry.
+  in_root apt-get update -qq >>"$work/apt.log" 2>&1
+  install_debs >>"$work/apt.log" 2>&1 || { tail -n 30 "$work/apt.log"; say "FAILED: apt-get install"; exit 1; }
+fi
+
+# --- the checks --------------------------------------------------------------------------
+failures=0
+check() {
+  local what=$1; shift
+  if "$@" >/dev/null 2>&1; then say "ok: $what"; else say "FAILED: $what"; failures=$((failures + 1)); fi
+}
+check "user hatchlight exists" in_root getent passwd hatchlight
+check "group hatchlight exists" in_root getent group hatchlight
+check "user hatchlight's primary group is hatchlight" \
+  test "$(in_root id -gn hatchlight)" = hatchlight
+check "/etc/hatchlight/hatchlight.toml installed" test -f "$chroot_dir/etc/hatchlight/hatchlight.toml"
+check "/etc/hatchlight/inputd.toml installed" test -f "$chroot_dir/etc/hatchlight/inputd.toml"
+check "the .toml files are conffiles" \
+  grep -qx /etc/hatchlight/hatchlight.toml "$chroot_dir/var/lib/dpkg/info/hatchlight-renderer.conffiles"
+check "units installed" test -f "$chroot_dir/lib/systemd/system/hatchlight.service" \
+  -a -f "$chroot_dir/lib/systemd/system/hatchlight-inputd.service"
+check "udev rules installed" test -f "$chroot_dir/lib/udev/rules.d/70-hatchlight.rules"
+check "hatchlight-inputd runs" in_root /usr/bin/hatchlight-inputd --help
+
+# The renderer, as the service user, headless (surfaceless EGL, Mesa llvmpipe).
+say "hatchlight render --scene default --width 320 --height 180 --out /tmp/x"
+if chroot --userspec=hatchlight:hatchlight "$chroot_dir" /usr/bin/env -i \
+     PATH=/usr/bin:/bin HOME=/tmp LIBGL_ALWAYS_SOFTWARE=1 \
+     /usr/bin/hatchlight render --scene default --width 320 --height 180 --out /tmp/x \
+     >"$work/render.log" 2>&1; then
+  say "ok: hatchlight render ran"
+else
+  cat "$work/render.log"; say "FAILED: hatchlight render"; failures=$((failures + 1))
+fi
+png="$chroot_dir/tmp/x/frame-0000.png"
+check "the rendered PNG exists" test -s "$png"
+check "it is a PNG" test "$(head -c 8 "$png" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a
+
+say "$(( $(date +%s) - started )) s"
+if (( failures > 0 )); then say "FAILED: $failures check(s)"; exit 1; fi
+say "passed"

@@ -1,0 +1,9 @@
+# The .deb packages installed into a clean Debian 12 root (debootstrap + chroot) and the
+# installed renderer run there. Needs root and the Debian mirror; skips otherwise.
+add_test(NAME install_deb_in_clean_debian12
+         COMMAND ${PROJECT_SOURCE_DIR}/deploy/install-test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_deb_in_clean_debian12 PROPERTIES
+  LABELS install
+  SKIP_RETURN_CODE 77
+  RUN_SERIAL TRUE
+  TIMEOUT 1800)
