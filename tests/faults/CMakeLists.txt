@@ -1,0 +1,7 @@
+# Fault injection: crashed and restarted neighbours, a technique that fails to build.
+foreach(fault daemon_restart renderer_restart)
+  add_test(NAME fault_${fault}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${fault}.sh $<TARGET_FILE:hatchlight>
+                   $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(fault_${fault} PROPERTIES LABELS "e2e;faults" TIMEOUT 120)
+endforeach()
