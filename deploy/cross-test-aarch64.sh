@@ -13,12 +13,12 @@ as_root=()
 # architecture-independent and come from the host list).
 target_libs=(
   libegl-dev libgles-dev libgbm-dev libdrm-dev libpng-dev
-  libspdlog-dev libfmt-dev
+  libspdlog-dev libfmt-dev libtomlplusplus-dev
   libgpiod-dev libhidapi-dev libudev-dev libsystemd-dev
   libgtest-dev libbenchmark-dev
 )
 host_tools=(crossbuild-essential-arm64 qemu-user-static cmake pkg-config
-  libglm-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev)
+  libglm-dev libcli11-dev nlohmann-json3-dev)
 
 missing=()
 for package in "${host_tools[@]}" "${target_libs[@]/%/:arm64}"; do
@@ -37,11 +37,22 @@ if (( ${#missing[@]} > 0 )); then
 fi
 
 jobs=${JOBS:-$(nproc)}
+build="$root/build-aarch64"
 cmake --preset aarch64 -S "$root" >/dev/null
-cmake --build "$root/build-aarch64" -j"$jobs"
-
-# Unit tests only: they need no GL, no devices. ctest runs the arm64 executables through
-# CMAKE_CROSSCOMPILING_EMULATOR (qemu-aarch64-static with the arm64 library root).
+# The unit tests first (everything under tests/unit, and the libraries they link), then the
+# two executables the packages ship.
 start=$(date +%s)
-ctest --test-dir "$root/build-aarch64" -L unit --output-on-failure -j"$jobs" "$@"
+make -C "$build/tests/unit" -j"$jobs" --no-print-directory >/dev/null
+echo "cross-test-aarch64: unit tests built in $(( $(date +%s) - start )) s"
+
+# Unit tests need no GL and no devices. ctest runs the arm64 executables through
+# CMAKE_CROSSCOMPILING_EMULATOR (qemu-aarch64-static -L /usr/aarch64-linux-gnu).
+start=$(date +%s)
+ctest --test-dir "$build/tests/unit" -L unit --output-on-failure -j"$jobs" "$@"
 echo "cross-test-aarch64: unit tests under qemu-aarch64 took $(( $(date +%s) - start )) s"
+
+start=$(date +%s)
+cmake --build "$build" --target hatchlight hatchlight-inputd -j"$jobs" >/dev/null
+file "$build/render/hatchlight" "$build/firmware-host/hatchlight-inputd" 2>/dev/null || true
+qemu-aarch64-static -L /usr/aarch64-linux-gnu "$build/render/hatchlight" --help >/dev/null
+echo "cross-test-aarch64: hatchlight and hatchlight-inputd built in $(( $(date +%s) - start )) s"

@@ -12,16 +12,21 @@
 
 #include "control/monotonic_clock.h"
 #include "image/image_files.h"
+#include "npr/tonal_art_map.h"
+#include "scene/scene.h"
+#include "scene/scene_controls.h"
 
 namespace hatchlight::app {
 namespace {
 
-// SIGINT/SIGTERM end the loop; read through a descriptor so poll() sees them.
+// SIGINT/SIGTERM end the loop, SIGHUP reloads the settings; read through a descriptor so
+// poll() sees them.
 int open_signal_fd() {
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGINT);
   sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGHUP);
   sigprocmask(SIG_BLOCK, &signals, nullptr);
   return signalfd(-1, &signals, SFD_CLOEXEC | SFD_NONBLOCK);
 }
@@ -43,6 +48,7 @@ KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
         server_options.allowed_gid = options_.allowed_gid;
         return server_options;
       }()),
+      attract_(options_.config.attract, control::monotonic_ns()),
       started_ns_(control::monotonic_ns()) {
   if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
 }
@@ -54,7 +60,11 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
       control::Result<control::ChangeSet> changes = exhibit_.controls.apply(request.assignments);
       if (!changes) return control::Reply::failure(request.seq, changes.error());
       exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
-      if (request.t_ns != 0 && !changes.value().empty()) input_times_ns_.push_back(request.t_ns);
+      if (!changes.value().empty()) {
+        if (attract_.drifting()) spdlog::info("attract mode: input, the light stops drifting");
+        attract_.on_input(control::monotonic_ns());
+        if (request.t_ns != 0) input_times_ns_.push_back(request.t_ns);
+      }
       return control::Reply::ok(request.seq);
     }
     case control::Command::Get:
@@ -86,6 +96,8 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"input_wait_ms_p99", fmt::format("{:.2f}", stats_.p99_input_wait_ms())},
       {"clients", fmt::format("{}", server_.client_count())},
       {"platform", std::string(exhibit_.display->name())},
+      {"scene", options_.config.scene},
+      {"attract", attract_.drifting() ? "drifting" : attract_.settings().enabled() ? "waiting" : "off"},
       {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
   };
 }
@@ -138,6 +150,75 @@ std::string KioskLoop::techniques_shown() const {
   return joined.empty() ? "none" : joined;
 }
 
+// The new scene replaces the old one only once it loaded and its renderer exists; on any
+// error the exhibit keeps showing the old one. The screen keeps the last frame meanwhile.
+bool KioskLoop::switch_scene(const std::string& scene_name) {
+  try {
+    scene::Scene scene = scene::load_scene_file(scene::resolve_scene_path(scene_name));
+    control::ControlState controls = scene::initial_controls(scene, options_.scene_overrides);
+    auto renderer = std::make_unique<frame::Renderer>(
+        std::move(scene), exhibit_.display->width_px(), exhibit_.display->height_px(),
+        npr::Style{}, npr::generate_tonal_art_map(npr::TonalArtMapParams{}));
+    renderer->warm_up_techniques(controls);
+    exhibit_.renderer = std::move(renderer);
+    exhibit_.controls = std::move(controls);
+    input_times_ns_.clear();
+    return true;
+  } catch (const std::exception& error) {
+    spdlog::error("reload: {}; keeping scene '{}'", error.what(), options_.config.scene);
+    return false;
+  }
+}
+
+void KioskLoop::reload() {
+  if (!options_.reload_config) {
+    spdlog::warn("reload: no settings file to re-read (started without --config)");
+    return;
+  }
+  RendererConfig next;
+  try {
+    next = options_.reload_config();
+  } catch (const std::exception& error) {
+    spdlog::error("reload: {}; keeping the current settings", error.what());
+    return;
+  }
+  std::vector<ConfigChange> changes = config_changes(options_.config, next);
+  if (changes.empty()) spdlog::info("reload: settings unchanged");
+  RendererConfig& current = options_.config;
+  for (const ConfigChange& change : changes) {
+    if (!change.live) {
+      spdlog::warn("reload: {} {} -> {} takes effect at the next start", change.field,
+                   change.before, change.after);
+    } else if (change.field == "exhibit.scene") {
+      if (switch_scene(next.scene)) {
+        current.scene = next.scene;
+        spdlog::info("reload: {} {} -> {}", change.field, change.before, change.after);
+      }
+    } else {
+      spdlog::info("reload: {} {} -> {}", change.field, change.before, change.after);
+    }
+  }
+  if (!(next.attract == current.attract)) {
+    current.attract = next.attract;
+    attract_.set_settings(current.attract, control::monotonic_ns());
+  }
+}
+
+// Attract mode: nobody touched a control for a while, so the light drifts round.
+void KioskLoop::drift_light() {
+  const bool was_drifting = attract_.drifting();
+  std::optional<double> azimuth =
+      attract_.azimuth_at(control::monotonic_ns(), exhibit_.controls.number("light.azimuth"));
+  if (!azimuth) return;
+  if (!was_drifting) {
+    spdlog::info("attract mode: idle for {} min, the light drifts at {} deg/s",
+                 attract_.settings().idle_minutes, attract_.settings().azimuth_deg_per_s);
+  }
+  control::Result<control::ChangeSet> changes =
+      exhibit_.controls.apply({{"light.azimuth", *azimuth}});
+  if (changes) exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
+}
+
 int KioskLoop::run() {
   int signal_fd = open_signal_fd();
   if (signal_fd < 0) throw std::runtime_error("signalfd failed");
@@ -154,21 +235,28 @@ int KioskLoop::run() {
     // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
     // nothing drawn.
     int timeout_ms = (frame_due || !screenshots_.empty()) ? 0 : service_.poll_timeout_ms();
+    int attract_ms = attract_.timeout_ms(control::monotonic_ns());
+    if (attract_ms >= 0 && (timeout_ms < 0 || attract_ms < timeout_ms)) timeout_ms = attract_ms;
     if (poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
       throw std::runtime_error("poll failed");
     }
     if (fds[0].revents & POLLIN) {
       signalfd_siginfo info{};
       (void)!read(signal_fd, &info, sizeof info);
-      spdlog::info("signal {}: stopping", info.ssi_signo);
-      service_.stopping();
-      close(signal_fd);
-      return 0;
+      if (info.ssi_signo == SIGHUP) {
+        reload();
+      } else {
+        spdlog::info("signal {}: stopping", info.ssi_signo);
+        service_.stopping();
+        close(signal_fd);
+        return 0;
+      }
     }
     if (exhibit_.display->event_fd() >= 0 && (fds[1].revents & POLLIN)) {
       exhibit_.display->handle_events();
     }
     server_.service(fds, *this);
+    drift_light();
     service_.ping_if_due();
     if (exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame()) draw_frame();
     if (!exhibit_.renderer->has_stale_passes()) answer_screenshots();

@@ -3,11 +3,14 @@
 // draws a frame nobody asked for, and it keeps the last good control state whatever
 // clients send or however often they come and go.
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/attract_mode.h"
 #include "app/exhibit.h"
+#include "app/renderer_config.h"
 #include "app/service_notifier.h"
 #include "control/server.h"
 #include "frame/frame_stats.h"
@@ -18,12 +21,16 @@ struct KioskOptions {
   std::string socket_path;
   std::optional<gid_t> allowed_gid;  // besides root and our own uid
   std::string record_dir;  // when set, every drawn frame is also written as frame-NNNN.png
+  RendererConfig config;   // the settings the exhibit was opened with
+  // SIGHUP re-reads the settings with this (throws ConfigError); empty: no settings file.
+  std::function<RendererConfig()> reload_config;
+  std::vector<std::string> scene_overrides;  // --set K=V, applied over a reloaded scene too
 };
 
 class KioskLoop final : public control::RequestHandler {
  public:
   KioskLoop(Exhibit exhibit, KioskOptions options);
-  // Runs until SIGINT or SIGTERM; returns the exit status.
+  // Runs until SIGINT or SIGTERM (SIGHUP reloads the settings); returns the exit status.
   int run();
   const frame::FrameStats& stats() const { return stats_; }
   std::string techniques_shown() const;
@@ -34,6 +41,9 @@ class KioskLoop final : public control::RequestHandler {
 
  private:
   void draw_frame();
+  void reload();
+  bool switch_scene(const std::string& scene);
+  void drift_light();
   void answer_screenshots();
   std::vector<control::ReplyField> status_fields() const;
 
@@ -42,6 +52,7 @@ class KioskLoop final : public control::RequestHandler {
   control::ControlServer server_;
   frame::FrameStats stats_;
   ServiceNotifier service_;
+  AttractMode attract_;
   uint64_t started_ns_;
   std::deque<uint64_t> recent_frame_end_ns_;  // the last second's frames, for fps
   std::vector<uint64_t> input_times_ns_;      // inputs applied since the last frame

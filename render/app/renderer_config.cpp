@@ -3,6 +3,7 @@
 #include <set>
 #include <sstream>
 
+#include <spdlog/fmt/fmt.h>
 #include <toml++/toml.h>
 
 namespace hatchlight::app {
@@ -17,7 +18,7 @@ namespace {
 
 const std::set<std::string> kKnownFields = {
     "display.platform", "display.width_px", "display.height_px", "exhibit.scene",
-    "control.socket", "control.group"};
+    "control.socket", "control.group", "attract.idle_minutes", "attract.azimuth_deg_per_s"};
 
 }  // namespace
 
@@ -55,18 +56,50 @@ RendererConfig load_renderer_config(const std::string& path) {
     }
     out = int(*value);
   };
+  auto number = [&](const char* key, double low, double high, double& out) {
+    std::string field = std::string("attract.") + key;
+    const toml::node* node = root.at_path(field).node();
+    if (node == nullptr) return;
+    std::optional<double> value = node->value<double>();  // integers convert too
+    if (!value || !(*value >= low && *value <= high)) {
+      fail(path, node->source(), field, fmt::format("expected a number in [{}, {}]", low, high));
+    }
+    out = *value;
+  };
   text("display", "platform", config.platform);
   size("width_px", config.width_px);
   size("height_px", config.height_px);
   text("exhibit", "scene", config.scene);
   text("control", "socket", config.socket_path);
   text("control", "group", config.group);
+  number("idle_minutes", 0.0, 24.0 * 60.0, config.attract.idle_minutes);
+  number("azimuth_deg_per_s", -90.0, 90.0, config.attract.azimuth_deg_per_s);
   if (config.platform != "auto" && config.platform != "kms" && config.platform != "surfaceless" &&
       config.platform != "device") {
     fail(path, root.at_path("display.platform").node()->source(), "display.platform",
          "expected auto, kms, surfaceless or device");
   }
   return config;
+}
+
+std::vector<ConfigChange> config_changes(const RendererConfig& before, const RendererConfig& after) {
+  std::vector<ConfigChange> changes;
+  auto compare = [&changes](const char* field, const auto& old_value, const auto& new_value,
+                            bool live) {
+    if (old_value != new_value) {
+      changes.push_back({field, fmt::format("{}", old_value), fmt::format("{}", new_value), live});
+    }
+  };
+  compare("display.platform", before.platform, after.platform, false);
+  compare("display.width_px", before.width_px, after.width_px, false);
+  compare("display.height_px", before.height_px, after.height_px, false);
+  compare("exhibit.scene", before.scene, after.scene, true);
+  compare("control.socket", before.socket_path, after.socket_path, false);
+  compare("control.group", before.group, after.group, false);
+  compare("attract.idle_minutes", before.attract.idle_minutes, after.attract.idle_minutes, true);
+  compare("attract.azimuth_deg_per_s", before.attract.azimuth_deg_per_s,
+          after.attract.azimuth_deg_per_s, true);
+  return changes;
 }
 
 }  // namespace hatchlight::app

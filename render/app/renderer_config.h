@@ -2,6 +2,9 @@
 // The kiosk's settings file (config/hatchlight.toml). Errors name file, line and field.
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "app/attract_mode.h"
 
 namespace hatchlight::app {
 
@@ -17,8 +20,19 @@ struct RendererConfig {
   std::string scene = "default";
   std::string socket_path;  // empty: control::default_socket_path()
   std::string group;        // empty: only root and our own user may connect
+  AttractSettings attract;  // [attract]; off unless idle_minutes > 0
 };
 
 RendererConfig load_renderer_config(const std::string& path);
+
+// One field that differs between two configs, for a reload's log. `live`: the running kiosk
+// applies it (scene, attract mode); the others take effect at the next start.
+struct ConfigChange {
+  std::string field;  // "exhibit.scene"
+  std::string before;
+  std::string after;
+  bool live = false;
+};
+std::vector<ConfigChange> config_changes(const RendererConfig& before, const RendererConfig& after);
 
 }  // namespace hatchlight::app

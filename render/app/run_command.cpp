@@ -28,11 +28,17 @@ struct RunFlags {
   std::string record_dir;
 };
 
-// Settings: built-in defaults ← the config file ← flags given on the command line.
+// The settings file: --config, else the installed one if present, else none.
+std::string settings_path(const RunFlags& flags) {
+  if (!flags.config_path.empty()) return flags.config_path;
+  return std::filesystem::exists(kInstalledConfig) ? kInstalledConfig : "";
+}
+
+// Settings: built-in defaults ← the config file ← flags given on the command line. Run at
+// start and again on every SIGHUP (flags keep overriding the file).
 RendererConfig settings_from(const RunFlags& flags) {
   RendererConfig config;
-  std::string path = flags.config_path;
-  if (path.empty() && std::filesystem::exists(kInstalledConfig)) path = kInstalledConfig;
+  std::string path = settings_path(flags);
   if (!path.empty()) config = load_renderer_config(path);
   if (!flags.platform.empty()) config.platform = flags.platform;
   if (!flags.scene.empty()) config.scene = flags.scene;
@@ -72,8 +78,14 @@ void add_run_command(CLI::App& app) {
     exhibit.set = flags->set;
     exhibit.platform = platform::parse_platform_kind(config.platform);
     exhibit.size = {config.width_px, config.height_px};
-    KioskLoop loop(open_exhibit(exhibit),
-                   KioskOptions{config.socket_path, group_id(config.group), flags->record_dir});
+    KioskOptions options;
+    options.socket_path = config.socket_path;
+    options.allowed_gid = group_id(config.group);
+    options.record_dir = flags->record_dir;
+    options.config = config;
+    if (!settings_path(*flags).empty()) options.reload_config = [flags] { return settings_from(*flags); };
+    options.scene_overrides = flags->set;
+    KioskLoop loop(open_exhibit(exhibit), std::move(options));
     int code = loop.run();
     std::cout << loop.stats().summary(loop.techniques_shown(), frame::peak_rss_kb()) << std::endl;
     if (code != 0) throw CLI::RuntimeError(code);

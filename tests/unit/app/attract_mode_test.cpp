@@ -1,0 +1,100 @@
+#include "app/attract_mode.h"
+
+#include <gtest/gtest.h>
+
+namespace hatchlight::app {
+namespace {
+
+constexpr uint64_t kSecond = 1000000000ull;
+constexpr uint64_t kMinute = 60 * kSecond;
+
+AttractSettings five_minutes_at(double deg_per_s) { return {5.0, deg_per_s}; }
+
+TEST(AttractMode, OffWhenIdleMinutesIsZero) {
+  AttractMode attract({0.0, 3.0}, 0);
+  EXPECT_FALSE(attract.azimuth_at(60 * kMinute, 10.0).has_value());
+  EXPECT_EQ(attract.timeout_ms(0), -1);
+}
+
+TEST(AttractMode, OffWhenSpeedIsZero) {
+  AttractMode attract({5.0, 0.0}, 0);
+  EXPECT_FALSE(attract.azimuth_at(60 * kMinute, 10.0).has_value());
+  EXPECT_EQ(attract.timeout_ms(0), -1);
+}
+
+TEST(AttractMode, NothingBeforeTheIdleTime) {
+  AttractMode attract(five_minutes_at(3.0), 0);
+  EXPECT_FALSE(attract.azimuth_at(5 * kMinute - 1, 10.0).has_value());
+  EXPECT_FALSE(attract.drifting());
+}
+
+TEST(AttractMode, DriftsFromWhereTheLightWasAtTheGivenSpeed) {
+  AttractMode attract(five_minutes_at(3.0), 0);
+  std::optional<double> first = attract.azimuth_at(5 * kMinute, 10.0);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_DOUBLE_EQ(*first, 10.0);
+  EXPECT_TRUE(attract.drifting());
+  // Absolute from the drift's start: the current value passed later does not accumulate.
+  EXPECT_NEAR(*attract.azimuth_at(5 * kMinute + 2 * kSecond, 999.0), 16.0, 1e-9);
+  EXPECT_NEAR(*attract.azimuth_at(5 * kMinute + 10 * kSecond, 999.0), 40.0, 1e-9);
+}
+
+TEST(AttractMode, WrapsIntoZeroTo360BothWays) {
+  AttractMode forward(five_minutes_at(3.0), 0);
+  forward.azimuth_at(5 * kMinute, 355.0);
+  EXPECT_NEAR(*forward.azimuth_at(5 * kMinute + 3 * kSecond, 0.0), 4.0, 1e-9);
+
+  AttractMode backward(five_minutes_at(-3.0), 0);
+  backward.azimuth_at(5 * kMinute, 5.0);
+  double azimuth = *backward.azimuth_at(5 * kMinute + 3 * kSecond, 0.0);
+  EXPECT_NEAR(azimuth, 356.0, 1e-9);
+  EXPECT_GE(azimuth, 0.0);
+  EXPECT_LT(azimuth, 360.0);
+}
+
+TEST(AttractMode, InputStopsTheDriftAndRestartsTheIdleClock) {
+  AttractMode attract(five_minutes_at(3.0), 0);
+  attract.azimuth_at(5 * kMinute, 10.0);
+  ASSERT_TRUE(attract.drifting());
+  attract.on_input(6 * kMinute);
+  EXPECT_FALSE(attract.drifting());
+  EXPECT_FALSE(attract.azimuth_at(11 * kMinute - 1, 50.0).has_value());
+  // The next drift starts where the visitor left the light.
+  EXPECT_DOUBLE_EQ(*attract.azimuth_at(11 * kMinute, 50.0), 50.0);
+}
+
+TEST(AttractMode, TimeoutWakesTheLoopWhenTheIdleTimeIsUpThenEveryStep) {
+  AttractMode attract(five_minutes_at(3.0), 0);
+  EXPECT_EQ(attract.timeout_ms(0), 5 * 60 * 1000);
+  EXPECT_EQ(attract.timeout_ms(5 * kMinute - 1), 1);  // rounded up, never early
+  EXPECT_EQ(attract.timeout_ms(5 * kMinute), 0);
+  attract.azimuth_at(5 * kMinute, 0.0);
+  EXPECT_EQ(attract.timeout_ms(5 * kMinute), AttractMode::kStepMs);
+}
+
+TEST(AttractMode, NewSpeedKeepsTheLightWhereItIs) {
+  AttractMode attract(five_minutes_at(3.0), 0);
+  attract.azimuth_at(5 * kMinute, 0.0);
+  attract.set_settings(five_minutes_at(6.0), 5 * kMinute + 10 * kSecond);  // at 30 deg
+  EXPECT_TRUE(attract.drifting());
+  EXPECT_NEAR(*attract.azimuth_at(5 * kMinute + 11 * kSecond, 0.0), 36.0, 1e-9);
+}
+
+TEST(AttractMode, TurningItOffStopsTheDrift) {
+  AttractMode attract(five_minutes_at(3.0), 0);
+  attract.azimuth_at(5 * kMinute, 0.0);
+  attract.set_settings({0.0, 3.0}, 6 * kMinute);
+  EXPECT_FALSE(attract.drifting());
+  EXPECT_FALSE(attract.azimuth_at(60 * kMinute, 0.0).has_value());
+  EXPECT_EQ(attract.timeout_ms(60 * kMinute), -1);
+}
+
+TEST(AttractMode, TurningItOnCountsIdleTimeFromTheLastInput) {
+  AttractMode attract({0.0, 3.0}, 0);
+  attract.on_input(kMinute);
+  attract.set_settings(five_minutes_at(3.0), 10 * kMinute);
+  EXPECT_TRUE(attract.azimuth_at(10 * kMinute, 0.0).has_value());
+}
+
+}  // namespace
+}  // namespace hatchlight::app

@@ -1,0 +1,93 @@
+#include "app/renderer_config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace hatchlight::app {
+namespace {
+
+class RendererConfigTest : public ::testing::Test {
+ protected:
+  std::string write(const std::string& text) {
+    std::ofstream(path_) << text;
+    return path_.string();
+  }
+  void TearDown() override { std::filesystem::remove(path_); }
+  std::filesystem::path path_ = std::filesystem::temp_directory_path() /
+                                ("hatchlight-config-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                 "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".toml");
+};
+
+TEST_F(RendererConfigTest, ShippedConfigLoadsWithAttractMode) {
+  RendererConfig config = load_renderer_config(HATCHLIGHT_SOURCE_DIR "/config/hatchlight.toml");
+  EXPECT_EQ(config.scene, "default");
+  EXPECT_DOUBLE_EQ(config.attract.idle_minutes, 5.0);
+  EXPECT_DOUBLE_EQ(config.attract.azimuth_deg_per_s, 3.0);
+  EXPECT_TRUE(config.attract.enabled());
+}
+
+TEST_F(RendererConfigTest, AttractModeIsOffWithoutItsTable) {
+  RendererConfig config = load_renderer_config(write("[exhibit]\nscene = \"default\"\n"));
+  EXPECT_FALSE(config.attract.enabled());
+}
+
+TEST_F(RendererConfigTest, AcceptsFractionalMinutes) {
+  RendererConfig config = load_renderer_config(write("[attract]\nidle_minutes = 0.5\n"));
+  EXPECT_DOUBLE_EQ(config.attract.idle_minutes, 0.5);
+}
+
+TEST_F(RendererConfigTest, BadAttractValueNamesFileLineAndField) {
+  std::string path = write("[exhibit]\nscene = \"default\"\n[attract]\nidle_minutes = -1\n");
+  try {
+    load_renderer_config(path);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              path + ":4: attract.idle_minutes: expected a number in [0, 1440]");
+  }
+}
+
+TEST_F(RendererConfigTest, NonNumericSpeedIsAnError) {
+  std::string path = write("[attract]\nazimuth_deg_per_s = \"fast\"\n");
+  EXPECT_THROW(load_renderer_config(path), ConfigError);
+}
+
+TEST_F(RendererConfigTest, UnknownAttractFieldIsAnError) {
+  std::string path = write("[attract]\nidle_minute = 5\n");
+  try {
+    load_renderer_config(path);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()), path + ":2: attract.idle_minute: unknown field");
+  }
+}
+
+TEST(ConfigChanges, NoneBetweenEqualConfigs) {
+  EXPECT_TRUE(config_changes(RendererConfig{}, RendererConfig{}).empty());
+}
+
+TEST(ConfigChanges, SceneAndAttractAreLiveDisplayIsNot) {
+  RendererConfig before;
+  RendererConfig after;
+  after.scene = "hard/peter_panning";
+  after.attract.idle_minutes = 2;
+  after.width_px = 640;
+  std::vector<ConfigChange> changes = config_changes(before, after);
+  ASSERT_EQ(changes.size(), 3u);
+  EXPECT_EQ(changes[0].field, "display.width_px");
+  EXPECT_EQ(changes[0].before, "1280");
+  EXPECT_EQ(changes[0].after, "640");
+  EXPECT_FALSE(changes[0].live);
+  EXPECT_EQ(changes[1].field, "exhibit.scene");
+  EXPECT_EQ(changes[1].after, "hard/peter_panning");
+  EXPECT_TRUE(changes[1].live);
+  EXPECT_EQ(changes[2].field, "attract.idle_minutes");
+  EXPECT_EQ(changes[2].before, "0");
+  EXPECT_EQ(changes[2].after, "2");
+  EXPECT_TRUE(changes[2].live);
+}
+
+}  // namespace
+}  // namespace hatchlight::app
