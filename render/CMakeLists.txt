@@ -37,6 +37,10 @@ add_library(hl_render STATIC
   shadows/light_frustum_fit.cpp
   shadows/poisson_disc.cpp
   shadows/shadow_map_technique.cpp
+  shadows/light_depth_map.cpp
+  shadows/pcss_technique.cpp
+  shadows/disc_samples.cpp
+  shadows/area_light_technique.cpp
   shadows/technique_registry.cpp
   npr/style.cpp
   npr/tam_textures.cpp

@@ -15,6 +15,7 @@
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
+#include "shadows/light_depth_map.h"
 #include "shadows/light_frustum_fit.h"
 #include "shadows/shadow_technique.h"
 
@@ -39,18 +40,14 @@ class ShadowMapTechnique final : public ShadowTechnique {
   const frame::ScreenRect& shaded_rect() const { return shaded_rect_; }
 
  private:
-  void ensure_map(int size_texels);
   // One program per tap count and light type, compiled on first use and kept.
   const gl::Program& visibility_program(int taps, bool directional);
 
   ShadowMapOptions options_;
-  gl::Program depth_program_;
   std::map<int, gl::Program> visibility_programs_;
-  gl::Texture depth_texture_;
-  gl::Framebuffer depth_framebuffer_;
+  LightDepthMap depth_map_;
   gl::Sampler compare_sampler_;
   gl::Sampler raw_sampler_;
-  int map_size_texels_ = 0;
   std::vector<glm::vec2> taps_;
   gl::FullscreenTriangle fullscreen_;
   LightFrustum frustum_;

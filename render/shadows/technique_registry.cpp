@@ -1,17 +1,21 @@
 #include "shadows/technique_registry.h"
 
+#include "shadows/area_light_technique.h"
+#include "shadows/pcss_technique.h"
 #include "shadows/shadow_map_technique.h"
 
 namespace hatchlight::shadows {
 
 const std::vector<std::string_view>& technique_names() {
-  static const std::vector<std::string_view> names = {"map", "pcf"};
+  static const std::vector<std::string_view> names = {"map", "pcf", "pcss", "area"};
   return names;
 }
 
 std::unique_ptr<ShadowTechnique> create_technique(std::string_view name) {
   if (name == "map") return std::make_unique<ShadowMapTechnique>(ShadowMapOptions{.filtered = false});
   if (name == "pcf") return std::make_unique<ShadowMapTechnique>(ShadowMapOptions{.filtered = true});
+  if (name == "pcss") return std::make_unique<PcssTechnique>();
+  if (name == "area") return std::make_unique<AreaLightTechnique>();
   return nullptr;
 }
 

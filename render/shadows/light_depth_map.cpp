@@ -1,0 +1,118 @@
+#include "shadows/light_depth_map.h"
+
+namespace hatchlight::shadows {
+
+LightDepthMap::LightDepthMap()
+    : depth_program_(gl::Program::from_files("shadow_depth.vert", "shadow_depth.frag")) {}
+
+void LightDepthMap::ensure_size(int size_texels) {
+  if (size_texels == size_texels_) return;
+  depth_texture_ = gl::Texture::create();
+  glBindTexture(GL_TEXTURE_2D, depth_texture_.get());
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT24, size_texels, size_texels);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  depth_framebuffer_ = gl::Framebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, depth_framebuffer_.get());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_texture_.get(),
+                         0);
+  GLenum none = GL_NONE;
+  glDrawBuffers(1, &none);
+  glReadBuffer(GL_NONE);
+  size_texels_ = size_texels;
+}
+
+void LightDepthMap::render(const frame::FrameView& view, const LightFrustum& frustum,
+                           int size_texels) {
+  ensure_size(size_texels);
+  // Front and back faces both: closed and open casters alike, the bias handles acne.
+  glBindFramebuffer(GL_FRAMEBUFFER, depth_framebuffer_.get());
+  glViewport(0, 0, size_texels_, size_texels_);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_CULL_FACE);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  depth_program_.use();
+  depth_program_.set("u_light_view_projection", frustum.view_projection);
+  view.gpu_scene->draw(frame::DrawSet::Casters, [&](const frame::DrawnObject& object) {
+    depth_program_.set("u_model", object.model);
+  });
+}
+
+namespace {
+gl::Sampler clamped_sampler(GLenum filter) {
+  gl::Sampler sampler = gl::Sampler::create();
+  glSamplerParameteri(sampler.get(), GL_TEXTURE_MIN_FILTER, GLint(filter));
+  glSamplerParameteri(sampler.get(), GL_TEXTURE_MAG_FILTER, GLint(filter));
+  glSamplerParameteri(sampler.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(sampler.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return sampler;
+}
+}  // namespace
+
+gl::Sampler depth_compare_sampler(GLenum filter) {
+  gl::Sampler sampler = clamped_sampler(filter);
+  glSamplerParameteri(sampler.get(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glSamplerParameteri(sampler.get(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  return sampler;
+}
+
+gl::Sampler raw_depth_sampler() { return clamped_sampler(GL_NEAREST); }
+
+glm::mat4 light_texture_matrix(const LightFrustum& frustum) {
+  const glm::mat4 to_texture(0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 0.5f,
+                             0.0f, 0.5f, 0.5f, 0.5f, 1.0f);
+  return to_texture * frustum.view_projection;
+}
+
+void set_light_lookup_uniforms(const gl::Program& p, const scene::LightPose& light,
+                               const LightFrustum& frustum, const DepthBias& bias) {
+  p.set("u_light_texture_matrix", light_texture_matrix(frustum));
+  const float normal_offset_m = bias.normal_offset_texels * frustum.texel_m_at_unit_distance;
+  const float near_m = frustum.near_m, far_m = frustum.far_m;
+  if (light.type == scene::LightType::Directional) {
+    p.set("u_to_light", -glm::normalize(light.direction));
+    p.set("u_normal_offset_m", normal_offset_m);
+    p.set("u_depth_to_m", glm::vec3(near_m, far_m, far_m - near_m));
+  } else {
+    p.set("u_light_position_m", light.position_m);
+    p.set("u_normal_offset_per_m", normal_offset_m);
+    p.set("u_depth_to_m", glm::vec3(near_m * far_m, far_m, far_m - near_m));
+  }
+  p.set("u_constant_bias_m", bias.constant_m);
+}
+
+void enable_receiver_stencil(const frame::ScreenRect& rect) {
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect.x0, rect.y0, rect.width(), rect.height());
+  glEnable(GL_STENCIL_TEST);
+  glStencilMask(0u);
+  const GLuint receiver = frame::kStencilPresent | frame::kStencilReceiver;
+  glStencilFunc(GL_EQUAL, GLint(receiver), receiver);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+}
+
+frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const LightFrustum& frustum) {
+  // Cleared to lit; shaded only where a shadow can be: receiver pixels (stencil) inside the
+  // screen bounds of the light frustum — every receiver point outside it reads "outside the
+  // map", lit — intersected with the receivers' bounds.
+  glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
+  glViewport(0, 0, view.width_px, view.height_px);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(1.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const frame::ScreenRect rect = frame::intersect(
+      view.receiver_rect, frame::project_to_screen(frame::frustum_corners(frustum.view_projection),
+                                                   view.view_projection, view.width_px,
+                                                   view.height_px));
+  if (!rect.empty()) enable_receiver_stencil(rect);
+  return rect;
+}
+
+void end_receiver_pass() {
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+}  // namespace hatchlight::shadows

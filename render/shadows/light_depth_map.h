@@ -1,0 +1,63 @@
+#pragma once
+// What the shadow-map family (map, pcf, pcss, area) shares: the casters' depth rendered from
+// a fitted light frustum, the constants the visibility shaders need to look a surface point up
+// in it (shaders/light_depth_lookup.glsl), and the receiver-only full-screen pass set-up.
+#include <glm/glm.hpp>
+
+#include "frame/frame_view.h"
+#include "gl/objects.h"
+#include "gl/program.h"
+#include "shadows/light_frustum_fit.h"
+
+namespace hatchlight::shadows {
+
+class LightDepthMap {
+ public:
+  LightDepthMap();
+  // Fits nothing: renders every caster of `view` through `frustum` into a square depth map
+  // of `size_texels` (re-allocated only when the size changes).
+  void render(const frame::FrameView& view, const LightFrustum& frustum, int size_texels);
+  GLuint texture() const { return depth_texture_.get(); }
+  int size_texels() const { return size_texels_; }
+
+ private:
+  void ensure_size(int size_texels);
+
+  gl::Program depth_program_;
+  gl::Texture depth_texture_;
+  gl::Framebuffer depth_framebuffer_;
+  int size_texels_ = 0;
+};
+
+// World-unit bias of a lookup: a constant step towards the light plus a normal offset of a
+// few texels (texel size at the point's distance), grown with the slope.
+struct DepthBias {
+  float constant_m = 0.01f;
+  float normal_offset_texels = 1.5f;
+};
+
+// Sets the lookup uniforms of a program that includes light_depth_lookup.glsl:
+// u_light_texture_matrix, the bias and u_depth_to_m for `light` seen through `frustum`.
+void set_light_lookup_uniforms(const gl::Program& program, const scene::LightPose& light,
+                               const LightFrustum& frustum, const DepthBias& bias);
+
+// Clears the visibility target to lit and returns the screen rectangle where a shadow in
+// `frustum` can fall on a receiver (empty: nothing to shade). When not empty, leaves scissor
+// and the receiver stencil test enabled for the pass; end_receiver_pass() restores them.
+frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const LightFrustum& frustum);
+void end_receiver_pass();
+
+// Scissor to `rect` and stencil-test for receiver pixels (the G-buffer's bits), on whatever
+// framebuffer is bound.
+void enable_receiver_stencil(const frame::ScreenRect& rect);
+
+// Samplers of the depth map: hardware depth compare (LEQUAL; `filter` GL_LINEAR = 2×2 PCF in
+// one tap, GL_NEAREST = one hard test), and the raw depth (NEAREST) for blocker depths.
+gl::Sampler depth_compare_sampler(GLenum filter);
+gl::Sampler raw_depth_sampler();
+
+// NDC -> [0, 1] in x, y and depth: folded into the light's matrix so a shader's lookup
+// coordinate is clip.xyz / clip.w directly.
+glm::mat4 light_texture_matrix(const LightFrustum& frustum);
+
+}  // namespace hatchlight::shadows

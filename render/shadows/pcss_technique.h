@@ -1,0 +1,54 @@
+#pragma once
+// Technique `pcss`: percentage-closer soft shadows (Fernando 2005) from the light's one depth
+// map. Per receiver pixel: a blocker search (`pcss.blocker_samples` raw depth taps over the
+// region through which the receiver sees the light), the penumbra width from similar
+// triangles in linear light depth, w = (d_receiver − d_blocker) · 2·light.radius / d_blocker,
+// then `pcss.filter_samples` rotated Poisson PCF taps (each a hardware 2×2 compare) over it.
+//
+// Trade-offs. Handles: contact hardening — penumbrae grow with the distance from blocker to
+// receiver and vanish where the occluder touches it — from one depth render, at a cost that
+// does not grow with the light's size. Costs: one depth pass like `map`, plus blocker + filter
+// taps per receiver pixel (defaults 16 + 16: about twice a 16-tap `pcf`); light.radius = 0
+// costs the same as any radius. Fails: the blocker depth is one average, so where blockers at
+// different depths overlap (a near and a far occluder over one receiver) the penumbra takes a
+// wrong width in between; the map holds only the nearest surface, so an inner penumbra hidden
+// behind the silhouette (light leaking under a wide occluder) is missed and umbrae of large
+// lights come out too big; filter radius clamped to kMaxFilterRadiusTexels, so very large
+// lights or far receivers are under-blurred; Poisson noise where taps are few; the same
+// frustum limits as `map` (one map: at most a 120° cone).
+#include <map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gl/fullscreen_triangle.h"
+#include "gl/objects.h"
+#include "gl/program.h"
+#include "shadows/light_depth_map.h"
+#include "shadows/light_frustum_fit.h"
+#include "shadows/shadow_technique.h"
+
+namespace hatchlight::shadows {
+
+class PcssTechnique final : public ShadowTechnique {
+ public:
+  PcssTechnique();
+  std::string_view name() const override { return "pcss"; }
+  void render_visibility(const frame::FrameView& view) override;
+
+  const LightFrustum& frustum() const { return frustum_; }
+
+ private:
+  // One program per (blocker taps, filter taps, light type), compiled on first use and kept.
+  const gl::Program& visibility_program(int blocker_taps, int filter_taps, bool directional);
+
+  std::map<int, gl::Program> visibility_programs_;
+  LightDepthMap depth_map_;
+  gl::Sampler compare_sampler_;
+  gl::Sampler raw_sampler_;
+  std::vector<glm::vec2> taps_;
+  gl::FullscreenTriangle fullscreen_;
+  LightFrustum frustum_;
+};
+
+}  // namespace hatchlight::shadows
