@@ -46,6 +46,8 @@ fi
 
 # --- the packages -----------------------------------------------------------------------
 say "building the .deb packages (cpack) in $build"
+# Only the two packaged executables: cpack's install step must not build every test first.
+cmake -DCMAKE_SKIP_INSTALL_ALL_DEPENDENCY=ON "$build" >/dev/null
 cmake --build "$build" --target hatchlight hatchlight-inputd -j"${JOBS:-2}" >/dev/null
 rm -f "$build"/hatchlight-*.deb
 (cd "$build" && cpack -G DEB >/dev/null)
@@ -109,7 +111,9 @@ cp "${debs[@]}" "$chroot_dir/tmp/debs/"
 
 in_root() { chroot "$chroot_dir" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin \
               DEBIAN_FRONTEND=noninteractive "$@"; }
-install_debs() { in_root apt-get install -y -qq --no-install-recommends /tmp/debs/*.deb; }
+inside_debs=()
+for deb in "${debs[@]}"; do inside_debs+=("/tmp/debs/${deb##*/}"); done
+install_debs() { in_root apt-get install -y -qq --no-install-recommends "${inside_debs[@]}"; }
 say "apt-get install ${debs[*]##*/}"
 if ! install_debs >"$work/apt.log" 2>&1; then
   # The cached package lists may be older than the mirror: refresh once and retry.

@@ -24,3 +24,7 @@ set(ENV{PKG_CONFIG_PATH} "")
 # Test executables (and gtest discovery at build time) run under qemu-user with the
 # target's dynamic loader and libraries.
 set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64-static -L /usr/aarch64-linux-gnu)
+
+# `cpack -G DEB` in build-aarch64 makes _arm64.deb packages (not the build machine's arch);
+# dpkg-shlibdeps resolves their library dependencies against the :arm64 packages.
+set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE arm64)
