@@ -217,13 +217,17 @@ void expect_matches_reference(const SoftCase& c) {
               reference.width_m, rendered.contour_m, rendered.width_m, mae);
 }
 
+// Tolerances (measured on llvmpipe at 480x360, map 1024 texels, in brackets): pcss MAE 0.02
+// [0.012], 0.5 contour ±1 cm [0.3 cm], 10–90 width ±5 cm [+3.5 cm: the average blocker depth
+// includes the sphere's near cap, so pcss overestimates the penumbra — a known PCSS error];
+// area (64 samples) MAE 0.006 [0.003], contour ±0.5 cm [0.1 cm], width ±1 cm [0.2 cm].
 TEST(SoftShadows, PcssPenumbraMatchesDiscLightReference) {
-  expect_matches_reference({kOverPlane, {"technique=pcss"}, 0.03f, 0.02f, 0.05f});
+  expect_matches_reference({kOverPlane, {"technique=pcss"}, 0.02f, 0.01f, 0.05f});
 }
 
 TEST(SoftShadows, AreaPenumbraMatchesDiscLightReference) {
   expect_matches_reference(
-      {kOverPlane, {"technique=area", "area.samples=64"}, 0.02f, 0.015f, 0.03f});
+      {kOverPlane, {"technique=area", "area.samples=64"}, 0.006f, 0.005f, 0.01f});
 }
 
 // Contact: the shadow of a sphere resting on the plane is much harder than the hovering
@@ -231,7 +235,7 @@ TEST(SoftShadows, AreaPenumbraMatchesDiscLightReference) {
 TEST(SoftShadows, PcssHardensAtContact) {
   EXPECT_LT(lit_radius_m(kOnPlane) - umbra_radius_m(kOnPlane),
             0.5f * (lit_radius_m(kOverPlane) - umbra_radius_m(kOverPlane)));
-  expect_matches_reference({kOnPlane, {"technique=pcss"}, 0.03f, 0.02f, 0.03f});
+  expect_matches_reference({kOnPlane, {"technique=pcss"}, 0.008f, 0.01f, 0.025f});
 }
 
 TEST(SoftShadows, AreaMoreSamplesComeCloserToReference) {
@@ -240,7 +244,7 @@ TEST(SoftShadows, AreaMoreSamplesComeCloserToReference) {
   const float mae_64 =
       mean_absolute_error(render_and_reference(kOverPlane, {"technique=area", "area.samples=64"}));
   std::printf("area MAE within %.1f m: N=1 %.4f, N=64 %.4f\n", kMeasuredRadiusM, mae_1, mae_64);
-  EXPECT_LT(mae_64, 0.5f * mae_1);
+  EXPECT_LT(mae_64, 0.25f * mae_1);
 }
 
 // light.radius = 0: both reduce to the hard shadow map. The fraction of receiver pixels whose
