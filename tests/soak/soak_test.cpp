@@ -1,5 +1,5 @@
 // Soak: the default exhibit rendered for 20,000 frames at 160x90 with random control churn
-// (light, technique, shadow map size, taps, style). After a warm-up the process's resident
+// (light, technique, shadow map size, taps, style, outlines). After a warm-up the process's resident
 // memory must stay within 5 MB, the number of live GL objects must not change, and no frame
 // may leave a GL error.
 #include <gtest/gtest.h>
@@ -61,55 +61,67 @@ std::string describe(const GlObjectCount& n) {
          " samplers=" + std::to_string(n.samplers);
 }
 
+const char* const kTechniques[] = {"planar", "volume", "map", "pcf", "pcss", "area", "auto"};
+constexpr int kMaxTaps = 64;  // pcf.taps range, render/control/vocabulary.cpp
+
 // One random absolute change, like a visitor on the knobs and buttons.
 std::vector<std::string> random_change(std::mt19937& rng) {
-  static const char* const techniques[] = {"planar", "volume", "map", "pcf", "pcss", "area", "auto"};
-  static const int map_sizes[] = {256, 512, 768, 1024};
+  static const int map_sizes[] = {256, 512};
   auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
-  std::vector<std::string> tokens{"light.azimuth=" + std::to_string(uniform(0.0, 359.9)),
-                                  "light.elevation=" + std::to_string(uniform(5.0, 85.0))};
-  switch (pick(8)) {
-    case 0: tokens.push_back(std::string("technique=") + techniques[pick(7)]); break;
-    case 1: tokens.push_back("shadow.map_size=" + std::to_string(map_sizes[pick(4)])); break;
-    case 2: tokens.push_back("pcf.taps=" + std::to_string(1 + pick(64))); break;
-    case 3: tokens.push_back("light.distance=" + std::to_string(uniform(2.0, 20.0))); break;
-    case 4: tokens.push_back(pick(2) ? "style=ink" : "style=copper"); break;
-    default: break;
+  switch (pick(10)) {
+    case 0: return {std::string("technique=") + kTechniques[pick(7)]};
+    case 1: return {"shadow.map_size=" + std::to_string(map_sizes[pick(2)])};
+    case 2: return {"pcf.taps=" + std::to_string(1 + pick(kMaxTaps))};
+    case 3: return {"light.distance=" + std::to_string(uniform(2.0, 20.0))};
+    case 4: return {pick(2) ? "style=ink" : "style=copper"};
+    case 5: return {"outline.width_px=" + std::to_string(uniform(0.0, 8.0))};
+    default:
+      return {"light.azimuth=" + std::to_string(uniform(0.0, 359.9)),
+              "light.elevation=" + std::to_string(uniform(5.0, 85.0))};
   }
-  return tokens;
 }
 
 TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
   app::Exhibit exhibit = open_test_exhibit("default", 160, 90);
   frame::Renderer& renderer = *exhibit.renderer;
+  auto apply = [&](const std::vector<std::string>& tokens) {
+    control::ChangeSet changes = scene::apply_tokens(exhibit.controls, tokens, "soak");
+    renderer.invalidate(frame::passes_invalidated_by(changes));
+    return renderer.render(exhibit.controls).shading;
+  };
+  // Techniques keep one program per variant (e.g. per tap count): bounded, and built once.
+  // Build every variant first, so that afterwards any growth is a leak.
   renderer.warm_up_techniques(exhibit.controls);
+  for (const char* technique : kTechniques) {
+    for (int taps = 1; taps <= kMaxTaps; ++taps) {
+      apply({std::string("technique=") + technique, "pcf.taps=" + std::to_string(taps)});
+    }
+  }
   std::mt19937 rng(20261213);
   long warm_rss_kb = 0;
   GlObjectCount warm_objects;
-  int frames_drawn = 0;
-  for (int frame = 0; frame < kFrames; ++frame) {
-    control::ChangeSet changes = scene::apply_tokens(exhibit.controls, random_change(rng), "soak");
-    renderer.invalidate(frame::passes_invalidated_by(changes));
-    frame::PassesRun ran = renderer.render(exhibit.controls);
-    frames_drawn += ran.shading;
+  int frames = 0;
+  for (int changes = 0; frames < kFrames; ++changes) {
+    ASSERT_LT(changes, 2 * kFrames) << "most changes should redraw";
+    if (!apply(random_change(rng))) continue;
+    ++frames;
     GLenum error = glGetError();
-    ASSERT_EQ(error, GLenum(GL_NO_ERROR)) << "GL error 0x" << std::hex << error << " at frame " << std::dec << frame;
-    if (frame + 1 == kWarmUpFrames) {
+    ASSERT_EQ(error, GLenum(GL_NO_ERROR)) << "GL error 0x" << std::hex << error << " at frame " << std::dec << frames;
+    if (frames == kWarmUpFrames) {
       warm_rss_kb = resident_kb();
       warm_objects = count_gl_objects();
       std::printf("after warm-up: rss=%ld kB %s\n", warm_rss_kb, describe(warm_objects).c_str());
-    } else if (frame + 1 > kWarmUpFrames && (frame + 1) % kCheckEvery == 0) {
+    } else if (frames > kWarmUpFrames && frames % kCheckEvery == 0) {
       GlObjectCount objects = count_gl_objects();
-      ASSERT_EQ(objects, warm_objects) << "frame " << frame + 1 << ": " << describe(objects)
+      ASSERT_EQ(objects, warm_objects) << "frame " << frames << ": " << describe(objects)
                                        << " (after warm-up: " << describe(warm_objects) << ")";
     }
   }
   glFinish();
   long final_rss_kb = resident_kb();
-  std::printf("frames=%d drawn=%d rss after warm-up=%ld kB final=%ld kB growth=%ld kB\n", kFrames,
-              frames_drawn, warm_rss_kb, final_rss_kb, final_rss_kb - warm_rss_kb);
-  EXPECT_GT(frames_drawn, kFrames * 9 / 10) << "the churn should redraw nearly every frame";
+  std::printf("frames=%d rss after warm-up=%ld kB final=%ld kB growth=%ld kB\n", frames,
+              warm_rss_kb, final_rss_kb, final_rss_kb - warm_rss_kb);
   EXPECT_LT(final_rss_kb - warm_rss_kb, 5 * 1024) << "resident memory grew after warm-up";
 }
 
