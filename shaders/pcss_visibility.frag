@@ -2,8 +2,8 @@
 // Percentage-closer soft shadows (technique `pcss`, Fernando 2005). Output R: light
 // visibility (1 lit ... 0 shadowed), G: distance receiver-blocker / occluder range, A: 1.
 // Defined by the technique: BLOCKER_TAPS, FILTER_TAPS (rotated Poisson taps of each step),
-// TAP_ARRAY_SIZE (the larger) and DIRECTIONAL_LIGHT. All depths compared are the map's; all depths reasoned about
-// (receiver, blocker, penumbra) are linear light-space metres.
+// TAP_ARRAY_SIZE (the larger) and DIRECTIONAL_LIGHT. All depths compared are the map's; all
+// depths reasoned about (receiver, blocker, penumbra) are linear light-space metres.
 precision highp float;
 precision highp int;
 precision highp sampler2DShadow;

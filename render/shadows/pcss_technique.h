@@ -5,6 +5,16 @@
 // triangles in linear light depth, w = (d_receiver − d_blocker) · 2·light.radius / d_blocker,
 // then `pcss.filter_samples` rotated Poisson PCF taps (each a hardware 2×2 compare) over it.
 //
+// Search region: a blocker can shadow the receiver only inside the cone from the receiver to
+// the light's disc; the cone is widest at the map's near plane (the casters' nearest depth),
+// where it has radius R·(d_r − near)/d_r, i.e. R·(d_r − near)/(d_r·near) in map widths at
+// unit depth: so the search grows with the light's size and shrinks for receivers close to
+// the casters. Directional lights (angular radius light.radius / light.distance): search
+// R/D·(d_r − near), penumbra R/D·(d_r − d_b), in metres across the orthographic map. Depth
+// compares use a receiver-plane depth bias (the tangent plane's map-depth gradient, exact for
+// planes) so wide kernels on tilted receivers do not self-shadow. Search clamped to 160 and
+// filter to 128 texels; no blocker found → lit, computed without dividing by zero.
+//
 // Trade-offs. Handles: contact hardening — penumbrae grow with the distance from blocker to
 // receiver and vanish where the occluder touches it — from one depth render, at a cost that
 // does not grow with the light's size. Costs: one depth pass like `map`, plus blocker + filter
