@@ -13,6 +13,7 @@
 #    ./hatchlight-*.deb, then the checks: user and group `hatchlight`, /etc/hatchlight/*.toml,
 #    and `hatchlight render --scene default` (surfaceless llvmpipe) writes a PNG.
 #
+# HATCHLIGHT_DEBIAN_MIRROR=URL overrides the mirror.
 # Exit status: 0 passed, 1 failed, 77 skipped (not root, or the mirror can't be reached).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,7 +34,7 @@ skip() { say "SKIPPED: $*"; exit "$skip"; }
 mirror=$(grep -hoE '^(URIs:[[:space:]]*|deb[[:space:]]+)(\[[^]]*\][[:space:]]*)?https?://[^[:space:]]+/debian/?([[:space:]]|$)' \
            /etc/apt/sources.list /etc/apt/sources.list.d/*.list /etc/apt/sources.list.d/*.sources \
            2>/dev/null | grep -oE 'https?://[^[:space:]]+' | head -n1 || true)
-mirror=${mirror:-http://deb.debian.org/debian}
+mirror=${HATCHLIGHT_DEBIAN_MIRROR:-${mirror:-http://deb.debian.org/debian}}
 mirror=${mirror%/}
 curl -fsS --max-time 20 -o /dev/null "$mirror/dists/bookworm/Release" \
   || skip "the Debian mirror $mirror can't be reached"
