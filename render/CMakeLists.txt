@@ -41,6 +41,12 @@ add_library(hl_render STATIC
   shadows/pcss_technique.cpp
   shadows/disc_samples.cpp
   shadows/area_light_technique.cpp
+  shadows/edge_adjacency.cpp
+  shadows/shadow_volume_geometry.cpp
+  shadows/near_clip_volume.cpp
+  shadows/shadow_volume_technique.cpp
+  shadows/planar_receivers.cpp
+  shadows/planar_technique.cpp
   shadows/technique_registry.cpp
   npr/style.cpp
   npr/tam_textures.cpp

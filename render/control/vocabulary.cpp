@@ -46,6 +46,8 @@ std::vector<KeySpec> build_vocabulary() {
                "shadow technique producing the visibility buffer"),
       int_key("shadow.map_size", "texels", 256, 4096, 1024, "shadow map width and height"),
       int_key("pcf.taps", "", 1, 64, 8, "shadow map samples per pixel for pcf"),
+      enum_key("volume.mode", {"auto", "zpass", "zfail"}, "auto",
+               "shadow volume counting: z-pass or z-fail chosen per caster, or forced"),
       int_key("pcss.blocker_samples", "", 1, 64, 16, "pcss blocker-search taps per pixel"),
       int_key("pcss.filter_samples", "", 1, 64, 16, "pcss filter taps per pixel"),
       int_key("area.samples", "", 1, 256, 16, "area: point samples on the disc light (one shadow map each)"),

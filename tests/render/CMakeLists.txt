@@ -15,5 +15,7 @@ function(hatchlight_add_render_test name)
 endfunction()
 
 hatchlight_add_render_test(test_default_exhibit default_exhibit_test.cpp)
+hatchlight_add_render_test(test_volume_shadows volume_shadows_test.cpp analytic_shadows.cpp)
+hatchlight_add_render_test(test_planar_shadows planar_shadows_test.cpp analytic_shadows.cpp)
 hatchlight_add_render_test(test_soft_shadows soft_shadows_test.cpp)
 target_link_libraries(test_soft_shadows PRIVATE hl_reference)

@@ -1,0 +1,76 @@
+#pragma once
+// Technique `volume` — stencil shadow volumes (Crow 1977; Heidmann 1991; Everitt & Kilgard
+// 2002; Kim et al. 2008 for open and non-manifold meshes).
+//
+// Trade-offs: exact, pixel-sharp hard shadows from point and directional lights on every
+// receiver, self-shadowing included, with no resolution, bias or frustum to tune. Costs: a
+// silhouette search on the CPU per caster per light move (edge adjacency built once at
+// load), a camera depth pre-pass with the technique's infinite-far projection (only when
+// the camera moves), and stencil fill proportional to the volumes' screen area — large for
+// finely tessellated casters near the light and for many overlapping volumes. z-pass is used
+// per caster while its bounding sphere is clear of the near-plane clip volume, z-fail with
+// caps otherwise (`volume.mode=auto|zpass|zfail`). Fails or degrades: hard edges only (no
+// penumbra; `light.radius` is ignored); faceted silhouettes on coarse meshes (the shadow
+// of the polygon mesh, not of the smooth shading); a pixel inside a multiple of 256 volumes
+// at once reads lit (8-bit wrapping count); occluder distance is not known (G = 0).
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gl/fullscreen_triangle.h"
+#include "gl/objects.h"
+#include "gl/program.h"
+#include "shadows/edge_adjacency.h"
+#include "shadows/shadow_technique.h"
+#include "shadows/shadow_volume_geometry.h"
+
+namespace hatchlight::shadows {
+
+class ShadowVolumeTechnique final : public ShadowTechnique {
+ public:
+  ShadowVolumeTechnique();
+  std::string_view name() const override { return "volume"; }
+  void render_visibility(const frame::FrameView& view) override;
+
+ private:
+  struct Caster {
+    int object_index = 0;
+    glm::mat4 model{1.0f};
+    std::vector<glm::vec3> positions;      // the mesh's own, unwelded
+    const std::vector<uint32_t>* indices;  // the scene's mesh
+    EdgeAdjacency adjacency;
+    glm::vec3 centre_m{0.0f};  // world-space bounding sphere, for the z-pass/z-fail choice
+    float radius_m = 0.0f;
+  };
+  void ensure_casters(const scene::Scene& scene);
+  void ensure_targets(const frame::FrameView& view);
+  // A caster's run of the frame's volume vertices.
+  struct VolumeRange {
+    const Caster* caster;
+    GLint first;
+    GLsizei count;
+    bool zfail;
+  };
+
+  gl::Program volume_program_;
+  gl::Program visibility_program_;
+  gl::FullscreenTriangle fullscreen_;
+  gl::Renderbuffer depth_stencil_;
+  gl::Framebuffer framebuffer_;
+  GLuint attached_visibility_texture_ = 0;
+  int width_px_ = 0, height_px_ = 0;
+  // The pre-pass depth is kept while the camera is still.
+  glm::mat4 depth_view_projection_{0.0f};
+  bool depth_valid_ = false;
+  gl::Buffer volume_vertices_;
+  gl::VertexArray volume_vertex_array_;
+  const scene::Scene* caster_scene_ = nullptr;
+  std::vector<Caster> casters_;
+  // Scratch kept between frames (no allocation per light move).
+  std::vector<int8_t> weights_;
+  std::vector<SilhouetteEdge> silhouette_;
+  std::vector<glm::vec4> volume_vertex_data_;
+  std::vector<VolumeRange> ranges_;
+};
+
+}  // namespace hatchlight::shadows
