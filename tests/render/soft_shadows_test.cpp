@@ -247,6 +247,34 @@ TEST(SoftShadows, AreaMoreSamplesComeCloserToReference) {
   EXPECT_LT(mae_64, 0.25f * mae_1);
 }
 
+// A directional disc light (orthographic maps, angular radius light.radius / light.distance):
+// the mean error over every plane pixel that either image has in shadow. Measured [in
+// brackets]: pcss 0.040, area (64 samples) 0.013; the hard `map` is 0.17 there.
+float directional_shadow_error(const std::string& technique) {
+  const Hover directional{"sphere_over_plane_directional", kOverPlane.sphere_centre_m};
+  const Images images =
+      render_and_reference(directional, {"technique=" + technique, "area.samples=64"});
+  expect_finite(images.rendered);
+  double sum = 0.0;
+  size_t count = 0;
+  for (size_t p = 0; p < images.rendered.size(); ++p) {
+    const float rendered = images.rendered[p], reference = images.reference[p];
+    if (images.radius_m[p] < 0.0f || rendered < 0.0f || reference < 0.0f) continue;
+    if (rendered >= 0.999f && reference >= 0.999f) continue;
+    sum += std::abs(rendered - reference);
+    ++count;
+  }
+  EXPECT_GT(count, 5000u) << "the shadow is not on screen";
+  std::printf("%s, directional disc light: MAE %.4f over %zu shadow pixels\n", technique.c_str(),
+              sum / double(count), count);
+  return float(sum / double(count));
+}
+
+TEST(SoftShadows, DirectionalDiscLightMatchesReference) {
+  EXPECT_LT(directional_shadow_error("pcss"), 0.06f);
+  EXPECT_LT(directional_shadow_error("area"), 0.02f);
+}
+
 // light.radius = 0: both reduce to the hard shadow map. The fraction of receiver pixels whose
 // visibility differs from `map`'s by more than 0.5.
 float fraction_differing_from_map(const std::string& technique) {
