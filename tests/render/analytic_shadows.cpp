@@ -32,10 +32,15 @@ AnalyticScene analytic_scene(const scene::Scene& scene, const control::ControlSt
       out.casters.push_back({box.centre(), 0.5f * size.x});
     }
   }
-  out.light_m = scene::light_pose(scene.light, float(controls.number("light.azimuth")),
-                                  float(controls.number("light.elevation")),
-                                  float(controls.number("light.distance")))
-                    .position_m;
+  const scene::LightPose light = scene::light_pose(
+      scene.light, float(controls.number("light.azimuth")),
+      float(controls.number("light.elevation")), float(controls.number("light.distance")));
+  // A directional light as a point so far away that its rays are parallel to a float's
+  // precision over the scene.
+  constexpr float kSunDistanceM = 1e5f;
+  out.light_m = light.type == scene::LightType::Directional
+                    ? scene.light.orbit_centre_m - kSunDistanceM * light.direction
+                    : light.position_m;
   return out;
 }
 

@@ -34,7 +34,7 @@ struct PredictedPixel {
 };
 
 // A scene of sphere casters over horizontal flat receivers (planes, discs), read back from
-// its objects, and its point light from the controls.
+// its objects, and its light from the controls (a directional one as a point far away).
 struct AnalyticScene {
   std::vector<Sphere> casters;
   std::vector<FlatReceiver> receivers;  // in scene order of the receiving objects

@@ -63,6 +63,14 @@ TEST(PlanarShadows, SphereOverPlaneCastsTheDiscOfTheKnownRadius) {
   EXPECT_NEAR(nearest_lit_m, expected_m, 0.03f * expected_m);
 }
 
+TEST(PlanarShadows, DirectionalLight) {
+  Rendered r = render(analytic_scene_path("sphere_over_plane_sun"), {"technique=planar"});
+  const Agreement a = agreement(r.predicted, r.visibility);
+  ASSERT_GT(a.shadowed, 1000u);
+  EXPECT_GT(a.shadowed_fraction(), 0.995) << a.shadowed_dark << " of " << a.shadowed;
+  EXPECT_GT(a.lit_fraction(), 0.995) << a.lit_bright << " of " << a.lit;
+}
+
 TEST(PlanarShadows, OnlyOnEachReceiverOnlyFromInFrontOfIt) {
   // Upper plane (receiver 0) and lower disc (receiver 1): the edge sphere's projection onto
   // the plane runs past its rim, where the disc must show only its own projection; the

@@ -78,6 +78,14 @@ TEST_P(SphereOverPlane, ShadowIsTheDiscOfTheKnownRadius) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, SphereOverPlane, ::testing::Values("auto", "zpass", "zfail"));
 
+TEST(ShadowVolumes, DirectionalLightInEveryMode) {
+  for (const char* mode : {"auto", "zpass", "zfail"}) {
+    app::Exhibit exhibit = open_test_exhibit(analytic_scene_path("sphere_over_plane_sun"), kWidth,
+                                             kHeight, {"technique=volume", std::string("volume.mode=") + mode});
+    expect_matches_prediction(exhibit, render_visibility(exhibit), mode);
+  }
+}
+
 TEST(ShadowVolumes, ZPassAndZFailAgreeWithTheCameraOutside) {
   for (const std::string& scene : {analytic_scene_path("sphere_over_plane"), std::string("default")}) {
     app::Exhibit zpass = open_test_exhibit(scene, kWidth, kHeight, {"technique=volume", "volume.mode=zpass"});
