@@ -12,7 +12,10 @@
 // caps otherwise (`volume.mode=auto|zpass|zfail`). Fails or degrades: hard edges only (no
 // penumbra; `light.radius` is ignored); faceted silhouettes on coarse meshes (the shadow
 // of the polygon mesh, not of the smooth shading); a pixel inside a multiple of 256 volumes
-// at once reads lit (8-bit wrapping count); occluder distance is not known (G = 0).
+// at once reads lit (8-bit wrapping count); occluder distance is not known (G = 0), so the
+// shadow hatch does not thin away from the occluder as it does under map, pcf and planar.
+// Open meshes (including a tube whose seam does not close) are counted as two-sided
+// per-triangle prisms: correct, at up to twice the side fill of a closed mesh.
 #include <vector>
 
 #include <glm/glm.hpp>
