@@ -57,7 +57,9 @@ Mesh make_trefoil_knot(const TrefoilParams& params) {
   for (int i = 0; i <= along; ++i) {
     int k = i % along;
     float fraction = float(i) / float(along);
-    float roll = twist * fraction;
+    // The last ring closes the loop: it is the first ring again (the transported frame there,
+    // turned by the whole twist, is normal[0]), so the seam has no crack.
+    float roll = i == along ? 0.0f : twist * fraction;
     glm::vec3 n0 = normal[k] * std::cos(roll) + glm::cross(tangent[k], normal[k]) * std::sin(roll);
     glm::vec3 b0 = glm::cross(tangent[k], n0);
     for (int j = 0; j <= around; ++j) {
