@@ -46,13 +46,15 @@ make -C "$build/tests/unit" -j"$jobs" --no-print-directory >/dev/null
 echo "cross-test-aarch64: unit tests built in $(( $(date +%s) - start )) s"
 
 # Unit tests need no GL and no devices. ctest runs the arm64 executables through
-# CMAKE_CROSSCOMPILING_EMULATOR (qemu-aarch64-static -L /usr/aarch64-linux-gnu).
+# CMAKE_CROSSCOMPILING_EMULATOR (qemu-aarch64-static; the :arm64 loader and libraries).
 start=$(date +%s)
-ctest --test-dir "$build/tests/unit" -L unit --output-on-failure -j"$jobs" "$@"
+# A test that hangs under qemu-user fails after TEST_TIMEOUT s instead of stalling the run.
+ctest --test-dir "$build/tests/unit" -L unit --output-on-failure -j"$jobs" \
+  --timeout "${TEST_TIMEOUT:-60}" "$@"
 echo "cross-test-aarch64: unit tests under qemu-aarch64 took $(( $(date +%s) - start )) s"
 
 start=$(date +%s)
 cmake --build "$build" --target hatchlight hatchlight-inputd -j"$jobs" >/dev/null
 file "$build/render/hatchlight" "$build/firmware-host/hatchlight-inputd" 2>/dev/null || true
-qemu-aarch64-static -L /usr/aarch64-linux-gnu "$build/render/hatchlight" --help >/dev/null
+qemu-aarch64-static "$build/render/hatchlight" --help >/dev/null
 echo "cross-test-aarch64: hatchlight and hatchlight-inputd built in $(( $(date +%s) - start )) s"

@@ -21,9 +21,11 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 set(ENV{PKG_CONFIG_LIBDIR} "/usr/lib/aarch64-linux-gnu/pkgconfig:/usr/share/pkgconfig")
 set(ENV{PKG_CONFIG_PATH} "")
 
-# Test executables (and gtest discovery at build time) run under qemu-user with the
-# target's dynamic loader and libraries.
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64-static -L /usr/aarch64-linux-gnu)
+# Test executables (and gtest discovery at build time) run under qemu-user. The :arm64
+# packages bring their own loader (/lib/ld-linux-aarch64.so.1) and libc into the multiarch
+# directories, so no -L prefix is needed; `-L /usr/aarch64-linux-gnu` (the cross toolchain's
+# libc) made qemu 7.2 spin forever in the first pthread_create.
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64-static)
 
 # `cpack -G DEB` in build-aarch64 makes _arm64.deb packages (not the build machine's arch);
 # dpkg-shlibdeps resolves their library dependencies against the :arm64 packages.
