@@ -246,7 +246,10 @@ std::string encode_reply(const Reply& reply) {
       return line;
     }
     case Reply::Kind::Error: {
-      std::string line = "error " + seq + " " + as_token(reply.error.field, true);
+      // The field is one token; '=' stays (it splits only ok fields), so a rejected "=v"
+      // token is named as it was sent.
+      const std::string field = as_token(reply.error.field, false);
+      std::string line = "error " + seq + " " + (field.empty() ? "_" : field);
       if (!reply.error.message.empty()) line += " " + as_message(reply.error.message);
       return line;
     }

@@ -149,6 +149,7 @@ TEST(ReplyRoundTrip, ParseOfEncodeIsIdentity) {
       Reply::failure(3, {"light.azimuth", "out of range [0, 360): 400"}),
       Reply::failure(0, {"line", ""}),
       Reply::failure(4, {"rate", "  leading spaces kept"}),
+      Reply::failure(6, {"=v", "expected key=value"}),  // found by fuzz_protocol
       Reply::png_header(5, 123456),
   };
   for (const Reply& reply : replies) {

@@ -5,9 +5,11 @@
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
@@ -231,6 +233,65 @@ TEST_F(ServerClientTest, RefusesToReplaceAFileThatIsNotASocket) {
   std::filesystem::create_directories(dir.file("run"));
   std::ofstream(options().socket_path) << "not a socket";
   EXPECT_THROW(ControlServer server(options()), std::system_error);
+}
+
+// SO_PEERCRED over a real socket: a forked child drops to uid 65534 (and the given primary
+// group), connects and reports the first line it reads. Needs root to change uid.
+std::string first_line_as_other_user(ControlServer& server, FakeRenderer& renderer, gid_t gid) {
+  namespace fs = std::filesystem;
+  const std::string temp = fs::temp_directory_path().string();
+  for (fs::path p = fs::path(server.path()).parent_path();
+       p.string().size() > temp.size() && p.string().rfind(temp, 0) == 0; p = p.parent_path()) {
+    fs::permissions(p, fs::perms::others_exec, fs::perm_options::add);  // let uid 65534 reach it
+  }
+  int pipe_fds[2];
+  EXPECT_EQ(pipe(pipe_fds), 0);
+  const pid_t child = fork();
+  if (child == 0) {
+    close(pipe_fds[0]);
+    if (setgid(gid) != 0 || setuid(65534) != 0) _exit(2);
+    UniqueFd fd(socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0));
+    const sockaddr_un address = unix_address(server.path()).value();
+    if (connect(fd.get(), reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) _exit(3);
+    const std::string status = "hatchlight/1 5 0 status\n";
+    // A refused peer may find the socket closed already; what the server said is still there.
+    [[maybe_unused]] ssize_t sent = send(fd.get(), status.data(), status.size(), MSG_NOSIGNAL);
+    char buffer[512];
+    const ssize_t n = recv(fd.get(), buffer, sizeof buffer, 0);
+    if (n > 0 && write(pipe_fds[1], buffer, static_cast<std::size_t>(n)) != n) _exit(5);
+    _exit(0);
+  }
+  close(pipe_fds[1]);
+  const int exit_status = while_serving(server, renderer, [&] {
+    int status = 0;
+    waitpid(child, &status, 0);
+    return status;
+  });
+  EXPECT_TRUE(WIFEXITED(exit_status) && WEXITSTATUS(exit_status) == 0) << "child status " << exit_status;
+  char buffer[512];
+  const ssize_t n = read(pipe_fds[0], buffer, sizeof buffer);
+  close(pipe_fds[0]);
+  const std::string text(buffer, n > 0 ? static_cast<std::size_t>(n) : 0);
+  return text.substr(0, text.find('\n'));
+}
+
+TEST_F(ServerClientTest, PeerOfAnotherUserIsRefused) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root to connect as another user";
+  ControlServer server(options());
+  chmod(server.path().c_str(), 0666);  // past the file mode: only SO_PEERCRED stands in the way
+  const std::string line = first_line_as_other_user(server, renderer, 65534);
+  EXPECT_EQ(line.rfind("error 0 peer uid 65534 ", 0), 0u) << line;
+  EXPECT_EQ(renderer.handled, 0);
+}
+
+TEST_F(ServerClientTest, PeerInTheAllowedGroupIsServed) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root to connect as another user";
+  ServerOptions with_group = options();
+  with_group.allowed_gid = 4242;
+  ControlServer server(with_group);
+  chmod(server.path().c_str(), 0666);
+  EXPECT_EQ(first_line_as_other_user(server, renderer, 4242), "ok 5 changes=0");
+  EXPECT_EQ(renderer.handled, 1);
 }
 
 TEST_F(ServerClientTest, ClientReportsAbsentServer) {
