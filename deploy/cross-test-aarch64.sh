@@ -1,6 +1,7 @@
 #!/bin/bash
-# Cross-builds Hatchlight for aarch64 (Raspberry Pi 4/5, Debian 12 arm64) into build-aarch64/
-# and runs the unit tests under qemu-aarch64 (qemu-user-static). Installs what is missing:
+# Cross-builds Hatchlight for aarch64 (Raspberry Pi 4/5, Debian 12 arm64) into build-aarch64/,
+# runs the unit tests under qemu-aarch64 (qemu-user-static), then builds the two executables
+# and the _arm64.deb packages. Installs what is missing:
 # crossbuild-essential-arm64, qemu-user-static and the arm64 (:arm64) -dev libraries that
 # deploy/bootstrap.sh lists for the host.
 # usage: deploy/cross-test-aarch64.sh [extra ctest arguments]   (as root, or with sudo)
@@ -55,6 +56,11 @@ echo "cross-test-aarch64: unit tests under qemu-aarch64 took $(( $(date +%s) - s
 
 start=$(date +%s)
 cmake --build "$build" --target hatchlight hatchlight-inputd -j"$jobs" >/dev/null
-file "$build/render/hatchlight" "$build/firmware-host/hatchlight-inputd" 2>/dev/null || true
 qemu-aarch64-static "$build/render/hatchlight" --help >/dev/null
 echo "cross-test-aarch64: hatchlight and hatchlight-inputd built in $(( $(date +%s) - start )) s"
+
+# The kiosk's packages, hatchlight-{renderer,inputd}_*_arm64.deb (cpack's install step builds
+# only what they hold, not every test).
+cmake -DCMAKE_SKIP_INSTALL_ALL_DEPENDENCY=ON "$build" >/dev/null
+(cd "$build" && cpack -G DEB >/dev/null)
+ls "$build"/hatchlight-*_arm64.deb
