@@ -3,6 +3,8 @@
 #   hatchlight-inputd_<version>_<arch>.deb    (hatchlight-inputd, mapping, sim timelines, unit, udev rules)
 # Both create the `hatchlight` system user and group on install (deploy/debian/postinst).
 include(GNUInstallDirs)
+# `cpack` / `make install` need only the installed targets built, not the whole test suite.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
 install(TARGETS hatchlight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT renderer)
 install(FILES config/hatchlight.toml DESTINATION /etc/hatchlight COMPONENT renderer)

@@ -13,6 +13,9 @@ add_library(hl_reference STATIC
 target_include_directories(hl_reference PUBLIC ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(hl_reference PUBLIC hl_scene hl_control glm::glm Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
+# Exact shared-edge tests need a*b+c rounded twice: no fused multiply-add (aarch64 GCC fuses
+# by default, which lets rays leak through shared edges).
+target_compile_options(hl_reference PRIVATE -ffp-contract=off)
 
 # `hatchlight reference` and `hatchlight export`.
 add_library(hl_reference_command STATIC
