@@ -1,6 +1,7 @@
 #include "hid/hid_recording.h"
 
 #include <charconv>
+#include <limits>
 #include <sstream>
 
 namespace hatchlight::hid {
@@ -65,6 +66,11 @@ std::int64_t parse_timestamp(const std::string& text, const LineContext& ctx) {
   }
   const auto seconds = parse_number<std::int64_t>(text.substr(0, dot), 10, ctx, "timestamp seconds");
   const auto micros = parse_number<std::int64_t>(text.substr(dot + 1), 10, ctx, "timestamp microseconds");
+  // A recording spans seconds to days; anything that would overflow microseconds is corrupt.
+  constexpr std::int64_t kMaxSeconds = std::numeric_limits<std::int64_t>::max() / 1'000'000 - 1;
+  if (seconds < 0 || seconds > kMaxSeconds) {
+    ctx.fail("timestamp seconds", "out of range: '" + text.substr(0, dot) + "'");
+  }
   return seconds * 1'000'000 + micros;
 }
 
