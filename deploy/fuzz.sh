@@ -5,6 +5,8 @@
 # leaves build-fuzz/crash-<name>-* and makes the script exit non-zero: copy that file into
 # tests/fuzz/<name>/ (the fuzz_corpus_<name> test then replays it) and fix the bug.
 # Fuzz dependencies are kept out of deploy/bootstrap.sh: clang is installed here when missing.
+# With HATCHLIGHT_FUZZ_RUNS=N each target instead runs exactly N inputs from a fixed seed:
+# deterministic, for CI (a time limit would make CI's verdict depend on the machine's speed).
 # usage: deploy/fuzz.sh [SECONDS] [TARGET ...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,8 +35,14 @@ cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 status=0
 for name in "${targets[@]}"; do
   mkdir -p "$build/corpus/$name"
-  echo "== fuzz_$name for ${seconds}s"
-  if ! (cd "$build" && ./tests/fuzz/"fuzz_$name" -max_total_time="$seconds" -max_len=4096 \
+  if [ -n "${HATCHLIGHT_FUZZ_RUNS:-}" ]; then
+    budget=(-runs="$HATCHLIGHT_FUZZ_RUNS" -seed=1)
+    echo "== fuzz_$name for $HATCHLIGHT_FUZZ_RUNS runs (seed 1)"
+  else
+    budget=(-max_total_time="$seconds")
+    echo "== fuzz_$name for ${seconds}s"
+  fi
+  if ! (cd "$build" && ./tests/fuzz/"fuzz_$name" "${budget[@]}" -max_len=4096 \
           -rss_limit_mb=2048 -artifact_prefix="$build/crash-$name-" -print_final_stats=1 \
           "$build/corpus/$name" "$root/tests/fuzz/$name" 2>"$build/fuzz_$name.log"); then
     status=1
