@@ -43,6 +43,9 @@ struct FrameView {
   glm::mat4 inverse_view_projection{1.0f};
   scene::LightPose light;
   const scene::Scene* scene = nullptr;
+  // The scene's world bounds, computed once when the renderer was built (meshes don't move).
+  scene::Aabb caster_bounds;
+  scene::Aabb receiver_bounds;
   const GpuScene* gpu_scene = nullptr;
   const control::ControlState* controls = nullptr;
   // The camera G-buffer (shaders/gbuffer_read.glsl reads it) ...

@@ -17,6 +17,9 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, npr::Style s
       gpu_scene_(scene_),
       hatching_pass_(tonal_art_map),
       tam_size_texels_(tonal_art_map.params.size_texels),
+      caster_bounds_(scene_.bounds(true, false)),
+      receiver_bounds_(scene_.bounds(false, true)),
+      surface_bounds_(scene_.bounds(true, true)),
       tam_level_count_(tonal_art_map.level_count()) {}
 
 shadows::ShadowTechnique& Renderer::technique_for(const std::string& requested) {
@@ -49,13 +52,14 @@ FrameView Renderer::frame_view(const control::ControlState& controls) const {
                                  float(controls.number("light.elevation")),
                                  float(controls.number("light.distance")));
   view.scene = &scene_;
+  view.caster_bounds = caster_bounds_;
+  view.receiver_bounds = receiver_bounds_;
   view.gpu_scene = &gpu_scene_;
   view.controls = &controls;
   view.gbuffer = {targets_.depth_texture(), targets_.gbuffer_texture(),
                   view.inverse_view_projection, view.width_px, view.height_px};
   view.visibility_framebuffer = targets_.visibility_framebuffer();
-  const scene::Aabb receivers = scene_.bounds(false, true);
-  view.receiver_rect = project_box_to_screen(receivers.min_m, receivers.max_m,
+  view.receiver_rect = project_box_to_screen(receiver_bounds_.min_m, receiver_bounds_.max_m,
                                              view.view_projection, view.width_px,
                                              view.height_px);
   return view;
@@ -101,10 +105,9 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     ran.visibility = true;
     ran.visibility_ms = lap_ms();
   }
-  const scene::Aabb surfaces = scene_.bounds(true, true);
   npr::HatchingInputs inputs{view.gbuffer, view.light, targets_.visibility_texture(),
                              targets_.output_framebuffer(),
-                             project_box_to_screen(surfaces.min_m, surfaces.max_m,
+                             project_box_to_screen(surface_bounds_.min_m, surface_bounds_.max_m,
                                                    view.view_projection, view.width_px,
                                                    view.height_px)};
   hatching_pass_.draw(inputs, style_);

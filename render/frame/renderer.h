@@ -72,6 +72,10 @@ class Renderer {
   std::vector<std::string> reported_missing_;
   std::string active_technique_;
   int tam_size_texels_;
+  // World bounds of casters, receivers and all surfaces: once, not per frame.
+  scene::Aabb caster_bounds_;
+  scene::Aabb receiver_bounds_;
+  scene::Aabb surface_bounds_;
   int tam_level_count_;
   StalePasses stale_ = StalePasses::all();
   bool pass_timing_ = false;

@@ -97,8 +97,8 @@ void AreaLightTechnique::render_visibility(const frame::FrameView& view) {
       radius_m > 0.0f ? std::clamp(int(controls.integer("area.samples")), 1, kMaxSamples) : 1;
   const float distance_m = float(controls.number("light.distance"));
   const bool directional = view.light.type == scene::LightType::Directional;
-  const scene::Aabb casters = view.scene->bounds(true, false);
-  const scene::Aabb receivers = view.scene->bounds(false, true);
+  const scene::Aabb& casters = view.caster_bounds;
+  const scene::Aabb& receivers = view.receiver_bounds;
   glm::vec3 tangent, bitangent;
   disc_basis(glm::normalize(view.light.direction), tangent, bitangent);
   // One sample (or a zero radius) is the light's centre, the hard shadow of the point light.

@@ -55,8 +55,8 @@ const gl::Program& PcssTechnique::visibility_program(int blocker_taps, int filte
 void PcssTechnique::render_visibility(const frame::FrameView& view) {
   const control::ControlState& controls = *view.controls;
   const int map_size_texels = int(controls.integer("shadow.map_size"));
-  frustum_ = fit_light_frustum(view.light, view.scene->bounds(true, false),
-                               view.scene->bounds(false, true), map_size_texels);
+  frustum_ = fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds,
+                               map_size_texels);
   depth_map_.render(view, frustum_, map_size_texels);
   if (begin_receiver_pass(view, frustum_).empty()) return;
 

@@ -33,8 +33,8 @@ const gl::Program& ShadowMapTechnique::visibility_program(int taps, bool directi
 void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   const control::ControlState& controls = *view.controls;
   const int map_size_texels = int(controls.integer("shadow.map_size"));
-  frustum_ = fit_light_frustum(view.light, view.scene->bounds(true, false),
-                               view.scene->bounds(false, true), map_size_texels);
+  frustum_ = fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds,
+                               map_size_texels);
   depth_map_.render(view, frustum_, map_size_texels);
   shaded_rect_ = begin_receiver_pass(view, frustum_);
   if (shaded_rect_.empty()) return;
