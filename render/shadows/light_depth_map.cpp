@@ -115,4 +115,16 @@ void end_receiver_pass() {
   glDisable(GL_SCISSOR_TEST);
 }
 
+void bind_depth_lookup(const gl::Program& program, GLuint depth_texture, GLuint compare_sampler,
+                       GLuint raw_sampler) {
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, depth_texture);
+  glBindSampler(0, compare_sampler);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, depth_texture);
+  glBindSampler(1, raw_sampler);
+  program.set("u_shadow_compare", 0);
+  program.set("u_shadow_depth", 1);
+}
+
 }  // namespace hatchlight::shadows

@@ -29,6 +29,12 @@ class LightDepthMap {
   int size_texels_ = 0;
 };
 
+// Binds `depth_texture` on units 0 (through `compare_sampler`, as u_shadow_compare) and 1
+// (through `raw_sampler`, as u_shadow_depth) for a program that reads both; the samplers stay
+// bound until the caller unbinds units 0 and 1.
+void bind_depth_lookup(const gl::Program& program, GLuint depth_texture, GLuint compare_sampler,
+                       GLuint raw_sampler);
+
 // World-unit bias of a lookup: a constant step towards the light plus a normal offset of a
 // few texels (texel size at the point's distance), grown with the slope.
 struct DepthBias {

@@ -46,14 +46,7 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   frame::bind_gbuffer_inputs(p, view.gbuffer, 2);
   p.set("u_window_to_world", frame::window_to_world(view.inverse_view_projection, view.width_px,
                                                     view.height_px));
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, depth_map_.texture());
-  glBindSampler(0, compare_sampler_.get());
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, depth_map_.texture());
-  glBindSampler(1, raw_sampler_.get());
-  p.set("u_shadow_compare", 0);
-  p.set("u_shadow_depth", 1);
+  bind_depth_lookup(p, depth_map_.texture(), compare_sampler_.get(), raw_sampler_.get());
   set_light_lookup_uniforms(p, view.light, frustum_,
                             DepthBias{.constant_m = options_.constant_bias_m,
                                       .normal_offset_texels = options_.normal_offset_texels});
