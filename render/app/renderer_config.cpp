@@ -6,6 +6,8 @@
 #include <spdlog/fmt/fmt.h>
 #include <toml++/toml.h>
 
+#include "scene/toml_file.h"
+
 namespace hatchlight::app {
 namespace {
 
@@ -23,14 +25,7 @@ const std::set<std::string> kKnownFields = {
 }  // namespace
 
 RendererConfig load_renderer_config(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& error) {
-    std::ostringstream out;
-    out << path << ":" << error.source().begin.line << ": " << error.description();
-    throw ConfigError(out.str());
-  }
+  const toml::table root = scene::parse_toml_file<ConfigError>(path);
   for (const auto& [section, node] : root) {
     const toml::table* table = node.as_table();
     if (table == nullptr) fail(path, node.source(), std::string(section.str()), "expected a table");

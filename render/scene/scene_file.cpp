@@ -11,6 +11,7 @@
 #include "control/vocabulary.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
+#include "scene/toml_file.h"
 
 namespace hatchlight::scene {
 namespace {
@@ -228,14 +229,7 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
 }  // namespace
 
 Scene load_scene_file(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& error) {
-    std::ostringstream out;
-    out << path << ":" << error.source().begin.line << ": " << error.description();
-    throw SceneError(out.str());
-  }
+  const toml::table root = parse_toml_file<SceneError>(path);
   Scene scene;
   scene.source_path = path;
   FieldReader top(path, root, "");
