@@ -97,6 +97,12 @@ std::optional<std::int64_t> DeviceSet::next_deadline_ns() const {
   return next;
 }
 
+std::vector<control::DevicePresence> DeviceSet::devices() const {
+  std::vector<control::DevicePresence> devices;
+  for (const Slot& slot : slots_) devices.push_back({slot.label, slot.source != nullptr});
+  return devices;
+}
+
 void DeviceSet::rescan(std::int64_t now_ns) {
   std::size_t index = 0;
   bool missing = false;

@@ -27,6 +27,7 @@ class DeviceSet : public LiveInputs {
   void append_poll_fds(std::vector<pollfd>& fds) const override;
   std::vector<mapping::TimedInput> service(std::span<const pollfd> ready, std::int64_t now_ns) override;
   std::optional<std::int64_t> next_deadline_ns() const override;
+  std::vector<control::DevicePresence> devices() const override;
 
  private:
   struct Slot {

@@ -86,6 +86,7 @@ void InputDaemon::step(std::chrono::milliseconds max_wait) {
     }
   }
   deliver(std::move(inputs), now);
+  report_devices();
 }
 
 int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds max_wait) const {
@@ -128,19 +129,39 @@ void InputDaemon::try_connect(std::uint64_t now_ns) {
   backoff_ = options_.reconnect_min;
   // No input caused the full state, so it carries t_ns 0.
   send_set(mapping_.full_state(), 0);
+  report_devices();
 }
 
 void InputDaemon::lost_connection(const std::string& why, std::uint64_t now_ns) {
   spdlog::warn("inputd: lost the renderer ({}); reconnecting", why);
   client_.close();
   last_sent_seq_ = 0;
+  reported_devices_.reset();
   next_connect_ns_ = now_ns + to_ns(options_.reconnect_min);
 }
 
 void InputDaemon::send_set(control::Update update, std::uint64_t t_ns) {
-  if (update.empty() || !client_.connected()) return;
-  control::Request request{.seq = next_seq_++, .t_ns = t_ns, .command = control::Command::Set,
-                           .assignments = std::move(update)};
+  if (update.empty()) return;
+  send({.t_ns = t_ns, .command = control::Command::Set, .assignments = std::move(update)});
+}
+
+std::vector<control::DevicePresence> InputDaemon::devices() const {
+  std::vector<control::DevicePresence> devices = live_ ? live_->devices() : std::vector<control::DevicePresence>{};
+  if (player_) devices.push_back({"sim.timeline", true});
+  return devices;
+}
+
+void InputDaemon::report_devices() {
+  if (!client_.connected()) return;
+  std::vector<control::DevicePresence> now = devices();
+  if (reported_devices_ == now) return;
+  reported_devices_ = now;
+  send({.command = control::Command::Devices, .devices = std::move(now)});
+}
+
+void InputDaemon::send(control::Request request) {
+  if (!client_.connected()) return;
+  request.seq = next_seq_++;
   if (control::Status queued = client_.queue(request); !queued) {
     lost_connection(queued.error().message, control::monotonic_ns());
     return;

@@ -3,7 +3,7 @@
 // device and timeline inputs through the long-press detector and the mapping and keeps the
 // renderer in step. Decoder deadlines (reorder window, debounce, long press) bound the wait.
 // On every (re)connect it sends the full mapped state first, then one `set` per batch of
-// inputs; while the renderer is away it keeps mapping inputs (nothing is lost: the next full
+// inputs, and a `devices` report whenever a device comes or goes; while the renderer is away it keeps mapping inputs (nothing is lost: the next full
 // state carries them) and retries with exponential backoff.
 #include <chrono>
 #include <cstdint>
@@ -47,6 +47,10 @@ class InputDaemon {
   void try_connect(std::uint64_t now_ns);
   void lost_connection(const std::string& why, std::uint64_t now_ns);
   void send_set(control::Update update, std::uint64_t t_ns);
+  void send(control::Request request);
+  // Sends the device list when it differs from what this connection last heard.
+  void report_devices();
+  std::vector<control::DevicePresence> devices() const;
   std::vector<mapping::TimedInput> due_timeline_inputs(std::uint64_t now_ns);
   // Maps `inputs` (and the long presses due by now) and sends them as one batch.
   void deliver(std::vector<mapping::TimedInput> inputs, std::uint64_t now_ns);
@@ -69,6 +73,7 @@ class InputDaemon {
   std::uint64_t next_connect_ns_ = 0;
   std::chrono::milliseconds backoff_;
   bool warned_absent_ = false;  // log the renderer's absence once, not every retry
+  std::optional<std::vector<control::DevicePresence>> reported_devices_;  // on this connection
 };
 
 }  // namespace hatchlight::inputd

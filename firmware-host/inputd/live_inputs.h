@@ -8,6 +8,7 @@
 
 #include <poll.h>
 
+#include "control/protocol.h"
 #include "mapping/input_event.h"
 
 namespace hatchlight::inputd {
@@ -22,6 +23,8 @@ class LiveInputs {
   virtual std::vector<mapping::TimedInput> service(std::span<const pollfd> ready, std::int64_t now_ns) = 0;
   // When service() must run even if no fd is ready.
   virtual std::optional<std::int64_t> next_deadline_ns() const = 0;
+  // Every configured device and whether it is open now, in configuration order.
+  virtual std::vector<control::DevicePresence> devices() const = 0;
 };
 
 }  // namespace hatchlight::inputd

@@ -75,12 +75,28 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
     case control::Command::Screenshot:
       screenshots_.push_back({client, request.seq});
       return std::nullopt;  // answered with the next frame shown
+    case control::Command::Devices:
+      devices_[client] = request.devices;
+      return control::Reply::ok(request.seq);
   }
   return control::Reply::failure(request.seq, {"command", "unhandled command"});
 }
 
 void KioskLoop::on_disconnect(control::ClientId client) {
   std::erase_if(screenshots_, [client](const PendingScreenshot& s) { return s.client == client; });
+  devices_.erase(client);
+}
+
+std::string KioskLoop::devices_field() const {
+  std::string field;
+  for (const auto& [client, devices] : devices_) {
+    for (const control::DevicePresence& device : devices) {
+      if (!field.empty()) field += ',';
+      field += device.name + (device.connected ? ":connected" : ":absent");
+    }
+  }
+  // No daemon connected, or one with no devices configured.
+  return field.empty() ? "none" : field;
 }
 
 std::vector<control::ReplyField> KioskLoop::status_fields() const {
@@ -95,6 +111,7 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"latency_ms_p99", fmt::format("{:.2f}", stats_.p99_latency_ms())},
       {"input_wait_ms_p99", fmt::format("{:.2f}", stats_.p99_input_wait_ms())},
       {"clients", fmt::format("{}", server_.client_count())},
+      {"devices", devices_field()},
       {"platform", std::string(exhibit_.display->name())},
       {"scene", options_.config.scene},
       {"attract", attract_.drifting() ? "drifting" : attract_.settings().enabled() ? "waiting" : "off"},

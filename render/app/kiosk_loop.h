@@ -4,6 +4,7 @@
 // clients send or however often they come and go.
 #include <deque>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,7 @@ class KioskLoop final : public control::RequestHandler {
   void drift_light();
   void answer_screenshots();
   std::vector<control::ReplyField> status_fields() const;
+  std::string devices_field() const;  // "gpio.knob0:connected,hid.dial:absent", or "none"
 
   Exhibit exhibit_;
   KioskOptions options_;
@@ -61,6 +63,8 @@ class KioskLoop final : public control::RequestHandler {
     uint64_t seq;
   };
   std::vector<PendingScreenshot> screenshots_;
+  // What each connected input daemon last said about its devices; gone with the connection.
+  std::map<control::ClientId, std::vector<control::DevicePresence>> devices_;
   std::vector<std::string> techniques_shown_;
   int frames_recorded_ = 0;
 };

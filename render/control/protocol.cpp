@@ -1,5 +1,6 @@
 #include "control/protocol.h"
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 #include <system_error>
@@ -53,10 +54,35 @@ std::string quoted(std::string_view token) {
 }
 
 std::optional<Command> parse_command(std::string_view name) {
-  for (Command command : {Command::Set, Command::Get, Command::Status, Command::Screenshot}) {
+  for (Command command :
+       {Command::Set, Command::Get, Command::Status, Command::Screenshot, Command::Devices}) {
     if (command_name(command) == name) return command;
   }
   return std::nullopt;
+}
+
+bool device_name_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+         c == '_' || c == '-';
+}
+
+// "name=connected" or "name=absent".
+Result<DevicePresence> parse_device(std::string_view token) {
+  const std::size_t equals = token.find('=');
+  const std::string_view name = token.substr(0, equals);
+  if (equals == std::string_view::npos || name.empty()) {
+    return Error{std::string(token.substr(0, kQuotedTokenMax)), "expected name=connected|absent"};
+  }
+  if (name.size() > kMaxDeviceNameBytes ||
+      !std::all_of(name.begin(), name.end(), device_name_char)) {
+    return Error{std::string(name.substr(0, kQuotedTokenMax)),
+                 "device names are up to 64 of A-Z a-z 0-9 . _ -"};
+  }
+  const std::string_view state = token.substr(equals + 1);
+  if (state != "connected" && state != "absent") {
+    return Error{std::string(name), "expected connected or absent, got " + quoted(state)};
+  }
+  return DevicePresence{std::string(name), state == "connected"};
 }
 
 // Fills request.assignments or request.keys from the tokens after the command name.
@@ -84,6 +110,16 @@ std::optional<Error> parse_arguments(Request& request, std::span<const std::stri
           if (earlier == key) return Error{earlier, "key given twice"};
         }
         request.keys.emplace_back(key);
+      }
+      return std::nullopt;
+    case Command::Devices:
+      for (std::string_view token : args) {
+        Result<DevicePresence> device = parse_device(token);
+        if (!device) return device.error();
+        for (const DevicePresence& earlier : request.devices) {
+          if (earlier.name == device.value().name) return Error{earlier.name, "device given twice"};
+        }
+        request.devices.push_back(std::move(device).value());
       }
       return std::nullopt;
     case Command::Status:
@@ -120,6 +156,7 @@ std::string_view command_name(Command command) {
     case Command::Get: return "get";
     case Command::Status: return "status";
     case Command::Screenshot: return "screenshot";
+    case Command::Devices: return "devices";
   }
   return "?";
 }
@@ -142,7 +179,7 @@ Result<Request, RequestError> parse_request(std::string_view line) {
   request.t_ns = *t_ns;
   std::optional<Command> command = tokens.size() > 3 ? parse_command(tokens[3]) : std::nullopt;
   if (!command) {
-    return RequestError{request.seq, {"command", "expected set, get, status or screenshot"}};
+    return RequestError{request.seq, {"command", "expected set, get, status, screenshot or devices"}};
   }
   request.command = *command;
   const std::span<const std::string_view> args(tokens.begin() + 4, tokens.end());
@@ -161,6 +198,11 @@ std::string encode_request(const Request& request) {
   }
   if (request.command == Command::Get) {
     for (const std::string& key : request.keys) line += " " + key;
+  }
+  if (request.command == Command::Devices) {
+    for (const DevicePresence& device : request.devices) {
+      line += " " + device.name + (device.connected ? "=connected" : "=absent");
+    }
   }
   return line;
 }

@@ -7,10 +7,13 @@
 //             hatchlight/1 <seq> <t_ns> get k [k ...]
 //             hatchlight/1 <seq> <t_ns> status
 //             hatchlight/1 <seq> <t_ns> screenshot
+//             hatchlight/1 <seq> <t_ns> devices [name=connected|absent ...]
 //   reply:    ok <seq> [k=v ...]
 //             error <seq> <field> <message>
 //             png <seq> <nbytes>        followed by exactly nbytes of PNG data
 //
+// devices: the sender's configured input devices and whether each is open now, the whole list
+// each time (it replaces what that connection said before); `ctl status` shows them.
 // seq: uint64 chosen by the client, echoed in the reply. t_ns: CLOCK_MONOTONIC nanoseconds of
 // the input that caused the request (0 when none), so latency can be measured end to end.
 #include <cstddef>
@@ -30,8 +33,16 @@ inline constexpr std::size_t kMaxLineBytes = 4096;
 // Largest screenshot a client accepts.
 inline constexpr std::uint64_t kMaxPngBytes = 64ull << 20;
 
-enum class Command { Set, Get, Status, Screenshot };
+enum class Command { Set, Get, Status, Screenshot, Devices };
 std::string_view command_name(Command command);
+
+// One input device as its daemon sees it. Names are tokens of [A-Za-z0-9._-], at most 64 bytes.
+struct DevicePresence {
+  std::string name;
+  bool connected = false;
+  bool operator==(const DevicePresence&) const = default;
+};
+inline constexpr std::size_t kMaxDeviceNameBytes = 64;
 
 struct Request {
   std::uint64_t seq = 0;
@@ -39,6 +50,7 @@ struct Request {
   Command command = Command::Status;
   Update assignments = {};        // Set: validated against the vocabulary, no key twice
   std::vector<std::string> keys = {};  // Get: vocabulary keys
+  std::vector<DevicePresence> devices = {};  // Devices: no name twice
   bool operator==(const Request&) const = default;
 };
 

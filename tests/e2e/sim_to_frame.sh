@@ -39,6 +39,8 @@ grep -qx 'technique=map' <<<"$state" || fail "technique: expected map after one 
 # p99 within one 60 Hz frame interval plus render time, i.e. an input waits at most one
 # frame interval for the frame that shows it.
 status=$(ctl status)
+grep -qx 'devices=none' <<<"$status" \
+  || fail "devices: the daemon has gone, so none should be listed: $(grep devices= <<<"$status")"
 latency_p99=$(sed -n 's/^latency_ms_p99=//p' <<<"$status")
 wait_p99=$(sed -n 's/^input_wait_ms_p99=//p' <<<"$status")
 echo "input-to-frame latency p99 ${latency_p99} ms, of it waiting for a frame p99 ${wait_p99} ms"

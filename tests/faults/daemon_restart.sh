@@ -13,6 +13,8 @@ timeline "$work/turning.timeline" knob0 +1 400 0.025   # 10 s of turning
   2>"$work/inputd1.log" &
 inputd_pid=$!
 sleep 1.5
+devices=$(ctl status | sed -n 's/^devices=//p')
+[[ $devices == *sim.timeline:connected* ]] || fail "status lists devices '$devices' while the daemon runs"
 kill -KILL "$inputd_pid"
 wait "$inputd_pid" 2>/dev/null || true
 inputd_pid=""
@@ -22,6 +24,7 @@ echo "after the daemon was killed: $(tr '\n' ' ' <<<"$before")"
 [[ $before != *"light.azimuth=35"$'\n'* ]] || fail "the daemon never moved the light before it was killed"
 sleep 1
 kill -0 "$renderer_pid" 2>/dev/null || fail "renderer died with the daemon"
+[[ $(ctl status | sed -n 's/^devices=//p') == none ]] || fail "a dead daemon's devices are still listed"
 [[ $(ctl get light.azimuth light.elevation technique) == "$before" ]] \
   || fail "renderer state changed with no daemon"
 ctl screenshot "$work/shown.png" >/dev/null || fail "no screenshot without a daemon"

@@ -2,9 +2,16 @@
 // (light, technique, shadow map size, taps, style, outlines). After a warm-up the process's resident
 // memory must stay within 5 MB, the number of live GL objects must not change, and no frame
 // may leave a GL error.
+//
+// Resident memory is compared like with like: both readings are taken in the same control
+// state, after glFinish and malloc_trim. Without that, the reading depends on which technique
+// and map size the churn happened to leave (llvmpipe's working set differs by ~20 MB between
+// them) and on the allocator's high-water mark, not on leaks. A leak still shows: 18,000
+// frames leaking 300 bytes each is 5 MB.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <malloc.h>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -90,6 +97,13 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
     renderer.invalidate(frame::passes_invalidated_by(changes));
     return renderer.render(exhibit.controls).shading;
   };
+  auto settled_resident_kb = [&] {
+    apply({"technique=pcf", "shadow.map_size=512", "pcf.taps=8", "style=ink",
+           "outline.width_px=1.5", "light.azimuth=30", "light.elevation=55", "light.distance=6"});
+    glFinish();
+    malloc_trim(0);
+    return resident_kb();
+  };
   // Techniques keep one program per variant (e.g. per tap count): bounded, and built once.
   // Build every variant first, so that afterwards any growth is a leak.
   renderer.warm_up_techniques(exhibit.controls);
@@ -109,17 +123,17 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
     GLenum error = glGetError();
     ASSERT_EQ(error, GLenum(GL_NO_ERROR)) << "GL error 0x" << std::hex << error << " at frame " << std::dec << frames;
     if (frames == kWarmUpFrames) {
-      warm_rss_kb = resident_kb();
+      warm_rss_kb = settled_resident_kb();
       warm_objects = count_gl_objects();
       std::printf("after warm-up: rss=%ld kB %s\n", warm_rss_kb, describe(warm_objects).c_str());
     } else if (frames > kWarmUpFrames && frames % kCheckEvery == 0) {
+      std::printf("frame %d: rss=%ld kB heap in use=%zu kB\n", frames, resident_kb(), mallinfo2().uordblks / 1024);
       GlObjectCount objects = count_gl_objects();
       ASSERT_EQ(objects, warm_objects) << "frame " << frames << ": " << describe(objects)
                                        << " (after warm-up: " << describe(warm_objects) << ")";
     }
   }
-  glFinish();
-  long final_rss_kb = resident_kb();
+  long final_rss_kb = settled_resident_kb();
   std::printf("frames=%d rss after warm-up=%ld kB final=%ld kB growth=%ld kB\n", frames,
               warm_rss_kb, final_rss_kb, final_rss_kb - warm_rss_kb);
   EXPECT_LT(final_rss_kb - warm_rss_kb, 5 * 1024) << "resident memory grew after warm-up";

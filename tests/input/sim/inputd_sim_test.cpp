@@ -1,5 +1,5 @@
 // hatchlight-inputd's loop against a fake renderer: full state first, then updates, and a
-// full resend after the renderer goes away and comes back.
+// full resend after the renderer goes away and comes back; device reports on connect and change.
 #include <gtest/gtest.h>
 
 #include "inputd/input_daemon.h"
@@ -39,24 +39,43 @@ std::string test_timeline() {
 class RecordingRenderer : public control::RequestHandler {
  public:
   std::optional<control::Reply> handle(control::ClientId, const control::Request& request) override {
+    if (request.command == control::Command::Devices) {
+      device_reports.push_back(request.devices);
+      return control::Reply::ok(request.seq);
+    }
     EXPECT_EQ(request.command, control::Command::Set);
     received.push_back(request);
     EXPECT_TRUE(state.apply(request.assignments).ok());
     return control::Reply::ok(request.seq);
   }
   std::vector<control::Request> received;
+  std::vector<std::vector<control::DevicePresence>> device_reports;
   control::ControlState state;
+};
+
+// Devices with no fds whose presence the test sets, as hotplug would.
+class FakeDevices : public LiveInputs {
+ public:
+  explicit FakeDevices(std::vector<control::DevicePresence>* presence) : presence_(presence) {}
+  void append_poll_fds(std::vector<pollfd>&) const override {}
+  std::vector<mapping::TimedInput> service(std::span<const pollfd>, std::int64_t) override { return {}; }
+  std::optional<std::int64_t> next_deadline_ns() const override { return std::nullopt; }
+  std::vector<control::DevicePresence> devices() const override { return *presence_; }
+
+ private:
+  std::vector<control::DevicePresence>* presence_;
 };
 
 class InputDaemonTest : public testing::Test {
  protected:
-  InputDaemon make_daemon() {
+  InputDaemon make_daemon(std::unique_ptr<LiveInputs> live = nullptr) {
     auto mapping = mapping::Mapping::parse(kMapping, "test.toml");
     auto timeline = sim::parse_timeline(test_timeline(), "test.timeline");
     if (!mapping) ADD_FAILURE() << mapping.error().describe();
     if (!timeline) ADD_FAILURE() << timeline.error().describe();
     return InputDaemon(std::move(mapping).value(), std::move(timeline).value(),
-                       DaemonOptions{.socket_path = socket, .reconnect_min = 5ms, .reconnect_max = 20ms});
+                       DaemonOptions{.socket_path = socket, .reconnect_min = 5ms, .reconnect_max = 20ms},
+                       std::move(live));
   }
 
   // Alternates daemon and server (if any) until `done` or 5 s pass.
@@ -139,6 +158,30 @@ TEST_F(InputDaemonTest, StartsBeforeTheRendererAndCatchesUp) {
   ASSERT_EQ(renderer.received.size(), 1u);
   EXPECT_EQ(renderer.received[0].assignments,
             (Update{{"light.azimuth", 160.0}, {"technique", std::string("map")}}));
+}
+
+TEST_F(InputDaemonTest, ReportsItsDevicesOnConnectAndWhenOneComesOrGoes) {
+  std::vector<control::DevicePresence> presence = {{"gpio.knob0", true}, {"hid.dial", false}};
+  auto server = std::make_unique<ControlServer>(control::ServerOptions{.socket_path = socket});
+  RecordingRenderer renderer;
+  InputDaemon daemon = make_daemon(std::make_unique<FakeDevices>(&presence));
+  run_until(daemon, server.get(), renderer, [&] { return !renderer.device_reports.empty(); });
+  const std::vector<control::DevicePresence> first = {
+      {"gpio.knob0", true}, {"hid.dial", false}, {"sim.timeline", true}};
+  EXPECT_EQ(renderer.device_reports[0], first);
+
+  for (int i = 0; i < 20; ++i) daemon.step(1ms), serve_once(*server, renderer, 1ms);
+  EXPECT_EQ(renderer.device_reports.size(), 1u) << "nothing changed, nothing re-sent";
+
+  presence[1].connected = true;  // the dial is plugged in
+  run_until(daemon, server.get(), renderer, [&] { return renderer.device_reports.size() == 2; });
+  EXPECT_TRUE(renderer.device_reports[1][1].connected);
+
+  RecordingRenderer restarted;  // a new renderer hears the list again
+  server.reset();
+  server = std::make_unique<ControlServer>(control::ServerOptions{.socket_path = socket});
+  run_until(daemon, server.get(), restarted, [&] { return !restarted.device_reports.empty(); });
+  EXPECT_EQ(restarted.device_reports[0], renderer.device_reports[1]);
 }
 
 }  // namespace

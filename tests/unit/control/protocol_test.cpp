@@ -70,7 +70,12 @@ INSTANTIATE_TEST_SUITE_P(
         Rejected{"hatchlight/1 1 0 set outline.width_px=-1", "outline.width_px"},
         Rejected{"hatchlight/1 1 0 set glow.enabled=2", "glow.enabled"},
         Rejected{"hatchlight/1 1 0 set light.azimuth=1 light.azimuth=2", "light.azimuth"},
-        Rejected{"hatchlight/1 1 0 get technique technique", "technique"}));
+        Rejected{"hatchlight/1 1 0 get technique technique", "technique"},
+        Rejected{"hatchlight/1 1 0 devices gpio.knob0", "gpio.knob0"},
+        Rejected{"hatchlight/1 1 0 devices =connected", "=connected"},
+        Rejected{"hatchlight/1 1 0 devices hid.dial=present", "hid.dial"},
+        Rejected{"hatchlight/1 1 0 devices hid/dial=absent", "hid/dial"},
+        Rejected{"hatchlight/1 1 0 devices a=absent a=connected", "a"}));
 
 TEST(RequestRejected, ErrorCarriesSeqOnceItWasRead) {
   EXPECT_EQ(parse_request("hatchlight/1 42 0 set light.azimuth=400").error().seq, 42u);
@@ -109,6 +114,8 @@ TEST(RequestAccepted, Table) {
            "hatchlight/1 1 0 set pcf.taps=1 shadow.map_size=256",
            "hatchlight/1 1 0 set glow.enabled=1 outline.enabled=true outline.width_px=8",
            "hatchlight/1 1 0 set mode=mixed style=copper technique=auto",
+           "hatchlight/1 1 0 devices",
+           "hatchlight/1 1 0 devices gpio.knob0=connected hid.dial-2=absent sim_timeline=connected",
        }) {
     Result<Request, RequestError> parsed = parse_request(line);
     EXPECT_TRUE(parsed.ok()) << line << ": " << (parsed ? "" : parsed.error().error.message);
@@ -124,6 +131,9 @@ TEST(RequestRoundTrip, ParseOfEncodeIsIdentity) {
        .assignments = {{"light.azimuth", 0.1 + 0.2}, {"light.elevation", -12.345678901234567},
                        {"pcf.taps", std::int64_t{64}}, {"glow.enabled", true},
                        {"technique", std::string("map")}}},
+      {.seq = 5, .t_ns = 0, .command = Command::Devices},
+      {.seq = 6, .t_ns = 0, .command = Command::Devices,
+       .devices = {{"gpio.knob0", true}, {"hid.dial", false}}},
   };
   for (const Request& request : requests) {
     const std::string line = encode_request(request);

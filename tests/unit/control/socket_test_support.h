@@ -48,6 +48,7 @@ class FakeRenderer : public RequestHandler {
       case Command::Screenshot:
         pending_screenshots.push_back({client, request.seq});
         return std::nullopt;
+      case Command::Devices: return Reply::ok(request.seq);
     }
     return std::nullopt;
   }
