@@ -65,8 +65,8 @@ file(GLOB HATCHLIGHT_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.v
 hatchlight_embed_shaders(hl_render ${HATCHLIGHT_SHADERS})
 
 add_executable(hatchlight app/main.cpp app/render_command.cpp app/run_command.cpp
-                          app/kiosk_loop.cpp app/renderer_config.cpp app/service_notifier.cpp
-                          app/attract_mode.cpp)
+                          app/kiosk_loop.cpp app/renderer_config.cpp app/scene_load.cpp
+                          app/service_notifier.cpp app/attract_mode.cpp)
 target_link_libraries(hatchlight PRIVATE hl_render hl_ctl hl_reference_command CLI11::CLI11
                       PkgConfig::TOMLPP)
 if(HATCHLIGHT_HAVE_SYSTEMD)

@@ -12,9 +12,7 @@
 
 #include "control/monotonic_clock.h"
 #include "image/image_files.h"
-#include "npr/tonal_art_map.h"
 #include "scene/scene.h"
-#include "scene/scene_controls.h"
 
 namespace hatchlight::app {
 namespace {
@@ -114,6 +112,7 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"devices", devices_field()},
       {"platform", std::string(exhibit_.display->name())},
       {"scene", options_.config.scene},
+      {"scene_loading", scene_load_ ? scene_load_->scene_name() : "none"},
       {"attract", attract_.drifting() ? "drifting" : attract_.settings().enabled() ? "waiting" : "off"},
       {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
   };
@@ -127,6 +126,7 @@ void KioskLoop::draw_frame() {
   glFinish();
   uint64_t end_ns = control::monotonic_ns();
   stats_.add_frame_ms(double(end_ns - start_ns) / 1e6);
+  if (scene_load_) ++frames_while_loading_;
   for (uint64_t input_ns : input_times_ns_) {
     if (input_ns <= start_ns) {
       stats_.add_input(double(end_ns - input_ns) / 1e6, double(start_ns - input_ns) / 1e6);
@@ -167,24 +167,26 @@ std::string KioskLoop::techniques_shown() const {
   return joined.empty() ? "none" : joined;
 }
 
-// The new scene replaces the old one only once it loaded and its renderer exists; on any
-// error the exhibit keeps showing the old one. The screen keeps the last frame meanwhile.
-bool KioskLoop::switch_scene(const std::string& scene_name) {
+// The new scene replaces the old one only once it loaded and its renderer is complete; on any
+// error the exhibit keeps showing the old one.
+void KioskLoop::advance_scene_load() {
+  if (!scene_load_) return;
   try {
-    scene::Scene scene = scene::load_scene_file(scene::resolve_scene_path(scene_name));
-    control::ControlState controls = scene::initial_controls(scene, options_.scene_overrides);
-    auto renderer = std::make_unique<frame::Renderer>(
-        std::move(scene), exhibit_.display->width_px(), exhibit_.display->height_px(),
-        npr::Style{}, npr::generate_tonal_art_map(npr::TonalArtMapParams{}));
-    renderer->warm_up_techniques(controls);
-    exhibit_.renderer = std::move(renderer);
-    exhibit_.controls = std::move(controls);
-    input_times_ns_.clear();
-    return true;
+    if (!scene_load_->step()) return;
   } catch (const std::exception& error) {
     spdlog::error("reload: {}; keeping scene '{}'", error.what(), options_.config.scene);
-    return false;
+    scene_load_.reset();
+    return;
   }
+  spdlog::info("reload: exhibit.scene {} -> {} (loaded in {:.2f} s; {} frames drawn meanwhile)",
+               options_.config.scene, scene_load_->scene_name(),
+               double(control::monotonic_ns() - scene_load_started_ns_) / 1e9,
+               frames_while_loading_);
+  options_.config.scene = scene_load_->scene_name();
+  exhibit_.renderer = scene_load_->take_renderer();
+  exhibit_.controls = scene_load_->take_controls();
+  scene_load_.reset();
+  input_times_ns_.clear();
 }
 
 void KioskLoop::reload() {
@@ -207,9 +209,12 @@ void KioskLoop::reload() {
       spdlog::warn("reload: {} {} -> {} takes effect at the next start", change.field,
                    change.before, change.after);
     } else if (change.field == "exhibit.scene") {
-      if (switch_scene(next.scene)) {
-        current.scene = next.scene;
-        spdlog::info("reload: {} {} -> {}", change.field, change.before, change.after);
+      if (!scene_load_ || scene_load_->scene_name() != next.scene) {
+        spdlog::info("reload: loading scene '{}' beside '{}'", next.scene, current.scene);
+        scene_load_.emplace(next.scene, options_.scene_overrides, exhibit_.display->width_px(),
+                            exhibit_.display->height_px());
+        scene_load_started_ns_ = control::monotonic_ns();
+        frames_while_loading_ = 0;
       }
     } else {
       spdlog::info("reload: {} {} -> {}", change.field, change.before, change.after);
@@ -251,7 +256,7 @@ int KioskLoop::run() {
     server_.append_poll_fds(fds);
     // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
     // nothing drawn.
-    int timeout_ms = (frame_due || !screenshots_.empty()) ? 0 : service_.poll_timeout_ms();
+    int timeout_ms = (frame_due || !screenshots_.empty() || scene_load_) ? 0 : service_.poll_timeout_ms();
     int attract_ms = attract_.timeout_ms(control::monotonic_ns());
     if (attract_ms >= 0 && (timeout_ms < 0 || attract_ms < timeout_ms)) timeout_ms = attract_ms;
     if (poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
@@ -277,6 +282,7 @@ int KioskLoop::run() {
     service_.ping_if_due();
     if (exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame()) draw_frame();
     if (!exhibit_.renderer->has_stale_passes()) answer_screenshots();
+    advance_scene_load();
   }
 }
 

@@ -12,6 +12,7 @@
 #include "app/attract_mode.h"
 #include "app/exhibit.h"
 #include "app/renderer_config.h"
+#include "app/scene_load.h"
 #include "app/service_notifier.h"
 #include "control/server.h"
 #include "frame/frame_stats.h"
@@ -43,7 +44,8 @@ class KioskLoop final : public control::RequestHandler {
  private:
   void draw_frame();
   void reload();
-  bool switch_scene(const std::string& scene);
+  // One piece of a pending scene load; swaps the new scene in when it is complete.
+  void advance_scene_load();
   void drift_light();
   void answer_screenshots();
   std::vector<control::ReplyField> status_fields() const;
@@ -65,6 +67,9 @@ class KioskLoop final : public control::RequestHandler {
   std::vector<PendingScreenshot> screenshots_;
   // What each connected input daemon last said about its devices; gone with the connection.
   std::map<control::ClientId, std::vector<control::DevicePresence>> devices_;
+  std::optional<SceneLoad> scene_load_;  // a reload's new scene, loading beside the old
+  uint64_t scene_load_started_ns_ = 0;
+  int frames_while_loading_ = 0;  // drawn with the old scene during the load, for the log
   std::vector<std::string> techniques_shown_;
   int frames_recorded_ = 0;
 };

@@ -66,13 +66,19 @@ FrameView Renderer::frame_view(const control::ControlState& controls) const {
 }
 
 void Renderer::warm_up_techniques(const control::ControlState& controls) {
-  render(controls);  // the G-buffer the techniques read
-  FrameView view = frame_view(controls);
-  for (std::string_view name : shadows::technique_names()) {
-    technique_for(std::string(name)).render_visibility(view);
+  while (!warm_up_next_technique(controls)) {
+  }
+}
+
+bool Renderer::warm_up_next_technique(const control::ControlState& controls) {
+  const std::vector<std::string_view>& names = shadows::technique_names();
+  if (techniques_warmed_ == 0) render(controls);  // the G-buffer the techniques read
+  if (techniques_warmed_ < names.size()) {
+    technique_for(std::string(names[techniques_warmed_++])).render_visibility(frame_view(controls));
   }
   stale_.visibility = true;
   stale_.shading = true;
+  return techniques_warmed_ == names.size();
 }
 
 PassesRun Renderer::render(const control::ControlState& controls) {

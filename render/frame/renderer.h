@@ -44,6 +44,9 @@ class Renderer {
   // compiled, maps allocated), so a visitor's first switch to one never stalls a frame.
   // The next render() redoes the visibility with the requested technique.
   void warm_up_techniques(const control::ControlState& controls);
+  // The same, one technique per call (the first call also draws the G-buffer); true once
+  // every technique has run.
+  bool warm_up_next_technique(const control::ControlState& controls);
 
   int width_px() const { return targets_.width_px(); }
   int height_px() const { return targets_.height_px(); }
@@ -78,6 +81,7 @@ class Renderer {
   scene::Aabb surface_bounds_;
   int tam_level_count_;
   StalePasses stale_ = StalePasses::all();
+  std::size_t techniques_warmed_ = 0;
   bool pass_timing_ = false;
 };
 

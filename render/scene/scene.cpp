@@ -42,7 +42,10 @@ Aabb Scene::bounds(bool casters, bool receivers) const {
 
 std::string resolve_scene_path(const std::string& name_or_path) {
   namespace fs = std::filesystem;
-  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
+  // A path ends in .toml or starts with / or .; a name may name a subfolder
+  // ("analytic/sphere_over_plane").
+  if (name_or_path.ends_with(".toml") || name_or_path.starts_with('/') ||
+      name_or_path.starts_with('.')) {
     return name_or_path;
   }
   std::vector<fs::path> roots;

@@ -68,7 +68,7 @@ struct Scene {
 // Parses a scene file. Throws SceneError "FILE:LINE: FIELD: message".
 Scene load_scene_file(const std::string& path);
 
-// `name_or_path`: a file path, or a name looked up as scenes/NAME.toml in the config
+// `name_or_path`: a file path (ends in .toml, or starts with / or .), or a name looked up as scenes/NAME.toml in the config
 // directories (HATCHLIGHT_CONFIG_DIR, the build's source config/, /etc/hatchlight, /usr/share/hatchlight).
 std::string resolve_scene_path(const std::string& name_or_path);
 

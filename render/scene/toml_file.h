@@ -14,7 +14,10 @@ toml::table parse_toml_file(const std::string& path) {
     return toml::parse_file(path);
   } catch (const toml::parse_error& error) {
     std::ostringstream out;
-    out << path << ":" << error.source().begin.line << ": " << error.description();
+    out << path;
+    // toml++ reports a file it cannot open at line 0.
+    if (error.source().begin.line > 0) out << ":" << error.source().begin.line;
+    out << ": " << error.description();
     throw ErrorT(out.str());
   }
 }
