@@ -26,6 +26,7 @@ target_link_libraries(hl_frame_logic PUBLIC hl_control spdlog::spdlog)
 # Everything that talks to GL and EGL.
 add_library(hl_render STATIC
   gl/program.cpp
+  gl/pipeline_state.cpp
   platform/egl_context.cpp
   platform/surfaceless_platform.cpp
   platform/device_platform.cpp
@@ -48,6 +49,7 @@ add_library(hl_render STATIC
   shadows/planar_receivers.cpp
   shadows/planar_technique.cpp
   shadows/technique_registry.cpp
+  shadows/unshadowed_technique.cpp
   npr/style.cpp
   npr/tam_textures.cpp
   npr/hatching_pass.cpp

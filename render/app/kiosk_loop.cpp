@@ -85,6 +85,14 @@ void KioskLoop::on_disconnect(control::ClientId client) {
   devices_.erase(client);
 }
 
+std::string KioskLoop::unavailable_field() const {
+  std::string field;
+  for (const auto& [name, why] : exhibit_.renderer->unavailable_techniques()) {
+    field += (field.empty() ? "" : ",") + name;
+  }
+  return field.empty() ? "none" : field;
+}
+
 std::string KioskLoop::devices_field() const {
   std::string field;
   for (const auto& [client, devices] : devices_) {
@@ -105,6 +113,7 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"frame_ms_p95", fmt::format("{:.2f}", stats_.p95_frame_ms())},
       {"frames", fmt::format("{}", stats_.frames())},
       {"technique", std::string(exhibit_.renderer->active_technique())},
+      {"techniques_unavailable", unavailable_field()},
       {"latency_ms_median", fmt::format("{:.2f}", stats_.median_latency_ms())},
       {"latency_ms_p99", fmt::format("{:.2f}", stats_.p99_latency_ms())},
       {"input_wait_ms_p99", fmt::format("{:.2f}", stats_.p99_input_wait_ms())},

@@ -49,7 +49,8 @@ class KioskLoop final : public control::RequestHandler {
   void drift_light();
   void answer_screenshots();
   std::vector<control::ReplyField> status_fields() const;
-  std::string devices_field() const;  // "gpio.knob0:connected,hid.dial:absent", or "none"
+  std::string devices_field() const;
+  std::string unavailable_field() const;  // techniques that failed to build here, or "none"  // "gpio.knob0:connected,hid.dial:absent", or "none"
 
   Exhibit exhibit_;
   KioskOptions options_;

@@ -5,6 +5,8 @@
 #include <spdlog/spdlog.h>
 
 #include "control/monotonic_clock.h"
+#include "gl/pipeline_state.h"
+#include "gl/program.h"
 #include "shadows/technique_registry.h"
 
 namespace hatchlight::frame {
@@ -22,22 +24,46 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, npr::Style s
       surface_bounds_(scene_.bounds(true, true)),
       tam_level_count_(tonal_art_map.level_count()) {}
 
-shadows::ShadowTechnique& Renderer::technique_for(const std::string& requested) {
+shadows::ShadowTechnique& Renderer::technique_for(std::string_view requested) {
+  std::string_view name = requested;
+  while (unavailable_.contains(name)) name = shadows::simpler_technique(name);
   // Created on first use and kept: switching back never recompiles.
-  auto found = techniques_.find(requested);
-  if (found == techniques_.end()) {
-    std::unique_ptr<shadows::ShadowTechnique> technique = shadows::create_technique(requested);
-    if (technique == nullptr) {
-      if (std::find(reported_missing_.begin(), reported_missing_.end(), requested) ==
-          reported_missing_.end()) {
-        spdlog::warn("technique '{}' is not in this build; showing pcf", requested);
-        reported_missing_.push_back(requested);
-      }
-      return technique_for("pcf");
-    }
-    found = techniques_.emplace(requested, std::move(technique)).first;
+  if (auto found = techniques_.find(name); found != techniques_.end()) return *found->second;
+  std::unique_ptr<shadows::ShadowTechnique> technique;
+  try {
+    technique = shadows::create_technique(name);
+  } catch (const gl::ShaderError& error) {
+    mark_unavailable(name, error.what());
+    return technique_for(name);
   }
-  return *found->second;
+  if (technique == nullptr) {
+    mark_unavailable(name, "not in this build");
+    return technique_for(name);
+  }
+  return *techniques_.emplace(std::string(name), std::move(technique)).first->second;
+}
+
+void Renderer::mark_unavailable(std::string_view name, const std::string& why) {
+  std::string reason = why.substr(0, why.find_last_not_of(" \n") + 1);
+  std::replace(reason.begin(), reason.end(), '\n', ' ');
+  spdlog::error("technique '{}' is unavailable: {}; showing '{}' instead", name, reason,
+                shadows::simpler_technique(name));
+  unavailable_.emplace(std::string(name), std::move(reason));
+  if (auto built = techniques_.find(name); built != techniques_.end()) techniques_.erase(built);
+}
+
+shadows::ShadowTechnique& Renderer::render_visibility(const FrameView& view,
+                                                      std::string_view requested) {
+  for (;;) {
+    shadows::ShadowTechnique& technique = technique_for(requested);
+    try {
+      technique.render_visibility(view);  // may compile a variant first (e.g. a tap count)
+      return technique;
+    } catch (const gl::ShaderError& error) {
+      mark_unavailable(technique.name(), error.what());
+      gl::reset_pipeline_state();
+    }
+  }
 }
 
 FrameView Renderer::frame_view(const control::ControlState& controls) const {
@@ -74,7 +100,7 @@ bool Renderer::warm_up_next_technique(const control::ControlState& controls) {
   const std::vector<std::string_view>& names = shadows::technique_names();
   if (techniques_warmed_ == 0) render(controls);  // the G-buffer the techniques read
   if (techniques_warmed_ < names.size()) {
-    technique_for(std::string(names[techniques_warmed_++])).render_visibility(frame_view(controls));
+    render_visibility(frame_view(controls), names[techniques_warmed_++]);
   }
   stale_.visibility = true;
   stale_.shading = true;
@@ -105,9 +131,7 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     ran.gbuffer_ms = lap_ms();
   }
   if (stale_.visibility || stale_.gbuffer) {
-    shadows::ShadowTechnique& technique = technique_for(controls.text("technique"));
-    technique.render_visibility(view);
-    active_technique_ = std::string(technique.name());
+    active_technique_ = std::string(render_visibility(view, controls.text("technique")).name());
     ran.visibility = true;
     ran.visibility_ms = lap_ms();
   }

@@ -52,9 +52,14 @@ class Renderer {
   int height_px() const { return targets_.height_px(); }
   GLuint output_framebuffer() const { return targets_.output_framebuffer(); }
   const scene::Scene& scene() const { return scene_; }
-  // The technique that produced the last visibility (a requested technique this build
-  // lacks falls back to pcf, said once in the log).
+  // The technique that produced the last visibility. A requested technique this build lacks,
+  // or whose shaders fail to build on this GPU, is replaced by the next simpler one that
+  // works (shadows::simpler_technique), said once in the log.
   std::string_view active_technique() const { return active_technique_; }
+  // Techniques found unusable so far, with why: "pcss: shader ... failed to compile".
+  const std::map<std::string, std::string, std::less<>>& unavailable_techniques() const {
+    return unavailable_;
+  }
 
   // Rows bottom to top, as GL reads them.
   std::vector<uint8_t> read_output_rgba() const;
@@ -62,7 +67,10 @@ class Renderer {
   std::vector<float> read_visibility() const;
 
  private:
-  shadows::ShadowTechnique& technique_for(const std::string& requested);
+  shadows::ShadowTechnique& technique_for(std::string_view requested);
+  void mark_unavailable(std::string_view name, const std::string& why);
+  // Runs the requested technique, or the first simpler one that builds and runs.
+  shadows::ShadowTechnique& render_visibility(const FrameView& view, std::string_view requested);
   FrameView frame_view(const control::ControlState& controls) const;
 
   scene::Scene scene_;
@@ -72,7 +80,7 @@ class Renderer {
   GBufferPass gbuffer_pass_;
   npr::HatchingPass hatching_pass_;
   std::map<std::string, std::unique_ptr<shadows::ShadowTechnique>, std::less<>> techniques_;
-  std::vector<std::string> reported_missing_;
+  std::map<std::string, std::string, std::less<>> unavailable_;
   std::string active_technique_;
   int tam_size_texels_;
   // World bounds of casters, receivers and all surfaces: once, not per frame.

@@ -1,5 +1,7 @@
 #include "gl/program.h"
 
+#include <algorithm>
+#include <cstdlib>
 #include <regex>
 #include <vector>
 
@@ -64,8 +66,25 @@ ComposedSource compose_shader(std::string_view file_name, std::string_view defin
 
 namespace {
 
+// Fault injection for the tests that prove a technique whose shader does not build falls
+// back: HATCHLIGHT_FAULT_SHADER=FILE[,FILE...] makes each FILE fail to compile in the driver.
+bool fault_injected(std::string_view file_name) {
+  const char* list = std::getenv("HATCHLIGHT_FAULT_SHADER");
+  if (list == nullptr) return false;
+  std::string_view files(list);
+  while (!files.empty()) {
+    const size_t comma = std::min(files.find(','), files.size());
+    if (files.substr(0, comma) == file_name) return true;
+    files.remove_prefix(std::min(comma + 1, files.size()));
+  }
+  return false;
+}
+
 GLuint compile(GLenum stage, std::string_view file_name, std::string_view defines) {
   ComposedSource composed = compose_shader(file_name, defines);
+  if (fault_injected(file_name)) {
+    composed.text.insert(composed.text.find('\n') + 1, "#error injected by HATCHLIGHT_FAULT_SHADER\n");
+  }
   GLuint shader = glCreateShader(stage);
   const char* text = composed.text.data();
   GLint length = static_cast<GLint>(composed.text.size());

@@ -27,6 +27,8 @@ void LightDepthMap::render(const frame::FrameView& view, const LightFrustum& fru
   // Front and back faces both: closed and open casters alike, the bias handles acne.
   glBindFramebuffer(GL_FRAMEBUFFER, depth_framebuffer_.get());
   glViewport(0, 0, size_texels_, size_texels_);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_STENCIL_TEST);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);

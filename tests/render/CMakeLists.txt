@@ -20,3 +20,4 @@ hatchlight_add_render_test(test_volume_shadows volume_shadows_test.cpp analytic_
 hatchlight_add_render_test(test_planar_shadows planar_shadows_test.cpp analytic_shadows.cpp)
 hatchlight_add_render_test(test_soft_shadows soft_shadows_test.cpp)
 target_link_libraries(test_soft_shadows PRIVATE hl_reference)
+hatchlight_add_render_test(test_technique_fallback technique_fallback_test.cpp)
