@@ -44,6 +44,9 @@ HidrawNode::HidrawNode(const std::string& path)
   info_.report_descriptor.assign(descriptor->value, descriptor->value + size);
 }
 
+HidrawNode::HidrawNode(control::UniqueFd fd, HidrawInfo info)
+    : fd_(std::move(fd)), info_(std::move(info)) {}
+
 HidrawRead HidrawNode::read() {
   std::vector<std::uint8_t> report(kMaxReportBytes);
   const ssize_t length = ::read(fd_.get(), report.data(), report.size());

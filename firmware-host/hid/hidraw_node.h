@@ -27,6 +27,10 @@ class HidrawNode {
  public:
   // Throws std::runtime_error naming the node and the reason (permission, not a hidraw node).
   explicit HidrawNode(const std::string& path);
+  // A node opened elsewhere (a descriptor handed over), described by `info`. Any non-blocking
+  // fd that delivers one report per read() works: tests replay recorded reports through a
+  // SOCK_SEQPACKET socket and unplug the "device" by closing its other end.
+  HidrawNode(control::UniqueFd fd, HidrawInfo info);
 
   const HidrawInfo& info() const { return info_; }
   int fd() const { return fd_.get(); }

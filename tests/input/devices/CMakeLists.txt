@@ -2,6 +2,7 @@ hatchlight_add_gtest(test_input_devices
   SOURCES
     test_device_config.cpp
     test_hid_inputs.cpp
+    test_hid_vanish.cpp
     test_evdev_inputs.cpp
     test_gpio_knob_inputs.cpp
     test_presence_and_long_press.cpp

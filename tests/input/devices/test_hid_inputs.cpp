@@ -11,6 +11,7 @@
 #include "inputd/device_config.h"
 #include "inputd/device_quirks.h"
 #include "inputd/hid_source.h"
+#include "knob_box_descriptor.h"
 
 namespace hatchlight::hid {
 namespace {
@@ -18,18 +19,7 @@ namespace {
 using mapping::InputEvent;
 using mapping::TimedInput;
 
-// Button 1 (1 bit + 7 padding), Dial (relative int8), Slider (absolute 0..255); no report ID.
-const std::vector<std::uint8_t> kKnobBox = {
-    0x05, 0x01, 0x09, 0x0e, 0xa1, 0x01,                                      // GD, System Multi-Axis
-    0x05, 0x09, 0x19, 0x01, 0x29, 0x01, 0x15, 0x00, 0x25, 0x01, 0x75, 0x01, 0x95, 0x01, 0x81, 0x02,
-    0x75, 0x07, 0x95, 0x01, 0x81, 0x03,                                      // padding
-    0x05, 0x01, 0x09, 0x37, 0x15, 0x81, 0x25, 0x7f, 0x75, 0x08, 0x95, 0x01, 0x81, 0x06,  // Dial rel
-    0x09, 0x36, 0x15, 0x00, 0x26, 0xff, 0x00, 0x75, 0x08, 0x95, 0x01, 0x81, 0x02,        // Slider abs
-    0xc0};
 
-constexpr ExtendedUsage kDial = extended_usage(0x01, 0x37);
-constexpr ExtendedUsage kSlider = extended_usage(0x01, 0x36);
-constexpr ExtendedUsage kButton1 = extended_usage(0x09, 1);
 
 std::vector<TimedInput> feed(HidInputs& inputs, const ReportDescriptor& descriptor,
                              std::vector<std::uint8_t> report, std::int64_t t_ns) {
