@@ -28,6 +28,7 @@ add_library(hl_render STATIC
   gl/program.cpp
   gl/pipeline_state.cpp
   platform/egl_context.cpp
+  platform/display_loss.cpp
   platform/surfaceless_platform.cpp
   platform/device_platform.cpp
   platform/open_platform.cpp

@@ -11,6 +11,7 @@
 #include "app/renderer_config.h"
 #include "control/socket_path.h"
 #include "frame/frame_stats.h"
+#include "platform/display_loss.h"
 
 namespace hatchlight::app {
 namespace {
@@ -58,6 +59,11 @@ std::optional<gid_t> group_id(const std::string& name) {
 
 }  // namespace
 
+namespace {
+// The display or GPU went away (platform/display_loss.h); hatchlight.service restarts on it.
+constexpr int kDisplayLostExitStatus = 3;
+}  // namespace
+
 void add_run_command(CLI::App& app) {
   auto flags = std::make_shared<RunFlags>();
   CLI::App* command = app.add_subcommand("run", "the kiosk: fullscreen, driven by the control socket");
@@ -86,7 +92,14 @@ void add_run_command(CLI::App& app) {
     if (!settings_path(*flags).empty()) options.reload_config = [flags] { return settings_from(*flags); };
     options.scene_overrides = flags->set;
     KioskLoop loop(open_exhibit(exhibit), std::move(options));
-    int code = loop.run();
+    int code = 0;
+    try {
+      code = loop.run();
+    } catch (const platform::DisplayLost& lost) {
+      spdlog::error("{}; exiting (status {}) so that systemd starts the kiosk afresh", lost.what(),
+                    kDisplayLostExitStatus);
+      code = kDisplayLostExitStatus;
+    }
     std::cout << loop.stats().summary(loop.techniques_shown(), frame::peak_rss_kb()) << std::endl;
     if (code != 0) throw CLI::RuntimeError(code);
   });

@@ -15,6 +15,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "platform/display_loss.h"
 #include "platform/egl_context.h"
 #include "platform/offscreen_platforms.h"
 
@@ -116,7 +117,7 @@ class KmsPlatform final : public DisplayPlatform {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, 0, width_px(), height_px(), 0, 0, width_px(), height_px(),
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    eglSwapBuffers(egl_.display(), egl_surface_);
+    check_presented(name(), eglSwapBuffers(egl_.display(), egl_surface_) == EGL_TRUE);
     gbm_bo* bo = gbm_surface_lock_front_buffer(surface_);
     uint32_t fb_id = framebuffer_for(bo);
     if (!mode_set_) {
@@ -130,7 +131,7 @@ class KmsPlatform final : public DisplayPlatform {
     }
     if (drmModePageFlip(output_.fd, output_.crtc_id, fb_id, DRM_MODE_PAGE_FLIP_EVENT, this) != 0) {
       // The display went away (unplugged) or the mode was lost: let systemd restart us.
-      throw PlatformError(std::string("drmModePageFlip failed: ") + std::strerror(errno));
+      throw DisplayLost(std::string("drmModePageFlip failed: ") + std::strerror(errno));
     }
     pending_bo_ = bo;
   }

@@ -2,6 +2,7 @@
 // A platform with no screen: a surfaceless GLES 3 context on an EGL display; frames stay in
 // the renderer's framebuffer for read-back. The surfaceless and device paths differ only in
 // how they get their EGLDisplay.
+#include "platform/display_loss.h"
 #include "platform/display_platform.h"
 #include "platform/egl_context.h"
 
@@ -16,7 +17,7 @@ class OffscreenPlatform final : public DisplayPlatform {
   std::string_view name() const override { return name_; }
   int width_px() const override { return size_.width_px; }
   int height_px() const override { return size_.height_px; }
-  void present(GLuint) override {}
+  void present(GLuint) override { check_presented(name_, true); }
 
  private:
   std::string_view name_;
