@@ -40,6 +40,7 @@ add_library(hl_render STATIC
   shadows/poisson_disc.cpp
   shadows/shadow_map_technique.cpp
   shadows/light_depth_map.cpp
+  shadows/light_cube_depth_map.cpp
   shadows/pcss_technique.cpp
   shadows/disc_samples.cpp
   shadows/area_light_technique.cpp

@@ -19,6 +19,10 @@ uniform mediump sampler2DArray u_tam;  // layer 0: tones 0,1,2,3; layer 1: tones
 uniform vec3 u_to_light;               // unit, towards the light
 #else
 uniform highp vec3 u_light_position_m;
+uniform vec3 u_spot_direction;         // unit, the spot's aim
+// Spot cone: light = clamp((cos(angle from the aim) - x) * y, 0, 1), x = cos of the half
+// angle, y = 1 / the cosine width of the soft edge. A point light: x = -2, y = 1 (always 1).
+uniform vec2 u_spot_cone;
 #endif
 uniform float u_ambient_tone;
 uniform float u_darkest_ink;
@@ -52,10 +56,12 @@ void main() {
   float lod = float(texel.w & 0xFFu) * (1.0 / kLodSteps);
 #if DIRECTIONAL_LIGHT
   vec3 to_light = u_to_light;
+  float lambert = max(dot(normal, to_light), 0.0);
 #else
   vec3 to_light = normalize(u_light_position_m - surface_position_m(pixel));
+  float in_cone = clamp((dot(-to_light, u_spot_direction) - u_spot_cone.x) * u_spot_cone.y, 0.0, 1.0);
+  float lambert = max(dot(normal, to_light), 0.0) * in_cone;
 #endif
-  float lambert = max(dot(normal, to_light), 0.0);
   float tone = u_ambient_tone + (1.0 - u_ambient_tone) * lambert;
 
   float base_ink = tam_ink(unpackUnorm2x16(texel.x), lod, tone);

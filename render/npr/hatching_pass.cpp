@@ -1,13 +1,28 @@
 #include "npr/hatching_pass.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "frame/frame_view.h"
 
 namespace hatchlight::npr {
+
 namespace {
+
+// The spot cone's uniform (shaders/hatching.frag): its edge softened over the outer 3 degrees,
+// about a pen stroke's width of gradation at exhibit scale.
+constexpr float kSpotSoftEdgeDeg = 3.0f;
+
+glm::vec2 spot_cone(const scene::LightPose& light) {
+  if (light.type != scene::LightType::Spot) return {-2.0f, 1.0f};
+  const float outer = std::cos(glm::radians(light.spot_half_angle_deg));
+  const float inner = std::cos(glm::radians(std::max(light.spot_half_angle_deg - kSpotSoftEdgeDeg, 0.0f)));
+  return {outer, 1.0f / std::max(inner - outer, 1e-4f)};
+}
+
 
 // Paper to ink in 256 steps, mixed in linear light and stored sRGB-encoded: the shader's
 // one fetch replaces a per-pixel pow().
@@ -84,6 +99,8 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style) {
     p.set("u_to_light", -glm::normalize(inputs.light.direction));
   } else {
     p.set("u_light_position_m", inputs.light.position_m);
+    p.set("u_spot_direction", glm::normalize(inputs.light.direction));
+    p.set("u_spot_cone", spot_cone(inputs.light));
   }
   p.set("u_ambient_tone", style.ambient_tone);
   p.set("u_darkest_ink", tam_.darkest_ink());

@@ -18,6 +18,7 @@ nlohmann::json vector3(const glm::vec3& v) { return nlohmann::json::array({v.x, 
 
 std::string light_type_name(const ReferenceLight& light) {
   if (light.pose.type == scene::LightType::Directional) return "directional";
+  if (light.pose.type == scene::LightType::Spot) return "spot";
   return light.radius_m > 0.0f ? "area" : "point";
 }
 

@@ -24,6 +24,7 @@ LightPose light_pose(const LightRig& rig, float azimuth_deg, float elevation_deg
   pose.type = rig.type;
   pose.position_m = rig.orbit_centre_m + distance_m * towards_light;
   pose.direction = -towards_light;
+  if (rig.type == LightType::Spot) pose.spot_half_angle_deg = 0.5f * rig.spot_cone_deg;
   return pose;
 }
 

@@ -28,19 +28,23 @@ struct Camera {
   glm::mat4 projection(float aspect) const;
 };
 
-enum class LightType { Point, Directional };
+// A spot is a point light whose light is limited to a cone round its aim (the orbit centre);
+// it shadows like a point light, and outside the cone nothing is lit.
+enum class LightType { Point, Spot, Directional };
 
 // Where the light is comes from the controls (azimuth, elevation, distance); the scene
 // says what kind of light it is and which point it orbits.
 struct LightRig {
   LightType type = LightType::Point;
   glm::vec3 orbit_centre_m{0.0f};
+  float spot_cone_deg = 60.0f;  // spot: the cone's full apex angle, (0, 120]
 };
 
 struct LightPose {
   LightType type = LightType::Point;
   glm::vec3 position_m{0.0f};  // point light
-  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // towards the scene (directional), unit
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // towards the scene (directional; spot: its aim), unit
+  float spot_half_angle_deg = 180.0f;      // spot: half the cone; others light every way
 };
 
 // azimuth about +y from +z towards +x, elevation above the xz-plane.

@@ -144,12 +144,17 @@ LightRig read_light(const std::string& path, const toml::table& table) {
   std::string type = fields.text("type", "point");
   if (type == "point") {
     rig.type = LightType::Point;
+  } else if (type == "spot") {
+    rig.type = LightType::Spot;
   } else if (type == "directional") {
     rig.type = LightType::Directional;
   } else {
-    fields.fail(table.get("type"), "type", "expected \"point\" or \"directional\"");
+    fields.fail(table.get("type"), "type", "expected \"point\", \"spot\" or \"directional\"");
   }
   rig.orbit_centre_m = fields.vec3("orbit_centre_m", rig.orbit_centre_m);
+  if (rig.type == LightType::Spot) {
+    rig.spot_cone_deg = fields.number("cone_deg", rig.spot_cone_deg, 1.0f, 120.0f);
+  }
   fields.reject_unknown();
   return rig;
 }

@@ -24,9 +24,14 @@ void LightDepthMap::ensure_size(int size_texels) {
 void LightDepthMap::render(const frame::FrameView& view, const LightFrustum& frustum,
                            int size_texels) {
   ensure_size(size_texels);
-  // Front and back faces both: closed and open casters alike, the bias handles acne.
   glBindFramebuffer(GL_FRAMEBUFFER, depth_framebuffer_.get());
-  glViewport(0, 0, size_texels_, size_texels_);
+  draw_caster_depth(depth_program_, view, frustum.view_projection, size_texels_);
+}
+
+void draw_caster_depth(const gl::Program& depth_program, const frame::FrameView& view,
+                       const glm::mat4& light_view_projection, int size_texels) {
+  // Front and back faces both: closed and open casters alike, the bias handles acne.
+  glViewport(0, 0, size_texels, size_texels);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_STENCIL_TEST);
   glEnable(GL_DEPTH_TEST);
@@ -34,10 +39,10 @@ void LightDepthMap::render(const frame::FrameView& view, const LightFrustum& fru
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
   glClear(GL_DEPTH_BUFFER_BIT);
-  depth_program_.use();
-  depth_program_.set("u_light_view_projection", frustum.view_projection);
+  depth_program.use();
+  depth_program.set("u_light_view_projection", light_view_projection);
   view.gpu_scene->draw(frame::DrawSet::Casters, [&](const frame::DrawnObject& object) {
-    depth_program_.set("u_model", object.model);
+    depth_program.set("u_model", object.model);
   });
 }
 
@@ -95,19 +100,23 @@ void enable_receiver_stencil(const frame::ScreenRect& rect) {
 }
 
 frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const LightFrustum& frustum) {
-  // Cleared to lit; shaded only where a shadow can be: receiver pixels (stencil) inside the
-  // screen bounds of the light frustum — every receiver point outside it reads "outside the
-  // map", lit — intersected with the receivers' bounds.
+  // Shaded only where a shadow can be: inside the screen bounds of the light frustum — every
+  // receiver point outside it reads "outside the map", lit — intersected with the receivers'.
+  return begin_receiver_pass(
+      view, frame::intersect(view.receiver_rect,
+                             frame::project_to_screen(frame::frustum_corners(frustum.view_projection),
+                                                      view.view_projection, view.width_px,
+                                                      view.height_px)));
+}
+
+frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const frame::ScreenRect& rect) {
+  // Cleared to lit; shaded only on receiver pixels (stencil) inside `rect`.
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   glViewport(0, 0, view.width_px, view.height_px);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(1.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  const frame::ScreenRect rect = frame::intersect(
-      view.receiver_rect, frame::project_to_screen(frame::frustum_corners(frustum.view_projection),
-                                                   view.view_projection, view.width_px,
-                                                   view.height_px));
   if (!rect.empty()) enable_receiver_stencil(rect);
   return rect;
 }

@@ -29,6 +29,12 @@ class LightDepthMap {
   int size_texels_ = 0;
 };
 
+// Draws every caster of `view` into the bound framebuffer's depth (cleared first) through
+// `light_view_projection`, on a square viewport of `size_texels`; `depth_program` is
+// shadow_depth.vert + shadow_depth.frag.
+void draw_caster_depth(const gl::Program& depth_program, const frame::FrameView& view,
+                       const glm::mat4& light_view_projection, int size_texels);
+
 // Binds `depth_texture` on units 0 (through `compare_sampler`, as u_shadow_compare) and 1
 // (through `raw_sampler`, as u_shadow_depth) for a program that reads both; the samplers stay
 // bound until the caller unbinds units 0 and 1.
@@ -51,6 +57,8 @@ void set_light_lookup_uniforms(const gl::Program& program, const scene::LightPos
 // `frustum` can fall on a receiver (empty: nothing to shade). When not empty, leaves scissor
 // and the receiver stencil test enabled for the pass; end_receiver_pass() restores them.
 frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const LightFrustum& frustum);
+// The same for a given rectangle (a cube map's shadows can fall on any receiver).
+frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const frame::ScreenRect& rect);
 void end_receiver_pass();
 
 // Scissor to `rect` and stencil-test for receiver pixels (the G-buffer's bits), on whatever

@@ -8,8 +8,6 @@
 namespace hatchlight::shadows {
 namespace {
 
-constexpr float kWidestHalfAngleDeg = 60.0f;
-
 glm::vec3 up_for(const glm::vec3& forward) {
   return std::abs(forward.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
 }
@@ -33,14 +31,20 @@ LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb&
   LightFrustum frustum;
   const glm::vec3 centre = casters.centre();
   const float radius_m = std::max(casters.radius_m(), 1e-4f);
-  if (light.type == scene::LightType::Point) {
+  if (light.type != scene::LightType::Directional) {
     frustum.perspective = true;
     glm::vec3 offset = centre - light.position_m;
     float distance_m = glm::length(offset);
     glm::vec3 forward = distance_m > 1e-6f ? offset / distance_m : glm::vec3(0, -1, 0);
-    float half_angle = glm::radians(kWidestHalfAngleDeg);
+    float half_angle = glm::radians(kWidestSingleMapHalfAngleDeg);
     if (distance_m > radius_m) {
       half_angle = std::min(half_angle, std::asin(radius_m / distance_m));
+    }
+    // Outside a spot's cone nothing is lit, so nothing there needs a shadow.
+    const float spot_half_angle = glm::radians(light.spot_half_angle_deg);
+    if (light.type == scene::LightType::Spot && spot_half_angle < half_angle) {
+      forward = glm::normalize(light.direction);
+      half_angle = spot_half_angle;
     }
     float nearest = distance_m - radius_m, farthest = distance_m + radius_m;
     depth_range(receivers, light.position_m, forward, nearest, farthest);
@@ -65,6 +69,43 @@ LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb&
   }
   frustum.view_projection = frustum.projection * frustum.view;
   return frustum;
+}
+
+bool needs_cube_map(const scene::LightPose& light, const scene::Aabb& casters) {
+  if (light.type != scene::LightType::Point) return false;
+  const float distance_m = glm::length(casters.centre() - light.position_m);
+  const float radius_m = casters.radius_m();
+  return distance_m <= radius_m ||
+         std::asin(radius_m / distance_m) > glm::radians(kWidestSingleMapHalfAngleDeg);
+}
+
+CubeFrustum fit_cube_frustum(const scene::LightPose& light, const scene::Aabb& casters,
+                             const scene::Aabb& receivers, int map_size_texels) {
+  // GL's cube-map face order and orientation: each face looks down its axis with these ups.
+  static const glm::vec3 kAxes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  static const glm::vec3 kUps[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+  CubeFrustum cube;
+  float farthest_m = 1e-3f;
+  for (const scene::Aabb* box : {&casters, &receivers}) {
+    for (int corner = 0; corner < 8; ++corner) {
+      glm::vec3 p((corner & 1) ? box->max_m.x : box->min_m.x, (corner & 2) ? box->max_m.y : box->min_m.y,
+                  (corner & 4) ? box->max_m.z : box->min_m.z);
+      farthest_m = std::max(farthest_m, glm::length(p - light.position_m));
+    }
+  }
+  cube.far_m = farthest_m * 1.01f;
+  // Short of the nearest caster: its box's distance when outside it, else a thousandth of the
+  // range (24-bit depth then still resolves ~far / 16,000 at the far end).
+  const glm::vec3 nearest_point = glm::clamp(light.position_m, casters.min_m, casters.max_m);
+  const float box_distance_m = glm::length(nearest_point - light.position_m);
+  cube.near_m = std::max(0.9f * box_distance_m, cube.far_m * 1e-3f);
+  const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, cube.near_m, cube.far_m);
+  for (int face = 0; face < 6; ++face) {
+    cube.face_view_projection[size_t(face)] =
+        projection * glm::lookAt(light.position_m, light.position_m + kAxes[face], kUps[face]);
+  }
+  cube.texel_m_at_unit_distance = 2.0f / float(map_size_texels);
+  return cube;
 }
 
 }  // namespace hatchlight::shadows

@@ -3,6 +3,8 @@
 // need to be inside the map: a receiver point outside the casters' cone from the light
 // is lit whatever it is, so the shader treats "outside" as lit; depth spans the casters'
 // near side to the farthest receiver.
+#include <array>
+
 #include <glm/glm.hpp>
 
 #include "scene/mesh.h"
@@ -22,9 +24,30 @@ struct LightFrustum {
 };
 
 // Point lights get a perspective frustum around the casters' bounding sphere (a light
-// inside that sphere gets the widest cone a single map allows, 120°); directional lights an
+// inside that sphere gets the widest cone a single map allows, 120°: see needs_cube_map);
+// a spot the same, or its own cone where that is narrower; directional lights an
 // orthographic box. `map_size_texels` sets the texel size.
 LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb& casters,
                                const scene::Aabb& receivers, int map_size_texels);
+
+// The widest cone one perspective map covers well, as a half angle: wider, texels stretch
+// at the edges faster than the bias can follow.
+inline constexpr float kWidestSingleMapHalfAngleDeg = 60.0f;
+
+// A point light that sees its casters over more than kWidestSingleMapHalfAngleDeg (it is
+// among or very near them) needs a cube map: one map would leave casters outside it unlit.
+bool needs_cube_map(const scene::LightPose& light, const scene::Aabb& casters);
+
+// Six 90° faces round a point light, in the order of GL_TEXTURE_CUBE_MAP_POSITIVE_X + i,
+// depth from near_m (short of the nearest caster) to far_m (the farthest receiver).
+struct CubeFrustum {
+  std::array<glm::mat4, 6> face_view_projection{};
+  float near_m = 0.01f;
+  float far_m = 100.0f;
+  float texel_m_at_unit_distance = 0.0f;  // a face is 2 m wide at 1 m
+};
+
+CubeFrustum fit_cube_frustum(const scene::LightPose& light, const scene::Aabb& casters,
+                             const scene::Aabb& receivers, int map_size_texels);
 
 }  // namespace hatchlight::shadows

@@ -16,37 +16,73 @@ ShadowMapTechnique::ShadowMapTechnique(ShadowMapOptions options)
       raw_sampler_(raw_depth_sampler()),
       taps_(poisson_disc(kMaxTaps)) {}
 
-const gl::Program& ShadowMapTechnique::visibility_program(int taps, bool directional) {
-  const int key = taps * 2 + (directional ? 1 : 0);
+const gl::Program& ShadowMapTechnique::visibility_program(int taps, bool directional, bool cube) {
+  const int key = taps * 4 + (cube ? 2 : 0) + (directional ? 1 : 0);
   auto found = visibility_programs_.find(key);
   if (found == visibility_programs_.end()) {
     std::string defines = "#define TAP_COUNT " + std::to_string(taps) +
                           "\n#define DIRECTIONAL_LIGHT " + (directional ? "1" : "0") + "\n";
+    const char* fragment = cube ? "shadow_cube_visibility.frag" : "shadow_map_visibility.frag";
     found = visibility_programs_
-                .emplace(key, gl::Program::from_files("fullscreen.vert",
-                                                      "shadow_map_visibility.frag", defines))
+                .emplace(key, gl::Program::from_files("fullscreen.vert", fragment, defines))
                 .first;
   }
   return found->second;
 }
 
-void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
-  const control::ControlState& controls = *view.controls;
-  const int map_size_texels = int(controls.integer("shadow.map_size"));
+frame::ScreenRect ShadowMapTechnique::prepare_single_map(const frame::FrameView& view,
+                                                         int map_size_texels, int taps) {
   frustum_ = fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds,
                                map_size_texels);
   depth_map_.render(view, frustum_, map_size_texels);
-  shaded_rect_ = begin_receiver_pass(view, frustum_);
+  const frame::ScreenRect rect = begin_receiver_pass(view, frustum_);
+  if (rect.empty()) return rect;
+  const gl::Program& p =
+      visibility_program(taps, view.light.type == scene::LightType::Directional, false);
+  p.use();
+  bind_depth_lookup(p, depth_map_.texture(), compare_sampler_.get(), raw_sampler_.get());
+  return rect;
+}
+
+frame::ScreenRect ShadowMapTechnique::prepare_cube_map(const frame::FrameView& view,
+                                                       int map_size_texels, int taps) {
+  const CubeFrustum cube = fit_cube_frustum(view.light, view.caster_bounds, view.receiver_bounds,
+                                            map_size_texels);
+  if (!cube_map_) cube_map_.emplace();
+  cube_map_->render(view, cube, map_size_texels);
+  // The lookup uniforms need only the depth range and texel size.
+  frustum_ = LightFrustum{};
+  frustum_.near_m = cube.near_m;
+  frustum_.far_m = cube.far_m;
+  frustum_.texel_m_at_unit_distance = cube.texel_m_at_unit_distance;
+  const frame::ScreenRect rect = begin_receiver_pass(view, view.receiver_rect);
+  if (rect.empty()) return rect;
+  const gl::Program& p = visibility_program(taps, false, true);
+  p.use();
+  for (GLuint unit : {0u, 1u}) {
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map_->texture());
+    glBindSampler(unit, unit == 0 ? compare_sampler_.get() : raw_sampler_.get());
+  }
+  p.set("u_shadow_cube_compare", 0);
+  p.set("u_shadow_cube_depth", 1);
+  return rect;
+}
+
+void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
+  const control::ControlState& controls = *view.controls;
+  const int map_size_texels = int(controls.integer("shadow.map_size"));
+  const int taps = options_.filtered ? std::clamp(int(controls.integer("pcf.taps")), 1, kMaxTaps) : 1;
+  used_cube_map_ = needs_cube_map(view.light, view.caster_bounds);
+  shaded_rect_ = used_cube_map_ ? prepare_cube_map(view, map_size_texels, taps)
+                                : prepare_single_map(view, map_size_texels, taps);
   if (shaded_rect_.empty()) return;
 
-  const bool directional = view.light.type == scene::LightType::Directional;
-  int taps = options_.filtered ? std::clamp(int(controls.integer("pcf.taps")), 1, kMaxTaps) : 1;
-  const gl::Program& p = visibility_program(taps, directional);
-  p.use();
+  const gl::Program& p = visibility_program(taps, view.light.type == scene::LightType::Directional,
+                                            used_cube_map_);
   frame::bind_gbuffer_inputs(p, view.gbuffer, 2);
   p.set("u_window_to_world", frame::window_to_world(view.inverse_view_projection, view.width_px,
                                                     view.height_px));
-  bind_depth_lookup(p, depth_map_.texture(), compare_sampler_.get(), raw_sampler_.get());
   set_light_lookup_uniforms(p, view.light, frustum_,
                             DepthBias{.constant_m = options_.constant_bias_m,
                                       .normal_offset_texels = options_.normal_offset_texels});

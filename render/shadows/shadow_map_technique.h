@@ -4,10 +4,11 @@
 // Trade-offs: one depth render from the light plus one to N taps per receiver pixel.
 // `map` is the cheapest and sharpest but aliases (stair steps at texel size); `pcf` softens
 // edges with rotated Poisson taps, each tap a hardware 2×2 depth compare, at a cost that
-// grows with taps. Both fail where the fitted frustum is wide (a light inside the casters'
-// bounds: one map can cover at most a 120° cone) and at grazing light, where bias trades
-// acne for peter-panning.
+// grows with taps. A point light among its casters (more than a 120° cone of them) gets a
+// depth cube map instead of one map: six caster renders instead of one, and a cube lookup
+// per tap. Both fail at grazing light, where bias trades acne for peter-panning.
 #include <map>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -15,6 +16,7 @@
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
+#include "shadows/light_cube_depth_map.h"
 #include "shadows/light_depth_map.h"
 #include "shadows/light_frustum_fit.h"
 #include "shadows/shadow_technique.h"
@@ -34,24 +36,31 @@ class ShadowMapTechnique final : public ShadowTechnique {
   std::string_view name() const override { return options_.filtered ? "pcf" : "map"; }
   void render_visibility(const frame::FrameView& view) override;
 
-  // The frustum of the last frame (tests and the bench read it).
+  // The frustum of the last frame (tests and the bench read it); with a cube map, its depth
+  // range and texel size.
   const LightFrustum& frustum() const { return frustum_; }
+  bool used_cube_map() const { return used_cube_map_; }
   // The screen rectangle the last visibility pass shaded (outside it: cleared to lit).
   const frame::ScreenRect& shaded_rect() const { return shaded_rect_; }
 
  private:
-  // One program per tap count and light type, compiled on first use and kept.
-  const gl::Program& visibility_program(int taps, bool directional);
+  // One program per tap count, light type and map kind, compiled on first use and kept.
+  const gl::Program& visibility_program(int taps, bool directional, bool cube);
+  // The depth pass and visibility set-up of either map kind; returns the shaded rectangle.
+  frame::ScreenRect prepare_single_map(const frame::FrameView& view, int map_size_texels, int taps);
+  frame::ScreenRect prepare_cube_map(const frame::FrameView& view, int map_size_texels, int taps);
 
   ShadowMapOptions options_;
   std::map<int, gl::Program> visibility_programs_;
   LightDepthMap depth_map_;
+  std::optional<LightCubeDepthMap> cube_map_;  // created the first time a light needs one
   gl::Sampler compare_sampler_;
   gl::Sampler raw_sampler_;
   std::vector<glm::vec2> taps_;
   gl::FullscreenTriangle fullscreen_;
   LightFrustum frustum_;
   frame::ScreenRect shaded_rect_;
+  bool used_cube_map_ = false;
 };
 
 }  // namespace hatchlight::shadows

@@ -1,8 +1,11 @@
 // The light frustum holds every caster and reaches the farthest receiver, for point and
-// directional lights, near and far.
+// directional lights, near and far; which lights need a cube map; a spot's frustum is its cone
+// where that is narrower than the casters'; the cube's faces and depth range.
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "shadows/light_frustum_fit.h"
 
@@ -82,6 +85,55 @@ TEST(LightFrustumFit, StraightDownHasAValidUpVector) {
     for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(frustum.view_projection[c][r]));
   }
   expect_inside(frustum, kKnot, "caster");
+}
+
+const scene::Aabb kCasters{glm::vec3(-1.0f), glm::vec3(1.0f)};  // radius √3 m
+const scene::Aabb kReceivers{glm::vec3(-5.0f, -1.5f, -5.0f), glm::vec3(5.0f, -1.0f, 5.0f)};
+
+scene::LightPose point_at(const glm::vec3& position, scene::LightType type = scene::LightType::Point) {
+  scene::LightPose light;
+  light.type = type;
+  light.position_m = position;
+  light.direction = glm::normalize(-position);
+  return light;
+}
+
+TEST(NeedsCubeMap, OnlyForAPointLightAmongOrNearItsCasters) {
+  EXPECT_TRUE(needs_cube_map(point_at({0.0f, 0.5f, 0.0f}), kCasters));   // inside
+  EXPECT_TRUE(needs_cube_map(point_at({0.0f, 1.9f, 0.0f}), kCasters));   // cone > 120°
+  EXPECT_FALSE(needs_cube_map(point_at({0.0f, 6.0f, 0.0f}), kCasters));  // asin(√3/6) ≈ 17°
+  EXPECT_FALSE(needs_cube_map(point_at({0.0f, 0.5f, 0.0f}, scene::LightType::Spot), kCasters));
+  EXPECT_FALSE(needs_cube_map(point_at({0.0f, 0.5f, 0.0f}, scene::LightType::Directional), kCasters));
+}
+
+TEST(FitLightFrustum, SpotUsesItsConeWhereNarrowerThanTheCasters) {
+  constexpr int kTexels = 1024;
+  scene::LightPose spot = point_at({0.0f, 4.0f, 0.0f}, scene::LightType::Spot);
+  spot.spot_half_angle_deg = 10.0f;  // the casters subtend asin(√3/4) ≈ 25.7°
+  const LightFrustum narrow = fit_light_frustum(spot, kCasters, kReceivers, kTexels);
+  EXPECT_NEAR(narrow.texel_m_at_unit_distance, 2.0f * std::tan(glm::radians(10.0f)) / kTexels, 1e-7f);
+  spot.spot_half_angle_deg = 50.0f;
+  const LightFrustum wide = fit_light_frustum(spot, kCasters, kReceivers, kTexels);
+  const float casters_half_angle = std::asin(std::sqrt(3.0f) / 4.0f);
+  EXPECT_NEAR(wide.texel_m_at_unit_distance, 2.0f * std::tan(casters_half_angle) / kTexels, 1e-7f);
+}
+
+TEST(FitCubeFrustum, FacesLookDownTheAxesAndDepthBracketsTheScene) {
+  const scene::LightPose light = point_at({0.2f, 0.3f, -0.1f});
+  const CubeFrustum cube = fit_cube_frustum(light, kCasters, kReceivers, 512);
+  EXPECT_GT(cube.near_m, 0.0f);
+  EXPECT_LT(cube.near_m, 0.05f) << "the light is inside the casters' box";
+  // The farthest receiver corner (5, -1.5, -5)... from the light is within far.
+  EXPECT_GE(cube.far_m, glm::length(glm::vec3(-5.0f, -1.5f, 5.0f) - light.position_m));
+  EXPECT_FLOAT_EQ(cube.texel_m_at_unit_distance, 2.0f / 512.0f);
+  const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int face = 0; face < 6; ++face) {
+    // A point 2 m down the face's axis lands at the face's centre, in front of the light.
+    glm::vec4 clip = cube.face_view_projection[size_t(face)] * glm::vec4(light.position_m + 2.0f * axes[face], 1.0f);
+    EXPECT_NEAR(clip.x / clip.w, 0.0f, 1e-5f) << face;
+    EXPECT_NEAR(clip.y / clip.w, 0.0f, 1e-5f) << face;
+    EXPECT_GT(clip.w, 0.0f) << face;
+  }
 }
 
 }  // namespace

@@ -63,7 +63,9 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {kMinimal + "[[object]]\nmesh = \"teapot\"\n", ":6: object[1].mesh: expected"},
       {kMinimal + "[controls]\n\"light.azimuth\" = 400\n", ":6: controls.light.azimuth:"},
       {kMinimal + "[controls]\n\"light.colour\" = 1\n", ":6: controls.light.colour: unknown control key"},
-      {kMinimal + "[light]\ntype = \"spot\"\n", ":6: light.type: expected"},
+      {kMinimal + "[light]\ntype = \"torch\"\n", ":6: light.type: expected"},
+      {kMinimal + "[light]\ntype = \"spot\"\ncone_deg = 150\n", ":7: light.cone_deg: must be"},
+      {kMinimal + "[light]\ntype = \"point\"\ncone_deg = 30\n", ":7: light.cone_deg: unknown field"},
       {"[camera]\neye_m = [0, 2, 5\n", ":2:"},  // TOML syntax error
       {"[camera]\neye_m = [0, 2, 5]\n", ": object: a scene needs at least one [[object]]"},
       {"[camera]\neye_m = [0, 0, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
