@@ -149,14 +149,7 @@ void AreaLightTechnique::render_visibility(const frame::FrameView& view) {
   }
 
   // Resolve: counts to visibility on the receiver pixels; everything else cleared to lit.
-  glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
-  glViewport(0, 0, view.width_px, view.height_px);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_SCISSOR_TEST);
-  glClearColor(1.0f, 0.0f, 0.0f, 0.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  if (view.receiver_rect.empty()) return;
-  enable_receiver_stencil(view.receiver_rect);
+  if (begin_receiver_pass(view, view.receiver_rect).empty()) return;
   resolve_program_.use();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, count_texture_.get());
