@@ -42,7 +42,7 @@ add_library(hl_render STATIC
   shadows/light_depth_map.cpp
   shadows/light_cube_depth_map.cpp
   shadows/pcss_technique.cpp
-  shadows/disc_samples.cpp
+  shadows/area_samples.cpp
   shadows/area_light_technique.cpp
   shadows/edge_adjacency.cpp
   shadows/shadow_volume_geometry.cpp

@@ -4,7 +4,7 @@ add_library(hl_reference STATIC
   ray_triangle.cpp
   bvh.cpp
   world_triangles.cpp
-  disc_sampling.cpp
+  area_sampling.cpp
   light_visibility.cpp
   parallel_tiles.cpp
   visibility_image.cpp

@@ -3,20 +3,10 @@
 #include <cmath>
 #include <vector>
 
-#include "reference/disc_sampling.h"
+#include "reference/area_sampling.h"
 
 namespace hatchlight::reference {
 namespace {
-
-// An orthonormal basis around unit `n` without a branch on a chosen axis (Duff et al.,
-// JCGT 2017), so the disc's orientation is continuous in the light direction.
-void tangent_basis(const glm::vec3& n, glm::vec3& tangent, glm::vec3& bitangent) {
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  tangent = glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
-  bitangent = glm::vec3(b, sign + n.y * n.y * a, -n.y);
-}
 
 // Towards the light's centre from `point_m` (not normalised).
 glm::vec3 towards_light(const glm::vec3& point_m, const ReferenceLight& light) {
@@ -51,13 +41,14 @@ float LightVisibility::visibility(const glm::vec3& point_m, const glm::vec3& geo
   const glm::vec3 to_light = towards_light(point_m, light);
   const float side = glm::dot(geometric_normal, to_light) < 0.0f ? -1.0f : 1.0f;
   const glm::vec3 origin_m = point_m + side * ray_offset_m_ * geometric_normal;
-  // A zero-radius disc is the point itself: one ray is exact.
+  // A zero-radius light is the point itself: one ray is exact.
   if (sampling.mode == LightMode::Hard || light.radius_m <= 0.0f) {
     return blocked(origin_m, glm::vec3(0.0f), light) ? 0.0f : 1.0f;
   }
   glm::vec3 tangent, bitangent;
-  tangent_basis(glm::normalize(light.pose.direction), tangent, bitangent);
-  const std::vector<glm::vec2> samples = stratified_disc_samples(sampling.strata_per_axis, seed);
+  scene::perpendicular_basis(glm::normalize(light.pose.direction), tangent, bitangent);
+  const std::vector<glm::vec2> samples = stratified_area_samples(
+      light.pose.area_shape, light.pose.area_aspect, sampling.strata_per_axis, seed);
   int unblocked = 0;
   for (const glm::vec2& sample : samples) {
     const glm::vec3 offset_m = light.radius_m * (sample.x * tangent + sample.y * bitangent);

@@ -54,6 +54,12 @@ std::string encode_view_json(const SceneView& view) {
         {"direction", vector3(light.pose.direction)},
         {"radius", light.radius_m}}},
   };
+  if (light.radius_m > 0.0f && light.pose.area_shape == scene::AreaShape::Rectangle) {
+    // Beyond the fixed fields: a rectangle light, radius m in half-width, radius / aspect in
+    // half-height, facing along direction.
+    json["light"]["shape"] = "rectangle";
+    json["light"]["aspect"] = light.pose.area_aspect;
+  }
   return json.dump(2) + "\n";
 }
 

@@ -25,6 +25,8 @@ LightPose light_pose(const LightRig& rig, float azimuth_deg, float elevation_deg
   pose.position_m = rig.orbit_centre_m + distance_m * towards_light;
   pose.direction = -towards_light;
   if (rig.type == LightType::Spot) pose.spot_half_angle_deg = 0.5f * rig.spot_cone_deg;
+  pose.area_shape = rig.area_shape;
+  pose.area_aspect = rig.area_aspect;
   return pose;
 }
 

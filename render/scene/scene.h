@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "control/assignment.h"
+#include "scene/light_shape.h"
 #include "scene/mesh.h"
 
 namespace hatchlight::scene {
@@ -38,6 +39,10 @@ struct LightRig {
   LightType type = LightType::Point;
   glm::vec3 orbit_centre_m{0.0f};
   float spot_cone_deg = 60.0f;  // spot: the cone's full apex angle, (0, 120]
+  // The light's shape when it has a size (light.radius > 0: pcss, area): a disc of that radius,
+  // or a rectangle that radius in half-width and area_aspect times narrower in height.
+  AreaShape area_shape = AreaShape::Disc;
+  float area_aspect = 1.0f;  // rectangle: width / height
 };
 
 struct LightPose {
@@ -45,6 +50,8 @@ struct LightPose {
   glm::vec3 position_m{0.0f};  // point light
   glm::vec3 direction{0.0f, -1.0f, 0.0f};  // towards the scene (directional; spot: its aim), unit
   float spot_half_angle_deg = 180.0f;      // spot: half the cone; others light every way
+  AreaShape area_shape = AreaShape::Disc;  // as LightRig
+  float area_aspect = 1.0f;
 };
 
 // azimuth about +y from +z towards +x, elevation above the xz-plane.

@@ -155,6 +155,13 @@ LightRig read_light(const std::string& path, const toml::table& table) {
   if (rig.type == LightType::Spot) {
     rig.spot_cone_deg = fields.number("cone_deg", rig.spot_cone_deg, 1.0f, 120.0f);
   }
+  const std::string shape = fields.text("area_shape", "disc");
+  if (shape == "rectangle") {
+    rig.area_shape = AreaShape::Rectangle;
+    rig.area_aspect = fields.number("area_aspect", rig.area_aspect, 0.1f, 10.0f);
+  } else if (shape != "disc") {
+    fields.fail(table.get("area_shape"), "area_shape", "expected \"disc\" or \"rectangle\"");
+  }
   fields.reject_unknown();
   return rig;
 }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "shadows/disc_samples.h"
+#include "shadows/area_samples.h"
 #include "shadows/light_frustum_fit.h"
 
 namespace hatchlight::shadows {
@@ -14,22 +14,12 @@ constexpr int kMaxSamples = 256;  // the control's range; two 8-bit channels cou
 constexpr int kSamplesPerChannel = 255;
 const DepthBias kBias{.constant_m = 0.01f, .normal_offset_texels = 1.5f};
 
-// Two unit vectors spanning the plane perpendicular to unit `n` (Duff et al. 2017, no
-// branch on a chosen axis, so the disc turns continuously with the light).
-void disc_basis(const glm::vec3& n, glm::vec3& tangent, glm::vec3& bitangent) {
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  tangent = glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
-  bitangent = glm::vec3(b, sign + n.y * n.y * a, -n.y);
-}
-
-// The point light this sample of the disc is. `disc_point` in the unit disc.
+// The point light this sample of the area light is; `light_point` in units of its radius.
 scene::LightPose sample_pose(const scene::LightPose& centre, float radius_m, float distance_m,
                              const glm::vec3& tangent, const glm::vec3& bitangent,
-                             const glm::vec2& disc_point) {
+                             const glm::vec2& light_point) {
   scene::LightPose pose = centre;
-  const glm::vec3 offset_m = radius_m * (disc_point.x * tangent + disc_point.y * bitangent);
+  const glm::vec3 offset_m = radius_m * (light_point.x * tangent + light_point.y * bitangent);
   if (centre.type == scene::LightType::Directional) {
     pose.direction = glm::normalize(centre.direction * distance_m - offset_m);
   } else {
@@ -100,10 +90,11 @@ void AreaLightTechnique::render_visibility(const frame::FrameView& view) {
   const scene::Aabb& casters = view.caster_bounds;
   const scene::Aabb& receivers = view.receiver_bounds;
   glm::vec3 tangent, bitangent;
-  disc_basis(glm::normalize(view.light.direction), tangent, bitangent);
+  scene::perpendicular_basis(glm::normalize(view.light.direction), tangent, bitangent);
   // One sample (or a zero radius) is the light's centre, the hard shadow of the point light.
-  const std::vector<glm::vec2> disc_points =
-      samples == 1 ? std::vector<glm::vec2>{glm::vec2(0.0f)} : stratified_disc_points(samples);
+  const std::vector<glm::vec2> light_points =
+      samples == 1 ? std::vector<glm::vec2>{glm::vec2(0.0f)}
+                   : stratified_area_points(view.light.area_shape, view.light.area_aspect, samples);
 
   ensure_count_target(view);
   glBindFramebuffer(GL_FRAMEBUFFER, count_framebuffer_.get());
@@ -115,7 +106,7 @@ void AreaLightTechnique::render_visibility(const frame::FrameView& view) {
   const gl::Program& p = sample_program(directional);
   for (int i = 0; i < samples; ++i) {
     const scene::LightPose pose =
-        sample_pose(view.light, radius_m, distance_m, tangent, bitangent, disc_points[size_t(i)]);
+        sample_pose(view.light, radius_m, distance_m, tangent, bitangent, light_points[size_t(i)]);
     const LightFrustum frustum = fit_light_frustum(pose, casters, receivers, map_size_texels);
     depth_map_.render(view, frustum, map_size_texels);
     // Outside this sample's frustum nothing is blocked: the count stays as it is.

@@ -1,9 +1,10 @@
 #pragma once
 // Technique `area`: accumulated area-light shadows after Heckbert and Herf (1997). The light
-// is a disc of radius light.radius facing the scene (a point light's disc is centred on it
-// and faces its orbit centre; a directional light's disc is light.distance away, so it
-// subtends light.radius / light.distance). `area.samples` = N stratified points on the disc
-// (Hammersley, concentric map), each a hard shadow map fitted, rendered and tested; the
+// is a disc of radius light.radius, or a rectangle of that half-width (the scene's
+// light.area_shape), facing the scene (a point light's is centred on it and faces its orbit
+// centre; a directional light's is light.distance away, so it subtends light.radius /
+// light.distance). `area.samples` = N stratified points on it (Hammersley; the concentric
+// map for the disc), each a hard shadow map fitted, rendered and tested; the
 // blocked tests are counted exactly (one 8-bit unit per sample, additive blending, two
 // channels: up to 510 samples) and the visibility is 1 − blocked / N.
 //

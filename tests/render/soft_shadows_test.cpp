@@ -230,6 +230,38 @@ TEST(SoftShadows, AreaPenumbraMatchesDiscLightReference) {
       {kOverPlane, {"technique=area", "area.samples=64"}, 0.006f, 0.005f, 0.01f});
 }
 
+// A rectangle light, 0.6 m across world x (the light's tangent when it is straight above) by
+// 0.15 m across z: `area` against the reference, and the reference's penumbra itself about four
+// times wider across x than across z (a penumbra's width is the light's extent on that axis
+// times (d_receiver − d_occluder) / d_occluder). Counted from the shadow's centre outwards
+// along the screen row (world x) and down the screen column (world z, towards the camera,
+// foreshortened by ~0.9).
+TEST(SoftShadows, AreaRectangleLightMatchesReference) {
+  const Hover under_rectangle{"sphere_under_rectangle_light", 1.5f};
+  const Images images = render_and_reference(under_rectangle, {"technique=area", "area.samples=64"});
+  expect_finite(images.rendered);
+  const float mae = mean_absolute_error(images);
+  const reference::SceneView view = reference::open_scene_view(
+      {.scene = scene_path(under_rectangle.scene), .set = {}, .width_px = kWidth, .height_px = kHeight});
+  const glm::vec4 clip = view.camera.projection * view.camera.view * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  const int cx = int((clip.x / clip.w * 0.5f + 0.5f) * kWidth);
+  const int cy = int((clip.y / clip.w * 0.5f + 0.5f) * kHeight);
+  auto penumbra_pixels = [&](int dx, int dy) {
+    int count = 0;
+    for (int x = cx, y = cy; x >= 0 && x < kWidth && y >= 0 && y < kHeight; x += dx, y += dy) {
+      const float v = images.reference[size_t(y) * kWidth + size_t(x)];
+      count += v > 0.02f && v < 0.98f;
+    }
+    return count;
+  };
+  const int across_x = penumbra_pixels(1, 0), across_z = penumbra_pixels(0, -1);
+  std::printf("rectangle light: MAE %.4f; reference penumbra %d px across x, %d px across z\n",
+              mae, across_x, across_z);
+  EXPECT_LT(mae, 0.01f);
+  EXPECT_GT(across_z, 2);
+  EXPECT_GT(float(across_x), 2.5f * float(across_z));
+}
+
 // Contact: the shadow of a sphere resting on the plane is much harder than the hovering
 // one's (its silhouette is about 0.55 m above the plane, not 1.55 m), and pcss follows.
 TEST(SoftShadows, PcssHardensAtContact) {

@@ -66,6 +66,8 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {kMinimal + "[light]\ntype = \"torch\"\n", ":6: light.type: expected"},
       {kMinimal + "[light]\ntype = \"spot\"\ncone_deg = 150\n", ":7: light.cone_deg: must be"},
       {kMinimal + "[light]\ntype = \"point\"\ncone_deg = 30\n", ":7: light.cone_deg: unknown field"},
+      {kMinimal + "[light]\narea_shape = \"ring\"\n", ":6: light.area_shape: expected"},
+      {kMinimal + "[light]\narea_shape = \"rectangle\"\narea_aspect = 50\n", ":7: light.area_aspect: must be"},
       {"[camera]\neye_m = [0, 2, 5\n", ":2:"},  // TOML syntax error
       {"[camera]\neye_m = [0, 2, 5]\n", ": object: a scene needs at least one [[object]]"},
       {"[camera]\neye_m = [0, 0, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",

@@ -1,7 +1,5 @@
-#include "reference/disc_sampling.h"
+#include "reference/area_sampling.h"
 
-#include <cmath>
-#include <numbers>
 
 namespace hatchlight::reference {
 namespace {
@@ -19,22 +17,8 @@ float unit_float(uint64_t& state) { return float(split_mix(state) >> 40) * 0x1.0
 
 }  // namespace
 
-glm::vec2 concentric_disc(glm::vec2 unit_square) {
-  const glm::vec2 p = 2.0f * unit_square - 1.0f;
-  if (p.x == 0.0f && p.y == 0.0f) return glm::vec2(0.0f);
-  constexpr float kQuarterPi = std::numbers::pi_v<float> / 4.0f;
-  float radius, angle;
-  if (std::abs(p.x) > std::abs(p.y)) {
-    radius = p.x;
-    angle = kQuarterPi * (p.y / p.x);
-  } else {
-    radius = p.y;
-    angle = 2.0f * kQuarterPi - kQuarterPi * (p.x / p.y);
-  }
-  return radius * glm::vec2(std::cos(angle), std::sin(angle));
-}
-
-std::vector<glm::vec2> stratified_disc_samples(int strata_per_axis, uint64_t seed) {
+std::vector<glm::vec2> stratified_area_samples(scene::AreaShape shape, float aspect,
+                                               int strata_per_axis, uint64_t seed) {
   std::vector<glm::vec2> samples;
   samples.reserve(size_t(strata_per_axis) * size_t(strata_per_axis));
   uint64_t state = seed;
@@ -43,7 +27,8 @@ std::vector<glm::vec2> stratified_disc_samples(int strata_per_axis, uint64_t see
     for (int column = 0; column < strata_per_axis; ++column) {
       const float u = (float(column) + unit_float(state)) * stratum;
       const float v = (float(row) + unit_float(state)) * stratum;
-      samples.push_back(concentric_disc(glm::min(glm::vec2(u, v), glm::vec2(1.0f - 0x1.0p-24f))));
+      samples.push_back(
+          scene::area_light_point(shape, aspect, glm::min(glm::vec2(u, v), glm::vec2(1.0f - 0x1.0p-24f))));
     }
   }
   return samples;
