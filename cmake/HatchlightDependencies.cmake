@@ -29,6 +29,7 @@ hatchlight_optional_module(HIDAPI hidapi-hidraw "HID backend: hidapi")
 hatchlight_optional_module(UDEV libudev "hotplug: libudev")
 hatchlight_optional_module(LIBCAMERA libcamera "camera backend: libcamera")
 hatchlight_optional_module(SYSTEMD libsystemd "systemd readiness and watchdog: libsystemd")
+hatchlight_optional_module(MOSQUITTO libmosquitto "room of kiosks over MQTT: libmosquitto")
 
 function(hatchlight_print_feature_summary)
   if(HATCHLIGHT_LEFT_OUT)

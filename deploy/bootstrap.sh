@@ -14,6 +14,8 @@ packages=(
   libgpiod-dev libhidapi-dev libudev-dev
   # systemd readiness and watchdog
   libsystemd-dev
+  # a room of kiosks over MQTT: the client library, and the broker the tests start
+  libmosquitto-dev mosquitto
   # tests and benchmarks
   googletest libgtest-dev libbenchmark-dev
 )

@@ -17,6 +17,10 @@ add_library(hl_control
 target_include_directories(hl_control PUBLIC ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(hl_control PUBLIC spdlog::spdlog)
 
+# A room of kiosks over MQTT: render/control/room/.
+add_subdirectory(room)
+
 # hl_ctl: the `hatchlight ctl` subcommand, linked into the hatchlight executable.
-add_library(hl_ctl ${PROJECT_SOURCE_DIR}/render/app/ctl_command.cpp)
-target_link_libraries(hl_ctl PUBLIC hl_control CLI11::CLI11)
+add_library(hl_ctl ${PROJECT_SOURCE_DIR}/render/app/ctl_command.cpp
+                   ${PROJECT_SOURCE_DIR}/render/app/ctl_room_command.cpp)
+target_link_libraries(hl_ctl PUBLIC hl_control hl_room hl_room_link CLI11::CLI11)
