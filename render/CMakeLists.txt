@@ -66,9 +66,9 @@ hatchlight_embed_shaders(hl_render ${HATCHLIGHT_SHADERS})
 
 add_executable(hatchlight app/main.cpp app/render_command.cpp app/run_command.cpp
                           app/kiosk_loop.cpp app/renderer_config.cpp app/scene_load.cpp
-                          app/service_notifier.cpp app/attract_mode.cpp)
+                          app/service_notifier.cpp app/attract_mode.cpp app/room_member.cpp)
 target_link_libraries(hatchlight PRIVATE hl_render hl_ctl hl_reference_command CLI11::CLI11
-                      PkgConfig::TOMLPP)
+                      PkgConfig::TOMLPP hl_room hl_room_link)
 if(HATCHLIGHT_HAVE_SYSTEMD)
   target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_SYSTEMD)
   target_link_libraries(hatchlight PRIVATE PkgConfig::SYSTEMD)

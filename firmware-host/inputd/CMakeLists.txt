@@ -8,10 +8,12 @@ add_library(hl_inputd_core
   hid_source.cpp
   evdev_source.cpp
   device_set.cpp
+  room_publisher.cpp
   run_command.cpp)
 target_include_directories(hl_inputd_core PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
 target_link_libraries(hl_inputd_core
-  PUBLIC hl_control hl_mapping hl_sim hl_gpio hl_hid hl_evdev hl_hotplug CLI11::CLI11 spdlog::spdlog
+  PUBLIC hl_control hl_room hl_room_link hl_mapping hl_sim hl_gpio hl_hid hl_evdev hl_hotplug CLI11::CLI11
+         spdlog::spdlog
   PRIVATE PkgConfig::TOMLPP)
 if(HATCHLIGHT_HAVE_GPIOD)
   target_sources(hl_inputd_core PRIVATE gpio_knob_source.cpp)

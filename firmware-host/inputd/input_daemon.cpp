@@ -56,16 +56,21 @@ InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> 
     }
     player_.emplace(std::move(*timeline));
   }
+  if (options_.room.enabled) {
+    room_ = std::make_unique<RoomPublisher>(options_.room);
+    room_->publish_state(mapping_.full_state(), 0);  // no input caused it: t_ns 0
+  }
 }
 
 bool InputDaemon::finished() const {
-  return player_ && !options_.loop && player_->finished() && client_.connected() &&
-         last_sent_seq_ != 0 && last_acked_seq_ >= last_sent_seq_;
+  const bool socket_done = !options_.local_socket || (client_.connected() && last_sent_seq_ != 0 &&
+                                                      last_acked_seq_ >= last_sent_seq_);
+  return player_ && !options_.loop && player_->finished() && socket_done && (!room_ || room_->idle());
 }
 
 void InputDaemon::step(std::chrono::milliseconds max_wait) {
   std::uint64_t now = control::monotonic_ns();
-  if (!client_.connected() && now >= next_connect_ns_) try_connect(now);
+  if (options_.local_socket && !client_.connected() && now >= next_connect_ns_) try_connect(now);
 
   // Entry 0 is the control socket (fd -1 while disconnected: poll() skips it), then devices.
   std::vector<pollfd> fds{{-1, 0, 0}};
@@ -73,7 +78,11 @@ void InputDaemon::step(std::chrono::milliseconds max_wait) {
     fds[0] = {client_.fd(), static_cast<short>(POLLIN | (client_.wants_write() ? POLLOUT : 0)), 0};
   }
   if (live_) live_->append_poll_fds(fds);
-  const int ready = poll(fds.data(), fds.size(), poll_timeout_ms(now, max_wait));
+  const std::size_t devices_end = fds.size();
+  if (room_) room_->append_poll_fds(fds);
+  int timeout_ms = poll_timeout_ms(now, max_wait);
+  if (const int room_ms = room_ ? room_->poll_timeout_ms() : -1; room_ms >= 0) timeout_ms = std::min(timeout_ms, room_ms);
+  const int ready = poll(fds.data(), fds.size(), timeout_ms);
   if (ready < 0 && errno != EINTR) spdlog::warn("inputd: poll: {}", std::strerror(errno));
   now = control::monotonic_ns();
   if (ready > 0 && fds[0].revents != 0) read_replies(fds[0].revents, now);
@@ -81,9 +90,13 @@ void InputDaemon::step(std::chrono::milliseconds max_wait) {
   if (live_) {
     if (ready < 0) for (pollfd& entry : fds) entry.revents = 0;
     for (mapping::TimedInput& input :
-         live_->service(std::span<const pollfd>(fds).subspan(1), static_cast<std::int64_t>(now))) {
+         live_->service(std::span<const pollfd>(fds).subspan(1, devices_end - 1), static_cast<std::int64_t>(now))) {
       inputs.push_back(std::move(input));
     }
+  }
+  if (room_) {
+    if (ready < 0) for (pollfd& entry : fds) entry.revents = 0;
+    room_->service(fds);
   }
   deliver(std::move(inputs), now);
   report_devices();
@@ -101,7 +114,7 @@ int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds
       wait_ns = std::min(wait_ns, restart > now_ns ? restart - now_ns : 0);
     }
   }
-  if (!client_.connected()) {
+  if (options_.local_socket && !client_.connected()) {
     wait_ns = std::min(wait_ns, next_connect_ns_ > now_ns ? next_connect_ns_ - now_ns : 0);
   }
   for (std::optional<std::int64_t> deadline :
@@ -217,7 +230,9 @@ void InputDaemon::deliver(std::vector<mapping::TimedInput> inputs, std::uint64_t
     oldest_ns = std::min(oldest_ns, input.t_ns);
   }
   // The batch's time is its oldest input's, so measured latency is the worst case.
-  send_set(std::move(batch), static_cast<std::uint64_t>(std::max<std::int64_t>(oldest_ns, 1)));
+  const auto t_ns = static_cast<std::uint64_t>(std::max<std::int64_t>(oldest_ns, 1));
+  send_set(std::move(batch), t_ns);
+  if (room_) room_->publish_state(mapping_.full_state(), t_ns);
 }
 
 }  // namespace hatchlight::inputd

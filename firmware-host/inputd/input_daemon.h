@@ -15,6 +15,7 @@
 #include "control/client.h"
 #include "inputd/live_inputs.h"
 #include "inputd/long_press_detector.h"
+#include "inputd/room_publisher.h"
 #include "mapping/mapping.h"
 #include "sim/timeline_player.h"
 
@@ -27,6 +28,8 @@ struct DaemonOptions {
   std::chrono::milliseconds reconnect_max{2000};
   std::chrono::milliseconds loop_pause{1000};  // between passes of a looping timeline
   std::chrono::milliseconds long_press{800};   // a button held this long also sends LongPress
+  bool local_socket = true;  // false: no renderer on this machine (a room's control surface)
+  control::room::MqttSettings room = {};  // [mqtt]: enabled, also publish to the room's broker
 };
 
 class InputDaemon {
@@ -74,6 +77,7 @@ class InputDaemon {
   std::chrono::milliseconds backoff_;
   bool warned_absent_ = false;  // log the renderer's absence once, not every retry
   std::optional<std::vector<control::DevicePresence>> reported_devices_;  // on this connection
+  std::unique_ptr<RoomPublisher> room_;  // [mqtt] enabled
 };
 
 }  // namespace hatchlight::inputd

@@ -332,10 +332,11 @@ control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
   for (const auto& [name, node] : root) {
     const bool device = std::find(std::begin(kDeviceSections), std::end(kDeviceSections),
                                   name.str()) != std::end(kDeviceSections);
-    if (name.str() != "input" && !device) {
+    // [mqtt] is the room publisher's (control/room/mqtt_settings.h), read by the run command.
+    if (name.str() != "input" && name.str() != "mqtt" && !device) {
       return SourceError{file, static_cast<int>(node.source().begin.line), std::string(name.str()),
                          "unknown section (expected [input.NAME], [gpio.NAME], [hid.NAME] or "
-                         "[evdev.NAME] tables)"};
+                         "[evdev.NAME] tables, or [mqtt])"};
     }
   }
   Mapping mapping;

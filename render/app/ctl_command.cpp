@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "app/ctl_room_command.h"
 #include "control/client.h"
 #include "control/monotonic_clock.h"
 #include "control/protocol.h"
@@ -155,6 +156,8 @@ void add_ctl_command(CLI::App& app) {
   CLI::App* screenshot = ctl->add_subcommand("screenshot", "save the next frame as PNG");
   screenshot->add_option("file", options->screenshot_path, "output PNG path")->required();
   screenshot->callback([options] { run_screenshot(*options); });
+
+  add_ctl_room_command(*ctl);
 }
 
 }  // namespace hatchlight::app

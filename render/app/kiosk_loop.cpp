@@ -49,6 +49,7 @@ KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
       attract_(options_.config.attract, control::monotonic_ns()),
       started_ns_(control::monotonic_ns()) {
   if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
+  if (options_.config.mqtt.enabled) room_.emplace(options_.config.mqtt);
 }
 
 std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
@@ -62,6 +63,7 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
         if (attract_.drifting()) spdlog::info("attract mode: input, the light stops drifting");
         attract_.on_input(control::monotonic_ns());
         if (request.t_ns != 0) input_times_ns_.push_back(request.t_ns);
+        if (room_ && request.t_ns != 0) room_->local_change(changes.value());
       }
       return control::Reply::ok(request.seq);
     }
@@ -115,6 +117,7 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"scene_loading", scene_load_ ? scene_load_->scene_name() : "none"},
       {"attract", attract_.drifting() ? "drifting" : attract_.settings().enabled() ? "waiting" : "off"},
       {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
+      {"room", room_ ? room_->state() : "off"},
   };
 }
 
@@ -226,6 +229,25 @@ void KioskLoop::reload() {
   }
 }
 
+// A network update was validated and ordered by the room member; it is applied like a socket
+// `set`. Its t_ns is the sender's clock (another machine), so latency counts from arrival.
+void KioskLoop::service_room(const std::vector<pollfd>& fds) {
+  for (const control::Update& update : room_->service(fds)) {
+    control::Result<control::ChangeSet> changes = exhibit_.controls.apply(update);
+    if (!changes) {
+      spdlog::error("mqtt: update rejected: {}: {}; state unchanged", changes.error().field, changes.error().message);
+      continue;
+    }
+    exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
+    if (changes.value().empty()) continue;
+    if (attract_.drifting()) spdlog::info("attract mode: input, the light stops drifting");
+    attract_.on_input(control::monotonic_ns());
+    input_times_ns_.push_back(control::monotonic_ns());
+  }
+  const uint64_t now = control::monotonic_ns();
+  if (room_->status_due(now)) room_->publish_status(status_fields(), now);
+}
+
 // Attract mode: nobody touched a control for a while, so the light drifts round.
 void KioskLoop::drift_light() {
   const bool was_drifting = attract_.drifting();
@@ -254,11 +276,14 @@ int KioskLoop::run() {
     fds.push_back({signal_fd, POLLIN, 0});
     if (exhibit_.display->event_fd() >= 0) fds.push_back({exhibit_.display->event_fd(), POLLIN, 0});
     server_.append_poll_fds(fds);
+    if (room_) room_->append_poll_fds(fds);
     // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
     // nothing drawn.
     int timeout_ms = (frame_due || !screenshots_.empty() || scene_load_) ? 0 : service_.poll_timeout_ms();
     int attract_ms = attract_.timeout_ms(control::monotonic_ns());
     if (attract_ms >= 0 && (timeout_ms < 0 || attract_ms < timeout_ms)) timeout_ms = attract_ms;
+    int room_ms = room_ ? room_->poll_timeout_ms(control::monotonic_ns()) : -1;
+    if (room_ms >= 0 && (timeout_ms < 0 || room_ms < timeout_ms)) timeout_ms = room_ms;
     if (poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
       throw std::runtime_error("poll failed");
     }
@@ -270,6 +295,7 @@ int KioskLoop::run() {
       } else {
         spdlog::info("signal {}: stopping", info.ssi_signo);
         service_.stopping();
+        if (room_) room_->leave();
         close(signal_fd);
         return 0;
       }
@@ -278,6 +304,7 @@ int KioskLoop::run() {
       exhibit_.display->handle_events();
     }
     server_.service(fds, *this);
+    if (room_) service_room(fds);
     drift_light();
     service_.ping_if_due();
     if (exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame()) draw_frame();

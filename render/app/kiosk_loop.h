@@ -12,6 +12,7 @@
 #include "app/attract_mode.h"
 #include "app/exhibit.h"
 #include "app/renderer_config.h"
+#include "app/room_member.h"
 #include "app/scene_load.h"
 #include "app/service_notifier.h"
 #include "control/server.h"
@@ -50,6 +51,8 @@ class KioskLoop final : public control::RequestHandler {
   void answer_screenshots();
   std::vector<control::ReplyField> status_fields() const;
   std::string devices_field() const;  // "gpio.knob0:connected,hid.dial:absent", or "none"
+  // Applies what the room's control topic brought, publishes this kiosk's status when due.
+  void service_room(const std::vector<pollfd>& fds);
 
   Exhibit exhibit_;
   KioskOptions options_;
@@ -72,6 +75,7 @@ class KioskLoop final : public control::RequestHandler {
   int frames_while_loading_ = 0;  // drawn with the old scene during the load, for the log
   std::vector<std::string> techniques_shown_;
   int frames_recorded_ = 0;
+  std::optional<RoomMember> room_;  // [mqtt] enabled: this kiosk follows the room's control
 };
 
 }  // namespace hatchlight::app

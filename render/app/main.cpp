@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/cfg/env.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   // Logs go to stderr (journald keeps them); stdout carries results only.
   spdlog::set_default_logger(spdlog::stderr_color_mt("hatchlight"));
   spdlog::set_pattern("%^%l%$ %v");
+  spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug for diagnosis (and the room test)
   CLI::App app("hatchlight: real-time pen-and-ink shadows for exhibits");
   app.require_subcommand(1);
   hatchlight::app::add_run_command(app);

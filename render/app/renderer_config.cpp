@@ -29,6 +29,7 @@ RendererConfig load_renderer_config(const std::string& path) {
   for (const auto& [section, node] : root) {
     const toml::table* table = node.as_table();
     if (table == nullptr) fail(path, node.source(), std::string(section.str()), "expected a table");
+    if (section.str() == "mqtt") continue;  // read_mqtt_section() checks its own fields
     for (const auto& [key, value] : *table) {
       std::string field = std::string(section.str()) + "." + std::string(key.str());
       if (!kKnownFields.contains(field)) fail(path, value.source(), field, "unknown field");
@@ -69,6 +70,9 @@ RendererConfig load_renderer_config(const std::string& path) {
   text("control", "group", config.group);
   number("idle_minutes", 0.0, 24.0 * 60.0, config.attract.idle_minutes);
   number("azimuth_deg_per_s", -90.0, 90.0, config.attract.azimuth_deg_per_s);
+  auto mqtt = control::room::read_mqtt_section(root, path, control::room::MqttRole::Kiosk);
+  if (!mqtt) throw ConfigError(mqtt.error().describe());
+  config.mqtt = std::move(mqtt).value();
   if (config.platform != "auto" && config.platform != "kms" && config.platform != "surfaceless" &&
       config.platform != "device") {
     fail(path, root.at_path("display.platform").node()->source(), "display.platform",
@@ -94,6 +98,7 @@ std::vector<ConfigChange> config_changes(const RendererConfig& before, const Ren
   compare("attract.idle_minutes", before.attract.idle_minutes, after.attract.idle_minutes, true);
   compare("attract.azimuth_deg_per_s", before.attract.azimuth_deg_per_s,
           after.attract.azimuth_deg_per_s, true);
+  if (!before.mqtt.same_connection(after.mqtt)) changes.push_back({"mqtt", "(before)", "(changed)", false});
   return changes;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/attract_mode.h"
+#include "control/room/mqtt_settings.h"
 
 namespace hatchlight::app {
 
@@ -21,6 +22,7 @@ struct RendererConfig {
   std::string socket_path;  // empty: control::default_socket_path()
   std::string group;        // empty: only root and our own user may connect
   AttractSettings attract;  // [attract]; off unless idle_minutes > 0
+  control::room::MqttSettings mqtt;  // [mqtt]; off unless enabled (a room of kiosks)
 };
 
 RendererConfig load_renderer_config(const std::string& path);

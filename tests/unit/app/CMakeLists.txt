@@ -5,5 +5,5 @@ target_include_directories(app_attract_mode_test PRIVATE ${PROJECT_SOURCE_DIR}/r
 
 hatchlight_add_gtest(app_renderer_config_test
   SOURCES renderer_config_test.cpp ${PROJECT_SOURCE_DIR}/render/app/renderer_config.cpp
-  LIBS PkgConfig::TOMLPP spdlog::spdlog)
+  LIBS PkgConfig::TOMLPP spdlog::spdlog hl_room)
 target_include_directories(app_renderer_config_test PRIVATE ${PROJECT_SOURCE_DIR}/render)
