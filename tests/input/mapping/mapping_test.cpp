@@ -197,6 +197,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"[input.k]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\ntrigger = \"press\"\n", 5, "input.k.trigger"},
         BadConfig{"[input.b]\ninput = \"\"\nkey = \"glow.enabled\"\naction = \"toggle\"\n", 2, "input.b.input"}));
 
+// [mqtt] belongs to the room publisher (control/room/mqtt_settings.h): the mapping skips it.
+TEST(Mapping, AcceptsTheMqttSection) {
+  auto mapping = Mapping::parse("[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 2\n"
+                                "[mqtt]\nenabled = true\nexhibit = \"gallery\"\n",
+                                "inputd.toml");
+  EXPECT_TRUE(mapping.ok()) << mapping.error().describe();
+}
+
 TEST(Mapping, MissingFileIsNamed) {
   auto mapping = Mapping::load("/nonexistent/inputd.toml");
   ASSERT_FALSE(mapping.ok());

@@ -64,6 +64,36 @@ TEST_F(RendererConfigTest, UnknownAttractFieldIsAnError) {
   }
 }
 
+TEST_F(RendererConfigTest, MqttIsOffByDefaultAndInTheShippedConfig) {
+  EXPECT_FALSE(load_renderer_config(write("[exhibit]\nscene = \"default\"\n")).mqtt.enabled);
+  EXPECT_FALSE(load_renderer_config(HATCHLIGHT_SOURCE_DIR "/config/hatchlight.toml").mqtt.enabled);
+}
+
+TEST_F(RendererConfigTest, MqttSectionIsReadAndItsErrorsNameFileLineAndField) {
+  RendererConfig config = load_renderer_config(
+      write("[mqtt]\nenabled = true\nhost = \"techbox\"\nexhibit = \"gallery\"\nkiosk = \"k2\"\n"));
+  EXPECT_TRUE(config.mqtt.enabled);
+  EXPECT_EQ(config.mqtt.host, "techbox");
+  EXPECT_EQ(config.mqtt.name, "k2");
+  std::string path = write("[exhibit]\nscene = \"default\"\n[mqtt]\nenabled = true\nexhibit = \"gallery\"\nport = 0\n");
+  try {
+    load_renderer_config(path);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()), path + ":6: mqtt.port: must be an integer in 1..65535");
+  }
+}
+
+TEST(ConfigChanges, MqttTakesEffectAtTheNextStart) {
+  RendererConfig before;
+  RendererConfig after;
+  after.mqtt.host = "techbox";
+  std::vector<ConfigChange> changes = config_changes(before, after);
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0].field, "mqtt");
+  EXPECT_FALSE(changes[0].live);
+}
+
 TEST(ConfigChanges, NoneBetweenEqualConfigs) {
   EXPECT_TRUE(config_changes(RendererConfig{}, RendererConfig{}).empty());
 }
