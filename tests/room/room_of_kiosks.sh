@@ -96,7 +96,8 @@ EOF
 }
 for kiosk in "${kiosks[@]}"; do start_kiosk "$kiosk"; done
 
-cp "$source_dir/config/inputd.toml" "$work/inputd.toml"
+# The shipped mapping without its (disabled) [mqtt] table, the last in the file.
+sed '/^\[mqtt\]/,$d' "$source_dir/config/inputd.toml" >"$work/inputd.toml"
 cat >>"$work/inputd.toml" <<EOF
 
 [mqtt]
