@@ -56,6 +56,7 @@ struct MosquittoLink::Impl {
   std::map<std::string, TopicOut> topics;
   std::vector<InboundMessage> inbox;
   std::size_t dropped = 0;
+  bool warned_refused = false;
 
   std::string where() const { return settings.host + ":" + std::to_string(settings.port); }
 
@@ -107,9 +108,14 @@ struct MosquittoLink::Impl {
   void on_connect(int rc) {
     if (rc != 0) {
       // e.g. "Connection Refused: not authorised." — the credentials themselves are never logged.
-      spdlog::error("mqtt: broker {} refused the connection: {}", where(), mosquitto_connack_string(rc));
+      // Once per outage: the retries every reconnect_max would otherwise fill the journal.
+      if (!warned_refused) {
+        spdlog::error("mqtt: broker {} refused the connection: {}", where(), mosquitto_connack_string(rc));
+      }
+      warned_refused = true;
       return;  // the broker closes the socket; the next read fails and we back off
     }
+    warned_refused = false;
     if (ever_connected) {
       ++reconnects;
       spdlog::info("mqtt: reconnected to {} after {} failed attempt(s)", where(), failed_attempts);
