@@ -15,6 +15,6 @@ endif()
 if(HATCHLIGHT_HAVE_MOSQUITTO)
   add_test(NAME room_security
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/room_security.sh $<TARGET_FILE:hatchlight>
-                   $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
+                   $<TARGET_FILE:hatchlight-inputd> $<TARGET_FILE:room_publish_raw> ${PROJECT_SOURCE_DIR})
   set_tests_properties(room_security PROPERTIES LABELS "e2e;room" TIMEOUT 180 SKIP_RETURN_CODE 77)
 endif()

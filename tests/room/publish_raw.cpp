@@ -1,7 +1,7 @@
 // Test helper: publishes the bytes of a file, exactly, retained, to one topic of a broker, and
 // waits for the broker's ack. The room test uses it to send payloads no Hatchlight program
 // would (garbage, oversized, out of range, the wrong command).
-// usage: room_publish_raw HOST PORT TOPIC PAYLOAD_FILE
+// usage: room_publish_raw HOST PORT TOPIC PAYLOAD_FILE [CA_FILE USERNAME PASSWORD_FILE]
 #include <poll.h>
 
 #include <chrono>
@@ -16,8 +16,8 @@
 
 int main(int argc, char** argv) {
   using namespace hatchlight::control;
-  if (argc != 5) {
-    std::cerr << "usage: room_publish_raw HOST PORT TOPIC PAYLOAD_FILE\n";
+  if (argc != 5 && argc != 8) {
+    std::cerr << "usage: room_publish_raw HOST PORT TOPIC PAYLOAD_FILE [CA_FILE USERNAME PASSWORD_FILE]\n";
     return 2;
   }
   std::ifstream in(argv[4], std::ios::binary);
@@ -26,6 +26,12 @@ int main(int argc, char** argv) {
   settings.host = argv[1];
   settings.port = std::stoi(argv[2]);
   settings.client_id = "hatchlight-test-publish-raw";
+  if (argc == 8) {
+    settings.ca_file = argv[5];
+    settings.username = argv[6];
+    std::ifstream password(argv[7]);
+    std::getline(password, settings.password);
+  }
   room::MosquittoLink link(settings);
   link.publish_retained(argv[3], payload);
   constexpr std::uint64_t kTimeoutNs = 10'000'000'000;

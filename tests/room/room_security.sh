@@ -8,9 +8,10 @@
 #   - a wrong password: the broker refuses, the kiosk logs it, keeps retrying and keeps serving
 #     its local socket;
 #   - `ctl room` over TLS with credentials lists the kiosk.
-# usage: room_security.sh HATCHLIGHT INPUTD SOURCE_DIR
+#   - the ACL: a kiosk's credentials cannot change the room's control;
+# usage: room_security.sh HATCHLIGHT INPUTD PUBLISH_RAW SOURCE_DIR
 set -euo pipefail
-hatchlight=$1 inputd=$2 source_dir=$3
+hatchlight=$1 inputd=$2 publish_raw=$3 source_dir=$4
 mosquitto=$(command -v mosquitto || true)
 [[ -z $mosquitto && -x /usr/sbin/mosquitto ]] && mosquitto=/usr/sbin/mosquitto
 mosquitto_passwd=$(command -v mosquitto_passwd || true)
@@ -52,14 +53,14 @@ kiosk_password=kiosk-$RANDOM$RANDOM dial_password=dial-$RANDOM$RANDOM
 touch "$work/passwd" && chmod 0600 "$work/passwd"
 "$mosquitto_passwd" -b "$work/passwd" k1 "$kiosk_password"
 "$mosquitto_passwd" -b "$work/passwd" dial "$dial_password"
+# The ACL of deploy/README.md, section 9.
 cat >"$work/acl" <<EOF
 user dial
 topic write $prefix/$exhibit/control
 
-user k1
-topic read $prefix/$exhibit/control
-topic write $prefix/$exhibit/status/k1
-topic read $prefix/$exhibit/status/+
+pattern read $prefix/$exhibit/control
+pattern read $prefix/$exhibit/status/#
+pattern write $prefix/$exhibit/status/%u
 EOF
 for _ in $(seq 20); do
   port=$((20000 + RANDOM % 40000))
@@ -126,6 +127,19 @@ echo "TLS + passwords + ACL: the kiosk follows the daemon (light.azimuth=39)"
 "$hatchlight" ctl room --broker "127.0.0.1:$port" --ca-file "$work/ca.crt" --username k1 \
   --password-file "$work/k1.password" --prefix "$prefix" --wait-ms 1500 "$exhibit" 2>"$work/ctl.log" | tee "$work/room.txt"
 grep -q '^k1  *online' "$work/room.txt" || fail "ctl room over TLS does not list k1 online"
+
+# ---- the ACL: kiosks only read control ------------------------------------------------------
+printf 'origin=k1 session=0000000000000001 hatchlight/1 1 0 set light.azimuth=200' >"$work/sneaky.payload"
+"$publish_raw" 127.0.0.1 "$port" "$prefix/$exhibit/control" "$work/sneaky.payload" "$work/ca.crt" k1 \
+  "$work/k1.password" 2>>"$work/publish.log" || true
+printf 'origin=dial session=0000000000000002 hatchlight/1 1 0 set light.elevation=33' >"$work/dial.payload"
+"$publish_raw" 127.0.0.1 "$port" "$prefix/$exhibit/control" "$work/dial.payload" "$work/ca.crt" dial \
+  "$work/dial.password" 2>>"$work/publish.log" || fail "the dial's credentials could not publish control"
+dial_applied() { [[ $(ctl get light.elevation) == light.elevation=33 ]]; }
+wait_until 20 "the dial's update did not arrive" dial_applied
+# One publisher after the other, one topic: had the kiosk's been let through, it came first.
+[[ $(ctl get light.azimuth) == light.azimuth=39 ]] || fail "a kiosk's credentials changed the room: $(ctl get light.azimuth)"
+echo "ACL: control published with a kiosk's credentials was dropped by the broker; the dial's arrived"
 
 # ---- a password file others can read ------------------------------------------------------
 chmod 0644 "$work/k1.password"
