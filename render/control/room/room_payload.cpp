@@ -19,7 +19,7 @@ std::string as_token(std::string_view text, bool is_key) {
   for (char& c : token) {
     if (!printable(c) || c == ' ' || (is_key && c == '=')) c = '_';
   }
-  if (token.empty()) token = "_";
+  if (token.empty() && is_key) token = "_";
   return token;
 }
 

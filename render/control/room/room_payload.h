@@ -46,7 +46,8 @@ struct KioskStatus {
   bool operator==(const KioskStatus&) const = default;
 };
 
-// Field keys and values become tokens: spaces, '=' in keys and control characters become '_'.
+// Field keys and values become tokens: spaces, '=' in keys and control characters become '_'
+// (an empty key too); parse_status_payload(encode_status_payload(s)) == s for every parsed s.
 std::string encode_status_payload(const KioskStatus& status);
 Result<KioskStatus> parse_status_payload(std::string_view payload);
 
