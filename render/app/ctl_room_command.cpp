@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <spdlog/spdlog.h>
 #include <toml++/toml.h>
 
 #include "control/monotonic_clock.h"
@@ -137,6 +138,8 @@ void run_room(const RoomOptions& options) {
   link_settings.client_id = "hatchlight-ctl-room-" + std::to_string(getpid());
   link_settings.subscriptions = {filter};
   link_settings.max_payload_bytes = room::kMaxStatusPayloadBytes;
+  // The link's connect/retry lines are for services' journals; ctl prints its own errors.
+  spdlog::set_level(spdlog::level::err);
   std::optional<room::MosquittoLink> link;
   try {
     link.emplace(std::move(link_settings));
