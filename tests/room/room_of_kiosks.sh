@@ -144,6 +144,10 @@ awk -v frame_ms="$frame_ms" -v seqs="$(wc -w <<<"$seqs_k1")" -v last="$last_seq"
   }' "$work/spread_ms.txt"
 room | tee "$work/room1.txt"
 for kiosk in "${kiosks[@]}"; do grep -q "^$kiosk  *online " "$work/room1.txt" || fail "ctl room does not list $kiosk online"; done
+# The same from a kiosk's own settings file (broker, prefix and exhibit from its [mqtt]).
+"$hatchlight" ctl room --config "$work/k2.toml" --wait-ms 500 >"$work/room1-config.txt" 2>"$work/ctl.log" \
+  || fail "ctl room --config failed: $(cat "$work/ctl.log")"
+[[ $(grep -c '  online ' "$work/room1-config.txt") == 3 ]] || fail "ctl room --config does not list three kiosks online"
 
 # ---- 2. the broker dies mid-run and comes back ---------------------------------------------
 # knob0 +1 every 100 ms (50 detents: 35 -> 135), knob1 -1 four times (60 -> 40).
