@@ -1,6 +1,7 @@
 // The libmosquitto backend of MosquittoLink: the only file that includes mosquitto.h.
 #include "control/room/mosquitto_link.h"
 
+#include <arpa/inet.h>
 #include <mosquitto.h>
 
 #include <algorithm>
@@ -30,6 +31,11 @@ constexpr std::size_t kMaxInbox = 1024;
 constexpr int kReadsPerService = 16;
 
 std::once_flag library_initialised;
+
+bool numeric_address(const std::string& host) {
+  unsigned char address[sizeof(in6_addr)];
+  return inet_pton(AF_INET, host.c_str(), address) == 1 || inet_pton(AF_INET6, host.c_str(), address) == 1;
+}
 
 }  // namespace
 
@@ -164,6 +170,11 @@ MosquittoLink::MosquittoLink(LinkSettings settings) : impl_(std::make_unique<Imp
   impl.settings = std::move(settings);
   impl.backoff = impl.settings.reconnect_min;
   impl.jitter.seed(static_cast<unsigned>(std::hash<std::string>{}(impl.settings.client_id)));
+  // libmosquitto resolves the name on every (re)connect with a blocking getaddrinfo().
+  if (!numeric_address(impl.settings.host) && impl.settings.host != "localhost") {
+    spdlog::warn("mqtt: host '{}' is a name: every reconnect looks it up, and the loop waits while DNS is "
+                 "slow; an IP address avoids that", impl.settings.host);
+  }
   impl.mosq = mosquitto_new(impl.settings.client_id.c_str(), true, &impl);
   if (!impl.mosq) throw std::runtime_error("mqtt: cannot create a client: " + std::string(std::strerror(errno)));
   mosquitto_int_option(impl.mosq, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V311);
