@@ -30,6 +30,48 @@ hatchlight_optional_module(UDEV libudev "hotplug: libudev")
 hatchlight_optional_module(LIBCAMERA libcamera "camera backend: libcamera")
 hatchlight_optional_module(SYSTEMD libsystemd "systemd readiness and watchdog: libsystemd")
 
+# OpenCV for the camera (tracker, frame sources) and mixed-reality detection. Debian ships
+# CMake and pkg-config files for OpenCV only with libopencv-dev (every module); the
+# per-module -dev packages carry headers and libraries, so each module used is found directly
+# and becomes an imported target hatchlight::opencv_MODULE.
+find_path(HATCHLIGHT_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4)
+foreach(module core imgproc imgcodecs videoio)
+  string(TOUPPER ${module} upper)
+  find_library(HATCHLIGHT_OPENCV_${upper}_LIBRARY opencv_${module})
+  if(HATCHLIGHT_OPENCV_INCLUDE_DIR AND HATCHLIGHT_OPENCV_${upper}_LIBRARY
+     AND EXISTS "${HATCHLIGHT_OPENCV_INCLUDE_DIR}/opencv2/${module}.hpp")
+    set(HATCHLIGHT_HAVE_OPENCV_${upper} ON)
+    add_library(hatchlight::opencv_${module} UNKNOWN IMPORTED)
+    set_target_properties(hatchlight::opencv_${module} PROPERTIES
+      IMPORTED_LOCATION "${HATCHLIGHT_OPENCV_${upper}_LIBRARY}"
+      INTERFACE_INCLUDE_DIRECTORIES "${HATCHLIGHT_OPENCV_INCLUDE_DIR}")
+  else()
+    set(HATCHLIGHT_HAVE_OPENCV_${upper} OFF)
+    list(APPEND HATCHLIGHT_LEFT_OUT "OpenCV ${module} (Debian libopencv-${module}-dev)")
+  endif()
+endforeach()
+# The camera library (tracker, synthetic and file sources) needs core, imgproc and videoio;
+# mixed-reality detection needs core, imgproc and imgcodecs.
+if(HATCHLIGHT_HAVE_OPENCV_CORE AND HATCHLIGHT_HAVE_OPENCV_IMGPROC AND HATCHLIGHT_HAVE_OPENCV_VIDEOIO)
+  set(HATCHLIGHT_HAVE_CAMERA ON)
+else()
+  set(HATCHLIGHT_HAVE_CAMERA OFF)
+  list(APPEND HATCHLIGHT_LEFT_OUT "camera input: flashlight tracker and frame sources (needs OpenCV core, imgproc, videoio)")
+endif()
+if(HATCHLIGHT_HAVE_OPENCV_CORE AND HATCHLIGHT_HAVE_OPENCV_IMGPROC AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
+  set(HATCHLIGHT_HAVE_MR ON)
+else()
+  set(HATCHLIGHT_HAVE_MR OFF)
+  list(APPEND HATCHLIGHT_LEFT_OUT "mixed reality: hatchlight mr-detect (needs OpenCV core, imgproc, imgcodecs)")
+endif()
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  set(HATCHLIGHT_HAVE_BENCHMARK ON)
+else()
+  set(HATCHLIGHT_HAVE_BENCHMARK OFF)
+  list(APPEND HATCHLIGHT_LEFT_OUT "camera/mr benchmarks: Google Benchmark (libbenchmark-dev)")
+endif()
+
 function(hatchlight_print_feature_summary)
   if(HATCHLIGHT_LEFT_OUT)
     message(STATUS "Hatchlight: left out (not found):")

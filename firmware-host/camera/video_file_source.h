@@ -1,0 +1,33 @@
+#pragma once
+// Frames from a video file or an image sequence ("shots/frame-%04d.png"), through OpenCV's
+// VideoCapture, paced at a frame rate (the file's own when it has one and none is given) so
+// it plays like a live camera. At the end it starts again when looping, else reports Ended.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <opencv2/videoio.hpp>
+
+#include "camera/frame_pacer.h"
+#include "camera/frame_source.h"
+
+namespace hatchlight::camera {
+
+class VideoFileSource : public FrameSource {
+ public:
+  // Throws std::runtime_error naming `path` when it cannot be opened or has no frame rate.
+  VideoFileSource(const std::string& path, std::optional<double> frames_per_s, bool loop);
+  int fd() const override { return pacer_->fd(); }
+  FrameRead read() override;
+  const std::string& description() const override { return description_; }
+
+ private:
+  cv::VideoCapture capture_;
+  std::unique_ptr<FramePacer> pacer_;
+  bool loop_;
+  std::int64_t frames_read_ = 0;  // since the last rewind
+  std::string description_;
+};
+
+}  // namespace hatchlight::camera

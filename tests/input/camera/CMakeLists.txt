@@ -1,0 +1,8 @@
+hatchlight_add_gtest(test_camera
+  SOURCES
+    test_camera_geometry.cpp
+    test_flashlight_tracker.cpp
+    test_camera_config.cpp
+    test_frame_sources.cpp
+  LIBS hl_camera hatchlight::opencv_imgcodecs
+  LABELS input)
