@@ -6,11 +6,14 @@ add_library(hl_camera STATIC
   camera_geometry.cpp
   camera_config.cpp
   frame_check.cpp
+  feed_watchdog.cpp
+  light_inputs.cpp
   flashlight_tracker.cpp
   synthetic_scene.cpp
   frame_pacer.cpp
   synthetic_source.cpp
-  video_file_source.cpp)
+  video_file_source.cpp
+  open_frame_source.cpp)
 target_include_directories(hl_camera PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
 target_link_libraries(hl_camera
   PUBLIC hl_control hl_mapping hatchlight::opencv_core hatchlight::opencv_imgproc hatchlight::opencv_videoio

@@ -13,8 +13,8 @@
 //   frames_per_s = 30.0             # file and synthetic pacing
 //   intrinsics = { fx = 500.0, fy = 500.0, cx = 320.0, cy = 240.0 }   # pixels
 //   pose = { yaw = 0.0, pitch = 35.0, roll = 0.0 }                     # degrees
-//   azimuth_input = "flashlight.azimuth"     # Position events, millidegrees [0, 360000)
-//   elevation_input = "flashlight.elevation" # Position events, millidegrees [-90000, 90000]
+//   azimuth_input = "flashlight_azimuth"     # Position events, millidegrees [0, 360000)
+//   elevation_input = "flashlight_elevation" # Position events, millidegrees [-90000, 90000]
 //   loss_timeout_ms = 1000          # no frame for this long: camera lost (reported once)
 //   synthetic_gap_s = [4.0, 6.0]    # synthetic: no frames between these times (loss tests)
 //   [camera.tracker]  blur_sigma_px, absolute_threshold, relative_threshold, min_area_px,
@@ -45,8 +45,8 @@ struct CameraConfig {
   CameraIntrinsics intrinsics = {};
   CameraPose pose = {};
   TrackerConfig tracker = {};
-  std::string azimuth_input = "flashlight.azimuth";
-  std::string elevation_input = "flashlight.elevation";
+  std::string azimuth_input = "flashlight_azimuth";
+  std::string elevation_input = "flashlight_elevation";
   int loss_timeout_ms = 1000;
   std::optional<double> synthetic_gap_from_s = {};
   std::optional<double> synthetic_gap_to_s = {};

@@ -8,6 +8,7 @@ add_library(hl_inputd_core
   hid_source.cpp
   evdev_source.cpp
   device_set.cpp
+  live_input_group.cpp
   run_command.cpp)
 target_include_directories(hl_inputd_core PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
 target_link_libraries(hl_inputd_core
@@ -15,6 +16,12 @@ target_link_libraries(hl_inputd_core
   PRIVATE PkgConfig::TOMLPP)
 if(HATCHLIGHT_HAVE_GPIOD)
   target_sources(hl_inputd_core PRIVATE gpio_knob_source.cpp)
+endif()
+
+if(HATCHLIGHT_HAVE_CAMERA)
+  target_sources(hl_inputd_core PRIVATE camera_input.cpp)
+  target_link_libraries(hl_inputd_core PUBLIC hl_camera)
+  target_compile_definitions(hl_inputd_core PUBLIC HATCHLIGHT_HAVE_CAMERA=1)
 endif()
 
 add_executable(hatchlight-inputd main.cpp)

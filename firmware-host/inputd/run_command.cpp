@@ -13,6 +13,12 @@
 #include "inputd/device_config.h"
 #include "inputd/device_set.h"
 #include "inputd/input_daemon.h"
+#include "inputd/live_input_group.h"
+#ifdef HATCHLIGHT_HAVE_CAMERA
+#include "camera/camera_config.h"
+#include "camera/open_frame_source.h"
+#include "inputd/camera_input.h"
+#endif
 #include "mapping/mapping.h"
 #include "sim/timeline.h"
 
@@ -52,6 +58,13 @@ void run(const RunOptions& options) {
   if (!mapping) fail(mapping.error().describe());
   auto devices = load_device_config(config);
   if (!devices) fail(devices.error().describe());
+#ifdef HATCHLIGHT_HAVE_CAMERA
+  auto camera = camera::load_camera_config(config);
+  if (!camera) fail(camera.error().describe());
+  const bool camera_enabled = camera.value().enabled;
+#else
+  const bool camera_enabled = false;
+#endif
   std::optional<sim::Timeline> timeline;
   if (!options.sim.empty()) {
     auto read = sim::read_timeline(options.sim);
@@ -70,9 +83,23 @@ void run(const RunOptions& options) {
   // A timeline stands in for the devices; without one the configured devices are opened.
   std::unique_ptr<LiveInputs> live;
   if (!timeline) {
-    if (devices.value().empty()) spdlog::warn("inputd: {} configures no [gpio], [hid] or [evdev] devices", config);
-    live = std::make_unique<DeviceSet>(std::move(devices).value(),
-                                       static_cast<std::int64_t>(control::monotonic_ns()));
+    if (devices.value().empty() && !camera_enabled) {
+      spdlog::warn("inputd: {} configures no [gpio], [hid] or [evdev] devices and no enabled [camera]", config);
+    }
+    const auto now_ns = static_cast<std::int64_t>(control::monotonic_ns());
+    live = std::make_unique<DeviceSet>(std::move(devices).value(), now_ns);
+#ifdef HATCHLIGHT_HAVE_CAMERA
+    if (camera_enabled) {
+      // The device set first, then the camera: its presence is listed after the devices.
+      std::vector<std::unique_ptr<LiveInputs>> members;
+      members.push_back(std::move(live));
+      const camera::CameraConfig camera_config = camera.value();
+      members.push_back(std::make_unique<CameraInput>(
+          camera_config, [camera_config, now_ns] { return camera::open_frame_source(camera_config, now_ns); },
+          now_ns));
+      live = std::make_unique<LiveInputGroup>(std::move(members));
+    }
+#endif
   }
   InputDaemon daemon(std::move(mapping).value(), std::move(timeline),
                      DaemonOptions{.socket_path = options.socket_path, .loop = options.loop},

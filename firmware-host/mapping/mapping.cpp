@@ -334,8 +334,8 @@ control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
                                   name.str()) != std::end(kDeviceSections);
     if (name.str() != "input" && !device) {
       return SourceError{file, static_cast<int>(node.source().begin.line), std::string(name.str()),
-                         "unknown section (expected [input.NAME], [gpio.NAME], [hid.NAME] or "
-                         "[evdev.NAME] tables)"};
+                         "unknown section (expected [input.NAME], [gpio.NAME], [hid.NAME], "
+                         "[evdev.NAME] or [camera] tables)"};
     }
   }
   Mapping mapping;

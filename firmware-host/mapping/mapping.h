@@ -41,7 +41,7 @@ struct Binding {
 
 // Top-level tables of inputd.toml that describe devices, not bindings (read by the daemon's
 // device config); the mapping accepts and skips them.
-inline constexpr std::string_view kDeviceSections[] = {"gpio", "hid", "evdev"};
+inline constexpr std::string_view kDeviceSections[] = {"gpio", "hid", "evdev", "camera"};
 
 class Mapping {
  public:

@@ -3,3 +3,11 @@ add_test(NAME e2e_sim_to_frame
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_to_frame.sh $<TARGET_FILE:hatchlight>
                  $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e_sim_to_frame PROPERTIES LABELS e2e TIMEOUT 120)
+
+# A synthetic camera drives the light; frames stop and return (camera loss).
+if(HATCHLIGHT_HAVE_CAMERA)
+  add_test(NAME e2e_camera_to_light
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/camera_to_light.sh $<TARGET_FILE:hatchlight>
+                   $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e_camera_to_light PROPERTIES LABELS e2e TIMEOUT 120)
+endif()

@@ -6,3 +6,8 @@ hatchlight_add_gtest(test_camera
     test_frame_sources.cpp
   LIBS hl_camera hatchlight::opencv_imgcodecs
   LABELS input)
+
+hatchlight_add_gtest(test_camera_input
+  SOURCES test_camera_input.cpp
+  LIBS hl_inputd_core
+  LABELS input)

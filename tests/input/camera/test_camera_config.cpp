@@ -100,3 +100,19 @@ TEST(CameraConfig, MissingFileIsNamed) {
 
 }  // namespace
 }  // namespace hatchlight::camera
+
+namespace hatchlight::camera {
+namespace {
+
+TEST(ShippedCameraConfig, IsDisabledAndReadable) {
+  auto read = load_camera_config(HATCHLIGHT_SOURCE_DIR "/config/inputd.toml");
+  ASSERT_TRUE(read) << read.error().describe();
+  EXPECT_FALSE(read.value().enabled) << "the shipped config must not need a camera";
+  EXPECT_EQ(read.value().source, CameraConfig::Source::Libcamera);
+  auto e2e = load_camera_config(HATCHLIGHT_SOURCE_DIR "/tests/e2e/camera.toml");
+  ASSERT_TRUE(e2e) << e2e.error().describe();
+  EXPECT_EQ(e2e.value().source, CameraConfig::Source::Synthetic);
+}
+
+}  // namespace
+}  // namespace hatchlight::camera

@@ -1,0 +1,112 @@
+#include "inputd/camera_input.h"
+
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+
+#include "camera/frame_check.h"
+#include "camera/light_inputs.h"
+
+namespace hatchlight::inputd {
+
+namespace {
+// How often to try again to open a camera that was absent, busy or ended.
+constexpr std::int64_t kReopenIntervalNs = 2'000'000'000;
+constexpr std::int64_t kNsPerMs = 1'000'000;
+}  // namespace
+
+CameraInput::CameraInput(const camera::CameraConfig& config, SourceOpener open, std::int64_t now_ns)
+    : config_(config),
+      open_(std::move(open)),
+      tracker_(config.tracker),
+      geometry_(config.intrinsics, config.pose),
+      watchdog_(config.loss_timeout_ms * kNsPerMs, now_ns) {
+  try_open(now_ns);
+}
+
+void CameraInput::try_open(std::int64_t now_ns) {
+  try {
+    source_ = open_();
+    spdlog::info("inputd: {} on {}", kDeviceName, source_->description());
+    warned_unopened_ = false;
+    watchdog_.good_frame(now_ns);  // the first frame is due within the timeout from now
+  } catch (const std::runtime_error& error) {
+    if (!warned_unopened_) {
+      spdlog::warn("inputd: {} absent ({}); trying again every {} s", kDeviceName, error.what(),
+                   kReopenIntervalNs / 1'000'000'000);
+      warned_unopened_ = true;
+    }
+    next_open_ns_ = now_ns + kReopenIntervalNs;
+  }
+}
+
+void CameraInput::append_poll_fds(std::vector<pollfd>& fds) const {
+  if (source_) fds.push_back({source_->fd(), POLLIN, 0});
+}
+
+std::vector<mapping::TimedInput> CameraInput::service(std::span<const pollfd> ready, std::int64_t now_ns) {
+  std::vector<mapping::TimedInput> out;
+  if (!source_) {
+    if (now_ns >= next_open_ns_) try_open(now_ns);
+    return out;
+  }
+  if (!ready.empty() && ready.front().revents != 0) out = take_frame(source_->read(), now_ns);
+  if (source_ && watchdog_.check(now_ns) == camera::FeedWatchdog::Change::Lost) {
+    spdlog::warn("inputd: {}: no frame for {} ms from {}; keeping the last light", kDeviceName,
+                 config_.loss_timeout_ms, source_->description());
+  }
+  return out;
+}
+
+std::vector<mapping::TimedInput> CameraInput::take_frame(camera::FrameRead read, std::int64_t now_ns) {
+  using Status = camera::FrameRead::Status;
+  switch (read.status) {
+    case Status::NotReady:
+      return {};
+    case Status::Failed:
+      bad_frame(read.error);
+      return {};
+    case Status::Ended:
+      spdlog::warn("inputd: {}: {}; keeping the last light", kDeviceName, read.error);
+      source_.reset();
+      next_open_ns_ = now_ns + kReopenIntervalNs;
+      return {};
+    case Status::Frame:
+      break;
+  }
+  if (const std::optional<std::string> problem = camera::frame_problem(read.frame.bgr)) {
+    bad_frame(*problem);
+    return {};
+  }
+  if (warned_bad_frames_) {
+    spdlog::info("inputd: {}: good frames again after {} bad", kDeviceName, bad_frames_);
+  }
+  warned_bad_frames_ = false;
+  bad_frames_ = 0;
+  if (watchdog_.good_frame(now_ns) == camera::FeedWatchdog::Change::Regained) {
+    spdlog::info("inputd: {}: frames again from {}", kDeviceName, source_->description());
+  }
+  const camera::TrackerUpdate update = tracker_.process(read.frame.bgr, read.frame.t_ns);
+  if (update.switched) spdlog::info("inputd: {}: flashlight {}", kDeviceName, update.on ? "seen" : "gone");
+  if (!update.on || !update.smoothed) return {};
+  return camera::light_inputs(geometry_.direction_of(*update.smoothed), read.frame.t_ns, config_.azimuth_input,
+                              config_.elevation_input);
+}
+
+void CameraInput::bad_frame(const std::string& why) {
+  ++bad_frames_;
+  if (warned_bad_frames_) return;
+  spdlog::warn("inputd: {}: frame dropped: {}", kDeviceName, why);
+  warned_bad_frames_ = true;
+}
+
+std::optional<std::int64_t> CameraInput::next_deadline_ns() const {
+  if (!source_) return next_open_ns_;
+  return watchdog_.deadline_ns();
+}
+
+std::vector<control::DevicePresence> CameraInput::devices() const {
+  return {{kDeviceName, source_ != nullptr && watchdog_.live()}};
+}
+
+}  // namespace hatchlight::inputd
