@@ -1,5 +1,8 @@
 add_subdirectory(control)
 add_subdirectory(reference)
+if(HATCHLIGHT_HAVE_MR)
+  add_subdirectory(mr)
+endif()
 
 # Pure CPU pieces of the look: testable without GL.
 add_library(hl_tam STATIC npr/tonal_art_map.cpp npr/stroke_placement.cpp)
@@ -69,6 +72,10 @@ add_executable(hatchlight app/main.cpp app/render_command.cpp app/run_command.cp
                           app/service_notifier.cpp app/attract_mode.cpp)
 target_link_libraries(hatchlight PRIVATE hl_render hl_ctl hl_reference_command CLI11::CLI11
                       PkgConfig::TOMLPP)
+if(HATCHLIGHT_HAVE_MR)
+  target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_MR)
+  target_link_libraries(hatchlight PRIVATE hl_mr_command)
+endif()
 if(HATCHLIGHT_HAVE_SYSTEMD)
   target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_SYSTEMD)
   target_link_libraries(hatchlight PRIVATE PkgConfig::SYSTEMD)

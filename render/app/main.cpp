@@ -10,6 +10,9 @@
 #include "app/reference_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
+#ifdef HATCHLIGHT_HAVE_MR
+#include "mr/mr_detect_command.h"
+#endif
 
 int main(int argc, char** argv) {
   // Logs go to stderr (journald keeps them); stdout carries results only.
@@ -22,6 +25,9 @@ int main(int argc, char** argv) {
   hatchlight::app::add_ctl_command(app);
   hatchlight::app::add_reference_command(app);
   hatchlight::app::add_export_command(app);
+#ifdef HATCHLIGHT_HAVE_MR
+  hatchlight::mr::add_mr_detect_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -1,0 +1,71 @@
+// Speed of the per-frame camera work at 640×480 on one core: flashlight tracking, and
+// mixed-reality shadow detection (Canny band + region growing + soft border + ρ). The issue
+// asks for ≥ 30 frames/s for each. Run: build/tests/bench/camera_mr_bench
+// (taskset -c 0 pins it to one core; OpenCV is held to one thread here either way).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "camera/flashlight_tracker.h"
+#include "camera/synthetic_scene.h"
+#include "mr/shadow_detection.h"
+
+namespace {
+
+using namespace hatchlight;
+
+void BM_TrackFlashlight_640x480(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const camera::SyntheticScene scene({});
+  std::vector<cv::Mat> frames;
+  for (int i = 0; i < 30; ++i) {
+    camera::SyntheticFrame frame = scene.render(i);
+    if (!frame.bgr.empty()) frames.push_back(frame.bgr);
+  }
+  camera::FlashlightTracker tracker({});
+  std::int64_t t_ns = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    camera::TrackerUpdate update = tracker.process(frames[i++ % frames.size()], t_ns += 33'333'333);
+    benchmark::DoNotOptimize(update);
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TrackFlashlight_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The shared photo 0353.jpg is 640×480 with a hand-labelled mask; without it, a generated
+// photo of that size. The estimate is the truth moved 8 px and dilated, as in the evaluation.
+void BM_DetectShadow_640x480(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const std::filesystem::path dir = std::filesystem::path(HATCHLIGHT_SHARED_DATA_DIR) / "shadows";
+  cv::Mat photo = cv::imread((dir / "images" / "0353.jpg").string(), cv::IMREAD_COLOR);
+  cv::Mat truth = cv::imread((dir / "masks" / "0353.png").string(), cv::IMREAD_GRAYSCALE);
+  if (photo.empty() || truth.empty() || photo.size() != cv::Size(640, 480)) {
+    photo = cv::Mat(480, 640, CV_8UC3, cv::Scalar(120, 150, 190));
+    cv::randu(photo, cv::Scalar::all(100), cv::Scalar::all(200));
+    truth = cv::Mat::zeros(480, 640, CV_8UC1);
+    cv::circle(truth, {320, 260}, 120, 255, cv::FILLED);
+    photo.setTo(cv::Scalar(60, 70, 80), truth);
+    state.SetLabel("generated photo");
+  } else {
+    state.SetLabel("0353.jpg");
+  }
+  cv::Mat estimate;
+  const cv::Mat move = (cv::Mat_<double>(2, 3) << 1, 0, 6, 0, 1, -5);
+  cv::warpAffine(truth >= 128, estimate, move, truth.size(), cv::INTER_NEAREST);
+  cv::dilate(estimate, estimate, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+  for (auto _ : state) {
+    mr::ShadowDetection detection = mr::detect_shadow(photo, estimate);
+    benchmark::DoNotOptimize(detection);
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DetectShadow_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
