@@ -94,9 +94,11 @@ void run(const RunOptions& options) {
       std::vector<std::unique_ptr<LiveInputs>> members;
       members.push_back(std::move(live));
       const camera::CameraConfig camera_config = camera.value();
+      // The camera's loss timeout runs from now, not from before the device scan (which can
+      // take a while): a stale start would report a loss before the first frame was due.
       members.push_back(std::make_unique<CameraInput>(
           camera_config, [camera_config, now_ns] { return camera::open_frame_source(camera_config, now_ns); },
-          now_ns));
+          static_cast<std::int64_t>(control::monotonic_ns())));
       live = std::make_unique<LiveInputGroup>(std::move(members));
     }
 #endif

@@ -2,7 +2,7 @@
 # End to end with a camera: a synthetic camera (known flashlight path, distractors, dropped
 # frames) → tracker → hatchlight-inputd → control socket → hatchlight run → frames. Checks: the
 # light follows the flashlight (it moves, within the camera's view); the camera is listed
-# connected; when frames stop (3–6 s) the daemon says so once, the renderer lists the camera
+# connected; when frames stop (6–10 s) the daemon says so once, the renderer lists the camera
 # absent and the light stays put; when frames return the light follows again.
 # usage: camera_to_light.sh HATCHLIGHT INPUTD SOURCE_DIR
 set -euo pipefail
@@ -28,38 +28,46 @@ ctl() { "$hatchlight" ctl --socket "$socket" "$@"; }
 light() { ctl get light.azimuth light.elevation | tr '\n' ' '; }
 devices() { ctl status | sed -n 's/^devices=//p'; }
 start=$(date +%s.%N)
-since() { awk -v s="$start" -v n="$(date +%s.%N)" 'BEGIN { printf "%.2f", n - s }'; }
-until_t() { while awk -v t="$1" -v s="$start" -v n="$(date +%s.%N)" 'BEGIN { exit !(n - s < t) }'; do sleep 0.05; done; }
+since() { awk -v s="$start" -v n="$(date +%s.%N)" 'BEGIN { printf "%.1f", n - s }'; }
+# Waits until the renderer lists the camera as $1 (connected|absent), at most until $2 s.
+wait_for() {
+  until [[ $(devices) == *camera.flashlight:$1* ]]; do
+    awk -v t="$2" -v s="$start" -v n="$(date +%s.%N)" 'BEGIN { exit !(n - s < t) }' || return 1
+    sleep 0.1
+  done
+}
 
 "$inputd" run --config "$source_dir/tests/e2e/camera.toml" --socket "$socket" 2>"$work/inputd.log" &
 inputd_pid=$!
 
 # Following: two samples a second apart differ, and stay in the camera's view (pose yaw 180,
 # pitch 35, ~65° wide: azimuth within 180 ± 40, elevation clamped to [5, 85]).
-until_t 1.0; a=$(light); d1=$(devices)
-until_t 2.0; b=$(light)
-echo "t=1 s: $a  t=2 s: $b  devices=$d1"
-[[ $d1 == *camera.flashlight:connected* ]] || fail "camera not listed connected: $d1"
-[[ $a != "$b" ]] || fail "light did not move between 1 and 2 s: $a"
+wait_for connected 5 || fail "camera not listed connected within 5 s: $(devices)"
+sleep 0.5; a=$(light); sleep 1; b=$(light)
+echo "following ($(since) s): $a → $b"
+[[ $a != "$b" ]] || fail "light did not move in 1 s: $a"
 read -r az el < <(sed 's/light.azimuth=//; s/light.elevation=//' <<<"$b")
 awk -v a="$az" -v e="$el" 'BEGIN { exit !(a > 140 && a < 220 && e >= 5 && e <= 85) }' \
   || fail "light $b is outside the camera's view"
 
-# Lost: frames stop at 3 s; after the 0.5 s timeout the camera is absent and the light stays.
-until_t 4.2; lost_a=$(light); d2=$(devices)
-until_t 5.4; lost_b=$(light)
-echo "t=4.2 s: $lost_a devices=$d2  t=5.4 s: $lost_b"
-[[ $d2 == *camera.flashlight:absent* ]] || fail "camera not listed absent during the gap: $d2"
+# Lost: frames stop 6 s after the daemon started (camera.toml: synthetic_gap_s = [6, 10]; late
+# enough for a daemon slow to start on a busy machine to be followed first); after
+# the 0.5 s timeout the camera is listed absent, and the light stays while it is.
+wait_for absent 12 || fail "camera not listed absent within 12 s: $(devices)"
+lost_a=$(light); sleep 1; lost_b=$(light); still=$(devices)
+echo "lost ($(since) s): $lost_a → $lost_b, devices=$still"
+[[ $still == *camera.flashlight:absent* ]] || fail "camera back before the light could be checked"
 [[ $lost_a == "$lost_b" ]] || fail "light moved while the camera was lost: $lost_a → $lost_b"
-(( $(grep -c 'no frame for 500 ms' "$work/inputd.log") == 1 )) || fail "loss not reported exactly once"
+losses=$(grep -c 'no frame for 500 ms' "$work/inputd.log" || true)
+(( losses == 1 )) || fail "loss reported $losses times, expected once"
 
-# Recovered: frames return at 6 s.
-until_t 7.0; back_a=$(light); d3=$(devices)
-until_t 8.0; back_b=$(light)
-echo "t=7 s: $back_a devices=$d3  t=8 s: $back_b"
-[[ $d3 == *camera.flashlight:connected* ]] || fail "camera not listed connected after frames returned: $d3"
-[[ $back_a != "$back_b" && $back_a != "$lost_b" ]] || fail "light did not follow after recovery"
-grep -q 'frames again' "$work/inputd.log" || fail "recovery not reported"
+# Recovered: frames return at 10 s and the light follows again.
+wait_for connected 18 || fail "camera not listed connected again within 18 s: $(devices)"
+sleep 0.5; back_a=$(light); sleep 1; back_b=$(light)
+echo "recovered ($(since) s): $back_a → $back_b"
+[[ $back_a != "$back_b" && $back_a != "$lost_b" ]] \
+  || fail "light did not follow after recovery: lost at $lost_b, then $back_a, then $back_b"
+(( $(grep -c 'frames again from' "$work/inputd.log") == 1 )) || fail "recovery not reported exactly once"
 
 kill -TERM "$inputd_pid"; wait "$inputd_pid" || fail "inputd exited non-zero on SIGTERM"; inputd_pid=""
 frames=("$work"/frames/frame-*.png)
