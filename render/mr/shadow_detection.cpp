@@ -122,12 +122,12 @@ ShadowDetection detect_shadow(const cv::Mat& bgr, const cv::Mat& estimate, const
   const cv::Mat contrast = (local_lit - local_shadow) > kMinContrastLevels;
   const cv::Mat dark = (luma < 0.5f * (local_shadow + local_lit)) & contrast;
 
-  // Edges only where the border may be; they stop the growth.
-  cv::Mat edges;
-  cv::Canny(gray, edges, params.canny_low, params.canny_high);
-  edges &= band_mask;
+  // Edges only where the border may be; they stop the growth. One pixel wide: thickened
+  // (3×3) they cut thin shadows full of texture edges into pieces the growth never reaches
+  // (mean BER 10.1 % instead of 7.6 % on the shared photos).
   cv::Mat barrier;
-  cv::dilate(edges, barrier, cv::Mat());
+  cv::Canny(gray, barrier, params.canny_low, params.canny_high);
+  barrier &= band_mask;
 
   // Grow from the sure interior (and, for an estimate too thin to have one, its dark part)
   // through dark band pixels, not across edges.
