@@ -21,7 +21,7 @@ struct DetectionParams {
   double canny_low = 30.0;       // Canny hysteresis thresholds on 8-bit luma
   double canny_high = 90.0;
   double blur_sigma_px = 1.2;    // before Canny: texture and JPEG noise
-  int soft_border_px = 3;        // width of the grey border on each side of the edge
+  int soft_border_px = 3;        // half-width of the grey border across the edge
 };
 
 struct ShadowDetection {
@@ -40,8 +40,9 @@ ShadowDetection detect_shadow(const cv::Mat& bgr, const cv::Mat& estimate, const
 // side is empty or the outside mean is 0.
 std::array<double, 3> shadow_scale(const cv::Mat& bgr, const cv::Mat& hard_mask);
 
-// The soft quadratic border: inside and outside distances to the mask's edge, mapped so the
-// value falls from 255 to 0 across 2·`border_px` with a quadratic ease at both ends.
+// The soft quadratic border: the mask's coverage of a (2·`border_px`+1)² box (a linear ramp
+// across the edge) through a quadratic ease at both ends, so the value falls from 255 to 0
+// over 2·`border_px`+1 pixels.
 cv::Mat soften_border(const cv::Mat& hard_mask, int border_px);
 
 }  // namespace hatchlight::mr

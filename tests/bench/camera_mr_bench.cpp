@@ -37,22 +37,32 @@ void BM_TrackFlashlight_640x480(benchmark::State& state) {
 }
 BENCHMARK(BM_TrackFlashlight_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The shared photo 0353.jpg is 640×480 with a hand-labelled mask; without it, a generated
-// photo of that size. The estimate is the truth moved 8 px and dilated, as in the evaluation.
+// Detection works in a window around the estimate (7 bands beyond its bounding box), so its
+// cost follows the shadows' extent. Arg 0: the shared photo 0353.jpg (640×480, shadows over
+// 4 % of it, hand-labelled mask), skipped without the data; arg 1: a generated 640×480 photo
+// with shadows in two opposite corners, so the window is the whole frame (the worst case).
+// The estimate is the truth moved (6, −5) px and dilated 3 px, as in the evaluation.
 void BM_DetectShadow_640x480(benchmark::State& state) {
   cv::setNumThreads(1);
   const std::filesystem::path dir = std::filesystem::path(HATCHLIGHT_SHARED_DATA_DIR) / "shadows";
-  cv::Mat photo = cv::imread((dir / "images" / "0353.jpg").string(), cv::IMREAD_COLOR);
-  cv::Mat truth = cv::imread((dir / "masks" / "0353.png").string(), cv::IMREAD_GRAYSCALE);
-  if (photo.empty() || truth.empty() || photo.size() != cv::Size(640, 480)) {
-    photo = cv::Mat(480, 640, CV_8UC3, cv::Scalar(120, 150, 190));
+  cv::Mat photo;
+  cv::Mat truth;
+  if (state.range(0) == 0) {
+    photo = cv::imread((dir / "images" / "0353.jpg").string(), cv::IMREAD_COLOR);
+    truth = cv::imread((dir / "masks" / "0353.png").string(), cv::IMREAD_GRAYSCALE);
+    if (photo.empty() || truth.empty() || photo.size() != cv::Size(640, 480)) {
+      state.SkipWithError("../shared/data/shadows/images/0353.jpg (640x480) not present");
+      return;
+    }
+    state.SetLabel("0353.jpg");
+  } else {
+    photo = cv::Mat(480, 640, CV_8UC3);
     cv::randu(photo, cv::Scalar::all(100), cv::Scalar::all(200));
     truth = cv::Mat::zeros(480, 640, CV_8UC1);
-    cv::circle(truth, {320, 260}, 120, 255, cv::FILLED);
+    cv::circle(truth, {90, 80}, 60, 255, cv::FILLED);
+    cv::rectangle(truth, cv::Rect(450, 300, 170, 160), 255, cv::FILLED);
     photo.setTo(cv::Scalar(60, 70, 80), truth);
-    state.SetLabel("generated photo");
-  } else {
-    state.SetLabel("0353.jpg");
+    state.SetLabel("generated, whole-frame window");
   }
   cv::Mat estimate;
   const cv::Mat move = (cv::Mat_<double>(2, 3) << 1, 0, 6, 0, 1, -5);
@@ -64,7 +74,7 @@ void BM_DetectShadow_640x480(benchmark::State& state) {
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DetectShadow_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DetectShadow_640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

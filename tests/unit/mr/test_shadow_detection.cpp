@@ -41,8 +41,12 @@ TEST(SoftBorder, FallsQuadraticallyFromShadowToLitAcrossTheEdge) {
   EXPECT_GT(row[19], 128);
   EXPECT_LT(row[20], 128);
   EXPECT_GT(row[19], 0);
-  // Quadratic ease: one pixel in from the outer end is close to 0 (2·(0.5/8)² ≈ 0.8 %).
-  EXPECT_LE(row[23], 4);
+  // The ramp is 2·4+1 = 9 px wide (x = 16…23); quadratic ease at its ends: the last grey
+  // pixel covers 1/9 of its box, so 2·(1/9)² · 255 ≈ 6, and 255 − 6 at the first.
+  EXPECT_EQ(row[15], 255);
+  EXPECT_NEAR(row[16], 249, 1);
+  EXPECT_NEAR(row[23], 6, 1);
+  EXPECT_EQ(row[24], 0);
 }
 
 // A lit floor with a wood-like texture; the shadow darkens each channel by its own factor.
