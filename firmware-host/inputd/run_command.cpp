@@ -90,6 +90,12 @@ void run(const RunOptions& options) {
     live = std::make_unique<DeviceSet>(std::move(devices).value(), now_ns);
 #ifdef HATCHLIGHT_HAVE_CAMERA
     if (camera_enabled) {
+      for (const std::string& input : {camera.value().azimuth_input, camera.value().elevation_input}) {
+        if (!mapping.value().maps(input)) {
+          spdlog::warn("inputd: {}: [camera] drives input '{}', which no [input.{}] binds; it does nothing",
+                       config, input, input);
+        }
+      }
       // The device set first, then the camera: its presence is listed after the devices.
       std::vector<std::unique_ptr<LiveInputs>> members;
       members.push_back(std::move(live));

@@ -197,3 +197,21 @@ TEST_F(CameraInputTest, UnopenableSourceIsAbsentAndRetried) {
 
 }  // namespace
 }  // namespace hatchlight::inputd
+
+namespace hatchlight::inputd {
+namespace {
+
+// The shipped config binds the camera's inputs beside the knobs; the knobs' start values must
+// still be what is sent first (bindings are read in name order: flashlight_* before knob*).
+TEST(ShippedCameraBindings, KeepTheKnobsStartValues) {
+  auto mapping = mapping::Mapping::load(HATCHLIGHT_SOURCE_DIR "/config/inputd.toml");
+  ASSERT_TRUE(mapping) << mapping.error().describe();
+  EXPECT_TRUE(mapping.value().maps("flashlight_azimuth"));
+  EXPECT_TRUE(mapping.value().maps("flashlight_elevation"));
+  const control::Update state = mapping.value().full_state();
+  EXPECT_EQ(value_of(state, "light.azimuth"), 35.0);
+  EXPECT_EQ(value_of(state, "light.elevation"), 60.0);
+}
+
+}  // namespace
+}  // namespace hatchlight::inputd
