@@ -12,6 +12,9 @@ namespace hatchlight::inputd {
 namespace {
 // How often to try again to open a camera that was absent, busy or ended.
 constexpr std::int64_t kReopenIntervalNs = 2'000'000'000;
+// A feed lost this long is closed and opened afresh: a USB camera pulled and plugged back in
+// is a new device to libcamera, and the old handle never delivers again.
+constexpr std::int64_t kReopenAfterLossNs = 5'000'000'000;
 constexpr std::int64_t kNsPerMs = 1'000'000;
 }  // namespace
 
@@ -29,7 +32,9 @@ void CameraInput::try_open(std::int64_t now_ns) {
     source_ = open_();
     spdlog::info("inputd: {} on {}", kDeviceName, source_->description());
     warned_unopened_ = false;
-    watchdog_.good_frame(now_ns);  // the first frame is due within the timeout from now
+    // The first frame is due within the timeout from now; a feed already lost (reopened
+    // after a loss) stays lost, and said so once, until a frame comes.
+    if (watchdog_.live()) watchdog_.good_frame(now_ns);
   } catch (const std::runtime_error& error) {
     if (!warned_unopened_) {
       spdlog::warn("inputd: {} absent ({}); trying again every {} s", kDeviceName, error.what(),
@@ -54,6 +59,14 @@ std::vector<mapping::TimedInput> CameraInput::service(std::span<const pollfd> re
   if (source_ && watchdog_.check(now_ns) == camera::FeedWatchdog::Change::Lost) {
     spdlog::warn("inputd: {}: no frame for {} ms from {}; keeping the last light", kDeviceName,
                  config_.loss_timeout_ms, source_->description());
+    lost_since_ns_ = now_ns;
+  }
+  if (source_ && !watchdog_.live() && now_ns - lost_since_ns_ >= kReopenAfterLossNs) {
+    spdlog::info("inputd: {}: reopening {} after {} s without frames", kDeviceName, source_->description(),
+                 kReopenAfterLossNs / 1'000'000'000);
+    source_.reset();
+    lost_since_ns_ = now_ns;  // the next reopen, if this one delivers nothing either, in 5 s
+    try_open(now_ns);
   }
   return out;
 }
@@ -102,6 +115,7 @@ void CameraInput::bad_frame(const std::string& why) {
 
 std::optional<std::int64_t> CameraInput::next_deadline_ns() const {
   if (!source_) return next_open_ns_;
+  if (!watchdog_.live()) return lost_since_ns_ + kReopenAfterLossNs;
   return watchdog_.deadline_ns();
 }
 

@@ -4,7 +4,8 @@
 // direction becomes Position events for the mapping. Frames that are empty or malformed are
 // dropped (said once per run of bad frames). A feed that stops is reported once and counts as
 // absent; the light stays where the last good frame put it; when frames return it follows
-// again. A source that cannot be opened (or that ended) is tried again every few seconds.
+// again. A source that cannot be opened (or that ended) is tried again every few seconds; one
+// that has delivered nothing for 5 s is closed and opened afresh (a camera plugged back in).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -44,6 +45,7 @@ class CameraInput : public LiveInputs {
   camera::CameraGeometry geometry_;
   camera::FeedWatchdog watchdog_;
   std::int64_t next_open_ns_ = 0;     // while the source is closed
+  std::int64_t lost_since_ns_ = 0;    // while the feed is lost
   bool warned_unopened_ = false;     // "cannot open" said once until it opens
   bool warned_bad_frames_ = false;   // a run of bad frames said once until a good one
   std::int64_t bad_frames_ = 0;      // in the current run

@@ -7,6 +7,9 @@
 #include <string>
 
 #include <spdlog/spdlog.h>
+#ifndef HATCHLIGHT_HAVE_CAMERA
+#include <toml++/toml.h>
+#endif
 
 #include "control/monotonic_clock.h"
 #include "control/socket_path.h"
@@ -47,6 +50,21 @@ std::string default_config() {
   return std::filesystem::exists(kInstalledConfig) ? kInstalledConfig : kSourceTreeConfig;
 }
 
+#ifndef HATCHLIGHT_HAVE_CAMERA
+// A build without OpenCV has no camera: say so rather than ignore an enabled [camera] silently.
+void warn_if_camera_enabled(const std::string& config) {
+  try {
+    const toml::table root = toml::parse_file(config);
+    if (root["camera"]["enabled"].value_or(false)) {
+      spdlog::warn("inputd: {}: [camera] is enabled, but this build has no camera support (OpenCV core, imgproc "
+                   "and videoio were not found when it was built); ignoring it", config);
+    }
+  } catch (const toml::parse_error&) {
+    // The mapping has already read this file and reported any syntax error.
+  }
+}
+#endif
+
 [[noreturn]] void fail(const std::string& message) {
   spdlog::error("{}", message);
   throw CLI::RuntimeError(1);
@@ -64,6 +82,7 @@ void run(const RunOptions& options) {
   const bool camera_enabled = camera.value().enabled;
 #else
   const bool camera_enabled = false;
+  warn_if_camera_enabled(config);
 #endif
   std::optional<sim::Timeline> timeline;
   if (!options.sim.empty()) {

@@ -168,13 +168,40 @@ TEST_F(CameraInputTest, StalledFeedKeepsTheLightReportsOnceAndRecovers) {
   EXPECT_EQ(count(log(), "no frame for 500 ms"), 1) << log();
   EXPECT_EQ(input->devices(), (std::vector<control::DevicePresence>{{"camera.flashlight", false}}));
   EXPECT_EQ(mapping_->full_state(), before);
-  EXPECT_FALSE(input->next_deadline_ns());  // nothing to wake for while lost
+  // While lost, the next wake-up is the reopen, 5 s after the loss (not every frame time).
+  ASSERT_TRUE(input->next_deadline_ns());
+  EXPECT_GT(*input->next_deadline_ns(), t);
   // Frames return (the flashlight has moved on): present again, and the light follows.
   i += 60;
   for (int k = 0; k < 5; ++k, ++i) feed(*input, scene.render(i).bgr, t += kFrameNs);
   EXPECT_EQ(count(log(), "frames again"), 1) << log();
   EXPECT_EQ(input->devices(), (std::vector<control::DevicePresence>{{"camera.flashlight", true}}));
   EXPECT_NE(mapping_->full_state(), before);
+}
+
+TEST_F(CameraInputTest, FeedLostForLongIsReopened) {
+  int opened = 0;
+  CameraInput input(
+      config_,
+      [&] {
+        ++opened;
+        return std::make_unique<ScriptedSource>(queue_);
+      },
+      0);
+  ASSERT_EQ(opened, 1);
+  std::int64_t t = 0;
+  for (int step = 0; step < 100; ++step) idle(input, t += 50'000'000);  // 5 s without a frame
+  EXPECT_EQ(opened, 1);
+  idle(input, t += 600'000'000);  // 5.6 s: lost since 0.5 s, so past the 5 s reopen delay
+  EXPECT_EQ(opened, 2);
+  EXPECT_EQ(count(log(), "reopening scripted"), 1) << log();
+  // Still absent until a frame comes, and the loss is not said again.
+  EXPECT_EQ(input.devices(), (std::vector<control::DevicePresence>{{"camera.flashlight", false}}));
+  idle(input, t += 1'000'000'000);
+  EXPECT_EQ(count(log(), "no frame for"), 1) << log();
+  EXPECT_EQ(opened, 2);
+  feed(input, cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(30)), t += kFrameNs);
+  EXPECT_EQ(input.devices(), (std::vector<control::DevicePresence>{{"camera.flashlight", true}}));
 }
 
 TEST_F(CameraInputTest, UnopenableSourceIsAbsentAndRetried) {
