@@ -7,6 +7,9 @@ option(HATCHLIGHT_FUZZ "Build libFuzzer targets (clang, -fsanitize=fuzzer)" OFF)
 set(hatchlight_fuzz_targets
     protocol:hl_control scene:hl_scene hid_descriptor:hl_hid hid_recording:hl_hid
     gpio_trace:hl_gpio timeline:hl_sim mapping:hl_mapping)
+if(HATCHLIGHT_HAVE_CAMERA)
+  list(APPEND hatchlight_fuzz_targets camera_config:hl_camera camera_frame:hl_camera)
+endif()
 
 foreach(entry IN LISTS hatchlight_fuzz_targets)
   string(REPLACE ":" ";" parts ${entry})
