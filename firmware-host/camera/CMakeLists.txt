@@ -6,6 +6,7 @@ add_library(hl_camera STATIC
   camera_geometry.cpp
   camera_config.cpp
   frame_check.cpp
+  plane_copy.cpp
   feed_watchdog.cpp
   light_inputs.cpp
   flashlight_tracker.cpp

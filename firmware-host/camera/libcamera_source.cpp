@@ -11,6 +11,8 @@
 
 #include <libcamera/libcamera.h>
 
+#include "camera/plane_copy.h"
+
 namespace hatchlight::camera {
 
 namespace {
@@ -155,21 +157,28 @@ FrameRead LibcameraSource::copy_out(libcamera::Request* request) {
   }
   const libcamera::FrameBuffer::Plane& plane = buffer->planes().front();
   auto mapping = std::find_if(mappings_.begin(), mappings_.end(), [&](const auto& m) { return m.first == plane.fd.get(); });
-  const std::size_t row_bytes = static_cast<std::size_t>(width_px_) * 3;
-  const std::size_t needed = static_cast<std::size_t>(stride_bytes_) * (height_px_ - 1) + row_bytes;
-  const std::size_t used = metadata.planes().empty() ? plane.length : metadata.planes()[0].bytesused;
-  if (mapping == mappings_.end() || plane.length < needed || used < needed ||
-      plane.offset + static_cast<std::size_t>(plane.length) > mapping->second.length) {
+  if (mapping == mappings_.end()) {
     read.status = FrameRead::Status::Failed;
-    read.error = "libcamera: frame " + std::to_string(metadata.sequence) + " is shorter than " +
-                 std::to_string(width_px_) + "x" + std::to_string(height_px_) + " RGB888";
+    read.error = "libcamera: frame " + std::to_string(metadata.sequence) + " is in a buffer that was never mapped";
     return read;
   }
-  const auto* base = static_cast<const std::uint8_t*>(mapping->second.address) + plane.offset;
-  const cv::Mat view(height_px_, width_px_, CV_8UC3, const_cast<std::uint8_t*>(base),
-                     static_cast<std::size_t>(stride_bytes_));
+  const PlaneLayout layout{
+      .offset = plane.offset,
+      .length = plane.length,
+      .bytes_used = metadata.planes().empty() ? plane.length : metadata.planes()[0].bytesused,
+      .width_px = width_px_,
+      .height_px = height_px_,
+      .stride_bytes = static_cast<std::size_t>(stride_bytes_)};
+  std::string problem;
+  std::optional<cv::Mat> pixels = copy_rgb888_plane(static_cast<const std::uint8_t*>(mapping->second.address),
+                                                    mapping->second.length, layout, problem);
+  if (!pixels) {
+    read.status = FrameRead::Status::Failed;
+    read.error = "libcamera: frame " + std::to_string(metadata.sequence) + ": " + problem;
+    return read;
+  }
   read.status = FrameRead::Status::Frame;
-  read.frame.bgr = view.clone();  // the buffer goes back to the camera at once
+  read.frame.bgr = std::move(*pixels);  // a copy: the buffer goes back to the camera at once
   read.frame.t_ns = static_cast<std::int64_t>(metadata.timestamp);
   return read;
 }

@@ -4,6 +4,7 @@ hatchlight_add_gtest(test_camera
     test_flashlight_tracker.cpp
     test_camera_config.cpp
     test_frame_sources.cpp
+    test_plane_copy.cpp
   LIBS hl_camera hatchlight::opencv_imgcodecs
   LABELS input)
 
