@@ -15,6 +15,12 @@
 #include "inputd/device_config.h"
 #include "inputd/device_set.h"
 #include "inputd/input_daemon.h"
+#include "inputd/live_input_group.h"
+#ifdef HATCHLIGHT_HAVE_CAMERA
+#include "camera/camera_config.h"
+#include "camera/open_frame_source.h"
+#include "inputd/camera_input.h"
+#endif
 #include "mapping/mapping.h"
 #include "sim/timeline.h"
 
@@ -44,6 +50,21 @@ std::string default_config() {
   return std::filesystem::exists(kInstalledConfig) ? kInstalledConfig : kSourceTreeConfig;
 }
 
+#ifndef HATCHLIGHT_HAVE_CAMERA
+// A build without OpenCV has no camera: say so rather than ignore an enabled [camera] silently.
+void warn_if_camera_enabled(const std::string& config) {
+  try {
+    const toml::table root = toml::parse_file(config);
+    if (root["camera"]["enabled"].value_or(false)) {
+      spdlog::warn("inputd: {}: [camera] is enabled, but this build has no camera support (OpenCV core, imgproc "
+                   "and videoio were not found when it was built); ignoring it", config);
+    }
+  } catch (const toml::parse_error&) {
+    // The mapping has already read this file and reported any syntax error.
+  }
+}
+#endif
+
 [[noreturn]] void fail(const std::string& message) {
   spdlog::error("{}", message);
   throw CLI::RuntimeError(1);
@@ -70,6 +91,14 @@ void run(const RunOptions& options) {
   if (!devices) fail(devices.error().describe());
   control::room::MqttSettings room = load_room_settings(config);
   if (options.no_socket && !room.enabled) fail("--no-socket needs [mqtt] enabled = true in " + config);
+#ifdef HATCHLIGHT_HAVE_CAMERA
+  auto camera = camera::load_camera_config(config);
+  if (!camera) fail(camera.error().describe());
+  const bool camera_enabled = camera.value().enabled;
+#else
+  const bool camera_enabled = false;
+  warn_if_camera_enabled(config);
+#endif
   std::optional<sim::Timeline> timeline;
   if (!options.sim.empty()) {
     auto read = sim::read_timeline(options.sim);
@@ -88,9 +117,31 @@ void run(const RunOptions& options) {
   // A timeline stands in for the devices; without one the configured devices are opened.
   std::unique_ptr<LiveInputs> live;
   if (!timeline) {
-    if (devices.value().empty()) spdlog::warn("inputd: {} configures no [gpio], [hid] or [evdev] devices", config);
-    live = std::make_unique<DeviceSet>(std::move(devices).value(),
-                                       static_cast<std::int64_t>(control::monotonic_ns()));
+    if (devices.value().empty() && !camera_enabled) {
+      spdlog::warn("inputd: {} configures no [gpio], [hid] or [evdev] devices and no enabled [camera]", config);
+    }
+    const auto now_ns = static_cast<std::int64_t>(control::monotonic_ns());
+    live = std::make_unique<DeviceSet>(std::move(devices).value(), now_ns);
+#ifdef HATCHLIGHT_HAVE_CAMERA
+    if (camera_enabled) {
+      for (const std::string& input : {camera.value().azimuth_input, camera.value().elevation_input}) {
+        if (!mapping.value().maps(input)) {
+          spdlog::warn("inputd: {}: [camera] drives input '{}', which no [input.{}] binds; it does nothing",
+                       config, input, input);
+        }
+      }
+      // The device set first, then the camera: its presence is listed after the devices.
+      std::vector<std::unique_ptr<LiveInputs>> members;
+      members.push_back(std::move(live));
+      const camera::CameraConfig camera_config = camera.value();
+      // The camera's loss timeout runs from now, not from before the device scan (which can
+      // take a while): a stale start would report a loss before the first frame was due.
+      members.push_back(std::make_unique<CameraInput>(
+          camera_config, [camera_config, now_ns] { return camera::open_frame_source(camera_config, now_ns); },
+          static_cast<std::int64_t>(control::monotonic_ns())));
+      live = std::make_unique<LiveInputGroup>(std::move(members));
+    }
+#endif
   }
   std::optional<InputDaemon> daemon;
   try {

@@ -336,7 +336,7 @@ control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
     if (name.str() != "input" && name.str() != "mqtt" && !device) {
       return SourceError{file, static_cast<int>(node.source().begin.line), std::string(name.str()),
                          "unknown section (expected [input.NAME], [gpio.NAME], [hid.NAME] or "
-                         "[evdev.NAME] tables, or [mqtt])"};
+                         "[evdev.NAME] tables, [camera] or [mqtt])"};
     }
   }
   Mapping mapping;

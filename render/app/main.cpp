@@ -11,6 +11,9 @@
 #include "app/reference_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
+#ifdef HATCHLIGHT_HAVE_MR
+#include "mr/mr_detect_command.h"
+#endif
 
 int main(int argc, char** argv) {
   // Logs go to stderr (journald keeps them); stdout carries results only.
@@ -24,6 +27,9 @@ int main(int argc, char** argv) {
   hatchlight::app::add_ctl_command(app);
   hatchlight::app::add_reference_command(app);
   hatchlight::app::add_export_command(app);
+#ifdef HATCHLIGHT_HAVE_MR
+  hatchlight::mr::add_mr_detect_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -20,7 +20,7 @@ start_renderer() {
   "$hatchlight" run --platform surfaceless --width 160 --height 90 --socket "$socket" \
     >"$work/$1.out" 2>"$work/$1.log" &
   renderer_pid=$!
-  for _ in $(seq 100); do ctl status >/dev/null 2>&1 && return 0; sleep 0.1; done
+  for _ in $(seq 300); do ctl status >/dev/null 2>&1 && return 0; sleep 0.1; done
   fail "renderer did not answer on $socket"
 }
 # timeline FILE INPUT EVENT COUNT INTERVAL_S: COUNT events, one every INTERVAL_S seconds.

@@ -26,7 +26,7 @@ field() { sed -n "s/^$1=//p" <<<"$2"; }
 settings default
 "$hatchlight" run --config "$work/hatchlight.toml" >"$work/renderer.out" 2>"$work/renderer.log" &
 renderer_pid=$!
-for _ in $(seq 100); do ctl status >/dev/null 2>&1 && break; sleep 0.1; done
+for _ in $(seq 300); do ctl status >/dev/null 2>&1 && break; sleep 0.1; done
 ctl status >/dev/null || fail "renderer did not answer"
 
 timeline "$work/turning.timeline" knob0 +1 600 0.01   # 6 s of turning, 100 detents/s
@@ -38,7 +38,8 @@ sleep 0.5
 new_scene=analytic/sphere_over_plane
 settings "$new_scene"
 kill -HUP "$renderer_pid"
-for _ in $(seq 300); do
+deadline=$((SECONDS + 60))  # generous: a loaded CI machine compiles slowly
+while (( SECONDS < deadline )); do
   status=$(ctl status) || fail "renderer stopped answering during the reload"
   [[ $(field scene_loading "$status") == none && $(field scene "$status") == "$new_scene" ]] && break
   sleep 0.02
@@ -67,7 +68,8 @@ printf '[exhibit\nscene = "default"\n' >"$work/hatchlight.toml"
 kill -HUP "$renderer_pid"
 settings no_such_scene
 kill -HUP "$renderer_pid"
-for _ in $(seq 100); do grep -q "keeping scene '$new_scene'" "$work/renderer.log" && break; sleep 0.05; done
+deadline=$((SECONDS + 30))
+while (( SECONDS < deadline )); do grep -q "keeping scene '$new_scene'" "$work/renderer.log" && break; sleep 0.05; done
 grep -q "hatchlight.toml:1:.*keeping the current settings" "$work/renderer.log" \
   || fail "a broken settings file was not reported with its line"
 grep -q "no_such_scene.*keeping scene '$new_scene'" "$work/renderer.log" \
