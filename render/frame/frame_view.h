@@ -45,7 +45,8 @@ struct FrameView {
   const scene::Scene* scene = nullptr;
   // The scene's world bounds, computed once when the renderer was built (meshes don't move).
   scene::Aabb caster_bounds;
-  scene::Aabb receiver_bounds;
+  scene::Aabb receiver_bounds;  // the receivers' part in the camera's view
+
   const GpuScene* gpu_scene = nullptr;
   const control::ControlState* controls = nullptr;
   // The camera G-buffer (shaders/gbuffer_read.glsl reads it) ...

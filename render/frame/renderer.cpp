@@ -7,6 +7,7 @@
 #include "control/monotonic_clock.h"
 #include "gl/pipeline_state.h"
 #include "gl/program.h"
+#include "shadows/light_frustum_fit.h"
 #include "shadows/technique_registry.h"
 
 namespace hatchlight::frame {
@@ -20,7 +21,9 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, npr::Style s
       hatching_pass_(tonal_art_map),
       tam_size_texels_(tonal_art_map.params.size_texels),
       caster_bounds_(scene_.bounds(true, false)),
-      receiver_bounds_(scene_.bounds(false, true)),
+      receiver_bounds_(shadows::receivers_in_view(
+          scene_.bounds(false, true), scene_.camera.projection(float(width_px) / float(height_px)) *
+                                          scene_.camera.view())),
       surface_bounds_(scene_.bounds(true, true)),
       tam_level_count_(tonal_art_map.level_count()) {}
 

@@ -83,7 +83,8 @@ class Renderer {
   std::map<std::string, std::string, std::less<>> unavailable_;
   std::string active_technique_;
   int tam_size_texels_;
-  // World bounds of casters, receivers and all surfaces: once, not per frame.
+  // World bounds of casters, receivers in view and all surfaces: once, not per frame (the
+  // camera is the scene's, fixed).
   scene::Aabb caster_bounds_;
   scene::Aabb receiver_bounds_;
   scene::Aabb surface_bounds_;

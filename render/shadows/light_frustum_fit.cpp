@@ -40,6 +40,15 @@ LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb&
     if (distance_m > radius_m) {
       half_angle = std::min(half_angle, std::asin(radius_m / distance_m));
     }
+    const glm::vec3 to_receivers = receivers.centre() - light.position_m;
+    const float receivers_distance_m = glm::length(to_receivers);
+    if (receivers_distance_m > receivers.radius_m()) {
+      const float receivers_half_angle = std::asin(receivers.radius_m() / receivers_distance_m);
+      if (receivers_half_angle < half_angle) {
+        forward = to_receivers / receivers_distance_m;
+        half_angle = receivers_half_angle;
+      }
+    }
     // Outside a spot's cone nothing is lit, so nothing there needs a shadow.
     const float spot_half_angle = glm::radians(light.spot_half_angle_deg);
     if (light.type == scene::LightType::Spot && spot_half_angle < half_angle) {
@@ -50,7 +59,8 @@ LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb&
     depth_range(receivers, light.position_m, forward, nearest, farthest);
     // Nothing behind the light matters; keep near/far ≤ 1e5 for depth precision.
     frustum.far_m = std::max(farthest, 1e-3f) * 1.01f;
-    frustum.near_m = std::max(distance_m - radius_m, frustum.far_m * 1e-5f);
+    // Every caster inside the cone is at least this deep along its axis.
+    frustum.near_m = std::max((distance_m - radius_m) * std::cos(half_angle), frustum.far_m * 1e-5f);
     frustum.view = glm::lookAt(light.position_m, light.position_m + forward, up_for(forward));
     frustum.projection = glm::perspective(2.0f * half_angle, 1.0f, frustum.near_m, frustum.far_m);
     frustum.texel_m_at_unit_distance = 2.0f * std::tan(half_angle) / float(map_size_texels);
@@ -69,6 +79,20 @@ LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb&
   }
   frustum.view_projection = frustum.projection * frustum.view;
   return frustum;
+}
+
+scene::Aabb receivers_in_view(const scene::Aabb& receivers, const glm::mat4& view_projection) {
+  const glm::mat4 inverse = glm::inverse(view_projection);
+  scene::Aabb frustum_box = scene::Aabb::empty();
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec4 p = inverse * glm::vec4((corner & 1) ? 1.0f : -1.0f, (corner & 2) ? 1.0f : -1.0f,
+                                            (corner & 4) ? 1.0f : -1.0f, 1.0f);
+    frustum_box.expand(glm::vec3(p) / p.w);
+  }
+  const scene::Aabb visible{glm::max(receivers.min_m, frustum_box.min_m),
+                            glm::min(receivers.max_m, frustum_box.max_m)};
+  const bool empty = glm::any(glm::greaterThan(visible.min_m, visible.max_m));
+  return empty ? receivers : visible;
 }
 
 bool needs_cube_map(const scene::LightPose& light, const scene::Aabb& casters) {

@@ -23,12 +23,18 @@ struct LightFrustum {
   float texel_m_at_unit_distance = 0.0f;
 };
 
-// Point lights get a perspective frustum around the casters' bounding sphere (a light
-// inside that sphere gets the widest cone a single map allows, 120°: see needs_cube_map);
-// a spot the same, or its own cone where that is narrower; directional lights an
-// orthographic box. `map_size_texels` sets the texel size.
+// Point lights get a perspective frustum: the narrowest of the cone round the casters'
+// bounding sphere (a light inside it gets the widest cone a single map allows, 120°: see
+// needs_cube_map), the cone round the receivers in view (a close-up of a large floor: only
+// what the camera sees needs shadows, and every caster of those lies inside their cone) and,
+// for a spot, its own cone. Directional lights get an orthographic box round the casters.
+// `receivers` should be receivers_in_view(); `map_size_texels` sets the texel size.
 LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb& casters,
                                const scene::Aabb& receivers, int map_size_texels);
+
+// The part of `receivers` the camera can see: their box clipped to the box of the camera's
+// frustum (`view_projection`'s NDC cube). All of `receivers` when nothing of them is in view.
+scene::Aabb receivers_in_view(const scene::Aabb& receivers, const glm::mat4& view_projection);
 
 // The widest cone one perspective map covers well, as a half angle: wider, texels stretch
 // at the edges faster than the bias can follow.

@@ -2,7 +2,9 @@
 add_test(NAME e2e_sim_to_frame
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_to_frame.sh $<TARGET_FILE:hatchlight>
                  $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
-set_tests_properties(e2e_sim_to_frame PROPERTIES LABELS e2e TIMEOUT 120)
+# Alone (RUN_SERIAL): it bounds how long an input waits for its frame, which means nothing while
+# other renderers share the cores.
+set_tests_properties(e2e_sim_to_frame PROPERTIES LABELS e2e TIMEOUT 120 RUN_SERIAL TRUE)
 
 # A synthetic camera drives the light; frames stop and return (camera loss).
 if(HATCHLIGHT_HAVE_CAMERA)

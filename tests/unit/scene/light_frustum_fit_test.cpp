@@ -136,5 +136,36 @@ TEST(FitCubeFrustum, FacesLookDownTheAxesAndDepthBracketsTheScene) {
   }
 }
 
+TEST(ReceiversInView, AClosePerCameraSeesPartOfALargeFloor) {
+  const scene::Aabb floor{{-20.0f, 0.0f, -20.0f}, {20.0f, 0.0f, 20.0f}};
+  // Looking straight down at (5, 0, 5) from 3 m with a 40° field of view: about 2.2 m across.
+  const glm::mat4 view_projection = glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 4.0f) *
+                                    glm::lookAt(glm::vec3(5.0f, 3.0f, 5.0f), glm::vec3(5.0f, 0.0f, 5.0f),
+                                                glm::vec3(0.0f, 0.0f, -1.0f));
+  const scene::Aabb visible = receivers_in_view(floor, view_projection);
+  EXPECT_NEAR(visible.centre().x, 5.0f, 0.01f);
+  EXPECT_NEAR(visible.centre().z, 5.0f, 0.01f);
+  EXPECT_LT(visible.max_m.x - visible.min_m.x, 3.0f);  // the far plane's 2.9 m at 4 m
+  EXPECT_GT(visible.max_m.x - visible.min_m.x, 2.0f);
+  // Looking away: nothing of the floor in view keeps the whole floor.
+  const glm::mat4 looking_up = glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 4.0f) *
+                               glm::lookAt(glm::vec3(0.0f, 10.0f, 0.0f), glm::vec3(0.0f, 20.0f, 0.0f),
+                                           glm::vec3(0.0f, 0.0f, -1.0f));
+  const scene::Aabb none = receivers_in_view(floor, looking_up);
+  EXPECT_EQ(none.min_m, floor.min_m);
+  EXPECT_EQ(none.max_m, floor.max_m);
+}
+
+TEST(FitLightFrustum, ACloseUpGetsFinerTexelsAndStillHoldsWhatIsSeen) {
+  const scene::Aabb casters{{-1.0f, 0.5f, -1.0f}, {1.0f, 2.0f, 1.0f}};
+  const scene::Aabb floor{{-20.0f, 0.0f, -20.0f}, {20.0f, 0.0f, 20.0f}};
+  const scene::Aabb seen{{0.2f, 0.0f, 0.2f}, {1.2f, 0.0f, 1.2f}};  // a 1 m patch near the casters
+  const scene::LightPose light = point_at({0.0f, 8.0f, 0.0f});
+  const LightFrustum whole = fit_light_frustum(light, casters, floor, 1024);
+  const LightFrustum close_up = fit_light_frustum(light, casters, seen, 1024);
+  EXPECT_LT(close_up.texel_m_at_unit_distance, 0.6f * whole.texel_m_at_unit_distance);
+  expect_inside(close_up, seen, "receiver in view");
+}
+
 }  // namespace
 }  // namespace hatchlight::shadows
