@@ -67,15 +67,26 @@ LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb&
   } else {
     frustum.perspective = false;
     glm::vec3 forward = glm::normalize(light.direction);
-    glm::vec3 eye = centre - forward * (radius_m * 2.0f);
-    float nearest = radius_m, farthest = 3.0f * radius_m;
+    // The box round the casters' sphere, or round the receivers in view where those are
+    // smaller (a close-up); backed off along the light until every caster is in front.
+    glm::vec3 box_centre = centre;
+    float box_radius_m = radius_m;
+    if (receivers.radius_m() < radius_m) {
+      box_centre = receivers.centre();
+      box_radius_m = std::max(receivers.radius_m(), 1e-4f);
+    }
+    float caster_nearest = 0.0f, caster_farthest = 0.0f;
+    depth_range(casters, box_centre, forward, caster_nearest, caster_farthest);
+    glm::vec3 eye = box_centre + forward * (caster_nearest - box_radius_m);
+    float nearest = box_radius_m, farthest = box_radius_m;
+    depth_range(casters, eye, forward, nearest, farthest);
     depth_range(receivers, eye, forward, nearest, farthest);
     frustum.near_m = std::max(nearest, 0.0f);
     frustum.far_m = std::max(farthest, frustum.near_m + 1e-3f);
     frustum.view = glm::lookAt(eye, eye + forward, up_for(forward));
-    frustum.projection =
-        glm::ortho(-radius_m, radius_m, -radius_m, radius_m, frustum.near_m, frustum.far_m);
-    frustum.texel_m_at_unit_distance = 2.0f * radius_m / float(map_size_texels);
+    frustum.projection = glm::ortho(-box_radius_m, box_radius_m, -box_radius_m, box_radius_m,
+                                    frustum.near_m, frustum.far_m);
+    frustum.texel_m_at_unit_distance = 2.0f * box_radius_m / float(map_size_texels);
   }
   frustum.view_projection = frustum.projection * frustum.view;
   return frustum;

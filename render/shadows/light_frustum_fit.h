@@ -27,7 +27,8 @@ struct LightFrustum {
 // bounding sphere (a light inside it gets the widest cone a single map allows, 120°: see
 // needs_cube_map), the cone round the receivers in view (a close-up of a large floor: only
 // what the camera sees needs shadows, and every caster of those lies inside their cone) and,
-// for a spot, its own cone. Directional lights get an orthographic box round the casters.
+// for a spot, its own cone. Directional lights get an orthographic box round the casters'
+// sphere, or round the receivers in view where those are smaller.
 // `receivers` should be receivers_in_view(); `map_size_texels` sets the texel size.
 LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb& casters,
                                const scene::Aabb& receivers, int map_size_texels);

@@ -167,5 +167,21 @@ TEST(FitLightFrustum, ACloseUpGetsFinerTexelsAndStillHoldsWhatIsSeen) {
   expect_inside(close_up, seen, "receiver in view");
 }
 
+TEST(FitLightFrustum, DirectionalCloseUpGetsFinerTexelsAndStillHoldsWhatIsSeen) {
+  const scene::Aabb casters{{-1.0f, 0.5f, -1.0f}, {1.0f, 2.0f, 1.0f}};
+  const scene::Aabb floor{{-20.0f, 0.0f, -20.0f}, {20.0f, 0.0f, 20.0f}};
+  const scene::Aabb seen{{0.2f, 0.0f, 0.2f}, {1.2f, 0.0f, 1.2f}};
+  scene::LightPose sun;
+  sun.type = scene::LightType::Directional;
+  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
+  const LightFrustum whole = fit_light_frustum(sun, casters, floor, 1024);
+  const LightFrustum close_up = fit_light_frustum(sun, casters, seen, 1024);
+  EXPECT_LT(close_up.texel_m_at_unit_distance, 0.6f * whole.texel_m_at_unit_distance);
+  expect_inside(close_up, seen, "receiver in view");
+  // Casters between the sun and what is seen are inside the box's depth range.
+  glm::vec4 above = close_up.view_projection * glm::vec4(0.7f - 0.3f * 1.5f, 1.5f, 0.7f - 0.2f * 1.5f, 1.0f);
+  EXPECT_GE(above.z / above.w, -1.0f);
+}
+
 }  // namespace
 }  // namespace hatchlight::shadows
