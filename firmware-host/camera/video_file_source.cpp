@@ -13,7 +13,10 @@ constexpr double kFallbackFramesPerS = 30.0;
 
 VideoFileSource::VideoFileSource(const std::string& path, std::optional<double> frames_per_s, bool loop)
     : loop_(loop), description_("file " + path) {
-  if (!capture_.open(path, cv::CAP_ANY) || !capture_.isOpened()) {
+  // An explicit backend: CAP_ANY also tries GStreamer and the camera backends for a path that
+  // does not open (slow, and it enumerates USB devices, leaking in libusb).
+  const int backend = path.find('%') != std::string::npos ? cv::CAP_IMAGES : cv::CAP_FFMPEG;
+  if (!capture_.open(path, backend) || !capture_.isOpened()) {
     throw std::runtime_error(path + ": cannot open as a video or image sequence");
   }
   double rate = frames_per_s.value_or(capture_.get(cv::CAP_PROP_FPS));

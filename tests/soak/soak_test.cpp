@@ -4,9 +4,10 @@
 // may leave a GL error.
 //
 // Resident memory is compared like with like: both readings are taken in the same control
-// state, after glFinish and malloc_trim. Without that, the reading depends on which technique
-// and map size the churn happened to leave (llvmpipe's working set differs by ~20 MB between
-// them) and on the allocator's high-water mark, not on leaks. A leak still shows: 18,000
+// state, with every technique's shadow maps (2D and cube) brought to one size, after glFinish
+// and malloc_trim. Without that, the reading depends on which map sizes the churn happened to
+// leave each technique with (a 512² cube map is 6 MB, a 256² one 1.5 MB: texture memory is
+// host memory on llvmpipe) and on the allocator's high-water mark, not on leaks. A leak still shows: 18,000
 // frames leaking 300 bytes each is 5 MB.
 #include <gtest/gtest.h>
 
@@ -80,7 +81,7 @@ std::vector<std::string> random_change(std::mt19937& rng) {
     case 0: return {std::string("technique=") + kTechniques[pick(7)]};
     case 1: return {"shadow.map_size=" + std::to_string(map_sizes[pick(2)])};
     case 2: return {"pcf.taps=" + std::to_string(1 + pick(kMaxTaps))};
-    case 3: return {"light.distance=" + std::to_string(uniform(2.0, 20.0))};
+    case 3: return {"light.distance=" + std::to_string(uniform(0.5, 20.0))};
     case 4: return {pick(2) ? "style=ink" : "style=copper"};
     case 5: return {"outline.width_px=" + std::to_string(uniform(0.0, 8.0))};
     default:
@@ -98,6 +99,13 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
     return renderer.render(exhibit.controls).shading;
   };
   auto settled_resident_kb = [&] {
+    // Each technique keeps its maps (2D and cube) at the size it last drew them: bring them
+    // all to one size, with and without a cube map, before the one state measured.
+    for (const char* distance : {"light.distance=0.6", "light.distance=6"}) {
+      for (const char* technique : kTechniques) {
+        apply({std::string("technique=") + technique, "shadow.map_size=512", distance});
+      }
+    }
     apply({"technique=pcf", "shadow.map_size=512", "pcf.taps=8", "style=ink",
            "outline.width_px=1.5", "light.azimuth=30", "light.elevation=55", "light.distance=6"});
     glFinish();
@@ -107,9 +115,12 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
   // Techniques keep one program per variant (e.g. per tap count): bounded, and built once.
   // Build every variant first, so that afterwards any growth is a leak.
   renderer.warm_up_techniques(exhibit.controls);
-  for (const char* technique : kTechniques) {
-    for (int taps = 1; taps <= kMaxTaps; ++taps) {
-      apply({std::string("technique=") + technique, "pcf.taps=" + std::to_string(taps)});
+  // Both map kinds: a light among the casters (0.6 m from the orbit centre) gets a cube map.
+  for (const char* distance : {"light.distance=0.6", "light.distance=12"}) {
+    for (const char* technique : kTechniques) {
+      for (int taps = 1; taps <= kMaxTaps; ++taps) {
+        apply({std::string("technique=") + technique, "pcf.taps=" + std::to_string(taps), distance});
+      }
     }
   }
   std::mt19937 rng(20261213);
