@@ -5,6 +5,11 @@ add_test(NAME e2e_sim_to_frame
 # Alone (RUN_SERIAL): it bounds how long an input waits for its frame, which means nothing while
 # other renderers share the cores.
 set_tests_properties(e2e_sim_to_frame PROPERTIES LABELS e2e TIMEOUT 120 RUN_SERIAL TRUE)
+# A sanitized build (preset asan) runs every frame several times slower: the script still
+# measures and prints the wait, but bounds it only in an ordinary build.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set_tests_properties(e2e_sim_to_frame PROPERTIES ENVIRONMENT "HATCHLIGHT_SANITIZED_BUILD=1")
+endif()
 
 # A synthetic camera drives the light; frames stop and return (camera loss).
 if(HATCHLIGHT_HAVE_CAMERA)

@@ -44,8 +44,13 @@ grep -qx 'devices=none' <<<"$status" \
 latency_p99=$(sed -n 's/^latency_ms_p99=//p' <<<"$status")
 wait_p99=$(sed -n 's/^input_wait_ms_p99=//p' <<<"$status")
 echo "input-to-frame latency p99 ${latency_p99} ms, of it waiting for a frame p99 ${wait_p99} ms"
-awk -v l="$latency_p99" -v w="$wait_p99" 'BEGIN { exit !(l > 0 && w <= 1000 / 60) }' \
-  || fail "inputs waited up to ${wait_p99} ms (p99) for a frame: more than one frame interval"
+if [[ -n ${HATCHLIGHT_SANITIZED_BUILD:-} ]]; then
+  echo "sanitized build: the one-frame bound on the wait is not checked"
+  awk -v l="$latency_p99" 'BEGIN { exit !(l > 0) }' || fail "no input-to-frame latency measured"
+else
+  awk -v l="$latency_p99" -v w="$wait_p99" 'BEGIN { exit !(l > 0 && w <= 1000 / 60) }' \
+    || fail "inputs waited up to ${wait_p99} ms (p99) for a frame: more than one frame interval"
+fi
 
 # Frames were drawn as the light moved, and they differ.
 frames=("$work"/frames/frame-*.png)
