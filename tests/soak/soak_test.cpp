@@ -3,16 +3,18 @@
 // memory must stay within 5 MB, the number of live GL objects must not change, and no frame
 // may leave a GL error.
 //
-// Resident memory is compared like with like: both readings are taken in the same control
+// Resident memory is compared like with like: each reading is taken in the same control
 // state, with every technique's shadow maps (2D and cube) brought to one size, after glFinish
-// and malloc_trim. Without that, the reading depends on which map sizes the churn happened to
-// leave each technique with (a 512² cube map is 6 MB, a 256² one 1.5 MB: texture memory is
-// host memory on llvmpipe) and on the allocator's high-water mark, not on leaks. A leak still shows: 18,000
-// frames leaking 300 bytes each is 5 MB.
+// and malloc_trim, and the medians of three readings at either end are compared. Otherwise
+// the reading depends on which map sizes the churn left each technique with (a 512² cube map
+// is 6 MB, a 256² one 1.5 MB: texture memory is host memory on llvmpipe), on what llvmpipe
+// holds at that moment and on the allocator's high-water mark, not on leaks. A leak still
+// shows: 13,000 frames between the medians leaking 400 bytes each is 5 MB.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <malloc.h>
+#include <algorithm>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -24,7 +26,9 @@ namespace hatchlight::testing {
 namespace {
 
 constexpr int kFrames = 20000;
-constexpr int kWarmUpFrames = 2000;
+// Long enough for the allocator and llvmpipe's caches to settle (measured: most of the
+// residual growth is in the first few thousand frames).
+constexpr int kWarmUpFrames = 5000;
 constexpr int kCheckEvery = 1000;
 
 long resident_kb() {
@@ -124,7 +128,7 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
     }
   }
   std::mt19937 rng(20261213);
-  long warm_rss_kb = 0;
+  std::vector<long> settled_kb;  // one reading per checkpoint, the first at the end of warm-up
   GlObjectCount warm_objects;
   int frames = 0;
   for (int changes = 0; frames < kFrames; ++changes) {
@@ -133,21 +137,29 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
     ++frames;
     GLenum error = glGetError();
     ASSERT_EQ(error, GLenum(GL_NO_ERROR)) << "GL error 0x" << std::hex << error << " at frame " << std::dec << frames;
+    if (frames < kWarmUpFrames || frames % kCheckEvery != 0) continue;
+    settled_kb.push_back(settled_resident_kb());
+    std::printf("frame %d: settled rss=%ld kB (heap in use %zu kB)\n", frames, settled_kb.back(),
+                mallinfo2().uordblks / 1024);
     if (frames == kWarmUpFrames) {
-      warm_rss_kb = settled_resident_kb();
       warm_objects = count_gl_objects();
-      std::printf("after warm-up: rss=%ld kB %s\n", warm_rss_kb, describe(warm_objects).c_str());
-    } else if (frames > kWarmUpFrames && frames % kCheckEvery == 0) {
-      std::printf("frame %d: rss=%ld kB heap in use=%zu kB\n", frames, resident_kb(), mallinfo2().uordblks / 1024);
+      std::printf("after warm-up: %s\n", describe(warm_objects).c_str());
+    } else {
       GlObjectCount objects = count_gl_objects();
       ASSERT_EQ(objects, warm_objects) << "frame " << frames << ": " << describe(objects)
                                        << " (after warm-up: " << describe(warm_objects) << ")";
     }
   }
-  long final_rss_kb = settled_resident_kb();
-  std::printf("frames=%d rss after warm-up=%ld kB final=%ld kB growth=%ld kB\n", frames,
-              warm_rss_kb, final_rss_kb, final_rss_kb - warm_rss_kb);
-  EXPECT_LT(final_rss_kb - warm_rss_kb, 5 * 1024) << "resident memory grew after warm-up";
+  // A single reading can be ~15 MB off (whatever llvmpipe holds at that moment): compare the
+  // median of the first three readings with that of the last three.
+  ASSERT_GE(settled_kb.size(), 6u);
+  auto median_of_three = [](long a, long b, long c) { return std::max(std::min(a, b), std::min(std::max(a, b), c)); };
+  const size_t n = settled_kb.size();
+  const long warm_kb = median_of_three(settled_kb[0], settled_kb[1], settled_kb[2]);
+  const long final_kb = median_of_three(settled_kb[n - 3], settled_kb[n - 2], settled_kb[n - 1]);
+  std::printf("frames=%d rss after warm-up=%ld kB final=%ld kB growth=%ld kB (medians of three)\n",
+              frames, warm_kb, final_kb, final_kb - warm_kb);
+  EXPECT_LT(final_kb - warm_kb, 5 * 1024) << "resident memory grew after warm-up";
 }
 
 }  // namespace
