@@ -1,11 +1,11 @@
 #include "inputd/device_config.h"
 
 #include <algorithm>
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
 
 #include <toml++/toml.h>
+
+#include "mapping/toml_table_reader.h"
 
 #include "hid/hid_usage_name.h"
 
@@ -15,77 +15,18 @@ namespace {
 
 using mapping::SourceError;
 
-// Reads the fields of one [SECTION.NAME] table; every error names file, line and dotted key.
-class DeviceTableReader {
- public:
-  DeviceTableReader(const std::string& file, std::string prefix, const toml::table& table)
-      : file_(file), prefix_(std::move(prefix)), table_(table) {}
+using mapping::TomlTableReader;
 
-  [[noreturn]] void fail(const toml::node* at, std::string_view field, std::string message) const {
-    const toml::source_region& where = at ? at->source() : table_.source();
-    throw SourceError{file_, static_cast<int>(where.begin.line),
-                      prefix_ + (field.empty() ? "" : "." + std::string(field)), std::move(message)};
-  }
+// vid/pid: both or neither.
+std::pair<std::optional<std::uint16_t>, std::optional<std::uint16_t>> ids(const TomlTableReader& reader) {
+  const std::optional<std::int64_t> vid = reader.integer("vid", 0, 0xFFFF);
+  const std::optional<std::int64_t> pid = reader.integer("pid", 0, 0xFFFF);
+  if (vid.has_value() != pid.has_value()) reader.fail(nullptr, vid ? "pid" : "vid", "vid and pid go together");
+  if (!vid) return {};
+  return {static_cast<std::uint16_t>(*vid), static_cast<std::uint16_t>(*pid)};
+}
 
-  void only(std::initializer_list<std::string_view> known) const {
-    for (const auto& [name, node] : table_) {
-      if (std::find(known.begin(), known.end(), name.str()) != known.end()) continue;
-      std::string list;
-      for (std::string_view field : known) list += (list.empty() ? "" : ", ") + std::string(field);
-      fail(&node, name.str(), "unknown field (expected " + list + ")");
-    }
-  }
-
-  std::optional<std::string> text(std::string_view field) const {
-    const toml::node* node = table_.get(field);
-    if (!node) return std::nullopt;
-    const std::optional<std::string> value = node->value_exact<std::string>();
-    if (!value || value->empty()) fail(node, field, "must be a non-empty string");
-    return value;
-  }
-
-  std::optional<std::int64_t> integer(std::string_view field, std::int64_t lo, std::int64_t hi) const {
-    const toml::node* node = table_.get(field);
-    if (!node) return std::nullopt;
-    const std::optional<std::int64_t> value = node->value_exact<std::int64_t>();
-    if (!value || *value < lo || *value > hi) {
-      fail(node, field, "must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-    }
-    return value;
-  }
-
-  std::int64_t required_integer(std::string_view field, std::int64_t lo, std::int64_t hi) const {
-    const std::optional<std::int64_t> value = integer(field, lo, hi);
-    if (!value) fail(nullptr, field, "missing");
-    return *value;
-  }
-
-  std::optional<bool> boolean(std::string_view field) const {
-    const toml::node* node = table_.get(field);
-    if (!node) return std::nullopt;
-    const toml::value<bool>* value = node->as_boolean();  // not value<bool>: no int conversion
-    if (!value) fail(node, field, "must be true or false");
-    return value->get();
-  }
-
-  // vid/pid: both or neither.
-  std::pair<std::optional<std::uint16_t>, std::optional<std::uint16_t>> ids() const {
-    const std::optional<std::int64_t> vid = integer("vid", 0, 0xFFFF);
-    const std::optional<std::int64_t> pid = integer("pid", 0, 0xFFFF);
-    if (vid.has_value() != pid.has_value()) fail(nullptr, vid ? "pid" : "vid", "vid and pid go together");
-    if (!vid) return {};
-    return {static_cast<std::uint16_t>(*vid), static_cast<std::uint16_t>(*pid)};
-  }
-
-  const toml::table& table() const { return table_; }
-
- private:
-  const std::string& file_;
-  std::string prefix_;
-  const toml::table& table_;
-};
-
-GpioKnobDevice read_gpio(const DeviceTableReader& reader, const std::string& name) {
+GpioKnobDevice read_gpio(const TomlTableReader& reader, const std::string& name) {
   reader.only({"chip", "a", "b", "sw", "button", "steps_per_detent", "acceleration"});
   GpioKnobDevice device{.name = name};
   device.pins.chip = reader.text("chip").value_or("gpiochip0");
@@ -108,10 +49,10 @@ GpioKnobDevice read_gpio(const DeviceTableReader& reader, const std::string& nam
   return device;
 }
 
-HidControllerDevice read_hid(const DeviceTableReader& reader, const std::string& name) {
+HidControllerDevice read_hid(const TomlTableReader& reader, const std::string& name) {
   reader.only({"vid", "pid", "usages"});
   HidControllerDevice device{.name = name};
-  std::tie(device.vendor_id, device.product_id) = reader.ids();
+  std::tie(device.vendor_id, device.product_id) = ids(reader);
   const toml::node* node = reader.table().get("usages");
   if (!node) reader.fail(nullptr, "usages", "missing: which usage drives which input, e.g. { dial = \"knob0\" }");
   const toml::table* usages = node->as_table();
@@ -130,11 +71,11 @@ HidControllerDevice read_hid(const DeviceTableReader& reader, const std::string&
   return device;
 }
 
-EvdevInputDevice read_evdev(const DeviceTableReader& reader, const std::string& name) {
+EvdevInputDevice read_evdev(const TomlTableReader& reader, const std::string& name) {
   reader.only({"name", "vid", "pid", "turn", "button", "grab"});
   EvdevInputDevice device{.name = name};
   device.device_name = reader.text("name").value_or("");
-  std::tie(device.vendor_id, device.product_id) = reader.ids();
+  std::tie(device.vendor_id, device.product_id) = ids(reader);
   if (device.device_name.empty() && !device.vendor_id) {
     reader.fail(nullptr, "name", "missing: the device's name (or vid and pid) to find it by");
   }
@@ -161,7 +102,7 @@ void read_section(const toml::table& root, const std::string& file, std::string_
     const std::string prefix = std::string(section) + "." + std::string(name.str());
     const toml::table* table = entry.as_table();
     if (!table) throw SourceError{file, static_cast<int>(entry.source().begin.line), prefix, "expected a table"};
-    Device device = read(DeviceTableReader(file, prefix, *table), std::string(name.str()));
+    Device device = read(TomlTableReader(file, prefix, *table), std::string(name.str()));
     device.line = static_cast<int>(table->source().begin.line);
     out.push_back(std::move(device));
   }
@@ -185,11 +126,9 @@ control::Result<DeviceConfig, SourceError> parse_device_config(std::string_view 
 }
 
 control::Result<DeviceConfig, SourceError> load_device_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return SourceError{path, 0, "", "cannot open"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_device_config(text.str(), path);
+  auto text = mapping::read_source_file(path);
+  if (!text) return text.error();
+  return parse_device_config(text.value(), path);
 }
 
 }  // namespace hatchlight::inputd

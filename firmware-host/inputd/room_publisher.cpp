@@ -13,17 +13,9 @@ namespace {
 
 namespace room = control::room;
 
+// No subscriptions: the daemon only publishes.
 room::LinkSettings link_settings(const room::MqttSettings& settings) {
-  room::LinkSettings link;
-  link.host = settings.host;
-  link.port = settings.port;
-  link.ca_file = settings.ca_file;
-  link.username = settings.username;
-  link.password = settings.password;
-  link.client_id = "hatchlight-inputd-" + settings.exhibit + "-" + settings.name;
-  link.keepalive_s = settings.keepalive_s;
-  link.reconnect_max = std::chrono::milliseconds(static_cast<std::int64_t>(settings.reconnect_max_s * 1e3));
-  return link;  // no subscriptions: the daemon only publishes
+  return room::link_settings_for(settings, "hatchlight-inputd-" + settings.exhibit + "-" + settings.name);
 }
 
 std::uint64_t random_session() {

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <tuple>
 
 #include <toml++/toml.h>
@@ -367,11 +365,9 @@ control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
 }
 
 control::Result<Mapping, SourceError> Mapping::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return SourceError{path, 0, "", "cannot open"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  auto text = read_source_file(path);
+  if (!text) return text.error();
+  return parse(text.value(), path);
 }
 
 bool Mapping::maps(std::string_view input) const {

@@ -2,6 +2,8 @@
 // An error in a config or data file, naming where it is, so a kiosk installer can fix it.
 #include <string>
 
+#include "control/result.h"
+
 namespace hatchlight::mapping {
 
 struct SourceError {
@@ -13,5 +15,8 @@ struct SourceError {
   // "config/inputd.toml:12: input.knob0.step: must not be zero"
   std::string describe() const;
 };
+
+// The whole file, or SourceError{path, 0, "", "cannot open"}.
+control::Result<std::string, SourceError> read_source_file(const std::string& path);
 
 }  // namespace hatchlight::mapping

@@ -2,9 +2,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <system_error>
 
 namespace hatchlight::sim {
@@ -110,11 +108,9 @@ control::Result<Timeline, SourceError> parse_timeline(std::string_view text,
 }
 
 control::Result<Timeline, SourceError> read_timeline(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return SourceError{path, 0, "", "cannot open"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_timeline(text.str(), path);
+  auto text = mapping::read_source_file(path);
+  if (!text) return text.error();
+  return parse_timeline(text.value(), path);
 }
 
 }  // namespace hatchlight::sim

@@ -129,13 +129,8 @@ void print_room(const std::map<std::string, room::InboundMessage>& statuses, con
 void run_room(const RoomOptions& options) {
   const room::MqttSettings settings = settings_from(options);
   const std::string filter = room::status_filter(settings.prefix, settings.exhibit);
-  room::LinkSettings link_settings;
-  link_settings.host = settings.host;
-  link_settings.port = settings.port;
-  link_settings.ca_file = settings.ca_file;
-  link_settings.username = settings.username;
-  link_settings.password = settings.password;
-  link_settings.client_id = "hatchlight-ctl-room-" + std::to_string(getpid());
+  room::LinkSettings link_settings =
+      room::link_settings_for(settings, "hatchlight-ctl-room-" + std::to_string(getpid()));
   link_settings.subscriptions = {filter};
   link_settings.max_payload_bytes = room::kMaxStatusPayloadBytes;
   // The link's connect/retry lines are for services' journals; ctl prints its own errors.

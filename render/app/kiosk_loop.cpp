@@ -17,6 +17,13 @@
 namespace hatchlight::app {
 namespace {
 
+// "a,b,c" for a status field or the summary line; "none" for nothing.
+std::string comma_list(const std::vector<std::string>& items) {
+  std::string joined;
+  for (const std::string& item : items) joined += (joined.empty() ? "" : ",") + item;
+  return joined.empty() ? "none" : joined;
+}
+
 // SIGINT/SIGTERM end the loop, SIGHUP reloads the settings; read through a descriptor so
 // poll() sees them.
 int open_signal_fd() {
@@ -88,23 +95,20 @@ void KioskLoop::on_disconnect(control::ClientId client) {
 }
 
 std::string KioskLoop::unavailable_field() const {
-  std::string field;
-  for (const auto& [name, why] : exhibit_.renderer->unavailable_techniques()) {
-    field += (field.empty() ? "" : ",") + name;
-  }
-  return field.empty() ? "none" : field;
+  std::vector<std::string> names;
+  for (const auto& [name, why] : exhibit_.renderer->unavailable_techniques()) names.push_back(name);
+  return comma_list(names);
 }
 
 std::string KioskLoop::devices_field() const {
-  std::string field;
+  // Empty: no daemon connected, or one with no devices configured.
+  std::vector<std::string> entries;
   for (const auto& [client, devices] : devices_) {
     for (const control::DevicePresence& device : devices) {
-      if (!field.empty()) field += ',';
-      field += device.name + (device.connected ? ":connected" : ":absent");
+      entries.push_back(device.name + (device.connected ? ":connected" : ":absent"));
     }
   }
-  // No daemon connected, or one with no devices configured.
-  return field.empty() ? "none" : field;
+  return comma_list(entries);
 }
 
 std::vector<control::ReplyField> KioskLoop::status_fields() const {
@@ -171,13 +175,7 @@ void KioskLoop::answer_screenshots() {
   screenshots_.clear();
 }
 
-std::string KioskLoop::techniques_shown() const {
-  std::string joined;
-  for (const std::string& technique : techniques_shown_) {
-    joined += (joined.empty() ? "" : ",") + technique;
-  }
-  return joined.empty() ? "none" : joined;
-}
+std::string KioskLoop::techniques_shown() const { return comma_list(techniques_shown_); }
 
 // The new scene replaces the old one only once it loaded and its renderer is complete; on any
 // error the exhibit keeps showing the old one.

@@ -38,17 +38,10 @@ RoomMember::RoomMember(const room::MqttSettings& settings)
 }
 
 room::LinkSettings RoomMember::link_settings(const room::MqttSettings& settings) const {
-  room::LinkSettings link;
-  link.host = settings.host;
-  link.port = settings.port;
-  link.ca_file = settings.ca_file;
-  link.username = settings.username;
-  link.password = settings.password;
-  link.client_id = "hatchlight-kiosk-" + settings.exhibit + "-" + settings.name;
-  link.keepalive_s = settings.keepalive_s;
+  room::LinkSettings link =
+      room::link_settings_for(settings, "hatchlight-kiosk-" + settings.exhibit + "-" + settings.name);
   link.will = room::LinkSettings::Will{status_topic_, room::encode_status_payload({false, {}})};
   link.subscriptions = {control_topic_};  // control only: a kiosk never publishes it
-  link.reconnect_max = std::chrono::milliseconds(static_cast<std::int64_t>(settings.reconnect_max_s * 1e3));
   link.max_payload_bytes = room::kMaxControlPayloadBytes;
   return link;
 }

@@ -277,16 +277,18 @@ Result<Reply> parse_reply(std::string_view line) {
   return Error{"reply", "expected ok, error or png, got " + quoted(kind)};
 }
 
+std::string encode_fields(const std::vector<ReplyField>& fields) {
+  std::string encoded;
+  for (const ReplyField& field : fields) {
+    encoded += " " + as_token(field.key, true) + "=" + as_token(field.value, false);
+  }
+  return encoded;
+}
+
 std::string encode_reply(const Reply& reply) {
   const std::string seq = std::to_string(reply.seq);
   switch (reply.kind) {
-    case Reply::Kind::Ok: {
-      std::string line = "ok " + seq;
-      for (const ReplyField& field : reply.fields) {
-        line += " " + as_token(field.key, true) + "=" + as_token(field.value, false);
-      }
-      return line;
-    }
+    case Reply::Kind::Ok: return "ok " + seq + encode_fields(reply.fields);
     case Reply::Kind::Error: {
       // The field is one token; '=' stays (it splits only ok fields), so a rejected "=v"
       // token is named as it was sent.

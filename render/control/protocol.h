@@ -91,6 +91,10 @@ struct Reply {
 // Reply fields from assignments, values in canonical form (for answering get).
 std::vector<ReplyField> to_fields(const Update& update);
 
+// " k=v k=v ...", as an ok reply carries them (tokens made safe as encode_reply says); also
+// the status payload of a room of kiosks.
+std::string encode_fields(const std::vector<ReplyField>& fields);
+
 // `line` excludes the '\n'.
 Result<Reply> parse_reply(std::string_view line);
 // Without the trailing '\n'. Field keys/values and the error field are tokens: any space or

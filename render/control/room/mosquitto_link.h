@@ -18,6 +18,8 @@
 
 #include <poll.h>
 
+#include "control/room/mqtt_settings.h"
+
 namespace hatchlight::control::room {
 
 struct LinkSettings {
@@ -38,6 +40,21 @@ struct LinkSettings {
   std::chrono::milliseconds reconnect_max{10000};
   std::size_t max_payload_bytes = 8192;  // received payloads are truncated to this + 1 byte
 };
+
+// The broker, credentials, keepalive and backoff of `settings`, as `client_id`; the caller
+// adds its will, subscriptions and payload limit.
+inline LinkSettings link_settings_for(const MqttSettings& settings, std::string client_id) {
+  LinkSettings link;
+  link.host = settings.host;
+  link.port = settings.port;
+  link.ca_file = settings.ca_file;
+  link.username = settings.username;
+  link.password = settings.password;
+  link.client_id = std::move(client_id);
+  link.keepalive_s = settings.keepalive_s;
+  link.reconnect_max = std::chrono::milliseconds(static_cast<std::int64_t>(settings.reconnect_max_s * 1e3));
+  return link;
+}
 
 struct InboundMessage {
   std::string topic;

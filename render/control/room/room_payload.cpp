@@ -14,15 +14,6 @@ constexpr std::size_t kSessionHexDigits = 16;
 
 bool printable(char c) { return c >= 0x20 && c <= 0x7e; }
 
-std::string as_token(std::string_view text, bool is_key) {
-  std::string token(text);
-  for (char& c : token) {
-    if (!printable(c) || c == ' ' || (is_key && c == '=')) c = '_';
-  }
-  if (token.empty() && is_key) token = "_";
-  return token;
-}
-
 std::optional<Error> check_printable(std::string_view payload, std::size_t limit) {
   if (payload.size() > limit) {
     return Error{"payload", std::to_string(payload.size()) + " bytes, more than " +
@@ -80,10 +71,8 @@ Result<ControlMessage> parse_control_payload(std::string_view payload) {
 }
 
 std::string encode_status_payload(const KioskStatus& status) {
-  std::string line = status.online ? "state=online" : "state=offline";
-  for (const ReplyField& field : status.fields) {
-    line += " " + as_token(field.key, true) + "=" + as_token(field.value, false);
-  }
+  std::string line = std::string(status.online ? "state=online" : "state=offline") +
+                     encode_fields(status.fields);
   if (line.size() > kMaxStatusPayloadBytes) line.resize(kMaxStatusPayloadBytes);
   return line;
 }
