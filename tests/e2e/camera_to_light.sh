@@ -2,7 +2,7 @@
 # End to end with a camera: a synthetic camera (known flashlight path, distractors, dropped
 # frames) → tracker → hatchlight-inputd → control socket → hatchlight run → frames. Checks: the
 # light follows the flashlight (it moves, within the camera's view); the camera is listed
-# connected; when frames stop (6–10 s) the daemon says so once, the renderer lists the camera
+# connected; when frames stop (6–16 s) the daemon says so once, the renderer lists the camera
 # absent and the light stays put; when frames return the light follows again.
 # usage: camera_to_light.sh HATCHLIGHT INPUTD SOURCE_DIR
 set -euo pipefail
@@ -50,10 +50,11 @@ read -r az el < <(sed 's/light.azimuth=//; s/light.elevation=//' <<<"$b")
 awk -v a="$az" -v e="$el" 'BEGIN { exit !(a > 140 && a < 220 && e >= 5 && e <= 85) }' \
   || fail "light $b is outside the camera's view"
 
-# Lost: frames stop 6 s after the daemon started (camera.toml: synthetic_gap_s = [6, 10]; late
-# enough for a daemon slow to start on a busy machine to be followed first); after
-# the 0.5 s timeout the camera is listed absent, and the light stays while it is.
-wait_for absent 12 || fail "camera not listed absent within 12 s: $(devices)"
+# Lost: frames stop 6 s after the daemon started (camera.toml: synthetic_gap_s = [6, 16]; late
+# enough for a daemon slow to start on a busy machine to be followed first, and long enough for
+# the checks below when each ctl call takes a second, as under ASan on a loaded CI machine);
+# after the 0.5 s timeout the camera is listed absent, and the light stays while it is.
+wait_for absent 15 || fail "camera not listed absent within 12 s: $(devices)"
 lost_a=$(light); sleep 1; lost_b=$(light); still=$(devices)
 echo "lost ($(since) s): $lost_a → $lost_b, devices=$still"
 [[ $still == *camera.flashlight:absent* ]] || fail "camera back before the light could be checked"
@@ -61,8 +62,8 @@ echo "lost ($(since) s): $lost_a → $lost_b, devices=$still"
 losses=$(grep -c 'no frame for 500 ms' "$work/inputd.log" || true)
 (( losses == 1 )) || fail "loss reported $losses times, expected once"
 
-# Recovered: frames return at 10 s and the light follows again.
-wait_for connected 18 || fail "camera not listed connected again within 18 s: $(devices)"
+# Recovered: frames return at 16 s and the light follows again.
+wait_for connected 26 || fail "camera not listed connected again within 26 s: $(devices)"
 sleep 0.5; back_a=$(light); sleep 1; back_b=$(light)
 echo "recovered ($(since) s): $back_a → $back_b"
 [[ $back_a != "$back_b" && $back_a != "$lost_b" ]] \
