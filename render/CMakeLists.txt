@@ -39,6 +39,7 @@ add_library(hl_render STATIC
   frame/render_targets.cpp
   frame/gbuffer_pass.cpp
   frame/renderer.cpp
+  frame/plate_composite_pass.cpp
   shadows/light_frustum_fit.cpp
   shadows/poisson_disc.cpp
   shadows/shadow_map_technique.cpp
@@ -79,6 +80,12 @@ target_link_libraries(hatchlight PRIVATE hl_render hl_ctl hl_reference_command C
 if(HATCHLIGHT_HAVE_MR)
   target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_MR)
   target_link_libraries(hatchlight PRIVATE hl_mr_command)
+endif()
+# mode=mixed: plates from a video file or image sequence (the camera library's file source).
+if(HATCHLIGHT_HAVE_MR AND HATCHLIGHT_HAVE_CAMERA)
+  target_sources(hatchlight PRIVATE app/plate_feed.cpp)
+  target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_MIXED)
+  target_link_libraries(hatchlight PRIVATE hl_mr_plate hl_camera)
 endif()
 if(HATCHLIGHT_HAVE_SYSTEMD)
   target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_SYSTEMD)

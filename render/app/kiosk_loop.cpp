@@ -193,6 +193,10 @@ void KioskLoop::advance_scene_load() {
                double(control::monotonic_ns() - scene_load_started_ns_) / 1e9,
                frames_while_loading_);
   options_.config.scene = scene_load_->scene_name();
+#ifdef HATCHLIGHT_HAVE_MIXED
+  plate_feed_.reset();  // it reads the old scene
+  plate_feed_failed_ = false;
+#endif
   exhibit_.renderer = scene_load_->take_renderer();
   exhibit_.controls = scene_load_->take_controls();
   scene_load_.reset();
@@ -270,6 +274,25 @@ void KioskLoop::drift_light() {
   if (changes) exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
 }
 
+#ifdef HATCHLIGHT_HAVE_MIXED
+void KioskLoop::follow_mode() {
+  if (exhibit_.controls.text("mode") != "mixed") {
+    plate_feed_.reset();
+    plate_feed_failed_ = false;
+    return;
+  }
+  if (plate_feed_ || plate_feed_failed_) return;
+  const frame::Renderer& renderer = *exhibit_.renderer;
+  try {
+    plate_feed_.emplace(renderer.scene(), float(renderer.width_px()) / float(renderer.height_px()),
+                        std::int64_t(control::monotonic_ns()));
+  } catch (const std::runtime_error& error) {
+    spdlog::error("mode=mixed: {}; showing the hatched scene", error.what());
+    plate_feed_failed_ = true;
+  }
+}
+#endif
+
 int KioskLoop::run() {
   int signal_fd = open_signal_fd();
   if (signal_fd < 0) throw std::runtime_error("signalfd failed");
@@ -284,6 +307,10 @@ int KioskLoop::run() {
     if (exhibit_.display->event_fd() >= 0) fds.push_back({exhibit_.display->event_fd(), POLLIN, 0});
     server_.append_poll_fds(fds);
     if (room_) room_->append_poll_fds(fds);
+#ifdef HATCHLIGHT_HAVE_MIXED
+    follow_mode();
+    if (plate_feed_) plate_feed_->append_poll_fds(fds);
+#endif
     // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
     // nothing drawn.
     int timeout_ms = (frame_due || !screenshots_.empty() || scene_load_) ? 0 : service_.poll_timeout_ms();
@@ -291,6 +318,13 @@ int KioskLoop::run() {
     if (attract_ms >= 0 && (timeout_ms < 0 || attract_ms < timeout_ms)) timeout_ms = attract_ms;
     int room_ms = room_ ? room_->poll_timeout_ms(control::monotonic_ns()) : -1;
     if (room_ms >= 0 && (timeout_ms < 0 || room_ms < timeout_ms)) timeout_ms = room_ms;
+#ifdef HATCHLIGHT_HAVE_MIXED
+    if (plate_feed_ && plate_feed_->deadline_ns()) {
+      const std::int64_t now_ns = std::int64_t(control::monotonic_ns());
+      const int plate_ms = int(std::max<std::int64_t>(0, (*plate_feed_->deadline_ns() - now_ns) / 1'000'000 + 1));
+      if (timeout_ms < 0 || plate_ms < timeout_ms) timeout_ms = plate_ms;
+    }
+#endif
     if (poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
       throw std::runtime_error("poll failed");
     }
@@ -312,6 +346,9 @@ int KioskLoop::run() {
     }
     server_.service(fds, *this);
     if (room_) service_room(fds);
+#ifdef HATCHLIGHT_HAVE_MIXED
+    if (plate_feed_) plate_feed_->service(fds, exhibit_.controls, *exhibit_.renderer, std::int64_t(control::monotonic_ns()));
+#endif
     drift_light();
     service_.ping_if_due();
     if (exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame()) draw_frame();

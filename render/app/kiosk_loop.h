@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "app/attract_mode.h"
+#ifdef HATCHLIGHT_HAVE_MIXED
+#include "app/plate_feed.h"
+#endif
 #include "app/exhibit.h"
 #include "app/renderer_config.h"
 #include "app/room_member.h"
@@ -54,6 +57,13 @@ class KioskLoop final : public control::RequestHandler {
   std::string unavailable_field() const;  // techniques that failed to build here, or "none"
   // Applies what the room's control topic brought, publishes this kiosk's status when due.
   void service_room(const std::vector<pollfd>& fds);
+#ifdef HATCHLIGHT_HAVE_MIXED
+  // mode=mixed: opens the scene's plate feed (once per scene; a failure is said once) and
+  // closes it when the mode leaves mixed.
+  void follow_mode();
+  std::optional<PlateFeed> plate_feed_;
+  bool plate_feed_failed_ = false;  // for the scene shown now
+#endif
 
   Exhibit exhibit_;
   KioskOptions options_;

@@ -7,6 +7,9 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "app/exhibit.h"
+#ifdef HATCHLIGHT_HAVE_MIXED
+#include "app/plate_feed.h"
+#endif
 #include "control/monotonic_clock.h"
 #include "control/vocabulary.h"
 #include "frame/frame_stats.h"
@@ -15,6 +18,11 @@
 
 namespace hatchlight::app {
 namespace {
+
+#ifdef HATCHLIGHT_HAVE_MIXED
+// How long a frame waits for its plate frame (a paced file source delivers within 1/fps).
+constexpr int kPlateWaitMs = 2000;
+#endif
 
 struct RenderOptions {
   ExhibitOptions exhibit;
@@ -74,8 +82,19 @@ int run_render(const RenderOptions& options) {
   if (!options.sweep.empty()) sweep = parse_sweep(options.sweep);
 
   renderer.set_pass_timing(options.pass_timing);
+#ifdef HATCHLIGHT_HAVE_MIXED
+  // mode=mixed: each frame over the next plate frame (composited before the frame's timer runs).
+  std::optional<PlateFeed> plate_feed;
+  if (exhibit.controls.text("mode") == "mixed") {
+    plate_feed.emplace(renderer.scene(), float(renderer.width_px()) / float(renderer.height_px()),
+                       std::int64_t(control::monotonic_ns()));
+  }
+#endif
   frame::FrameStats stats;
   for (int i = 0; i < options.frames; ++i) {
+#ifdef HATCHLIGHT_HAVE_MIXED
+    if (plate_feed) plate_feed->next(exhibit.controls, renderer, kPlateWaitMs);
+#endif
     uint64_t start_ns = control::monotonic_ns();
     if (sweep) {
       control::ChangeSet changes = scene::apply_tokens(

@@ -144,10 +144,25 @@ PassesRun Renderer::render(const control::ControlState& controls) {
                                                    view.view_projection, view.width_px,
                                                    view.height_px)};
   hatching_pass_.draw(inputs, style_);
+  if (controls.text("mode") == "mixed") {
+    if (plate_pass_) {
+      plate_pass_->draw(view.gbuffer, targets_.visibility_texture(), targets_.output_framebuffer());
+    } else if (!said_no_plate_) {
+      spdlog::warn("mode=mixed: no camera plate yet ({}); showing the hatched scene",
+                   scene_.plate ? "waiting for its first frame" : "the scene has no [mixed] table");
+      said_no_plate_ = true;
+    }
+  }
   ran.shading = true;
   ran.shading_ms = lap_ms();
   stale_ = {};
   return ran;
+}
+
+void Renderer::set_plate(const Plate& plate) {
+  if (!plate_pass_) plate_pass_.emplace();
+  plate_pass_->set_plate(plate);
+  stale_.shading = true;
 }
 
 std::vector<uint8_t> Renderer::read_output_rgba() const {

@@ -3,6 +3,7 @@
 // its inputs changed; when nothing changed, render() draws nothing.
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,8 @@
 #include "frame/gbuffer_pass.h"
 #include "frame/gpu_scene.h"
 #include "frame/pass_invalidation.h"
+#include "frame/plate.h"
+#include "frame/plate_composite_pass.h"
 #include "frame/render_targets.h"
 #include "npr/hatching_pass.h"
 #include "npr/style.h"
@@ -61,6 +64,9 @@ class Renderer {
     return unavailable_;
   }
 
+  // Mixed reality: the camera plate that mode=mixed composites over (the ink is redrawn).
+  void set_plate(const Plate& plate);
+
   // Rows bottom to top, as GL reads them.
   std::vector<uint8_t> read_output_rgba() const;
   // Visibility per pixel, rows bottom to top; -1 where no surface is.
@@ -90,6 +96,8 @@ class Renderer {
   scene::Aabb surface_bounds_;
   int tam_level_count_;
   StalePasses stale_ = StalePasses::all();
+  std::optional<PlateCompositePass> plate_pass_;  // made with the first plate
+  bool said_no_plate_ = false;  // mode=mixed before any plate came: said once
   std::size_t techniques_warmed_ = 0;
   bool pass_timing_ = false;
 };

@@ -8,3 +8,8 @@ add_library(hl_mr_command STATIC mr_detect_command.cpp)
 target_link_libraries(hl_mr_command
   PUBLIC hl_mr CLI11::CLI11
   PRIVATE hl_image hatchlight::opencv_imgcodecs nlohmann_json::nlohmann_json)
+
+# Mixed reality per camera frame: the real geometry's shadow estimate (the reference ray
+# caster), its refinement (hl_mr) and ρ per material, as a plate for the renderer.
+add_library(hl_mr_plate STATIC plate_compositor.cpp)
+target_link_libraries(hl_mr_plate PUBLIC hl_mr hl_reference hatchlight::opencv_core hatchlight::opencv_imgproc)

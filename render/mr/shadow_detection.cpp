@@ -80,10 +80,14 @@ cv::Mat distance_inside(const cv::Mat& mask) {
 
 }  // namespace
 
-std::array<double, 3> shadow_scale(const cv::Mat& bgr, const cv::Mat& hard_mask) {
+std::array<double, 3> shadow_scale(const cv::Mat& bgr, const cv::Mat& hard_mask, const cv::Mat& region) {
   std::array<double, 3> rho = {1.0, 1.0, 1.0};
-  const cv::Mat lit = hard_mask < 128;
-  const cv::Mat shadow = hard_mask >= 128;
+  cv::Mat lit = hard_mask < 128;
+  cv::Mat shadow = hard_mask >= 128;
+  if (!region.empty()) {
+    lit &= region;
+    shadow &= region;
+  }
   if (cv::countNonZero(shadow) == 0 || cv::countNonZero(lit) == 0) return rho;
   const cv::Scalar inside = cv::mean(bgr, shadow);
   const cv::Scalar outside = cv::mean(bgr, lit);

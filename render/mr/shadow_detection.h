@@ -37,8 +37,9 @@ struct ShadowDetection {
 ShadowDetection detect_shadow(const cv::Mat& bgr, const cv::Mat& estimate, const DetectionParams& params = {});
 
 // ρ_c over a hard mask (255 = shadow): mean of each channel inside over outside; 1 where a
-// side is empty or the outside mean is 0.
-std::array<double, 3> shadow_scale(const cv::Mat& bgr, const cv::Mat& hard_mask);
+// side is empty or the outside mean is 0. A non-empty `region` (CV_8UC1, non-zero = counted)
+// limits both sides to one surface, so each material gets its own ρ.
+std::array<double, 3> shadow_scale(const cv::Mat& bgr, const cv::Mat& hard_mask, const cv::Mat& region = {});
 
 // The soft quadratic border: the mask's coverage of a (2·`border_px`+1)² box (a linear ramp
 // across the edge) through a quadratic ease at both ends, so the value falls from 255 to 0

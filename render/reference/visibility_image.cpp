@@ -18,6 +18,19 @@ glm::vec3 unproject(const glm::dmat4& inverse_view_projection, double x, double 
   return glm::vec3(glm::dvec3(world) / world.w);
 }
 
+// The camera ray through the centre of pixel (i, j), j from the bottom row, near to far plane.
+Ray pixel_ray(const glm::dmat4& inverse_view_projection, const CameraView& camera, int i, int j) {
+  const double x = (i + 0.5) / camera.width_px * 2.0 - 1.0;
+  const double y = (j + 0.5) / camera.height_px * 2.0 - 1.0;
+  const glm::vec3 near_m = unproject(inverse_view_projection, x, y, -1.0);
+  const glm::vec3 far_m = unproject(inverse_view_projection, x, y, 1.0);
+  return Ray{near_m, far_m - near_m, 0.0f, 1.0f};
+}
+
+glm::dmat4 inverse_view_projection(const CameraView& camera) {
+  return glm::inverse(glm::dmat4(camera.projection) * glm::dmat4(camera.view));
+}
+
 glm::vec3 geometric_normal(const Triangle& t, const glm::vec3& fallback) {
   const glm::vec3 n = glm::cross(t.b - t.a, t.c - t.a);
   const float length = glm::length(n);
@@ -41,19 +54,14 @@ std::vector<float> render_visibility(const scene::Scene& scene, const CameraView
       collect_world_triangles(scene, [](const scene::SceneObject& o) { return o.casts_shadow; });
   const Bvh surfaces(visible.triangles);
   const LightVisibility shadows(casters.triangles, shadow_ray_offset_m(scene));
-  const glm::dmat4 inverse_view_projection =
-      glm::inverse(glm::dmat4(camera.projection) * glm::dmat4(camera.view));
+  const glm::dmat4 unprojection = inverse_view_projection(camera);
 
   std::vector<float> values(size_t(camera.width_px) * size_t(camera.height_px),
                             kBackgroundVisibility);
   for_each_tile(camera.width_px, camera.height_px, kTilePx, [&](const TileRect& tile) {
     for (int j = tile.y_begin; j < tile.y_end; ++j) {
       for (int i = tile.x_begin; i < tile.x_end; ++i) {
-        const double x = (i + 0.5) / camera.width_px * 2.0 - 1.0;
-        const double y = (j + 0.5) / camera.height_px * 2.0 - 1.0;
-        const glm::vec3 near_m = unproject(inverse_view_projection, x, y, -1.0);
-        const glm::vec3 far_m = unproject(inverse_view_projection, x, y, 1.0);
-        Ray ray{near_m, far_m - near_m, 0.0f, 1.0f};
+        const Ray ray = pixel_ray(unprojection, camera, i, j);
         const Hit hit = surfaces.closest_hit(ray);
         if (!hit) continue;
         const size_t pixel = size_t(j) * size_t(camera.width_px) + size_t(i);
@@ -70,6 +78,22 @@ std::vector<float> render_visibility(const scene::Scene& scene, const CameraView
     }
   });
   return values;
+}
+
+std::vector<int32_t> visible_objects(const scene::Scene& scene, const CameraView& camera) {
+  const WorldTriangles visible = collect_world_triangles(scene, [](const auto&) { return true; });
+  const Bvh surfaces(visible.triangles);
+  const glm::dmat4 unprojection = inverse_view_projection(camera);
+  std::vector<int32_t> objects(size_t(camera.width_px) * size_t(camera.height_px), kNoObject);
+  for_each_tile(camera.width_px, camera.height_px, kTilePx, [&](const TileRect& tile) {
+    for (int j = tile.y_begin; j < tile.y_end; ++j) {
+      for (int i = tile.x_begin; i < tile.x_end; ++i) {
+        const Hit hit = surfaces.closest_hit(pixel_ray(unprojection, camera, i, j));
+        if (hit) objects[size_t(j) * size_t(camera.width_px) + size_t(i)] = int32_t(visible.object_index[hit.triangle]);
+      }
+    }
+  });
+  return objects;
 }
 
 }  // namespace hatchlight::reference

@@ -2,6 +2,7 @@
 // The exact visibility image: for each pixel centre of the camera, the visible surface and
 // how much of the light it sees, in the renderer's visibility format (DESIGN.md): rows bottom
 // to top, 1 lit … 0 shadowed, −1 where no surface is hit.
+#include <cstdint>
 #include <vector>
 
 #include "reference/light_visibility.h"
@@ -33,5 +34,11 @@ float shadow_ray_offset_m(const scene::Scene& scene);
 // read 1; objects that cast shadows block. Uses every core.
 std::vector<float> render_visibility(const scene::Scene& scene, const CameraView& camera,
                                      const ReferenceLight& light, const LightSampling& sampling);
+
+inline constexpr int32_t kNoObject = -1;
+
+// The index (into scene.objects) of the object seen at each pixel centre, the same rays as
+// render_visibility; kNoObject where none is. Uses every core.
+std::vector<int32_t> visible_objects(const scene::Scene& scene, const CameraView& camera);
 
 }  // namespace hatchlight::reference

@@ -153,4 +153,22 @@ Mesh make_plane(const PlaneParams& params) {
   return mesh;
 }
 
+Mesh make_box(const BoxParams& params) {
+  Mesh mesh;
+  const glm::vec3 half = 0.5f * params.size_m;
+  // Each face: its normal and two in-plane axes (u × v = normal, so the quad winds outwards).
+  const glm::vec3 faces[6][3] = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                 {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+                                 {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
+  for (const auto& [normal, u, v] : faces) {
+    const uint32_t first = uint32_t(mesh.vertices.size());
+    for (const glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+      const glm::vec3 p = half * (normal + corner.x * u + corner.y * v);
+      mesh.vertices.push_back({p, normal, glm::vec2(glm::dot(p, u), glm::dot(p, v)) * params.strokes_per_m});
+    }
+    mesh.indices.insert(mesh.indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+  }
+  return mesh;
+}
+
 }  // namespace hatchlight::scene

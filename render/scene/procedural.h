@@ -33,6 +33,14 @@ struct PlaneParams {
   float strokes_per_m = 2.2f;
 };
 
+struct BoxParams {
+  glm::vec3 size_m{1.0f, 1.0f, 1.0f};  // edge lengths along x, y, z
+  float strokes_per_m = 2.2f;
+};
+
+// An axis-aligned box centred at the origin: four vertices a face with the face's normal, so edges stay sharp; strokes run along each face's first axis.
+Mesh make_box(const BoxParams& params);
+
 // A UV sphere centred at the origin; strokes run along the parallels.
 Mesh make_sphere(const SphereParams& params);
 

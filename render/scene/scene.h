@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,6 +64,18 @@ struct SceneObject {
   glm::mat4 model{1.0f};
   bool casts_shadow = true;
   bool receives_shadow = true;
+  // Mixed reality: an approximation of a real thing the camera sees (the table, a box on it).
+  // Never inked: the camera plate shows it; it receives virtual shadows (darkening the plate
+  // by its material's ρ), and shadows virtual objects as a caster.
+  bool real = false;
+  std::string material;  // real objects of one material share ρ; default: the object's name
+};
+
+// Mixed reality's camera plate: where its frames come from.
+struct PlateSource {
+  std::string path;                     // a video file or image sequence ("shots/%04d.png")
+  std::optional<double> frames_per_s;   // the file's own rate when absent
+  bool loop = true;
 };
 
 struct Scene {
@@ -72,6 +85,7 @@ struct Scene {
   LightRig light;
   std::vector<SceneObject> objects;
   control::Update initial_controls;  // from the file's [controls] table, validated
+  std::optional<PlateSource> plate;  // the [mixed] table: what mode=mixed composites over
 
   Aabb bounds(bool casters, bool receivers) const;  // world space, objects matching either flag
 };

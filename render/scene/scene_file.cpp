@@ -202,6 +202,8 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
   float scale = fields.number("scale", 1.0f, 1e-6f, 1e6f);
   object.casts_shadow = fields.boolean("casts_shadow", true);
   object.receives_shadow = fields.boolean("receives_shadow", true);
+  object.real = fields.boolean("real", false);
+  object.material = fields.text("material", object.name);
   if (mesh == "trefoil") {
     TrefoilParams params;
     params.tube_radius_m = fields.number("tube_radius_m", params.tube_radius_m, 1e-4f, 1e4f);
@@ -230,12 +232,36 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
     params.divisions = fields.integer("divisions", params.divisions, 1, 1024);
     params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
     object.mesh = make_plane(params);
+  } else if (mesh == "box") {
+    BoxParams params;
+    params.size_m = fields.vec3("size_m", params.size_m, 1e6f);
+    if (glm::any(glm::lessThanEqual(params.size_m, glm::vec3(0.0f)))) {
+      fields.fail(table.get("size_m"), "size_m", "every edge length must be greater than 0");
+    }
+    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
+    object.mesh = make_box(params);
   } else {
-    fields.fail(table.get("mesh"), "mesh", "expected \"trefoil\", \"disc\", \"sphere\" or \"plane\"");
+    fields.fail(table.get("mesh"), "mesh",
+                "expected \"trefoil\", \"disc\", \"sphere\", \"plane\" or \"box\"");
   }
   fields.reject_unknown();
   object.model = glm::scale(glm::translate(glm::mat4(1.0f), translate), glm::vec3(scale));
   return object;
+}
+
+// [mixed]: the camera plate. A relative path is taken from the scene file's folder.
+PlateSource read_plate(const std::string& path, const toml::table& table) {
+  FieldReader fields(path, table, "mixed");
+  PlateSource plate;
+  plate.path = fields.text("plate", "");
+  if (plate.path.empty()) fields.fail(table.get("plate"), "plate", "expected a video file or image sequence");
+  if (std::filesystem::path(plate.path).is_relative()) {
+    plate.path = (std::filesystem::path(path).parent_path() / plate.path).string();
+  }
+  if (table.get("frames_per_s") != nullptr) plate.frames_per_s = fields.number("frames_per_s", 30.0f, 0.1f, 1000.0f);
+  plate.loop = fields.boolean("loop", plate.loop);
+  fields.reject_unknown();
+  return plate;
 }
 
 }  // namespace
@@ -251,6 +277,8 @@ Scene load_scene_file(const std::string& path) {
   if (light != nullptr) scene.light = read_light(path, *light);
   const toml::table* controls = root.get_as<toml::table>("controls");
   if (controls != nullptr) scene.initial_controls = read_controls(path, *controls);
+  const toml::table* mixed = root.get_as<toml::table>("mixed");
+  if (mixed != nullptr) scene.plate = read_plate(path, *mixed);
   const toml::array* objects = root.get_as<toml::array>("object");
   if (objects == nullptr || objects->empty()) {
     top.fail(nullptr, "object", "a scene needs at least one [[object]]");
@@ -263,7 +291,7 @@ Scene load_scene_file(const std::string& path) {
   for (const auto& [key, node] : root) {
     std::string name(key.str());
     if (name != "name" && name != "camera" && name != "light" && name != "controls" &&
-        name != "object") {
+        name != "object" && name != "mixed") {
       top.fail(&node, name, "unknown field");
     }
   }

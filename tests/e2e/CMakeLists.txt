@@ -18,3 +18,10 @@ if(HATCHLIGHT_HAVE_CAMERA)
                    $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e_camera_to_light PROPERTIES LABELS e2e TIMEOUT 120)
 endif()
+
+# mode=mixed over an image sequence through `hatchlight render` (its end: the last plate stays).
+if(HATCHLIGHT_HAVE_MR AND HATCHLIGHT_HAVE_CAMERA)
+  add_test(NAME e2e_mixed_render
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mixed_render.sh $<TARGET_FILE:hatchlight> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e_mixed_render PROPERTIES LABELS e2e TIMEOUT 120)
+endif()
