@@ -11,6 +11,11 @@
 namespace hatchlight::mr {
 namespace {
 
+// The real-shadow estimate is cast at 1/4 of the frame's resolution in each direction (1/16 of
+// the rays: ~4 ms instead of ~70 ms at 640×480 on one core, so a moving light keeps up with the
+// camera); its 4-pixel steps lie well inside the detector's search band (12 px), which puts
+// the border on the photo's own edge.
+constexpr int kEstimateDownscale = 4;
 // A frame may be this much wider or narrower than the view (rounding of odd sensor sizes).
 constexpr float kAspectTolerance = 0.01f;
 // ρ where the frame shows no real shadow to measure it on: a shadow on matte paper under one
@@ -47,8 +52,15 @@ PlateCompositor::PlateCompositor(const scene::Scene& scene, float view_aspect, D
 }
 
 void PlateCompositor::locate_real_surfaces(int width_px, int height_px) {
-  const reference::CameraView camera = reference::camera_view(real_scene_, width_px, height_px);
-  real_object_ = top_down(reference::visible_objects(real_scene_, camera), width_px, height_px, CV_32SC1);
+  std::vector<int32_t> objects;
+  for (const reference::SurfaceHit& hit :
+       reference::visible_surfaces(real_scene_, reference::camera_view(real_scene_, width_px, height_px))) {
+    objects.push_back(hit.object);
+  }
+  real_object_ = top_down(objects, width_px, height_px, CV_32SC1);
+  estimate_size_ = {std::max(1, width_px / kEstimateDownscale), std::max(1, height_px / kEstimateDownscale)};
+  estimate_hits_ = reference::visible_surfaces(
+      real_scene_, reference::camera_view(real_scene_, estimate_size_.width, estimate_size_.height));
   material_regions_.clear();
   for (size_t i = 0; i < real_scene_.objects.size(); ++i) {
     cv::Mat& region = material_regions_[real_scene_.objects[i].material];
@@ -60,12 +72,12 @@ void PlateCompositor::locate_real_surfaces(int width_px, int height_px) {
 
 void PlateCompositor::estimate_real_shadows(const reference::ReferenceLight& light) {
   if (estimated_for_ && same_light(*estimated_for_, light.pose)) return;
-  const reference::CameraView camera = reference::camera_view(real_scene_, real_object_.cols, real_object_.rows);
-  const cv::Mat visibility =
-      top_down(reference::render_visibility(real_scene_, camera, light, {reference::LightMode::Hard, 1}),
-               real_object_.cols, real_object_.rows, CV_32FC1);
+  const cv::Mat visibility = top_down(reference::surface_visibility(real_scene_, estimate_hits_, estimate_size_.width,
+                                                                   light, {reference::LightMode::Hard, 1}),
+                                      estimate_size_.width, estimate_size_.height, CV_32FC1);
   // Shadowed: a real surface (≥ 0) that sees less than half the light.
-  estimate_ = (visibility >= 0.0f) & (visibility < 0.5f);
+  const cv::Mat coarse = (visibility >= 0.0f) & (visibility < 0.5f);
+  cv::resize(coarse, estimate_, real_object_.size(), 0.0, 0.0, cv::INTER_NEAREST);
   estimated_for_ = light.pose;
 }
 

@@ -14,6 +14,7 @@
 #include "frame/plate.h"
 #include "mr/shadow_detection.h"
 #include "reference/light_visibility.h"
+#include "reference/visibility_image.h"
 #include "scene/scene.h"
 
 namespace hatchlight::mr {
@@ -42,6 +43,8 @@ class PlateCompositor {
   DetectionParams params_;
   cv::Mat real_object_;                    // CV_32SC1, rows top to bottom: real_scene_ index or -1
   std::map<std::string, cv::Mat> material_regions_;  // CV_8UC1, 255 where the material is seen
+  cv::Size estimate_size_;                           // the estimate's coarser grid
+  std::vector<reference::SurfaceHit> estimate_hits_;  // on it, bottom row first
   std::optional<scene::LightPose> estimated_for_;    // the light estimate_ was made with
   cv::Mat estimate_;
   ShadowDetection detection_;

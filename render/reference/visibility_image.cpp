@@ -47,53 +47,52 @@ float shadow_ray_offset_m(const scene::Scene& scene) {
   return kShadowRayOffsetPerSceneScale * (std::isfinite(scale_m) && scale_m > 0.0f ? scale_m : 1.0f);
 }
 
-std::vector<float> render_visibility(const scene::Scene& scene, const CameraView& camera,
-                                     const ReferenceLight& light, const LightSampling& sampling) {
+std::vector<SurfaceHit> visible_surfaces(const scene::Scene& scene, const CameraView& camera) {
   const WorldTriangles visible = collect_world_triangles(scene, [](const auto&) { return true; });
-  const WorldTriangles casters =
-      collect_world_triangles(scene, [](const scene::SceneObject& o) { return o.casts_shadow; });
   const Bvh surfaces(visible.triangles);
-  const LightVisibility shadows(casters.triangles, shadow_ray_offset_m(scene));
   const glm::dmat4 unprojection = inverse_view_projection(camera);
-
-  std::vector<float> values(size_t(camera.width_px) * size_t(camera.height_px),
-                            kBackgroundVisibility);
+  std::vector<SurfaceHit> hits(size_t(camera.width_px) * size_t(camera.height_px));
   for_each_tile(camera.width_px, camera.height_px, kTilePx, [&](const TileRect& tile) {
     for (int j = tile.y_begin; j < tile.y_end; ++j) {
       for (int i = tile.x_begin; i < tile.x_end; ++i) {
         const Ray ray = pixel_ray(unprojection, camera, i, j);
         const Hit hit = surfaces.closest_hit(ray);
         if (!hit) continue;
-        const size_t pixel = size_t(j) * size_t(camera.width_px) + size_t(i);
-        if (!scene.objects[visible.object_index[hit.triangle]].receives_shadow) {
-          values[pixel] = 1.0f;
-          continue;
-        }
         const Triangle& surface = visible.triangles[hit.triangle];
-        const glm::vec3 point_m = hit.barycentric.x * surface.a + hit.barycentric.y * surface.b +
-                                  hit.barycentric.z * surface.c;
-        const glm::vec3 normal = geometric_normal(surface, -glm::normalize(ray.direction));
-        values[pixel] = shadows.visibility(point_m, normal, light, sampling, kSampleSeed ^ pixel);
+        SurfaceHit& out = hits[size_t(j) * size_t(camera.width_px) + size_t(i)];
+        out.object = int32_t(visible.object_index[hit.triangle]);
+        out.point_m = hit.barycentric.x * surface.a + hit.barycentric.y * surface.b + hit.barycentric.z * surface.c;
+        out.normal = geometric_normal(surface, -glm::normalize(ray.direction));
+      }
+    }
+  });
+  return hits;
+}
+
+std::vector<float> surface_visibility(const scene::Scene& scene, std::span<const SurfaceHit> hits, int width_px,
+                                      const ReferenceLight& light, const LightSampling& sampling) {
+  const WorldTriangles casters =
+      collect_world_triangles(scene, [](const scene::SceneObject& o) { return o.casts_shadow; });
+  const LightVisibility shadows(casters.triangles, shadow_ray_offset_m(scene));
+  std::vector<float> values(hits.size(), kBackgroundVisibility);
+  for_each_tile(width_px, int(hits.size() / size_t(width_px)), kTilePx, [&](const TileRect& tile) {
+    for (int j = tile.y_begin; j < tile.y_end; ++j) {
+      for (int i = tile.x_begin; i < tile.x_end; ++i) {
+        const size_t pixel = size_t(j) * size_t(width_px) + size_t(i);
+        if (hits[pixel].object == kNoObject) continue;
+        const SurfaceHit& hit = hits[pixel];
+        values[pixel] = scene.objects[size_t(hit.object)].receives_shadow
+                            ? shadows.visibility(hit.point_m, hit.normal, light, sampling, kSampleSeed ^ pixel)
+                            : 1.0f;
       }
     }
   });
   return values;
 }
 
-std::vector<int32_t> visible_objects(const scene::Scene& scene, const CameraView& camera) {
-  const WorldTriangles visible = collect_world_triangles(scene, [](const auto&) { return true; });
-  const Bvh surfaces(visible.triangles);
-  const glm::dmat4 unprojection = inverse_view_projection(camera);
-  std::vector<int32_t> objects(size_t(camera.width_px) * size_t(camera.height_px), kNoObject);
-  for_each_tile(camera.width_px, camera.height_px, kTilePx, [&](const TileRect& tile) {
-    for (int j = tile.y_begin; j < tile.y_end; ++j) {
-      for (int i = tile.x_begin; i < tile.x_end; ++i) {
-        const Hit hit = surfaces.closest_hit(pixel_ray(unprojection, camera, i, j));
-        if (hit) objects[size_t(j) * size_t(camera.width_px) + size_t(i)] = int32_t(visible.object_index[hit.triangle]);
-      }
-    }
-  });
-  return objects;
+std::vector<float> render_visibility(const scene::Scene& scene, const CameraView& camera,
+                                     const ReferenceLight& light, const LightSampling& sampling) {
+  return surface_visibility(scene, visible_surfaces(scene, camera), camera.width_px, light, sampling);
 }
 
 }  // namespace hatchlight::reference

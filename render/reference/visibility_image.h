@@ -3,6 +3,7 @@
 // how much of the light it sees, in the renderer's visibility format (DESIGN.md): rows bottom
 // to top, 1 lit … 0 shadowed, −1 where no surface is hit.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "reference/light_visibility.h"
@@ -37,8 +38,22 @@ std::vector<float> render_visibility(const scene::Scene& scene, const CameraView
 
 inline constexpr int32_t kNoObject = -1;
 
-// The index (into scene.objects) of the object seen at each pixel centre, the same rays as
-// render_visibility; kNoObject where none is. Uses every core.
-std::vector<int32_t> visible_objects(const scene::Scene& scene, const CameraView& camera);
+// What the camera sees at a pixel centre: the object (index into scene.objects, kNoObject for
+// none), the point hit and its geometric normal facing the camera.
+struct SurfaceHit {
+  int32_t object = kNoObject;
+  glm::vec3 point_m{0.0f};
+  glm::vec3 normal{0.0f, 1.0f, 0.0f};
+};
+
+// The surfaces seen through each pixel centre (the rays of render_visibility). Uses every core.
+std::vector<SurfaceHit> visible_surfaces(const scene::Scene& scene, const CameraView& camera);
+
+// The light's visibility at each hit (kBackgroundVisibility where none; 1 on objects that do
+// not receive shadows): render_visibility without the camera rays, for callers that keep the
+// hits while the light moves. Uses every core.
+// `hits`: an image `width_px` wide, as visible_surfaces makes it.
+std::vector<float> surface_visibility(const scene::Scene& scene, std::span<const SurfaceHit> hits, int width_px,
+                                      const ReferenceLight& light, const LightSampling& sampling);
 
 }  // namespace hatchlight::reference

@@ -68,7 +68,7 @@ struct SceneObject {
   // Never inked: the camera plate shows it; it receives virtual shadows (darkening the plate
   // by its material's ρ), and shadows virtual objects as a caster.
   bool real = false;
-  std::string material;  // real objects of one material share ρ; default: the object's name
+  std::string material = {};  // real objects of one material share ρ; default: the object's name
 };
 
 // Mixed reality's camera plate: where its frames come from.

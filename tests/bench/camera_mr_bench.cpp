@@ -12,7 +12,9 @@
 
 #include "camera/flashlight_tracker.h"
 #include "camera/synthetic_scene.h"
+#include "mr/plate_compositor.h"
 #include "mr/shadow_detection.h"
+#include "reference/scene_view.h"
 
 namespace {
 
@@ -75,6 +77,30 @@ void BM_DetectShadow_640x480(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DetectShadow_640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The whole per-frame plate work of mode=mixed at 640×480 on the shipped tabletop scene: the
+// real-shadow estimate (a ray cast of the real geometry, redone only when the light moved),
+// detection, ρ per material, the plate's buffers. Arg 0: the light still (the estimate is
+// reused); arg 1: the light moving every frame (a visitor's flashlight or knob). The ray cast
+// uses every core it is given: pin with taskset -c 0 for one core.
+void BM_CompositePlate_640x480(benchmark::State& state) {
+  cv::setNumThreads(1);
+  reference::SceneView view = reference::open_scene_view({"mixed/tabletop", {}, 640, 480});
+  mr::PlateCompositor compositor(view.scene, 640.0f / 480.0f);
+  cv::Mat photo(480, 640, CV_8UC3);
+  cv::randu(photo, cv::Scalar::all(150), cv::Scalar::all(200));
+  compositor.composite(photo, view.light);
+  photo.setTo(cv::Scalar(70, 80, 90), compositor.estimate());  // the real shadows where expected
+  reference::ReferenceLight light = view.light;
+  for (auto _ : state) {
+    if (state.range(0) == 1) light.pose.position_m.x += 1e-3f;
+    frame::Plate plate = compositor.composite(photo, light);
+    benchmark::DoNotOptimize(plate);
+  }
+  state.SetLabel(state.range(0) == 0 ? "light still" : "light moving");
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CompositePlate_640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -3,7 +3,9 @@
 # tabletop scene over three plate frames (made here by rendering that scene with the light
 # swept, so each differs), five frames asked for. Checks: five PNGs; the three plate frames give
 # three different pictures; after the sequence ends (loop = false) the last plate stays (frames
-# 3 and 4 equal frame 2) and the end is said once.
+# 3 and 4 equal frame 2) and the end is said once. Then the kiosk (`hatchlight run`) on the same
+# scene: when the sequence ends the plate is reported lost once and the last one stays on
+# screen (two screenshots 1.5 s apart after the loss are equal, and equal the render's frame 2).
 # usage: mixed_render.sh HATCHLIGHT SOURCE_DIR
 set -euo pipefail
 hatchlight=$1 source_dir=$2
@@ -28,4 +30,22 @@ cmp -s "${frames[2]}" "${frames[3]}" || fail "frame 3 is not the last plate's pi
 cmp -s "${frames[2]}" "${frames[4]}" || fail "frame 4 is not the last plate's picture"
 ends=$(grep -c 'end of file' "$work/render.log" || true)
 (( ends == 1 )) || fail "the end of the plate sequence was said $ends times, expected once"
+
+socket=$work/control.sock
+"$hatchlight" run --platform surfaceless "${size[@]}" --scene "$work/tabletop.toml" --socket "$socket" \
+  >"$work/run.out" 2>"$work/run.log" &
+renderer_pid=$!
+trap 'kill "$renderer_pid" 2>/dev/null || true; rm -rf "$work"' EXIT
+for _ in $(seq 100); do [[ -S $socket ]] && break; sleep 0.1; done
+[[ -S $socket ]] || { cat "$work/run.log" >&2; fail "renderer did not open $socket"; }
+for _ in $(seq 100); do grep -q 'no plate frame for' "$work/run.log" && break; sleep 0.1; done
+grep -q 'no plate frame for' "$work/run.log" || { cat "$work/run.log" >&2; fail "the kiosk did not report the plate lost"; }
+"$hatchlight" ctl --socket "$socket" screenshot "$work/lost-a.png" >/dev/null
+sleep 1.5
+"$hatchlight" ctl --socket "$socket" screenshot "$work/lost-b.png" >/dev/null
+cmp -s "$work/lost-a.png" "$work/lost-b.png" || fail "the kiosk's picture changed while the plate was lost"
+cmp -s "$work/lost-a.png" "${frames[2]}" || fail "the kiosk does not show the last plate"
+losses=$(grep -c 'no plate frame for' "$work/run.log")
+(( losses == 1 )) || fail "the plate loss was reported $losses times, expected once"
+kill -TERM "$renderer_pid"; wait "$renderer_pid" || fail "renderer exited non-zero on SIGTERM"
 echo "PASS"

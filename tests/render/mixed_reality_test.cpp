@@ -87,15 +87,21 @@ cv::Mat top_down(const std::vector<float>& bottom_up) {
   return image;
 }
 
+// The scene object index seen at each pixel (rows top to bottom), -1 for none.
+cv::Mat objects_seen(const reference::SceneView& view) {
+  const std::vector<reference::SurfaceHit> hits = reference::visible_surfaces(view.scene, view.camera);
+  cv::Mat objects(kHeight, kWidth, CV_32SC1);
+  for (int row = 0; row < kHeight; ++row) {
+    for (int x = 0; x < kWidth; ++x) objects.at<int32_t>(row, x) = hits[size_t(kHeight - 1 - row) * kWidth + size_t(x)].object;
+  }
+  return objects;
+}
+
 Truth find_truth(const reference::SceneView& full) {
   reference::SceneView real = full;
   real.scene.objects.resize(2);  // table, box: the photo's world
   Truth truth;
-  const std::vector<int32_t> objects = reference::visible_objects(full.scene, full.camera);
-  truth.object = cv::Mat(kHeight, kWidth, CV_32SC1);
-  for (int row = 0; row < kHeight; ++row) {
-    std::copy_n(objects.data() + size_t(kHeight - 1 - row) * kWidth, kWidth, truth.object.ptr<int32_t>(row));
-  }
+  truth.object = objects_seen(full);
   const reference::LightSampling hard{reference::LightMode::Hard, 1};
   const cv::Mat real_visibility = top_down(reference::render_visibility(real.scene, real.camera, real.light, hard));
   const cv::Mat all_visibility = top_down(reference::render_visibility(full.scene, full.camera, full.light, hard));
@@ -148,11 +154,7 @@ class MixedRealityTest : public ::testing::Test {
     truth_ = find_truth(full);
     reference::SceneView real = full;
     real.scene.objects.resize(2);
-    const std::vector<int32_t> seen = reference::visible_objects(real.scene, real.camera);
-    cv::Mat photo_objects(kHeight, kWidth, CV_32SC1);
-    for (int row = 0; row < kHeight; ++row) {
-      std::copy_n(seen.data() + size_t(kHeight - 1 - row) * kWidth, kWidth, photo_objects.ptr<int32_t>(row));
-    }
+    const cv::Mat photo_objects = objects_seen(real);
     for (int i = 0; i < 2; ++i) {
       photos_.push_back(make_photo(truth_, photo_objects, unsigned(i + 1)));
       char name[32];

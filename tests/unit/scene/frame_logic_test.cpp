@@ -165,5 +165,19 @@ TEST(ProceduralMeshes, PlaneFacesUp) {
   }
 }
 
+TEST(ProceduralMeshes, BoxFacesOutAndHasItsSize) {
+  const scene::Mesh box = scene::make_box({glm::vec3(2.0f, 1.0f, 0.5f)});
+  EXPECT_EQ(box.bounds_min(), glm::vec3(-1.0f, -0.5f, -0.25f));
+  EXPECT_EQ(box.bounds_max(), glm::vec3(1.0f, 0.5f, 0.25f));
+  ASSERT_EQ(box.indices.size(), 36u);
+  for (size_t t = 0; t + 2 < box.indices.size(); t += 3) {
+    const scene::Vertex& a = box.vertices[box.indices[t]];
+    const glm::vec3 face = glm::cross(box.vertices[box.indices[t + 1]].position_m - a.position_m,
+                                      box.vertices[box.indices[t + 2]].position_m - a.position_m);
+    EXPECT_GT(glm::dot(face, a.normal), 0.0f) << "triangle " << t / 3 << " winds inwards";
+    EXPECT_GT(glm::dot(a.normal, a.position_m), 0.0f) << "triangle " << t / 3 << " faces in";
+  }
+}
+
 }  // namespace
 }  // namespace hatchlight

@@ -73,12 +73,33 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {"[camera]\neye_m = [0, 0, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
        "camera.target_m: must differ from eye_m"},
       {kMinimal + "colour = 3\n", ":5: object[0].colour: unknown field"},
+      {kMinimal + "[[object]]\nmesh = \"box\"\nsize_m = [1, 0, 1]\n", ":7: object[1].size_m: every edge length"},
+      {kMinimal + "real = \"yes\"\n", ":5: object[0].real: expected true or false"},
+      {kMinimal + "[mixed]\nframes_per_s = 30\n", ": mixed.plate: expected a video file"},
+      {kMinimal + "[mixed]\nplate = \"a.mp4\"\nfps = 30\n", ":7: mixed.fps: unknown field"},
+      {kMinimal + "[mixed]\nplate = \"a.mp4\"\nframes_per_s = 0\n", ":7: mixed.frames_per_s: must be"},
   };
   for (const Case& c : cases) {
     std::string error = load_error(c.text);
     EXPECT_NE(error.find(c.expected), std::string::npos)
         << "expected '" << c.expected << "' in '" << error << "'";
   }
+}
+
+TEST(SceneFile, MixedRealitySceneHasRealObjectsAndAPlate) {
+  Scene scene = load_scene_file(resolve_scene_path("mixed/tabletop"));
+  ASSERT_TRUE(scene.plate);
+  const std::filesystem::path plate(scene.plate->path);
+  EXPECT_TRUE(plate.is_absolute() || plate.parent_path().parent_path() ==
+                                         std::filesystem::path(scene.source_path).parent_path());
+  EXPECT_EQ(plate.filename(), "frame-%04d.png");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_TRUE(scene.objects[0].real);
+  EXPECT_EQ(scene.objects[0].material, "table");  // defaults to the name
+  EXPECT_TRUE(scene.objects[1].real);
+  EXPECT_EQ(scene.objects[1].material, "cardboard");
+  EXPECT_FALSE(scene.objects[2].real);
+  EXPECT_EQ(scene.objects[1].mesh.indices.size(), 36u);  // a box: 6 faces, 2 triangles each
 }
 
 TEST(SceneFile, UnknownSceneNameSaysWhereItLooked) {
