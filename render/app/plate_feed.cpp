@@ -6,6 +6,9 @@
 
 #include "camera/frame_check.h"
 #include "camera/video_file_source.h"
+#ifdef HATCHLIGHT_HAVE_LIBCAMERA
+#include "camera/libcamera_source.h"
+#endif
 #include "control/monotonic_clock.h"
 #include "reference/scene_view.h"
 
@@ -17,6 +20,14 @@ constexpr std::int64_t kPlateLossTimeoutNs = 1'000'000'000;
 
 std::unique_ptr<camera::FrameSource> open_plate_source(const scene::Scene& scene) {
   if (!scene.plate) throw std::runtime_error(scene.source_path + ": mode=mixed needs a [mixed] table with a plate");
+  if (scene.plate->camera) {
+#ifdef HATCHLIGHT_HAVE_LIBCAMERA
+    return std::make_unique<camera::LibcameraSource>(camera::LibcameraSettings{
+        .camera_id = "", .width_px = scene.plate->camera->x, .height_px = scene.plate->camera->y});
+#else
+    throw std::runtime_error(scene.source_path + ": [mixed] camera: built without libcamera");
+#endif
+  }
   return std::make_unique<camera::VideoFileSource>(scene.plate->path, scene.plate->frames_per_s, scene.plate->loop);
 }
 

@@ -73,7 +73,10 @@ struct SceneObject {
 
 // Mixed reality's camera plate: where its frames come from.
 struct PlateSource {
-  std::string path;                     // a video file or image sequence ("shots/%04d.png")
+  // The live camera (libcamera's first) at this size in pixels; the renderer owns it then, so
+  // the input daemon must not also use it for the flashlight.
+  std::optional<glm::ivec2> camera;
+  std::string path;                     // else: a video file or image sequence ("shots/%04d.png")
   std::optional<double> frames_per_s;   // the file's own rate when absent
   bool loop = true;
 };

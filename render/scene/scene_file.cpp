@@ -254,8 +254,11 @@ PlateSource read_plate(const std::string& path, const toml::table& table) {
   FieldReader fields(path, table, "mixed");
   PlateSource plate;
   plate.path = fields.text("plate", "");
-  if (plate.path.empty()) fields.fail(table.get("plate"), "plate", "expected a video file or image sequence");
-  if (std::filesystem::path(plate.path).is_relative()) {
+  if (plate.path == "camera") {
+    plate.camera = glm::ivec2(fields.integer("width_px", 640, 16, 4096), fields.integer("height_px", 360, 16, 4096));
+  } else if (plate.path.empty()) {
+    fields.fail(table.get("plate"), "plate", "expected \"camera\", a video file or an image sequence");
+  } else if (std::filesystem::path(plate.path).is_relative()) {
     plate.path = (std::filesystem::path(path).parent_path() / plate.path).string();
   }
   if (table.get("frames_per_s") != nullptr) plate.frames_per_s = fields.number("frames_per_s", 30.0f, 0.1f, 1000.0f);

@@ -75,8 +75,10 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {kMinimal + "colour = 3\n", ":5: object[0].colour: unknown field"},
       {kMinimal + "[[object]]\nmesh = \"box\"\nsize_m = [1, 0, 1]\n", ":7: object[1].size_m: every edge length"},
       {kMinimal + "real = \"yes\"\n", ":5: object[0].real: expected true or false"},
-      {kMinimal + "[mixed]\nframes_per_s = 30\n", ": mixed.plate: expected a video file"},
+      {kMinimal + "[mixed]\nframes_per_s = 30\n", ": mixed.plate: expected \"camera\", a video file"},
       {kMinimal + "[mixed]\nplate = \"a.mp4\"\nfps = 30\n", ":7: mixed.fps: unknown field"},
+      {kMinimal + "[mixed]\nplate = \"a.mp4\"\nwidth_px = 640\n", ":7: mixed.width_px: unknown field"},
+      {kMinimal + "[mixed]\nplate = \"camera\"\nwidth_px = 8\n", ":7: mixed.width_px: expected an integer"},
       {kMinimal + "[mixed]\nplate = \"a.mp4\"\nframes_per_s = 0\n", ":7: mixed.frames_per_s: must be"},
   };
   for (const Case& c : cases) {
@@ -100,6 +102,10 @@ TEST(SceneFile, MixedRealitySceneHasRealObjectsAndAPlate) {
   EXPECT_EQ(scene.objects[1].material, "cardboard");
   EXPECT_FALSE(scene.objects[2].real);
   EXPECT_EQ(scene.objects[1].mesh.indices.size(), 36u);  // a box: 6 faces, 2 triangles each
+
+  Scene live = load_scene_file(write_scene(kMinimal + "[mixed]\nplate = \"camera\"\nwidth_px = 1280\nheight_px = 720\n"));
+  ASSERT_TRUE(live.plate && live.plate->camera);
+  EXPECT_EQ(*live.plate->camera, glm::ivec2(1280, 720));
 }
 
 TEST(SceneFile, UnknownSceneNameSaysWhereItLooked) {
