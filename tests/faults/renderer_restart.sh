@@ -12,7 +12,11 @@ timeline "$work/turning.timeline" knob0 +1 60 0.05   # 3 s, 60 detents of 2 deg:
 "$inputd" run --config "$source_dir/config/inputd.toml" --sim "$work/turning.timeline" \
   --socket "$socket" 2>"$work/inputd.log" &
 inputd_pid=$!
-sleep 1
+# Kill it only once the daemon is connected and playing (a loaded machine may take seconds to
+# start the daemon; killing first would test a plain start, not a reconnect).
+for _ in $(seq 300); do grep -q 'connected to' "$work/inputd.log" && break; sleep 0.1; done
+grep -q 'connected to' "$work/inputd.log" || fail "daemon did not connect to the first renderer"
+sleep 0.5
 kill -KILL "$renderer_pid"
 wait "$renderer_pid" 2>/dev/null || true
 renderer_pid=""
