@@ -1,5 +1,6 @@
 add_subdirectory(control)
 add_subdirectory(reference)
+add_subdirectory(bench)
 if(HATCHLIGHT_HAVE_MR)
   add_subdirectory(mr)
 endif()
@@ -30,6 +31,7 @@ target_link_libraries(hl_frame_logic PUBLIC hl_control spdlog::spdlog)
 add_library(hl_render STATIC
   gl/program.cpp
   gl/pipeline_state.cpp
+  gl/frame_timer.cpp
   platform/egl_context.cpp
   platform/display_loss.cpp
   platform/surfaceless_platform.cpp
@@ -73,8 +75,9 @@ hatchlight_embed_shaders(hl_render ${HATCHLIGHT_SHADERS})
 
 add_executable(hatchlight app/main.cpp app/render_command.cpp app/run_command.cpp
                           app/kiosk_loop.cpp app/renderer_config.cpp app/scene_load.cpp
-                          app/service_notifier.cpp app/attract_mode.cpp app/room_member.cpp)
-target_link_libraries(hatchlight PRIVATE hl_render hl_ctl hl_reference_command CLI11::CLI11
+                          app/service_notifier.cpp app/attract_mode.cpp app/room_member.cpp
+                          app/bench_command.cpp app/auto_technique.cpp)
+target_link_libraries(hatchlight PRIVATE hl_render hl_ctl hl_reference_command hl_bench CLI11::CLI11
                       PkgConfig::TOMLPP hl_room hl_room_link)
 if(HATCHLIGHT_HAVE_MR)
   target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_MR)

@@ -10,6 +10,14 @@
 
 namespace hatchlight::app {
 
+std::string gl_device_name() {
+  const auto text = [](GLenum name) {
+    const char* value = reinterpret_cast<const char*>(glGetString(name));
+    return std::string(value != nullptr ? value : "?");
+  };
+  return text(GL_RENDERER) + " | " + text(GL_VERSION);
+}
+
 Exhibit open_exhibit(const ExhibitOptions& options) {
   Exhibit exhibit;
   scene::Scene scene = scene::load_scene_file(scene::resolve_scene_path(options.scene));
@@ -18,9 +26,7 @@ Exhibit open_exhibit(const ExhibitOptions& options) {
   exhibit.controls = scene::initial_controls(scene, overrides);
 
   exhibit.display = platform::open_platform(options.platform, options.size);
-  spdlog::info("{}: {} ({}), {}x{}", exhibit.display->name(),
-               reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
-               reinterpret_cast<const char*>(glGetString(GL_VERSION)),
+  spdlog::info("{}: {}, {}x{}", exhibit.display->name(), gl_device_name(),
                exhibit.display->width_px(), exhibit.display->height_px());
   npr::TonalArtMap tonal_art_map = npr::generate_tonal_art_map(npr::TonalArtMapParams{});
   exhibit.renderer = std::make_unique<frame::Renderer>(

@@ -25,6 +25,9 @@ struct Exhibit {
   std::unique_ptr<frame::Renderer> renderer;
 };
 
+// "GL_RENDERER | GL_VERSION" of the current context: which device a measurement is from.
+std::string gl_device_name();
+
 // Throws std::runtime_error (scene, control or platform errors) with a message for the user.
 Exhibit open_exhibit(const ExhibitOptions& options);
 

@@ -10,6 +10,7 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include "app/auto_technique.h"
 #include "control/monotonic_clock.h"
 #include "image/image_files.h"
 #include "scene/scene.h"
@@ -57,6 +58,7 @@ KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
       started_ns_(control::monotonic_ns()) {
   if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
   if (options_.config.mqtt.enabled) room_.emplace(options_.config.mqtt);
+  choose_auto_technique(*exhibit_.renderer, options_.config.auto_technique);
 }
 
 std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
@@ -195,6 +197,7 @@ void KioskLoop::advance_scene_load() {
   options_.config.scene = scene_load_->scene_name();
   exhibit_.renderer = scene_load_->take_renderer();
   exhibit_.controls = scene_load_->take_controls();
+  choose_auto_technique(*exhibit_.renderer, options_.config.auto_technique);
   scene_load_.reset();
   input_times_ns_.clear();
 }
@@ -234,6 +237,9 @@ void KioskLoop::reload() {
     current.attract = next.attract;
     attract_.set_settings(current.attract, control::monotonic_ns());
   }
+  // Also when unchanged: a bench run since the last read (hatchlight-bench.service) is taken up.
+  current.auto_technique = next.auto_technique;
+  choose_auto_technique(*exhibit_.renderer, current.auto_technique);
 }
 
 // A network update was validated and ordered by the room member; it is applied like a socket

@@ -6,6 +6,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "app/bench_command.h"
 #include "app/ctl_command.h"
 #include "app/export_command.h"
 #include "app/reference_command.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   hatchlight::app::add_ctl_command(app);
   hatchlight::app::add_reference_command(app);
   hatchlight::app::add_export_command(app);
+  hatchlight::app::add_bench_command(app);
 #ifdef HATCHLIGHT_HAVE_MR
   hatchlight::mr::add_mr_detect_command(app);
 #endif

@@ -6,6 +6,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include "app/auto_technique.h"
 #include "app/exhibit.h"
 #include "control/monotonic_clock.h"
 #include "control/vocabulary.h"
@@ -24,6 +25,7 @@ struct RenderOptions {
   std::string out_dir;
   std::string sweep;  // KEY=FROM:TO, linearly over the frames
   bool pass_timing = false;
+  AutoTechniqueSettings auto_technique;
 };
 
 struct Sweep {
@@ -68,6 +70,9 @@ int run_render(const RenderOptions& options) {
   exhibit_options.platform = platform::parse_platform_kind(options.platform);
   Exhibit exhibit = open_exhibit(exhibit_options);
   frame::Renderer& renderer = *exhibit.renderer;
+  if (exhibit.controls.text("technique") == "auto") {
+    choose_auto_technique(renderer, options.auto_technique);
+  }
   const bool write_visibility = options.aux.find("visibility") != std::string::npos;
   if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
   std::optional<Sweep> sweep;
@@ -129,6 +134,13 @@ void add_render_command(CLI::App& app) {
   command->add_option("--sweep", options->sweep, "KEY=FROM:TO: move a control over the frames");
   command->add_flag("--pass-timing", options->pass_timing,
                     "print each pass's time (stalls between passes)");
+  command->add_option("--cache-dir", options->auto_technique.cache_dir,
+                      "technique=auto: where `hatchlight bench --cache-dir` left its tables")
+      ->capture_default_str();
+  command->add_option("--frame-budget-ms", options->auto_technique.frame_budget_ms,
+                      "technique=auto: the most accurate technique whose frame fits this")
+      ->check(CLI::Range(0.1, 10000.0))
+      ->capture_default_str();
   command->add_option("--platform", options->platform, "surfaceless or device")
       ->check(CLI::IsMember({"surfaceless", "device"}))
       ->capture_default_str();

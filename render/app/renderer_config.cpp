@@ -20,7 +20,8 @@ namespace {
 
 const std::set<std::string> kKnownFields = {
     "display.platform", "display.width_px", "display.height_px", "exhibit.scene",
-    "control.socket", "control.group", "attract.idle_minutes", "attract.azimuth_deg_per_s"};
+    "control.socket", "control.group", "attract.idle_minutes", "attract.azimuth_deg_per_s",
+    "auto.cache_dir", "auto.frame_budget_ms"};
 
 }  // namespace
 
@@ -52,8 +53,7 @@ RendererConfig load_renderer_config(const std::string& path) {
     }
     out = int(*value);
   };
-  auto number = [&](const char* key, double low, double high, double& out) {
-    std::string field = std::string("attract.") + key;
+  auto number = [&](const std::string& field, double low, double high, double& out) {
     const toml::node* node = root.at_path(field).node();
     if (node == nullptr) return;
     std::optional<double> value = node->value<double>();  // integers convert too
@@ -68,8 +68,10 @@ RendererConfig load_renderer_config(const std::string& path) {
   text("exhibit", "scene", config.scene);
   text("control", "socket", config.socket_path);
   text("control", "group", config.group);
-  number("idle_minutes", 0.0, 24.0 * 60.0, config.attract.idle_minutes);
-  number("azimuth_deg_per_s", -90.0, 90.0, config.attract.azimuth_deg_per_s);
+  number("attract.idle_minutes", 0.0, 24.0 * 60.0, config.attract.idle_minutes);
+  number("attract.azimuth_deg_per_s", -90.0, 90.0, config.attract.azimuth_deg_per_s);
+  text("auto", "cache_dir", config.auto_technique.cache_dir);
+  number("auto.frame_budget_ms", 1.0, 10000.0, config.auto_technique.frame_budget_ms);
   auto mqtt = control::room::read_mqtt_section(root, path, control::room::MqttRole::Kiosk);
   if (!mqtt) throw ConfigError(mqtt.error().describe());
   config.mqtt = std::move(mqtt).value();
@@ -98,6 +100,9 @@ std::vector<ConfigChange> config_changes(const RendererConfig& before, const Ren
   compare("attract.idle_minutes", before.attract.idle_minutes, after.attract.idle_minutes, true);
   compare("attract.azimuth_deg_per_s", before.attract.azimuth_deg_per_s,
           after.attract.azimuth_deg_per_s, true);
+  compare("auto.cache_dir", before.auto_technique.cache_dir, after.auto_technique.cache_dir, true);
+  compare("auto.frame_budget_ms", before.auto_technique.frame_budget_ms,
+          after.auto_technique.frame_budget_ms, true);
   if (!before.mqtt.same_connection(after.mqtt)) changes.push_back({"mqtt", "(before)", "(changed)", false});
   return changes;
 }

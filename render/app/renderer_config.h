@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/attract_mode.h"
+#include "app/auto_technique_settings.h"
 #include "control/room/mqtt_settings.h"
 
 namespace hatchlight::app {
@@ -22,6 +23,7 @@ struct RendererConfig {
   std::string socket_path;  // empty: control::default_socket_path()
   std::string group;        // empty: only root and our own user may connect
   AttractSettings attract;  // [attract]; off unless idle_minutes > 0
+  AutoTechniqueSettings auto_technique;  // [auto]
   control::room::MqttSettings mqtt;  // [mqtt]; off unless enabled (a room of kiosks)
 };
 
@@ -33,7 +35,7 @@ struct ConfigChange {
   std::string field;  // "exhibit.scene"
   std::string before;
   std::string after;
-  bool live = false;
+  bool live = false;  // exhibit.scene, attract.*, auto.*
 };
 std::vector<ConfigChange> config_changes(const RendererConfig& before, const RendererConfig& after);
 

@@ -110,9 +110,32 @@ bool Renderer::warm_up_next_technique(const control::ControlState& controls) {
   return techniques_warmed_ == names.size();
 }
 
-PassesRun Renderer::render(const control::ControlState& controls) {
+void Renderer::set_auto_choice(AutoChoice choice) {
+  auto_choice_ = std::move(choice);
+  stale_.visibility = true;
+  stale_.shading = true;
+}
+
+const control::ControlState& Renderer::resolve_auto(const control::ControlState& controls,
+                                                    control::ControlState& resolved) const {
+  if (controls.text("technique") != "auto") return controls;
+  resolved = controls;
+  const control::Update& choice = controls.number("light.radius") > 0.0 ? auto_choice_.soft_light
+                                                                         : auto_choice_.hard_light;
+  control::Update update = choice;
+  if (update.empty()) update.push_back({"technique", std::string("pcf")});
+  if (control::Result<control::ChangeSet> applied = resolved.apply(update); !applied) {
+    // The choice was validated when it was made; a vocabulary change since is a bug.
+    throw std::logic_error("technique=auto: " + applied.error().message);
+  }
+  return resolved;
+}
+
+PassesRun Renderer::render(const control::ControlState& requested_controls) {
   PassesRun ran;
   if (!stale_.any()) return ran;
+  control::ControlState auto_controls;
+  const control::ControlState& controls = resolve_auto(requested_controls, auto_controls);
   uint64_t mark_ns = 0;
   auto lap_ms = [&] {
     if (!pass_timing_) return 0.0;

@@ -48,6 +48,15 @@ class Renderer {
   // every technique has run.
   bool warm_up_next_technique(const control::ControlState& controls);
 
+  // What technique=auto draws: for a light without a size (light.radius = 0) and with one,
+  // the technique and settings (e.g. technique=pcf pcf.taps=16) the bench chose for this
+  // scene and device. Empty: pcf at the controls' own settings.
+  struct AutoChoice {
+    control::Update hard_light;
+    control::Update soft_light;
+  };
+  void set_auto_choice(AutoChoice choice);
+
   int width_px() const { return targets_.width_px(); }
   int height_px() const { return targets_.height_px(); }
   GLuint output_framebuffer() const { return targets_.output_framebuffer(); }
@@ -72,6 +81,9 @@ class Renderer {
   // Runs the requested technique, or the first simpler one that builds and runs.
   shadows::ShadowTechnique& render_visibility(const FrameView& view, std::string_view requested);
   FrameView frame_view(const control::ControlState& controls) const;
+  // `controls`, or with technique=auto its choice applied (into `resolved`).
+  const control::ControlState& resolve_auto(const control::ControlState& controls,
+                                            control::ControlState& resolved) const;
 
   scene::Scene scene_;
   npr::Style style_;
@@ -82,6 +94,7 @@ class Renderer {
   std::map<std::string, std::unique_ptr<shadows::ShadowTechnique>, std::less<>> techniques_;
   std::map<std::string, std::string, std::less<>> unavailable_;
   std::string active_technique_;
+  AutoChoice auto_choice_;
   int tam_size_texels_;
   // World bounds of casters, receivers in view and all surfaces: once, not per frame (the
   // camera is the scene's, fixed).

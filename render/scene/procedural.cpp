@@ -153,4 +153,24 @@ Mesh make_plane(const PlaneParams& params) {
   return mesh;
 }
 
+Mesh make_triangle_mesh(std::span<const glm::vec3> vertices_m,
+                        std::span<const std::array<uint32_t, 3>> triangles, float strokes_per_m) {
+  Mesh mesh;
+  for (const std::array<uint32_t, 3>& triangle : triangles) {
+    const glm::vec3 a = vertices_m[triangle[0]], b = vertices_m[triangle[1]], c = vertices_m[triangle[2]];
+    const glm::vec3 cross = glm::cross(b - a, c - a);
+    const float length = glm::length(cross);
+    const glm::vec3 normal = length > 0.0f && std::isfinite(length) ? cross / length : glm::vec3(0, 1, 0);
+    // Hatch coordinates: the two axes of the plane the normal points least along.
+    const glm::vec3 n = glm::abs(normal);
+    const int drop = n.x >= n.y && n.x >= n.z ? 0 : (n.y >= n.z ? 1 : 2);
+    const int u = drop == 0 ? 1 : 0, v = drop == 2 ? 1 : 2;
+    for (const glm::vec3& p : {a, b, c}) {
+      mesh.indices.push_back(uint32_t(mesh.vertices.size()));
+      mesh.vertices.push_back({p, normal, glm::vec2(p[u], p[v]) * strokes_per_m});
+    }
+  }
+  return mesh;
+}
+
 }  // namespace hatchlight::scene

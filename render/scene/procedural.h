@@ -1,5 +1,8 @@
 #pragma once
 // Meshes generated from parameters, so the default exhibit needs no mesh files.
+#include <array>
+#include <span>
+
 #include "scene/mesh.h"
 
 namespace hatchlight::scene {
@@ -42,6 +45,13 @@ Mesh make_plane(const PlaneParams& params);
 // A tube along the trefoil knot, framed by parallel transport so it does not twist;
 // strokes run along the tube. Seam vertices are duplicated so hatch_uv tiles exactly.
 Mesh make_trefoil_knot(const TrefoilParams& params);
+
+// Triangles as given (indices into vertices_m), each flat-shaded with its own three vertices;
+// strokes run in the triangle's dominant plane. A zero-area triangle gets the normal +y (any
+// finite one: it covers no pixel). Shadow techniques weld by position where they need
+// adjacency.
+Mesh make_triangle_mesh(std::span<const glm::vec3> vertices_m,
+                        std::span<const std::array<uint32_t, 3>> triangles, float strokes_per_m);
 
 // A flat disc in the xz-plane facing +y, centred at the origin; strokes run along x.
 Mesh make_disc(const DiscParams& params);

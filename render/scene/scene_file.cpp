@@ -1,5 +1,6 @@
 // Scene files (config/scenes/*.toml). Every value is checked; an error names the file,
 // the line and the field, and unknown fields are errors too (a typo must not pass silently).
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -81,6 +82,55 @@ class FieldReader {
       out[i] = float(*value);
     }
     return out;
+  }
+
+  // [[x, y, z], ...]: at least one, at most max_count points.
+  std::vector<glm::vec3> vec3_list(const std::string& field, size_t max_count, float limit_m) {
+    const toml::node* node = take(field);
+    const toml::array* array = node ? node->as_array() : nullptr;
+    if (array == nullptr || array->empty() || array->size() > max_count) {
+      fail(node, field, "expected 1 to " + std::to_string(max_count) + " points [x, y, z]");
+    }
+    std::vector<glm::vec3> points;
+    for (const toml::node& item : *array) {
+      const toml::array* xyz = item.as_array();
+      if (xyz == nullptr || xyz->size() != 3) fail(&item, field, "expected [x, y, z]");
+      glm::vec3 point;
+      for (int i = 0; i < 3; ++i) {
+        std::optional<double> value = xyz->get(size_t(i))->value<double>();
+        if (!value || !std::isfinite(*value) || std::abs(*value) > limit_m) {
+          fail(&item, field, "components must be finite numbers within ±" + trim(limit_m));
+        }
+        point[i] = float(*value);
+      }
+      points.push_back(point);
+    }
+    return points;
+  }
+
+  // [[i, j, k], ...]: at least one triangle, at most max_count, every index < vertex_count.
+  std::vector<std::array<uint32_t, 3>> index_triples(const std::string& field, size_t max_count,
+                                                     size_t vertex_count) {
+    const toml::node* node = take(field);
+    const toml::array* array = node ? node->as_array() : nullptr;
+    if (array == nullptr || array->empty() || array->size() > max_count) {
+      fail(node, field, "expected 1 to " + std::to_string(max_count) + " triangles [i, j, k]");
+    }
+    std::vector<std::array<uint32_t, 3>> triangles;
+    for (const toml::node& item : *array) {
+      const toml::array* ijk = item.as_array();
+      if (ijk == nullptr || ijk->size() != 3) fail(&item, field, "expected [i, j, k]");
+      std::array<uint32_t, 3> triangle{};
+      for (int i = 0; i < 3; ++i) {
+        std::optional<int64_t> index = ijk->get(size_t(i))->value<int64_t>();
+        if (!index || *index < 0 || size_t(*index) >= vertex_count) {
+          fail(&item, field, "indices must be integers in [0, " + std::to_string(vertex_count - 1) + "]");
+        }
+        triangle[size_t(i)] = uint32_t(*index);
+      }
+      triangles.push_back(triangle);
+    }
+    return triangles;
   }
 
   // Every field of the table must have been read.
@@ -230,8 +280,18 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
     params.divisions = fields.integer("divisions", params.divisions, 1, 1024);
     params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
     object.mesh = make_plane(params);
+  } else if (mesh == "triangles") {
+    // Written out: for the shapes no procedure makes (open and non-manifold sheets,
+    // zero-area and repeated triangles: the hard cases).
+    constexpr size_t kMaxInlineVertices = 4096, kMaxInlineTriangles = 4096;
+    const std::vector<glm::vec3> vertices = fields.vec3_list("vertices_m", kMaxInlineVertices, 1e6f);
+    const std::vector<std::array<uint32_t, 3>> triangles =
+        fields.index_triples("triangles", kMaxInlineTriangles, vertices.size());
+    const float strokes_per_m = fields.number("strokes_per_m", 2.2f, 1e-6f, 1e4f);
+    object.mesh = make_triangle_mesh(vertices, triangles, strokes_per_m);
   } else {
-    fields.fail(table.get("mesh"), "mesh", "expected \"trefoil\", \"disc\", \"sphere\" or \"plane\"");
+    fields.fail(table.get("mesh"), "mesh",
+                "expected \"trefoil\", \"disc\", \"sphere\", \"plane\" or \"triangles\"");
   }
   fields.reject_unknown();
   object.model = glm::scale(glm::translate(glm::mat4(1.0f), translate), glm::vec3(scale));

@@ -4,3 +4,14 @@ if(HATCHLIGHT_HAVE_BENCHMARK AND HATCHLIGHT_HAVE_CAMERA AND HATCHLIGHT_HAVE_MR)
   target_link_libraries(camera_mr_bench PRIVATE hl_camera hl_mr hatchlight::opencv_imgcodecs benchmark::benchmark)
   target_compile_definitions(camera_mr_bench PRIVATE HATCHLIGHT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
+
+# `hatchlight bench` at 96x54 (outputs well-formed and consistent) and technique=auto choosing
+# from the table it measured. A test, not a benchmark: it asserts no timings.
+# One ctest for the whole executable: the bench runs once, in SetUpTestSuite.
+add_executable(test_bench_command bench_command_test.cpp)
+target_link_libraries(test_bench_command PRIVATE hl_bench nlohmann_json::nlohmann_json
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_bench_command PRIVATE HATCHLIGHT_BINARY="$<TARGET_FILE:hatchlight>")
+add_dependencies(test_bench_command hatchlight)
+add_test(NAME test_bench_command COMMAND test_bench_command)
+set_tests_properties(test_bench_command PROPERTIES LABELS render)

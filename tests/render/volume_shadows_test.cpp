@@ -24,6 +24,9 @@ constexpr float kMarginFraction = 0.04f;
 std::string analytic_scene_path(const std::string& name) {
   return std::string(HATCHLIGHT_SOURCE_DIR) + "/config/scenes/analytic/" + name + ".toml";
 }
+std::string hard_scene_path(const std::string& name) {
+  return std::string(HATCHLIGHT_SOURCE_DIR) + "/config/scenes/hard/" + name + ".toml";
+}
 
 glm::mat4 camera_view_projection(const scene::Scene& scene) {
   return scene.camera.projection(float(kWidth) / float(kHeight)) * scene.camera.view();
@@ -106,12 +109,12 @@ TEST(ShadowVolumes, ZPassAndZFailAgreeWithTheCameraOutside) {
 
 TEST(ShadowVolumes, ZFailIsRightWithTheCameraInsideAVolume) {
   for (const char* mode : {"zfail", "auto"}) {
-    app::Exhibit exhibit = open_test_exhibit(analytic_scene_path("camera_inside_volume"), kWidth,
+    app::Exhibit exhibit = open_test_exhibit(hard_scene_path("camera_inside_volume"), kWidth,
                                              kHeight, {std::string("volume.mode=") + mode});
     expect_matches_prediction(exhibit, render_visibility(exhibit), mode);
   }
   // The case is a real one: z-pass, cut open by the near plane, inverts the shadow.
-  app::Exhibit zpass = open_test_exhibit(analytic_scene_path("camera_inside_volume"), kWidth,
+  app::Exhibit zpass = open_test_exhibit(hard_scene_path("camera_inside_volume"), kWidth,
                                          kHeight, {"volume.mode=zpass"});
   const Agreement a = agreement(predict(zpass), render_visibility(zpass));
   EXPECT_LT(a.shadowed_fraction(), 0.5) << "z-pass should fail with the camera inside";

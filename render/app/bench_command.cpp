@@ -1,0 +1,224 @@
+#include "app/bench_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "app/auto_technique.h"
+#include "app/exhibit.h"
+#include "bench/bench_cache.h"
+#include "bench/bench_sweep.h"
+#include "bench/bench_table.h"
+#include "bench/pareto_plot.h"
+#include "control/vocabulary.h"
+#include "gl/frame_timer.h"
+#include "image/image_files.h"
+#include "reference/scene_view.h"
+#include "reference/scene_view_cli.h"
+#include "reference/visibility_image.h"
+#include "scene/scene_controls.h"
+
+namespace hatchlight::app {
+namespace {
+
+// The soft light when the scene's own light has no size: the vocabulary's light.radius.
+constexpr double kDefaultSoftRadiusM = 0.2;
+constexpr int kWarmUpFrames = 3;
+
+struct BenchOptions {
+  reference::SceneViewOptions view;
+  std::string out_dir;
+  std::string cache_dir;
+  bool quick = false;
+  int frames = 30;
+  int strata_per_axis = 32;
+  std::string platform = "surfaceless";
+};
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  image::write_file_atomically(
+      path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+}
+
+std::string light_token(bench::LightKind light, double soft_radius_m) {
+  return fmt::format("light.radius={}", light == bench::LightKind::Hard ? 0.0 : soft_radius_m);
+}
+
+// One line per case on stderr; redrawn in place when stderr is a terminal.
+class ProgressBar {
+ public:
+  explicit ProgressBar(size_t total) : total_(total), terminal_(isatty(STDERR_FILENO) != 0) {}
+  void show(size_t done, const std::string& what) const {
+    constexpr size_t kWidth = 30;
+    const size_t filled = total_ ? done * kWidth / total_ : kWidth;
+    std::cerr << fmt::format("{}[{}{}] {:3}/{} {}{}", terminal_ ? "\r\033[K" : "",
+                             std::string(filled, '#'), std::string(kWidth - filled, '.'), done,
+                             total_, what, terminal_ ? "" : "\n")
+              << std::flush;
+  }
+  void finish() const {
+    if (terminal_) std::cerr << "\n";
+  }
+
+ private:
+  size_t total_;
+  bool terminal_;
+};
+
+struct Timing {
+  double median_ms = 0.0;
+  double p95_ms = 0.0;
+};
+
+Timing summarise(std::vector<double> frame_ms) {
+  std::sort(frame_ms.begin(), frame_ms.end());
+  const auto at = [&](double q) { return frame_ms[size_t(q * double(frame_ms.size() - 1) + 0.5)]; };
+  return {at(0.5), at(0.95)};
+}
+
+// A moving light's frame (visibility and ink; the G-buffer is kept), warmed up, then timed.
+bench::BenchRow measure(Exhibit& exhibit, const control::ControlState& base,
+                        const bench::BenchCase& bench_case, double soft_radius_m, int frames,
+                        gl::FrameTimer& timer) {
+  control::ControlState controls = base;
+  std::vector<std::string> tokens = bench_case.settings;
+  tokens.push_back("technique=" + bench_case.technique);
+  tokens.push_back(light_token(bench_case.light, soft_radius_m));
+  scene::apply_tokens(controls, tokens, "bench");
+  frame::Renderer& renderer = *exhibit.renderer;
+  renderer.invalidate(frame::StalePasses::all());
+  std::vector<double> frame_ms;
+  for (int i = 0; i < kWarmUpFrames + frames; ++i) {
+    renderer.invalidate({.gbuffer = false, .visibility = true, .shading = true});
+    timer.begin();
+    renderer.render(controls);
+    const double ms = timer.end_ms();
+    if (i >= kWarmUpFrames) frame_ms.push_back(ms);
+  }
+  bench::BenchRow row;
+  row.bench_case = bench_case;
+  const Timing timing = summarise(frame_ms);
+  row.median_ms = timing.median_ms;
+  row.p95_ms = timing.p95_ms;
+  row.frames = frames;
+  row.timer = timer.uses_gpu_queries() ? "gpu" : "wall";
+  row.shown = std::string(renderer.active_technique());
+  return row;
+}
+
+int run_bench(const BenchOptions& options) {
+  ExhibitOptions exhibit_options;
+  exhibit_options.scene = options.view.scene;
+  exhibit_options.set = options.view.set;
+  exhibit_options.platform = platform::parse_platform_kind(options.platform);
+  exhibit_options.size = {options.view.width_px, options.view.height_px};
+  Exhibit exhibit = open_exhibit(exhibit_options);
+
+  bench::BenchTable table;
+  table.source = bench_source_of(*exhibit.renderer);
+  bench::BenchSource& source = table.source;
+  const double scene_radius_m = exhibit.controls.number("light.radius");
+  const double soft_radius_m = scene_radius_m > 0.0 ? scene_radius_m : kDefaultSoftRadiusM;
+  source.soft_radius_m = float(soft_radius_m);
+  source.reference_strata = options.strata_per_axis;
+  source.measured_utc = utc_now();
+
+  const std::vector<bench::BenchCase> cases =
+      bench::bench_sweep(options.quick ? bench::SweepSize::Quick : bench::SweepSize::Full);
+  ProgressBar progress(cases.size() + 2);
+  gl::FrameTimer timer;
+  const auto started = std::chrono::steady_clock::now();
+  size_t done = 0;
+  for (bench::LightKind light : {bench::LightKind::Hard, bench::LightKind::Soft}) {
+    // The exact visibility once per light, reused by every case under it.
+    progress.show(done, fmt::format("reference, {} light", bench::light_kind_name(light)));
+    reference::SceneViewOptions view_options = options.view;
+    view_options.set.push_back(light_token(light, soft_radius_m));
+    const reference::SceneView view = reference::open_scene_view(view_options);
+    reference::LightSampling sampling;
+    sampling.mode = light == bench::LightKind::Hard ? reference::LightMode::Hard : reference::LightMode::Area;
+    sampling.strata_per_axis = options.strata_per_axis;
+    const std::vector<float> exact =
+        reference::render_visibility(view.scene, view.camera, view.light, sampling);
+    ++done;
+    for (const bench::BenchCase& bench_case : cases) {
+      if (bench_case.light != light) continue;
+      progress.show(done, fmt::format("{}, {} light", bench::case_label(bench_case),
+                                      bench::light_kind_name(light)));
+      bench::BenchRow row =
+          measure(exhibit, exhibit.controls, bench_case, soft_radius_m, options.frames, timer);
+      row.error = bench::compare_visibility(exhibit.renderer->read_visibility(), exact);
+      table.rows.push_back(std::move(row));
+      ++done;
+    }
+  }
+  progress.show(done, "done");
+  progress.finish();
+  bench::mark_pareto_fronts(table.rows);
+
+  if (!options.out_dir.empty()) {
+    std::filesystem::create_directories(options.out_dir);
+    write_text(options.out_dir + "/bench.json", bench::encode_json(table));
+    write_text(options.out_dir + "/bench.csv", bench::encode_csv(table));
+    write_text(options.out_dir + "/bench.md", bench::encode_markdown(table));
+    write_text(options.out_dir + "/pareto.svg", bench::encode_pareto_svg(table));
+  }
+  if (!options.cache_dir.empty()) {
+    bench::store_cached_table(options.cache_dir, table);
+    std::cout << bench::cache_file_path(options.cache_dir, source) << "\n";
+  }
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::cout << fmt::format("bench {} {}x{}: {} cases in {:.0f} s ({} timer){}\n", source.scene,
+                           source.width_px, source.height_px, table.rows.size(), elapsed_s,
+                           timer.uses_gpu_queries() ? "gpu" : "wall",
+                           options.out_dir.empty() ? "" : " -> " + options.out_dir);
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* command = app.add_subcommand(
+      "bench", "every technique's time per frame against its error from the exact reference");
+  reference::add_scene_view_options(*command, options->view);
+  command->add_option("--out", options->out_dir, "folder for bench.csv, bench.json, bench.md, pareto.svg");
+  command->add_option("--cache-dir", options->cache_dir,
+                      "also store the table where technique=auto looks for it");
+  command->add_flag("--quick", options->quick, "every technique, fewer parameter values");
+  command->add_option("--frames", options->frames, "timed frames per setting (after 3 warm-up)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--samples", options->strata_per_axis,
+                      "soft reference: N for N×N stratified rays per pixel")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  command->add_option("--platform", options->platform, "surfaceless or device")
+      ->check(CLI::IsMember({"surfaceless", "device"}))
+      ->capture_default_str();
+  command->callback([options] {
+    if (options->out_dir.empty() && options->cache_dir.empty()) {
+      throw CLI::ValidationError("--out", "give --out DIR or --cache-dir DIR (or both)");
+    }
+    if (int code = run_bench(*options); code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace hatchlight::app

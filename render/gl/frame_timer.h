@@ -1,0 +1,27 @@
+#pragma once
+// Times a stretch of GL work: with GL_EXT_disjoint_timer_query where the driver has it (the
+// GPU's own clock, no stall in the measured work), else wall time around glFinish (llvmpipe
+// has no timer queries; there the GPU is the CPU, so wall time is what a frame costs).
+#include "gl/gl.h"
+
+namespace hatchlight::gl {
+
+class FrameTimer {
+ public:
+  FrameTimer();  // needs a current context
+  ~FrameTimer();
+  FrameTimer(const FrameTimer&) = delete;
+  FrameTimer& operator=(const FrameTimer&) = delete;
+
+  bool uses_gpu_queries() const { return query_ != 0; }
+  void begin();
+  // Waits for the work since begin() and returns its time in ms. A timer query the GPU
+  // reports as disjoint (clock changed mid-way) falls back to that frame's wall time.
+  double end_ms();
+
+ private:
+  GLuint query_ = 0;
+  uint64_t start_ns_ = 0;
+};
+
+}  // namespace hatchlight::gl
