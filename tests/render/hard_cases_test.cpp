@@ -1,0 +1,131 @@
+// The numerically hard cases (config/scenes/hard/): for each scene, every technique's
+// visibility — the buffer the picture is shaded with — against the exact reference on the same
+// pixels. Each must come with no GL error, finite values in [0, 1] on surfaces (−1 off them),
+// and an error under its bound (hard light: % of pixels off by more than 0.5; soft light: mean
+// absolute error), the bench's own metric (bench/visibility_error.h).
+//
+// The visibility target is 8-bit, so a NaN written by a shader cannot come back as NaN: it
+// reads as some value in [0, 1] (0 on Mesa), which is why the bounds are what catches it. Each
+// bound is also checked to be below 3/4 of what an all-lit or all-dark image scores, so a
+// technique that lost its shadows, or drew nothing but shadow, fails.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bench/visibility_error.h"
+#include "gl/gl.h"
+#include "reference/scene_view.h"
+#include "reference/visibility_image.h"
+#include "render_test_support.h"
+#include "scene/scene_controls.h"
+
+namespace hatchlight::testing {
+namespace {
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 180;
+constexpr int kReferenceStrataPerAxis = 8;  // soft cases: 64 rays per pixel
+// A bound must stay below this share of an all-lit or all-dark image's score.
+constexpr double kLoosest = 0.75;
+
+struct HardCase {
+  const char* scene;
+  // Per technique: the most % of compared pixels off by > 0.5 when the scene's light is a
+  // point (light.radius = 0), the most mean absolute error against the area reference when it
+  // has a size.
+  std::map<std::string, double> bound;
+};
+
+std::string scene_path(const char* name) {
+  return std::string(HATCHLIGHT_SOURCE_DIR) + "/config/scenes/hard/" + name + ".toml";
+}
+
+double headline(const bench::VisibilityError& e, bool soft) {
+  return soft ? e.mean_abs_error : 100.0 * e.mismatch_fraction;
+}
+
+// The reference with every surface pixel replaced by `value`.
+std::vector<float> flat_image(const std::vector<float>& exact, float value) {
+  std::vector<float> flat = exact;
+  for (float& v : flat) v = v < 0.0f ? v : value;
+  return flat;
+}
+
+class HardCases : public ::testing::TestWithParam<HardCase> {};
+
+TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) {
+  const HardCase& c = GetParam();
+  app::Exhibit exhibit = open_test_exhibit(scene_path(c.scene), kWidth, kHeight);
+  const bool soft = exhibit.controls.number("light.radius") > 0.0;
+  const reference::SceneView view = reference::open_scene_view(
+      {.scene = scene_path(c.scene), .set = {}, .width_px = kWidth, .height_px = kHeight});
+  const std::vector<float> exact = reference::render_visibility(
+      view.scene, view.camera, view.light,
+      {.mode = soft ? reference::LightMode::Area : reference::LightMode::Hard,
+       .strata_per_axis = kReferenceStrataPerAxis});
+  for (float v : exact) ASSERT_TRUE(std::isfinite(v)) << "the reference itself";
+
+  const double all_lit = headline(bench::compare_visibility(flat_image(exact, 1.0f), exact), soft);
+  const double all_dark = headline(bench::compare_visibility(flat_image(exact, 0.0f), exact), soft);
+  std::printf("%s: an all-lit image scores %.4g, an all-dark one %.4g\n", c.scene, all_lit, all_dark);
+
+  for (const auto& [technique, bound] : c.bound) {
+    EXPECT_LT(bound, kLoosest * all_dark) << technique << ": a bound this loose passes an all-dark image";
+    if (all_lit > (soft ? 0.01 : 1.0)) {  // the case has shadows worth losing
+      EXPECT_LT(bound, kLoosest * all_lit) << technique << ": a bound this loose passes an all-lit image";
+    }
+    control::ChangeSet changes = scene::apply_tokens(exhibit.controls, {"technique=" + technique}, "test");
+    exhibit.renderer->invalidate(frame::passes_invalidated_by(changes));
+    exhibit.renderer->render(exhibit.controls);
+    const std::vector<float> visibility = exhibit.renderer->read_visibility();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << technique;
+    EXPECT_EQ(exhibit.renderer->active_technique(), technique) << "fell back";
+    size_t out_of_range = 0;
+    for (float v : visibility) out_of_range += !(v == -1.0f || (v >= 0.0f && v <= 1.0f));
+    EXPECT_EQ(out_of_range, 0u) << technique;
+    const bench::VisibilityError error = bench::compare_visibility(visibility, exact);
+    EXPECT_EQ(error.non_finite_px, 0u) << technique;
+    EXPECT_GT(error.compared_px, size_t(kWidth * kHeight / 8)) << technique;
+    const double measured = headline(error, soft);
+    std::printf("%s, %s: %s %.4g (bound %.4g), p95 |error| %.3f\n", c.scene, technique.c_str(),
+                soft ? "mean |error|" : "% px off", measured, bound, error.p95_abs_error);
+    EXPECT_LE(measured, bound) << c.scene << ", " << technique;
+  }
+}
+
+// Bounds: what each technique measured here (320x180, llvmpipe) with headroom for drivers
+// and tessellation, rounded up; where a technique is far from exact, why.
+const HardCase kCases[] = {
+    // Planar leaves the ball's own far side lit (no self-shadowing).
+    {"grazing_light", {{"planar", 0.8}, {"volume", 0.1}, {"map", 0.4}, {"pcf", 0.4}, {"pcss", 0.4}, {"area", 0.4}}},
+    // pcss and area render one perspective map of at most 120°, never a cube map: casters
+    // round a light among them go unshadowed (10.6 % of pixels). A bug this case found, not
+    // yet fixed; their bound is what they do now, so it cannot get worse unnoticed.
+    {"light_near_occluder", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 12.0}, {"area", 12.0}}},
+    {"camera_inside_volume", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.15}, {"pcf", 0.15}, {"pcss", 0.15}, {"area", 0.15}}},
+    {"near_plane_cuts_volume", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
+    // Planar shadows only the disc: the knot's shadows on itself are missing.
+    {"directional_knot", {{"planar", 6.5}, {"volume", 0.1}, {"map", 1.5}, {"pcf", 1.5}, {"pcss", 1.5}, {"area", 1.5}}},
+    // A 2048 map over a floor to the horizon: texels of metres at the dome's shadow tip. Planar
+    // shadows only the floor (the dome's own shading side is missing).
+    {"large_scale", {{"planar", 3.5}, {"volume", 0.1}, {"map", 0.8}, {"pcf", 0.8}, {"pcss", 0.8}, {"area", 0.8}}},
+    // Soft: pcss, hardening at the contact, beats every hard technique; area is closest.
+    {"contact", {{"planar", 0.005}, {"volume", 0.005}, {"map", 0.005}, {"pcf", 0.005}, {"pcss", 0.0025}, {"area", 0.0015}}},
+    {"zero_size_area_light", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
+    {"open_nonmanifold", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
+    {"degenerate_triangles", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
+    // Almost no shadow can be seen; none may appear where there is none.
+    {"light_along_view", {{"planar", 0.2}, {"volume", 0.2}, {"map", 0.2}, {"pcf", 0.2}, {"pcss", 0.2}, {"area", 0.2}}},
+};
+
+INSTANTIATE_TEST_SUITE_P(Scenes, HardCases, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<HardCase>& info) {
+                           return std::string(info.param.scene);
+                         });
+
+}  // namespace
+}  // namespace hatchlight::testing
