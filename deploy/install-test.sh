@@ -137,7 +137,8 @@ check "/etc/hatchlight/inputd.toml installed" test -f "$chroot_dir/etc/hatchligh
 check "the .toml files are conffiles" \
   grep -qx /etc/hatchlight/hatchlight.toml "$chroot_dir/var/lib/dpkg/info/hatchlight-renderer.conffiles"
 check "units installed" test -f "$chroot_dir/lib/systemd/system/hatchlight.service" \
-  -a -f "$chroot_dir/lib/systemd/system/hatchlight-inputd.service"
+  -a -f "$chroot_dir/lib/systemd/system/hatchlight-inputd.service" \
+  -a -f "$chroot_dir/lib/systemd/system/hatchlight-bench.service"
 check "udev rules installed" test -f "$chroot_dir/lib/udev/rules.d/70-hatchlight.rules"
 check "hatchlight-inputd runs" in_root /usr/bin/hatchlight-inputd --help
 

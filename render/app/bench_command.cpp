@@ -13,6 +13,7 @@
 
 #include "app/auto_technique.h"
 #include "app/exhibit.h"
+#include "app/renderer_config.h"
 #include "bench/bench_cache.h"
 #include "bench/bench_sweep.h"
 #include "bench/bench_table.h"
@@ -40,6 +41,7 @@ struct BenchOptions {
   int frames = 30;
   int strata_per_axis = 32;
   std::string platform = "surfaceless";
+  bool if_stale = false;
 };
 
 std::string utc_now() {
@@ -103,19 +105,22 @@ bench::BenchRow measure(Exhibit& exhibit, const control::ControlState& base,
   scene::apply_tokens(controls, tokens, "bench");
   frame::Renderer& renderer = *exhibit.renderer;
   renderer.invalidate(frame::StalePasses::all());
-  std::vector<double> frame_ms;
+  std::vector<double> frame_ms, wall_ms;
   for (int i = 0; i < kWarmUpFrames + frames; ++i) {
     renderer.invalidate({.gbuffer = false, .visibility = true, .shading = true});
     timer.begin();
     renderer.render(controls);
-    const double ms = timer.end_ms();
-    if (i >= kWarmUpFrames) frame_ms.push_back(ms);
+    const gl::FrameTimer::Lap lap = timer.end();
+    if (i < kWarmUpFrames) continue;
+    frame_ms.push_back(lap.ms);
+    wall_ms.push_back(lap.wall_ms);
   }
   bench::BenchRow row;
   row.bench_case = bench_case;
   const Timing timing = summarise(frame_ms);
   row.median_ms = timing.median_ms;
   row.p95_ms = timing.p95_ms;
+  row.wall_median_ms = summarise(wall_ms).median_ms;
   row.frames = frames;
   row.timer = timer.uses_gpu_queries() ? "gpu" : "wall";
   row.shown = std::string(renderer.active_technique());
@@ -133,6 +138,14 @@ int run_bench(const BenchOptions& options) {
   bench::BenchTable table;
   table.source = bench_source_of(*exhibit.renderer);
   bench::BenchSource& source = table.source;
+  if (options.if_stale && !options.cache_dir.empty()) {
+    const bench::CachedTable cached = bench::load_cached_table(options.cache_dir, source);
+    if (cached.table) {
+      std::cout << bench::cache_file_path(options.cache_dir, source) << ": fresh, not measured again\n";
+      return 0;
+    }
+    spdlog::info("measuring: {}", cached.why_not);
+  }
   const double scene_radius_m = exhibit.controls.number("light.radius");
   const double soft_radius_m = scene_radius_m > 0.0 ? scene_radius_m : kDefaultSoftRadiusM;
   source.soft_radius_m = float(soft_radius_m);
@@ -213,7 +226,20 @@ void add_bench_command(CLI::App& app) {
   command->add_option("--platform", options->platform, "surfaceless or device")
       ->check(CLI::IsMember({"surfaceless", "device"}))
       ->capture_default_str();
-  command->callback([options] {
+  auto config_path = std::make_shared<std::string>();
+  command->add_option("--config", *config_path,
+                      "take the scene, display size and [auto] cache_dir from this hatchlight.toml "
+                      "(flags given as well win)");
+  command->add_flag("--if-stale", options->if_stale,
+                    "with a cache: measure only when its table is missing or stale");
+  command->callback([options, config_path, command] {
+    if (!config_path->empty()) {
+      const RendererConfig config = load_renderer_config(*config_path);
+      if (command->count("--scene") == 0) options->view.scene = config.scene;
+      if (command->count("--width") == 0) options->view.width_px = config.width_px;
+      if (command->count("--height") == 0) options->view.height_px = config.height_px;
+      if (command->count("--cache-dir") == 0) options->cache_dir = config.auto_technique.cache_dir;
+    }
     if (options->out_dir.empty() && options->cache_dir.empty()) {
       throw CLI::ValidationError("--out", "give --out DIR or --cache-dir DIR (or both)");
     }

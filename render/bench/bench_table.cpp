@@ -71,6 +71,7 @@ std::string encode_json(const BenchTable& table) {
                     {"p95_ms", row.p95_ms},
                     {"frames", row.frames},
                     {"timer", row.timer},
+                    {"wall_median_ms", row.wall_median_ms},
                     {"compared_px", row.error.compared_px},
                     {"non_finite_px", row.error.non_finite_px},
                     {"mismatched_px", row.error.mismatched_px},
@@ -124,6 +125,7 @@ BenchTable decode_json(const std::string& text, const std::string& origin) {
       field = "rows.p95_ms", row.p95_ms = r.at("p95_ms").get<double>();
       field = "rows.frames", row.frames = r.at("frames").get<int>();
       field = "rows.timer", row.timer = r.at("timer").get<std::string>();
+      field = "rows.wall_median_ms", row.wall_median_ms = r.at("wall_median_ms").get<double>();
       field = "rows.compared_px", row.error.compared_px = r.at("compared_px").get<size_t>();
       field = "rows.non_finite_px", row.error.non_finite_px = r.at("non_finite_px").get<size_t>();
       field = "rows.mismatched_px", row.error.mismatched_px = r.at("mismatched_px").get<size_t>();
@@ -142,14 +144,15 @@ BenchTable decode_json(const std::string& text, const std::string& origin) {
 
 std::string encode_csv(const BenchTable& table) {
   std::string out =
-      "technique,light,settings,shown,median_ms,p95_ms,frames,timer,compared_px,non_finite_px,"
+      "technique,light,settings,shown,median_ms,p95_ms,frames,timer,wall_median_ms,compared_px,"
+      "non_finite_px,"
       "mismatch_percent,mean_abs_error,p95_abs_error,pareto\n";
   for (const BenchRow& r : table.rows) {
     // Settings are space-separated K=V tokens: no commas or quotes to escape.
-    out += fmt::format("{},{},{},{},{:.3f},{:.3f},{},{},{},{},{:.4f},{:.5f},{:.5f},{}\n",
+    out += fmt::format("{},{},{},{},{:.3f},{:.3f},{},{},{:.3f},{},{},{:.4f},{:.5f},{:.5f},{}\n",
                        r.bench_case.technique, light_kind_name(r.bench_case.light),
                        settings_text(r.bench_case), r.shown, r.median_ms, r.p95_ms, r.frames,
-                       r.timer, r.error.compared_px, r.error.non_finite_px,
+                       r.timer, r.wall_median_ms, r.error.compared_px, r.error.non_finite_px,
                        100.0 * r.error.mismatch_fraction, r.error.mean_abs_error,
                        r.error.p95_abs_error, r.pareto ? 1 : 0);
   }
@@ -160,18 +163,20 @@ std::string encode_markdown(const BenchTable& table) {
   const BenchSource& s = table.source;
   std::string out = fmt::format(
       "Scene `{}` at {}×{} on {}, {}. Hard light: a point; soft light: a disc of radius {} m "
-      "(reference {}×{} rays per pixel). ★ = on the Pareto front of its light.\n\n",
+      "(reference {}×{} rays per pixel). Median and p95 by {}; wall: with glFinish. ★ = on the "
+      "Pareto front of its light.\n\n",
       s.scene, s.width_px, s.height_px, s.renderer, s.measured_utc, s.soft_radius_m,
-      s.reference_strata, s.reference_strata);
-  out += "| light | technique | settings | median ms | p95 ms | % px off > 0.5 | mean abs error | p95 abs error | |\n";
-  out += "|---|---|---|---:|---:|---:|---:|---:|---|\n";
+      s.reference_strata, s.reference_strata,
+      table.rows.empty() || table.rows.front().timer == "wall" ? "wall time" : "GPU timer queries");
+  out += "| light | technique | settings | median ms | p95 ms | wall ms | % px off > 0.5 | mean abs error | p95 abs error | |\n";
+  out += "|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
   for (const BenchRow& r : table.rows) {
     const std::string technique = r.shown == r.bench_case.technique
                                       ? r.bench_case.technique
                                       : r.bench_case.technique + " (showed " + r.shown + ")";
-    out += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.4f} | {:.3f} | {} |\n",
+    out += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {:.4f} | {:.3f} | {} |\n",
                        light_kind_name(r.bench_case.light), technique,
-                       settings_text(r.bench_case), r.median_ms, r.p95_ms,
+                       settings_text(r.bench_case), r.median_ms, r.p95_ms, r.wall_median_ms,
                        100.0 * r.error.mismatch_fraction, r.error.mean_abs_error,
                        r.error.p95_abs_error, r.pareto ? "★" : "");
   }

@@ -19,6 +19,7 @@ struct BenchRow {
   double p95_ms = 0.0;
   int frames = 0;              // timed frames behind the median
   std::string timer = "wall";  // "gpu" (timer queries) or "wall" (glFinish each frame)
+  double wall_median_ms = 0.0;  // wall time with glFinish, also where the GPU's is the median
   std::string shown;           // the technique that drew (a fallback when it is unavailable)
   VisibilityError error;
   bool pareto = false;  // on its light's Pareto front of (median_ms, headline error)

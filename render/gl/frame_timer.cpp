@@ -63,16 +63,16 @@ void FrameTimer::begin() {
   start_ns_ = control::monotonic_ns();
 }
 
-double FrameTimer::end_ms() {
+FrameTimer::Lap FrameTimer::end() {
   if (query_ != 0) timer_query_api().end(GL_TIME_ELAPSED_EXT);
   glFinish();
   const double wall_ms = double(control::monotonic_ns() - start_ns_) / 1e6;
-  if (query_ == 0) return wall_ms;
+  if (query_ == 0) return {wall_ms, wall_ms};
   GLuint64 elapsed_ns = 0;
   timer_query_api().result(query_, GL_QUERY_RESULT_EXT, &elapsed_ns);
   GLint disjoint = 0;
   glGetIntegerv(GL_GPU_DISJOINT_EXT, &disjoint);
-  return disjoint ? wall_ms : double(elapsed_ns) / 1e6;
+  return {disjoint ? wall_ms : double(elapsed_ns) / 1e6, wall_ms};
 }
 
 }  // namespace hatchlight::gl

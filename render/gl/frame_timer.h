@@ -15,9 +15,13 @@ class FrameTimer {
 
   bool uses_gpu_queries() const { return query_ != 0; }
   void begin();
-  // Waits for the work since begin() and returns its time in ms. A timer query the GPU
-  // reports as disjoint (clock changed mid-way) falls back to that frame's wall time.
-  double end_ms();
+  struct Lap {
+    double ms = 0.0;       // the GPU's time where queries work, else wall_ms
+    double wall_ms = 0.0;  // begin() to the end of glFinish(), always
+  };
+  // Waits for the work since begin(). A timer query the GPU reports as disjoint (clock
+  // changed mid-way) falls back to that frame's wall time.
+  Lap end();
 
  private:
   GLuint query_ = 0;

@@ -83,6 +83,7 @@ TEST_F(BenchCommand, EveryTechniqueUnderBothLightsWithSaneFigures) {
     seen.insert({r.bench_case.technique, r.bench_case.light});
     EXPECT_GT(r.median_ms, 0.0) << case_label(r.bench_case);
     EXPECT_GE(r.p95_ms, r.median_ms);
+    EXPECT_GT(r.wall_median_ms, 0.0);
     EXPECT_EQ(r.frames, 2);
     EXPECT_GT(r.error.compared_px, 96u * 54u / 8u);
     EXPECT_EQ(r.error.non_finite_px, 0u);
