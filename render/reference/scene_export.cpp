@@ -25,7 +25,7 @@ std::string light_type_name(const ReferenceLight& light) {
 }  // namespace
 
 std::string encode_scene_obj(const scene::Scene& scene) {
-  std::string obj = "# hatchlight export: " + scene.name + ", world space, metres\n";
+  std::string obj;  // `v` and `f` lines only (the format): no header comment
   size_t first_vertex = 1;
   for (const scene::SceneObject& object : scene.objects) {
     if (!casts_or_receives(object)) continue;

@@ -64,7 +64,7 @@ TEST(ExportCommand, RoundTripsTrianglesAndCamera) {
                   k <= vertices.size()) << line;
       faces.push_back({vertices[i - 1], vertices[j - 1], vertices[k - 1]});
     } else {
-      ASSERT_TRUE(tag.empty() || tag[0] == '#') << "only v and f lines: " << line;
+      FAIL() << "only v and f lines: " << line;
     }
   }
   ASSERT_EQ(faces.size(), triangles.triangles.size());

@@ -1,6 +1,7 @@
 // Scene files: the shipped ones load; every kind of mistake names file, line and field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -33,6 +34,24 @@ std::string load_error(const std::string& text) {
 }
 
 const std::string kMinimal = "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"disc\"\n";
+
+const std::string kTriangles = "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"triangles\"\n";
+
+TEST(SceneFile, TrianglesAreTakenAsWritten) {
+  // A quad, a zero-area triangle (repeated index) and the quad's first triangle again.
+  Scene scene = load_scene_file(write_scene(
+      kTriangles + "vertices_m = [[0, 0, 0], [1, 0, 0], [1, 0, -1], [0, 0, -1]]\n"
+                   "triangles = [[0, 1, 2], [0, 2, 3], [0, 0, 1], [0, 1, 2]]\n"));
+  const Mesh& mesh = scene.objects.at(0).mesh;
+  ASSERT_EQ(mesh.indices.size(), 12u);
+  ASSERT_EQ(mesh.vertices.size(), 12u);  // flat: three vertices of its own per triangle
+  for (const Vertex& v : mesh.vertices) {
+    EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
+    EXPECT_TRUE(std::isfinite(v.hatch_uv.x) && std::isfinite(v.hatch_uv.y));
+  }
+  EXPECT_NEAR(mesh.vertices[0].normal.y, 1.0f, 1e-6f);  // counter-clockwise from above
+  EXPECT_EQ(mesh.vertices[9].position_m, mesh.vertices[0].position_m);
+}
 
 TEST(SceneFile, DefaultExhibitLoads) {
   Scene scene = load_scene_file(resolve_scene_path("default"));
@@ -73,6 +92,13 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {"[camera]\neye_m = [0, 0, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
        "camera.target_m: must differ from eye_m"},
       {kMinimal + "colour = 3\n", ":5: object[0].colour: unknown field"},
+      {kTriangles + "vertices_m = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\ntriangles = [[0, 1, 3]]\n",
+       ":6: object[0].triangles: indices must be integers in [0, 2]"},
+      {kTriangles + "vertices_m = [[0, 0, 0], [1, 0, nan], [0, 1, 0]]\ntriangles = [[0, 1, 2]]\n",
+       ":5: object[0].vertices_m: components must be finite"},
+      {kTriangles + "vertices_m = []\ntriangles = [[0, 1, 2]]\n", ":5: object[0].vertices_m: expected 1 to"},
+      {kTriangles + "vertices_m = [[0, 0, 0]]\ntriangles = [[0, 0]]\n", ":6: object[0].triangles: expected [i, j, k]"},
+      {kTriangles + "vertices_m = [[0, 0, 0]]\n", ": object[0].triangles: expected 1 to"},
   };
   for (const Case& c : cases) {
     std::string error = load_error(c.text);
