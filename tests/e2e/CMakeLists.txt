@@ -18,3 +18,9 @@ if(HATCHLIGHT_HAVE_CAMERA)
                    $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e_camera_to_light PROPERTIES LABELS e2e TIMEOUT 120)
 endif()
+
+# technique=auto in the kiosk: pcf without a table, the chooser's pick after a bench and a reload.
+add_test(NAME e2e_auto_technique
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/auto_technique.sh $<TARGET_FILE:hatchlight>
+                 $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e_auto_technique PROPERTIES LABELS e2e TIMEOUT 300)

@@ -28,6 +28,28 @@ TEST_F(RendererConfigTest, ShippedConfigLoadsWithAttractMode) {
   EXPECT_TRUE(config.attract.enabled());
 }
 
+TEST_F(RendererConfigTest, AutoTechniqueSettings) {
+  const RendererConfig shipped = load_renderer_config(HATCHLIGHT_SOURCE_DIR "/config/hatchlight.toml");
+  EXPECT_EQ(shipped.auto_technique.cache_dir, "/var/cache/hatchlight");
+  EXPECT_DOUBLE_EQ(shipped.auto_technique.frame_budget_ms, 33.0);
+  const RendererConfig config =
+      load_renderer_config(write("[auto]\ncache_dir = \"/tmp/c\"\nframe_budget_ms = 50\n"));
+  EXPECT_EQ(config.auto_technique.cache_dir, "/tmp/c");
+  EXPECT_DOUBLE_EQ(config.auto_technique.frame_budget_ms, 50.0);
+  const std::vector<ConfigChange> changes = config_changes(shipped, config);
+  ASSERT_EQ(changes.size(), 2u);
+  EXPECT_EQ(changes[1].field, "auto.frame_budget_ms");
+  EXPECT_TRUE(changes[1].live);
+  std::string path = write("[exhibit]\nscene = \"default\"\n[auto]\nframe_budget_ms = 0\n");
+  try {
+    load_renderer_config(path);
+    FAIL() << "a zero frame budget was accepted";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()), path + ":4: auto.frame_budget_ms: expected a number in [1, 10000]");
+  }
+  EXPECT_THROW(load_renderer_config(write("[auto]\nbudget_ms = 5\n")), ConfigError);
+}
+
 TEST_F(RendererConfigTest, AttractModeIsOffWithoutItsTable) {
   RendererConfig config = load_renderer_config(write("[exhibit]\nscene = \"default\"\n"));
   EXPECT_FALSE(config.attract.enabled());
