@@ -36,7 +36,7 @@ TEST_F(RendererConfigTest, AutoTechniqueSettings) {
       load_renderer_config(write("[auto]\ncache_dir = \"/tmp/c\"\nframe_budget_ms = 50\n"));
   EXPECT_EQ(config.auto_technique.cache_dir, "/tmp/c");
   EXPECT_DOUBLE_EQ(config.auto_technique.frame_budget_ms, 50.0);
-  const std::vector<ConfigChange> changes = config_changes(shipped, config);
+  const std::vector<ConfigChange> changes = config_changes(RendererConfig{}, config);
   ASSERT_EQ(changes.size(), 2u);
   EXPECT_EQ(changes[1].field, "auto.frame_budget_ms");
   EXPECT_TRUE(changes[1].live);
