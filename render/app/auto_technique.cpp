@@ -1,24 +1,15 @@
 #include "app/auto_technique.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <spdlog/spdlog.h>
 
 #include "app/exhibit.h"
 #include "bench/bench_cache.h"
 #include "bench/technique_choice.h"
 #include "control/assignment.h"
+#include "image/image_files.h"
 
 namespace hatchlight::app {
 namespace {
-
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // The chosen case as control values; empty (pcf) when the table has no row for the light.
 control::Update chosen_update(const bench::BenchTable& table, bench::LightKind light,
@@ -52,7 +43,9 @@ control::Update chosen_update(const bench::BenchTable& table, bench::LightKind l
 bench::BenchSource bench_source_of(const frame::Renderer& renderer) {
   bench::BenchSource source;
   source.scene = renderer.scene().name;
-  source.scene_hash = bench::content_hash(file_text(renderer.scene().source_path));
+  // A scene file gone since it loaded hashes as empty: stale against any table.
+  source.scene_hash =
+      bench::content_hash(image::read_whole_file(renderer.scene().source_path).value_or(""));
   source.renderer = gl_device_name();
   source.width_px = renderer.width_px();
   source.height_px = renderer.height_px();

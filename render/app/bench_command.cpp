@@ -53,11 +53,6 @@ std::string utc_now() {
   return text;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  image::write_file_atomically(
-      path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
-}
-
 std::string light_token(bench::LightKind light, double soft_radius_m) {
   return fmt::format("light.radius={}", light == bench::LightKind::Hard ? 0.0 : soft_radius_m);
 }
@@ -187,10 +182,10 @@ int run_bench(const BenchOptions& options) {
 
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
-    write_text(options.out_dir + "/bench.json", bench::encode_json(table));
-    write_text(options.out_dir + "/bench.csv", bench::encode_csv(table));
-    write_text(options.out_dir + "/bench.md", bench::encode_markdown(table));
-    write_text(options.out_dir + "/pareto.svg", bench::encode_pareto_svg(table));
+    image::write_file_atomically(options.out_dir + "/bench.json", bench::encode_json(table));
+    image::write_file_atomically(options.out_dir + "/bench.csv", bench::encode_csv(table));
+    image::write_file_atomically(options.out_dir + "/bench.md", bench::encode_markdown(table));
+    image::write_file_atomically(options.out_dir + "/pareto.svg", bench::encode_pareto_svg(table));
   }
   if (!options.cache_dir.empty()) {
     bench::store_cached_table(options.cache_dir, table);

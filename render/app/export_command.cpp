@@ -17,8 +17,7 @@ struct ExportOptions {
 };
 
 void write_text(const std::string& path, const std::string& text) {
-  image::write_file_atomically(
-      path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+  image::write_file_atomically(path, text);
   std::cout << path << "\n";
 }
 

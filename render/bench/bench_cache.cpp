@@ -2,9 +2,6 @@
 
 #include <cctype>
 #include <filesystem>
-#include <fstream>
-#include <span>
-#include <sstream>
 
 #include "bench/technique_choice.h"
 #include "image/image_files.h"
@@ -21,12 +18,10 @@ std::string cache_file_path(const std::string& cache_dir, const BenchSource& sou
 
 CachedTable load_cached_table(const std::string& cache_dir, const BenchSource& wanted) {
   const std::string path = cache_file_path(cache_dir, wanted);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {std::nullopt, path + ": not measured yet"};
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = image::read_whole_file(path);
+  if (!text) return {std::nullopt, path + ": not measured yet"};
   try {
-    BenchTable table = decode_json(text.str(), path);
+    BenchTable table = decode_json(*text, path);
     if (std::string stale = stale_reason(table.source, wanted); !stale.empty()) {
       return {std::nullopt, path + ": stale: " + stale};
     }
@@ -38,10 +33,7 @@ CachedTable load_cached_table(const std::string& cache_dir, const BenchSource& w
 
 void store_cached_table(const std::string& cache_dir, const BenchTable& table) {
   std::filesystem::create_directories(cache_dir);
-  const std::string json = encode_json(table);
-  image::write_file_atomically(
-      cache_file_path(cache_dir, table.source),
-      std::span(reinterpret_cast<const uint8_t*>(json.data()), json.size()));
+  image::write_file_atomically(cache_file_path(cache_dir, table.source), encode_json(table));
 }
 
 }  // namespace hatchlight::bench

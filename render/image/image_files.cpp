@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <system_error>
 
@@ -54,6 +55,12 @@ std::vector<uint8_t> encode_pfm(std::span<const float> values_bottom_up, int wid
   return out;
 }
 
+std::optional<std::string> read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 PfmImage read_pfm(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
@@ -86,6 +93,10 @@ void write_file_atomically(const std::string& path, std::span<const uint8_t> byt
     std::remove(temporary.c_str());
     throw std::system_error(error, std::generic_category(), path);
   }
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  write_file_atomically(path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
 }  // namespace hatchlight::image

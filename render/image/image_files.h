@@ -1,6 +1,7 @@
 #pragma once
 // PNG and PFM encoding, and writing files so a reader never sees half of one.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,7 +23,11 @@ struct PfmImage {
 // Throws std::runtime_error naming the file and what is wrong.
 PfmImage read_pfm(const std::string& path);
 
+// The whole file, or nullopt when it cannot be opened.
+std::optional<std::string> read_whole_file(const std::string& path);
+
 // Writes to PATH.tmp-PID in the same folder, then renames over PATH. Throws on failure.
 void write_file_atomically(const std::string& path, std::span<const uint8_t> bytes);
+void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace hatchlight::image
