@@ -5,9 +5,17 @@ if(HATCHLIGHT_HAVE_MR)
 endif()
 
 # Pure CPU pieces of the look: testable without GL.
-add_library(hl_tam STATIC npr/tonal_art_map.cpp npr/stroke_placement.cpp)
+add_library(hl_tam STATIC npr/tonal_art_map.cpp npr/stroke_placement.cpp npr/style.cpp)
 target_include_directories(hl_tam PUBLIC ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(hl_tam PUBLIC glm::glm)
+
+# Measuring the ink against the tone it was asked for (tests, the tone report). OpenCV blur.
+if(HATCHLIGHT_HAVE_OPENCV_CORE AND HATCHLIGHT_HAVE_OPENCV_IMGPROC)
+  add_library(hl_tone_reproduction STATIC npr/tone_reproduction.cpp)
+  target_include_directories(hl_tone_reproduction PUBLIC ${PROJECT_SOURCE_DIR}/render)
+  target_link_libraries(hl_tone_reproduction PUBLIC hl_tam
+                        PRIVATE hatchlight::opencv_imgproc hatchlight::opencv_core)
+endif()
 
 # Scene description: meshes, procedural shapes, scene files. No GL.
 add_library(hl_scene STATIC scene/mesh.cpp scene/procedural.cpp scene/scene.cpp
@@ -16,6 +24,11 @@ target_include_directories(hl_scene PUBLIC ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE PkgConfig::TOMLPP)
 target_compile_definitions(hl_scene PRIVATE
   HATCHLIGHT_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
+# Styles as data (config/styles.toml). No GL.
+add_library(hl_style STATIC npr/style_file.cpp)
+target_include_directories(hl_style PUBLIC ${PROJECT_SOURCE_DIR}/render)
+target_link_libraries(hl_style PUBLIC hl_tam hl_scene hl_control PRIVATE PkgConfig::TOMLPP)
 
 add_library(hl_image STATIC image/image_files.cpp)
 target_include_directories(hl_image PUBLIC ${PROJECT_SOURCE_DIR}/render)
@@ -55,12 +68,12 @@ add_library(hl_render STATIC
   shadows/planar_technique.cpp
   shadows/technique_registry.cpp
   shadows/unshadowed_technique.cpp
-  npr/style.cpp
   npr/tam_textures.cpp
   npr/hatching_pass.cpp
+  npr/outline_pass.cpp
   app/exhibit.cpp)
 target_include_directories(hl_render PUBLIC ${PROJECT_SOURCE_DIR}/render ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(hl_render PUBLIC hl_scene hl_tam hl_frame_logic hl_control hl_image
+target_link_libraries(hl_render PUBLIC hl_scene hl_tam hl_style hl_frame_logic hl_control hl_image
                       PkgConfig::EGL PkgConfig::GLES glm::glm spdlog::spdlog)
 if(HATCHLIGHT_HAVE_GBM AND HATCHLIGHT_HAVE_DRM)
   target_sources(hl_render PRIVATE platform/kms_platform.cpp)

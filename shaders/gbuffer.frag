@@ -14,6 +14,7 @@ in highp vec2 v_hatch_uv;
 
 uniform mat2 u_light_hatch_rotation;
 uniform mat2 u_shadow_hatch_rotation;
+uniform float u_hatch_density;  // the style's: strokes per unit of the mesh's hatch coordinates
 uniform float u_tam_size_texels;
 uniform float u_tam_max_lod;
 uniform uint u_object_id;
@@ -29,8 +30,8 @@ float isotropic_lod(vec2 uv) {
 void main() {
   vec3 normal = normalize(v_world_normal);
   if (!gl_FrontFacing) normal = -normal;
-  vec2 light_uv = u_light_hatch_rotation * v_hatch_uv;
-  vec2 shadow_uv = u_shadow_hatch_rotation * v_hatch_uv;
+  vec2 light_uv = u_light_hatch_rotation * (v_hatch_uv * u_hatch_density);
+  vec2 shadow_uv = u_shadow_hatch_rotation * (v_hatch_uv * u_hatch_density);
   uint lod = uint(isotropic_lod(light_uv) * kLodSteps + 0.5);
   o_gbuffer = uvec4(packUnorm2x16(fract(light_uv)), packUnorm2x16(fract(shadow_uv)),
                     packSnorm2x16(octahedral_encode(normal)),

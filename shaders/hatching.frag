@@ -6,6 +6,9 @@
 // Drawn only on surface pixels (stencil) inside the surfaces' screen bounds (scissor); the
 // background is cleared to paper. DIRECTIONAL_LIGHT (0 point, 1 directional) is defined by
 // the pass: llvmpipe runs both sides of every branch, so variants are compiled.
+// TONE_TARGET 1: instead of ink, the tone asked for (1 - the total target coverage, 0 black
+// ... 1 paper) as float bits in an R32UI target: `render --aux tone`, what the ink is measured
+// against.
 precision highp float;
 precision highp int;
 precision highp usampler2D;
@@ -32,7 +35,11 @@ uniform float u_shadow_ink_far;
 uniform float u_occluder_scale;        // visibility G -> fraction of the falloff distance
 uniform mediump sampler2D u_ink_ramp;
 
+#if TONE_TARGET
+layout(location = 0) out highp uint o_tone;
+#else
 layout(location = 0) out vec4 o_colour;
+#endif
 
 // The tonal art map's blend at tone t (tonal_art_map.h: hat weights on the knots 0..6,
 // knot 6 = paper). The two knots around t are in one layer; no branch (llvmpipe would run
@@ -74,7 +81,11 @@ void main() {
                             clamp(visibility.g * u_occluder_scale, 0.0, 1.0));
   float total_target = base_target + shadow * max(shadow_target - base_target, 0.0);
   float layer_target = clamp((total_target - base_target) / max(1.0 - base_target, 1e-3), 0.0, 1.0);
+#if TONE_TARGET
+  o_tone = floatBitsToUint(1.0 - total_target);
+#else
   float cross_ink = tam_ink(unpackUnorm2x16(texel.y), lod, 1.0 - layer_target * u_inverse_darkest_ink);
   float ink = 1.0 - (1.0 - base_ink) * (1.0 - cross_ink);
   o_colour = inked_colour(ink);
+#endif
 }

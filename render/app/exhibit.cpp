@@ -4,7 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "npr/tonal_art_map.h"
+#include "npr/style_file.h"
 #include "scene/scene.h"
 #include "scene/scene_controls.h"
 
@@ -22,10 +22,9 @@ Exhibit open_exhibit(const ExhibitOptions& options) {
                reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
                reinterpret_cast<const char*>(glGetString(GL_VERSION)),
                exhibit.display->width_px(), exhibit.display->height_px());
-  npr::TonalArtMap tonal_art_map = npr::generate_tonal_art_map(npr::TonalArtMapParams{});
   exhibit.renderer = std::make_unique<frame::Renderer>(
-      std::move(scene), exhibit.display->width_px(), exhibit.display->height_px(), npr::Style{},
-      tonal_art_map);
+      std::move(scene), exhibit.display->width_px(), exhibit.display->height_px(),
+      npr::load_shipped_styles());
   return exhibit;
 }
 

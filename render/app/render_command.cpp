@@ -20,7 +20,7 @@ struct RenderOptions {
   ExhibitOptions exhibit;
   std::string platform = "surfaceless";
   int frames = 1;
-  std::string aux;  // comma-separated: visibility
+  std::string aux;  // comma-separated: visibility, tone
   std::string out_dir;
   std::string sweep;  // KEY=FROM:TO, linearly over the frames
   bool pass_timing = false;
@@ -69,6 +69,7 @@ int run_render(const RenderOptions& options) {
   Exhibit exhibit = open_exhibit(exhibit_options);
   frame::Renderer& renderer = *exhibit.renderer;
   const bool write_visibility = options.aux.find("visibility") != std::string::npos;
+  const bool write_tone = options.aux.find("tone") != std::string::npos;
   if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
   std::optional<Sweep> sweep;
   if (!options.sweep.empty()) sweep = parse_sweep(options.sweep);
@@ -100,6 +101,12 @@ int run_render(const RenderOptions& options) {
           fmt::format(fmt::runtime(stem), "visibility") + ".pfm",
           image::encode_pfm(renderer.read_visibility(), renderer.width_px(), renderer.height_px()));
     }
+    if (write_tone) {
+      image::write_file_atomically(
+          fmt::format(fmt::runtime(stem), "tone") + ".pfm",
+          image::encode_pfm(renderer.read_tone_target(exhibit.controls), renderer.width_px(),
+                            renderer.height_px()));
+    }
   }
   std::cout << stats.summary(std::string(renderer.active_technique()), frame::peak_rss_kb())
             << std::endl;
@@ -124,7 +131,7 @@ void add_render_command(CLI::App& app) {
   command->add_option("--frames", options->frames, "frames to render")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
-  command->add_option("--aux", options->aux, "extra buffers per frame: visibility");
+  command->add_option("--aux", options->aux, "extra buffers per frame: visibility, tone (comma-separated)");
   command->add_option("--out", options->out_dir, "output folder (omit to only time frames)");
   command->add_option("--sweep", options->sweep, "KEY=FROM:TO: move a control over the frames");
   command->add_flag("--pass-timing", options->pass_timing,

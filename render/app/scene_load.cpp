@@ -1,6 +1,6 @@
 #include "app/scene_load.h"
 
-#include "npr/tonal_art_map.h"
+#include "npr/style_file.h"
 #include "scene/scene_controls.h"
 
 namespace hatchlight::app {
@@ -19,9 +19,8 @@ bool SceneLoad::step() {
     return false;
   }
   if (!renderer_) {
-    renderer_ = std::make_unique<frame::Renderer>(
-        std::move(*scene_), width_px_, height_px_, npr::Style{},
-        npr::generate_tonal_art_map(npr::TonalArtMapParams{}));
+    renderer_ = std::make_unique<frame::Renderer>(std::move(*scene_), width_px_, height_px_,
+                                                  npr::load_shipped_styles());
     return false;
   }
   return renderer_->warm_up_next_technique(*controls_);

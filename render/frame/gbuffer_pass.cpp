@@ -38,6 +38,7 @@ void GBufferPass::draw(const GpuScene& scene, GLuint framebuffer, int width_px, 
   p.set("u_view_projection", settings.view_projection);
   p.set("u_light_hatch_rotation", rotation(settings.light_hatch_angle_deg));
   p.set("u_shadow_hatch_rotation", rotation(settings.shadow_hatch_angle_deg));
+  p.set("u_hatch_density", settings.hatch_density);
   p.set("u_tam_size_texels", float(settings.tam_size_texels));
   p.set("u_tam_max_lod", float(settings.tam_level_count - 1));
   scene.draw(DrawSet::All, [&](const DrawnObject& object) {

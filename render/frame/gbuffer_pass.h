@@ -11,6 +11,7 @@ struct GBufferSettings {
   glm::mat4 view_projection{1.0f};
   float light_hatch_angle_deg = 0.0f;
   float shadow_hatch_angle_deg = 90.0f;
+  float hatch_density = 1.0f;  // scales the meshes' hatch coordinates
   int tam_size_texels = 256;
   int tam_level_count = 9;
 };

@@ -12,7 +12,8 @@ StalePasses& StalePasses::operator|=(const StalePasses& other) {
 StalePasses passes_invalidated_by(const control::ChangeSet& changes) {
   StalePasses stale;
   for (std::string_view key : changes.keys()) {
-    if (key == "mode") {
+    if (key == "mode" || key == "style") {
+      // A style's hatch angles and density are in the G-buffer.
       stale |= StalePasses::all();
     } else if (key.starts_with("light.") || key == "technique" || key.starts_with("shadow.") ||
                key.starts_with("pcf.") || key.starts_with("pcss.") || key.starts_with("area.") ||

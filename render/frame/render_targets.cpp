@@ -72,4 +72,12 @@ void RenderTargets::copy_gbuffer_stencil() const {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
 }
 
+GLuint RenderTargets::tone_target_framebuffer() {
+  if (!tone_target_fbo_) {
+    tone_target_ = texture_2d(GL_R32UI, width_px_, height_px_);
+    tone_target_fbo_ = framebuffer(tone_target_.get(), 0, "tone target");
+  }
+  return tone_target_fbo_.get();
+}
+
 }  // namespace hatchlight::frame

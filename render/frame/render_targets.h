@@ -26,6 +26,9 @@ class RenderTargets {
   // Copies the G-buffer's stencil into the visibility/output passes' stencil (once per
   // G-buffer pass).
   void copy_gbuffer_stencil() const;
+  // R32UI, for the tone the ink is asked for (`render --aux tone`); made on first use, so a
+  // kiosk that never asks holds none.
+  GLuint tone_target_framebuffer();
 
  private:
   int width_px_;
@@ -38,6 +41,8 @@ class RenderTargets {
   gl::Framebuffer gbuffer_fbo_;
   gl::Framebuffer visibility_fbo_;
   gl::Framebuffer output_fbo_;
+  gl::Texture tone_target_;
+  gl::Framebuffer tone_target_fbo_;
 };
 
 }  // namespace hatchlight::frame

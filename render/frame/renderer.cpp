@@ -1,6 +1,8 @@
 #include "frame/renderer.h"
 
 #include <algorithm>
+#include <bit>
+#include <stdexcept>
 
 #include <spdlog/spdlog.h>
 
@@ -12,20 +14,32 @@
 
 namespace hatchlight::frame {
 
-Renderer::Renderer(scene::Scene scene, int width_px, int height_px, npr::Style style,
-                   const npr::TonalArtMap& tonal_art_map)
+Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles)
     : scene_(std::move(scene)),
-      style_(style),
+      styles_(std::move(styles)),
       targets_(width_px, height_px),
       gpu_scene_(scene_),
-      hatching_pass_(tonal_art_map),
-      tam_size_texels_(tonal_art_map.params.size_texels),
+      outline_pass_(width_px, height_px),
       caster_bounds_(scene_.bounds(true, false)),
       receiver_bounds_(shadows::receivers_in_view(
           scene_.bounds(false, true), scene_.camera.projection(float(width_px) / float(height_px)) *
                                           scene_.camera.view())),
-      surface_bounds_(scene_.bounds(true, true)),
-      tam_level_count_(tonal_art_map.level_count()) {}
+      surface_bounds_(scene_.bounds(true, true)) {
+  if (styles_.empty()) throw std::invalid_argument("Renderer: no style");
+  for (const npr::Style& style : styles_) {
+    tonal_art_maps_.emplace_back(npr::generate_tonal_art_map(npr::tonal_art_map_params(style)));
+  }
+}
+
+bool Renderer::select_style(const control::ControlState& controls) {
+  const std::string_view name = controls.text("style");
+  for (std::size_t i = 0; i < styles_.size(); ++i) {
+    if (styles_[i].name != name || i == style_index_) continue;
+    style_index_ = i;
+    return true;
+  }
+  return false;  // the same style, or one this renderer was not given (kept the last)
+}
 
 shadows::ShadowTechnique& Renderer::technique_for(std::string_view requested) {
   std::string_view name = requested;
@@ -123,13 +137,18 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     return ms;
   };
   lap_ms();
+  // Hatch angles and density are in the G-buffer.
+  if (select_style(controls)) stale_.gbuffer = true;
   FrameView view = frame_view(controls);
   if (stale_.gbuffer) {
-    GBufferSettings settings{view.view_projection, style_.light_hatch_angle_deg,
-                             style_.shadow_hatch_angle_deg, tam_size_texels_, tam_level_count_};
+    const npr::TonalArtMapParams tam = npr::tonal_art_map_params(style());
+    GBufferSettings settings{view.view_projection, style().light_hatch_angle_deg,
+                             style().shadow_hatch_angle_deg, style().hatch_density,
+                             tam.size_texels, tonal_art_maps_[style_index_].level_count()};
     gbuffer_pass_.draw(gpu_scene_, targets_.gbuffer_framebuffer(), view.width_px, view.height_px,
                        settings);
     targets_.copy_gbuffer_stencil();
+    outline_pass_.invalidate_edges();
     ran.gbuffer = true;
     ran.gbuffer_ms = lap_ms();
   }
@@ -138,16 +157,25 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     ran.visibility = true;
     ran.visibility_ms = lap_ms();
   }
-  npr::HatchingInputs inputs{view.gbuffer, view.light, targets_.visibility_texture(),
-                             targets_.output_framebuffer(),
-                             project_box_to_screen(surface_bounds_.min_m, surface_bounds_.max_m,
-                                                   view.view_projection, view.width_px,
-                                                   view.height_px)};
-  hatching_pass_.draw(inputs, style_);
+  const npr::HatchingInputs ink = hatching_inputs(view, targets_.output_framebuffer());
+  hatching_pass_.draw(ink, style());
+  if (controls.boolean("outline.enabled")) {
+    outline_pass_.draw(view.gbuffer, ink.target_framebuffer, ink.surface_rect,
+                       {float(controls.number("outline.width_px")) * style().outline_width_scale,
+                        scene_.camera.near_m, scene_.camera.far_m, style().ink_srgb});
+  }
   ran.shading = true;
   ran.shading_ms = lap_ms();
   stale_ = {};
   return ran;
+}
+
+npr::HatchingInputs Renderer::hatching_inputs(const FrameView& view,
+                                              GLuint target_framebuffer) const {
+  return {view.gbuffer, view.light, targets_.visibility_texture(), target_framebuffer,
+          project_box_to_screen(surface_bounds_.min_m, surface_bounds_.max_m, view.view_projection,
+                                view.width_px, view.height_px),
+          &tonal_art_maps_[style_index_]};
 }
 
 std::vector<uint8_t> Renderer::read_output_rgba() const {
@@ -157,22 +185,46 @@ std::vector<uint8_t> Renderer::read_output_rgba() const {
   return pixels;
 }
 
+std::vector<bool> Renderer::read_presence() const {
+  const size_t count = size_t(width_px()) * size_t(height_px());
+  std::vector<GLuint> gbuffer(count * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.gbuffer_framebuffer());
+  glReadPixels(0, 0, width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT, gbuffer.data());
+  std::vector<bool> present(count);
+  constexpr GLuint kPresentBit = 0x20000u;  // shaders/gbuffer_layout.glsl, w
+  for (size_t i = 0; i < count; ++i) present[i] = (gbuffer[i * 4 + 3] & kPresentBit) != 0;
+  return present;
+}
+
 std::vector<float> Renderer::read_visibility() const {
   const size_t count = size_t(width_px()) * size_t(height_px());
   // Presence is the G-buffer's (techniques shade only receivers that can be in shadow and
   // leave the rest cleared to lit).
-  std::vector<GLuint> gbuffer(count * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.gbuffer_framebuffer());
-  glReadPixels(0, 0, width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT, gbuffer.data());
+  const std::vector<bool> present = read_presence();
   std::vector<uint8_t> texels(count * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.visibility_framebuffer());
   glReadPixels(0, 0, width_px(), height_px(), GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
   std::vector<float> visibility(count);
-  constexpr GLuint kPresentBit = 0x20000u;  // shaders/gbuffer_layout.glsl, w
   for (size_t i = 0; i < count; ++i) {
-    visibility[i] = (gbuffer[i * 4 + 3] & kPresentBit) == 0 ? -1.0f : float(texels[i * 4]) / 255.0f;
+    visibility[i] = present[i] ? float(texels[i * 4]) / 255.0f : -1.0f;
   }
   return visibility;
+}
+
+std::vector<float> Renderer::read_tone_target(const control::ControlState& controls) {
+  const size_t count = size_t(width_px()) * size_t(height_px());
+  hatching_pass_.draw(hatching_inputs(frame_view(controls), targets_.tone_target_framebuffer()),
+                      style(), npr::HatchingOutput::ToneTarget);
+  // GLES 3.0 guarantees RGBA_INTEGER reads of an integer target, not RED_INTEGER.
+  std::vector<GLuint> bits(count * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.tone_target_framebuffer());
+  glReadPixels(0, 0, width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT, bits.data());
+  const std::vector<bool> present = read_presence();
+  std::vector<float> tone(count);
+  for (size_t i = 0; i < count; ++i) {
+    tone[i] = present[i] ? std::bit_cast<float>(bits[i * 4]) : -1.0f;
+  }
+  return tone;
 }
 
 }  // namespace hatchlight::frame

@@ -12,7 +12,9 @@
 #include "frame/pass_invalidation.h"
 #include "frame/render_targets.h"
 #include "npr/hatching_pass.h"
+#include "npr/outline_pass.h"
 #include "npr/style.h"
+#include "npr/tam_textures.h"
 #include "npr/tonal_art_map.h"
 #include "scene/scene.h"
 #include "shadows/shadow_technique.h"
@@ -22,7 +24,7 @@ namespace hatchlight::frame {
 struct PassesRun {
   bool gbuffer = false;
   bool visibility = false;
-  bool shading = false;
+  bool shading = false;  // ink and outlines
   // Per-pass wall time with glFinish between passes; measured only when pass timing is on
   // (it stalls the pipeline, so frames are slower while it is).
   double gbuffer_ms = 0.0;
@@ -32,8 +34,9 @@ struct PassesRun {
 
 class Renderer {
  public:
-  Renderer(scene::Scene scene, int width_px, int height_px, npr::Style style,
-           const npr::TonalArtMap& tonal_art_map);
+  // `styles`: at least one; the `style` control picks one by name. Each style's tonal art
+  // map is made here, so switching styles never stalls a frame.
+  Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles);
 
   void invalidate(const StalePasses& stale) { stale_ |= stale; }
   void set_pass_timing(bool enabled) { pass_timing_ = enabled; }
@@ -52,6 +55,8 @@ class Renderer {
   int height_px() const { return targets_.height_px(); }
   GLuint output_framebuffer() const { return targets_.output_framebuffer(); }
   const scene::Scene& scene() const { return scene_; }
+  // The style of the last frame drawn (the first style before any).
+  const npr::Style& style() const { return styles_[style_index_]; }
   // The technique that produced the last visibility. A requested technique this build lacks,
   // or whose shaders fail to build on this GPU, is replaced by the next simpler one that
   // works (shadows::simpler_technique), said once in the log.
@@ -65,6 +70,10 @@ class Renderer {
   std::vector<uint8_t> read_output_rgba() const;
   // Visibility per pixel, rows bottom to top; -1 where no surface is.
   std::vector<float> read_visibility() const;
+  // The tone the ink was asked to reproduce per pixel (0 black ... 1 paper), rows bottom to
+  // top; -1 where no surface is. Drawn on request from the current G-buffer and visibility
+  // (call after render()), so it costs nothing in frames that do not ask.
+  std::vector<float> read_tone_target(const control::ControlState& controls);
 
  private:
   shadows::ShadowTechnique& technique_for(std::string_view requested);
@@ -72,23 +81,29 @@ class Renderer {
   // Runs the requested technique, or the first simpler one that builds and runs.
   shadows::ShadowTechnique& render_visibility(const FrameView& view, std::string_view requested);
   FrameView frame_view(const control::ControlState& controls) const;
+  npr::HatchingInputs hatching_inputs(const FrameView& view, GLuint target_framebuffer) const;
+  // Selects the style the controls name; true when it differs from the one drawn.
+  bool select_style(const control::ControlState& controls);
+  // 1 where the G-buffer has a surface, rows bottom to top.
+  std::vector<bool> read_presence() const;
 
   scene::Scene scene_;
-  npr::Style style_;
+  std::vector<npr::Style> styles_;
+  std::vector<npr::TamTextures> tonal_art_maps_;  // one per style
+  std::size_t style_index_ = 0;  // the style the G-buffer and ink were drawn with
   RenderTargets targets_;
   GpuScene gpu_scene_;
   GBufferPass gbuffer_pass_;
   npr::HatchingPass hatching_pass_;
+  npr::OutlinePass outline_pass_;
   std::map<std::string, std::unique_ptr<shadows::ShadowTechnique>, std::less<>> techniques_;
   std::map<std::string, std::string, std::less<>> unavailable_;
   std::string active_technique_;
-  int tam_size_texels_;
   // World bounds of casters, receivers in view and all surfaces: once, not per frame (the
   // camera is the scene's, fixed).
   scene::Aabb caster_bounds_;
   scene::Aabb receiver_bounds_;
   scene::Aabb surface_bounds_;
-  int tam_level_count_;
   StalePasses stale_ = StalePasses::all();
   std::size_t techniques_warmed_ = 0;
   bool pass_timing_ = false;

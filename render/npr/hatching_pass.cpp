@@ -49,16 +49,19 @@ gl::Texture make_ink_ramp(const Style& style, std::array<uint8_t, 4>& paper_rgba
   return texture;
 }
 
+gl::Program hatching_program(bool directional, bool tone_target) {
+  return gl::Program::from_files("fullscreen.vert", "hatching.frag",
+                                 std::string("#define DIRECTIONAL_LIGHT ") + (directional ? "1" : "0") +
+                                     "\n#define TONE_TARGET " + (tone_target ? "1" : "0") + "\n");
+}
+
 }  // namespace
 
-HatchingPass::HatchingPass(const TonalArtMap& map)
-    : tam_(map),
-      programs_{gl::Program::from_files("fullscreen.vert", "hatching.frag",
-                                        "#define DIRECTIONAL_LIGHT 0\n"),
-                gl::Program::from_files("fullscreen.vert", "hatching.frag",
-                                        "#define DIRECTIONAL_LIGHT 1\n")} {}
+HatchingPass::HatchingPass()
+    : programs_{hatching_program(false, false), hatching_program(true, false)} {}
 
-void HatchingPass::draw(const HatchingInputs& inputs, const Style& style) {
+void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, HatchingOutput output) {
+  const bool tone_target = output == HatchingOutput::ToneTarget;
   // The ramp first: making it binds (and unbinds) a texture on the active unit.
   if (!ink_ramp_ || style.ink_srgb != ramp_style_.ink_srgb ||
       style.paper_srgb != ramp_style_.paper_srgb) {
@@ -68,11 +71,17 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style) {
   glBindFramebuffer(GL_FRAMEBUFFER, inputs.target_framebuffer);
   glViewport(0, 0, inputs.gbuffer.width_px, inputs.gbuffer.height_px);
   glDisable(GL_DEPTH_TEST);
-  // Background: paper, exactly the ramp's no-ink entry.
+  // Background: paper, exactly the ramp's no-ink entry (the tone target: 0, read back as
+  // background from the G-buffer's presence).
   glDisable(GL_SCISSOR_TEST);
-  glClearColor(float(paper_rgba_[0]) / 255.0f, float(paper_rgba_[1]) / 255.0f,
-               float(paper_rgba_[2]) / 255.0f, float(paper_rgba_[3]) / 255.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  if (tone_target) {
+    const GLuint zero[4] = {0, 0, 0, 0};
+    glClearBufferuiv(GL_COLOR, 0, zero);
+  } else {
+    glClearColor(float(paper_rgba_[0]) / 255.0f, float(paper_rgba_[1]) / 255.0f,
+                 float(paper_rgba_[2]) / 255.0f, float(paper_rgba_[3]) / 255.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
   if (inputs.surface_rect.empty()) return;
   glEnable(GL_SCISSOR_TEST);
   glScissor(inputs.surface_rect.x0, inputs.surface_rect.y0, inputs.surface_rect.width(),
@@ -83,12 +92,17 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style) {
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
 
   const bool directional = inputs.light.type == scene::LightType::Directional;
-  const gl::Program& p = programs_[directional ? 1 : 0];
+  gl::Program* variant = &programs_[directional ? 1 : 0];
+  if (tone_target) {
+    variant = &tone_programs_[directional ? 1 : 0];
+    if (variant->get() == 0) *variant = hatching_program(directional, true);
+  }
+  const gl::Program& p = *variant;
   p.use();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, inputs.visibility_texture);
   glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, tam_.array_texture());
+  glBindTexture(GL_TEXTURE_2D_ARRAY, inputs.tam->array_texture());
   p.set("u_visibility", 0);
   p.set("u_tam", 1);
   frame::bind_gbuffer_inputs(p, inputs.gbuffer, 3);
@@ -103,8 +117,8 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style) {
     p.set("u_spot_cone", spot_cone(inputs.light));
   }
   p.set("u_ambient_tone", style.ambient_tone);
-  p.set("u_darkest_ink", tam_.darkest_ink());
-  p.set("u_inverse_darkest_ink", 1.0f / tam_.darkest_ink());
+  p.set("u_darkest_ink", inputs.tam->darkest_ink());
+  p.set("u_inverse_darkest_ink", 1.0f / inputs.tam->darkest_ink());
   p.set("u_shadow_ink_near", style.shadow_ink_near);
   p.set("u_shadow_ink_far", style.shadow_ink_far);
   p.set("u_occluder_scale", frame::kOccluderRangeM / style.occluder_falloff_m);

@@ -21,19 +21,25 @@ struct HatchingInputs {
   GLuint visibility_texture = 0;
   GLuint target_framebuffer = 0;  // with the G-buffer's stencil (frame/frame_view.h bits)
   frame::ScreenRect surface_rect;  // the surfaces' screen bounds; outside is paper
+  const TamTextures* tam = nullptr;  // the style's tonal art map
 };
+
+// Ink: sRGB-encoded colour into an RGBA8 target. ToneTarget: the tone the ink is asked to
+// reproduce (float bits, 0 black ... 1 paper) into an R32UI target with no stencil.
+enum class HatchingOutput { Ink, ToneTarget };
 
 class HatchingPass {
  public:
-  explicit HatchingPass(const TonalArtMap& map);
-  void draw(const HatchingInputs& inputs, const Style& style);
+  HatchingPass();
+  void draw(const HatchingInputs& inputs, const Style& style,
+            HatchingOutput output = HatchingOutput::Ink);
 
  private:
-  TamTextures tam_;
   gl::Texture ink_ramp_;
   Style ramp_style_;  // the style ink_ramp_ was made for
   std::array<uint8_t, 4> paper_rgba_{};
   gl::Program programs_[2];  // point, directional light
+  gl::Program tone_programs_[2];  // the same for HatchingOutput::ToneTarget, built when first asked
   gl::FullscreenTriangle fullscreen_;
 };
 

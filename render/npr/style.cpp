@@ -4,6 +4,12 @@
 
 namespace hatchlight::npr {
 
+TonalArtMapParams tonal_art_map_params(const Style& style) {
+  TonalArtMapParams params;
+  params.stroke.width_texels = style.stroke_width_texels;
+  return params;
+}
+
 glm::vec3 srgb_to_linear(const glm::vec3& srgb) {
   glm::vec3 out;
   for (int i = 0; i < 3; ++i) {

@@ -28,6 +28,7 @@ TamTextures::TamTextures(const TonalArtMap& map) {
   array_ = gl::Texture::create();
   glBindTexture(GL_TEXTURE_2D_ARRAY, array_.get());
   const int levels = map.level_count();
+  level_count_ = levels;
   const int size = map.levels[0].size_texels;
   glTexStorage3D(GL_TEXTURE_2D_ARRAY, levels, GL_RGBA8, size, size, 2);
   for (int level = 0; level < levels; ++level) {

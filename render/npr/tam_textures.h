@@ -16,10 +16,12 @@ class TamTextures {
 
   GLuint array_texture() const { return array_.get(); }
   float darkest_ink() const { return darkest_ink_; }
+  int level_count() const { return level_count_; }
 
  private:
   gl::Texture array_;
   float darkest_ink_ = 1.0f;
+  int level_count_ = 0;
 };
 
 }  // namespace hatchlight::npr

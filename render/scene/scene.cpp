@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -43,22 +44,29 @@ Aabb Scene::bounds(bool casters, bool receivers) const {
   return box;
 }
 
-std::string resolve_scene_path(const std::string& name_or_path) {
+std::optional<std::string> find_config_file(const std::string& relative_path) {
   namespace fs = std::filesystem;
-  // A path ends in .toml or starts with / or .; a name may name a subfolder
-  // ("analytic/sphere_over_plane").
-  if (name_or_path.ends_with(".toml") || name_or_path.starts_with('/') ||
-      name_or_path.starts_with('.')) {
-    return name_or_path;
-  }
   std::vector<fs::path> roots;
   if (const char* dir = std::getenv("HATCHLIGHT_CONFIG_DIR")) roots.emplace_back(dir);
   roots.emplace_back(HATCHLIGHT_SOURCE_CONFIG_DIR);
   roots.emplace_back("/etc/hatchlight");
   roots.emplace_back("/usr/share/hatchlight");
   for (const fs::path& root : roots) {
-    fs::path candidate = root / "scenes" / (name_or_path + ".toml");
+    fs::path candidate = root / relative_path;
     if (fs::exists(candidate)) return candidate.string();
+  }
+  return std::nullopt;
+}
+
+std::string resolve_scene_path(const std::string& name_or_path) {
+  // A path ends in .toml or starts with / or .; a name may name a subfolder
+  // ("analytic/sphere_over_plane").
+  if (name_or_path.ends_with(".toml") || name_or_path.starts_with('/') ||
+      name_or_path.starts_with('.')) {
+    return name_or_path;
+  }
+  if (std::optional<std::string> found = find_config_file("scenes/" + name_or_path + ".toml")) {
+    return *found;
   }
   throw SceneError("scene '" + name_or_path + "': no scenes/" + name_or_path +
                    ".toml in HATCHLIGHT_CONFIG_DIR, " HATCHLIGHT_SOURCE_CONFIG_DIR

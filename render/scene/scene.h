@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -82,5 +83,8 @@ Scene load_scene_file(const std::string& path);
 // `name_or_path`: a file path (ends in .toml, or starts with / or .), or a name looked up as scenes/NAME.toml in the config
 // directories (HATCHLIGHT_CONFIG_DIR, the build's source config/, /etc/hatchlight, /usr/share/hatchlight).
 std::string resolve_scene_path(const std::string& name_or_path);
+// The first of HATCHLIGHT_CONFIG_DIR, the build's source config/, /etc/hatchlight and
+// /usr/share/hatchlight that holds relative_path ("styles.toml"), or none.
+std::optional<std::string> find_config_file(const std::string& relative_path);
 
 }  // namespace hatchlight::scene

@@ -11,106 +11,13 @@
 #include "control/vocabulary.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
+#include "scene/toml_field_reader.h"
 #include "scene/toml_file.h"
 
 namespace hatchlight::scene {
 namespace {
 
-class FieldReader {
- public:
-  FieldReader(const std::string& path, const toml::table& table, std::string section)
-      : path_(path), table_(table), section_(std::move(section)) {}
-
-  [[noreturn]] void fail(const toml::node* node, const std::string& field,
-                         const std::string& message) const {
-    const toml::source_region& where = node ? node->source() : table_.source();
-    std::ostringstream out;
-    out << path_ << ":" << where.begin.line << ": " << qualified(field) << ": " << message;
-    throw SceneError(out.str());
-  }
-
-  float number(const std::string& field, float fallback, float min, float max) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<double> value = node->value<double>();
-    if (!value) fail(node, field, "expected a number");
-    if (!std::isfinite(*value) || *value < min || *value > max) {
-      fail(node, field, "must be a finite number in [" + trim(min) + ", " + trim(max) + "]");
-    }
-    return float(*value);
-  }
-
-  int integer(const std::string& field, int fallback, int min, int max) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<int64_t> value = node->value<int64_t>();
-    if (!value || *value < min || *value > max) {
-      fail(node, field, "expected an integer in [" + std::to_string(min) + ", " +
-                            std::to_string(max) + "]");
-    }
-    return int(*value);
-  }
-
-  bool boolean(const std::string& field, bool fallback) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<bool> value = node->value<bool>();
-    if (!value) fail(node, field, "expected true or false");
-    return *value;
-  }
-
-  std::string text(const std::string& field, const std::string& fallback) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<std::string> value = node->value<std::string>();
-    if (!value) fail(node, field, "expected a string");
-    return *value;
-  }
-
-  glm::vec3 vec3(const std::string& field, glm::vec3 fallback, float limit_m = 1e6f) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    const toml::array* array = node->as_array();
-    if (array == nullptr || array->size() != 3) fail(node, field, "expected [x, y, z]");
-    glm::vec3 out;
-    for (int i = 0; i < 3; ++i) {
-      std::optional<double> value = array->get(size_t(i))->value<double>();
-      if (!value || !std::isfinite(*value) || std::abs(*value) > limit_m) {
-        fail(node, field, "components must be finite numbers within ±" + trim(limit_m));
-      }
-      out[i] = float(*value);
-    }
-    return out;
-  }
-
-  // Every field of the table must have been read.
-  void reject_unknown() const {
-    for (const auto& [key, node] : table_) {
-      if (!read_.contains(std::string(key.str()))) {
-        fail(&node, std::string(key.str()), "unknown field");
-      }
-    }
-  }
-
- private:
-  const toml::node* take(const std::string& field) {
-    read_.insert(field);
-    return table_.get(field);
-  }
-  std::string qualified(const std::string& field) const {
-    return section_.empty() ? field : section_ + "." + field;
-  }
-  static std::string trim(float value) {
-    std::ostringstream out;
-    out << value;
-    return out.str();
-  }
-
-  const std::string& path_;
-  const toml::table& table_;
-  std::string section_;
-  std::set<std::string> read_;
-};
+using FieldReader = TomlFieldReader<SceneError>;
 
 const toml::table& require_table(const std::string& path, const toml::table& root,
                                  const std::string& name) {

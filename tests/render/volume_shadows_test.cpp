@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "analytic_shadows.h"
-#include "npr/tonal_art_map.h"
+#include "npr/style.h"
 #include "render_test_support.h"
 #include "scene/procedural.h"
 #include "scene/scene_controls.h"
@@ -151,7 +151,7 @@ TEST(ShadowVolumes, ThreeHundredOverlappingVolumesWrapCorrectly) {
   ASSERT_EQ(spheres.size(), size_t(kSpheres));
   for (const char* mode : {"zpass", "zfail"}) {
     exhibit.renderer = std::make_unique<frame::Renderer>(
-        stack, kWidth, kHeight, npr::Style{}, npr::generate_tonal_art_map(npr::TonalArtMapParams{}));
+        stack, kWidth, kHeight, std::vector<npr::Style>{npr::Style{}});
     scene::apply_tokens(exhibit.controls, {std::string("volume.mode=") + mode}, "test");
     const std::vector<float> visibility = render_visibility(exhibit);
     const std::vector<PredictedPixel> predicted =

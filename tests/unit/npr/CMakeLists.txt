@@ -1,1 +1,2 @@
 hatchlight_add_gtest(test_tonal_art_map SOURCES test_tonal_art_map.cpp LIBS hl_tam)
+hatchlight_add_gtest(test_style_file SOURCES test_style_file.cpp LIBS hl_style)

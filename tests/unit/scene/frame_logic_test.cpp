@@ -46,6 +46,13 @@ TEST(PassInvalidation, OutlinesOnlyReink) {
   EXPECT_TRUE(stale.shading);
 }
 
+TEST(PassInvalidation, StyleRedrawsTheGBuffer) {
+  // Hatch angles and density live in the G-buffer.
+  frame::StalePasses stale = stale_after("style=copper");
+  EXPECT_TRUE(stale.gbuffer);
+  EXPECT_TRUE(stale.shading);
+}
+
 TEST(PassInvalidation, NoChangeNoPass) {
   control::ControlState state;
   control::Result<control::ChangeSet> changes =

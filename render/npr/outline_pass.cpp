@@ -1,0 +1,73 @@
+#include "npr/outline_pass.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "frame/frame_view.h"
+
+namespace hatchlight::npr {
+
+OutlinePass::OutlinePass(int width_px, int height_px)
+    : edges_(gl::Texture::create()),
+      edges_fbo_(gl::Framebuffer::create()),
+      find_edges_(gl::Program::from_files("fullscreen.vert", "outline_edges.frag")),
+      composite_(gl::Program::from_files("fullscreen.vert", "outline_composite.frag")) {
+  glBindTexture(GL_TEXTURE_2D, edges_.get());
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_R8, width_px, height_px);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, edges_fbo_.get());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, edges_.get(), 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("outline edges framebuffer incomplete");
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void OutlinePass::draw(const frame::GBufferInputs& gbuffer, GLuint target_framebuffer,
+                       const frame::ScreenRect& surface_rect, const OutlineSettings& settings) {
+  const int radius_px = int(std::lround(settings.width_px));
+  if (radius_px < 1 || surface_rect.empty()) return;
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glViewport(0, 0, gbuffer.width_px, gbuffer.height_px);
+  if (radius_px != edges_radius_px_) {
+    glBindFramebuffer(GL_FRAMEBUFFER, edges_fbo_.get());
+    glDisable(GL_SCISSOR_TEST);
+    const float clear[4] = {0, 0, 0, 0};
+    glClearBufferfv(GL_COLOR, 0, clear);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(surface_rect.x0, surface_rect.y0, surface_rect.width(), surface_rect.height());
+    find_edges_.use();
+    frame::bind_gbuffer_inputs(find_edges_, gbuffer, 0);
+    // Window depth d -> 1/z_view for a perspective camera: (f + n - (2d - 1)(f - n)) / (2fn).
+    const float n = settings.near_m, f = settings.far_m;
+    find_edges_.set("u_depth_to_inverse_z", glm::vec2(1.0f / n, -(f - n) / (f * n)));
+    find_edges_.set("u_depth_edge_ratio", kOutlineDepthEdgeRatio);
+    find_edges_.set("u_crease_cos", std::cos(glm::radians(kOutlineCreaseDeg)));
+    find_edges_.set("u_radius_px", radius_px);
+    fullscreen_.draw();
+    edges_radius_px_ = radius_px;
+  }
+  // Marks lie on surfaces only: stencil and scissor to them.
+  glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(surface_rect.x0, surface_rect.y0, surface_rect.width(), surface_rect.height());
+  glEnable(GL_STENCIL_TEST);
+  glStencilMask(0u);
+  glStencilFunc(GL_EQUAL, GLint(frame::kStencilPresent), frame::kStencilPresent);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  composite_.use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, edges_.get());
+  composite_.set("u_edges", 0);
+  composite_.set("u_ink_srgb", settings.ink_srgb);
+  fullscreen_.draw();
+  glDisable(GL_BLEND);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+}  // namespace hatchlight::npr

@@ -1,0 +1,51 @@
+#pragma once
+// Outlines: silhouettes and creases found in the camera G-buffer (shaders/outline_edges.frag:
+// depth edges as the second difference of 1/z relative to the centre's, so no false edges on
+// a floor at grazing angles; normal discontinuities past a crease angle; surface next to
+// background), a constant width in pixels, laid over the ink in the style's ink colour.
+// Trade-off: the edge mask costs ~17 taps a pixel but is kept until the camera, scene, style
+// or width change (a kiosk's camera is still), so a moving light pays one tap a pixel to lay
+// it; the width is rounded to whole pixels (no anti-aliasing: lines are pen-sharp, and
+// mixing a binary mask in sRGB is exact).
+#include <glm/glm.hpp>
+
+#include "frame/gbuffer_inputs.h"
+#include "frame/screen_bounds.h"
+#include "gl/fullscreen_triangle.h"
+#include "gl/objects.h"
+#include "gl/program.h"
+
+namespace hatchlight::npr {
+
+struct OutlineSettings {
+  float width_px = 1.5f;    // rounded; below 0.5 draws none
+  float near_m = 0.1f;      // the camera's planes, for 1/z from window depth
+  float far_m = 60.0f;
+  glm::vec3 ink_srgb{0.0f};
+};
+
+// Edge tests (outline_edges.frag). 2 %: the relative 1/z kink of a step; smooth tubes
+// curve less than this over a few pixels. 35 deg: sharper than the knot's facets turn.
+inline constexpr float kOutlineDepthEdgeRatio = 0.02f;
+inline constexpr float kOutlineCreaseDeg = 35.0f;
+
+class OutlinePass {
+ public:
+  OutlinePass(int width_px, int height_px);
+  // The G-buffer changed: the next draw finds the edges again.
+  void invalidate_edges() { edges_radius_px_ = 0; }
+  // Lays the outlines over `target_framebuffer` (which has the G-buffer's stencil), finding
+  // the edges first when the G-buffer or the width changed since.
+  void draw(const frame::GBufferInputs& gbuffer, GLuint target_framebuffer,
+            const frame::ScreenRect& surface_rect, const OutlineSettings& settings);
+
+ private:
+  gl::Texture edges_;
+  gl::Framebuffer edges_fbo_;
+  int edges_radius_px_ = 0;  // the radius edges_ was found with; 0: stale
+  gl::Program find_edges_;
+  gl::Program composite_;
+  gl::FullscreenTriangle fullscreen_;
+};
+
+}  // namespace hatchlight::npr
