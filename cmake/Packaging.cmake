@@ -9,6 +9,7 @@ set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 install(TARGETS hatchlight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT renderer)
 install(FILES config/hatchlight.toml DESTINATION /etc/hatchlight COMPONENT renderer)
 install(DIRECTORY config/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/hatchlight COMPONENT renderer)
+install(FILES config/styles.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/hatchlight COMPONENT renderer)
 install(FILES deploy/systemd/hatchlight.service DESTINATION lib/systemd/system COMPONENT renderer)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT renderer)
 

@@ -5,7 +5,8 @@ if(HATCHLIGHT_HAVE_MR)
 endif()
 
 # Pure CPU pieces of the look: testable without GL.
-add_library(hl_tam STATIC npr/tonal_art_map.cpp npr/stroke_placement.cpp npr/style.cpp)
+add_library(hl_tam STATIC npr/tonal_art_map.cpp npr/stroke_placement.cpp npr/style.cpp
+                   npr/ink_tone.cpp)
 target_include_directories(hl_tam PUBLIC ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(hl_tam PUBLIC glm::glm)
 

@@ -33,9 +33,11 @@ struct Tap {
   vec3 normal;
 };
 
-// Off screen reads the nearest pixel on it: a surface cut by the frame is not outlined there.
+bool on_screen(ivec2 pixel) {
+  return all(greaterThanEqual(pixel, ivec2(0))) && all(lessThan(pixel, textureSize(u_gbuffer, 0)));
+}
+
 Tap tap(ivec2 pixel) {
-  pixel = clamp(pixel, ivec2(0), textureSize(u_gbuffer, 0) - 1);
   Tap t;
   highp uvec4 texel = texelFetch(u_gbuffer, pixel, 0);
   t.present = (texel.w & 0x20000u) != 0u;
@@ -56,8 +58,13 @@ void main() {
                                        ivec2(diagonal, diagonal), ivec2(diagonal, -diagonal));
   bool edge = false;
   for (int i = 0; i < kDirections; ++i) {
-    Tap ahead = tap(pixel + offsets[i]);
-    Tap behind = tap(pixel - offsets[i]);
+    // A tap off screen is the other one mirrored through the centre (no kink, no crease): a
+    // surface cut by the frame is not outlined along it.
+    bool ahead_on = on_screen(pixel + offsets[i]), behind_on = on_screen(pixel - offsets[i]);
+    Tap ahead = ahead_on ? tap(pixel + offsets[i]) : centre;
+    Tap behind = behind_on ? tap(pixel - offsets[i]) : centre;
+    if (!ahead_on && behind_on) ahead.inverse_z = 2.0 * centre.inverse_z - behind.inverse_z;
+    if (!behind_on && ahead_on) behind.inverse_z = 2.0 * centre.inverse_z - ahead.inverse_z;
     edge = edge || !ahead.present || !behind.present;
     float curvature = ahead.inverse_z + behind.inverse_z - 2.0 * centre.inverse_z;
     // Nearer than the pair's mean (larger 1/z) and off the pair's line: the near side of a step.

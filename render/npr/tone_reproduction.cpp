@@ -6,14 +6,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "npr/style.h"
 
 namespace hatchlight::npr {
 namespace {
-
-float luminance(const glm::vec3& linear) {
-  return 0.2126f * linear.r + 0.7152f * linear.g + 0.0722f * linear.b;
-}
 
 // Gaussian blur of `values` over the pixels where `weight` is 1, normalised by the blurred
 // weight (normalised convolution).
@@ -27,18 +22,6 @@ cv::Mat masked_blur(const cv::Mat& values, const cv::Mat& weight, double sigma_p
 }
 
 }  // namespace
-
-std::vector<float> tone_of_rgba(std::span<const std::uint8_t> rgba, const glm::vec3& ink_srgb,
-                                const glm::vec3& paper_srgb) {
-  const float ink = luminance(srgb_to_linear(ink_srgb));
-  const float paper = luminance(srgb_to_linear(paper_srgb));
-  std::vector<float> tone(rgba.size() / 4);
-  for (std::size_t i = 0; i < tone.size(); ++i) {
-    glm::vec3 encoded(rgba[i * 4], rgba[i * 4 + 1], rgba[i * 4 + 2]);
-    tone[i] = (luminance(srgb_to_linear(encoded / 255.0f)) - ink) / (paper - ink);
-  }
-  return tone;
-}
 
 ToneReport compare_tone(std::span<const float> rendered, std::span<const float> target,
                         int width, int height, double sigma_px) {

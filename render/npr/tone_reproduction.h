@@ -9,15 +9,9 @@
 #include <span>
 #include <vector>
 
-#include <glm/glm.hpp>
+#include "npr/ink_tone.h"
 
 namespace hatchlight::npr {
-
-// Tone per pixel of an sRGB-encoded RGBA8 image inked between `ink_srgb` (tone 0) and
-// `paper_srgb` (tone 1), mixed in linear light (as the ink ramp mixes them): the luminance's
-// position between the two, unclamped.
-std::vector<float> tone_of_rgba(std::span<const std::uint8_t> rgba, const glm::vec3& ink_srgb,
-                                const glm::vec3& paper_srgb);
 
 struct ToneBin {
   float target_from = 0.0f;  // bins are [from, to) of the blurred target tone

@@ -23,6 +23,10 @@ target_link_libraries(test_soft_shadows PRIVATE hl_reference)
 hatchlight_add_render_test(test_technique_fallback technique_fallback_test.cpp)
 hatchlight_add_render_test(test_light_types light_types_test.cpp)
 target_link_libraries(test_light_types PRIVATE hl_reference)
+# The pen-and-ink look (issue 3): styles, outlines, temporal coherence, penumbrae; 320x180.
+hatchlight_add_render_test(test_look look_test_support.cpp style_switch_test.cpp outline_test.cpp
+                           temporal_coherence_test.cpp penumbra_test.cpp)
+target_link_libraries(test_look PRIVATE hl_style)
 if(TARGET hl_tone_reproduction)
   hatchlight_add_render_test(test_tone_reproduction tone_reproduction_test.cpp)
   target_link_libraries(test_tone_reproduction PRIVATE hl_tone_reproduction)

@@ -1,0 +1,35 @@
+#include "look_test_support.h"
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "npr/ink_tone.h"
+#include "scene/scene_controls.h"
+
+namespace hatchlight::testing {
+
+InkedFrame read_frame(app::Exhibit& exhibit) {
+  frame::Renderer& renderer = *exhibit.renderer;
+  renderer.render(exhibit.controls);
+  InkedFrame frame{renderer.read_output_rgba(), {}, renderer.read_visibility()};
+  frame.tone = npr::tone_of_rgba(frame.rgba, renderer.style().ink_srgb, renderer.style().paper_srgb);
+  return frame;
+}
+
+void apply(app::Exhibit& exhibit, const std::vector<std::string>& tokens) {
+  control::ChangeSet changes = scene::apply_tokens(exhibit.controls, tokens, "test");
+  exhibit.renderer->invalidate(frame::passes_invalidated_by(changes));
+}
+
+std::string write_temp_scene(const std::string& text) {
+  static int counter = 0;
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("hatchlight_look_" + std::to_string(getpid()) + "_" +
+                             std::to_string(counter++) + ".toml"))
+                               .string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace hatchlight::testing

@@ -1,0 +1,26 @@
+#pragma once
+// Shared by the look's render tests: small frames of a scene, their ink as tone, and scene
+// files written for one test.
+#include <string>
+#include <vector>
+
+#include "render_test_support.h"
+
+namespace hatchlight::testing {
+
+struct InkedFrame {
+  std::vector<uint8_t> rgba;
+  std::vector<float> tone;        // rendered, 0 ink ... 1 paper (npr::tone_of_rgba)
+  std::vector<float> visibility;  // -1 where no surface is
+};
+
+// Renders whatever is stale and reads the frame back.
+InkedFrame read_frame(app::Exhibit& exhibit);
+
+// Applies K=V tokens as a control message would (the renderer told what they invalidate).
+void apply(app::Exhibit& exhibit, const std::vector<std::string>& tokens);
+
+// Writes `text` to a fresh .toml in the temp folder; returns its path.
+std::string write_temp_scene(const std::string& text);
+
+}  // namespace hatchlight::testing
