@@ -15,6 +15,9 @@ precision highp usampler2D;
 
 #include "gbuffer_layout.glsl"
 #include "gbuffer_read.glsl"
+#if PROJECTOR
+#include "projector.glsl"
+#endif
 
 uniform highp sampler2D u_visibility;
 uniform mediump sampler2DArray u_tam;  // layer 0: tones 0,1,2,3; layer 1: tones 3,4,5, paper
@@ -70,6 +73,9 @@ void main() {
   float lambert = max(dot(normal, to_light), 0.0) * in_cone;
 #endif
   float tone = u_ambient_tone + (1.0 - u_ambient_tone) * lambert;
+#if PROJECTOR
+  tone = min(tone + projected_light(surface_position_m(pixel), normal), 1.0);
+#endif
 
   float base_ink = tam_ink(unpackUnorm2x16(texel.x), lod, tone);
   float base_target = u_darkest_ink * (1.0 - tone);

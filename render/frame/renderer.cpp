@@ -19,6 +19,7 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
       styles_(std::move(styles)),
       targets_(width_px, height_px),
       gpu_scene_(scene_),
+      hatching_pass_(scene_.projector),
       outline_pass_(width_px, height_px),
       caster_bounds_(scene_.bounds(true, false)),
       receiver_bounds_(shadows::receivers_in_view(

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "frame/frame_view.h"
+#include "scene/gobo.h"
 
 namespace hatchlight::npr {
 
@@ -49,16 +50,41 @@ gl::Texture make_ink_ramp(const Style& style, std::array<uint8_t, 4>& paper_rgba
   return texture;
 }
 
-gl::Program hatching_program(bool directional, bool tone_target) {
+gl::Program hatching_program(bool directional, bool tone_target, bool projector) {
+  auto define = [](const char* name, bool on) {
+    return std::string("#define ") + name + (on ? " 1\n" : " 0\n");
+  };
   return gl::Program::from_files("fullscreen.vert", "hatching.frag",
-                                 std::string("#define DIRECTIONAL_LIGHT ") + (directional ? "1" : "0") +
-                                     "\n#define TONE_TARGET " + (tone_target ? "1" : "0") + "\n");
+                                 define("DIRECTIONAL_LIGHT", directional) +
+                                     define("TONE_TARGET", tone_target) +
+                                     define("PROJECTOR", projector));
+}
+
+gl::Texture make_gobo_texture(const std::string& gobo) {
+  const std::vector<uint8_t> texels = scene::gobo_image(gobo);
+  gl::Texture texture = gl::Texture::create();
+  glBindTexture(GL_TEXTURE_2D, texture.get());
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_R8, scene::kGoboSizeTexels, scene::kGoboSizeTexels);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, scene::kGoboSizeTexels, scene::kGoboSizeTexels, GL_RED,
+                  GL_UNSIGNED_BYTE, texels.data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return texture;
 }
 
 }  // namespace
 
-HatchingPass::HatchingPass()
-    : programs_{hatching_program(false, false), hatching_program(true, false)} {}
+HatchingPass::HatchingPass(const std::optional<scene::Projector>& projector)
+    : programs_{hatching_program(false, false, projector.has_value()),
+                hatching_program(true, false, projector.has_value())},
+      projector_(projector) {
+  if (projector_) gobo_ = make_gobo_texture(projector_->gobo);
+}
 
 void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, HatchingOutput output) {
   const bool tone_target = output == HatchingOutput::ToneTarget;
@@ -95,7 +121,7 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
   gl::Program* variant = &programs_[directional ? 1 : 0];
   if (tone_target) {
     variant = &tone_programs_[directional ? 1 : 0];
-    if (variant->get() == 0) *variant = hatching_program(directional, true);
+    if (variant->get() == 0) *variant = hatching_program(directional, true, projector_.has_value());
   }
   const gl::Program& p = *variant;
   p.use();
@@ -125,6 +151,14 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
   glActiveTexture(GL_TEXTURE5);
   glBindTexture(GL_TEXTURE_2D, ink_ramp_.get());
   p.set("u_ink_ramp", 5);
+  if (projector_) {
+    glActiveTexture(GL_TEXTURE6);
+    glBindTexture(GL_TEXTURE_2D, gobo_.get());
+    p.set("u_gobo", 6);
+    p.set("u_projector_view_projection", projector_->view_projection());
+    p.set("u_projector_position_m", projector_->position_m);
+    p.set("u_projector_intensity", projector_->intensity);
+  }
   fullscreen_.draw();
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_SCISSOR_TEST);

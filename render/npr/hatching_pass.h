@@ -4,6 +4,7 @@
 // never a shadow technique.
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "frame/gbuffer_inputs.h"
 #include "frame/screen_bounds.h"
@@ -30,7 +31,9 @@ enum class HatchingOutput { Ink, ToneTarget };
 
 class HatchingPass {
  public:
-  HatchingPass();
+  // With a projector the shader adds its slide's light (shaders/projector.glsl); without,
+  // that code is not compiled in.
+  explicit HatchingPass(const std::optional<scene::Projector>& projector);
   void draw(const HatchingInputs& inputs, const Style& style,
             HatchingOutput output = HatchingOutput::Ink);
 
@@ -41,6 +44,8 @@ class HatchingPass {
   gl::Program programs_[2];  // point, directional light
   gl::Program tone_programs_[2];  // the same for HatchingOutput::ToneTarget, built when first asked
   gl::FullscreenTriangle fullscreen_;
+  std::optional<scene::Projector> projector_;
+  gl::Texture gobo_;  // the projector's slide
 };
 
 }  // namespace hatchlight::npr

@@ -9,6 +9,7 @@
 #include "control/assignment.h"
 #include "scene/light_shape.h"
 #include "scene/mesh.h"
+#include "scene/projector.h"
 
 namespace hatchlight::scene {
 
@@ -72,6 +73,7 @@ struct Scene {
   Camera camera;
   LightRig light;
   std::vector<SceneObject> objects;
+  std::optional<Projector> projector;  // [projector]: a slide projector, if the scene has one
   control::Update initial_controls;  // from the file's [controls] table, validated
 
   Aabb bounds(bool casters, bool receivers) const;  // world space, objects matching either flag

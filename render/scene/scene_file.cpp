@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "control/vocabulary.h"
+#include "scene/gobo.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
 #include "scene/toml_field_reader.h"
@@ -71,6 +72,28 @@ LightRig read_light(const std::string& path, const toml::table& table) {
   }
   fields.reject_unknown();
   return rig;
+}
+
+Projector read_projector(const std::string& path, const toml::table& table) {
+  FieldReader fields(path, table, "projector");
+  Projector projector;
+  projector.position_m = fields.vec3("position_m", projector.position_m);
+  projector.target_m = fields.vec3("target_m", projector.target_m);
+  projector.up = fields.vec3("up", projector.up);
+  projector.fov_y_deg = fields.number("fov_y_deg", projector.fov_y_deg, 1.0f, 120.0f);
+  projector.aspect = fields.number("aspect", projector.aspect, 0.1f, 10.0f);
+  projector.gobo = fields.text("gobo", projector.gobo);
+  projector.intensity = fields.number("intensity", projector.intensity, 0.0f, 1.0f);
+  fields.reject_unknown();
+  if (!is_gobo_name(projector.gobo)) {
+    fields.fail(table.get("gobo"), "gobo", "expected \"window\" or \"stripes\"");
+  }
+  const glm::vec3 aim = projector.target_m - projector.position_m;
+  if (glm::length(aim) <= 0.0f) fields.fail(table.get("target_m"), "target_m", "must differ from position_m");
+  if (glm::length(glm::cross(aim, projector.up)) <= 1e-6f * glm::length(aim) * glm::length(projector.up)) {
+    fields.fail(table.get("up"), "up", "must not be parallel to the projector's aim");
+  }
+  return projector;
 }
 
 control::Update read_controls(const std::string& path, const toml::table& table) {
@@ -156,6 +179,9 @@ Scene load_scene_file(const std::string& path) {
   scene.camera = read_camera(path, require_table(path, root, "camera"));
   const toml::table* light = root.get_as<toml::table>("light");
   if (light != nullptr) scene.light = read_light(path, *light);
+  if (const toml::table* projector = root.get_as<toml::table>("projector")) {
+    scene.projector = read_projector(path, *projector);
+  }
   const toml::table* controls = root.get_as<toml::table>("controls");
   if (controls != nullptr) scene.initial_controls = read_controls(path, *controls);
   const toml::array* objects = root.get_as<toml::array>("object");
@@ -170,7 +196,7 @@ Scene load_scene_file(const std::string& path) {
   for (const auto& [key, node] : root) {
     std::string name(key.str());
     if (name != "name" && name != "camera" && name != "light" && name != "controls" &&
-        name != "object") {
+        name != "object" && name != "projector") {
       top.fail(&node, name, "unknown field");
     }
   }

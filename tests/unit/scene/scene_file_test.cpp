@@ -73,6 +73,11 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {"[camera]\neye_m = [0, 0, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
        "camera.target_m: must differ from eye_m"},
       {kMinimal + "colour = 3\n", ":5: object[0].colour: unknown field"},
+      {kMinimal + "[projector]\ngobo = \"moon\"\n", ":6: projector.gobo: expected \"window\" or \"stripes\""},
+      {kMinimal + "[projector]\nfov_y_deg = 170\n", ":6: projector.fov_y_deg: must be"},
+      {kMinimal + "[projector]\nlens = 1\n", ":6: projector.lens: unknown field"},
+      {kMinimal + "[projector]\nposition_m = [0, 5, 0]\ntarget_m = [0, 0, 0]\n",
+       ":5: projector.up: must not be parallel to the projector's aim"},
   };
   for (const Case& c : cases) {
     std::string error = load_error(c.text);
