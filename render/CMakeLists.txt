@@ -21,7 +21,7 @@ endif()
 # Scene description: meshes, procedural shapes, scene files. No GL.
 add_library(hl_scene STATIC scene/mesh.cpp scene/procedural.cpp scene/scene.cpp
                             scene/scene_file.cpp scene/scene_controls.cpp scene/projector.cpp
-                            scene/gobo.cpp)
+                            scene/gobo.cpp scene/billboard.cpp)
 target_include_directories(hl_scene PUBLIC ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE PkgConfig::TOMLPP)
 target_compile_definitions(hl_scene PRIVATE

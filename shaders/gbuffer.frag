@@ -7,6 +7,7 @@ precision highp float;
 precision highp int;
 
 #include "gbuffer_layout.glsl"
+#include "sprite_alpha.glsl"
 
 in highp vec3 v_world_position;
 in mediump vec3 v_world_normal;
@@ -28,6 +29,7 @@ float isotropic_lod(vec2 uv) {
 }
 
 void main() {
+  if (u_sprite != 0 && !sprite_covers(v_hatch_uv)) discard;
   vec3 normal = normalize(v_world_normal);
   if (!gl_FrontFacing) normal = -normal;
   vec2 light_uv = u_light_hatch_rotation * (v_hatch_uv * u_hatch_density);

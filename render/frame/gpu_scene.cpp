@@ -11,7 +11,8 @@ GpuScene::GpuScene(const scene::Scene& scene) {
     mesh.vertices = gl::Buffer::create();
     mesh.indices = gl::Buffer::create();
     mesh.index_count = GLsizei(object.mesh.indices.size());
-    mesh.object = {object.model, object.casts_shadow, object.receives_shadow, int(meshes_.size())};
+    mesh.object = {object.model, object.casts_shadow, object.receives_shadow, int(meshes_.size()),
+                   object.sprite, object.sprite_hatch_per_uv};
     glBindVertexArray(mesh.vertex_array.get());
     glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.get());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(object.mesh.vertices.size() * sizeof(scene::Vertex)),
@@ -31,6 +32,11 @@ GpuScene::GpuScene(const scene::Scene& scene) {
     glBindVertexArray(0);
     meshes_.push_back(std::move(mesh));
   }
+}
+
+void set_sprite_uniforms(const gl::Program& program, const DrawnObject& object) {
+  program.set("u_sprite", int(object.sprite));
+  program.set("u_sprite_hatch_per_uv", object.sprite_hatch_per_uv);
 }
 
 size_t GpuScene::triangle_count() const {

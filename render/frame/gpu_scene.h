@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include "gl/objects.h"
+#include "gl/program.h"
 #include "scene/scene.h"
 
 namespace hatchlight::frame {
@@ -22,7 +23,12 @@ struct DrawnObject {
   bool casts_shadow = true;
   bool receives_shadow = true;
   int index = 0;  // position in the scene's object list
+  scene::Sprite sprite = scene::Sprite::None;  // alpha-tested billboard shape (sprite_alpha.glsl)
+  glm::vec2 sprite_hatch_per_uv{1.0f};
 };
+
+// Sets sprite_alpha.glsl's uniforms for `object` (passes that draw scene geometry).
+void set_sprite_uniforms(const gl::Program& program, const DrawnObject& object);
 
 class GpuScene {
  public:

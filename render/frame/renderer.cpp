@@ -186,28 +186,32 @@ std::vector<uint8_t> Renderer::read_output_rgba() const {
   return pixels;
 }
 
-std::vector<bool> Renderer::read_presence() const {
+std::vector<int> Renderer::read_object_ids() const {
   const size_t count = size_t(width_px()) * size_t(height_px());
   std::vector<GLuint> gbuffer(count * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.gbuffer_framebuffer());
   glReadPixels(0, 0, width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT, gbuffer.data());
-  std::vector<bool> present(count);
-  constexpr GLuint kPresentBit = 0x20000u;  // shaders/gbuffer_layout.glsl, w
-  for (size_t i = 0; i < count; ++i) present[i] = (gbuffer[i * 4 + 3] & kPresentBit) != 0;
-  return present;
+  std::vector<int> ids(count);
+  // shaders/gbuffer_layout.glsl, w: the object id in bits 8-15, present in bit 17.
+  constexpr GLuint kPresentBit = 0x20000u;
+  for (size_t i = 0; i < count; ++i) {
+    const GLuint w = gbuffer[i * 4 + 3];
+    ids[i] = (w & kPresentBit) == 0 ? 0 : int((w >> 8) & 0xFFu);
+  }
+  return ids;
 }
 
 std::vector<float> Renderer::read_visibility() const {
   const size_t count = size_t(width_px()) * size_t(height_px());
   // Presence is the G-buffer's (techniques shade only receivers that can be in shadow and
   // leave the rest cleared to lit).
-  const std::vector<bool> present = read_presence();
+  const std::vector<int> ids = read_object_ids();
   std::vector<uint8_t> texels(count * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.visibility_framebuffer());
   glReadPixels(0, 0, width_px(), height_px(), GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
   std::vector<float> visibility(count);
   for (size_t i = 0; i < count; ++i) {
-    visibility[i] = present[i] ? float(texels[i * 4]) / 255.0f : -1.0f;
+    visibility[i] = ids[i] != 0 ? float(texels[i * 4]) / 255.0f : -1.0f;
   }
   return visibility;
 }
@@ -220,10 +224,10 @@ std::vector<float> Renderer::read_tone_target(const control::ControlState& contr
   std::vector<GLuint> bits(count * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.tone_target_framebuffer());
   glReadPixels(0, 0, width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT, bits.data());
-  const std::vector<bool> present = read_presence();
+  const std::vector<int> ids = read_object_ids();
   std::vector<float> tone(count);
   for (size_t i = 0; i < count; ++i) {
-    tone[i] = present[i] ? std::bit_cast<float>(bits[i * 4]) : -1.0f;
+    tone[i] = ids[i] != 0 ? std::bit_cast<float>(bits[i * 4]) : -1.0f;
   }
   return tone;
 }

@@ -68,6 +68,9 @@ class Renderer {
 
   // Rows bottom to top, as GL reads them.
   std::vector<uint8_t> read_output_rgba() const;
+  // The visible object per pixel (its index in the scene + 1; 0 where no surface is), rows
+  // bottom to top.
+  std::vector<int> read_object_ids() const;
   // Visibility per pixel, rows bottom to top; -1 where no surface is.
   std::vector<float> read_visibility() const;
   // The tone the ink was asked to reproduce per pixel (0 black ... 1 paper), rows bottom to
@@ -84,8 +87,6 @@ class Renderer {
   npr::HatchingInputs hatching_inputs(const FrameView& view, GLuint target_framebuffer) const;
   // Selects the style the controls name; true when it differs from the one drawn.
   bool select_style(const control::ControlState& controls);
-  // 1 where the G-buffer has a surface, rows bottom to top.
-  std::vector<bool> read_presence() const;
 
   scene::Scene scene_;
   std::vector<npr::Style> styles_;

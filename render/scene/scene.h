@@ -8,6 +8,7 @@
 
 #include "control/assignment.h"
 #include "scene/light_shape.h"
+#include "scene/billboard.h"
 #include "scene/mesh.h"
 #include "scene/projector.h"
 
@@ -65,6 +66,8 @@ struct SceneObject {
   glm::mat4 model{1.0f};
   bool casts_shadow = true;
   bool receives_shadow = true;
+  Sprite sprite = Sprite::None;  // a billboard's shape (alpha-tested), else None
+  glm::vec2 sprite_hatch_per_uv{1.0f};
 };
 
 struct Scene {

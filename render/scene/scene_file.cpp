@@ -35,6 +35,7 @@ Camera read_camera(const std::string& path, const toml::table& table) {
   Camera camera;
   camera.eye_m = fields.vec3("eye_m", camera.eye_m);
   camera.target_m = fields.vec3("target_m", camera.target_m);
+  camera.up = fields.vec3("up", camera.up);
   camera.fov_y_deg = fields.number("fov_y_deg", camera.fov_y_deg, 1.0f, 170.0f);
   camera.near_m = fields.number("near_m", camera.near_m, 1e-5f, 1e5f);
   camera.far_m = fields.number("far_m", camera.far_m, 1e-4f, 1e7f);
@@ -42,6 +43,10 @@ Camera read_camera(const std::string& path, const toml::table& table) {
   if (camera.far_m <= camera.near_m) fields.fail(nullptr, "far_m", "must be greater than near_m");
   if (glm::length(camera.eye_m - camera.target_m) <= 0.0f) {
     fields.fail(nullptr, "target_m", "must differ from eye_m");
+  }
+  const glm::vec3 forward = camera.target_m - camera.eye_m;
+  if (glm::length(glm::cross(forward, camera.up)) <= 1e-6f * glm::length(forward) * glm::length(camera.up)) {
+    fields.fail(table.get("up"), "up", "must not be parallel to the view direction (eye_m to target_m)");
   }
   return camera;
 }
@@ -123,7 +128,8 @@ control::Update read_controls(const std::string& path, const toml::table& table)
   return update;
 }
 
-SceneObject read_object(const std::string& path, const toml::table& table, size_t index) {
+SceneObject read_object(const std::string& path, const toml::table& table, size_t index,
+                        const Camera& camera) {
   FieldReader fields(path, table, "object[" + std::to_string(index) + "]");
   SceneObject object;
   object.name = fields.text("name", "object" + std::to_string(index));
@@ -160,8 +166,27 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
     params.divisions = fields.integer("divisions", params.divisions, 1, 1024);
     params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
     object.mesh = make_plane(params);
+  } else if (mesh == "billboard") {
+    BillboardParams params;
+    const std::string facing = fields.text("facing", "axis");
+    if (facing == "screen") {
+      params.facing = BillboardFacing::Screen;
+    } else if (facing != "axis") {
+      fields.fail(table.get("facing"), "facing", "expected \"screen\" or \"axis\"");
+    }
+    params.axis = fields.vec3("axis", params.axis);
+    if (glm::length(params.axis) <= 0.0f) fields.fail(table.get("axis"), "axis", "must not be zero");
+    params.width_m = fields.number("width_m", params.width_m, 1e-4f, 1e4f);
+    params.height_m = fields.number("height_m", params.height_m, 1e-4f, 1e4f);
+    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-4f, 1e4f);
+    if (!parse_sprite(fields.text("sprite", "tree"), object.sprite)) {
+      fields.fail(table.get("sprite"), "sprite", "expected \"tree\", \"figure\" or \"card\"");
+    }
+    object.sprite_hatch_per_uv = sprite_hatch_per_uv(params);
+    object.mesh = make_billboard(params, billboard_basis(params, camera, translate));
   } else {
-    fields.fail(table.get("mesh"), "mesh", "expected \"trefoil\", \"disc\", \"sphere\" or \"plane\"");
+    fields.fail(table.get("mesh"), "mesh",
+                "expected \"trefoil\", \"disc\", \"sphere\", \"plane\" or \"billboard\"");
   }
   fields.reject_unknown();
   object.model = glm::scale(glm::translate(glm::mat4(1.0f), translate), glm::vec3(scale));
@@ -191,7 +216,7 @@ Scene load_scene_file(const std::string& path) {
   for (size_t i = 0; i < objects->size(); ++i) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");
-    scene.objects.push_back(read_object(path, *table, i));
+    scene.objects.push_back(read_object(path, *table, i, scene.camera));
   }
   for (const auto& [key, node] : root) {
     std::string name(key.str());

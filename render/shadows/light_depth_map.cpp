@@ -43,6 +43,7 @@ void draw_caster_depth(const gl::Program& depth_program, const frame::FrameView&
   depth_program.set("u_light_view_projection", light_view_projection);
   view.gpu_scene->draw(frame::DrawSet::Casters, [&](const frame::DrawnObject& object) {
     depth_program.set("u_model", object.model);
+    frame::set_sprite_uniforms(depth_program, object);  // billboards cast their alpha
   });
 }
 

@@ -28,6 +28,7 @@ hatchlight_add_render_test(test_look look_test_support.cpp style_switch_test.cpp
                            temporal_coherence_test.cpp penumbra_test.cpp)
 target_link_libraries(test_look PRIVATE hl_style)
 hatchlight_add_render_test(test_projector_render look_test_support.cpp projector_test.cpp)
+hatchlight_add_render_test(test_billboard_render look_test_support.cpp billboard_test.cpp)
 if(TARGET hl_tone_reproduction)
   hatchlight_add_render_test(test_tone_reproduction tone_reproduction_test.cpp)
   target_link_libraries(test_tone_reproduction PRIVATE hl_tone_reproduction)

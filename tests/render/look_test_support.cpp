@@ -12,7 +12,8 @@ namespace hatchlight::testing {
 InkedFrame read_frame(app::Exhibit& exhibit) {
   frame::Renderer& renderer = *exhibit.renderer;
   renderer.render(exhibit.controls);
-  InkedFrame frame{renderer.read_output_rgba(), {}, renderer.read_visibility()};
+  InkedFrame frame{renderer.read_output_rgba(), {}, renderer.read_visibility(),
+                   renderer.read_object_ids()};
   frame.tone = npr::tone_of_rgba(frame.rgba, renderer.style().ink_srgb, renderer.style().paper_srgb);
   return frame;
 }
@@ -20,6 +21,12 @@ InkedFrame read_frame(app::Exhibit& exhibit) {
 void apply(app::Exhibit& exhibit, const std::vector<std::string>& tokens) {
   control::ChangeSet changes = scene::apply_tokens(exhibit.controls, tokens, "test");
   exhibit.renderer->invalidate(frame::passes_invalidated_by(changes));
+}
+
+bool gl_clean() {
+  bool clean = true;
+  while (glGetError() != GL_NO_ERROR) clean = false;
+  return clean;
 }
 
 std::string write_temp_scene(const std::string& text) {

@@ -12,6 +12,7 @@ struct InkedFrame {
   std::vector<uint8_t> rgba;
   std::vector<float> tone;        // rendered, 0 ink ... 1 paper (npr::tone_of_rgba)
   std::vector<float> visibility;  // -1 where no surface is
+  std::vector<int> object_ids;    // scene index + 1; 0 where no surface is
 };
 
 // Renders whatever is stale and reads the frame back.
@@ -19,6 +20,9 @@ InkedFrame read_frame(app::Exhibit& exhibit);
 
 // Applies K=V tokens as a control message would (the renderer told what they invalidate).
 void apply(app::Exhibit& exhibit, const std::vector<std::string>& tokens);
+
+// True when GL has no error queued (and clears the queue).
+bool gl_clean();
 
 // Writes `text` to a fresh .toml in the temp folder; returns its path.
 std::string write_temp_scene(const std::string& text);

@@ -51,12 +51,6 @@ std::optional<glm::vec3> floor_point(const scene::Scene& scene, int x, int y,
   return origin + direction * (-origin.y / direction.y);
 }
 
-bool gl_clean() {
-  bool clean = true;
-  while (glGetError() != GL_NO_ERROR) clean = false;
-  return clean;
-}
-
 TEST(Projector, SlideLandsWhereProjectiveCoordinatesSay) {
   // Straight down onto a floor, camera above at an angle.
   const std::string scene_text = R"(
