@@ -6,7 +6,7 @@ endif()
 
 # Pure CPU pieces of the look: testable without GL.
 add_library(hl_tam STATIC npr/tonal_art_map.cpp npr/stroke_placement.cpp npr/style.cpp
-                   npr/ink_tone.cpp)
+                   npr/ink_tone.cpp npr/gaussian_kernel.cpp)
 target_include_directories(hl_tam PUBLIC ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(hl_tam PUBLIC glm::glm)
 
@@ -73,6 +73,7 @@ add_library(hl_render STATIC
   npr/tam_textures.cpp
   npr/hatching_pass.cpp
   npr/outline_pass.cpp
+  npr/glow_pass.cpp
   app/exhibit.cpp)
 target_include_directories(hl_render PUBLIC ${PROJECT_SOURCE_DIR}/render ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(hl_render PUBLIC hl_scene hl_tam hl_style hl_frame_logic hl_control hl_image

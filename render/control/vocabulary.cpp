@@ -54,7 +54,7 @@ std::vector<KeySpec> build_vocabulary() {
       enum_key("style", {"ink", "copper"}, "ink", "pen style: paper and ink palette"),
       bool_key("outline.enabled", true, "draw depth and normal edge outlines"),
       float_key("outline.width_px", "px", 0.0, 8.0, 1.5, "outline stroke width"),
-      bool_key("glow.enabled", false, "glow around light billboards"),
+      bool_key("glow.enabled", false, "glow round the scene's objects marked glow = true"),
       enum_key("mode", {"normal", "mixed"}, "normal",
                "normal scene, or mixed reality over the camera plate"),
   };

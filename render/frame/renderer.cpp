@@ -13,6 +13,18 @@
 #include "shadows/technique_registry.h"
 
 namespace hatchlight::frame {
+namespace {
+
+// G-buffer ids (index + 1) of the objects marked glow = true.
+std::vector<int> glowing_object_ids(const scene::Scene& scene) {
+  std::vector<int> ids;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (scene.objects[i].glow) ids.push_back(int(i) + 1);
+  }
+  return ids;
+}
+
+}  // namespace
 
 Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles)
     : scene_(std::move(scene)),
@@ -21,6 +33,7 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
       gpu_scene_(scene_),
       hatching_pass_(scene_.projector),
       outline_pass_(width_px, height_px),
+      glow_pass_(width_px, height_px, glowing_object_ids(scene_)),
       caster_bounds_(scene_.bounds(true, false)),
       receiver_bounds_(shadows::receivers_in_view(
           scene_.bounds(false, true), scene_.camera.projection(float(width_px) / float(height_px)) *
@@ -150,6 +163,7 @@ PassesRun Renderer::render(const control::ControlState& controls) {
                        settings);
     targets_.copy_gbuffer_stencil();
     outline_pass_.invalidate_edges();
+    glow_pass_.invalidate();
     ran.gbuffer = true;
     ran.gbuffer_ms = lap_ms();
   }
@@ -164,6 +178,9 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     outline_pass_.draw(view.gbuffer, ink.target_framebuffer, ink.surface_rect,
                        {float(controls.number("outline.width_px")) * style().outline_width_scale,
                         scene_.camera.near_m, scene_.camera.far_m, style().ink_srgb});
+  }
+  if (controls.boolean("glow.enabled")) {
+    glow_pass_.draw(view.gbuffer, ink.target_framebuffer, style().glow_srgb);
   }
   ran.shading = true;
   ran.shading_ms = lap_ms();

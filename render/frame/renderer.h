@@ -12,6 +12,7 @@
 #include "frame/pass_invalidation.h"
 #include "frame/render_targets.h"
 #include "npr/hatching_pass.h"
+#include "npr/glow_pass.h"
 #include "npr/outline_pass.h"
 #include "npr/style.h"
 #include "npr/tam_textures.h"
@@ -97,6 +98,7 @@ class Renderer {
   GBufferPass gbuffer_pass_;
   npr::HatchingPass hatching_pass_;
   npr::OutlinePass outline_pass_;
+  npr::GlowPass glow_pass_;
   std::map<std::string, std::unique_ptr<shadows::ShadowTechnique>, std::less<>> techniques_;
   std::map<std::string, std::string, std::less<>> unavailable_;
   std::string active_technique_;

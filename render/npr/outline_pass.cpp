@@ -1,29 +1,15 @@
 #include "npr/outline_pass.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "frame/frame_view.h"
 
 namespace hatchlight::npr {
 
 OutlinePass::OutlinePass(int width_px, int height_px)
-    : edges_(gl::Texture::create()),
-      edges_fbo_(gl::Framebuffer::create()),
+    : edges_(gl::ColourTarget::create(GL_R8, width_px, height_px, GL_NEAREST, "outline edges")),
       find_edges_(gl::Program::from_files("fullscreen.vert", "outline_edges.frag")),
-      composite_(gl::Program::from_files("fullscreen.vert", "outline_composite.frag")) {
-  glBindTexture(GL_TEXTURE_2D, edges_.get());
-  glTexStorage2D(GL_TEXTURE_2D, 1, GL_R8, width_px, height_px);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, edges_fbo_.get());
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, edges_.get(), 0);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("outline edges framebuffer incomplete");
-  }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
+      composite_(gl::Program::from_files("fullscreen.vert", "outline_composite.frag")) {}
 
 void OutlinePass::draw(const frame::GBufferInputs& gbuffer, GLuint target_framebuffer,
                        const frame::ScreenRect& surface_rect, const OutlineSettings& settings) {
@@ -33,7 +19,7 @@ void OutlinePass::draw(const frame::GBufferInputs& gbuffer, GLuint target_frameb
   glDisable(GL_STENCIL_TEST);
   glViewport(0, 0, gbuffer.width_px, gbuffer.height_px);
   if (radius_px != edges_radius_px_) {
-    glBindFramebuffer(GL_FRAMEBUFFER, edges_fbo_.get());
+    glBindFramebuffer(GL_FRAMEBUFFER, edges_.framebuffer.get());
     glDisable(GL_SCISSOR_TEST);
     const float clear[4] = {0, 0, 0, 0};
     glClearBufferfv(GL_COLOR, 0, clear);
@@ -61,7 +47,7 @@ void OutlinePass::draw(const frame::GBufferInputs& gbuffer, GLuint target_frameb
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   composite_.use();
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, edges_.get());
+  glBindTexture(GL_TEXTURE_2D, edges_.texture.get());
   composite_.set("u_edges", 0);
   composite_.set("u_ink_srgb", settings.ink_srgb);
   fullscreen_.draw();

@@ -12,7 +12,7 @@
 #include "frame/gbuffer_inputs.h"
 #include "frame/screen_bounds.h"
 #include "gl/fullscreen_triangle.h"
-#include "gl/objects.h"
+#include "gl/colour_target.h"
 #include "gl/program.h"
 
 namespace hatchlight::npr {
@@ -40,8 +40,7 @@ class OutlinePass {
             const frame::ScreenRect& surface_rect, const OutlineSettings& settings);
 
  private:
-  gl::Texture edges_;
-  gl::Framebuffer edges_fbo_;
+  gl::ColourTarget edges_;
   int edges_radius_px_ = 0;  // the radius edges_ was found with; 0: stale
   gl::Program find_edges_;
   gl::Program composite_;

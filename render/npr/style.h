@@ -23,6 +23,7 @@ struct Style {
   glm::vec3 ink_srgb{0.08f, 0.07f, 0.09f};
   glm::vec3 paper_srgb{0.97f, 0.95f, 0.90f};
   float outline_width_scale = 1.0f;      // outline width = outline.width_px control x this
+  glm::vec3 glow_srgb{1.0f, 0.78f, 0.25f};  // the tint round glowing objects (glow.enabled)
 };
 
 // The tonal art map a style draws with: the default map with the style's stroke width.

@@ -28,6 +28,7 @@ Style read_style(const std::string& path, const std::string& name, const toml::t
   style.ink_srgb = fields.colour("ink_srgb", style.ink_srgb);
   style.paper_srgb = fields.colour("paper_srgb", style.paper_srgb);
   style.outline_width_scale = fields.number("outline_width_scale", style.outline_width_scale, 0.0f, 4.0f);
+  style.glow_srgb = fields.colour("glow_srgb", style.glow_srgb);
   fields.reject_unknown();
   if (glm::length(style.paper_srgb - style.ink_srgb) < 0.1f) {
     fields.fail(table.get("ink_srgb"), "ink_srgb", "too close to paper_srgb to read");

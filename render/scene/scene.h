@@ -66,6 +66,7 @@ struct SceneObject {
   glm::mat4 model{1.0f};
   bool casts_shadow = true;
   bool receives_shadow = true;
+  bool glow = false;  // haloed when the glow.enabled control is on
   Sprite sprite = Sprite::None;  // a billboard's shape (alpha-tested), else None
   glm::vec2 sprite_hatch_per_uv{1.0f};
 };

@@ -138,6 +138,7 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
   float scale = fields.number("scale", 1.0f, 1e-6f, 1e6f);
   object.casts_shadow = fields.boolean("casts_shadow", true);
   object.receives_shadow = fields.boolean("receives_shadow", true);
+  object.glow = fields.boolean("glow", false);
   if (mesh == "trefoil") {
     TrefoilParams params;
     params.tube_radius_m = fields.number("tube_radius_m", params.tube_radius_m, 1e-4f, 1e4f);

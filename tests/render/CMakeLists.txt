@@ -25,7 +25,7 @@ hatchlight_add_render_test(test_light_types light_types_test.cpp)
 target_link_libraries(test_light_types PRIVATE hl_reference)
 # The pen-and-ink look (issue 3): styles, outlines, temporal coherence, penumbrae; 320x180.
 hatchlight_add_render_test(test_look look_test_support.cpp style_switch_test.cpp outline_test.cpp
-                           temporal_coherence_test.cpp penumbra_test.cpp)
+                           temporal_coherence_test.cpp penumbra_test.cpp glow_test.cpp)
 target_link_libraries(test_look PRIVATE hl_style)
 hatchlight_add_render_test(test_projector_render look_test_support.cpp projector_test.cpp)
 hatchlight_add_render_test(test_billboard_render look_test_support.cpp billboard_test.cpp)

@@ -1,2 +1,3 @@
 hatchlight_add_gtest(test_tonal_art_map SOURCES test_tonal_art_map.cpp LIBS hl_tam)
 hatchlight_add_gtest(test_style_file SOURCES test_style_file.cpp LIBS hl_style)
+hatchlight_add_gtest(test_gaussian_kernel SOURCES test_gaussian_kernel.cpp LIBS hl_tam)

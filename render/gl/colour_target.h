@@ -1,0 +1,38 @@
+#pragma once
+// A texture with a framebuffer drawing into it: the intermediate images of post passes
+// (outline edges, glow mask and blur).
+#include <stdexcept>
+#include <string>
+
+#include "gl/objects.h"
+
+namespace hatchlight::gl {
+
+struct ColourTarget {
+  Texture texture;
+  Framebuffer framebuffer;
+
+  // One level of `format`, clamped at the edges; throws std::runtime_error naming `what`
+  // when the framebuffer is incomplete.
+  static ColourTarget create(GLenum format, int width_px, int height_px, GLenum filter,
+                             const char* what) {
+    ColourTarget target{Texture::create(), Framebuffer::create()};
+    glBindTexture(GL_TEXTURE_2D, target.texture.get());
+    glTexStorage2D(GL_TEXTURE_2D, 1, format, width_px, height_px);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                           target.texture.get(), 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error(std::string(what) + " framebuffer incomplete");
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return target;
+  }
+};
+
+}  // namespace hatchlight::gl
