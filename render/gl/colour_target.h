@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gl/objects.h"
+#include "gl/texture_parameters.h"
 
 namespace hatchlight::gl {
 
@@ -19,10 +20,7 @@ struct ColourTarget {
     ColourTarget target{Texture::create(), Framebuffer::create()};
     glBindTexture(GL_TEXTURE_2D, target.texture.get());
     glTexStorage2D(GL_TEXTURE_2D, 1, format, width_px, height_px);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    set_clamped_filter(filter);
     glBindTexture(GL_TEXTURE_2D, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,

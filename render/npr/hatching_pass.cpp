@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "frame/frame_view.h"
+#include "gl/texture_parameters.h"
 #include "scene/gobo.h"
 
 namespace hatchlight::npr {
@@ -42,10 +43,7 @@ gl::Texture make_ink_ramp(const Style& style, std::array<uint8_t, 4>& paper_rgba
   glBindTexture(GL_TEXTURE_2D, texture.get());
   glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, kSteps, 1);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kSteps, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl::set_clamped_filter(GL_LINEAR);
   glBindTexture(GL_TEXTURE_2D, 0);
   return texture;
 }
@@ -69,10 +67,7 @@ gl::Texture make_gobo_texture(const std::string& gobo) {
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, scene::kGoboSizeTexels, scene::kGoboSizeTexels, GL_RED,
                   GL_UNSIGNED_BYTE, texels.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl::set_clamped_filter(GL_LINEAR);
   glBindTexture(GL_TEXTURE_2D, 0);
   return texture;
 }

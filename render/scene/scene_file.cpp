@@ -30,6 +30,14 @@ const toml::table& require_table(const std::string& path, const toml::table& roo
   return *table;
 }
 
+// A look-at frame (camera, projector) needs an up that is not along its aim.
+void require_up_off_aim(FieldReader& fields, const toml::table& table, const glm::vec3& aim,
+                        const glm::vec3& up, const std::string& aim_name) {
+  if (glm::length(glm::cross(aim, up)) <= 1e-6f * glm::length(aim) * glm::length(up)) {
+    fields.fail(table.get("up"), "up", "must not be parallel to " + aim_name);
+  }
+}
+
 Camera read_camera(const std::string& path, const toml::table& table) {
   FieldReader fields(path, table, "camera");
   Camera camera;
@@ -44,10 +52,8 @@ Camera read_camera(const std::string& path, const toml::table& table) {
   if (glm::length(camera.eye_m - camera.target_m) <= 0.0f) {
     fields.fail(nullptr, "target_m", "must differ from eye_m");
   }
-  const glm::vec3 forward = camera.target_m - camera.eye_m;
-  if (glm::length(glm::cross(forward, camera.up)) <= 1e-6f * glm::length(forward) * glm::length(camera.up)) {
-    fields.fail(table.get("up"), "up", "must not be parallel to the view direction (eye_m to target_m)");
-  }
+  require_up_off_aim(fields, table, camera.target_m - camera.eye_m, camera.up,
+                     "the view direction (eye_m to target_m)");
   return camera;
 }
 
@@ -95,9 +101,7 @@ Projector read_projector(const std::string& path, const toml::table& table) {
   }
   const glm::vec3 aim = projector.target_m - projector.position_m;
   if (glm::length(aim) <= 0.0f) fields.fail(table.get("target_m"), "target_m", "must differ from position_m");
-  if (glm::length(glm::cross(aim, projector.up)) <= 1e-6f * glm::length(aim) * glm::length(projector.up)) {
-    fields.fail(table.get("up"), "up", "must not be parallel to the projector's aim");
-  }
+  require_up_off_aim(fields, table, aim, projector.up, "the projector's aim");
   return projector;
 }
 
