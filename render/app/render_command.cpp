@@ -1,5 +1,6 @@
 #include "app/render_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -20,7 +21,7 @@ struct RenderOptions {
   ExhibitOptions exhibit;
   std::string platform = "surfaceless";
   int frames = 1;
-  std::string aux;  // comma-separated: visibility, tone
+  std::vector<std::string> aux;  // visibility, tone
   std::string out_dir;
   std::string sweep;  // KEY=FROM:TO, linearly over the frames
   bool pass_timing = false;
@@ -68,8 +69,11 @@ int run_render(const RenderOptions& options) {
   exhibit_options.platform = platform::parse_platform_kind(options.platform);
   Exhibit exhibit = open_exhibit(exhibit_options);
   frame::Renderer& renderer = *exhibit.renderer;
-  const bool write_visibility = options.aux.find("visibility") != std::string::npos;
-  const bool write_tone = options.aux.find("tone") != std::string::npos;
+  auto wants = [&](std::string_view name) {
+    return std::find(options.aux.begin(), options.aux.end(), name) != options.aux.end();
+  };
+  const bool write_visibility = wants("visibility");
+  const bool write_tone = wants("tone");
   if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
   std::optional<Sweep> sweep;
   if (!options.sweep.empty()) sweep = parse_sweep(options.sweep);
@@ -131,7 +135,9 @@ void add_render_command(CLI::App& app) {
   command->add_option("--frames", options->frames, "frames to render")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
-  command->add_option("--aux", options->aux, "extra buffers per frame: visibility, tone (comma-separated)");
+  command->add_option("--aux", options->aux, "extra buffers per frame: visibility, tone (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"visibility", "tone"}));
   command->add_option("--out", options->out_dir, "output folder (omit to only time frames)");
   command->add_option("--sweep", options->sweep, "KEY=FROM:TO: move a control over the frames");
   command->add_flag("--pass-timing", options->pass_timing,
