@@ -10,157 +10,16 @@
 #include <toml++/toml.h>
 
 #include "control/vocabulary.h"
+#include "scene/gobo.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
+#include "scene/toml_field_reader.h"
 #include "scene/toml_file.h"
 
 namespace hatchlight::scene {
 namespace {
 
-class FieldReader {
- public:
-  FieldReader(const std::string& path, const toml::table& table, std::string section)
-      : path_(path), table_(table), section_(std::move(section)) {}
-
-  [[noreturn]] void fail(const toml::node* node, const std::string& field,
-                         const std::string& message) const {
-    const toml::source_region& where = node ? node->source() : table_.source();
-    std::ostringstream out;
-    out << path_ << ":" << where.begin.line << ": " << qualified(field) << ": " << message;
-    throw SceneError(out.str());
-  }
-
-  float number(const std::string& field, float fallback, float min, float max) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<double> value = node->value<double>();
-    if (!value) fail(node, field, "expected a number");
-    if (!std::isfinite(*value) || *value < min || *value > max) {
-      fail(node, field, "must be a finite number in [" + trim(min) + ", " + trim(max) + "]");
-    }
-    return float(*value);
-  }
-
-  int integer(const std::string& field, int fallback, int min, int max) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<int64_t> value = node->value<int64_t>();
-    if (!value || *value < min || *value > max) {
-      fail(node, field, "expected an integer in [" + std::to_string(min) + ", " +
-                            std::to_string(max) + "]");
-    }
-    return int(*value);
-  }
-
-  bool boolean(const std::string& field, bool fallback) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<bool> value = node->value<bool>();
-    if (!value) fail(node, field, "expected true or false");
-    return *value;
-  }
-
-  std::string text(const std::string& field, const std::string& fallback) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<std::string> value = node->value<std::string>();
-    if (!value) fail(node, field, "expected a string");
-    return *value;
-  }
-
-  glm::vec3 vec3(const std::string& field, glm::vec3 fallback, float limit_m = 1e6f) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    const toml::array* array = node->as_array();
-    if (array == nullptr || array->size() != 3) fail(node, field, "expected [x, y, z]");
-    glm::vec3 out;
-    for (int i = 0; i < 3; ++i) {
-      std::optional<double> value = array->get(size_t(i))->value<double>();
-      if (!value || !std::isfinite(*value) || std::abs(*value) > limit_m) {
-        fail(node, field, "components must be finite numbers within ±" + trim(limit_m));
-      }
-      out[i] = float(*value);
-    }
-    return out;
-  }
-
-  // [[x, y, z], ...]: at least one, at most max_count points.
-  std::vector<glm::vec3> vec3_list(const std::string& field, size_t max_count, float limit_m) {
-    const toml::node* node = take(field);
-    const toml::array* array = node ? node->as_array() : nullptr;
-    if (array == nullptr || array->empty() || array->size() > max_count) {
-      fail(node, field, "expected 1 to " + std::to_string(max_count) + " points [x, y, z]");
-    }
-    std::vector<glm::vec3> points;
-    for (const toml::node& item : *array) {
-      const toml::array* xyz = item.as_array();
-      if (xyz == nullptr || xyz->size() != 3) fail(&item, field, "expected [x, y, z]");
-      glm::vec3 point;
-      for (int i = 0; i < 3; ++i) {
-        std::optional<double> value = xyz->get(size_t(i))->value<double>();
-        if (!value || !std::isfinite(*value) || std::abs(*value) > limit_m) {
-          fail(&item, field, "components must be finite numbers within ±" + trim(limit_m));
-        }
-        point[i] = float(*value);
-      }
-      points.push_back(point);
-    }
-    return points;
-  }
-
-  // [[i, j, k], ...]: at least one triangle, at most max_count, every index < vertex_count.
-  std::vector<std::array<uint32_t, 3>> index_triples(const std::string& field, size_t max_count,
-                                                     size_t vertex_count) {
-    const toml::node* node = take(field);
-    const toml::array* array = node ? node->as_array() : nullptr;
-    if (array == nullptr || array->empty() || array->size() > max_count) {
-      fail(node, field, "expected 1 to " + std::to_string(max_count) + " triangles [i, j, k]");
-    }
-    std::vector<std::array<uint32_t, 3>> triangles;
-    for (const toml::node& item : *array) {
-      const toml::array* ijk = item.as_array();
-      if (ijk == nullptr || ijk->size() != 3) fail(&item, field, "expected [i, j, k]");
-      std::array<uint32_t, 3> triangle{};
-      for (int i = 0; i < 3; ++i) {
-        std::optional<int64_t> index = ijk->get(size_t(i))->value<int64_t>();
-        if (!index || *index < 0 || size_t(*index) >= vertex_count) {
-          fail(&item, field, "indices must be integers in [0, " + std::to_string(vertex_count - 1) + "]");
-        }
-        triangle[size_t(i)] = uint32_t(*index);
-      }
-      triangles.push_back(triangle);
-    }
-    return triangles;
-  }
-
-  // Every field of the table must have been read.
-  void reject_unknown() const {
-    for (const auto& [key, node] : table_) {
-      if (!read_.contains(std::string(key.str()))) {
-        fail(&node, std::string(key.str()), "unknown field");
-      }
-    }
-  }
-
- private:
-  const toml::node* take(const std::string& field) {
-    read_.insert(field);
-    return table_.get(field);
-  }
-  std::string qualified(const std::string& field) const {
-    return section_.empty() ? field : section_ + "." + field;
-  }
-  static std::string trim(float value) {
-    std::ostringstream out;
-    out << value;
-    return out.str();
-  }
-
-  const std::string& path_;
-  const toml::table& table_;
-  std::string section_;
-  std::set<std::string> read_;
-};
+using FieldReader = TomlFieldReader<SceneError>;
 
 const toml::table& require_table(const std::string& path, const toml::table& root,
                                  const std::string& name) {
@@ -172,11 +31,20 @@ const toml::table& require_table(const std::string& path, const toml::table& roo
   return *table;
 }
 
+// A look-at frame (camera, projector) needs an up that is not along its aim.
+void require_up_off_aim(FieldReader& fields, const toml::table& table, const glm::vec3& aim,
+                        const glm::vec3& up, const std::string& aim_name) {
+  if (glm::length(glm::cross(aim, up)) <= 1e-6f * glm::length(aim) * glm::length(up)) {
+    fields.fail(table.get("up"), "up", "must not be parallel to " + aim_name);
+  }
+}
+
 Camera read_camera(const std::string& path, const toml::table& table) {
   FieldReader fields(path, table, "camera");
   Camera camera;
   camera.eye_m = fields.vec3("eye_m", camera.eye_m);
   camera.target_m = fields.vec3("target_m", camera.target_m);
+  camera.up = fields.vec3("up", camera.up);
   camera.fov_y_deg = fields.number("fov_y_deg", camera.fov_y_deg, 1.0f, 170.0f);
   camera.near_m = fields.number("near_m", camera.near_m, 1e-5f, 1e5f);
   camera.far_m = fields.number("far_m", camera.far_m, 1e-4f, 1e7f);
@@ -185,6 +53,8 @@ Camera read_camera(const std::string& path, const toml::table& table) {
   if (glm::length(camera.eye_m - camera.target_m) <= 0.0f) {
     fields.fail(nullptr, "target_m", "must differ from eye_m");
   }
+  require_up_off_aim(fields, table, camera.target_m - camera.eye_m, camera.up,
+                     "the view direction (eye_m to target_m)");
   return camera;
 }
 
@@ -216,6 +86,26 @@ LightRig read_light(const std::string& path, const toml::table& table) {
   return rig;
 }
 
+Projector read_projector(const std::string& path, const toml::table& table) {
+  FieldReader fields(path, table, "projector");
+  Projector projector;
+  projector.position_m = fields.vec3("position_m", projector.position_m);
+  projector.target_m = fields.vec3("target_m", projector.target_m);
+  projector.up = fields.vec3("up", projector.up);
+  projector.fov_y_deg = fields.number("fov_y_deg", projector.fov_y_deg, 1.0f, 120.0f);
+  projector.aspect = fields.number("aspect", projector.aspect, 0.1f, 10.0f);
+  projector.gobo = fields.text("gobo", projector.gobo);
+  projector.intensity = fields.number("intensity", projector.intensity, 0.0f, 1.0f);
+  fields.reject_unknown();
+  if (!is_gobo_name(projector.gobo)) {
+    fields.fail(table.get("gobo"), "gobo", "expected \"window\" or \"stripes\"");
+  }
+  const glm::vec3 aim = projector.target_m - projector.position_m;
+  if (glm::length(aim) <= 0.0f) fields.fail(table.get("target_m"), "target_m", "must differ from position_m");
+  require_up_off_aim(fields, table, aim, projector.up, "the projector's aim");
+  return projector;
+}
+
 control::Update read_controls(const std::string& path, const toml::table& table) {
   control::Update update;
   for (const auto& [key, node] : table) {
@@ -243,7 +133,8 @@ control::Update read_controls(const std::string& path, const toml::table& table)
   return update;
 }
 
-SceneObject read_object(const std::string& path, const toml::table& table, size_t index) {
+SceneObject read_object(const std::string& path, const toml::table& table, size_t index,
+                        const Camera& camera) {
   FieldReader fields(path, table, "object[" + std::to_string(index) + "]");
   SceneObject object;
   object.name = fields.text("name", "object" + std::to_string(index));
@@ -254,6 +145,7 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
   object.receives_shadow = fields.boolean("receives_shadow", true);
   object.real = fields.boolean("real", false);
   object.material = fields.text("material", object.name);
+  object.glow = fields.boolean("glow", false);
   if (mesh == "trefoil") {
     TrefoilParams params;
     params.tube_radius_m = fields.number("tube_radius_m", params.tube_radius_m, 1e-4f, 1e4f);
@@ -299,9 +191,27 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
         fields.index_triples("triangles", kMaxInlineTriangles, vertices.size());
     const float strokes_per_m = fields.number("strokes_per_m", 2.2f, 1e-6f, 1e4f);
     object.mesh = make_triangle_mesh(vertices, triangles, strokes_per_m);
+  } else if (mesh == "billboard") {
+    BillboardParams params;
+    const std::string facing = fields.text("facing", "axis");
+    if (facing == "screen") {
+      params.facing = BillboardFacing::Screen;
+    } else if (facing != "axis") {
+      fields.fail(table.get("facing"), "facing", "expected \"screen\" or \"axis\"");
+    }
+    params.axis = fields.vec3("axis", params.axis);
+    if (glm::length(params.axis) <= 0.0f) fields.fail(table.get("axis"), "axis", "must not be zero");
+    params.width_m = fields.number("width_m", params.width_m, 1e-4f, 1e4f);
+    params.height_m = fields.number("height_m", params.height_m, 1e-4f, 1e4f);
+    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-4f, 1e4f);
+    if (!parse_sprite(fields.text("sprite", "tree"), object.sprite)) {
+      fields.fail(table.get("sprite"), "sprite", "expected \"tree\", \"figure\" or \"card\"");
+    }
+    object.sprite_hatch_per_uv = sprite_hatch_per_uv(params);
+    object.mesh = make_billboard(params, billboard_basis(params, camera, translate));
   } else {
     fields.fail(table.get("mesh"), "mesh",
-                "expected \"trefoil\", \"disc\", \"sphere\", \"plane\", \"box\" or \"triangles\"");
+                "expected \"trefoil\", \"disc\", \"sphere\", \"plane\", \"box\", \"triangles\" or \"billboard\"");
   }
   fields.reject_unknown();
   object.model = glm::scale(glm::translate(glm::mat4(1.0f), translate), glm::vec3(scale));
@@ -337,6 +247,9 @@ Scene load_scene_file(const std::string& path) {
   scene.camera = read_camera(path, require_table(path, root, "camera"));
   const toml::table* light = root.get_as<toml::table>("light");
   if (light != nullptr) scene.light = read_light(path, *light);
+  if (const toml::table* projector = root.get_as<toml::table>("projector")) {
+    scene.projector = read_projector(path, *projector);
+  }
   const toml::table* controls = root.get_as<toml::table>("controls");
   if (controls != nullptr) scene.initial_controls = read_controls(path, *controls);
   const toml::table* mixed = root.get_as<toml::table>("mixed");
@@ -348,12 +261,12 @@ Scene load_scene_file(const std::string& path) {
   for (size_t i = 0; i < objects->size(); ++i) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");
-    scene.objects.push_back(read_object(path, *table, i));
+    scene.objects.push_back(read_object(path, *table, i, scene.camera));
   }
   for (const auto& [key, node] : root) {
     std::string name(key.str());
     if (name != "name" && name != "camera" && name != "light" && name != "controls" &&
-        name != "object" && name != "mixed") {
+        name != "object" && name != "mixed" && name != "projector") {
       top.fail(&node, name, "unknown field");
     }
   }

@@ -106,6 +106,16 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {kTriangles + "vertices_m = []\ntriangles = [[0, 1, 2]]\n", ":5: object[0].vertices_m: expected 1 to"},
       {kTriangles + "vertices_m = [[0, 0, 0]]\ntriangles = [[0, 0]]\n", ":6: object[0].triangles: expected [i, j, k]"},
       {kTriangles + "vertices_m = [[0, 0, 0]]\n", ": object[0].triangles: expected 1 to"},
+      {kMinimal + "[[object]]\nmesh = \"billboard\"\nsprite = \"cloud\"\n", ":7: object[1].sprite: expected"},
+      {kMinimal + "[[object]]\nmesh = \"billboard\"\nfacing = \"light\"\n", ":7: object[1].facing: expected"},
+      {kMinimal + "[[object]]\nmesh = \"billboard\"\naxis = [0, 0, 0]\n", ":7: object[1].axis: must not be zero"},
+      {"[camera]\neye_m = [0, 5, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
+       "camera.up: must not be parallel to the view direction"},
+      {kMinimal + "[projector]\ngobo = \"moon\"\n", ":6: projector.gobo: expected \"window\" or \"stripes\""},
+      {kMinimal + "[projector]\nfov_y_deg = 170\n", ":6: projector.fov_y_deg: must be"},
+      {kMinimal + "[projector]\nlens = 1\n", ":6: projector.lens: unknown field"},
+      {kMinimal + "[projector]\nposition_m = [0, 5, 0]\ntarget_m = [0, 0, 0]\n",
+       ":5: projector.up: must not be parallel to the projector's aim"},
   };
   for (const Case& c : cases) {
     std::string error = load_error(c.text);
