@@ -167,6 +167,10 @@ Mesh make_box(const BoxParams& params) {
       mesh.vertices.push_back({p, normal, glm::vec2(glm::dot(p, u), glm::dot(p, v)) * params.strokes_per_m});
     }
     mesh.indices.insert(mesh.indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+  }
+  return mesh;
+}
+
 Mesh make_triangle_mesh(std::span<const glm::vec3> vertices_m,
                         std::span<const std::array<uint32_t, 3>> triangles, float strokes_per_m) {
   Mesh mesh;
