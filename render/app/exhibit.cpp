@@ -4,11 +4,19 @@
 
 #include <spdlog/spdlog.h>
 
-#include "npr/tonal_art_map.h"
+#include "npr/style_file.h"
 #include "scene/scene.h"
 #include "scene/scene_controls.h"
 
 namespace hatchlight::app {
+
+std::string gl_device_name() {
+  const auto text = [](GLenum name) {
+    const char* value = reinterpret_cast<const char*>(glGetString(name));
+    return std::string(value != nullptr ? value : "?");
+  };
+  return text(GL_RENDERER) + " | " + text(GL_VERSION);
+}
 
 Exhibit open_exhibit(const ExhibitOptions& options) {
   Exhibit exhibit;
@@ -18,14 +26,11 @@ Exhibit open_exhibit(const ExhibitOptions& options) {
   exhibit.controls = scene::initial_controls(scene, overrides);
 
   exhibit.display = platform::open_platform(options.platform, options.size);
-  spdlog::info("{}: {} ({}), {}x{}", exhibit.display->name(),
-               reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
-               reinterpret_cast<const char*>(glGetString(GL_VERSION)),
+  spdlog::info("{}: {}, {}x{}", exhibit.display->name(), gl_device_name(),
                exhibit.display->width_px(), exhibit.display->height_px());
-  npr::TonalArtMap tonal_art_map = npr::generate_tonal_art_map(npr::TonalArtMapParams{});
   exhibit.renderer = std::make_unique<frame::Renderer>(
-      std::move(scene), exhibit.display->width_px(), exhibit.display->height_px(), npr::Style{},
-      tonal_art_map);
+      std::move(scene), exhibit.display->width_px(), exhibit.display->height_px(),
+      npr::load_shipped_styles());
   return exhibit;
 }
 

@@ -1,11 +1,13 @@
 #include "app/render_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 
 #include <spdlog/fmt/fmt.h>
 
+#include "app/auto_technique.h"
 #include "app/exhibit.h"
 #ifdef HATCHLIGHT_HAVE_MIXED
 #include "app/plate_feed.h"
@@ -28,10 +30,11 @@ struct RenderOptions {
   ExhibitOptions exhibit;
   std::string platform = "surfaceless";
   int frames = 1;
-  std::string aux;  // comma-separated: visibility
+  std::vector<std::string> aux;  // visibility, tone
   std::string out_dir;
   std::string sweep;  // KEY=FROM:TO, linearly over the frames
   bool pass_timing = false;
+  AutoTechniqueSettings auto_technique;
 };
 
 struct Sweep {
@@ -76,7 +79,14 @@ int run_render(const RenderOptions& options) {
   exhibit_options.platform = platform::parse_platform_kind(options.platform);
   Exhibit exhibit = open_exhibit(exhibit_options);
   frame::Renderer& renderer = *exhibit.renderer;
-  const bool write_visibility = options.aux.find("visibility") != std::string::npos;
+  if (exhibit.controls.text("technique") == "auto") {
+    choose_auto_technique(renderer, options.auto_technique);
+  }
+  auto wants = [&](std::string_view name) {
+    return std::find(options.aux.begin(), options.aux.end(), name) != options.aux.end();
+  };
+  const bool write_visibility = wants("visibility");
+  const bool write_tone = wants("tone");
   if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
   std::optional<Sweep> sweep;
   if (!options.sweep.empty()) sweep = parse_sweep(options.sweep);
@@ -119,6 +129,12 @@ int run_render(const RenderOptions& options) {
           fmt::format(fmt::runtime(stem), "visibility") + ".pfm",
           image::encode_pfm(renderer.read_visibility(), renderer.width_px(), renderer.height_px()));
     }
+    if (write_tone) {
+      image::write_file_atomically(
+          fmt::format(fmt::runtime(stem), "tone") + ".pfm",
+          image::encode_pfm(renderer.read_tone_target(exhibit.controls), renderer.width_px(),
+                            renderer.height_px()));
+    }
   }
   std::cout << stats.summary(std::string(renderer.active_technique()), frame::peak_rss_kb())
             << std::endl;
@@ -143,11 +159,20 @@ void add_render_command(CLI::App& app) {
   command->add_option("--frames", options->frames, "frames to render")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
-  command->add_option("--aux", options->aux, "extra buffers per frame: visibility");
+  command->add_option("--aux", options->aux, "extra buffers per frame: visibility, tone (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"visibility", "tone"}));
   command->add_option("--out", options->out_dir, "output folder (omit to only time frames)");
   command->add_option("--sweep", options->sweep, "KEY=FROM:TO: move a control over the frames");
   command->add_flag("--pass-timing", options->pass_timing,
                     "print each pass's time (stalls between passes)");
+  command->add_option("--cache-dir", options->auto_technique.cache_dir,
+                      "technique=auto: where `hatchlight bench --cache-dir` left its tables")
+      ->capture_default_str();
+  command->add_option("--frame-budget-ms", options->auto_technique.frame_budget_ms,
+                      "technique=auto: the most accurate technique whose frame fits this")
+      ->check(CLI::Range(0.1, 10000.0))
+      ->capture_default_str();
   command->add_option("--platform", options->platform, "surfaceless or device")
       ->check(CLI::IsMember({"surfaceless", "device"}))
       ->capture_default_str();

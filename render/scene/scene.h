@@ -8,7 +8,9 @@
 
 #include "control/assignment.h"
 #include "scene/light_shape.h"
+#include "scene/billboard.h"
 #include "scene/mesh.h"
+#include "scene/projector.h"
 
 namespace hatchlight::scene {
 
@@ -69,6 +71,9 @@ struct SceneObject {
   // by its material's ρ), and shadows virtual objects as a caster.
   bool real = false;
   std::string material = {};  // real objects of one material share ρ; default: the object's name
+  bool glow = false;  // haloed when the glow.enabled control is on
+  Sprite sprite = Sprite::None;  // a billboard's shape (alpha-tested), else None
+  glm::vec2 sprite_hatch_per_uv{1.0f};
 };
 
 // Mixed reality's camera plate: where its frames come from.
@@ -87,6 +92,7 @@ struct Scene {
   Camera camera;
   LightRig light;
   std::vector<SceneObject> objects;
+  std::optional<Projector> projector;  // [projector]: a slide projector, if the scene has one
   control::Update initial_controls;  // from the file's [controls] table, validated
   std::optional<PlateSource> plate;  // the [mixed] table: what mode=mixed composites over
 
@@ -99,5 +105,8 @@ Scene load_scene_file(const std::string& path);
 // `name_or_path`: a file path (ends in .toml, or starts with / or .), or a name looked up as scenes/NAME.toml in the config
 // directories (HATCHLIGHT_CONFIG_DIR, the build's source config/, /etc/hatchlight, /usr/share/hatchlight).
 std::string resolve_scene_path(const std::string& name_or_path);
+// The first of HATCHLIGHT_CONFIG_DIR, the build's source config/, /etc/hatchlight and
+// /usr/share/hatchlight that holds relative_path ("styles.toml"), or none.
+std::optional<std::string> find_config_file(const std::string& relative_path);
 
 }  // namespace hatchlight::scene

@@ -1,5 +1,6 @@
 // Scene files (config/scenes/*.toml). Every value is checked; an error names the file,
 // the line and the field, and unknown fields are errors too (a typo must not pass silently).
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -9,108 +10,16 @@
 #include <toml++/toml.h>
 
 #include "control/vocabulary.h"
+#include "scene/gobo.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
+#include "scene/toml_field_reader.h"
 #include "scene/toml_file.h"
 
 namespace hatchlight::scene {
 namespace {
 
-class FieldReader {
- public:
-  FieldReader(const std::string& path, const toml::table& table, std::string section)
-      : path_(path), table_(table), section_(std::move(section)) {}
-
-  [[noreturn]] void fail(const toml::node* node, const std::string& field,
-                         const std::string& message) const {
-    const toml::source_region& where = node ? node->source() : table_.source();
-    std::ostringstream out;
-    out << path_ << ":" << where.begin.line << ": " << qualified(field) << ": " << message;
-    throw SceneError(out.str());
-  }
-
-  float number(const std::string& field, float fallback, float min, float max) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<double> value = node->value<double>();
-    if (!value) fail(node, field, "expected a number");
-    if (!std::isfinite(*value) || *value < min || *value > max) {
-      fail(node, field, "must be a finite number in [" + trim(min) + ", " + trim(max) + "]");
-    }
-    return float(*value);
-  }
-
-  int integer(const std::string& field, int fallback, int min, int max) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<int64_t> value = node->value<int64_t>();
-    if (!value || *value < min || *value > max) {
-      fail(node, field, "expected an integer in [" + std::to_string(min) + ", " +
-                            std::to_string(max) + "]");
-    }
-    return int(*value);
-  }
-
-  bool boolean(const std::string& field, bool fallback) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<bool> value = node->value<bool>();
-    if (!value) fail(node, field, "expected true or false");
-    return *value;
-  }
-
-  std::string text(const std::string& field, const std::string& fallback) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    std::optional<std::string> value = node->value<std::string>();
-    if (!value) fail(node, field, "expected a string");
-    return *value;
-  }
-
-  glm::vec3 vec3(const std::string& field, glm::vec3 fallback, float limit_m = 1e6f) {
-    const toml::node* node = take(field);
-    if (node == nullptr) return fallback;
-    const toml::array* array = node->as_array();
-    if (array == nullptr || array->size() != 3) fail(node, field, "expected [x, y, z]");
-    glm::vec3 out;
-    for (int i = 0; i < 3; ++i) {
-      std::optional<double> value = array->get(size_t(i))->value<double>();
-      if (!value || !std::isfinite(*value) || std::abs(*value) > limit_m) {
-        fail(node, field, "components must be finite numbers within ±" + trim(limit_m));
-      }
-      out[i] = float(*value);
-    }
-    return out;
-  }
-
-  // Every field of the table must have been read.
-  void reject_unknown() const {
-    for (const auto& [key, node] : table_) {
-      if (!read_.contains(std::string(key.str()))) {
-        fail(&node, std::string(key.str()), "unknown field");
-      }
-    }
-  }
-
- private:
-  const toml::node* take(const std::string& field) {
-    read_.insert(field);
-    return table_.get(field);
-  }
-  std::string qualified(const std::string& field) const {
-    return section_.empty() ? field : section_ + "." + field;
-  }
-  static std::string trim(float value) {
-    std::ostringstream out;
-    out << value;
-    return out.str();
-  }
-
-  const std::string& path_;
-  const toml::table& table_;
-  std::string section_;
-  std::set<std::string> read_;
-};
+using FieldReader = TomlFieldReader<SceneError>;
 
 const toml::table& require_table(const std::string& path, const toml::table& root,
                                  const std::string& name) {
@@ -122,11 +31,20 @@ const toml::table& require_table(const std::string& path, const toml::table& roo
   return *table;
 }
 
+// A look-at frame (camera, projector) needs an up that is not along its aim.
+void require_up_off_aim(FieldReader& fields, const toml::table& table, const glm::vec3& aim,
+                        const glm::vec3& up, const std::string& aim_name) {
+  if (glm::length(glm::cross(aim, up)) <= 1e-6f * glm::length(aim) * glm::length(up)) {
+    fields.fail(table.get("up"), "up", "must not be parallel to " + aim_name);
+  }
+}
+
 Camera read_camera(const std::string& path, const toml::table& table) {
   FieldReader fields(path, table, "camera");
   Camera camera;
   camera.eye_m = fields.vec3("eye_m", camera.eye_m);
   camera.target_m = fields.vec3("target_m", camera.target_m);
+  camera.up = fields.vec3("up", camera.up);
   camera.fov_y_deg = fields.number("fov_y_deg", camera.fov_y_deg, 1.0f, 170.0f);
   camera.near_m = fields.number("near_m", camera.near_m, 1e-5f, 1e5f);
   camera.far_m = fields.number("far_m", camera.far_m, 1e-4f, 1e7f);
@@ -135,6 +53,8 @@ Camera read_camera(const std::string& path, const toml::table& table) {
   if (glm::length(camera.eye_m - camera.target_m) <= 0.0f) {
     fields.fail(nullptr, "target_m", "must differ from eye_m");
   }
+  require_up_off_aim(fields, table, camera.target_m - camera.eye_m, camera.up,
+                     "the view direction (eye_m to target_m)");
   return camera;
 }
 
@@ -166,6 +86,26 @@ LightRig read_light(const std::string& path, const toml::table& table) {
   return rig;
 }
 
+Projector read_projector(const std::string& path, const toml::table& table) {
+  FieldReader fields(path, table, "projector");
+  Projector projector;
+  projector.position_m = fields.vec3("position_m", projector.position_m);
+  projector.target_m = fields.vec3("target_m", projector.target_m);
+  projector.up = fields.vec3("up", projector.up);
+  projector.fov_y_deg = fields.number("fov_y_deg", projector.fov_y_deg, 1.0f, 120.0f);
+  projector.aspect = fields.number("aspect", projector.aspect, 0.1f, 10.0f);
+  projector.gobo = fields.text("gobo", projector.gobo);
+  projector.intensity = fields.number("intensity", projector.intensity, 0.0f, 1.0f);
+  fields.reject_unknown();
+  if (!is_gobo_name(projector.gobo)) {
+    fields.fail(table.get("gobo"), "gobo", "expected \"window\" or \"stripes\"");
+  }
+  const glm::vec3 aim = projector.target_m - projector.position_m;
+  if (glm::length(aim) <= 0.0f) fields.fail(table.get("target_m"), "target_m", "must differ from position_m");
+  require_up_off_aim(fields, table, aim, projector.up, "the projector's aim");
+  return projector;
+}
+
 control::Update read_controls(const std::string& path, const toml::table& table) {
   control::Update update;
   for (const auto& [key, node] : table) {
@@ -193,7 +133,8 @@ control::Update read_controls(const std::string& path, const toml::table& table)
   return update;
 }
 
-SceneObject read_object(const std::string& path, const toml::table& table, size_t index) {
+SceneObject read_object(const std::string& path, const toml::table& table, size_t index,
+                        const Camera& camera) {
   FieldReader fields(path, table, "object[" + std::to_string(index) + "]");
   SceneObject object;
   object.name = fields.text("name", "object" + std::to_string(index));
@@ -204,6 +145,7 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
   object.receives_shadow = fields.boolean("receives_shadow", true);
   object.real = fields.boolean("real", false);
   object.material = fields.text("material", object.name);
+  object.glow = fields.boolean("glow", false);
   if (mesh == "trefoil") {
     TrefoilParams params;
     params.tube_radius_m = fields.number("tube_radius_m", params.tube_radius_m, 1e-4f, 1e4f);
@@ -240,9 +182,36 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
     }
     params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
     object.mesh = make_box(params);
+  } else if (mesh == "triangles") {
+    // Written out: for the shapes no procedure makes (open and non-manifold sheets,
+    // zero-area and repeated triangles: the hard cases).
+    constexpr size_t kMaxInlineVertices = 4096, kMaxInlineTriangles = 4096;
+    const std::vector<glm::vec3> vertices = fields.vec3_list("vertices_m", kMaxInlineVertices, 1e6f);
+    const std::vector<std::array<uint32_t, 3>> triangles =
+        fields.index_triples("triangles", kMaxInlineTriangles, vertices.size());
+    const float strokes_per_m = fields.number("strokes_per_m", 2.2f, 1e-6f, 1e4f);
+    object.mesh = make_triangle_mesh(vertices, triangles, strokes_per_m);
+  } else if (mesh == "billboard") {
+    BillboardParams params;
+    const std::string facing = fields.text("facing", "axis");
+    if (facing == "screen") {
+      params.facing = BillboardFacing::Screen;
+    } else if (facing != "axis") {
+      fields.fail(table.get("facing"), "facing", "expected \"screen\" or \"axis\"");
+    }
+    params.axis = fields.vec3("axis", params.axis);
+    if (glm::length(params.axis) <= 0.0f) fields.fail(table.get("axis"), "axis", "must not be zero");
+    params.width_m = fields.number("width_m", params.width_m, 1e-4f, 1e4f);
+    params.height_m = fields.number("height_m", params.height_m, 1e-4f, 1e4f);
+    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-4f, 1e4f);
+    if (!parse_sprite(fields.text("sprite", "tree"), object.sprite)) {
+      fields.fail(table.get("sprite"), "sprite", "expected \"tree\", \"figure\" or \"card\"");
+    }
+    object.sprite_hatch_per_uv = sprite_hatch_per_uv(params);
+    object.mesh = make_billboard(params, billboard_basis(params, camera, translate));
   } else {
     fields.fail(table.get("mesh"), "mesh",
-                "expected \"trefoil\", \"disc\", \"sphere\", \"plane\" or \"box\"");
+                "expected \"trefoil\", \"disc\", \"sphere\", \"plane\", \"box\", \"triangles\" or \"billboard\"");
   }
   fields.reject_unknown();
   object.model = glm::scale(glm::translate(glm::mat4(1.0f), translate), glm::vec3(scale));
@@ -278,6 +247,9 @@ Scene load_scene_file(const std::string& path) {
   scene.camera = read_camera(path, require_table(path, root, "camera"));
   const toml::table* light = root.get_as<toml::table>("light");
   if (light != nullptr) scene.light = read_light(path, *light);
+  if (const toml::table* projector = root.get_as<toml::table>("projector")) {
+    scene.projector = read_projector(path, *projector);
+  }
   const toml::table* controls = root.get_as<toml::table>("controls");
   if (controls != nullptr) scene.initial_controls = read_controls(path, *controls);
   const toml::table* mixed = root.get_as<toml::table>("mixed");
@@ -289,12 +261,12 @@ Scene load_scene_file(const std::string& path) {
   for (size_t i = 0; i < objects->size(); ++i) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");
-    scene.objects.push_back(read_object(path, *table, i));
+    scene.objects.push_back(read_object(path, *table, i, scene.camera));
   }
   for (const auto& [key, node] : root) {
     std::string name(key.str());
     if (name != "name" && name != "camera" && name != "light" && name != "controls" &&
-        name != "object" && name != "mixed") {
+        name != "object" && name != "mixed" && name != "projector") {
       top.fail(&node, name, "unknown field");
     }
   }

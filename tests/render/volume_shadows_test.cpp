@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "analytic_shadows.h"
-#include "npr/tonal_art_map.h"
+#include "npr/style.h"
 #include "render_test_support.h"
 #include "scene/procedural.h"
 #include "scene/scene_controls.h"
@@ -23,6 +23,9 @@ constexpr float kMarginFraction = 0.04f;
 
 std::string analytic_scene_path(const std::string& name) {
   return std::string(HATCHLIGHT_SOURCE_DIR) + "/config/scenes/analytic/" + name + ".toml";
+}
+std::string hard_scene_path(const std::string& name) {
+  return std::string(HATCHLIGHT_SOURCE_DIR) + "/config/scenes/hard/" + name + ".toml";
 }
 
 glm::mat4 camera_view_projection(const scene::Scene& scene) {
@@ -106,12 +109,12 @@ TEST(ShadowVolumes, ZPassAndZFailAgreeWithTheCameraOutside) {
 
 TEST(ShadowVolumes, ZFailIsRightWithTheCameraInsideAVolume) {
   for (const char* mode : {"zfail", "auto"}) {
-    app::Exhibit exhibit = open_test_exhibit(analytic_scene_path("camera_inside_volume"), kWidth,
+    app::Exhibit exhibit = open_test_exhibit(hard_scene_path("camera_inside_volume"), kWidth,
                                              kHeight, {std::string("volume.mode=") + mode});
     expect_matches_prediction(exhibit, render_visibility(exhibit), mode);
   }
   // The case is a real one: z-pass, cut open by the near plane, inverts the shadow.
-  app::Exhibit zpass = open_test_exhibit(analytic_scene_path("camera_inside_volume"), kWidth,
+  app::Exhibit zpass = open_test_exhibit(hard_scene_path("camera_inside_volume"), kWidth,
                                          kHeight, {"volume.mode=zpass"});
   const Agreement a = agreement(predict(zpass), render_visibility(zpass));
   EXPECT_LT(a.shadowed_fraction(), 0.5) << "z-pass should fail with the camera inside";
@@ -151,7 +154,7 @@ TEST(ShadowVolumes, ThreeHundredOverlappingVolumesWrapCorrectly) {
   ASSERT_EQ(spheres.size(), size_t(kSpheres));
   for (const char* mode : {"zpass", "zfail"}) {
     exhibit.renderer = std::make_unique<frame::Renderer>(
-        stack, kWidth, kHeight, npr::Style{}, npr::generate_tonal_art_map(npr::TonalArtMapParams{}));
+        stack, kWidth, kHeight, std::vector<npr::Style>{npr::Style{}});
     scene::apply_tokens(exhibit.controls, {std::string("volume.mode=") + mode}, "test");
     const std::vector<float> visibility = render_visibility(exhibit);
     const std::vector<PredictedPixel> predicted =

@@ -1,6 +1,7 @@
 // Scene files: the shipped ones load; every kind of mistake names file, line and field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -33,6 +34,24 @@ std::string load_error(const std::string& text) {
 }
 
 const std::string kMinimal = "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"disc\"\n";
+
+const std::string kTriangles = "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"triangles\"\n";
+
+TEST(SceneFile, TrianglesAreTakenAsWritten) {
+  // A quad, a zero-area triangle (repeated index) and the quad's first triangle again.
+  Scene scene = load_scene_file(write_scene(
+      kTriangles + "vertices_m = [[0, 0, 0], [1, 0, 0], [1, 0, -1], [0, 0, -1]]\n"
+                   "triangles = [[0, 1, 2], [0, 2, 3], [0, 0, 1], [0, 1, 2]]\n"));
+  const Mesh& mesh = scene.objects.at(0).mesh;
+  ASSERT_EQ(mesh.indices.size(), 12u);
+  ASSERT_EQ(mesh.vertices.size(), 12u);  // flat: three vertices of its own per triangle
+  for (const Vertex& v : mesh.vertices) {
+    EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
+    EXPECT_TRUE(std::isfinite(v.hatch_uv.x) && std::isfinite(v.hatch_uv.y));
+  }
+  EXPECT_NEAR(mesh.vertices[0].normal.y, 1.0f, 1e-6f);  // counter-clockwise from above
+  EXPECT_EQ(mesh.vertices[9].position_m, mesh.vertices[0].position_m);
+}
 
 TEST(SceneFile, DefaultExhibitLoads) {
   Scene scene = load_scene_file(resolve_scene_path("default"));
@@ -80,6 +99,23 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {kMinimal + "[mixed]\nplate = \"a.mp4\"\nwidth_px = 640\n", ":7: mixed.width_px: unknown field"},
       {kMinimal + "[mixed]\nplate = \"camera\"\nwidth_px = 8\n", ":7: mixed.width_px: expected an integer"},
       {kMinimal + "[mixed]\nplate = \"a.mp4\"\nframes_per_s = 0\n", ":7: mixed.frames_per_s: must be"},
+      {kTriangles + "vertices_m = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\ntriangles = [[0, 1, 3]]\n",
+       ":6: object[0].triangles: indices must be integers in [0, 2]"},
+      {kTriangles + "vertices_m = [[0, 0, 0], [1, 0, nan], [0, 1, 0]]\ntriangles = [[0, 1, 2]]\n",
+       ":5: object[0].vertices_m: components must be finite"},
+      {kTriangles + "vertices_m = []\ntriangles = [[0, 1, 2]]\n", ":5: object[0].vertices_m: expected 1 to"},
+      {kTriangles + "vertices_m = [[0, 0, 0]]\ntriangles = [[0, 0]]\n", ":6: object[0].triangles: expected [i, j, k]"},
+      {kTriangles + "vertices_m = [[0, 0, 0]]\n", ": object[0].triangles: expected 1 to"},
+      {kMinimal + "[[object]]\nmesh = \"billboard\"\nsprite = \"cloud\"\n", ":7: object[1].sprite: expected"},
+      {kMinimal + "[[object]]\nmesh = \"billboard\"\nfacing = \"light\"\n", ":7: object[1].facing: expected"},
+      {kMinimal + "[[object]]\nmesh = \"billboard\"\naxis = [0, 0, 0]\n", ":7: object[1].axis: must not be zero"},
+      {"[camera]\neye_m = [0, 5, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
+       "camera.up: must not be parallel to the view direction"},
+      {kMinimal + "[projector]\ngobo = \"moon\"\n", ":6: projector.gobo: expected \"window\" or \"stripes\""},
+      {kMinimal + "[projector]\nfov_y_deg = 170\n", ":6: projector.fov_y_deg: must be"},
+      {kMinimal + "[projector]\nlens = 1\n", ":6: projector.lens: unknown field"},
+      {kMinimal + "[projector]\nposition_m = [0, 5, 0]\ntarget_m = [0, 0, 0]\n",
+       ":5: projector.up: must not be parallel to the projector's aim"},
   };
   for (const Case& c : cases) {
     std::string error = load_error(c.text);
