@@ -116,25 +116,25 @@ void Renderer::set_auto_choice(AutoChoice choice) {
   stale_.shading = true;
 }
 
-const control::ControlState& Renderer::resolve_auto(const control::ControlState& controls,
-                                                    control::ControlState& resolved) const {
+const control::ControlState& Renderer::resolve_auto(
+    const control::ControlState& controls, std::optional<control::ControlState>& resolved) const {
   if (controls.text("technique") != "auto") return controls;
   resolved = controls;
   const control::Update& choice = controls.number("light.radius") > 0.0 ? auto_choice_.soft_light
                                                                          : auto_choice_.hard_light;
   control::Update update = choice;
   if (update.empty()) update.push_back({"technique", std::string("pcf")});
-  if (control::Result<control::ChangeSet> applied = resolved.apply(update); !applied) {
+  if (control::Result<control::ChangeSet> applied = resolved->apply(update); !applied) {
     // The choice was validated when it was made; a vocabulary change since is a bug.
     throw std::logic_error("technique=auto: " + applied.error().message);
   }
-  return resolved;
+  return *resolved;
 }
 
 PassesRun Renderer::render(const control::ControlState& requested_controls) {
   PassesRun ran;
   if (!stale_.any()) return ran;
-  control::ControlState auto_controls;
+  std::optional<control::ControlState> auto_controls;  // only for technique=auto
   const control::ControlState& controls = resolve_auto(requested_controls, auto_controls);
   uint64_t mark_ns = 0;
   auto lap_ms = [&] {

@@ -3,6 +3,7 @@
 // its inputs changed; when nothing changed, render() draws nothing.
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,7 +84,7 @@ class Renderer {
   FrameView frame_view(const control::ControlState& controls) const;
   // `controls`, or with technique=auto its choice applied (into `resolved`).
   const control::ControlState& resolve_auto(const control::ControlState& controls,
-                                            control::ControlState& resolved) const;
+                                            std::optional<control::ControlState>& resolved) const;
 
   scene::Scene scene_;
   npr::Style style_;
