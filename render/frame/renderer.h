@@ -102,7 +102,7 @@ class Renderer {
   FrameView frame_view(const control::ControlState& controls) const;
   // `controls`, or with technique=auto its choice applied (into `resolved`).
   const control::ControlState& resolve_auto(const control::ControlState& controls,
-                                            control::ControlState& resolved) const;
+                                            std::optional<control::ControlState>& resolved) const;
   npr::HatchingInputs hatching_inputs(const FrameView& view, GLuint target_framebuffer) const;
   // Selects the style the controls name; true when it differs from the one drawn.
   bool select_style(const control::ControlState& controls);
