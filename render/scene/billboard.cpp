@@ -34,6 +34,8 @@ BillboardBasis billboard_basis(const BillboardParams& params, const Camera& came
       // Looking along the axis: the camera's screen up is perpendicular to it.
       const glm::vec3 up = screen_up(camera);
       across = up - basis.up * glm::dot(up, basis.up);
+      // The eye on the foot itself with the axis along the screen up: face the camera.
+      if (glm::length(across) < 1e-4f) across = -camera_forward(camera);
     }
     basis.normal = glm::normalize(across);
   }

@@ -59,6 +59,11 @@ TEST(Billboard, LookingDownTheAxisIsFiniteAndEdgeOn) {
   }
 }
 
+TEST(Billboard, EyeOnTheFootIsFinite) {
+  // No direction from the foot to the eye, and the axis along the camera's screen up.
+  expect_orthonormal(billboard_basis({}, camera_at({0, 0, 0}, {0, 0, -1}), {0, 0, 0}));
+}
+
 TEST(Billboard, QuadSpansItsSizeFromTheFoot) {
   BillboardParams params;
   params.width_m = 2.0f;
