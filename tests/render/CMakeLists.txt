@@ -33,3 +33,8 @@ if(TARGET hl_tone_reproduction)
   hatchlight_add_render_test(test_tone_reproduction tone_reproduction_test.cpp)
   target_link_libraries(test_tone_reproduction PRIVATE hl_tone_reproduction)
 endif()
+if(TARGET hl_tone_reproduction AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
+  hatchlight_add_render_test(test_golden_look look_test_support.cpp golden_look_test.cpp)
+  target_link_libraries(test_golden_look PRIVATE hl_tone_reproduction hatchlight::opencv_imgcodecs
+                        hatchlight::opencv_core)
+endif()
