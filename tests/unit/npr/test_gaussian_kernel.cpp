@@ -19,7 +19,9 @@ TEST(GaussianKernel, NormalisedDecreasingAndOfTheRightSpread) {
       variance += 2.0 * w[i] * double(i * i);
     }
     EXPECT_NEAR(sum, 1.0, 1e-6) << sigma;
-    if (sigma >= 1.0f) EXPECT_NEAR(std::sqrt(variance), sigma, 0.03 * sigma) << sigma;
+    if (sigma >= 1.0f) {
+      EXPECT_NEAR(std::sqrt(variance), sigma, 0.03 * sigma) << sigma;
+    }
   }
   EXPECT_THROW(gaussian_half_kernel(0.0f), std::invalid_argument);
   EXPECT_THROW(gaussian_half_kernel(std::nanf("")), std::invalid_argument);
