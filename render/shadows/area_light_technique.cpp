@@ -79,6 +79,7 @@ void AreaLightTechnique::ensure_count_target(const frame::FrameView& view) {
 }
 
 void AreaLightTechnique::render_visibility(const frame::FrameView& view) {
+  if (among_casters_.render_if_needed(view)) return;
   const control::ControlState& controls = *view.controls;
   const int map_size_texels = int(controls.integer("shadow.map_size"));
   const float radius_m = float(controls.number("light.radius"));

@@ -16,11 +16,14 @@
 // about 16 `map` frames; memory one depth map and one RGBA8 screen target whatever N. Fails:
 // with few samples the penumbra is N discrete overlapping hard shadows (banding, no noise to
 // hide it), each sample keeps `map`'s aliasing and bias limits, and the hatch cannot thin with
-// occluder distance (G = 0: an average of N maps has no single occluder).
+// occluder distance (G = 0: an average of N maps has no single occluder); a point light among
+// its casters (beyond one map's 120° cone) is drawn by the cube-mapped `pcf` instead
+// (AmongCastersStandIn: hard-edged there; N cube maps a frame would cost 6N caster passes).
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "shadows/light_depth_map.h"
+#include "shadows/shadow_map_technique.h"
 #include "shadows/shadow_technique.h"
 
 namespace hatchlight::shadows {
@@ -48,6 +51,7 @@ class AreaLightTechnique final : public ShadowTechnique {
   int count_height_px_ = 0;
   GLuint count_stencil_ = 0;  // the visibility target's stencil object now attached
   gl::FullscreenTriangle fullscreen_;
+  AmongCastersStandIn among_casters_;
 };
 
 }  // namespace hatchlight::shadows

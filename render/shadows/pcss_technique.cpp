@@ -53,6 +53,7 @@ const gl::Program& PcssTechnique::visibility_program(int blocker_taps, int filte
 }
 
 void PcssTechnique::render_visibility(const frame::FrameView& view) {
+  if (among_casters_.render_if_needed(view)) return;
   const control::ControlState& controls = *view.controls;
   const int map_size_texels = int(controls.integer("shadow.map_size"));
   frustum_ = fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds,

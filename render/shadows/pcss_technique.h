@@ -24,8 +24,9 @@
 // wrong width in between; the map holds only the nearest surface, so an inner penumbra hidden
 // behind the silhouette (light leaking under a wide occluder) is missed and umbrae of large
 // lights come out too big; filter radius clamped to kMaxFilterRadiusTexels, so very large
-// lights or far receivers are under-blurred; Poisson noise where taps are few; the same
-// frustum limits as `map` (one map: at most a 120° cone).
+// lights or far receivers are under-blurred; Poisson noise where taps are few; one map holds
+// at most a 120° cone, so a point light among its casters is drawn by the cube-mapped `pcf`
+// (AmongCastersStandIn: hard-edged there).
 #include <map>
 #include <vector>
 
@@ -36,6 +37,7 @@
 #include "gl/program.h"
 #include "shadows/light_depth_map.h"
 #include "shadows/light_frustum_fit.h"
+#include "shadows/shadow_map_technique.h"
 #include "shadows/shadow_technique.h"
 
 namespace hatchlight::shadows {
@@ -59,6 +61,7 @@ class PcssTechnique final : public ShadowTechnique {
   std::vector<glm::vec2> taps_;
   gl::FullscreenTriangle fullscreen_;
   LightFrustum frustum_;
+  AmongCastersStandIn among_casters_;
 };
 
 }  // namespace hatchlight::shadows

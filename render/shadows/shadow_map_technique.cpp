@@ -97,4 +97,11 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   end_receiver_pass();
 }
 
+bool AmongCastersStandIn::render_if_needed(const frame::FrameView& view) {
+  if (!needs_cube_map(view.light, view.caster_bounds)) return false;
+  if (!pcf_) pcf_.emplace(ShadowMapOptions{});
+  pcf_->render_visibility(view);
+  return true;
+}
+
 }  // namespace hatchlight::shadows

@@ -63,4 +63,16 @@ class ShadowMapTechnique final : public ShadowTechnique {
   bool used_cube_map_ = false;
 };
 
+// For the techniques whose one light map cannot hold a point light among its casters (pcss,
+// area): the cube-mapped `pcf` draws those frames instead, so their shadows are there, with
+// pcf's fixed-width edge in place of a penumbra.
+class AmongCastersStandIn {
+ public:
+  // Draws this frame's visibility and returns true when the light needs a cube map.
+  bool render_if_needed(const frame::FrameView& view);
+
+ private:
+  std::optional<ShadowMapTechnique> pcf_;  // created the first time a light needs it
+};
+
 }  // namespace hatchlight::shadows

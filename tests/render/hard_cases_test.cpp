@@ -102,10 +102,9 @@ TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) {
 const HardCase kCases[] = {
     // Planar leaves the ball's own far side lit (no self-shadowing).
     {"grazing_light", {{"planar", 0.8}, {"volume", 0.1}, {"map", 0.4}, {"pcf", 0.4}, {"pcss", 0.4}, {"area", 0.4}}},
-    // pcss and area render one perspective map of at most 120°, never a cube map: casters
-    // round a light among them go unshadowed (10.6 % of pixels). A bug this case found, not
-    // yet fixed; their bound is what they do now, so it cannot get worse unnoticed.
-    {"light_near_occluder", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 12.0}, {"area", 12.0}}},
+    // pcss and area hand a light among its casters to the cube-mapped pcf (their one map holds
+    // at most 120°; before, this case left 10.6 % of pixels unshadowed).
+    {"light_near_occluder", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
     {"camera_inside_volume", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.15}, {"pcf", 0.15}, {"pcss", 0.15}, {"area", 0.15}}},
     {"near_plane_cuts_volume", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
     // Planar shadows only the disc: the knot's shadows on itself are missing.
