@@ -320,15 +320,16 @@ int KioskLoop::run() {
     // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
     // nothing drawn.
     int timeout_ms = (frame_due || !screenshots_.empty() || scene_load_) ? 0 : service_.poll_timeout_ms();
-    int attract_ms = attract_.timeout_ms(control::monotonic_ns());
-    if (attract_ms >= 0 && (timeout_ms < 0 || attract_ms < timeout_ms)) timeout_ms = attract_ms;
-    int room_ms = room_ ? room_->poll_timeout_ms(control::monotonic_ns()) : -1;
-    if (room_ms >= 0 && (timeout_ms < 0 || room_ms < timeout_ms)) timeout_ms = room_ms;
+    // Each of these may want the loop awake sooner (-1: no wish).
+    auto wake_within = [&timeout_ms](int ms) {
+      if (ms >= 0 && (timeout_ms < 0 || ms < timeout_ms)) timeout_ms = ms;
+    };
+    const uint64_t now_ns = control::monotonic_ns();
+    wake_within(attract_.timeout_ms(now_ns));
+    if (room_) wake_within(room_->poll_timeout_ms(now_ns));
 #ifdef HATCHLIGHT_HAVE_MIXED
     if (plate_feed_ && plate_feed_->deadline_ns()) {
-      const std::int64_t now_ns = std::int64_t(control::monotonic_ns());
-      const int plate_ms = int(std::max<std::int64_t>(0, (*plate_feed_->deadline_ns() - now_ns) / 1'000'000 + 1));
-      if (timeout_ms < 0 || plate_ms < timeout_ms) timeout_ms = plate_ms;
+      wake_within(int(std::max<std::int64_t>(0, (*plate_feed_->deadline_ns() - std::int64_t(now_ns)) / 1'000'000 + 1)));
     }
 #endif
     if (poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {

@@ -3,23 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gl/texture_parameters.h"
+
 namespace hatchlight::frame {
 namespace {
-
-void set_sampling(GLint filter) {
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-}
-
-gl::Texture make_texture(GLenum format, int width_px, int height_px, GLint filter) {
-  gl::Texture texture = gl::Texture::create();
-  glBindTexture(GL_TEXTURE_2D, texture.get());
-  glTexStorage2D(GL_TEXTURE_2D, 1, format, width_px, height_px);
-  set_sampling(filter);
-  return texture;
-}
 
 uint8_t unorm8(float value) { return uint8_t(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f)); }
 
@@ -27,12 +14,12 @@ uint8_t unorm8(float value) { return uint8_t(std::lround(std::clamp(value, 0.0f,
 
 PlateCompositePass::PlateCompositePass()
     : program_(gl::Program::from_files("fullscreen.vert", "plate_composite.frag")),
-      objects_(make_texture(GL_RGBA8, kPlateObjectSlots, 1, GL_NEAREST)) {}
+      objects_(gl::clamped_texture(GL_RGBA8, kPlateObjectSlots, 1, GL_NEAREST)) {}
 
 void PlateCompositePass::set_plate(const Plate& plate) {
   if (plate.width_px != width_px_ || plate.height_px != height_px_) {
-    picture_ = make_texture(GL_RGB8, plate.width_px, plate.height_px, GL_LINEAR);
-    real_shadow_ = make_texture(GL_R8, plate.width_px, plate.height_px, GL_LINEAR);
+    picture_ = gl::clamped_texture(GL_RGB8, plate.width_px, plate.height_px, GL_LINEAR);
+    real_shadow_ = gl::clamped_texture(GL_R8, plate.width_px, plate.height_px, GL_LINEAR);
     width_px_ = plate.width_px;
     height_px_ = plate.height_px;
   }

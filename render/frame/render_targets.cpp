@@ -1,22 +1,12 @@
 #include "frame/render_targets.h"
 
+#include "gl/texture_parameters.h"
+
 #include <stdexcept>
 #include <string>
 
 namespace hatchlight::frame {
 namespace {
-
-gl::Texture texture_2d(GLenum format, int width, int height) {
-  gl::Texture texture = gl::Texture::create();
-  glBindTexture(GL_TEXTURE_2D, texture.get());
-  glTexStorage2D(GL_TEXTURE_2D, 1, format, width, height);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  return texture;
-}
 
 gl::Renderbuffer depth_stencil_renderbuffer(int width, int height) {
   gl::Renderbuffer renderbuffer = gl::Renderbuffer::create();
@@ -53,10 +43,10 @@ gl::Framebuffer framebuffer(GLuint colour, GLuint depth_stencil, const char* wha
 RenderTargets::RenderTargets(int width_px, int height_px)
     : width_px_(width_px),
       height_px_(height_px),
-      depth_stencil_(texture_2d(GL_DEPTH24_STENCIL8, width_px, height_px)),
-      gbuffer_(texture_2d(GL_RGBA32UI, width_px, height_px)),
-      visibility_(texture_2d(GL_RGBA8, width_px, height_px)),
-      output_(texture_2d(GL_RGBA8, width_px, height_px)),
+      depth_stencil_(gl::clamped_texture(GL_DEPTH24_STENCIL8, width_px, height_px, GL_NEAREST)),
+      gbuffer_(gl::clamped_texture(GL_RGBA32UI, width_px, height_px, GL_NEAREST)),
+      visibility_(gl::clamped_texture(GL_RGBA8, width_px, height_px, GL_NEAREST)),
+      output_(gl::clamped_texture(GL_RGBA8, width_px, height_px, GL_NEAREST)),
       pass_stencil_(depth_stencil_renderbuffer(width_px, height_px)) {
   gbuffer_fbo_ = framebuffer(gbuffer_.get(), depth_stencil_.get(), "G-buffer");
   visibility_fbo_ = framebuffer(visibility_.get(), pass_stencil_.get(), "visibility", true);
@@ -74,7 +64,7 @@ void RenderTargets::copy_gbuffer_stencil() const {
 
 GLuint RenderTargets::tone_target_framebuffer() {
   if (!tone_target_fbo_) {
-    tone_target_ = texture_2d(GL_R32UI, width_px_, height_px_);
+    tone_target_ = gl::clamped_texture(GL_R32UI, width_px_, height_px_, GL_NEAREST);
     tone_target_fbo_ = framebuffer(tone_target_.get(), 0, "tone target");
   }
   return tone_target_fbo_.get();

@@ -17,11 +17,7 @@ struct ColourTarget {
   // when the framebuffer is incomplete.
   static ColourTarget create(GLenum format, int width_px, int height_px, GLenum filter,
                              const char* what) {
-    ColourTarget target{Texture::create(), Framebuffer::create()};
-    glBindTexture(GL_TEXTURE_2D, target.texture.get());
-    glTexStorage2D(GL_TEXTURE_2D, 1, format, width_px, height_px);
-    set_clamped_filter(filter);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    ColourTarget target{clamped_texture(format, width_px, height_px, filter), Framebuffer::create()};
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
                            target.texture.get(), 0);

@@ -49,6 +49,7 @@ PlateCompositor::PlateCompositor(const scene::Scene& scene, float view_aspect, D
     real_scene_.objects.push_back(scene.objects[i]);
     scene_index_.push_back(int(i));
   }
+  real_casters_.emplace(reference::scene_casters(real_scene_));
 }
 
 void PlateCompositor::locate_real_surfaces(int width_px, int height_px) {
@@ -72,7 +73,7 @@ void PlateCompositor::locate_real_surfaces(int width_px, int height_px) {
 
 void PlateCompositor::estimate_real_shadows(const reference::ReferenceLight& light) {
   if (estimated_for_ && same_light(*estimated_for_, light.pose)) return;
-  const cv::Mat visibility = top_down(reference::surface_visibility(real_scene_, estimate_hits_, estimate_size_.width,
+  const cv::Mat visibility = top_down(reference::surface_visibility(real_scene_, *real_casters_, estimate_hits_, estimate_size_.width,
                                                                    light, {reference::LightMode::Hard, 1}),
                                       estimate_size_.width, estimate_size_.height, CV_32FC1);
   // Shadowed: a real surface (≥ 0) that sees less than half the light.

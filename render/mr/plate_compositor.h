@@ -39,6 +39,7 @@ class PlateCompositor {
 
   scene::Scene real_scene_;                // the scene's real objects only
   std::vector<int> scene_index_;           // real_scene_ object → the scene's object index
+  std::optional<reference::LightVisibility> real_casters_;  // their shadow rays' BVH, built once
   float view_aspect_;
   DetectionParams params_;
   cv::Mat real_object_;                    // CV_32SC1, rows top to bottom: real_scene_ index or -1

@@ -69,11 +69,15 @@ std::vector<SurfaceHit> visible_surfaces(const scene::Scene& scene, const Camera
   return hits;
 }
 
-std::vector<float> surface_visibility(const scene::Scene& scene, std::span<const SurfaceHit> hits, int width_px,
-                                      const ReferenceLight& light, const LightSampling& sampling) {
+LightVisibility scene_casters(const scene::Scene& scene) {
   const WorldTriangles casters =
       collect_world_triangles(scene, [](const scene::SceneObject& o) { return o.casts_shadow; });
-  const LightVisibility shadows(casters.triangles, shadow_ray_offset_m(scene));
+  return LightVisibility(casters.triangles, shadow_ray_offset_m(scene));
+}
+
+std::vector<float> surface_visibility(const scene::Scene& scene, const LightVisibility& shadows,
+                                      std::span<const SurfaceHit> hits, int width_px, const ReferenceLight& light,
+                                      const LightSampling& sampling) {
   std::vector<float> values(hits.size(), kBackgroundVisibility);
   for_each_tile(width_px, int(hits.size() / size_t(width_px)), kTilePx, [&](const TileRect& tile) {
     for (int j = tile.y_begin; j < tile.y_end; ++j) {
@@ -92,7 +96,8 @@ std::vector<float> surface_visibility(const scene::Scene& scene, std::span<const
 
 std::vector<float> render_visibility(const scene::Scene& scene, const CameraView& camera,
                                      const ReferenceLight& light, const LightSampling& sampling) {
-  return surface_visibility(scene, visible_surfaces(scene, camera), camera.width_px, light, sampling);
+  return surface_visibility(scene, scene_casters(scene), visible_surfaces(scene, camera), camera.width_px, light,
+                            sampling);
 }
 
 }  // namespace hatchlight::reference

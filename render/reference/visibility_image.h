@@ -49,11 +49,15 @@ struct SurfaceHit {
 // The surfaces seen through each pixel centre (the rays of render_visibility). Uses every core.
 std::vector<SurfaceHit> visible_surfaces(const scene::Scene& scene, const CameraView& camera);
 
+// The shadow rays' BVH over the scene's casters (built once; the light may move).
+LightVisibility scene_casters(const scene::Scene& scene);
+
 // The light's visibility at each hit (kBackgroundVisibility where none; 1 on objects that do
-// not receive shadows): render_visibility without the camera rays, for callers that keep the
-// hits while the light moves. Uses every core.
-// `hits`: an image `width_px` wide, as visible_surfaces makes it.
-std::vector<float> surface_visibility(const scene::Scene& scene, std::span<const SurfaceHit> hits, int width_px,
-                                      const ReferenceLight& light, const LightSampling& sampling);
+// not receive shadows): render_visibility without the camera rays or the casters' BVH, for
+// callers that keep both while the light moves. `hits`: an image `width_px` wide, as
+// visible_surfaces makes it; `shadows`: scene_casters(scene). Uses every core.
+std::vector<float> surface_visibility(const scene::Scene& scene, const LightVisibility& shadows,
+                                      std::span<const SurfaceHit> hits, int width_px, const ReferenceLight& light,
+                                      const LightSampling& sampling);
 
 }  // namespace hatchlight::reference
