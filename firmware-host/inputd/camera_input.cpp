@@ -91,11 +91,9 @@ std::vector<mapping::TimedInput> CameraInput::take_frame(camera::FrameRead read,
     bad_frame(*problem);
     return {};
   }
-  if (warned_bad_frames_) {
-    spdlog::info("inputd: {}: good frames again after {} bad", kDeviceName, bad_frames_);
+  if (const std::optional<std::int64_t> bad = bad_frames_.good()) {
+    spdlog::info("inputd: {}: good frames again after {} bad", kDeviceName, *bad);
   }
-  warned_bad_frames_ = false;
-  bad_frames_ = 0;
   if (watchdog_.good_frame(now_ns) == camera::FeedWatchdog::Change::Regained) {
     spdlog::info("inputd: {}: frames again from {}", kDeviceName, source_->description());
   }
@@ -107,10 +105,7 @@ std::vector<mapping::TimedInput> CameraInput::take_frame(camera::FrameRead read,
 }
 
 void CameraInput::bad_frame(const std::string& why) {
-  ++bad_frames_;
-  if (warned_bad_frames_) return;
-  spdlog::warn("inputd: {}: frame dropped: {}", kDeviceName, why);
-  warned_bad_frames_ = true;
+  if (bad_frames_.dropped()) spdlog::warn("inputd: {}: frame dropped: {}", kDeviceName, why);
 }
 
 std::optional<std::int64_t> CameraInput::next_deadline_ns() const {

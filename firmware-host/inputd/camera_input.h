@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "camera/bad_frame_run.h"
 #include "camera/camera_config.h"
 #include "camera/camera_geometry.h"
 #include "camera/feed_watchdog.h"
@@ -47,8 +48,7 @@ class CameraInput : public LiveInputs {
   std::int64_t next_open_ns_ = 0;     // while the source is closed
   std::int64_t lost_since_ns_ = 0;    // while the feed is lost
   bool warned_unopened_ = false;     // "cannot open" said once until it opens
-  bool warned_bad_frames_ = false;   // a run of bad frames said once until a good one
-  std::int64_t bad_frames_ = 0;      // in the current run
+  camera::BadFrameRun bad_frames_;
 };
 
 }  // namespace hatchlight::inputd

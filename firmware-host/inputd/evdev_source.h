@@ -20,8 +20,6 @@ class EvdevSource : public EventSource {
 
   std::vector<int> fds() const override { return {node_.fd()}; }
   std::vector<mapping::TimedInput> on_readable(std::int64_t now_ns) override;
-  std::vector<mapping::TimedInput> advance_to(std::int64_t) override { return {}; }
-  std::optional<std::int64_t> next_deadline_ns() const override { return std::nullopt; }
   bool gone() const override { return gone_; }
   const std::string& node() const override { return node_.info().path; }
 

@@ -56,8 +56,9 @@ bool PlateFeed::service(std::span<const pollfd> ready, const control::ControlSta
         try {
           renderer.set_plate(compositor_.composite(read.frame.bgr, reference::reference_light(scene_, controls)));
           plate_set = true;
-          if (warned_bad_frame_) spdlog::info("mixed reality: good plate frames again");
-          warned_bad_frame_ = false;
+          if (const std::optional<std::int64_t> bad = bad_frames_.good()) {
+            spdlog::info("mixed reality: good plate frames again after {} bad", *bad);
+          }
           if (watchdog_.good_frame(now_ns) == camera::FeedWatchdog::Change::Regained) {
             spdlog::info("mixed reality: plate frames again from {}", source_->description());
           }
@@ -83,9 +84,9 @@ bool PlateFeed::next(const control::ControlState& controls, frame::Renderer& ren
 }
 
 void PlateFeed::drop_frame(const std::string& why) {
-  if (warned_bad_frame_) return;
-  spdlog::warn("mixed reality: plate frame dropped ({}); keeping the last good plate", why);
-  warned_bad_frame_ = true;
+  if (bad_frames_.dropped()) {
+    spdlog::warn("mixed reality: plate frame dropped ({}); keeping the last good plate", why);
+  }
 }
 
 }  // namespace hatchlight::app

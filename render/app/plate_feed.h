@@ -13,6 +13,7 @@
 
 #include <poll.h>
 
+#include "camera/bad_frame_run.h"
 #include "camera/feed_watchdog.h"
 #include "camera/frame_source.h"
 #include "control/control_state.h"
@@ -44,7 +45,7 @@ class PlateFeed {
   std::unique_ptr<camera::FrameSource> source_;
   mr::PlateCompositor compositor_;
   camera::FeedWatchdog watchdog_;
-  bool warned_bad_frame_ = false;
+  camera::BadFrameRun bad_frames_;
 };
 
 }  // namespace hatchlight::app

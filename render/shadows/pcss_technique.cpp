@@ -8,7 +8,6 @@
 namespace hatchlight::shadows {
 namespace {
 
-constexpr int kMaxTaps = 64;
 // The widest blocker search and filter, in map texels. The tap counts are fixed, so a wider
 // kernel costs cache misses, not taps; but past about a sixth of a 768-texel map 16–64 taps
 // are too sparse (noise), and a fitted frustum puts the casters' whole silhouette in the map,
@@ -32,11 +31,11 @@ const DepthBias kBias{.constant_m = 0.01f, .normal_offset_texels = 1.5f};
 PcssTechnique::PcssTechnique()
     : compare_sampler_(depth_compare_sampler(GL_LINEAR)),
       raw_sampler_(raw_depth_sampler()),
-      taps_(poisson_disc(kMaxTaps)) {}
+      taps_(poisson_disc(kMaxPoissonTaps)) {}
 
 const gl::Program& PcssTechnique::visibility_program(int blocker_taps, int filter_taps,
                                                      bool directional) {
-  const int key = (blocker_taps * (kMaxTaps + 1) + filter_taps) * 2 + (directional ? 1 : 0);
+  const int key = (blocker_taps * (kMaxPoissonTaps + 1) + filter_taps) * 2 + (directional ? 1 : 0);
   auto found = visibility_programs_.find(key);
   if (found == visibility_programs_.end()) {
     std::string defines = "#define BLOCKER_TAPS " + std::to_string(blocker_taps) +
@@ -62,8 +61,8 @@ void PcssTechnique::render_visibility(const frame::FrameView& view) {
   if (begin_receiver_pass(view, frustum_).empty()) return;
 
   const bool directional = view.light.type == scene::LightType::Directional;
-  const int blocker_taps = std::clamp(int(controls.integer("pcss.blocker_samples")), 1, kMaxTaps);
-  const int filter_taps = std::clamp(int(controls.integer("pcss.filter_samples")), 1, kMaxTaps);
+  const int blocker_taps = std::clamp(int(controls.integer("pcss.blocker_samples")), 1, kMaxPoissonTaps);
+  const int filter_taps = std::clamp(int(controls.integer("pcss.filter_samples")), 1, kMaxPoissonTaps);
   const gl::Program& p = visibility_program(blocker_taps, filter_taps, directional);
   p.use();
   frame::bind_gbuffer_inputs(p, view.gbuffer, 2);

@@ -51,7 +51,9 @@ class PcssTechnique final : public ShadowTechnique {
   const LightFrustum& frustum() const { return frustum_; }
 
  private:
-  // One program per (blocker taps, filter taps, light type), compiled on first use and kept.
+  // One program per (blocker taps, filter taps, light type), compiled on first use and kept:
+  // compiled-in counts, as in ShadowMapTechnique (uniform counts: 50 -> 62 ms a frame at
+  // 1280×720 on llvmpipe, measured).
   const gl::Program& visibility_program(int blocker_taps, int filter_taps, bool directional);
 
   std::map<int, gl::Program> visibility_programs_;

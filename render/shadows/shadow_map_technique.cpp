@@ -6,15 +6,12 @@
 #include "shadows/poisson_disc.h"
 
 namespace hatchlight::shadows {
-namespace {
-constexpr int kMaxTaps = 64;
-}
 
 ShadowMapTechnique::ShadowMapTechnique(ShadowMapOptions options)
     : options_(options),
       compare_sampler_(depth_compare_sampler(options_.filtered ? GL_LINEAR : GL_NEAREST)),
       raw_sampler_(raw_depth_sampler()),
-      taps_(poisson_disc(kMaxTaps)) {}
+      taps_(poisson_disc(kMaxPoissonTaps)) {}
 
 const gl::Program& ShadowMapTechnique::visibility_program(int taps, bool directional, bool cube) {
   const int key = taps * 4 + (cube ? 2 : 0) + (directional ? 1 : 0);
@@ -72,7 +69,8 @@ frame::ScreenRect ShadowMapTechnique::prepare_cube_map(const frame::FrameView& v
 void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   const control::ControlState& controls = *view.controls;
   const int map_size_texels = int(controls.integer("shadow.map_size"));
-  const int taps = options_.filtered ? std::clamp(int(controls.integer("pcf.taps")), 1, kMaxTaps) : 1;
+  const int taps = options_.filtered ? std::clamp(int(controls.integer("pcf.taps")), 1, kMaxPoissonTaps)
+                                       : 1;
   used_cube_map_ = needs_cube_map(view.light, view.caster_bounds);
   shaded_rect_ = used_cube_map_ ? prepare_cube_map(view, map_size_texels, taps)
                                 : prepare_single_map(view, map_size_texels, taps);

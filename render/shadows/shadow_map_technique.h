@@ -44,7 +44,10 @@ class ShadowMapTechnique final : public ShadowTechnique {
   const frame::ScreenRect& shaded_rect() const { return shaded_rect_; }
 
  private:
-  // One program per tap count, light type and map kind, compiled on first use and kept.
+  // One program per tap count, light type and map kind, compiled on first use and kept. The
+  // count is compiled in because a loop over a uniform count costs a fifth more on llvmpipe
+  // (1280×720, 8 taps: 30 -> 36 ms a frame; 32 taps: 47-56 -> 57-76 ms, measured); the price
+  // is one compile the first time a count is used.
   const gl::Program& visibility_program(int taps, bool directional, bool cube);
   // The depth pass and visibility set-up of either map kind; returns the shaded rectangle.
   frame::ScreenRect prepare_single_map(const frame::FrameView& view, int map_size_texels, int taps);

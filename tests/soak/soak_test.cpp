@@ -7,14 +7,17 @@
 // state, with every technique's shadow maps (2D and cube) brought to one size, after glFinish
 // and malloc_trim, and the medians of three readings at either end are compared. Otherwise
 // the reading depends on which map sizes the churn left each technique with (a 512² cube map
-// is 6 MB, a 256² one 1.5 MB: texture memory is host memory on llvmpipe), on what llvmpipe
-// holds at that moment and on the allocator's high-water mark, not on leaks. A leak still
-// shows: 13,000 frames between the medians leaking 400 bytes each is 5 MB.
+// is 6 MB, a 256² one 1.5 MB: texture memory is host memory on llvmpipe) and on the
+// allocator's high-water mark, not on leaks. The test runs llvmpipe on one thread
+// (LP_NUM_THREADS=0, tests/soak/CMakeLists.txt): its rasterizer threads' pools wander by
+// ±10 MB. Measured so: readings from frame 5,000 to 20,000 within 0.4 MB. A leak still shows:
+// 13,000 frames between the medians leaking 400 bytes each is 5 MB.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <malloc.h>
 #include <algorithm>
+#include <iterator>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -74,7 +77,11 @@ std::string describe(const GlObjectCount& n) {
 }
 
 const char* const kTechniques[] = {"planar", "volume", "map", "pcf", "pcss", "area", "auto"};
-constexpr int kMaxTaps = 64;  // pcf.taps range, render/control/vocabulary.cpp
+// The tap counts the churn picks from: a ladder over pcf.taps' range (1 to 64). Each count is
+// a program per technique and map kind (shadow_map_technique.h); all 64 are 281 programs,
+// whose llvmpipe variants hold 300 MB and, evicted and rebuilt by the driver, let resident
+// memory creep by 2.3 MB over the run (measured) whatever our code does.
+constexpr int kTapLadder[] = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64};
 
 // One random absolute change, like a visitor on the knobs and buttons.
 std::vector<std::string> random_change(std::mt19937& rng) {
@@ -84,7 +91,7 @@ std::vector<std::string> random_change(std::mt19937& rng) {
   switch (pick(10)) {
     case 0: return {std::string("technique=") + kTechniques[pick(7)]};
     case 1: return {"shadow.map_size=" + std::to_string(map_sizes[pick(2)])};
-    case 2: return {"pcf.taps=" + std::to_string(1 + pick(kMaxTaps))};
+    case 2: return {"pcf.taps=" + std::to_string(kTapLadder[pick(std::size(kTapLadder))])};
     case 3: return {"light.distance=" + std::to_string(uniform(0.5, 20.0))};
     case 4: return {pick(2) ? "style=ink" : "style=copper"};
     case 5: return {"outline.width_px=" + std::to_string(uniform(0.0, 8.0))};
@@ -116,14 +123,20 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
     malloc_trim(0);
     return resident_kb();
   };
-  // Techniques keep one program per variant (e.g. per tap count): bounded, and built once.
-  // Build every variant first, so that afterwards any growth is a leak.
+  // Every program (techniques keep one per tap count), and every pipeline state llvmpipe
+  // compiles a variant for, is built once first: each technique with both map kinds (a light
+  // among the casters, 0.6 m from the orbit centre, gets a cube map) and every tap count of the
+  // ladder, then with both styles and outlines on and off. Afterwards any growth is a leak.
   renderer.warm_up_techniques(exhibit.controls);
-  // Both map kinds: a light among the casters (0.6 m from the orbit centre) gets a cube map.
   for (const char* distance : {"light.distance=0.6", "light.distance=12"}) {
     for (const char* technique : kTechniques) {
-      for (int taps = 1; taps <= kMaxTaps; ++taps) {
+      for (int taps : kTapLadder) {
         apply({std::string("technique=") + technique, "pcf.taps=" + std::to_string(taps), distance});
+      }
+      for (const char* style : {"style=ink", "style=copper"}) {
+        for (const char* outline : {"outline.width_px=0", "outline.width_px=2"}) {
+          apply({std::string("technique=") + technique, style, outline, distance});
+        }
       }
     }
   }
@@ -150,8 +163,8 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
                                        << " (after warm-up: " << describe(warm_objects) << ")";
     }
   }
-  // A single reading can be ~15 MB off (whatever llvmpipe holds at that moment): compare the
-  // median of the first three readings with that of the last three.
+  // Compare the median of the first three readings with that of the last three, so that one
+  // odd reading (whatever the driver holds at that moment) decides nothing.
   ASSERT_GE(settled_kb.size(), 6u);
   auto median_of_three = [](long a, long b, long c) { return std::max(std::min(a, b), std::min(std::max(a, b), c)); };
   const size_t n = settled_kb.size();

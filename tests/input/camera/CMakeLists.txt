@@ -5,6 +5,7 @@ hatchlight_add_gtest(test_camera
     test_camera_config.cpp
     test_frame_sources.cpp
     test_plane_copy.cpp
+    test_bad_frame_run.cpp
   LIBS hl_camera hatchlight::opencv_imgcodecs
   LABELS input)
 
