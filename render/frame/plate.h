@@ -8,10 +8,12 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/scene.h"
+
 namespace hatchlight::frame {
 
-// Object ids in the G-buffer are 8 bits: scene object i has id i + 1, 0 is no surface.
-inline constexpr int kPlateObjectSlots = 256;
+// One slot per G-buffer object id: 0 (no surface) and scene::kMaxSceneObjects objects.
+inline constexpr int kPlateObjectSlots = int(scene::kMaxSceneObjects) + 1;
 
 struct Plate {
   int width_px = 0;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -85,6 +86,11 @@ struct PlateSource {
   std::optional<double> frames_per_s;   // the file's own rate when absent
   bool loop = true;
 };
+
+// The most objects a scene holds: the G-buffer stores a pixel's object as an 8-bit id, object
+// i as i + 1 and 0 for no surface (shaders/gbuffer_layout.glsl); glow and the mixed-reality
+// plate look objects up by it.
+inline constexpr std::size_t kMaxSceneObjects = 255;
 
 struct Scene {
   std::string name;

@@ -258,6 +258,11 @@ Scene load_scene_file(const std::string& path) {
   if (objects == nullptr || objects->empty()) {
     top.fail(nullptr, "object", "a scene needs at least one [[object]]");
   }
+  if (objects->size() > kMaxSceneObjects) {
+    top.fail(objects->get(kMaxSceneObjects), "object",
+             "at most " + std::to_string(kMaxSceneObjects) + " [[object]] tables in a scene (this one has " +
+                 std::to_string(objects->size()) + "; the G-buffer's object id is 8 bits)");
+  }
   for (size_t i = 0; i < objects->size(); ++i) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");

@@ -124,6 +124,21 @@ TEST(SceneFile, ErrorsNameLineAndField) {
   }
 }
 
+// The G-buffer's 8-bit object id holds 255 objects; the 256th is refused at its own table.
+TEST(SceneFile, HoldsAtMostAsManyObjectsAsTheGBufferHasIds) {
+  std::string text = "[camera]\neye_m = [0, 2, 5]\n";  // 2 lines, then 3 per object
+  auto add_objects = [&](std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i) text += "[[object]]\nmesh = \"disc\"\nsegments_around = 3\n";
+  };
+  add_objects(kMaxSceneObjects);
+  EXPECT_EQ(load_scene_file(write_scene(text)).objects.size(), kMaxSceneObjects);
+  add_objects(1);
+  const std::string first_refused_line = std::to_string(2 + 3 * kMaxSceneObjects + 1);
+  EXPECT_NE(load_error(text).find(":" + first_refused_line + ": object: at most 255 [[object]] tables"),
+            std::string::npos)
+      << load_error(text);
+}
+
 TEST(SceneFile, MixedRealitySceneHasRealObjectsAndAPlate) {
   Scene scene = load_scene_file(resolve_scene_path("mixed/tabletop"));
   ASSERT_TRUE(scene.plate);
