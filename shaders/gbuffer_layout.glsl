@@ -5,6 +5,10 @@
 // World position comes from the depth texture and the inverse view-projection.
 const highp float kLodSteps = 32.0;
 
+// The fields of the flags word w.
+bool gbuffer_present(highp uint w) { return (w & 0x20000u) != 0u; }
+highp uint gbuffer_object_id(highp uint w) { return (w >> 8) & 0xFFu; }
+
 highp vec2 octahedral_encode(highp vec3 n) {
   n /= abs(n.x) + abs(n.y) + abs(n.z);
   highp vec2 folded = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);

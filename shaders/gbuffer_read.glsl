@@ -31,13 +31,13 @@ highp vec3 gbuffer_normal(highp uvec4 texel) { return octahedral_decode(unpackSn
 Surface read_surface(ivec2 pixel) {
   Surface s;
   highp uvec4 texel = texelFetch(u_gbuffer, pixel, 0);
-  s.present = (texel.w & 0x20000u) != 0u;
+  s.present = gbuffer_present(texel.w);
   s.position_m = surface_position_m(pixel);
   s.light_uv = unpackUnorm2x16(texel.x);
   s.shadow_uv = unpackUnorm2x16(texel.y);
   s.normal = gbuffer_normal(texel);
   s.lod = float(texel.w & 0xFFu) / kLodSteps;
-  s.object_id = int((texel.w >> 8) & 0xFFu);
+  s.object_id = int(gbuffer_object_id(texel.w));
   s.receives_shadow = (texel.w & 0x10000u) != 0u;
   return s;
 }

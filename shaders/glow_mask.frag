@@ -5,6 +5,8 @@ precision highp float;
 precision highp int;
 precision highp usampler2D;
 
+#include "gbuffer_layout.glsl"
+
 uniform highp usampler2D u_gbuffer;
 uniform highp uint u_glowing[8];  // bit (id % 32) of word id / 32: object id glows
 uniform highp vec2 u_gbuffer_per_glow_px;
@@ -14,7 +16,7 @@ layout(location = 0) out vec4 o_mask;
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy * u_gbuffer_per_glow_px);
   highp uint w = texelFetch(u_gbuffer, pixel, 0).w;
-  highp uint id = (w >> 8) & 0xFFu;
-  bool glows = (w & 0x20000u) != 0u && ((u_glowing[id >> 5] >> (id & 31u)) & 1u) != 0u;
+  highp uint id = gbuffer_object_id(w);
+  bool glows = gbuffer_present(w) && ((u_glowing[id >> 5] >> (id & 31u)) & 1u) != 0u;
   o_mask = vec4(glows ? 1.0 : 0.0);
 }

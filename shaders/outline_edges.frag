@@ -15,9 +15,8 @@ precision highp int;
 precision highp usampler2D;
 
 #include "gbuffer_layout.glsl"
+#include "gbuffer_read.glsl"
 
-uniform highp sampler2D u_camera_depth;
-uniform highp usampler2D u_gbuffer;
 uniform highp vec2 u_depth_to_inverse_z;  // 1/z_view = x + y * window depth (perspective)
 uniform float u_depth_edge_ratio;          // relative 1/z second difference that is an edge
 uniform float u_crease_cos;                // cos of the crease angle
@@ -40,9 +39,9 @@ bool on_screen(ivec2 pixel) {
 Tap tap(ivec2 pixel) {
   Tap t;
   highp uvec4 texel = texelFetch(u_gbuffer, pixel, 0);
-  t.present = (texel.w & 0x20000u) != 0u;
+  t.present = gbuffer_present(texel.w);
   t.inverse_z = u_depth_to_inverse_z.x + u_depth_to_inverse_z.y * texelFetch(u_camera_depth, pixel, 0).r;
-  t.normal = octahedral_decode(unpackSnorm2x16(texel.z));
+  t.normal = gbuffer_normal(texel);
   return t;
 }
 

@@ -33,7 +33,7 @@ void main() {
   if (v_height_m >= u_light_height_m) discard;
 #endif
   highp uint flags = texelFetch(u_gbuffer, ivec2(gl_FragCoord.xy), 0).w;
-  if (((flags >> 8) & 0xFFu) != u_receiver_id) discard;
+  if (gbuffer_object_id(flags) != u_receiver_id) discard;
 #if DIRECTIONAL_LIGHT
   // Along the light's direction, height / cos(elevation).
   float occluder_m = v_height_m / u_light_height_m;

@@ -21,8 +21,8 @@ layout(location = 0) out vec4 o_colour;
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   highp uint w = texelFetch(u_gbuffer, pixel, 0).w;
-  bool present = (w & 0x20000u) != 0u;
-  vec4 object = texelFetch(u_objects, ivec2(int((w >> 8) & 0xFFu), 0), 0);
+  bool present = gbuffer_present(w);
+  vec4 object = texelFetch(u_objects, ivec2(int(gbuffer_object_id(w)), 0), 0);
   if (present && object.a < 0.5) discard;  // a virtual object: its ink stays
   // The plate's rows run top to bottom, GL's window rows bottom to top.
   vec2 uv = vec2(gl_FragCoord.x, u_viewport_px.y - gl_FragCoord.y) / u_viewport_px;

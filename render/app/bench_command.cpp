@@ -153,17 +153,23 @@ int run_bench(const BenchOptions& options) {
   gl::FrameTimer timer;
   const auto started = std::chrono::steady_clock::now();
   size_t done = 0;
+  // The reference's camera hits and casters' BVH, the same for both lights: made once, from
+  // the scene the renderer draws.
+  const scene::Scene& scene = exhibit.renderer->scene();
+  const std::vector<reference::SurfaceHit> hits = reference::visible_surfaces(
+      scene, reference::camera_view(scene, options.view.width_px, options.view.height_px));
+  const reference::LightVisibility casters = reference::scene_casters(scene);
   for (bench::LightKind light : {bench::LightKind::Hard, bench::LightKind::Soft}) {
     // The exact visibility once per light, reused by every case under it.
     progress.show(done, fmt::format("reference, {} light", bench::light_kind_name(light)));
-    reference::SceneViewOptions view_options = options.view;
-    view_options.set.push_back(light_token(light, soft_radius_m));
-    const reference::SceneView view = reference::open_scene_view(view_options);
+    control::ControlState light_controls = exhibit.controls;
+    scene::apply_tokens(light_controls, {light_token(light, soft_radius_m)}, "bench");
     reference::LightSampling sampling;
     sampling.mode = light == bench::LightKind::Hard ? reference::LightMode::Hard : reference::LightMode::Area;
     sampling.strata_per_axis = options.strata_per_axis;
     const std::vector<float> exact =
-        reference::render_visibility(view.scene, view.camera, view.light, sampling);
+        reference::surface_visibility(scene, casters, hits, options.view.width_px,
+                                      reference::reference_light(scene, light_controls), sampling);
     ++done;
     for (const bench::BenchCase& bench_case : cases) {
       if (bench_case.light != light) continue;

@@ -72,10 +72,15 @@ std::vector<BenchCase> bench_sweep(SweepSize size) {
   return unique;
 }
 
+std::string settings_text(const BenchCase& bench_case) {
+  std::string text;
+  for (const std::string& s : bench_case.settings) text += (text.empty() ? "" : " ") + s;
+  return text;
+}
+
 std::string case_label(const BenchCase& bench_case) {
-  std::string label = bench_case.technique;
-  for (const std::string& setting : bench_case.settings) label += " " + setting;
-  return label;
+  return bench_case.settings.empty() ? bench_case.technique
+                                     : bench_case.technique + " " + settings_text(bench_case);
 }
 
 }  // namespace hatchlight::bench

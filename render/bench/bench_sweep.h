@@ -22,6 +22,8 @@ enum class SweepSize { Full, Quick };
 // its sharp edge costs against the true penumbra; the soft ones' parameters are swept there.
 std::vector<BenchCase> bench_sweep(SweepSize size);
 
+// "shadow.map_size=1024 pcf.taps=8": one case's settings, space-separated.
+std::string settings_text(const BenchCase& bench_case);
 // "technique shadow.map_size=1024 pcf.taps=8": one case's row label.
 std::string case_label(const BenchCase& bench_case);
 

@@ -19,12 +19,6 @@ LightKind light_kind(const std::string& name, const std::string& origin) {
   throw std::runtime_error(origin + ": rows.light: expected \"hard\" or \"soft\", got \"" + name + "\"");
 }
 
-std::string settings_text(const BenchCase& c) {
-  std::string text;
-  for (const std::string& s : c.settings) text += (text.empty() ? "" : " ") + s;
-  return text;
-}
-
 }  // namespace
 
 double headline_error(const BenchRow& row) {

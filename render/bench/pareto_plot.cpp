@@ -36,11 +36,15 @@ std::vector<std::string> techniques_of(const BenchTable& table) {
   return names;
 }
 
+// The shortest time plotted: a 0 ms row (a timer that read nothing) sits at 1 µs on the log axis.
+double plotted_ms(double ms) { return std::max(ms, 1e-3); }
+
 // Time on a log axis (the sweep spans two decades), error linear from 0.
 struct Axes {
   double log_ms_min, log_ms_max, error_max;
   double x(double ms) const {
-    return kMarginLeftPx + kPlotWidthPx * (std::log10(ms) - log_ms_min) / (log_ms_max - log_ms_min);
+    return kMarginLeftPx +
+           kPlotWidthPx * (std::log10(plotted_ms(ms)) - log_ms_min) / (log_ms_max - log_ms_min);
   }
   double y(double error) const { return kMarginTopPx + kPlotHeightPx * (1.0 - error / error_max); }
 };
@@ -52,8 +56,8 @@ std::string panel(const BenchTable& table, LightKind light, double offset_x_px) 
   }
   double ms_min = 1e30, ms_max = 0.0, error_max = 0.0;
   for (const BenchRow* r : rows) {
-    ms_min = std::min(ms_min, std::max(r->median_ms, 1e-3));
-    ms_max = std::max(ms_max, std::max(r->median_ms, 1e-3));
+    ms_min = std::min(ms_min, plotted_ms(r->median_ms));
+    ms_max = std::max(ms_max, plotted_ms(r->median_ms));
     error_max = std::max(error_max, headline_error(*r));
   }
   if (rows.empty()) ms_min = 1.0, ms_max = 10.0;
@@ -112,7 +116,7 @@ std::string panel(const BenchTable& table, LightKind light, double offset_x_px) 
       if (r->bench_case.technique != technique) continue;
       out += fmt::format(
           "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\"{}><title>{}: {:.2f} ms, {:.4g}</title></circle>\n",
-          axes.x(std::max(r->median_ms, 1e-3)), axes.y(headline_error(*r)), r->pareto ? 5 : 3.5,
+          axes.x(r->median_ms), axes.y(headline_error(*r)), r->pareto ? 5 : 3.5,
           r->pareto ? " stroke=\"#000\" stroke-width=\"1.5\"" : "", case_label(r->bench_case),
           r->median_ms, headline_error(*r));
     }

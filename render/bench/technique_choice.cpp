@@ -43,8 +43,4 @@ std::string stale_reason(const BenchSource& cached, const BenchSource& wanted) {
   return "";
 }
 
-LightKind light_kind_for_radius(double light_radius_m) {
-  return light_radius_m > 0.0 ? LightKind::Soft : LightKind::Hard;
-}
-
 }  // namespace hatchlight::bench

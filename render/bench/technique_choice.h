@@ -26,7 +26,4 @@ std::optional<TechniqueChoice> choose_technique(const std::vector<BenchRow>& row
 // resolution); empty when it can. The format version is checked when the file is read.
 std::string stale_reason(const BenchSource& cached, const BenchSource& wanted);
 
-// Which of the bench's lights a control state's light is: hard when it has no size.
-LightKind light_kind_for_radius(double light_radius_m);
-
 }  // namespace hatchlight::bench

@@ -44,7 +44,7 @@ void GBufferPass::draw(const GpuScene& scene, GLuint framebuffer, int width_px, 
   scene.draw(DrawSet::All, [&](const DrawnObject& object) {
     p.set("u_model", object.model);
     p.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(object.model)));
-    glUniform1ui(glGetUniformLocation(p.get(), "u_object_id"), GLuint(object.index + 1));
+    p.set("u_object_id", GLuint(object.index + 1));
     p.set("u_receives_shadow", int(object.receives_shadow));
     set_sprite_uniforms(p, object);
     glStencilFunc(GL_ALWAYS,

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <spdlog/fmt/fmt.h>
+
 namespace hatchlight::frame {
 namespace {
 
@@ -31,8 +33,7 @@ gl::Framebuffer framebuffer(GLuint colour, GLuint depth_stencil, const char* wha
   }
   GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error(std::string(what) + " framebuffer incomplete: 0x" +
-                             std::to_string(status));
+    throw std::runtime_error(fmt::format("{} framebuffer incomplete: {:#x}", what, status));
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return fbo;
@@ -63,11 +64,10 @@ void RenderTargets::copy_gbuffer_stencil() const {
 }
 
 GLuint RenderTargets::tone_target_framebuffer() {
-  if (!tone_target_fbo_) {
-    tone_target_ = gl::clamped_texture(GL_R32UI, width_px_, height_px_, GL_NEAREST);
-    tone_target_fbo_ = framebuffer(tone_target_.get(), 0, "tone target");
+  if (!tone_target_) {
+    tone_target_ = gl::ColourTarget::create(GL_R32UI, width_px_, height_px_, GL_NEAREST, "tone target");
   }
-  return tone_target_fbo_.get();
+  return tone_target_->framebuffer.get();
 }
 
 }  // namespace hatchlight::frame

@@ -7,6 +7,9 @@
 // frame_view.h), so their passes stencil-test to the pixels they concern and llvmpipe skips
 // whole blocks of background; it is a copy because the G-buffer's own depth-stencil texture
 // is sampled by those passes (attaching it would be a feedback loop).
+#include <optional>
+
+#include "gl/colour_target.h"
 #include "gl/objects.h"
 
 namespace hatchlight::frame {
@@ -41,8 +44,7 @@ class RenderTargets {
   gl::Framebuffer gbuffer_fbo_;
   gl::Framebuffer visibility_fbo_;
   gl::Framebuffer output_fbo_;
-  gl::Texture tone_target_;
-  gl::Framebuffer tone_target_fbo_;
+  std::optional<gl::ColourTarget> tone_target_;  // made on the first request
 };
 
 }  // namespace hatchlight::frame

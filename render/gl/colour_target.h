@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "gl/objects.h"
 #include "gl/texture_parameters.h"
 
@@ -21,8 +23,8 @@ struct ColourTarget {
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
                            target.texture.get(), 0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      throw std::runtime_error(std::string(what) + " framebuffer incomplete");
+    if (GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER); status != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error(fmt::format("{} framebuffer incomplete: {:#x}", what, status));
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return target;

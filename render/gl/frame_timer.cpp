@@ -1,10 +1,9 @@
 #include "gl/frame_timer.h"
 
-#include <cstring>
-
 #include <EGL/egl.h>
 
 #include "control/monotonic_clock.h"
+#include "platform/egl_context.h"
 
 namespace hatchlight::gl {
 namespace {
@@ -17,21 +16,14 @@ struct TimerQueryApi {
   PFNGLGETQUERYOBJECTUI64VEXTPROC result = nullptr;
 };
 
-bool has_extension(const char* name) {
-  const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
-  if (extensions == nullptr) return false;
-  const size_t length = std::strlen(name);
-  for (const char* at = std::strstr(extensions, name); at != nullptr; at = std::strstr(at + 1, name)) {
-    if ((at == extensions || at[-1] == ' ') && (at[length] == ' ' || at[length] == '\0')) return true;
-  }
-  return false;
-}
-
 // Loaded once per process: entry points are the same for every context of one driver.
 const TimerQueryApi& timer_query_api() {
   static const TimerQueryApi api = [] {
     TimerQueryApi loaded;
-    if (!has_extension("GL_EXT_disjoint_timer_query")) return loaded;
+    if (!platform::has_extension(reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS)),
+                                 "GL_EXT_disjoint_timer_query")) {
+      return loaded;
+    }
     loaded.gen = reinterpret_cast<PFNGLGENQUERIESEXTPROC>(eglGetProcAddress("glGenQueriesEXT"));
     loaded.remove = reinterpret_cast<PFNGLDELETEQUERIESEXTPROC>(eglGetProcAddress("glDeleteQueriesEXT"));
     loaded.begin = reinterpret_cast<PFNGLBEGINQUERYEXTPROC>(eglGetProcAddress("glBeginQueryEXT"));

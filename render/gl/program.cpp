@@ -137,6 +137,10 @@ Program Program::from_files(std::string_view vertex_file, std::string_view fragm
 
 void Program::set(const char* name, float value) const { glUniform1f(location(name), value); }
 void Program::set(const char* name, int value) const { glUniform1i(location(name), value); }
+void Program::set(const char* name, GLuint value) const { glUniform1ui(location(name), value); }
+void Program::set(const char* name, const glm::ivec2& value) const {
+  glUniform2iv(location(name), 1, glm::value_ptr(value));
+}
 void Program::set(const char* name, const glm::vec2& value) const {
   glUniform2fv(location(name), 1, glm::value_ptr(value));
 }
@@ -157,6 +161,12 @@ void Program::set(const char* name, const glm::mat2& value) const {
 }
 void Program::set_array(const char* name, const glm::vec2* values, int count) const {
   glUniform2fv(location(name), count, glm::value_ptr(values[0]));
+}
+void Program::set_array(const char* name, const float* values, int count) const {
+  glUniform1fv(location(name), count, values);
+}
+void Program::set_array(const char* name, const GLuint* values, int count) const {
+  glUniform1uiv(location(name), count, values);
 }
 
 }  // namespace hatchlight::gl

@@ -32,6 +32,8 @@ class Program {
 
   void set(const char* name, float value) const;
   void set(const char* name, int value) const;
+  void set(const char* name, GLuint value) const;
+  void set(const char* name, const glm::ivec2& value) const;
   void set(const char* name, const glm::vec2& value) const;
   void set(const char* name, const glm::vec3& value) const;
   void set(const char* name, const glm::vec4& value) const;
@@ -39,6 +41,8 @@ class Program {
   void set(const char* name, const glm::mat3& value) const;
   void set(const char* name, const glm::mat2& value) const;
   void set_array(const char* name, const glm::vec2* values, int count) const;
+  void set_array(const char* name, const float* values, int count) const;
+  void set_array(const char* name, const GLuint* values, int count) const;
 
  private:
   GLint location(const char* name) const { return glGetUniformLocation(program_.get(), name); }

@@ -104,18 +104,22 @@ frame::Plate PlateCompositor::composite(const cv::Mat& bgr, const reference::Ref
   // photo's to show (darkening there again would double it, or invent one the photo lacks).
   cv::Mat protection = cv::max(detection_.mask, estimate_);
   plate.real_shadow.assign(protection.datastart, protection.dataend);
-  for (size_t i = 0; i < real_scene_.objects.size(); ++i) {
-    const size_t id = size_t(scene_index_[i]) + 1;
-    if (id >= size_t(frame::kPlateObjectSlots)) break;  // beyond the G-buffer's 8-bit ids
-    // The material's own ρ where it shows a real shadow; else the frame's; else a typical one.
-    const cv::Mat& region = material_regions_.at(real_scene_.objects[i].material);
+  // ρ once per material: its own where it shows a real shadow; else the frame's; else a
+  // typical one.
+  const cv::Mat hard_shadow = detection_.hard_mask >= 128;
+  std::map<std::string, glm::vec3> material_rho_rgb;
+  for (const auto& [material, region] : material_regions_) {
     std::array<double, 3> rho_bgr = {kUnmeasuredRho, kUnmeasuredRho, kUnmeasuredRho};
-    if (cv::countNonZero(region & (detection_.hard_mask >= 128)) > 0) {
+    if (cv::countNonZero(region & hard_shadow) > 0) {
       rho_bgr = shadow_scale(bgr, detection_.hard_mask, region);
     } else if (detection_.shadow_px > 0) {
       rho_bgr = detection_.rho_bgr;
     }
-    plate.rho_rgb[id] = glm::vec3(float(rho_bgr[2]), float(rho_bgr[1]), float(rho_bgr[0]));
+    material_rho_rgb[material] = glm::vec3(float(rho_bgr[2]), float(rho_bgr[1]), float(rho_bgr[0]));
+  }
+  for (size_t i = 0; i < real_scene_.objects.size(); ++i) {
+    const size_t id = size_t(scene_index_[i]) + 1;  // scenes hold at most kMaxSceneObjects
+    plate.rho_rgb[id] = material_rho_rgb.at(real_scene_.objects[i].material);
     plate.real[id] = true;
   }
   return plate;

@@ -36,10 +36,9 @@ void GlowPass::blur_pass(const gl::ColourTarget& source, const gl::ColourTarget&
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, source.texture.get());
   blur_program_.set("u_source", 0);
-  glUniform2i(glGetUniformLocation(blur_program_.get(), "u_step"), step.x, step.y);
+  blur_program_.set("u_step", step);
   blur_program_.set("u_radius", int(kernel_.size()) - 1);
-  glUniform1fv(glGetUniformLocation(blur_program_.get(), "u_weights"), GLsizei(kernel_.size()),
-               kernel_.data());
+  blur_program_.set_array("u_weights", kernel_.data(), int(kernel_.size()));
   fullscreen_.draw();
 }
 
@@ -58,7 +57,7 @@ void GlowPass::draw(const frame::GBufferInputs& gbuffer, GLuint target_framebuff
     mask_program_.set("u_gbuffer", 0);
     GLuint words[8] = {};
     for (int id : glowing_ids_) words[id / 32] |= 1u << (id % 32);
-    glUniform1uiv(glGetUniformLocation(mask_program_.get(), "u_glowing"), 8, words);
+    mask_program_.set_array("u_glowing", words, 8);
     mask_program_.set("u_gbuffer_per_glow_px",
                       glm::vec2(float(gbuffer.width_px) / float(glow_width_px_),
                                 float(gbuffer.height_px) / float(glow_height_px_)));

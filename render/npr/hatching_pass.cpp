@@ -60,14 +60,13 @@ gl::Program hatching_program(bool directional, bool tone_target, bool projector)
 
 gl::Texture make_gobo_texture(const std::string& gobo) {
   const std::vector<uint8_t> texels = scene::gobo_image(gobo);
-  gl::Texture texture = gl::Texture::create();
+  gl::Texture texture =
+      gl::clamped_texture(GL_R8, scene::kGoboSizeTexels, scene::kGoboSizeTexels, GL_LINEAR);
   glBindTexture(GL_TEXTURE_2D, texture.get());
-  glTexStorage2D(GL_TEXTURE_2D, 1, GL_R8, scene::kGoboSizeTexels, scene::kGoboSizeTexels);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, scene::kGoboSizeTexels, scene::kGoboSizeTexels, GL_RED,
                   GL_UNSIGNED_BYTE, texels.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  gl::set_clamped_filter(GL_LINEAR);
   glBindTexture(GL_TEXTURE_2D, 0);
   return texture;
 }

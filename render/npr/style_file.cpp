@@ -63,8 +63,7 @@ std::vector<Style> load_style_file(const std::string& path) {
 std::vector<Style> load_shipped_styles() {
   std::optional<std::string> path = scene::find_config_file("styles.toml");
   if (!path) {
-    throw StyleError("styles.toml: not in HATCHLIGHT_CONFIG_DIR, the source config/, "
-                     "/etc/hatchlight or /usr/share/hatchlight");
+    throw StyleError("styles.toml: not in " + scene::config_search_text());
   }
   return load_style_file(*path);
 }

@@ -1,24 +1,26 @@
 #include "npr/tone_reproduction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-
 namespace hatchlight::npr {
 namespace {
 
-// Gaussian blur of `values` over the pixels where `weight` is 1, normalised by the blurred
-// weight (normalised convolution).
-cv::Mat masked_blur(const cv::Mat& values, const cv::Mat& weight, double sigma_px) {
-  cv::Mat blurred_values, blurred_weight;
-  cv::GaussianBlur(values.mul(weight), blurred_values, cv::Size(0, 0), sigma_px, sigma_px,
-                   cv::BORDER_CONSTANT);
-  cv::GaussianBlur(weight, blurred_weight, cv::Size(0, 0), sigma_px, sigma_px,
-                   cv::BORDER_CONSTANT);
-  return blurred_values / cv::max(blurred_weight, 1e-6);
+cv::Mat gaussian_blur(const cv::Mat& image, double sigma_px) {
+  cv::Mat blurred;
+  cv::GaussianBlur(image, blurred, cv::Size(0, 0), sigma_px, sigma_px, cv::BORDER_CONSTANT);
+  return blurred;
+}
+
+// Gaussian blur of `values` over the pixels where `weight` is 1, divided by the blurred
+// weight, `blurred_weight` (normalised convolution; the weight's blur is shared by both images).
+cv::Mat masked_blur(const cv::Mat& values, const cv::Mat& weight, const cv::Mat& blurred_weight,
+                    double sigma_px) {
+  return gaussian_blur(values.mul(weight), sigma_px) / blurred_weight;
 }
 
 }  // namespace
@@ -37,8 +39,9 @@ ToneReport compare_tone(std::span<const float> rendered, std::span<const float> 
     rendered_mat.at<float>(int(i)) = surface ? rendered[i] : 0.0f;
     target_mat.at<float>(int(i)) = surface ? target[i] : 0.0f;
   }
-  const cv::Mat rendered_blur = masked_blur(rendered_mat, weight, sigma_px);
-  const cv::Mat target_blur = masked_blur(target_mat, weight, sigma_px);
+  const cv::Mat blurred_weight = cv::max(gaussian_blur(weight, sigma_px), 1e-6);
+  const cv::Mat rendered_blur = masked_blur(rendered_mat, weight, blurred_weight, sigma_px);
+  const cv::Mat target_blur = masked_blur(target_mat, weight, blurred_weight, sigma_px);
 
   ToneReport report;
   constexpr int kBins = 10;

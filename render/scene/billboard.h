@@ -27,7 +27,7 @@ struct BillboardParams {
   glm::vec3 axis{0.0f, 1.0f, 0.0f};  // up, for Axis
   float width_m = 1.0f;
   float height_m = 2.0f;
-  float strokes_per_m = 2.2f;
+  float strokes_per_m = kDefaultStrokesPerM;
 };
 
 // The quad's unit right, up and normal (normal towards the camera). For Axis, when the camera

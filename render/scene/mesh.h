@@ -7,6 +7,9 @@
 
 namespace hatchlight::scene {
 
+// Hatch tiles per metre of surface, unless a mesh's parameters say otherwise.
+inline constexpr float kDefaultStrokesPerM = 2.2f;
+
 // Hatch coordinates run in stroke units: one unit = one tonal-art-map tile, so a
 // stroke keeps its size on screen wherever the surface goes (strokes stick to it).
 struct Vertex {

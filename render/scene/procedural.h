@@ -12,33 +12,33 @@ struct TrefoilParams {
   float tube_radius_m = 0.32f;
   int segments_along = 360;      // rings along the curve
   int segments_around = 24;      // vertices per ring
-  float strokes_per_m = 2.2f;    // hatch tiles per metre of surface
+  float strokes_per_m = kDefaultStrokesPerM;
 };
 
 struct DiscParams {
   float radius_m = 4.0f;
   int segments_around = 96;
   int rings = 8;
-  float strokes_per_m = 2.2f;
+  float strokes_per_m = kDefaultStrokesPerM;
 };
 
 struct SphereParams {
   float radius_m = 1.0f;
   int segments_around = 48;
   int rings = 24;
-  float strokes_per_m = 2.2f;
+  float strokes_per_m = kDefaultStrokesPerM;
 };
 
 struct PlaneParams {
   float size_x_m = 10.0f;
   float size_z_m = 10.0f;
   int divisions = 8;
-  float strokes_per_m = 2.2f;
+  float strokes_per_m = kDefaultStrokesPerM;
 };
 
 struct BoxParams {
   glm::vec3 size_m{1.0f, 1.0f, 1.0f};  // edge lengths along x, y, z
-  float strokes_per_m = 2.2f;
+  float strokes_per_m = kDefaultStrokesPerM;
 };
 
 // An axis-aligned box centred at the origin: four vertices a face with the face's normal, so edges stay sharp; strokes run along each face's first axis.

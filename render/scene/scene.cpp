@@ -44,18 +44,35 @@ Aabb Scene::bounds(bool casters, bool receivers) const {
   return box;
 }
 
-std::optional<std::string> find_config_file(const std::string& relative_path) {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> roots;
+namespace {
+
+// Where configuration is looked for, first match wins.
+std::vector<std::filesystem::path> config_roots() {
+  std::vector<std::filesystem::path> roots;
   if (const char* dir = std::getenv("HATCHLIGHT_CONFIG_DIR")) roots.emplace_back(dir);
   roots.emplace_back(HATCHLIGHT_SOURCE_CONFIG_DIR);
   roots.emplace_back("/etc/hatchlight");
   roots.emplace_back("/usr/share/hatchlight");
-  for (const fs::path& root : roots) {
-    fs::path candidate = root / relative_path;
-    if (fs::exists(candidate)) return candidate.string();
+  return roots;
+}
+
+}  // namespace
+
+std::optional<std::string> find_config_file(const std::string& relative_path) {
+  for (const std::filesystem::path& root : config_roots()) {
+    std::filesystem::path candidate = root / relative_path;
+    if (std::filesystem::exists(candidate)) return candidate.string();
   }
   return std::nullopt;
+}
+
+std::string config_search_text() {
+  const std::vector<std::filesystem::path> roots = config_roots();
+  std::string text;
+  for (std::size_t i = 0; i < roots.size(); ++i) {
+    text += (i == 0 ? "" : i + 1 == roots.size() ? " or " : ", ") + roots[i].string();
+  }
+  return text;
 }
 
 std::string resolve_scene_path(const std::string& name_or_path) {
@@ -68,9 +85,8 @@ std::string resolve_scene_path(const std::string& name_or_path) {
   if (std::optional<std::string> found = find_config_file("scenes/" + name_or_path + ".toml")) {
     return *found;
   }
-  throw SceneError("scene '" + name_or_path + "': no scenes/" + name_or_path +
-                   ".toml in HATCHLIGHT_CONFIG_DIR, " HATCHLIGHT_SOURCE_CONFIG_DIR
-                   ", /etc/hatchlight or /usr/share/hatchlight");
+  throw SceneError("scene '" + name_or_path + "': no scenes/" + name_or_path + ".toml in " +
+                   config_search_text());
 }
 
 }  // namespace hatchlight::scene

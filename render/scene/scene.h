@@ -114,5 +114,7 @@ std::string resolve_scene_path(const std::string& name_or_path);
 // The first of HATCHLIGHT_CONFIG_DIR, the build's source config/, /etc/hatchlight and
 // /usr/share/hatchlight that holds relative_path ("styles.toml"), or none.
 std::optional<std::string> find_config_file(const std::string& relative_path);
+// Where find_config_file looks, in order ("/a, /b or /c"), for error messages.
+std::string config_search_text();
 
 }  // namespace hatchlight::scene

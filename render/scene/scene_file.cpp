@@ -189,7 +189,7 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
     const std::vector<glm::vec3> vertices = fields.vec3_list("vertices_m", kMaxInlineVertices, 1e6f);
     const std::vector<std::array<uint32_t, 3>> triangles =
         fields.index_triples("triangles", kMaxInlineTriangles, vertices.size());
-    const float strokes_per_m = fields.number("strokes_per_m", 2.2f, 1e-6f, 1e4f);
+    const float strokes_per_m = fields.number("strokes_per_m", kDefaultStrokesPerM, 1e-6f, 1e4f);
     object.mesh = make_triangle_mesh(vertices, triangles, strokes_per_m);
   } else if (mesh == "billboard") {
     BillboardParams params;

@@ -71,17 +71,7 @@ class TomlFieldReader {
   glm::vec3 vec3(const std::string& field, glm::vec3 fallback, float limit_m = 1e6f) {
     const toml::node* node = take(field);
     if (node == nullptr) return fallback;
-    const toml::array* array = node->as_array();
-    if (array == nullptr || array->size() != 3) fail(node, field, "expected [x, y, z]");
-    glm::vec3 out;
-    for (int i = 0; i < 3; ++i) {
-      std::optional<double> value = array->get(size_t(i))->value<double>();
-      if (!value || !std::isfinite(*value) || std::abs(*value) > limit_m) {
-        fail(node, field, "components must be finite numbers within ±" + trim(limit_m));
-      }
-      out[i] = float(*value);
-    }
-    return out;
+    return xyz(*node, field, limit_m);
   }
 
   // An sRGB colour: [r, g, b], each in [0, 1].
@@ -101,19 +91,7 @@ class TomlFieldReader {
       fail(node, field, "expected 1 to " + std::to_string(max_count) + " points [x, y, z]");
     }
     std::vector<glm::vec3> points;
-    for (const toml::node& item : *array) {
-      const toml::array* xyz = item.as_array();
-      if (xyz == nullptr || xyz->size() != 3) fail(&item, field, "expected [x, y, z]");
-      glm::vec3 point;
-      for (int i = 0; i < 3; ++i) {
-        std::optional<double> value = xyz->get(size_t(i))->value<double>();
-        if (!value || !std::isfinite(*value) || std::abs(*value) > limit_m) {
-          fail(&item, field, "components must be finite numbers within ±" + trim(limit_m));
-        }
-        point[i] = float(*value);
-      }
-      points.push_back(point);
-    }
+    for (const toml::node& item : *array) points.push_back(xyz(item, field, limit_m));
     return points;
   }
 
@@ -155,6 +133,20 @@ class TomlFieldReader {
   const toml::node* take(const std::string& field) {
     read_.insert(field);
     return table_.get(field);
+  }
+  // [x, y, z] at `node`, each finite and within ±limit_m.
+  glm::vec3 xyz(const toml::node& node, const std::string& field, float limit_m) {
+    const toml::array* array = node.as_array();
+    if (array == nullptr || array->size() != 3) fail(&node, field, "expected [x, y, z]");
+    glm::vec3 out;
+    for (int i = 0; i < 3; ++i) {
+      std::optional<double> value = array->get(size_t(i))->value<double>();
+      if (!value || !std::isfinite(*value) || std::abs(*value) > limit_m) {
+        fail(&node, field, "components must be finite numbers within ±" + trim(limit_m));
+      }
+      out[i] = float(*value);
+    }
+    return out;
   }
   std::string qualified(const std::string& field) const {
     return section_.empty() ? field : section_ + "." + field;

@@ -81,8 +81,7 @@ void PlanarTechnique::render_visibility(const frame::FrameView& view) {
     p.set("u_shadow_projection", planar_projection(receiver_plane.plane, light));
     p.set("u_plane", receiver_plane.plane);
     p.set("u_light_height_m", light_height);
-    glUniform1ui(glGetUniformLocation(p.get(), "u_receiver_id"),
-                 GLuint(receiver_plane.object_index + 1));
+    p.set("u_receiver_id", GLuint(receiver_plane.object_index + 1));
     // Every caster, the receiver too if it casts: what lies on or behind the plane is
     // discarded per fragment by its height, so no caster needs sorting out here.
     view.gpu_scene->draw(frame::DrawSet::Casters, [&](const frame::DrawnObject& object) {

@@ -53,11 +53,6 @@ TEST(TechniqueChoice, SkipsFallbacksAndNonFiniteRows) {
   EXPECT_FALSE(choose_technique({}, LightKind::Hard, 40.0));
 }
 
-TEST(TechniqueChoice, LightWithASizeIsSoft) {
-  EXPECT_EQ(light_kind_for_radius(0.0), LightKind::Hard);
-  EXPECT_EQ(light_kind_for_radius(0.2), LightKind::Soft);
-}
-
 BenchSource source() { return {"trefoil", "aaaa", "llvmpipe | GLES 3.2", 1280, 720, 0.2f, 16, "t"}; }
 
 TEST(BenchCache, StaleWhenSceneDeviceOrResolutionDiffers) {
