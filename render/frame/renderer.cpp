@@ -24,6 +24,23 @@ std::vector<int> glowing_object_ids(const scene::Scene& scene) {
   return ids;
 }
 
+// All four channels of `framebuffer`'s colour (rows bottom to top; RGBA is what GLES 3.0
+// guarantees to read, also of integer targets), once everything drawn has finished. The
+// finish is for llvmpipe, which makes a readback wait only for what the bound draw
+// framebuffer writes: a texture written through another one (the volume technique draws the
+// visibility through its own, with its own depth-stencil) could be read half-rasterized.
+// Measured: 4 of 21 runs of test_hard_cases under load read stale visibility, 0 of 21 with
+// the finish. A readback waits for the GPU anyway.
+template <typename Texel>
+std::vector<Texel> read_rgba(GLuint framebuffer, int width_px, int height_px, GLenum format,
+                             GLenum type) {
+  std::vector<Texel> texels(size_t(width_px) * size_t(height_px) * 4);
+  glFinish();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  glReadPixels(0, 0, width_px, height_px, format, type, texels.data());
+  return texels;
+}
+
 }  // namespace
 
 Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles)
@@ -40,6 +57,11 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
                                           scene_.camera.view())),
       surface_bounds_(scene_.bounds(true, true)) {
   if (styles_.empty()) throw std::invalid_argument("Renderer: no style");
+  // The scene file refuses more; a scene built in code is held to the same G-buffer ids.
+  if (scene_.objects.size() > scene::kMaxSceneObjects) {
+    throw std::invalid_argument("Renderer: more than " + std::to_string(scene::kMaxSceneObjects) +
+                                " objects (the G-buffer's object id is 8 bits)");
+  }
   for (const npr::Style& style : styles_) {
     tonal_art_maps_.emplace_back(npr::generate_tonal_art_map(npr::tonal_art_map_params(style)));
   }
@@ -239,17 +261,14 @@ npr::HatchingInputs Renderer::hatching_inputs(const FrameView& view,
 }
 
 std::vector<uint8_t> Renderer::read_output_rgba() const {
-  std::vector<uint8_t> pixels(size_t(width_px()) * size_t(height_px()) * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.output_framebuffer());
-  glReadPixels(0, 0, width_px(), height_px(), GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-  return pixels;
+  return read_rgba<uint8_t>(targets_.output_framebuffer(), width_px(), height_px(), GL_RGBA,
+                            GL_UNSIGNED_BYTE);
 }
 
 std::vector<int> Renderer::read_object_ids() const {
   const size_t count = size_t(width_px()) * size_t(height_px());
-  std::vector<GLuint> gbuffer(count * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.gbuffer_framebuffer());
-  glReadPixels(0, 0, width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT, gbuffer.data());
+  const std::vector<GLuint> gbuffer = read_rgba<GLuint>(
+      targets_.gbuffer_framebuffer(), width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);
   std::vector<int> ids(count);
   // shaders/gbuffer_layout.glsl, w: the object id in bits 8-15, present in bit 17.
   constexpr GLuint kPresentBit = 0x20000u;
@@ -265,9 +284,8 @@ std::vector<float> Renderer::read_visibility() const {
   // Presence is the G-buffer's (techniques shade only receivers that can be in shadow and
   // leave the rest cleared to lit).
   const std::vector<int> ids = read_object_ids();
-  std::vector<uint8_t> texels(count * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.visibility_framebuffer());
-  glReadPixels(0, 0, width_px(), height_px(), GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  const std::vector<uint8_t> texels = read_rgba<uint8_t>(
+      targets_.visibility_framebuffer(), width_px(), height_px(), GL_RGBA, GL_UNSIGNED_BYTE);
   std::vector<float> visibility(count);
   for (size_t i = 0; i < count; ++i) {
     visibility[i] = ids[i] != 0 ? float(texels[i * 4]) / 255.0f : -1.0f;
@@ -279,10 +297,8 @@ std::vector<float> Renderer::read_tone_target(const control::ControlState& contr
   const size_t count = size_t(width_px()) * size_t(height_px());
   hatching_pass_.draw(hatching_inputs(frame_view(controls), targets_.tone_target_framebuffer()),
                       style(), npr::HatchingOutput::ToneTarget);
-  // GLES 3.0 guarantees RGBA_INTEGER reads of an integer target, not RED_INTEGER.
-  std::vector<GLuint> bits(count * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets_.tone_target_framebuffer());
-  glReadPixels(0, 0, width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT, bits.data());
+  const std::vector<GLuint> bits = read_rgba<GLuint>(targets_.tone_target_framebuffer(), width_px(),
+                                                     height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);
   const std::vector<int> ids = read_object_ids();
   std::vector<float> tone(count);
   for (size_t i = 0; i < count; ++i) {
