@@ -13,6 +13,7 @@ add_compile_options(-Wall -Wextra)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HatchlightDependencies)
 include(EmbedShaders)
+include(HatchlightLayers)
 
 option(HATCHLIGHT_BUILD_TESTS "Build the test suite" ON)
 

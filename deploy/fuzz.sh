@@ -32,24 +32,37 @@ cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 
-status=0
-for name in "${targets[@]}"; do
+# One target per core at a time: each fuzzer is single-threaded.
+fuzz_one() {
+  local name=$1 budget
   mkdir -p "$build/corpus/$name"
   if [ -n "${HATCHLIGHT_FUZZ_RUNS:-}" ]; then
     budget=(-runs="$HATCHLIGHT_FUZZ_RUNS" -seed=1)
-    echo "== fuzz_$name for $HATCHLIGHT_FUZZ_RUNS runs (seed 1)"
   else
     budget=(-max_total_time="$seconds")
-    echo "== fuzz_$name for ${seconds}s"
   fi
-  if ! (cd "$build" && ./tests/fuzz/"fuzz_$name" "${budget[@]}" -max_len=4096 \
-          -rss_limit_mb=2048 -artifact_prefix="$build/crash-$name-" -print_final_stats=1 \
-          "$build/corpus/$name" "$root/tests/fuzz/$name" 2>"$build/fuzz_$name.log"); then
-    status=1
+  if (cd "$build" && ./tests/fuzz/"fuzz_$name" "${budget[@]}" -max_len=4096 \
+        -rss_limit_mb=2048 -artifact_prefix="$build/crash-$name-" -print_final_stats=1 \
+        "$build/corpus/$name" "$root/tests/fuzz/$name" 2>"$build/fuzz_$name.log"); then
+    echo "== fuzz_$name ${budget[*]}: passed"
+  else
+    echo "== fuzz_$name ${budget[*]}: FAILED"
     tail -n 40 "$build/fuzz_$name.log"
   fi
   grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$build/fuzz_$name.log" \
     | tr "\n" " " || true
   echo
+}
+
+jobs_max=$(nproc)
+for name in "${targets[@]}"; do
+  while (( $(jobs -rp | wc -l) >= jobs_max )); do wait -n || true; done
+  fuzz_one "$name" > "$build/fuzz_$name.summary" &
+done
+wait
+status=0
+for name in "${targets[@]}"; do
+  cat "$build/fuzz_$name.summary"
+  grep -q ': passed$' "$build/fuzz_$name.summary" || status=1
 done
 exit $status

@@ -26,7 +26,7 @@
 
 #include "camera/camera_geometry.h"
 #include "camera/flashlight_tracker.h"
-#include "control/result.h"
+#include "control/util/result.h"
 #include "mapping/source_error.h"
 
 namespace hatchlight::camera {

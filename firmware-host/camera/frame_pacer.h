@@ -3,7 +3,7 @@
 // poll() the way a camera is when a frame completes.
 #include <cstdint>
 
-#include "control/unique_fd.h"
+#include "control/util/unique_fd.h"
 
 namespace hatchlight::camera {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "camera/frame_source.h"
-#include "control/unique_fd.h"
+#include "control/util/unique_fd.h"
 
 namespace libcamera {
 class Camera;

@@ -1,6 +1,6 @@
 #include "camera/synthetic_source.h"
 
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 
 namespace hatchlight::camera {
 

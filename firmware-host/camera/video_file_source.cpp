@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 
 namespace hatchlight::camera {
 

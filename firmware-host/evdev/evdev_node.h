@@ -9,7 +9,7 @@
 
 #include <linux/input.h>
 
-#include "control/unique_fd.h"
+#include "control/util/unique_fd.h"
 #include "evdev/evdev_inputs.h"
 
 namespace hatchlight::evdev {

@@ -9,8 +9,8 @@ add_library(hl_gpio STATIC
   gpio_trace.cpp
   gpio_knob_inputs.cpp
   replay_gpio_command.cpp)
-target_include_directories(hl_gpio PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
-target_link_libraries(hl_gpio PUBLIC CLI11::CLI11)
+hatchlight_layer(hl_gpio)
+target_link_libraries(hl_gpio PUBLIC hl_mapping CLI11::CLI11)
 
 if(HATCHLIGHT_HAVE_GPIOD)
   target_sources(hl_gpio PRIVATE gpiod_encoder_lines.cpp)

@@ -10,8 +10,8 @@ add_library(hl_hid STATIC
   hid_inputs.cpp
   hidraw_node.cpp
   decode_hid_command.cpp)
-target_include_directories(hl_hid PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
-target_link_libraries(hl_hid PUBLIC CLI11::CLI11 hl_control PRIVATE nlohmann_json::nlohmann_json)
+hatchlight_layer(hl_hid)
+target_link_libraries(hl_hid PUBLIC hl_mapping CLI11::CLI11 hl_control PRIVATE nlohmann_json::nlohmann_json)
 
 if(HATCHLIGHT_HAVE_HIDAPI)
   target_sources(hl_hid PRIVATE hidapi_device.cpp)

@@ -7,7 +7,7 @@
 #include <variant>
 #include <vector>
 
-#include "control/unique_fd.h"
+#include "control/util/unique_fd.h"
 
 namespace hatchlight::hid {
 

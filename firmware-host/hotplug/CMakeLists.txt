@@ -1,7 +1,7 @@
 # Hotplug: the presence reporter and node enumeration (pure / plain filesystem) always; the
 # libudev monitor only where libudev was found.
 add_library(hl_hotplug STATIC presence_reporter.cpp device_nodes.cpp)
-target_include_directories(hl_hotplug PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
+hatchlight_layer(hl_hotplug)
 
 if(HATCHLIGHT_HAVE_UDEV)
   target_sources(hl_hotplug PRIVATE udev_monitor.cpp)

@@ -11,9 +11,9 @@ add_library(hl_inputd_core
   room_publisher.cpp
   live_input_group.cpp
   run_command.cpp)
-target_include_directories(hl_inputd_core PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
+hatchlight_layer(hl_inputd_core)
 target_link_libraries(hl_inputd_core
-  PUBLIC hl_control hl_room hl_room_link hl_mapping hl_sim hl_gpio hl_hid hl_evdev hl_hotplug CLI11::CLI11
+  PUBLIC hl_control hl_transport hl_room hl_room_link hl_mapping hl_sim hl_gpio hl_hid hl_evdev hl_hotplug CLI11::CLI11
          spdlog::spdlog
   PRIVATE PkgConfig::TOMLPP)
 if(HATCHLIGHT_HAVE_GPIOD)

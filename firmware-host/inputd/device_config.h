@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-#include "control/result.h"
+#include "control/util/result.h"
 #include "gpio/gpiod_encoder_lines.h"
 #include "hid/report_descriptor.h"
 #include "mapping/source_error.h"

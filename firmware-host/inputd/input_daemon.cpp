@@ -11,7 +11,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 
 namespace hatchlight::inputd {
 

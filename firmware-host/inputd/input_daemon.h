@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "control/client.h"
+#include "control/transport/client.h"
 #include "inputd/live_inputs.h"
 #include "inputd/long_press_detector.h"
 #include "inputd/room_publisher.h"

@@ -9,9 +9,9 @@
 #include <spdlog/spdlog.h>
 #include <toml++/toml.h>
 
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 #include "control/room/mqtt_settings.h"
-#include "control/socket_path.h"
+#include "control/transport/socket_path.h"
 #include "inputd/device_config.h"
 #include "inputd/device_set.h"
 #include "inputd/input_daemon.h"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "control/assignment.h"
-#include "control/result.h"
+#include "control/util/result.h"
 #include "control/vocabulary.h"
 #include "mapping/input_event.h"
 #include "mapping/source_error.h"

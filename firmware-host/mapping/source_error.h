@@ -2,7 +2,7 @@
 // An error in a config or data file, naming where it is, so a kiosk installer can fix it.
 #include <string>
 
-#include "control/result.h"
+#include "control/util/result.h"
 
 namespace hatchlight::mapping {
 

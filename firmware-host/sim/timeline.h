@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "control/result.h"
+#include "control/util/result.h"
 #include "mapping/input_event.h"
 #include "mapping/source_error.h"
 

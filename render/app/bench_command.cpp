@@ -11,9 +11,9 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
-#include "app/auto_technique.h"
-#include "app/exhibit.h"
-#include "app/renderer_config.h"
+#include "kiosk/auto_technique.h"
+#include "kiosk/exhibit.h"
+#include "kiosk/renderer_config.h"
 #include "bench/bench_cache.h"
 #include "bench/bench_sweep.h"
 #include "bench/bench_table.h"

@@ -16,10 +16,10 @@
 #include <unistd.h>
 
 #include "app/ctl_room_command.h"
-#include "control/client.h"
-#include "control/monotonic_clock.h"
+#include "control/transport/client.h"
+#include "control/util/monotonic_clock.h"
 #include "control/protocol.h"
-#include "control/socket_path.h"
+#include "control/transport/socket_path.h"
 
 namespace hatchlight::app {
 

@@ -12,7 +12,7 @@
 #include <spdlog/spdlog.h>
 #include <toml++/toml.h>
 
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 #include "control/room/mosquitto_link.h"
 #include "control/room/mqtt_settings.h"
 #include "control/room/room_payload.h"

@@ -1,4 +1,4 @@
-// hatchlight: the renderer. Subcommands in DESIGN.md's command-line surface.
+// hatchlight: the renderer. Its subcommands: docs/architecture.md, "Where a change goes".
 #include <iostream>
 
 #include <CLI/CLI.hpp>

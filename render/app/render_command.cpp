@@ -7,12 +7,12 @@
 
 #include <spdlog/fmt/fmt.h>
 
-#include "app/auto_technique.h"
-#include "app/exhibit.h"
+#include "kiosk/auto_technique.h"
+#include "kiosk/exhibit.h"
 #ifdef HATCHLIGHT_HAVE_MIXED
-#include "app/plate_feed.h"
+#include "kiosk/plate_feed.h"
 #endif
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 #include "control/vocabulary.h"
 #include "frame/frame_stats.h"
 #include "image/image_files.h"

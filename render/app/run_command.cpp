@@ -7,9 +7,9 @@
 
 #include <spdlog/spdlog.h>
 
-#include "app/kiosk_loop.h"
-#include "app/renderer_config.h"
-#include "control/socket_path.h"
+#include "kiosk/kiosk_loop.h"
+#include "kiosk/renderer_config.h"
+#include "control/transport/socket_path.h"
 #include "frame/frame_stats.h"
 #include "platform/display_loss.h"
 

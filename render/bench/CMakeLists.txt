@@ -8,5 +8,5 @@ add_library(hl_bench STATIC
   pareto_plot.cpp
   technique_choice.cpp
   bench_cache.cpp)
-target_include_directories(hl_bench PUBLIC ${PROJECT_SOURCE_DIR}/render)
+hatchlight_layer(hl_bench)
 target_link_libraries(hl_bench PUBLIC hl_image PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)

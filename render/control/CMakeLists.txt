@@ -1,26 +1,11 @@
-# hl_control: the contract between renderer and input daemon (vocabulary, state, protocol,
-# socket server and client). No GL, no devices, nothing else of the project.
-add_library(hl_control
-  vocabulary.cpp
-  assignment.cpp
-  control_state.cpp
-  protocol.cpp
-  line_reader.cpp
-  rate_limiter.cpp
-  peer_policy.cpp
-  socket_path.cpp
-  unix_address.cpp
-  monotonic_clock.cpp
-  unique_fd.cpp
-  server.cpp
-  client.cpp)
-target_include_directories(hl_control PUBLIC ${PROJECT_SOURCE_DIR}/render)
-target_link_libraries(hl_control PUBLIC spdlog::spdlog)
-
-# A room of kiosks over MQTT: render/control/room/.
+# The contract between the renderer and the input daemon, and what both programs share around
+# it (docs/architecture.md). No GL, no devices, nothing else of the project.
+add_subdirectory(util)
+add_subdirectory(transport)
 add_subdirectory(room)
 
-# hl_ctl: the `hatchlight ctl` subcommand, linked into the hatchlight executable.
-add_library(hl_ctl ${PROJECT_SOURCE_DIR}/render/app/ctl_command.cpp
-                   ${PROJECT_SOURCE_DIR}/render/app/ctl_room_command.cpp)
-target_link_libraries(hl_ctl PUBLIC hl_control hl_room hl_room_link CLI11::CLI11)
+# hl_control: the contract itself: the control vocabulary (keys, types, ranges, units), the
+# state both sides hold, and the wire protocol's lines.
+add_library(hl_control vocabulary.cpp assignment.cpp control_state.cpp protocol.cpp)
+hatchlight_layer(hl_control)
+target_link_libraries(hl_control PUBLIC hl_util)

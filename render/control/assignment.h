@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "control/result.h"
+#include "control/util/result.h"
 #include "control/vocabulary.h"
 
 namespace hatchlight::control {

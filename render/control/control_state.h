@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "control/assignment.h"
-#include "control/result.h"
+#include "control/util/result.h"
 #include "control/vocabulary.h"
 
 namespace hatchlight::control {

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "control/assignment.h"
-#include "control/result.h"
+#include "control/util/result.h"
 
 namespace hatchlight::control {
 

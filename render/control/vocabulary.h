@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "control/result.h"
+#include "control/util/result.h"
 
 namespace hatchlight::control {
 

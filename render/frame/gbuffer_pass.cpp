@@ -4,7 +4,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "frame/frame_view.h"
+#include "view/frame_view.h"
 
 namespace hatchlight::frame {
 namespace {
@@ -18,7 +18,7 @@ glm::mat2 rotation(float degrees) {
 
 GBufferPass::GBufferPass() : program_(gl::Program::from_files("scene.vert", "gbuffer.frag")) {}
 
-void GBufferPass::draw(const GpuScene& scene, GLuint framebuffer, int width_px, int height_px,
+void GBufferPass::draw(const view::GpuScene& scene, GLuint framebuffer, int width_px, int height_px,
                        const GBufferSettings& settings) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, width_px, height_px);
@@ -41,14 +41,14 @@ void GBufferPass::draw(const GpuScene& scene, GLuint framebuffer, int width_px, 
   p.set("u_hatch_density", settings.hatch_density);
   p.set("u_tam_size_texels", float(settings.tam_size_texels));
   p.set("u_tam_max_lod", float(settings.tam_level_count - 1));
-  scene.draw(DrawSet::All, [&](const DrawnObject& object) {
+  scene.draw(view::DrawSet::All, [&](const view::DrawnObject& object) {
     p.set("u_model", object.model);
     p.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(object.model)));
     p.set("u_object_id", GLuint(object.index + 1));
     p.set("u_receives_shadow", int(object.receives_shadow));
-    set_sprite_uniforms(p, object);
+    view::set_sprite_uniforms(p, object);
     glStencilFunc(GL_ALWAYS,
-                  GLint(kStencilPresent | (object.receives_shadow ? kStencilReceiver : 0u)),
+                  GLint(view::kStencilPresent | (object.receives_shadow ? view::kStencilReceiver : 0u)),
                   0xFFu);
   });
   glDisable(GL_STENCIL_TEST);

@@ -1,7 +1,7 @@
 #pragma once
 // Camera depth, normals, per-layer hatch coordinates and their mip level. Runs only when
 // the camera, the scene or the style changed.
-#include "frame/gpu_scene.h"
+#include "view/gpu_scene.h"
 #include "gl/program.h"
 #include "npr/style.h"
 
@@ -19,7 +19,7 @@ struct GBufferSettings {
 class GBufferPass {
  public:
   GBufferPass();
-  void draw(const GpuScene& scene, GLuint framebuffer, int width_px, int height_px,
+  void draw(const view::GpuScene& scene, GLuint framebuffer, int width_px, int height_px,
             const GBufferSettings& settings);
 
  private:

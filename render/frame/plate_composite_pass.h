@@ -2,8 +2,8 @@
 // Mixed reality's last pass: where the G-buffer shows no virtual object, the camera plate,
 // darkened by ρ where a virtual shadow falls on a real surface, except where the plate
 // already shows a real shadow there. Virtual objects keep the ink the hatching pass drew.
-#include "frame/gbuffer_inputs.h"
-#include "frame/plate.h"
+#include "view/gbuffer_inputs.h"
+#include "scene/plate.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -14,15 +14,15 @@ class PlateCompositePass {
  public:
   PlateCompositePass();
   // Uploads a new plate (the textures are reallocated only when its size changes).
-  void set_plate(const Plate& plate);
-  void draw(const GBufferInputs& gbuffer, GLuint visibility_texture, GLuint target_framebuffer);
+  void set_plate(const scene::Plate& plate);
+  void draw(const view::GBufferInputs& gbuffer, GLuint visibility_texture, GLuint target_framebuffer);
 
  private:
   gl::Program program_;
   gl::FullscreenTriangle fullscreen_;
   gl::Texture picture_;      // RGB8
   gl::Texture real_shadow_;  // R8
-  gl::Texture objects_;      // kPlateObjectSlots × 1 RGBA8: ρ, real
+  gl::Texture objects_;      // scene::kPlateObjectSlots × 1 RGBA8: ρ, real
   int width_px_ = 0;
   int height_px_ = 0;
 };

@@ -6,7 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 #include "gl/pipeline_state.h"
 #include "gl/program.h"
 #include "shadows/light_frustum_fit.h"
@@ -105,7 +105,7 @@ void Renderer::mark_unavailable(std::string_view name, const std::string& why) {
   if (auto built = techniques_.find(name); built != techniques_.end()) techniques_.erase(built);
 }
 
-shadows::ShadowTechnique& Renderer::render_visibility(const FrameView& view,
+shadows::ShadowTechnique& Renderer::render_visibility(const view::FrameView& view,
                                                       std::string_view requested) {
   for (;;) {
     shadows::ShadowTechnique& technique = technique_for(requested);
@@ -119,8 +119,8 @@ shadows::ShadowTechnique& Renderer::render_visibility(const FrameView& view,
   }
 }
 
-FrameView Renderer::frame_view(const control::ControlState& controls) const {
-  FrameView view;
+view::FrameView Renderer::frame_view(const control::ControlState& controls) const {
+  view::FrameView view;
   view.width_px = targets_.width_px();
   view.height_px = targets_.height_px();
   view.view = scene_.camera.view();
@@ -138,7 +138,7 @@ FrameView Renderer::frame_view(const control::ControlState& controls) const {
   view.gbuffer = {targets_.depth_texture(), targets_.gbuffer_texture(),
                   view.inverse_view_projection, view.width_px, view.height_px};
   view.visibility_framebuffer = targets_.visibility_framebuffer();
-  view.receiver_rect = project_box_to_screen(receiver_bounds_.min_m, receiver_bounds_.max_m,
+  view.receiver_rect = view::project_box_to_screen(receiver_bounds_.min_m, receiver_bounds_.max_m,
                                              view.view_projection, view.width_px,
                                              view.height_px);
   return view;
@@ -198,7 +198,7 @@ PassesRun Renderer::render(const control::ControlState& requested_controls) {
   lap_ms();
   // Hatch angles and density are in the G-buffer.
   if (select_style(controls)) stale_.gbuffer = true;
-  FrameView view = frame_view(controls);
+  view::FrameView view = frame_view(controls);
   if (stale_.gbuffer) {
     const npr::TonalArtMapParams tam = npr::tonal_art_map_params(style());
     GBufferSettings settings{view.view_projection, style().light_hatch_angle_deg,
@@ -236,13 +236,13 @@ PassesRun Renderer::render(const control::ControlState& requested_controls) {
   return ran;
 }
 
-void Renderer::set_plate(const Plate& plate) {
+void Renderer::set_plate(const scene::Plate& plate) {
   if (!plate_pass_) plate_pass_.emplace();
   plate_pass_->set_plate(plate);
   stale_.shading = true;
 }
 
-void Renderer::draw_plate(const FrameView& view) {
+void Renderer::draw_plate(const view::FrameView& view) {
   if (plate_pass_) {
     plate_pass_->draw(view.gbuffer, targets_.visibility_texture(), targets_.output_framebuffer());
   } else if (!said_no_plate_) {
@@ -252,10 +252,10 @@ void Renderer::draw_plate(const FrameView& view) {
   }
 }
 
-npr::HatchingInputs Renderer::hatching_inputs(const FrameView& view,
+npr::HatchingInputs Renderer::hatching_inputs(const view::FrameView& view,
                                               GLuint target_framebuffer) const {
   return {view.gbuffer, view.light, targets_.visibility_texture(), target_framebuffer,
-          project_box_to_screen(surface_bounds_.min_m, surface_bounds_.max_m, view.view_projection,
+          view::project_box_to_screen(surface_bounds_.min_m, surface_bounds_.max_m, view.view_projection,
                                 view.width_px, view.height_px),
           &tonal_art_maps_[style_index_]};
 }

@@ -9,9 +9,9 @@
 
 #include "control/control_state.h"
 #include "frame/gbuffer_pass.h"
-#include "frame/gpu_scene.h"
+#include "view/gpu_scene.h"
 #include "frame/pass_invalidation.h"
-#include "frame/plate.h"
+#include "scene/plate.h"
 #include "frame/plate_composite_pass.h"
 #include "frame/render_targets.h"
 #include "npr/hatching_pass.h"
@@ -80,7 +80,7 @@ class Renderer {
   }
 
   // Mixed reality: the camera plate that mode=mixed composites over (the ink is redrawn).
-  void set_plate(const Plate& plate);
+  void set_plate(const scene::Plate& plate);
 
   // Rows bottom to top, as GL reads them.
   std::vector<uint8_t> read_output_rgba() const;
@@ -98,23 +98,23 @@ class Renderer {
   shadows::ShadowTechnique& technique_for(std::string_view requested);
   void mark_unavailable(std::string_view name, const std::string& why);
   // Runs the requested technique, or the first simpler one that builds and runs.
-  shadows::ShadowTechnique& render_visibility(const FrameView& view, std::string_view requested);
-  FrameView frame_view(const control::ControlState& controls) const;
+  shadows::ShadowTechnique& render_visibility(const view::FrameView& view, std::string_view requested);
+  view::FrameView frame_view(const control::ControlState& controls) const;
   // `controls`, or with technique=auto its choice applied (into `resolved`).
   const control::ControlState& resolve_auto(const control::ControlState& controls,
                                             std::optional<control::ControlState>& resolved) const;
-  npr::HatchingInputs hatching_inputs(const FrameView& view, GLuint target_framebuffer) const;
+  npr::HatchingInputs hatching_inputs(const view::FrameView& view, GLuint target_framebuffer) const;
   // Selects the style the controls name; true when it differs from the one drawn.
   bool select_style(const control::ControlState& controls);
   // mode=mixed: the plate over what is not a virtual object (said once while there is none).
-  void draw_plate(const FrameView& view);
+  void draw_plate(const view::FrameView& view);
 
   scene::Scene scene_;
   std::vector<npr::Style> styles_;
   std::vector<npr::TamTextures> tonal_art_maps_;  // one per style
   std::size_t style_index_ = 0;  // the style the G-buffer and ink were drawn with
   RenderTargets targets_;
-  GpuScene gpu_scene_;
+  view::GpuScene gpu_scene_;
   GBufferPass gbuffer_pass_;
   npr::HatchingPass hatching_pass_;
   npr::OutlinePass outline_pass_;

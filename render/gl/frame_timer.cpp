@@ -2,8 +2,8 @@
 
 #include <EGL/egl.h>
 
-#include "control/monotonic_clock.h"
-#include "platform/egl_context.h"
+#include "control/util/monotonic_clock.h"
+#include "gl/extensions.h"
 
 namespace hatchlight::gl {
 namespace {
@@ -20,7 +20,7 @@ struct TimerQueryApi {
 const TimerQueryApi& timer_query_api() {
   static const TimerQueryApi api = [] {
     TimerQueryApi loaded;
-    if (!platform::has_extension(reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS)),
+    if (!has_extension(reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS)),
                                  "GL_EXT_disjoint_timer_query")) {
       return loaded;
     }

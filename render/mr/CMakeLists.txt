@@ -1,7 +1,7 @@
 # Mixed reality: real-shadow detection (pure, OpenCV core + imgproc) and the mr-detect command
 # (image files through imgcodecs). Built only where those OpenCV modules were found.
 add_library(hl_mr STATIC shadow_detection.cpp shadow_metrics.cpp)
-target_include_directories(hl_mr PUBLIC ${PROJECT_SOURCE_DIR}/render)
+hatchlight_layer(hl_mr)
 target_link_libraries(hl_mr PUBLIC hatchlight::opencv_core hatchlight::opencv_imgproc)
 
 add_library(hl_mr_command STATIC mr_detect_command.cpp)

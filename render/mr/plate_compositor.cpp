@@ -82,7 +82,7 @@ void PlateCompositor::estimate_real_shadows(const reference::ReferenceLight& lig
   estimated_for_ = light.pose;
 }
 
-frame::Plate PlateCompositor::composite(const cv::Mat& bgr, const reference::ReferenceLight& light) {
+scene::Plate PlateCompositor::composite(const cv::Mat& bgr, const reference::ReferenceLight& light) {
   if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("camera frame: expected 8-bit BGR pixels");
   const float aspect = float(bgr.cols) / float(bgr.rows);
   if (std::abs(aspect / view_aspect_ - 1.0f) > kAspectTolerance) {
@@ -93,7 +93,7 @@ frame::Plate PlateCompositor::composite(const cv::Mat& bgr, const reference::Ref
   estimate_real_shadows(light);
   detection_ = detect_shadow(bgr, estimate_, params_);
 
-  frame::Plate plate;
+  scene::Plate plate;
   plate.width_px = bgr.cols;
   plate.height_px = bgr.rows;
   cv::Mat rgb;

@@ -3,7 +3,7 @@
 // boxes approximating the table and what stands on it) lit by the scene's light — the
 // approximate real light — give a geometric estimate of where real shadows fall; the detector
 // refines it against the frame (render/mr/shadow_detection.h); ρ is measured per material.
-// The result is what the renderer composites (frame::Plate). Pure CPU: frames in, plates out.
+// The result is what the renderer composites (scene::Plate). Pure CPU: frames in, plates out.
 #include <map>
 #include <optional>
 #include <string>
@@ -11,7 +11,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "frame/plate.h"
+#include "scene/plate.h"
 #include "mr/shadow_detection.h"
 #include "reference/light_visibility.h"
 #include "reference/visibility_image.h"
@@ -26,7 +26,7 @@ class PlateCompositor {
 
   // Throws std::invalid_argument naming what does not fit: a frame that is not 8-bit BGR, or
   // whose aspect differs from the view's by more than 1 %.
-  frame::Plate composite(const cv::Mat& bgr, const reference::ReferenceLight& light);
+  scene::Plate composite(const cv::Mat& bgr, const reference::ReferenceLight& light);
 
   // Of the last composite(): the geometric estimate (255 = real shadow expected) and the
   // detection. For tests and the log.

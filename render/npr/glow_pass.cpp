@@ -42,7 +42,7 @@ void GlowPass::blur_pass(const gl::ColourTarget& source, const gl::ColourTarget&
   fullscreen_.draw();
 }
 
-void GlowPass::draw(const frame::GBufferInputs& gbuffer, GLuint target_framebuffer,
+void GlowPass::draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer,
                     const glm::vec3& glow_srgb) {
   if (!has_glowing_objects()) return;
   glDisable(GL_DEPTH_TEST);

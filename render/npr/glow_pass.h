@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-#include "frame/gbuffer_inputs.h"
+#include "view/gbuffer_inputs.h"
 #include "gl/colour_target.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/program.h"
@@ -25,7 +25,7 @@ class GlowPass {
   bool has_glowing_objects() const { return !glowing_ids_.empty(); }
   // The G-buffer changed: the next draw makes the mask and blur again.
   void invalidate() { blurred_ = false; }
-  void draw(const frame::GBufferInputs& gbuffer, GLuint target_framebuffer, const glm::vec3& glow_srgb);
+  void draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer, const glm::vec3& glow_srgb);
 
  private:
   void blur_pass(const gl::ColourTarget& source, const gl::ColourTarget& target, glm::ivec2 step);

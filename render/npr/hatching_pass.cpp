@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "frame/frame_view.h"
+#include "view/frame_view.h"
 #include "gl/texture_parameters.h"
 #include "scene/gobo.h"
 
@@ -108,7 +108,7 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
             inputs.surface_rect.height());
   glEnable(GL_STENCIL_TEST);
   glStencilMask(0u);
-  glStencilFunc(GL_EQUAL, GLint(frame::kStencilPresent), frame::kStencilPresent);
+  glStencilFunc(GL_EQUAL, GLint(view::kStencilPresent), view::kStencilPresent);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
 
   const bool directional = inputs.light.type == scene::LightType::Directional;
@@ -125,8 +125,8 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
   glBindTexture(GL_TEXTURE_2D_ARRAY, inputs.tam->array_texture());
   p.set("u_visibility", 0);
   p.set("u_tam", 1);
-  frame::bind_gbuffer_inputs(p, inputs.gbuffer, 3);
-  p.set("u_window_to_world", frame::window_to_world(inputs.gbuffer.inverse_view_projection,
+  view::bind_gbuffer_inputs(p, inputs.gbuffer, 3);
+  p.set("u_window_to_world", view::window_to_world(inputs.gbuffer.inverse_view_projection,
                                                     inputs.gbuffer.width_px,
                                                     inputs.gbuffer.height_px));
   if (directional) {
@@ -141,7 +141,7 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
   p.set("u_inverse_darkest_ink", 1.0f / inputs.tam->darkest_ink());
   p.set("u_shadow_ink_near", style.shadow_ink_near);
   p.set("u_shadow_ink_far", style.shadow_ink_far);
-  p.set("u_occluder_scale", frame::kOccluderRangeM / style.occluder_falloff_m);
+  p.set("u_occluder_scale", view::kOccluderRangeM / style.occluder_falloff_m);
   glActiveTexture(GL_TEXTURE5);
   glBindTexture(GL_TEXTURE_2D, ink_ramp_.get());
   p.set("u_ink_ramp", 5);

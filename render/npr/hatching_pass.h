@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "frame/gbuffer_inputs.h"
-#include "frame/screen_bounds.h"
+#include "view/gbuffer_inputs.h"
+#include "view/screen_bounds.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/program.h"
 #include "npr/style.h"
@@ -17,11 +17,11 @@
 namespace hatchlight::npr {
 
 struct HatchingInputs {
-  frame::GBufferInputs gbuffer;
+  view::GBufferInputs gbuffer;
   scene::LightPose light;
   GLuint visibility_texture = 0;
   GLuint target_framebuffer = 0;  // with the G-buffer's stencil (frame/frame_view.h bits)
-  frame::ScreenRect surface_rect;  // the surfaces' screen bounds; outside is paper
+  view::ScreenRect surface_rect;  // the surfaces' screen bounds; outside is paper
   const TamTextures* tam = nullptr;  // the style's tonal art map
 };
 

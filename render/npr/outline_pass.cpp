@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "frame/frame_view.h"
+#include "view/frame_view.h"
 
 namespace hatchlight::npr {
 
@@ -11,8 +11,8 @@ OutlinePass::OutlinePass(int width_px, int height_px)
       find_edges_(gl::Program::from_files("fullscreen.vert", "outline_edges.frag")),
       composite_(gl::Program::from_files("fullscreen.vert", "outline_composite.frag")) {}
 
-void OutlinePass::draw(const frame::GBufferInputs& gbuffer, GLuint target_framebuffer,
-                       const frame::ScreenRect& surface_rect, const OutlineSettings& settings) {
+void OutlinePass::draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer,
+                       const view::ScreenRect& surface_rect, const OutlineSettings& settings) {
   const int radius_px = int(std::lround(settings.width_px));
   if (radius_px < 1 || surface_rect.empty()) return;
   glDisable(GL_DEPTH_TEST);
@@ -26,7 +26,7 @@ void OutlinePass::draw(const frame::GBufferInputs& gbuffer, GLuint target_frameb
     glEnable(GL_SCISSOR_TEST);
     glScissor(surface_rect.x0, surface_rect.y0, surface_rect.width(), surface_rect.height());
     find_edges_.use();
-    frame::bind_gbuffer_inputs(find_edges_, gbuffer, 0);
+    view::bind_gbuffer_inputs(find_edges_, gbuffer, 0);
     // Window depth d -> 1/z_view for a perspective camera: (f + n - (2d - 1)(f - n)) / (2fn).
     const float n = settings.near_m, f = settings.far_m;
     find_edges_.set("u_depth_to_inverse_z", glm::vec2(1.0f / n, -(f - n) / (f * n)));
@@ -42,7 +42,7 @@ void OutlinePass::draw(const frame::GBufferInputs& gbuffer, GLuint target_frameb
   glScissor(surface_rect.x0, surface_rect.y0, surface_rect.width(), surface_rect.height());
   glEnable(GL_STENCIL_TEST);
   glStencilMask(0u);
-  glStencilFunc(GL_EQUAL, GLint(frame::kStencilPresent), frame::kStencilPresent);
+  glStencilFunc(GL_EQUAL, GLint(view::kStencilPresent), view::kStencilPresent);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   composite_.use();

@@ -9,8 +9,8 @@
 // mixing a binary mask in sRGB is exact).
 #include <glm/glm.hpp>
 
-#include "frame/gbuffer_inputs.h"
-#include "frame/screen_bounds.h"
+#include "view/gbuffer_inputs.h"
+#include "view/screen_bounds.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/colour_target.h"
 #include "gl/program.h"
@@ -36,8 +36,8 @@ class OutlinePass {
   void invalidate_edges() { edges_radius_px_ = 0; }
   // Lays the outlines over `target_framebuffer` (which has the G-buffer's stencil), finding
   // the edges first when the G-buffer or the width changed since.
-  void draw(const frame::GBufferInputs& gbuffer, GLuint target_framebuffer,
-            const frame::ScreenRect& surface_rect, const OutlineSettings& settings);
+  void draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer,
+            const view::ScreenRect& surface_rect, const OutlineSettings& settings);
 
  private:
   gl::ColourTarget edges_;

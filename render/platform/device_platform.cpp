@@ -2,6 +2,7 @@
 // that is not a software rasteriser when there is one, render offscreen.
 #include <vector>
 
+#include "gl/extensions.h"
 #include "platform/egl_context.h"
 #include "platform/offscreen_platform.h"
 #include "platform/offscreen_platforms.h"
@@ -11,7 +12,7 @@ namespace {
 
 EGLDisplay open_device_display() {
   const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (!has_extension(client_extensions, "EGL_EXT_platform_device")) {
+  if (!gl::has_extension(client_extensions, "EGL_EXT_platform_device")) {
     throw PlatformError("EGL client lacks EGL_EXT_platform_device");
   }
   auto query_devices =
@@ -29,7 +30,7 @@ EGLDisplay open_device_display() {
   EGLDeviceEXT chosen = devices[0];
   for (EGLDeviceEXT device : devices) {
     const char* extensions = query_device_string(device, EGL_EXTENSIONS);
-    if (!has_extension(extensions, "EGL_MESA_device_software")) {
+    if (!gl::has_extension(extensions, "EGL_MESA_device_software")) {
       chosen = device;
       break;
     }

@@ -3,26 +3,14 @@
 #include <string>
 #include <vector>
 
+#include "gl/extensions.h"
 #include "platform/display_platform.h"
 
 namespace hatchlight::platform {
 
-bool has_extension(const char* extension_list, std::string_view extension) {
-  if (extension_list == nullptr) return false;
-  std::string_view list(extension_list);
-  size_t start = 0;
-  while (start < list.size()) {
-    size_t end = list.find(' ', start);
-    if (end == std::string_view::npos) end = list.size();
-    if (list.substr(start, end - start) == extension) return true;
-    start = end + 1;
-  }
-  return false;
-}
-
 EGLDisplay get_platform_display(EGLenum platform, void* native_display) {
   const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (!has_extension(client_extensions, "EGL_EXT_platform_base")) {
+  if (!gl::has_extension(client_extensions, "EGL_EXT_platform_base")) {
     throw PlatformError("EGL client lacks EGL_EXT_platform_base");
   }
   auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
@@ -72,7 +60,7 @@ EglContext::EglContext(EGLDisplay display, EGLint surface_type, EGLint native_vi
 
 void EglContext::make_current(EGLSurface surface) {
   if (surface == EGL_NO_SURFACE &&
-      !has_extension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
+      !gl::has_extension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
     throw PlatformError("EGL display lacks EGL_KHR_surfaceless_context");
   }
   if (!eglMakeCurrent(display_, surface, surface, context_)) {

@@ -8,8 +8,6 @@
 
 namespace hatchlight::platform {
 
-bool has_extension(const char* extension_list, std::string_view extension);
-
 // Owns an initialised EGLDisplay and a current GLES 3 context; terminates on destruction.
 class EglContext {
  public:

@@ -1,5 +1,6 @@
 // Headless rendering on Mesa (llvmpipe in CI): EGL_MESA_platform_surfaceless, no
 // surface at all; frames stay in the renderer's framebuffer for read-back.
+#include "gl/extensions.h"
 #include "platform/offscreen_platforms.h"
 
 #include "platform/egl_context.h"
@@ -8,7 +9,7 @@
 namespace hatchlight::platform {
 
 std::unique_ptr<DisplayPlatform> open_surfaceless_platform(OffscreenSize size) {
-  if (!has_extension(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS),
+  if (!gl::has_extension(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS),
                      "EGL_MESA_platform_surfaceless")) {
     throw PlatformError("EGL client lacks EGL_MESA_platform_surfaceless");
   }

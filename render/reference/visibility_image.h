@@ -1,6 +1,6 @@
 #pragma once
 // The exact visibility image: for each pixel centre of the camera, the visible surface and
-// how much of the light it sees, in the renderer's visibility format (DESIGN.md): rows bottom
+// how much of the light it sees, in the renderer's visibility format (docs/architecture.md, "Formats"): rows bottom
 // to top, 1 lit … 0 shadowed, −1 where no surface is hit.
 #include <cstdint>
 #include <span>

@@ -42,7 +42,7 @@ const gl::Program& AreaLightTechnique::sample_program(bool directional) const {
   return directional ? directional_sample_program_ : point_sample_program_;
 }
 
-void AreaLightTechnique::ensure_count_target(const frame::FrameView& view) {
+void AreaLightTechnique::ensure_count_target(const view::FrameView& view) {
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   GLint stencil_type = GL_NONE, stencil_name = 0;
   glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT,
@@ -78,7 +78,7 @@ void AreaLightTechnique::ensure_count_target(const frame::FrameView& view) {
   count_stencil_ = GLuint(stencil_name);
 }
 
-void AreaLightTechnique::render_visibility(const frame::FrameView& view) {
+void AreaLightTechnique::render_visibility(const view::FrameView& view) {
   if (among_casters_.render_if_needed(view)) return;
   const control::ControlState& controls = *view.controls;
   const int map_size_texels = int(controls.integer("shadow.map_size"));
@@ -111,9 +111,9 @@ void AreaLightTechnique::render_visibility(const frame::FrameView& view) {
     const LightFrustum frustum = fit_light_frustum(pose, casters, receivers, map_size_texels);
     depth_map_.render(view, frustum, map_size_texels);
     // Outside this sample's frustum nothing is blocked: the count stays as it is.
-    const frame::ScreenRect rect = frame::intersect(
+    const view::ScreenRect rect = view::intersect(
         view.receiver_rect,
-        frame::project_to_screen(frame::frustum_corners(frustum.view_projection),
+        view::project_to_screen(view::frustum_corners(frustum.view_projection),
                                  view.view_projection, view.width_px, view.height_px));
     if (rect.empty()) continue;
     glBindFramebuffer(GL_FRAMEBUFFER, count_framebuffer_.get());
@@ -125,8 +125,8 @@ void AreaLightTechnique::render_visibility(const frame::FrameView& view) {
     const bool first_channel = i < kSamplesPerChannel;
     glColorMask(first_channel, !first_channel, GL_FALSE, GL_FALSE);
     p.use();
-    frame::bind_gbuffer_inputs(p, view.gbuffer, 1);
-    p.set("u_window_to_world", frame::window_to_world(view.inverse_view_projection, view.width_px,
+    view::bind_gbuffer_inputs(p, view.gbuffer, 1);
+    p.set("u_window_to_world", view::window_to_world(view.inverse_view_projection, view.width_px,
                                                       view.height_px));
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, depth_map_.texture());

@@ -32,12 +32,12 @@ class AreaLightTechnique final : public ShadowTechnique {
  public:
   AreaLightTechnique();
   std::string_view name() const override { return "area"; }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const view::FrameView& view) override;
 
  private:
   // The blocked-count target: an RGBA8 screen texture sharing the visibility target's
   // stencil, so each sample's pass shades only receiver pixels.
-  void ensure_count_target(const frame::FrameView& view);
+  void ensure_count_target(const view::FrameView& view);
   const gl::Program& sample_program(bool directional) const;
 
   gl::Program point_sample_program_;

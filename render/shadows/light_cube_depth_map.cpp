@@ -21,7 +21,7 @@ void LightCubeDepthMap::ensure_size(int size_texels) {
   size_texels_ = size_texels;
 }
 
-void LightCubeDepthMap::render(const frame::FrameView& view, const CubeFrustum& cube,
+void LightCubeDepthMap::render(const view::FrameView& view, const CubeFrustum& cube,
                                int size_texels) {
   ensure_size(size_texels);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());

@@ -3,7 +3,7 @@
 // face at a time (six caster renders per frame), for a light among its casters
 // (needs_cube_map). Looked up by direction with samplerCubeShadow
 // (shaders/shadow_cube_visibility.frag); GLES 3.0 filters cube maps seamlessly.
-#include "frame/frame_view.h"
+#include "view/frame_view.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "shadows/light_frustum_fit.h"
@@ -15,7 +15,7 @@ class LightCubeDepthMap {
   LightCubeDepthMap();
   // Renders every caster of `view` into the six faces of a cube of `size_texels` per face
   // (re-allocated only when the size changes).
-  void render(const frame::FrameView& view, const CubeFrustum& cube, int size_texels);
+  void render(const view::FrameView& view, const CubeFrustum& cube, int size_texels);
   GLuint texture() const { return cube_texture_.get(); }
 
  private:

@@ -21,14 +21,14 @@ void LightDepthMap::ensure_size(int size_texels) {
   size_texels_ = size_texels;
 }
 
-void LightDepthMap::render(const frame::FrameView& view, const LightFrustum& frustum,
+void LightDepthMap::render(const view::FrameView& view, const LightFrustum& frustum,
                            int size_texels) {
   ensure_size(size_texels);
   glBindFramebuffer(GL_FRAMEBUFFER, depth_framebuffer_.get());
   draw_caster_depth(depth_program_, view, frustum.view_projection, size_texels_);
 }
 
-void draw_caster_depth(const gl::Program& depth_program, const frame::FrameView& view,
+void draw_caster_depth(const gl::Program& depth_program, const view::FrameView& view,
                        const glm::mat4& light_view_projection, int size_texels) {
   // Front and back faces both: closed and open casters alike, the bias handles acne.
   glViewport(0, 0, size_texels, size_texels);
@@ -41,9 +41,9 @@ void draw_caster_depth(const gl::Program& depth_program, const frame::FrameView&
   glClear(GL_DEPTH_BUFFER_BIT);
   depth_program.use();
   depth_program.set("u_light_view_projection", light_view_projection);
-  view.gpu_scene->draw(frame::DrawSet::Casters, [&](const frame::DrawnObject& object) {
+  view.gpu_scene->draw(view::DrawSet::Casters, [&](const view::DrawnObject& object) {
     depth_program.set("u_model", object.model);
-    frame::set_sprite_uniforms(depth_program, object);  // billboards cast their alpha
+    view::set_sprite_uniforms(depth_program, object);  // billboards cast their alpha
   });
 }
 
@@ -90,27 +90,27 @@ void set_light_lookup_uniforms(const gl::Program& p, const scene::LightPose& lig
   p.set("u_constant_bias_m", bias.constant_m);
 }
 
-void enable_receiver_stencil(const frame::ScreenRect& rect) {
+void enable_receiver_stencil(const view::ScreenRect& rect) {
   glEnable(GL_SCISSOR_TEST);
   glScissor(rect.x0, rect.y0, rect.width(), rect.height());
   glEnable(GL_STENCIL_TEST);
   glStencilMask(0u);
-  const GLuint receiver = frame::kStencilPresent | frame::kStencilReceiver;
+  const GLuint receiver = view::kStencilPresent | view::kStencilReceiver;
   glStencilFunc(GL_EQUAL, GLint(receiver), receiver);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
 }
 
-frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const LightFrustum& frustum) {
+view::ScreenRect begin_receiver_pass(const view::FrameView& view, const LightFrustum& frustum) {
   // Shaded only where a shadow can be: inside the screen bounds of the light frustum — every
   // receiver point outside it reads "outside the map", lit — intersected with the receivers'.
   return begin_receiver_pass(
-      view, frame::intersect(view.receiver_rect,
-                             frame::project_to_screen(frame::frustum_corners(frustum.view_projection),
+      view, view::intersect(view.receiver_rect,
+                             view::project_to_screen(view::frustum_corners(frustum.view_projection),
                                                       view.view_projection, view.width_px,
                                                       view.height_px)));
 }
 
-frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const frame::ScreenRect& rect) {
+view::ScreenRect begin_receiver_pass(const view::FrameView& view, const view::ScreenRect& rect) {
   // Cleared to lit; shaded only on receiver pixels (stencil) inside `rect`.
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   glViewport(0, 0, view.width_px, view.height_px);

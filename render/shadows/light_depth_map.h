@@ -4,7 +4,7 @@
 // in it (shaders/light_depth_lookup.glsl), and the receiver-only full-screen pass set-up.
 #include <glm/glm.hpp>
 
-#include "frame/frame_view.h"
+#include "view/frame_view.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "shadows/light_frustum_fit.h"
@@ -16,7 +16,7 @@ class LightDepthMap {
   LightDepthMap();
   // Fits nothing: renders every caster of `view` through `frustum` into a square depth map
   // of `size_texels` (re-allocated only when the size changes).
-  void render(const frame::FrameView& view, const LightFrustum& frustum, int size_texels);
+  void render(const view::FrameView& view, const LightFrustum& frustum, int size_texels);
   GLuint texture() const { return depth_texture_.get(); }
   int size_texels() const { return size_texels_; }
 
@@ -32,7 +32,7 @@ class LightDepthMap {
 // Draws every caster of `view` into the bound framebuffer's depth (cleared first) through
 // `light_view_projection`, on a square viewport of `size_texels`; `depth_program` is
 // shadow_depth.vert + shadow_depth.frag.
-void draw_caster_depth(const gl::Program& depth_program, const frame::FrameView& view,
+void draw_caster_depth(const gl::Program& depth_program, const view::FrameView& view,
                        const glm::mat4& light_view_projection, int size_texels);
 
 // Binds `depth_texture` on units 0 (through `compare_sampler`, as u_shadow_compare) and 1
@@ -56,14 +56,14 @@ void set_light_lookup_uniforms(const gl::Program& program, const scene::LightPos
 // Clears the visibility target to lit and returns the screen rectangle where a shadow in
 // `frustum` can fall on a receiver (empty: nothing to shade). When not empty, leaves scissor
 // and the receiver stencil test enabled for the pass; end_receiver_pass() restores them.
-frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const LightFrustum& frustum);
+view::ScreenRect begin_receiver_pass(const view::FrameView& view, const LightFrustum& frustum);
 // The same for a given rectangle (a cube map's shadows can fall on any receiver).
-frame::ScreenRect begin_receiver_pass(const frame::FrameView& view, const frame::ScreenRect& rect);
+view::ScreenRect begin_receiver_pass(const view::FrameView& view, const view::ScreenRect& rect);
 void end_receiver_pass();
 
 // Scissor to `rect` and stencil-test for receiver pixels (the G-buffer's bits), on whatever
 // framebuffer is bound.
-void enable_receiver_stencil(const frame::ScreenRect& rect);
+void enable_receiver_stencil(const view::ScreenRect& rect);
 
 // Samplers of the depth map: hardware depth compare (LEQUAL; `filter` GL_LINEAR = 2×2 PCF in
 // one tap, GL_NEAREST = one hard test), and the raw depth (NEAREST) for blocker depths.

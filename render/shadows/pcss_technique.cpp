@@ -51,7 +51,7 @@ const gl::Program& PcssTechnique::visibility_program(int blocker_taps, int filte
   return found->second;
 }
 
-void PcssTechnique::render_visibility(const frame::FrameView& view) {
+void PcssTechnique::render_visibility(const view::FrameView& view) {
   if (among_casters_.render_if_needed(view)) return;
   const control::ControlState& controls = *view.controls;
   const int map_size_texels = int(controls.integer("shadow.map_size"));
@@ -65,8 +65,8 @@ void PcssTechnique::render_visibility(const frame::FrameView& view) {
   const int filter_taps = std::clamp(int(controls.integer("pcss.filter_samples")), 1, kMaxPoissonTaps);
   const gl::Program& p = visibility_program(blocker_taps, filter_taps, directional);
   p.use();
-  frame::bind_gbuffer_inputs(p, view.gbuffer, 2);
-  p.set("u_window_to_world", frame::window_to_world(view.inverse_view_projection, view.width_px,
+  view::bind_gbuffer_inputs(p, view.gbuffer, 2);
+  p.set("u_window_to_world", view::window_to_world(view.inverse_view_projection, view.width_px,
                                                     view.height_px));
   bind_depth_lookup(p, depth_map_.texture(), compare_sampler_.get(), raw_sampler_.get());
   set_light_lookup_uniforms(p, view.light, frustum_, kBias);
@@ -87,7 +87,7 @@ void PcssTechnique::render_visibility(const frame::FrameView& view) {
   p.set("u_max_search_radius_uv", kMaxSearchRadiusTexels * texel_uv);
   p.set("u_tangent_step_m", kTangentStepM);
   p.set("u_max_depth_slope", kMaxDepthSlopePerUv);
-  p.set("u_inverse_occluder_range_m", 1.0f / frame::kOccluderRangeM);
+  p.set("u_inverse_occluder_range_m", 1.0f / view::kOccluderRangeM);
   fullscreen_.draw();
   glBindSampler(0, 0);
   glBindSampler(1, 0);

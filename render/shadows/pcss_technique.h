@@ -46,7 +46,7 @@ class PcssTechnique final : public ShadowTechnique {
  public:
   PcssTechnique();
   std::string_view name() const override { return "pcss"; }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const view::FrameView& view) override;
 
   const LightFrustum& frustum() const { return frustum_; }
 

@@ -45,7 +45,7 @@ void PlanarTechnique::ensure_receivers(const scene::Scene& scene) {
   receiver_scene_ = &scene;
 }
 
-void PlanarTechnique::render_visibility(const frame::FrameView& view) {
+void PlanarTechnique::render_visibility(const view::FrameView& view) {
   ensure_receivers(*view.scene);
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   glViewport(0, 0, view.width_px, view.height_px);
@@ -54,22 +54,22 @@ void PlanarTechnique::render_visibility(const frame::FrameView& view) {
   glDisable(GL_CULL_FACE);  // a projection can flip a triangle's winding
   glClearColor(1.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  const frame::ScreenRect& rect = view.receiver_rect;
+  const view::ScreenRect& rect = view.receiver_rect;
   if (receivers_.empty() || rect.empty()) return;
   clear_shadowed_bit();
 
   const bool directional = view.light.type == scene::LightType::Directional;
   const gl::Program& p = directional ? directional_program_ : point_program_;
   p.use();
-  frame::bind_gbuffer_inputs(p, view.gbuffer, 0);
+  view::bind_gbuffer_inputs(p, view.gbuffer, 0);
   p.set("u_view_projection", view.view_projection);
-  p.set("u_inverse_occluder_range_m", 1.0f / frame::kOccluderRangeM);
+  p.set("u_inverse_occluder_range_m", 1.0f / view::kOccluderRangeM);
   if (!directional) p.set("u_light_position_m", view.light.position_m);
   glEnable(GL_SCISSOR_TEST);
   glScissor(rect.x0, rect.y0, rect.width(), rect.height());
   glEnable(GL_STENCIL_TEST);
   // Receiver pixels not yet shadowed pass, and become shadowed: each is shaded once.
-  const GLuint receiver = frame::kStencilPresent | frame::kStencilReceiver;
+  const GLuint receiver = view::kStencilPresent | view::kStencilReceiver;
   glStencilFunc(GL_EQUAL, GLint(receiver), receiver | kShadowedStencilBit);
   glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
   glStencilMask(kShadowedStencilBit);
@@ -84,7 +84,7 @@ void PlanarTechnique::render_visibility(const frame::FrameView& view) {
     p.set("u_receiver_id", GLuint(receiver_plane.object_index + 1));
     // Every caster, the receiver too if it casts: what lies on or behind the plane is
     // discarded per fragment by its height, so no caster needs sorting out here.
-    view.gpu_scene->draw(frame::DrawSet::Casters, [&](const frame::DrawnObject& object) {
+    view.gpu_scene->draw(view::DrawSet::Casters, [&](const view::DrawnObject& object) {
       p.set("u_model", object.model);
     });
   }

@@ -27,12 +27,12 @@ const gl::Program& ShadowMapTechnique::visibility_program(int taps, bool directi
   return found->second;
 }
 
-frame::ScreenRect ShadowMapTechnique::prepare_single_map(const frame::FrameView& view,
+view::ScreenRect ShadowMapTechnique::prepare_single_map(const view::FrameView& view,
                                                          int map_size_texels, int taps) {
   frustum_ = fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds,
                                map_size_texels);
   depth_map_.render(view, frustum_, map_size_texels);
-  const frame::ScreenRect rect = begin_receiver_pass(view, frustum_);
+  const view::ScreenRect rect = begin_receiver_pass(view, frustum_);
   if (rect.empty()) return rect;
   const gl::Program& p =
       visibility_program(taps, view.light.type == scene::LightType::Directional, false);
@@ -41,7 +41,7 @@ frame::ScreenRect ShadowMapTechnique::prepare_single_map(const frame::FrameView&
   return rect;
 }
 
-frame::ScreenRect ShadowMapTechnique::prepare_cube_map(const frame::FrameView& view,
+view::ScreenRect ShadowMapTechnique::prepare_cube_map(const view::FrameView& view,
                                                        int map_size_texels, int taps) {
   const CubeFrustum cube = fit_cube_frustum(view.light, view.caster_bounds, view.receiver_bounds,
                                             map_size_texels);
@@ -52,7 +52,7 @@ frame::ScreenRect ShadowMapTechnique::prepare_cube_map(const frame::FrameView& v
   frustum_.near_m = cube.near_m;
   frustum_.far_m = cube.far_m;
   frustum_.texel_m_at_unit_distance = cube.texel_m_at_unit_distance;
-  const frame::ScreenRect rect = begin_receiver_pass(view, view.receiver_rect);
+  const view::ScreenRect rect = begin_receiver_pass(view, view.receiver_rect);
   if (rect.empty()) return rect;
   const gl::Program& p = visibility_program(taps, false, true);
   p.use();
@@ -66,7 +66,7 @@ frame::ScreenRect ShadowMapTechnique::prepare_cube_map(const frame::FrameView& v
   return rect;
 }
 
-void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
+void ShadowMapTechnique::render_visibility(const view::FrameView& view) {
   const control::ControlState& controls = *view.controls;
   const int map_size_texels = int(controls.integer("shadow.map_size"));
   const int taps = options_.filtered ? std::clamp(int(controls.integer("pcf.taps")), 1, kMaxPoissonTaps)
@@ -78,8 +78,8 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
 
   const gl::Program& p = visibility_program(taps, view.light.type == scene::LightType::Directional,
                                             used_cube_map_);
-  frame::bind_gbuffer_inputs(p, view.gbuffer, 2);
-  p.set("u_window_to_world", frame::window_to_world(view.inverse_view_projection, view.width_px,
+  view::bind_gbuffer_inputs(p, view.gbuffer, 2);
+  p.set("u_window_to_world", view::window_to_world(view.inverse_view_projection, view.width_px,
                                                     view.height_px));
   set_light_lookup_uniforms(p, view.light, frustum_,
                             DepthBias{.constant_m = options_.constant_bias_m,
@@ -88,14 +88,14 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
     p.set_array("u_taps", taps_.data(), taps);
     p.set("u_filter_radius_uv", options_.filter_radius_texels / float(map_size_texels));
   }
-  p.set("u_inverse_occluder_range_m", 1.0f / frame::kOccluderRangeM);
+  p.set("u_inverse_occluder_range_m", 1.0f / view::kOccluderRangeM);
   fullscreen_.draw();
   glBindSampler(0, 0);
   glBindSampler(1, 0);
   end_receiver_pass();
 }
 
-bool AmongCastersStandIn::render_if_needed(const frame::FrameView& view) {
+bool AmongCastersStandIn::render_if_needed(const view::FrameView& view) {
   if (!needs_cube_map(view.light, view.caster_bounds)) return false;
   if (!pcf_) pcf_.emplace(ShadowMapOptions{});
   pcf_->render_visibility(view);

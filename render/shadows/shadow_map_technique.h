@@ -34,14 +34,14 @@ class ShadowMapTechnique final : public ShadowTechnique {
  public:
   explicit ShadowMapTechnique(ShadowMapOptions options);
   std::string_view name() const override { return options_.filtered ? "pcf" : "map"; }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const view::FrameView& view) override;
 
   // The frustum of the last frame (tests and the bench read it); with a cube map, its depth
   // range and texel size.
   const LightFrustum& frustum() const { return frustum_; }
   bool used_cube_map() const { return used_cube_map_; }
   // The screen rectangle the last visibility pass shaded (outside it: cleared to lit).
-  const frame::ScreenRect& shaded_rect() const { return shaded_rect_; }
+  const view::ScreenRect& shaded_rect() const { return shaded_rect_; }
 
  private:
   // One program per tap count, light type and map kind, compiled on first use and kept. The
@@ -50,8 +50,8 @@ class ShadowMapTechnique final : public ShadowTechnique {
   // is one compile the first time a count is used.
   const gl::Program& visibility_program(int taps, bool directional, bool cube);
   // The depth pass and visibility set-up of either map kind; returns the shaded rectangle.
-  frame::ScreenRect prepare_single_map(const frame::FrameView& view, int map_size_texels, int taps);
-  frame::ScreenRect prepare_cube_map(const frame::FrameView& view, int map_size_texels, int taps);
+  view::ScreenRect prepare_single_map(const view::FrameView& view, int map_size_texels, int taps);
+  view::ScreenRect prepare_cube_map(const view::FrameView& view, int map_size_texels, int taps);
 
   ShadowMapOptions options_;
   std::map<int, gl::Program> visibility_programs_;
@@ -62,7 +62,7 @@ class ShadowMapTechnique final : public ShadowTechnique {
   std::vector<glm::vec2> taps_;
   gl::FullscreenTriangle fullscreen_;
   LightFrustum frustum_;
-  frame::ScreenRect shaded_rect_;
+  view::ScreenRect shaded_rect_;
   bool used_cube_map_ = false;
 };
 
@@ -72,7 +72,7 @@ class ShadowMapTechnique final : public ShadowTechnique {
 class AmongCastersStandIn {
  public:
   // Draws this frame's visibility and returns true when the light needs a cube map.
-  bool render_if_needed(const frame::FrameView& view);
+  bool render_if_needed(const view::FrameView& view);
 
  private:
   std::optional<ShadowMapTechnique> pcf_;  // created the first time a light needs it

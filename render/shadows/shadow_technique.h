@@ -1,11 +1,11 @@
 #pragma once
 // One shadow technique = one unit behind this interface. Its only output is the
-// screen-space visibility texture the hatching reads (DESIGN.md), so techniques are
+// screen-space visibility texture the hatching reads (docs/architecture.md), so techniques are
 // interchangeable at run time and the buffer measured against the reference is the one
 // the picture was shaded with.
 #include <string_view>
 
-#include "frame/frame_view.h"
+#include "view/frame_view.h"
 
 namespace hatchlight::shadows {
 
@@ -15,7 +15,7 @@ class ShadowTechnique {
   virtual std::string_view name() const = 0;
   // Writes R = visibility (1 lit ... 0 shadowed), G = occluder distance / kOccluderRangeM,
   // A = 1 for every visible surface pixel of view.visibility_framebuffer.
-  virtual void render_visibility(const frame::FrameView& view) = 0;
+  virtual void render_visibility(const view::FrameView& view) = 0;
 };
 
 }  // namespace hatchlight::shadows

@@ -40,8 +40,8 @@ ShadowVolumeTechnique::ShadowVolumeTechnique()
       volume_vertex_array_(gl::VertexArray::create()) {
   glBindVertexArray(volume_vertex_array_.get());
   glBindBuffer(GL_ARRAY_BUFFER, volume_vertices_.get());
-  glEnableVertexAttribArray(frame::kPositionAttribute);
-  glVertexAttribPointer(frame::kPositionAttribute, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4),
+  glEnableVertexAttribArray(view::kPositionAttribute);
+  glVertexAttribPointer(view::kPositionAttribute, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4),
                         nullptr);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -66,7 +66,7 @@ void ShadowVolumeTechnique::ensure_casters(const scene::Scene& scene) {
   caster_scene_ = &scene;
 }
 
-void ShadowVolumeTechnique::ensure_targets(const frame::FrameView& view) {
+void ShadowVolumeTechnique::ensure_targets(const view::FrameView& view) {
   // The colour is the frame's own visibility texture, so the final pass can test this
   // technique's stencil while writing it.
   GLint visibility_texture = 0;
@@ -94,7 +94,7 @@ void ShadowVolumeTechnique::ensure_targets(const frame::FrameView& view) {
   depth_valid_ = false;
 }
 
-void ShadowVolumeTechnique::render_visibility(const frame::FrameView& view) {
+void ShadowVolumeTechnique::render_visibility(const view::FrameView& view) {
   ensure_casters(*view.scene);
   ensure_targets(view);
   const glm::mat4 view_projection = infinite_far_projection(view.projection) * view.view;
@@ -122,7 +122,7 @@ void ShadowVolumeTechnique::render_visibility(const frame::FrameView& view) {
     glDepthMask(GL_TRUE);
     glClearDepthf(1.0f);
     glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    view.gpu_scene->draw(frame::DrawSet::All, [&](const frame::DrawnObject& object) {
+    view.gpu_scene->draw(view::DrawSet::All, [&](const view::DrawnObject& object) {
       volume_program_.set("u_model", object.model);
     });
     depth_view_projection_ = view_projection;
@@ -148,7 +148,7 @@ void ShadowVolumeTechnique::render_visibility(const frame::FrameView& view) {
     const GLsizei count = GLsizei(volume_vertex_data_.size()) - first;
     if (count > 0) ranges_.push_back({&caster, first, count, zfail});
   }
-  const frame::ScreenRect& rect = view.receiver_rect;
+  const view::ScreenRect& rect = view.receiver_rect;
   if (!ranges_.empty() && !rect.empty()) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(rect.x0, rect.y0, rect.width(), rect.height());
@@ -182,7 +182,7 @@ void ShadowVolumeTechnique::render_visibility(const frame::FrameView& view) {
     glStencilFunc(GL_NOTEQUAL, 0, 0xFFu);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     visibility_program_.use();
-    frame::bind_gbuffer_inputs(visibility_program_, view.gbuffer, 0);
+    view::bind_gbuffer_inputs(visibility_program_, view.gbuffer, 0);
     fullscreen_.draw();
   }
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -33,7 +33,7 @@ class ShadowVolumeTechnique final : public ShadowTechnique {
  public:
   ShadowVolumeTechnique();
   std::string_view name() const override { return "volume"; }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const view::FrameView& view) override;
 
  private:
   struct Caster {
@@ -46,7 +46,7 @@ class ShadowVolumeTechnique final : public ShadowTechnique {
     float radius_m = 0.0f;
   };
   void ensure_casters(const scene::Scene& scene);
-  void ensure_targets(const frame::FrameView& view);
+  void ensure_targets(const view::FrameView& view);
   // A caster's run of the frame's volume vertices.
   struct VolumeRange {
     const Caster* caster;

@@ -94,7 +94,7 @@ void BM_CompositePlate_640x480(benchmark::State& state) {
   reference::ReferenceLight light = view.light;
   for (auto _ : state) {
     if (state.range(0) == 1) light.pose.position_m.x += 1e-3f;
-    frame::Plate plate = compositor.composite(photo, light);
+    scene::Plate plate = compositor.composite(photo, light);
     benchmark::DoNotOptimize(plate);
   }
   state.SetLabel(state.range(0) == 0 ? "light still" : "light moving");

@@ -1,7 +1,7 @@
 # Headless render tests on Mesa llvmpipe (EGL surfaceless); each runs twice: as the driver
 # comes, and held to GLES 3.0 with MESA_GLES_VERSION_OVERRIDE=3.0.
 add_library(hl_render_test_support STATIC render_test_support.cpp)
-target_link_libraries(hl_render_test_support PUBLIC hl_render)
+target_link_libraries(hl_render_test_support PUBLIC hl_kiosk)
 target_include_directories(hl_render_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(hatchlight_add_render_test name)

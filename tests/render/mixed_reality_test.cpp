@@ -201,7 +201,7 @@ TEST_F(MixedRealityTest, CompositesVirtualShadowsOverThePlateWithoutDarkeningRea
   frame::Renderer& renderer = *exhibit.renderer;
   mr::PlateCompositor compositor(renderer.scene(), float(kWidth) / float(kHeight));
   const reference::ReferenceLight light = reference::reference_light(renderer.scene(), exhibit.controls);
-  const frame::Plate plate = compositor.composite(photos_[0], light);
+  const scene::Plate plate = compositor.composite(photos_[0], light);
   renderer.set_plate(plate);
   renderer.render(exhibit.controls);
   const cv::Mat mixed = output_top_down(renderer);

@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "app/exhibit.h"
+#include "kiosk/exhibit.h"
 #include "scene/scene.h"
 
 namespace hatchlight::testing {

@@ -6,14 +6,14 @@
 # `ctest -j` runs beside it.
 if(HATCHLIGHT_HAVE_MOSQUITTO)
   add_executable(room_publish_raw publish_raw.cpp)
-  target_link_libraries(room_publish_raw PRIVATE hl_room_link hl_control)
+  target_link_libraries(room_publish_raw PRIVATE hl_room_link hl_transport)
   add_test(NAME room_of_kiosks
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/room_of_kiosks.sh $<TARGET_FILE:hatchlight>
                    $<TARGET_FILE:hatchlight-inputd> $<TARGET_FILE:room_publish_raw> ${PROJECT_SOURCE_DIR})
   set_tests_properties(room_of_kiosks PROPERTIES LABELS "e2e;room" TIMEOUT 240 SKIP_RETURN_CODE 77
                         RUN_SERIAL TRUE)
   hatchlight_add_gtest(room_mosquitto_link_test SOURCES mosquitto_link_test.cpp
-                       LIBS hl_room_link hl_control LABELS room)
+                       LIBS hl_room_link hl_transport LABELS room)
 endif()
 if(HATCHLIGHT_HAVE_MOSQUITTO)
   add_test(NAME room_security

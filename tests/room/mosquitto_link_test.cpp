@@ -17,7 +17,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 
 namespace hatchlight::control::room {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 #include "control/room/mosquitto_link.h"
 
 int main(int argc, char** argv) {

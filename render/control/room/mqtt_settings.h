@@ -18,7 +18,7 @@
 
 #include <toml++/toml.h>
 
-#include "control/result.h"
+#include "control/util/result.h"
 
 namespace hatchlight::control::room {
 

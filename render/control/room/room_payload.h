@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "control/protocol.h"
-#include "control/result.h"
+#include "control/util/result.h"
 
 namespace hatchlight::control::room {
 

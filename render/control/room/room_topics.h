@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "control/result.h"
+#include "control/util/result.h"
 
 namespace hatchlight::control::room {
 

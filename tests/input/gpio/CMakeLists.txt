@@ -1,19 +1,19 @@
 hatchlight_add_gtest(test_gpio_input
   SOURCES
     encoder_trace_generator.cpp
-    test_quadrature_decoder.cpp
-    test_generated_traces.cpp
-    test_edge_reorder_buffer.cpp
-    test_rotary_acceleration.cpp
-    test_button_debouncer.cpp
-    test_gpio_trace.cpp
-    test_replay_gpio_command.cpp
+    quadrature_decoder_test.cpp
+    generated_traces_test.cpp
+    edge_reorder_buffer_test.cpp
+    rotary_acceleration_test.cpp
+    button_debouncer_test.cpp
+    gpio_trace_test.cpp
+    replay_gpio_command_test.cpp
   LIBS hl_gpio
   LABELS input)
 
 if(HATCHLIGHT_HAVE_GPIOD)
   hatchlight_add_gtest(test_gpiod_encoder_lines
-    SOURCES test_gpiod_encoder_lines.cpp
+    SOURCES gpiod_encoder_lines_test.cpp
     LIBS hl_gpio
     LABELS input device)
 endif()

@@ -1,15 +1,15 @@
 hatchlight_add_gtest(test_hid_input
   SOURCES
-    test_report_descriptor.cpp
-    test_report_decoder.cpp
-    test_hid_recording.cpp
-    test_recorded_devices.cpp
+    report_descriptor_test.cpp
+    report_decoder_test.cpp
+    hid_recording_test.cpp
+    recorded_devices_test.cpp
   LIBS hl_hid
   LABELS input)
 
 if(HATCHLIGHT_HAVE_HIDAPI)
   hatchlight_add_gtest(test_hidapi_device
-    SOURCES test_hidapi_device.cpp
+    SOURCES hidapi_device_test.cpp
     LIBS hl_hid
     LABELS input device)
 endif()

@@ -7,7 +7,7 @@
 #include <mutex>
 #include <thread>
 
-#include "control/monotonic_clock.h"
+#include "control/util/monotonic_clock.h"
 #include "inputd/input_daemon.h"
 #include "socket_test_support.h"
 

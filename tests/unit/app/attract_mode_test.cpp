@@ -1,4 +1,4 @@
-#include "app/attract_mode.h"
+#include "kiosk/attract_mode.h"
 
 #include <gtest/gtest.h>
 

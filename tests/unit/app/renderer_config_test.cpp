@@ -1,4 +1,4 @@
-#include "app/renderer_config.h"
+#include "kiosk/renderer_config.h"
 
 #include <gtest/gtest.h>
 

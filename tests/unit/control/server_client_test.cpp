@@ -13,10 +13,10 @@
 #include <fstream>
 #include <thread>
 
-#include "control/client.h"
+#include "control/transport/client.h"
 #include "control/control_state.h"
-#include "control/server.h"
-#include "control/unix_address.h"
+#include "control/transport/server.h"
+#include "control/transport/unix_address.h"
 #include "socket_test_support.h"
 
 namespace hatchlight::control {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "control/control_state.h"
-#include "control/server.h"
+#include "control/transport/server.h"
 
 namespace hatchlight::control::testing_support {
 

@@ -4,10 +4,10 @@
 #include <cstdlib>
 #include <vector>
 
-#include "control/line_reader.h"
-#include "control/peer_policy.h"
-#include "control/rate_limiter.h"
-#include "control/socket_path.h"
+#include "control/transport/line_reader.h"
+#include "control/transport/peer_policy.h"
+#include "control/transport/rate_limiter.h"
+#include "control/transport/socket_path.h"
 
 namespace hatchlight::control {
 namespace {

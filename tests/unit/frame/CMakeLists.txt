@@ -1,3 +1,2 @@
 # Pure frame logic (no GL): screen-space bounds for scissoring full-screen passes.
-hatchlight_add_gtest(test_screen_bounds SOURCES test_screen_bounds.cpp LIBS hl_scene glm::glm)
-target_include_directories(test_screen_bounds PRIVATE ${PROJECT_SOURCE_DIR}/render)
+hatchlight_add_gtest(test_screen_bounds SOURCES screen_bounds_test.cpp LIBS hl_view)

@@ -1,3 +1,3 @@
 hatchlight_add_gtest(test_mr_detection
-  SOURCES test_shadow_detection.cpp test_shadow_evaluation.cpp test_mr_detect_command.cpp
+  SOURCES shadow_detection_test.cpp shadow_evaluation_test.cpp mr_detect_command_test.cpp
   LIBS hl_mr hl_mr_command hatchlight::opencv_imgcodecs)

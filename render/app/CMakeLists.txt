@@ -1,0 +1,20 @@
+# The hatchlight executable's subcommands: run, render, reference, export, bench, ctl, mr-detect.
+
+# `hatchlight ctl` and `hatchlight ctl room`.
+add_library(hl_ctl STATIC ctl_command.cpp ctl_room_command.cpp)
+hatchlight_layer(hl_ctl)
+target_link_libraries(hl_ctl PUBLIC hl_transport hl_room hl_room_link CLI11::CLI11)
+
+# `hatchlight reference` and `hatchlight export`.
+add_library(hl_reference_command STATIC reference_command.cpp export_command.cpp)
+hatchlight_layer(hl_reference_command)
+target_link_libraries(hl_reference_command PUBLIC CLI11::CLI11 hl_scene_view_cli hl_reference hl_image
+                      hl_scene PRIVATE spdlog::spdlog)
+
+add_executable(hatchlight main.cpp render_command.cpp run_command.cpp bench_command.cpp)
+target_link_libraries(hatchlight PRIVATE hl_kiosk hl_ctl hl_reference_command hl_scene_view_cli
+                      hl_bench CLI11::CLI11 PkgConfig::TOMLPP)
+if(HATCHLIGHT_HAVE_MR)
+  target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_MR)
+  target_link_libraries(hatchlight PRIVATE hl_mr_command)
+endif()

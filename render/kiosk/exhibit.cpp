@@ -1,0 +1,37 @@
+#include "kiosk/exhibit.h"
+
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+
+#include "npr/style_file.h"
+#include "scene/scene.h"
+#include "scene/scene_controls.h"
+
+namespace hatchlight::app {
+
+std::string gl_device_name() {
+  const auto text = [](GLenum name) {
+    const char* value = reinterpret_cast<const char*>(glGetString(name));
+    return std::string(value != nullptr ? value : "?");
+  };
+  return text(GL_RENDERER) + " | " + text(GL_VERSION);
+}
+
+Exhibit open_exhibit(const ExhibitOptions& options) {
+  Exhibit exhibit;
+  scene::Scene scene = scene::load_scene_file(scene::resolve_scene_path(options.scene));
+  std::vector<std::string> overrides = options.set;
+  if (!options.technique.empty()) overrides.push_back("technique=" + options.technique);
+  exhibit.controls = scene::initial_controls(scene, overrides);
+
+  exhibit.display = platform::open_platform(options.platform, options.size);
+  spdlog::info("{}: {}, {}x{}", exhibit.display->name(), gl_device_name(),
+               exhibit.display->width_px(), exhibit.display->height_px());
+  exhibit.renderer = std::make_unique<frame::Renderer>(
+      std::move(scene), exhibit.display->width_px(), exhibit.display->height_px(),
+      npr::load_shipped_styles());
+  return exhibit;
+}
+
+}  // namespace hatchlight::app

@@ -1,0 +1,367 @@
+#include "kiosk/kiosk_loop.h"
+
+#include <signal.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "kiosk/auto_technique.h"
+#include "control/util/monotonic_clock.h"
+#include "image/image_files.h"
+#include "scene/scene.h"
+
+namespace hatchlight::app {
+namespace {
+
+// "a,b,c" for a status field or the summary line; "none" for nothing.
+std::string comma_list(const std::vector<std::string>& items) {
+  std::string joined;
+  for (const std::string& item : items) joined += (joined.empty() ? "" : ",") + item;
+  return joined.empty() ? "none" : joined;
+}
+
+// SIGINT/SIGTERM end the loop, SIGHUP reloads the settings; read through a descriptor so
+// poll() sees them.
+int open_signal_fd() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGHUP);
+  sigprocmask(SIG_BLOCK, &signals, nullptr);
+  return signalfd(-1, &signals, SFD_CLOEXEC | SFD_NONBLOCK);
+}
+
+// Before the socket opens: the first input must not wait for shader compiles.
+Exhibit warmed_up(Exhibit exhibit) {
+  exhibit.renderer->warm_up_techniques(exhibit.controls);
+  return exhibit;
+}
+
+}  // namespace
+
+KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
+    : exhibit_(warmed_up(std::move(exhibit))),
+      options_(std::move(options)),
+      server_([this] {
+        control::ServerOptions server_options;
+        server_options.socket_path = options_.socket_path;
+        server_options.allowed_gid = options_.allowed_gid;
+        return server_options;
+      }()),
+      attract_(options_.config.attract, control::monotonic_ns()),
+      started_ns_(control::monotonic_ns()) {
+  if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
+  if (options_.config.mqtt.enabled) room_.emplace(options_.config.mqtt);
+  choose_auto_technique(*exhibit_.renderer, options_.config.auto_technique);
+}
+
+std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
+                                                const control::Request& request) {
+  switch (request.command) {
+    case control::Command::Set: {
+      control::Result<control::ChangeSet> changes = exhibit_.controls.apply(request.assignments);
+      if (!changes) return control::Reply::failure(request.seq, changes.error());
+      exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
+      if (!changes.value().empty()) {
+        if (attract_.drifting()) spdlog::info("attract mode: input, the light stops drifting");
+        attract_.on_input(control::monotonic_ns());
+        if (request.t_ns != 0) input_times_ns_.push_back(request.t_ns);
+        if (room_ && request.t_ns != 0) room_->local_change(changes.value());
+      }
+      return control::Reply::ok(request.seq);
+    }
+    case control::Command::Get:
+      return control::Reply::ok(request.seq,
+                                control::to_fields(exhibit_.controls.values(request.keys)));
+    case control::Command::Status:
+      return control::Reply::ok(request.seq, status_fields());
+    case control::Command::Screenshot:
+      screenshots_.push_back({client, request.seq});
+      return std::nullopt;  // answered with the next frame shown
+    case control::Command::Devices:
+      devices_[client] = request.devices;
+      return control::Reply::ok(request.seq);
+  }
+  return control::Reply::failure(request.seq, {"command", "unhandled command"});
+}
+
+void KioskLoop::on_disconnect(control::ClientId client) {
+  std::erase_if(screenshots_, [client](const PendingScreenshot& s) { return s.client == client; });
+  devices_.erase(client);
+}
+
+std::string KioskLoop::unavailable_field() const {
+  std::vector<std::string> names;
+  for (const auto& [name, why] : exhibit_.renderer->unavailable_techniques()) names.push_back(name);
+  return comma_list(names);
+}
+
+std::string KioskLoop::devices_field() const {
+  // Empty: no daemon connected, or one with no devices configured.
+  std::vector<std::string> entries;
+  for (const auto& [client, devices] : devices_) {
+    for (const control::DevicePresence& device : devices) {
+      entries.push_back(device.name + (device.connected ? ":connected" : ":absent"));
+    }
+  }
+  return comma_list(entries);
+}
+
+std::vector<control::ReplyField> KioskLoop::status_fields() const {
+  uint64_t now = control::monotonic_ns();
+  return {
+      {"fps", fmt::format("{}", recent_frame_end_ns_.size())},
+      {"frame_ms_median", fmt::format("{:.2f}", stats_.median_frame_ms())},
+      {"frame_ms_p95", fmt::format("{:.2f}", stats_.p95_frame_ms())},
+      {"frames", fmt::format("{}", stats_.frames())},
+      {"technique", std::string(exhibit_.renderer->active_technique())},
+      {"techniques_unavailable", unavailable_field()},
+      {"latency_ms_median", fmt::format("{:.2f}", stats_.median_latency_ms())},
+      {"latency_ms_p99", fmt::format("{:.2f}", stats_.p99_latency_ms())},
+      {"input_wait_ms_p99", fmt::format("{:.2f}", stats_.p99_input_wait_ms())},
+      {"clients", fmt::format("{}", server_.client_count())},
+      {"devices", devices_field()},
+      {"platform", std::string(exhibit_.display->name())},
+      {"scene", options_.config.scene},
+      {"scene_loading", scene_load_ ? scene_load_->scene_name() : "none"},
+      {"attract", attract_.drifting() ? "drifting" : attract_.settings().enabled() ? "waiting" : "off"},
+      {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
+      {"room", room_ ? room_->state() : "off"},
+  };
+}
+
+void KioskLoop::draw_frame() {
+  frame::Renderer& renderer = *exhibit_.renderer;
+  uint64_t start_ns = control::monotonic_ns();
+  renderer.render(exhibit_.controls);
+  exhibit_.display->present(renderer.output_framebuffer());
+  glFinish();
+  uint64_t end_ns = control::monotonic_ns();
+  stats_.add_frame_ms(double(end_ns - start_ns) / 1e6);
+  if (scene_load_) ++frames_while_loading_;
+  for (uint64_t input_ns : input_times_ns_) {
+    if (input_ns <= start_ns) {
+      stats_.add_input(double(end_ns - input_ns) / 1e6, double(start_ns - input_ns) / 1e6);
+    }
+  }
+  input_times_ns_.clear();
+  recent_frame_end_ns_.push_back(end_ns);
+  while (!recent_frame_end_ns_.empty() && recent_frame_end_ns_.front() + 1000000000ull < end_ns) {
+    recent_frame_end_ns_.pop_front();
+  }
+  std::string technique(renderer.active_technique());
+  if (std::find(techniques_shown_.begin(), techniques_shown_.end(), technique) ==
+      techniques_shown_.end()) {
+    techniques_shown_.push_back(technique);
+  }
+  if (!options_.record_dir.empty()) {
+    image::write_file_atomically(
+        fmt::format("{}/frame-{:04d}.png", options_.record_dir, frames_recorded_++),
+        image::encode_png_rgb(renderer.read_output_rgba(), renderer.width_px(),
+                              renderer.height_px()));
+  }
+}
+
+void KioskLoop::answer_screenshots() {
+  if (screenshots_.empty()) return;
+  frame::Renderer& renderer = *exhibit_.renderer;
+  std::vector<uint8_t> png = image::encode_png_rgb(renderer.read_output_rgba(),
+                                                   renderer.width_px(), renderer.height_px());
+  for (const PendingScreenshot& shot : screenshots_) server_.send_png(shot.client, shot.seq, png);
+  screenshots_.clear();
+}
+
+std::string KioskLoop::techniques_shown() const { return comma_list(techniques_shown_); }
+
+// The new scene replaces the old one only once it loaded and its renderer is complete; on any
+// error the exhibit keeps showing the old one.
+void KioskLoop::advance_scene_load() {
+  if (!scene_load_) return;
+  try {
+    if (!scene_load_->step()) return;
+  } catch (const std::exception& error) {
+    spdlog::error("reload: {}; keeping scene '{}'", error.what(), options_.config.scene);
+    scene_load_.reset();
+    return;
+  }
+  spdlog::info("reload: exhibit.scene {} -> {} (loaded in {:.2f} s; {} frames drawn meanwhile)",
+               options_.config.scene, scene_load_->scene_name(),
+               double(control::monotonic_ns() - scene_load_started_ns_) / 1e9,
+               frames_while_loading_);
+  options_.config.scene = scene_load_->scene_name();
+#ifdef HATCHLIGHT_HAVE_MIXED
+  plate_feed_.reset();  // it reads the old scene
+  plate_feed_failed_ = false;
+#endif
+  exhibit_.renderer = scene_load_->take_renderer();
+  exhibit_.controls = scene_load_->take_controls();
+  choose_auto_technique(*exhibit_.renderer, options_.config.auto_technique);
+  scene_load_.reset();
+  input_times_ns_.clear();
+}
+
+void KioskLoop::reload() {
+  if (!options_.reload_config) {
+    spdlog::warn("reload: no settings file to re-read (started without --config)");
+    return;
+  }
+  RendererConfig next;
+  try {
+    next = options_.reload_config();
+  } catch (const std::exception& error) {
+    spdlog::error("reload: {}; keeping the current settings", error.what());
+    return;
+  }
+  std::vector<ConfigChange> changes = config_changes(options_.config, next);
+  if (changes.empty()) spdlog::info("reload: settings unchanged");
+  RendererConfig& current = options_.config;
+  for (const ConfigChange& change : changes) {
+    if (!change.live) {
+      spdlog::warn("reload: {} {} -> {} takes effect at the next start", change.field,
+                   change.before, change.after);
+    } else if (change.field == "exhibit.scene") {
+      if (!scene_load_ || scene_load_->scene_name() != next.scene) {
+        spdlog::info("reload: loading scene '{}' beside '{}'", next.scene, current.scene);
+        scene_load_.emplace(next.scene, options_.scene_overrides, exhibit_.display->width_px(),
+                            exhibit_.display->height_px());
+        scene_load_started_ns_ = control::monotonic_ns();
+        frames_while_loading_ = 0;
+      }
+    } else {
+      spdlog::info("reload: {} {} -> {}", change.field, change.before, change.after);
+    }
+  }
+  if (!(next.attract == current.attract)) {
+    current.attract = next.attract;
+    attract_.set_settings(current.attract, control::monotonic_ns());
+  }
+  // Also when unchanged: a bench run since the last read (hatchlight-bench.service) is taken up.
+  current.auto_technique = next.auto_technique;
+  choose_auto_technique(*exhibit_.renderer, current.auto_technique);
+}
+
+// A network update was validated and ordered by the room member; it is applied like a socket
+// `set`. Its t_ns is the sender's clock (another machine), so latency counts from arrival.
+void KioskLoop::service_room(const std::vector<pollfd>& fds) {
+  for (const control::Update& update : room_->service(fds)) {
+    control::Result<control::ChangeSet> changes = exhibit_.controls.apply(update);
+    if (!changes) {
+      spdlog::error("mqtt: update rejected: {}: {}; state unchanged", changes.error().field, changes.error().message);
+      continue;
+    }
+    exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
+    if (changes.value().empty()) continue;
+    if (attract_.drifting()) spdlog::info("attract mode: input, the light stops drifting");
+    attract_.on_input(control::monotonic_ns());
+    input_times_ns_.push_back(control::monotonic_ns());
+  }
+  const uint64_t now = control::monotonic_ns();
+  if (room_->status_due(now)) room_->publish_status(status_fields(), now);
+}
+
+// Attract mode: nobody touched a control for a while, so the light drifts round.
+void KioskLoop::drift_light() {
+  const bool was_drifting = attract_.drifting();
+  std::optional<double> azimuth =
+      attract_.azimuth_at(control::monotonic_ns(), exhibit_.controls.number("light.azimuth"));
+  if (!azimuth) return;
+  if (!was_drifting) {
+    spdlog::info("attract mode: idle for {} min, the light drifts at {} deg/s",
+                 attract_.settings().idle_minutes, attract_.settings().azimuth_deg_per_s);
+  }
+  control::Result<control::ChangeSet> changes =
+      exhibit_.controls.apply({{"light.azimuth", *azimuth}});
+  if (changes) exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
+}
+
+#ifdef HATCHLIGHT_HAVE_MIXED
+void KioskLoop::follow_mode() {
+  if (exhibit_.controls.text("mode") != "mixed") {
+    plate_feed_.reset();
+    plate_feed_failed_ = false;
+    return;
+  }
+  if (plate_feed_ || plate_feed_failed_) return;
+  const frame::Renderer& renderer = *exhibit_.renderer;
+  try {
+    plate_feed_.emplace(renderer.scene(), float(renderer.width_px()) / float(renderer.height_px()),
+                        std::int64_t(control::monotonic_ns()));
+  } catch (const std::runtime_error& error) {
+    spdlog::error("mode=mixed: {}; showing the hatched scene", error.what());
+    plate_feed_failed_ = true;
+  }
+}
+#endif
+
+int KioskLoop::run() {
+  int signal_fd = open_signal_fd();
+  if (signal_fd < 0) throw std::runtime_error("signalfd failed");
+  spdlog::info("serving control socket {}", server_.path());
+  service_.ready();
+  std::vector<pollfd> fds;
+  for (;;) {
+    const bool frame_due = exhibit_.renderer->has_stale_passes() &&
+                           exhibit_.display->ready_for_frame();
+    fds.clear();
+    fds.push_back({signal_fd, POLLIN, 0});
+    if (exhibit_.display->event_fd() >= 0) fds.push_back({exhibit_.display->event_fd(), POLLIN, 0});
+    server_.append_poll_fds(fds);
+    if (room_) room_->append_poll_fds(fds);
+#ifdef HATCHLIGHT_HAVE_MIXED
+    follow_mode();
+    if (plate_feed_) plate_feed_->append_poll_fds(fds);
+#endif
+    // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
+    // nothing drawn.
+    int timeout_ms = (frame_due || !screenshots_.empty() || scene_load_) ? 0 : service_.poll_timeout_ms();
+    // Each of these may want the loop awake sooner (-1: no wish).
+    auto wake_within = [&timeout_ms](int ms) {
+      if (ms >= 0 && (timeout_ms < 0 || ms < timeout_ms)) timeout_ms = ms;
+    };
+    const uint64_t now_ns = control::monotonic_ns();
+    wake_within(attract_.timeout_ms(now_ns));
+    if (room_) wake_within(room_->poll_timeout_ms(now_ns));
+#ifdef HATCHLIGHT_HAVE_MIXED
+    if (plate_feed_ && plate_feed_->deadline_ns()) {
+      wake_within(int(std::max<std::int64_t>(0, (*plate_feed_->deadline_ns() - std::int64_t(now_ns)) / 1'000'000 + 1)));
+    }
+#endif
+    if (poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
+      throw std::runtime_error("poll failed");
+    }
+    if (fds[0].revents & POLLIN) {
+      signalfd_siginfo info{};
+      (void)!read(signal_fd, &info, sizeof info);
+      if (info.ssi_signo == SIGHUP) {
+        reload();
+      } else {
+        spdlog::info("signal {}: stopping", info.ssi_signo);
+        service_.stopping();
+        if (room_) room_->leave();
+        close(signal_fd);
+        return 0;
+      }
+    }
+    if (exhibit_.display->event_fd() >= 0 && (fds[1].revents & POLLIN)) {
+      exhibit_.display->handle_events();
+    }
+    server_.service(fds, *this);
+    if (room_) service_room(fds);
+#ifdef HATCHLIGHT_HAVE_MIXED
+    if (plate_feed_) plate_feed_->service(fds, exhibit_.controls, *exhibit_.renderer, std::int64_t(control::monotonic_ns()));
+#endif
+    drift_light();
+    service_.ping_if_due();
+    if (exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame()) draw_frame();
+    if (!exhibit_.renderer->has_stale_passes()) answer_screenshots();
+    advance_scene_load();
+  }
+}
+
+}  // namespace hatchlight::app

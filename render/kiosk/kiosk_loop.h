@@ -1,0 +1,92 @@
+#pragma once
+// The kiosk's event loop: control requests in, frames out, poll() in between. It never
+// draws a frame nobody asked for, and it keeps the last good control state whatever
+// clients send or however often they come and go.
+#include <deque>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kiosk/attract_mode.h"
+#ifdef HATCHLIGHT_HAVE_MIXED
+#include "kiosk/plate_feed.h"
+#endif
+#include "kiosk/exhibit.h"
+#include "kiosk/renderer_config.h"
+#include "kiosk/room_member.h"
+#include "kiosk/scene_load.h"
+#include "kiosk/service_notifier.h"
+#include "control/transport/server.h"
+#include "frame/frame_stats.h"
+
+namespace hatchlight::app {
+
+struct KioskOptions {
+  std::string socket_path;
+  std::optional<gid_t> allowed_gid;  // besides root and our own uid
+  std::string record_dir;  // when set, every drawn frame is also written as frame-NNNN.png
+  RendererConfig config;   // the settings the exhibit was opened with
+  // SIGHUP re-reads the settings with this (throws ConfigError); empty: no settings file.
+  std::function<RendererConfig()> reload_config;
+  std::vector<std::string> scene_overrides;  // --set K=V, applied over a reloaded scene too
+};
+
+class KioskLoop final : public control::RequestHandler {
+ public:
+  KioskLoop(Exhibit exhibit, KioskOptions options);
+  // Runs until SIGINT or SIGTERM (SIGHUP reloads the settings); returns the exit status.
+  int run();
+  const frame::FrameStats& stats() const { return stats_; }
+  std::string techniques_shown() const;
+
+  std::optional<control::Reply> handle(control::ClientId client,
+                                       const control::Request& request) override;
+  void on_disconnect(control::ClientId client) override;
+
+ private:
+  void draw_frame();
+  void reload();
+  // One piece of a pending scene load; swaps the new scene in when it is complete.
+  void advance_scene_load();
+  void drift_light();
+  void answer_screenshots();
+  std::vector<control::ReplyField> status_fields() const;
+  std::string devices_field() const;  // "gpio.knob0:connected,hid.dial:absent", or "none"
+  std::string unavailable_field() const;  // techniques that failed to build here, or "none"
+  // Applies what the room's control topic brought, publishes this kiosk's status when due.
+  void service_room(const std::vector<pollfd>& fds);
+#ifdef HATCHLIGHT_HAVE_MIXED
+  // mode=mixed: opens the scene's plate feed (once per scene; a failure is said once) and
+  // closes it when the mode leaves mixed.
+  void follow_mode();
+  std::optional<PlateFeed> plate_feed_;
+  bool plate_feed_failed_ = false;  // for the scene shown now
+#endif
+
+  Exhibit exhibit_;
+  KioskOptions options_;
+  control::ControlServer server_;
+  frame::FrameStats stats_;
+  ServiceNotifier service_;
+  AttractMode attract_;
+  uint64_t started_ns_;
+  std::deque<uint64_t> recent_frame_end_ns_;  // the last second's frames, for fps
+  std::vector<uint64_t> input_times_ns_;      // inputs applied since the last frame
+  struct PendingScreenshot {
+    control::ClientId client;
+    uint64_t seq;
+  };
+  std::vector<PendingScreenshot> screenshots_;
+  // What each connected input daemon last said about its devices; gone with the connection.
+  std::map<control::ClientId, std::vector<control::DevicePresence>> devices_;
+  std::optional<SceneLoad> scene_load_;  // a reload's new scene, loading beside the old
+  uint64_t scene_load_started_ns_ = 0;
+  int frames_while_loading_ = 0;  // drawn with the old scene during the load, for the log
+  std::vector<std::string> techniques_shown_;
+  int frames_recorded_ = 0;
+  std::optional<RoomMember> room_;  // [mqtt] enabled: this kiosk follows the room's control
+};
+
+}  // namespace hatchlight::app

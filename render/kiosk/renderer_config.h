@@ -1,0 +1,42 @@
+#pragma once
+// The kiosk's settings file (config/hatchlight.toml). Errors name file, line and field.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "kiosk/attract_mode.h"
+#include "kiosk/auto_technique_settings.h"
+#include "control/room/mqtt_settings.h"
+
+namespace hatchlight::app {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RendererConfig {
+  std::string platform = "auto";
+  int width_px = 1280;
+  int height_px = 720;
+  std::string scene = "default";
+  std::string socket_path;  // empty: control::default_socket_path()
+  std::string group;        // empty: only root and our own user may connect
+  AttractSettings attract;  // [attract]; off unless idle_minutes > 0
+  AutoTechniqueSettings auto_technique;  // [auto]
+  control::room::MqttSettings mqtt;  // [mqtt]; off unless enabled (a room of kiosks)
+};
+
+RendererConfig load_renderer_config(const std::string& path);
+
+// One field that differs between two configs, for a reload's log. `live`: the running kiosk
+// applies it (scene, attract mode); the others take effect at the next start.
+struct ConfigChange {
+  std::string field;  // "exhibit.scene"
+  std::string before;
+  std::string after;
+  bool live = false;  // exhibit.scene, attract.*, auto.*
+};
+std::vector<ConfigChange> config_changes(const RendererConfig& before, const RendererConfig& after);
+
+}  // namespace hatchlight::app

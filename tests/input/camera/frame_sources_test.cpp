@@ -1,0 +1,129 @@
+// Frame sources as the daemon's poll() loop uses them: readable fd, non-blocking read.
+// Synthetic (paced, with a gap), image sequence through VideoCapture (frames, end, loop, bad
+// path), libcamera (skipped without a camera).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "camera/synthetic_source.h"
+#include "camera/video_file_source.h"
+#include "control/util/monotonic_clock.h"
+#ifdef HATCHLIGHT_HAVE_LIBCAMERA
+#include "camera/libcamera_source.h"
+#endif
+
+namespace hatchlight::camera {
+namespace {
+
+// Waits for the source's fd, then reads; NotReady when nothing came within `timeout_ms`.
+FrameRead next(FrameSource& source, int timeout_ms = 1000) {
+  pollfd entry{source.fd(), POLLIN, 0};
+  if (poll(&entry, 1, timeout_ms) <= 0) return {};
+  return source.read();
+}
+
+std::int64_t now_ns() { return static_cast<std::int64_t>(control::monotonic_ns()); }
+
+TEST(SyntheticSource, DeliversPacedFramesWithTimestamps) {
+  SyntheticSceneConfig config;
+  config.frames_per_s = 100.0;
+  config.dropout_every_frames = 0;
+  SyntheticSource source(config, std::nullopt, now_ns());
+  const std::int64_t start = now_ns();
+  int frames = 0;
+  std::int64_t last_t = 0;
+  while (frames < 10) {
+    FrameRead read = next(source);
+    ASSERT_NE(read.status, FrameRead::Status::NotReady) << "no frame within a second";
+    ASSERT_EQ(read.status, FrameRead::Status::Frame);
+    EXPECT_EQ(read.frame.bgr.size(), cv::Size(640, 480));
+    EXPECT_GT(read.frame.t_ns, last_t);
+    last_t = read.frame.t_ns;
+    ++frames;
+  }
+  // 10 frames at 100 frames/s: at least 90 ms (a timer cannot run early).
+  EXPECT_GE(now_ns() - start, 90'000'000);
+}
+
+TEST(SyntheticSource, GapDeliversNothingThenFramesReturn) {
+  SyntheticSceneConfig config;
+  config.frames_per_s = 100.0;
+  const std::int64_t start = now_ns();
+  SyntheticSource source(config, FrameGap{0.0, 0.2}, start);
+  FrameRead read;
+  while (read.status != FrameRead::Status::Frame && now_ns() - start < 2'000'000'000) read = next(source);
+  ASSERT_EQ(read.status, FrameRead::Status::Frame);
+  EXPECT_GE(read.frame.t_ns - start, 200'000'000);
+}
+
+class ImageSequence : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("hl_camera_seq_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir_);
+    for (int i = 0; i < 3; ++i) {
+      cv::Mat frame(60, 80, CV_8UC3, cv::Scalar(10, 20, 30));
+      cv::circle(frame, {20 + 20 * i, 30}, 5, cv::Scalar(255, 255, 255), cv::FILLED);
+      cv::imwrite((dir_ / ("frame-" + std::to_string(i) + ".png")).string(), frame);
+    }
+    pattern_ = (dir_ / "frame-%d.png").string();
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+  std::string pattern_;
+};
+
+TEST_F(ImageSequence, PlaysEveryFrameThenEnds) {
+  VideoFileSource source(pattern_, 200.0, false);
+  for (int i = 0; i < 3; ++i) {
+    FrameRead read = next(source);
+    ASSERT_EQ(read.status, FrameRead::Status::Frame) << "frame " << i << ": " << read.error;
+    ASSERT_EQ(read.frame.bgr.size(), cv::Size(80, 60));
+    // The disc moved 20 px per frame: the frames are the files, in order.
+    EXPECT_EQ(read.frame.bgr.at<cv::Vec3b>(30, 20 + 20 * i), cv::Vec3b(255, 255, 255));
+  }
+  EXPECT_EQ(next(source).status, FrameRead::Status::Ended);
+}
+
+TEST_F(ImageSequence, LoopsBackToTheFirstFrame) {
+  VideoFileSource source(pattern_, 200.0, true);
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(next(source).status, FrameRead::Status::Frame);
+  FrameRead again = next(source);
+  ASSERT_EQ(again.status, FrameRead::Status::Frame) << again.error;
+  EXPECT_EQ(again.frame.bgr.at<cv::Vec3b>(30, 20), cv::Vec3b(255, 255, 255));
+}
+
+TEST(VideoFileSource, BadPathIsNamed) {
+  try {
+    VideoFileSource source("/nonexistent/clip-%04d.png", 30.0, true);
+    FAIL() << "opened a missing file";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent/clip-%04d.png"), std::string::npos) << error.what();
+  }
+}
+
+#ifdef HATCHLIGHT_HAVE_LIBCAMERA
+TEST(LibcameraSource, DeliversBgrFramesFromTheFirstCamera) {
+  if (LibcameraSource::list_cameras().empty()) GTEST_SKIP() << "no camera: libcamera lists none on this machine";
+  LibcameraSource source({});
+  FrameRead read;
+  for (int tries = 0; tries < 20 && read.status != FrameRead::Status::Frame; ++tries) read = next(source, 2000);
+  ASSERT_EQ(read.status, FrameRead::Status::Frame) << read.error;
+  EXPECT_EQ(read.frame.bgr.type(), CV_8UC3);
+  EXPECT_GT(read.frame.t_ns, 0);
+}
+#else
+TEST(LibcameraSource, DeliversBgrFramesFromTheFirstCamera) {
+  GTEST_SKIP() << "built without libcamera (pkg-config libcamera not found)";
+}
+#endif
+
+}  // namespace
+}  // namespace hatchlight::camera
