@@ -1,4 +1,4 @@
 # hl_mapping: input events -> absolute control updates, configured by inputd.toml. Pure.
-add_library(hl_mapping mapping.cpp source_error.cpp)
+add_library(hl_mapping mapping.cpp)
 target_include_directories(hl_mapping PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
-target_link_libraries(hl_mapping PUBLIC hl_control PRIVATE PkgConfig::TOMLPP)
+target_link_libraries(hl_mapping PUBLIC hl_control hl_toml)

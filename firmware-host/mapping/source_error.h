@@ -1,22 +1,11 @@
 #pragma once
-// An error in a config or data file, naming where it is, so a kiosk installer can fix it.
-#include <string>
-
-#include "control/result.h"
+// The daemon's files report their errors as util::SourceError, the error of the one TOML reader
+// (control/util/source_error.h); the daemon knows it by its old name.
+#include "control/util/source_error.h"
 
 namespace hatchlight::mapping {
 
-struct SourceError {
-  std::string file;
-  int line = 0;          // 1-based; 0 when the file as a whole is at fault (e.g. unreadable)
-  std::string field;     // the offending key or token
-  std::string message;
-
-  // "config/inputd.toml:12: input.knob0.step: must not be zero"
-  std::string describe() const;
-};
-
-// The whole file, or SourceError{path, 0, "", "cannot open"}.
-control::Result<std::string, SourceError> read_source_file(const std::string& path);
+using util::read_source_file;
+using util::SourceError;
 
 }  // namespace hatchlight::mapping

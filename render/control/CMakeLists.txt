@@ -17,6 +17,12 @@ add_library(hl_control
 target_include_directories(hl_control PUBLIC ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(hl_control PUBLIC spdlog::spdlog)
 
+# hl_toml: the one TOML reader of both programs (scene, style and settings files; inputd.toml)
+# and SourceError, the error of every config and data file: file, line, field, message.
+add_library(hl_toml STATIC util/toml_reader.cpp util/source_error.cpp)
+target_include_directories(hl_toml PUBLIC ${PROJECT_SOURCE_DIR}/render)
+target_link_libraries(hl_toml PUBLIC PkgConfig::TOMLPP glm::glm)
+
 # A room of kiosks over MQTT: render/control/room/.
 add_subdirectory(room)
 

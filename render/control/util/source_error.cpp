@@ -1,9 +1,9 @@
-#include "mapping/source_error.h"
+#include "control/util/source_error.h"
 
 #include <fstream>
 #include <sstream>
 
-namespace hatchlight::mapping {
+namespace hatchlight::util {
 
 std::string SourceError::describe() const {
   std::string text = file;
@@ -21,4 +21,4 @@ control::Result<std::string, SourceError> read_source_file(const std::string& pa
   return text.str();
 }
 
-}  // namespace hatchlight::mapping
+}  // namespace hatchlight::util
