@@ -18,7 +18,7 @@ add_library(hl_camera STATIC
 target_include_directories(hl_camera PUBLIC ${PROJECT_SOURCE_DIR}/firmware-host)
 target_link_libraries(hl_camera
   PUBLIC hl_control hl_mapping hatchlight::opencv_core hatchlight::opencv_imgproc hatchlight::opencv_videoio
-  PRIVATE PkgConfig::TOMLPP)
+  PRIVATE hl_toml)
 
 if(HATCHLIGHT_HAVE_LIBCAMERA)
   target_sources(hl_camera PRIVATE libcamera_source.cpp)

@@ -1,49 +1,46 @@
 #include "camera/camera_config.h"
 
-#include <algorithm>
-#include <cmath>
-#include <initializer_list>
-#include <sstream>
-
-#include <toml++/toml.h>
-
-#include "mapping/toml_table_reader.h"
+#include "control/util/toml_reader.h"
 
 namespace hatchlight::camera {
 
 namespace {
 
 using mapping::SourceError;
-
-using TableReader = mapping::TomlTableReader;
+using util::Range;
+using util::TomlReader;
 
 constexpr double kMaxFocalPx = 100'000.0;
 constexpr int kMaxSidePx = 4096;
+constexpr Range<int> kSidePx{16, kMaxSidePx};
+constexpr Range<int> kAreaPx{1, kMaxSidePx * kMaxSidePx};
+constexpr Range<int> kFramesToSwitch{1, 1000};
+constexpr Range<double> kFocalPx{0.0, kMaxFocalPx, true};
+constexpr Range<double> kPrincipalPointPx{-kMaxSidePx, 2.0 * kMaxSidePx};
+constexpr Range<double> kGapS{0.0, 86'400.0};
 
-void read_tracker(const TableReader& reader, TrackerConfig& tracker) {
-  reader.only({"blur_sigma_px", "absolute_threshold", "relative_threshold", "min_area_px", "max_area_px",
-               "smoothing_time_constant_ms", "frames_to_switch_on", "frames_to_switch_off"});
-  tracker.blur_sigma_px = reader.number("blur_sigma_px", 0.0, 20.0).value_or(tracker.blur_sigma_px);
-  tracker.absolute_threshold = static_cast<int>(reader.integer("absolute_threshold", 0, 254).value_or(tracker.absolute_threshold));
-  tracker.relative_threshold = reader.number("relative_threshold", 0.0, 1.0).value_or(tracker.relative_threshold);
-  tracker.min_area_px = static_cast<int>(reader.integer("min_area_px", 1, kMaxSidePx * kMaxSidePx).value_or(tracker.min_area_px));
-  tracker.max_area_px = static_cast<int>(reader.integer("max_area_px", 1, kMaxSidePx * kMaxSidePx).value_or(tracker.max_area_px));
-  if (tracker.max_area_px < tracker.min_area_px) {
-    reader.fail(reader.table().get("max_area_px"), "max_area_px", "must be at least min_area_px");
+void read_tracker(const TomlReader& fields, TrackerConfig& tracker) {
+  fields.number("blur_sigma_px", Range<double>{0.0, 20.0}, tracker.blur_sigma_px);
+  fields.integer("absolute_threshold", Range<int>{0, 254}, tracker.absolute_threshold);
+  fields.number("relative_threshold", Range<double>{0.0, 1.0}, tracker.relative_threshold);
+  fields.integer("min_area_px", kAreaPx, tracker.min_area_px);
+  if (fields.integer("max_area_px", kAreaPx, tracker.max_area_px) &&
+      tracker.max_area_px < tracker.min_area_px) {
+    fields.fail(fields.node("max_area_px"), "max_area_px", "must be at least min_area_px");
   }
-  tracker.smoothing_time_constant_ms =
-      reader.number("smoothing_time_constant_ms", 0.0, 10'000.0).value_or(tracker.smoothing_time_constant_ms);
-  tracker.frames_to_switch_on = static_cast<int>(reader.integer("frames_to_switch_on", 1, 1000).value_or(tracker.frames_to_switch_on));
-  tracker.frames_to_switch_off = static_cast<int>(reader.integer("frames_to_switch_off", 1, 1000).value_or(tracker.frames_to_switch_off));
+  fields.number("smoothing_time_constant_ms", Range<double>{0.0, 10'000.0},
+                tracker.smoothing_time_constant_ms);
+  fields.integer("frames_to_switch_on", kFramesToSwitch, tracker.frames_to_switch_on);
+  fields.integer("frames_to_switch_off", kFramesToSwitch, tracker.frames_to_switch_off);
+  fields.reject_unknown();
 }
 
-CameraConfig read_camera(const TableReader& reader) {
-  reader.only({"enabled", "source", "camera_id", "path", "loop", "width", "height", "frames_per_s", "intrinsics",
-               "pose", "tracker", "azimuth_input", "elevation_input", "loss_timeout_ms", "synthetic_gap_s"});
+CameraConfig read_camera(const TomlReader& fields) {
   CameraConfig config;
-  config.line = static_cast<int>(reader.table().source().begin.line);
-  config.enabled = reader.boolean("enabled").value_or(false);
-  const std::string source = reader.text("source").value_or("libcamera");
+  config.line = static_cast<int>(fields.table().source().begin.line);
+  fields.boolean("enabled", config.enabled);
+  std::string source = "libcamera";
+  fields.non_empty_text("source", source);
   if (source == "libcamera") {
     config.source = CameraConfig::Source::Libcamera;
   } else if (source == "file") {
@@ -51,70 +48,68 @@ CameraConfig read_camera(const TableReader& reader) {
   } else if (source == "synthetic") {
     config.source = CameraConfig::Source::Synthetic;
   } else {
-    reader.fail(reader.table().get("source"), "source", "'" + source + "' is not one of libcamera, file, synthetic");
+    fields.fail(fields.node("source"), "source", "'" + source + "' is not one of libcamera, file, synthetic");
   }
-  config.camera_id = reader.text("camera_id").value_or("");
-  config.path = reader.text("path").value_or("");
+  fields.non_empty_text("camera_id", config.camera_id);
+  fields.non_empty_text("path", config.path);
   if (config.source == CameraConfig::Source::File && config.path.empty()) {
-    reader.fail(nullptr, "path", "missing: source = \"file\" needs the video or image sequence to play");
+    fields.fail(nullptr, "path", "missing: source = \"file\" needs the video or image sequence to play");
   }
-  config.loop = reader.boolean("loop").value_or(true);
-  config.width_px = static_cast<int>(reader.integer("width", 16, kMaxSidePx).value_or(config.width_px));
-  config.height_px = static_cast<int>(reader.integer("height", 16, kMaxSidePx).value_or(config.height_px));
-  config.frames_per_s = reader.number("frames_per_s", 0.0, 1000.0, true);
+  fields.boolean("loop", config.loop);
+  fields.integer("width", kSidePx, config.width_px);
+  fields.integer("height", kSidePx, config.height_px);
+  if (double frames_per_s = 0.0;
+      fields.number("frames_per_s", Range<double>{0.0, 1000.0, true}, frames_per_s)) {
+    config.frames_per_s = frames_per_s;
+  }
 
   // Without intrinsics: a ~65° horizontal field of view centred on the frame.
   config.intrinsics = {0.78 * config.width_px, 0.78 * config.width_px, 0.5 * config.width_px, 0.5 * config.height_px};
-  if (const toml::table* table = reader.subtable("intrinsics")) {
-    const TableReader intrinsics = reader.nested("intrinsics", *table);
-    intrinsics.only({"fx", "fy", "cx", "cy"});
-    config.intrinsics.fx_px = intrinsics.number("fx", 0.0, kMaxFocalPx, true).value_or(config.intrinsics.fx_px);
-    config.intrinsics.fy_px = intrinsics.number("fy", 0.0, kMaxFocalPx, true).value_or(config.intrinsics.fy_px);
-    config.intrinsics.cx_px = intrinsics.number("cx", -kMaxSidePx, 2.0 * kMaxSidePx).value_or(config.intrinsics.cx_px);
-    config.intrinsics.cy_px = intrinsics.number("cy", -kMaxSidePx, 2.0 * kMaxSidePx).value_or(config.intrinsics.cy_px);
+  if (const std::optional<TomlReader> intrinsics = fields.section("intrinsics")) {
+    intrinsics->number("fx", kFocalPx, config.intrinsics.fx_px);
+    intrinsics->number("fy", kFocalPx, config.intrinsics.fy_px);
+    intrinsics->number("cx", kPrincipalPointPx, config.intrinsics.cx_px);
+    intrinsics->number("cy", kPrincipalPointPx, config.intrinsics.cy_px);
+    intrinsics->reject_unknown();
   }
-  if (const toml::table* table = reader.subtable("pose")) {
-    const TableReader pose = reader.nested("pose", *table);
-    pose.only({"yaw", "pitch", "roll"});
-    config.pose.yaw_deg = pose.number("yaw", -360.0, 360.0).value_or(0.0);
+  if (const std::optional<TomlReader> pose = fields.section("pose")) {
+    pose->number("yaw", Range<double>{-360.0, 360.0}, config.pose.yaw_deg);
     // Straight up or down leaves "image right" undefined for the yaw convention.
-    config.pose.pitch_deg = pose.number("pitch", -89.0, 89.0).value_or(0.0);
-    config.pose.roll_deg = pose.number("roll", -180.0, 180.0).value_or(0.0);
+    pose->number("pitch", Range<double>{-89.0, 89.0}, config.pose.pitch_deg);
+    pose->number("roll", Range<double>{-180.0, 180.0}, config.pose.roll_deg);
+    pose->reject_unknown();
   }
-  if (const toml::table* table = reader.subtable("tracker")) read_tracker(reader.nested("tracker", *table), config.tracker);
-  config.azimuth_input = reader.text("azimuth_input").value_or(config.azimuth_input);
-  config.elevation_input = reader.text("elevation_input").value_or(config.elevation_input);
+  if (const std::optional<TomlReader> tracker = fields.section("tracker")) {
+    read_tracker(*tracker, config.tracker);
+  }
+  fields.non_empty_text("azimuth_input", config.azimuth_input);
+  fields.non_empty_text("elevation_input", config.elevation_input);
   if (config.azimuth_input == config.elevation_input) {
-    reader.fail(reader.table().get("elevation_input"), "elevation_input", "must differ from azimuth_input");
+    fields.fail(fields.node("elevation_input"), "elevation_input", "must differ from azimuth_input");
   }
-  config.loss_timeout_ms = static_cast<int>(reader.integer("loss_timeout_ms", 50, 60'000).value_or(config.loss_timeout_ms));
-  if (const toml::node* node = reader.table().get("synthetic_gap_s")) {
+  fields.integer("loss_timeout_ms", Range<int>{50, 60'000}, config.loss_timeout_ms);
+  if (const toml::node* node = fields.node("synthetic_gap_s")) {
     const toml::array* pair = node->as_array();
-    if (!pair || pair->size() != 2) reader.fail(node, "synthetic_gap_s", "expected [from, to] in seconds");
-    config.synthetic_gap_from_s = reader.number_at(*pair->get(0), "synthetic_gap_s", 0.0, 86'400.0);
-    config.synthetic_gap_to_s = reader.number_at(*pair->get(1), "synthetic_gap_s", 0.0, 86'400.0);
+    if (!pair || pair->size() != 2) fields.fail(node, "synthetic_gap_s", "expected [from, to] in seconds");
+    config.synthetic_gap_from_s = fields.number_at(*pair->get(0), "synthetic_gap_s", kGapS);
+    config.synthetic_gap_to_s = fields.number_at(*pair->get(1), "synthetic_gap_s", kGapS);
     if (*config.synthetic_gap_to_s <= *config.synthetic_gap_from_s) {
-      reader.fail(node, "synthetic_gap_s", "the end must come after the start");
+      fields.fail(node, "synthetic_gap_s", "the end must come after the start");
     }
   }
+  fields.reject_unknown();
   return config;
 }
 
 }  // namespace
 
 control::Result<CameraConfig, SourceError> parse_camera_config(std::string_view toml_text, const std::string& file) {
-  try {
-    const toml::table root = toml::parse(toml_text, file);
-    const toml::node* node = root.get("camera");
-    if (!node) return CameraConfig{};
-    const toml::table* table = node->as_table();
-    if (!table) throw SourceError{file, static_cast<int>(node->source().begin.line), "camera", "expected a table"};
-    return read_camera(TableReader(file, "camera", *table));
-  } catch (const toml::parse_error& error) {
-    return SourceError{file, static_cast<int>(error.source().begin.line), "", std::string(error.description())};
-  } catch (const SourceError& error) {
-    return error;
-  }
+  return util::as_result([&] {
+    const toml::table root = util::parse_toml(toml_text, file);
+    const TomlReader sections(file, "", root, util::kDaemonWording);
+    const std::optional<TomlReader> camera = sections.section("camera");
+    return camera ? read_camera(*camera) : CameraConfig{};
+  });
 }
 
 control::Result<CameraConfig, SourceError> load_camera_config(const std::string& path) {

@@ -15,7 +15,7 @@ target_include_directories(hl_inputd_core PUBLIC ${PROJECT_SOURCE_DIR}/firmware-
 target_link_libraries(hl_inputd_core
   PUBLIC hl_control hl_room hl_room_link hl_mapping hl_sim hl_gpio hl_hid hl_evdev hl_hotplug CLI11::CLI11
          spdlog::spdlog
-  PRIVATE PkgConfig::TOMLPP)
+  PRIVATE hl_toml)
 if(HATCHLIGHT_HAVE_GPIOD)
   target_sources(hl_inputd_core PRIVATE gpio_knob_source.cpp)
 endif()

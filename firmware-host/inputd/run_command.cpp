@@ -7,11 +7,11 @@
 #include <string>
 
 #include <spdlog/spdlog.h>
-#include <toml++/toml.h>
 
 #include "control/monotonic_clock.h"
 #include "control/room/mqtt_settings.h"
 #include "control/socket_path.h"
+#include "control/util/toml_reader.h"
 #include "inputd/device_config.h"
 #include "inputd/device_set.h"
 #include "inputd/input_daemon.h"
@@ -54,12 +54,12 @@ std::string default_config() {
 // A build without OpenCV has no camera: say so rather than ignore an enabled [camera] silently.
 void warn_if_camera_enabled(const std::string& config) {
   try {
-    const toml::table root = toml::parse_file(config);
+    const toml::table root = util::parse_toml_file(config);
     if (root["camera"]["enabled"].value_or(false)) {
       spdlog::warn("inputd: {}: [camera] is enabled, but this build has no camera support (OpenCV core, imgproc "
                    "and videoio were not found when it was built); ignoring it", config);
     }
-  } catch (const toml::parse_error&) {
+  } catch (const util::SourceError&) {
     // The mapping has already read this file and reported any syntax error.
   }
 }
@@ -74,9 +74,9 @@ void warn_if_camera_enabled(const std::string& config) {
 control::room::MqttSettings load_room_settings(const std::string& config) {
   toml::table root;
   try {
-    root = toml::parse_file(config);
-  } catch (const toml::parse_error& error) {
-    fail(config + ": " + std::string(error.description()));
+    root = util::parse_toml_file(config);
+  } catch (const util::SourceError& error) {
+    fail(error.describe());
   }
   auto settings = control::room::read_mqtt_section(root, config, control::room::MqttRole::Publisher);
   if (!settings) fail(settings.error().describe());
