@@ -10,13 +10,13 @@
 #include <vector>
 
 #include <spdlog/spdlog.h>
-#include <toml++/toml.h>
 
 #include "control/monotonic_clock.h"
 #include "control/room/mosquitto_link.h"
 #include "control/room/mqtt_settings.h"
 #include "control/room/room_payload.h"
 #include "control/room/room_topics.h"
+#include "control/util/toml_reader.h"
 
 namespace hatchlight::app {
 
@@ -54,10 +54,9 @@ room::MqttSettings settings_from(const RoomOptions& options) {
   if (!options.config_path.empty()) {
     toml::table root;
     try {
-      root = toml::parse_file(options.config_path);
-    } catch (const toml::parse_error& error) {
-      fail(kExitNoBroker, options.config_path + ":" + std::to_string(error.source().begin.line) + ": " +
-                              std::string(error.description()));
+      root = util::parse_toml_file(options.config_path);
+    } catch (const util::SourceError& error) {
+      fail(kExitNoBroker, error.describe());
     }
     auto read = room::read_mqtt_section(root, options.config_path, room::MqttRole::Kiosk);
     if (!read) fail(kExitNoBroker, read.error().describe());

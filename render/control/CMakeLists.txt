@@ -29,4 +29,4 @@ add_subdirectory(room)
 # hl_ctl: the `hatchlight ctl` subcommand, linked into the hatchlight executable.
 add_library(hl_ctl ${PROJECT_SOURCE_DIR}/render/app/ctl_command.cpp
                    ${PROJECT_SOURCE_DIR}/render/app/ctl_room_command.cpp)
-target_link_libraries(hl_ctl PUBLIC hl_control hl_room hl_room_link CLI11::CLI11)
+target_link_libraries(hl_ctl PUBLIC hl_control hl_room hl_room_link hl_toml CLI11::CLI11)

@@ -1,7 +1,7 @@
 # hl_room: a room of kiosks over MQTT, the pure part: topic names, payloads, the ordering rule
 # and the [mqtt] settings section. No libmosquitto: it is tested without a broker.
 add_library(hl_room room_topics.cpp room_payload.cpp update_order.cpp mqtt_settings.cpp)
-target_link_libraries(hl_room PUBLIC hl_control PkgConfig::TOMLPP)
+target_link_libraries(hl_room PUBLIC hl_control hl_toml)
 
 # hl_room_link: the broker connection. With libmosquitto the real one; without, one whose
 # constructor says that this build has no MQTT support.

@@ -19,6 +19,7 @@
 #include <toml++/toml.h>
 
 #include "control/result.h"
+#include "control/util/source_error.h"
 
 namespace hatchlight::control::room {
 
@@ -42,13 +43,8 @@ struct MqttSettings {
   bool same_connection(const MqttSettings& other) const;
 };
 
-struct SettingsError {
-  std::string file;
-  int line = 0;  // 0: the file as a whole
-  std::string field;
-  std::string message;
-  std::string describe() const;  // "FILE:LINE: FIELD: message"
-};
+// "FILE:LINE: FIELD: message", the TOML reader's error.
+using SettingsError = util::SourceError;
 
 // Reads root["mqtt"] (absent: disabled). With enabled = true it also reads the password file
 // and checks that ca_file is readable.
