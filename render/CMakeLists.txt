@@ -24,14 +24,14 @@ add_library(hl_scene STATIC scene/mesh.cpp scene/procedural.cpp scene/scene.cpp
                             scene/scene_file.cpp scene/scene_controls.cpp scene/projector.cpp
                             scene/gobo.cpp scene/billboard.cpp)
 target_include_directories(hl_scene PUBLIC ${PROJECT_SOURCE_DIR}/render)
-target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE PkgConfig::TOMLPP)
+target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE hl_toml)
 target_compile_definitions(hl_scene PRIVATE
   HATCHLIGHT_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 # Styles as data (config/styles.toml). No GL.
 add_library(hl_style STATIC npr/style_file.cpp)
 target_include_directories(hl_style PUBLIC ${PROJECT_SOURCE_DIR}/render)
-target_link_libraries(hl_style PUBLIC hl_tam hl_scene hl_control PRIVATE PkgConfig::TOMLPP)
+target_link_libraries(hl_style PUBLIC hl_tam hl_scene hl_control PRIVATE hl_toml)
 
 add_library(hl_image STATIC image/image_files.cpp)
 target_include_directories(hl_image PUBLIC ${PROJECT_SOURCE_DIR}/render)
@@ -95,7 +95,7 @@ add_executable(hatchlight app/main.cpp app/render_command.cpp app/run_command.cp
                           app/service_notifier.cpp app/attract_mode.cpp app/room_member.cpp
                           app/bench_command.cpp app/auto_technique.cpp)
 target_link_libraries(hatchlight PRIVATE hl_render hl_ctl hl_reference_command hl_bench CLI11::CLI11
-                      PkgConfig::TOMLPP hl_room hl_room_link)
+                      hl_toml hl_room hl_room_link)
 if(HATCHLIGHT_HAVE_MR)
   target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_MR)
   target_link_libraries(hatchlight PRIVATE hl_mr_command)

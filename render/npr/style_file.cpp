@@ -2,55 +2,53 @@
 
 #include <algorithm>
 
+#include "control/util/toml_reader.h"
 #include "control/vocabulary.h"
 #include "scene/scene.h"
-#include "scene/toml_field_reader.h"
-#include "scene/toml_file.h"
 
 namespace hatchlight::npr {
 namespace {
 
-using FieldReader = scene::TomlFieldReader<StyleError>;
+using util::Range;
+using util::TomlReader;
 
-Style read_style(const std::string& path, const std::string& name, const toml::table& table) {
-  FieldReader fields(path, table, name);
+constexpr Range<float> kHatchAngleDeg{-180.0f, 180.0f};
+constexpr Range<float> kFraction{0.0f, 1.0f};  // tone and ink amounts
+
+Style read_style(const TomlReader& fields, const std::string& name) {
   Style style;
   style.name = name;
-  style.light_hatch_angle_deg = fields.number("light_hatch_angle_deg", style.light_hatch_angle_deg, -180.0f, 180.0f);
-  style.shadow_hatch_angle_deg = fields.number("shadow_hatch_angle_deg", style.shadow_hatch_angle_deg, -180.0f, 180.0f);
-  style.hatch_density = fields.number("hatch_density", style.hatch_density, 0.25f, 4.0f);
+  fields.number("light_hatch_angle_deg", kHatchAngleDeg, style.light_hatch_angle_deg);
+  fields.number("shadow_hatch_angle_deg", kHatchAngleDeg, style.shadow_hatch_angle_deg);
+  fields.number("hatch_density", Range<float>{0.25f, 4.0f}, style.hatch_density);
   // Up to 3 texels: wider strokes would not fit the tonal art map's coarsest stroke level.
-  style.stroke_width_texels = fields.number("stroke_width_texels", style.stroke_width_texels, 0.75f, 3.0f);
-  style.ambient_tone = fields.number("ambient_tone", style.ambient_tone, 0.0f, 1.0f);
-  style.shadow_ink_near = fields.number("shadow_ink_near", style.shadow_ink_near, 0.0f, 1.0f);
-  style.shadow_ink_far = fields.number("shadow_ink_far", style.shadow_ink_far, 0.0f, 1.0f);
-  style.occluder_falloff_m = fields.number("occluder_falloff_m", style.occluder_falloff_m, 0.01f, 100.0f);
-  style.ink_srgb = fields.colour("ink_srgb", style.ink_srgb);
-  style.paper_srgb = fields.colour("paper_srgb", style.paper_srgb);
-  style.outline_width_scale = fields.number("outline_width_scale", style.outline_width_scale, 0.0f, 4.0f);
-  style.glow_srgb = fields.colour("glow_srgb", style.glow_srgb);
+  fields.number("stroke_width_texels", Range<float>{0.75f, 3.0f}, style.stroke_width_texels);
+  fields.number("ambient_tone", kFraction, style.ambient_tone);
+  fields.number("shadow_ink_near", kFraction, style.shadow_ink_near);
+  fields.number("shadow_ink_far", kFraction, style.shadow_ink_far);
+  fields.number("occluder_falloff_m", Range<float>{0.01f, 100.0f}, style.occluder_falloff_m);
+  fields.colour("ink_srgb", style.ink_srgb);
+  fields.colour("paper_srgb", style.paper_srgb);
+  fields.number("outline_width_scale", Range<float>{0.0f, 4.0f}, style.outline_width_scale);
+  fields.colour("glow_srgb", style.glow_srgb);
   fields.reject_unknown();
   if (glm::length(style.paper_srgb - style.ink_srgb) < 0.1f) {
-    fields.fail(table.get("ink_srgb"), "ink_srgb", "too close to paper_srgb to read");
+    fields.fail(fields.node("ink_srgb"), "ink_srgb", "too close to paper_srgb to read");
   }
   return style;
 }
 
-}  // namespace
-
-std::vector<Style> load_style_file(const std::string& path) {
-  const toml::table root = scene::parse_toml_file<StyleError>(path);
+// Every table of the file is a style, named as a value of the style control.
+std::vector<Style> read_styles(const TomlReader& top) {
   const control::KeySpec& spec = *control::find_key("style");
-  FieldReader top(path, root, "");
   std::vector<Style> styles;
-  for (const auto& [key, node] : root) {
+  for (const auto& [key, node] : top.table()) {
     const std::string name(key.str());
     if (std::find(spec.choices.begin(), spec.choices.end(), name) == spec.choices.end()) {
       top.fail(&node, name, "not a value of the style control (" + control::describe_range(spec) + ")");
     }
-    const toml::table* table = node.as_table();
-    if (table == nullptr) top.fail(&node, name, "expected a table [" + name + "]");
-    styles.push_back(read_style(path, name, *table));
+    if (!node.is_table()) top.fail(&node, name, "expected a table [" + name + "]");
+    styles.push_back(read_style(*top.section(name), name));
   }
   for (std::string_view choice : spec.choices) {
     if (std::none_of(styles.begin(), styles.end(), [&](const Style& s) { return s.name == choice; })) {
@@ -58,6 +56,15 @@ std::vector<Style> load_style_file(const std::string& path) {
     }
   }
   return styles;
+}
+
+}  // namespace
+
+std::vector<Style> load_style_file(const std::string& path) {
+  return util::rethrow_as<StyleError>([&] {
+    const toml::table root = util::parse_toml_file(path);
+    return read_styles(TomlReader(path, "", root, util::kSceneWording));
+  });
 }
 
 std::vector<Style> load_shipped_styles() {

@@ -1,67 +1,63 @@
 // Scene files (config/scenes/*.toml). Every value is checked; an error names the file,
 // the line and the field, and unknown fields are errors too (a typo must not pass silently).
 #include <array>
-#include <cmath>
 #include <filesystem>
-#include <set>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
-#include <toml++/toml.h>
 
+#include "control/util/toml_reader.h"
 #include "control/vocabulary.h"
 #include "scene/gobo.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
-#include "scene/toml_field_reader.h"
-#include "scene/toml_file.h"
 
 namespace hatchlight::scene {
 namespace {
 
-using FieldReader = TomlFieldReader<SceneError>;
+using util::Range;
+using util::TomlReader;
 
-const toml::table& require_table(const std::string& path, const toml::table& root,
-                                 const std::string& name) {
-  const toml::table* table = root.get_as<toml::table>(name);
-  if (table == nullptr) {
-    throw SceneError(path + ":" + std::to_string(root.source().begin.line) + ": " + name +
-                     ": missing table [" + name + "]");
-  }
-  return *table;
-}
+// The bounds of the fields that more than one table or shape has, each written once.
+constexpr float kCoordinateLimitM = 1e6f;  // points, offsets and box sizes: within ±1000 km
+constexpr Range<float> kStrokesPerM{1e-6f, 1e4f};
+constexpr Range<float> kRadiusM{1e-6f, 1e6f};
+constexpr Range<int> kSegmentsAround{3, 4096};
+constexpr Range<float> kAspect{0.1f, 10.0f};  // width / height of an area light or a slide
+constexpr Range<float> kBillboardSideM{1e-4f, 1e4f};
+constexpr Range<float> kPlaneSideM{1e-6f, 1e7f};
+constexpr Range<int> kPlateSidePx{16, 4096};
 
 // A look-at frame (camera, projector) needs an up that is not along its aim.
-void require_up_off_aim(FieldReader& fields, const toml::table& table, const glm::vec3& aim,
-                        const glm::vec3& up, const std::string& aim_name) {
+void require_up_off_aim(const TomlReader& fields, const glm::vec3& aim, const glm::vec3& up,
+                        const std::string& aim_name) {
   if (glm::length(glm::cross(aim, up)) <= 1e-6f * glm::length(aim) * glm::length(up)) {
-    fields.fail(table.get("up"), "up", "must not be parallel to " + aim_name);
+    fields.fail(fields.node("up"), "up", "must not be parallel to " + aim_name);
   }
 }
 
-Camera read_camera(const std::string& path, const toml::table& table) {
-  FieldReader fields(path, table, "camera");
+Camera read_camera(const TomlReader& fields) {
   Camera camera;
-  camera.eye_m = fields.vec3("eye_m", camera.eye_m);
-  camera.target_m = fields.vec3("target_m", camera.target_m);
-  camera.up = fields.vec3("up", camera.up);
-  camera.fov_y_deg = fields.number("fov_y_deg", camera.fov_y_deg, 1.0f, 170.0f);
-  camera.near_m = fields.number("near_m", camera.near_m, 1e-5f, 1e5f);
-  camera.far_m = fields.number("far_m", camera.far_m, 1e-4f, 1e7f);
+  fields.vec3("eye_m", kCoordinateLimitM, camera.eye_m);
+  fields.vec3("target_m", kCoordinateLimitM, camera.target_m);
+  fields.vec3("up", kCoordinateLimitM, camera.up);
+  fields.number("fov_y_deg", Range<float>{1.0f, 170.0f}, camera.fov_y_deg);
+  fields.number("near_m", Range<float>{1e-5f, 1e5f}, camera.near_m);
+  fields.number("far_m", Range<float>{1e-4f, 1e7f}, camera.far_m);
   fields.reject_unknown();
   if (camera.far_m <= camera.near_m) fields.fail(nullptr, "far_m", "must be greater than near_m");
   if (glm::length(camera.eye_m - camera.target_m) <= 0.0f) {
     fields.fail(nullptr, "target_m", "must differ from eye_m");
   }
-  require_up_off_aim(fields, table, camera.target_m - camera.eye_m, camera.up,
+  require_up_off_aim(fields, camera.target_m - camera.eye_m, camera.up,
                      "the view direction (eye_m to target_m)");
   return camera;
 }
 
-LightRig read_light(const std::string& path, const toml::table& table) {
-  FieldReader fields(path, table, "light");
+LightRig read_light(const TomlReader& fields) {
   LightRig rig;
-  std::string type = fields.text("type", "point");
+  std::string type = "point";
+  fields.text("type", type);
   if (type == "point") {
     rig.type = LightType::Point;
   } else if (type == "spot") {
@@ -69,50 +65,47 @@ LightRig read_light(const std::string& path, const toml::table& table) {
   } else if (type == "directional") {
     rig.type = LightType::Directional;
   } else {
-    fields.fail(table.get("type"), "type", "expected \"point\", \"spot\" or \"directional\"");
+    fields.fail(fields.node("type"), "type", "expected \"point\", \"spot\" or \"directional\"");
   }
-  rig.orbit_centre_m = fields.vec3("orbit_centre_m", rig.orbit_centre_m);
-  if (rig.type == LightType::Spot) {
-    rig.spot_cone_deg = fields.number("cone_deg", rig.spot_cone_deg, 1.0f, 120.0f);
-  }
-  const std::string shape = fields.text("area_shape", "disc");
+  fields.vec3("orbit_centre_m", kCoordinateLimitM, rig.orbit_centre_m);
+  if (rig.type == LightType::Spot) fields.number("cone_deg", Range<float>{1.0f, 120.0f}, rig.spot_cone_deg);
+  std::string shape = "disc";
+  fields.text("area_shape", shape);
   if (shape == "rectangle") {
     rig.area_shape = AreaShape::Rectangle;
-    rig.area_aspect = fields.number("area_aspect", rig.area_aspect, 0.1f, 10.0f);
+    fields.number("area_aspect", kAspect, rig.area_aspect);
   } else if (shape != "disc") {
-    fields.fail(table.get("area_shape"), "area_shape", "expected \"disc\" or \"rectangle\"");
+    fields.fail(fields.node("area_shape"), "area_shape", "expected \"disc\" or \"rectangle\"");
   }
   fields.reject_unknown();
   return rig;
 }
 
-Projector read_projector(const std::string& path, const toml::table& table) {
-  FieldReader fields(path, table, "projector");
+Projector read_projector(const TomlReader& fields) {
   Projector projector;
-  projector.position_m = fields.vec3("position_m", projector.position_m);
-  projector.target_m = fields.vec3("target_m", projector.target_m);
-  projector.up = fields.vec3("up", projector.up);
-  projector.fov_y_deg = fields.number("fov_y_deg", projector.fov_y_deg, 1.0f, 120.0f);
-  projector.aspect = fields.number("aspect", projector.aspect, 0.1f, 10.0f);
-  projector.gobo = fields.text("gobo", projector.gobo);
-  projector.intensity = fields.number("intensity", projector.intensity, 0.0f, 1.0f);
+  fields.vec3("position_m", kCoordinateLimitM, projector.position_m);
+  fields.vec3("target_m", kCoordinateLimitM, projector.target_m);
+  fields.vec3("up", kCoordinateLimitM, projector.up);
+  fields.number("fov_y_deg", Range<float>{1.0f, 120.0f}, projector.fov_y_deg);
+  fields.number("aspect", kAspect, projector.aspect);
+  fields.text("gobo", projector.gobo);
+  fields.number("intensity", Range<float>{0.0f, 1.0f}, projector.intensity);
   fields.reject_unknown();
   if (!is_gobo_name(projector.gobo)) {
-    fields.fail(table.get("gobo"), "gobo", "expected \"window\" or \"stripes\"");
+    fields.fail(fields.node("gobo"), "gobo", "expected \"window\" or \"stripes\"");
   }
   const glm::vec3 aim = projector.target_m - projector.position_m;
-  if (glm::length(aim) <= 0.0f) fields.fail(table.get("target_m"), "target_m", "must differ from position_m");
-  require_up_off_aim(fields, table, aim, projector.up, "the projector's aim");
+  if (glm::length(aim) <= 0.0f) fields.fail(fields.node("target_m"), "target_m", "must differ from position_m");
+  require_up_off_aim(fields, aim, projector.up, "the projector's aim");
   return projector;
 }
 
-control::Update read_controls(const std::string& path, const toml::table& table) {
+control::Update read_controls(const TomlReader& fields) {
   control::Update update;
-  for (const auto& [key, node] : table) {
+  for (const auto& [key, node] : fields.table()) {
     std::string name(key.str());
-    std::string line = path + ":" + std::to_string(node.source().begin.line) + ": controls." + name;
     const control::KeySpec* spec = control::find_key(name);
-    if (spec == nullptr) throw SceneError(line + ": unknown control key");
+    if (spec == nullptr) fields.fail(&node, name, "unknown control key");
     std::string text;
     if (auto number = node.value<double>()) {
       std::ostringstream out;
@@ -124,93 +117,140 @@ control::Update read_controls(const std::string& path, const toml::table& table)
     } else if (auto word = node.value<std::string>()) {
       text = *word;
     } else {
-      throw SceneError(line + ": expected a number, boolean or string");
+      fields.fail(&node, name, "expected a number, boolean or string");
     }
     control::Result<control::Value> value = control::parse_value(*spec, text);
-    if (!value) throw SceneError(line + ": " + value.error().message);
+    if (!value) fields.fail(&node, name, value.error().message);
     update.push_back({name, value.value()});
   }
   return update;
 }
 
-SceneObject read_object(const std::string& path, const toml::table& table, size_t index,
-                        const Camera& camera) {
-  FieldReader fields(path, table, "object[" + std::to_string(index) + "]");
+// The array `field`, 1 to max_count items long; `items` names them for the error.
+const toml::array& bounded_array(const TomlReader& fields, std::string_view field, size_t max_count,
+                                 const std::string& items) {
+  const toml::node* node = fields.node(field);
+  const toml::array* array = node ? node->as_array() : nullptr;
+  if (array == nullptr || array->empty() || array->size() > max_count) {
+    fields.fail(node, field, "expected 1 to " + std::to_string(max_count) + " " + items);
+  }
+  return *array;
+}
+
+// [[x, y, z], ...]: at least one, at most max_count points.
+std::vector<glm::vec3> read_points(const TomlReader& fields, std::string_view field, size_t max_count) {
+  std::vector<glm::vec3> points;
+  for (const toml::node& item : bounded_array(fields, field, max_count, "points [x, y, z]")) {
+    points.push_back(fields.vec3_at(item, field, kCoordinateLimitM));
+  }
+  return points;
+}
+
+// [[i, j, k], ...]: at least one triangle, at most max_count, every index < vertex_count.
+std::vector<std::array<uint32_t, 3>> read_triangles(const TomlReader& fields, std::string_view field,
+                                                    size_t max_count, size_t vertex_count) {
+  std::vector<std::array<uint32_t, 3>> triangles;
+  for (const toml::node& item : bounded_array(fields, field, max_count, "triangles [i, j, k]")) {
+    const toml::array* ijk = item.as_array();
+    if (ijk == nullptr || ijk->size() != 3) fields.fail(&item, field, "expected [i, j, k]");
+    std::array<uint32_t, 3> triangle{};
+    for (size_t i = 0; i < 3; ++i) {
+      std::optional<int64_t> index = ijk->get(i)->value_exact<int64_t>();
+      if (!index || *index < 0 || size_t(*index) >= vertex_count) {
+        fields.fail(&item, field, "indices must be integers in [0, " + std::to_string(vertex_count - 1) + "]");
+      }
+      triangle[i] = uint32_t(*index);
+    }
+    triangles.push_back(triangle);
+  }
+  return triangles;
+}
+
+SceneObject read_object(const TomlReader& fields, size_t index, const Camera& camera) {
   SceneObject object;
-  object.name = fields.text("name", "object" + std::to_string(index));
-  std::string mesh = fields.text("mesh", "");
-  glm::vec3 translate = fields.vec3("translate_m", glm::vec3(0.0f));
-  float scale = fields.number("scale", 1.0f, 1e-6f, 1e6f);
-  object.casts_shadow = fields.boolean("casts_shadow", true);
-  object.receives_shadow = fields.boolean("receives_shadow", true);
-  object.real = fields.boolean("real", false);
-  object.material = fields.text("material", object.name);
-  object.glow = fields.boolean("glow", false);
+  object.name = "object" + std::to_string(index);
+  fields.text("name", object.name);
+  std::string mesh;
+  fields.text("mesh", mesh);
+  glm::vec3 translate(0.0f);
+  fields.vec3("translate_m", kCoordinateLimitM, translate);
+  float scale = 1.0f;
+  fields.number("scale", Range<float>{1e-6f, 1e6f}, scale);
+  fields.boolean("casts_shadow", object.casts_shadow);
+  fields.boolean("receives_shadow", object.receives_shadow);
+  fields.boolean("real", object.real);
+  object.material = object.name;
+  fields.text("material", object.material);
+  fields.boolean("glow", object.glow);
   if (mesh == "trefoil") {
     TrefoilParams params;
-    params.tube_radius_m = fields.number("tube_radius_m", params.tube_radius_m, 1e-4f, 1e4f);
-    params.segments_along = fields.integer("segments_along", params.segments_along, 8, 4096);
-    params.segments_around = fields.integer("segments_around", params.segments_around, 3, 256);
-    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-4f, 1e4f);
+    fields.number("tube_radius_m", Range<float>{1e-4f, 1e4f}, params.tube_radius_m);
+    fields.integer("segments_along", Range<int>{8, 4096}, params.segments_along);
+    fields.integer("segments_around", kSegmentsAround, params.segments_around);
+    fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
     object.mesh = make_trefoil_knot(params);
   } else if (mesh == "disc") {
     DiscParams params;
-    params.radius_m = fields.number("radius_m", params.radius_m, 1e-4f, 1e6f);
-    params.segments_around = fields.integer("segments_around", params.segments_around, 3, 4096);
-    params.rings = fields.integer("rings", params.rings, 1, 1024);
-    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
+    fields.number("radius_m", kRadiusM, params.radius_m);
+    fields.integer("segments_around", kSegmentsAround, params.segments_around);
+    fields.integer("rings", Range<int>{1, 1024}, params.rings);  // concentric: one is a fan
+    fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
     object.mesh = make_disc(params);
   } else if (mesh == "sphere") {
     SphereParams params;
-    params.radius_m = fields.number("radius_m", params.radius_m, 1e-6f, 1e6f);
-    params.segments_around = fields.integer("segments_around", params.segments_around, 3, 4096);
-    params.rings = fields.integer("rings", params.rings, 2, 4096);
-    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
+    fields.number("radius_m", kRadiusM, params.radius_m);
+    fields.integer("segments_around", kSegmentsAround, params.segments_around);
+    fields.integer("rings", Range<int>{2, 4096}, params.rings);  // pole to pole: one has no area
+    fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
     object.mesh = make_sphere(params);
   } else if (mesh == "plane") {
     PlaneParams params;
-    params.size_x_m = fields.number("size_x_m", params.size_x_m, 1e-6f, 1e7f);
-    params.size_z_m = fields.number("size_z_m", params.size_z_m, 1e-6f, 1e7f);
-    params.divisions = fields.integer("divisions", params.divisions, 1, 1024);
-    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
+    fields.number("size_x_m", kPlaneSideM, params.size_x_m);
+    fields.number("size_z_m", kPlaneSideM, params.size_z_m);
+    fields.integer("divisions", Range<int>{1, 1024}, params.divisions);
+    fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
     object.mesh = make_plane(params);
   } else if (mesh == "box") {
     BoxParams params;
-    params.size_m = fields.vec3("size_m", params.size_m, 1e6f);
+    fields.vec3("size_m", kCoordinateLimitM, params.size_m);
     if (glm::any(glm::lessThanEqual(params.size_m, glm::vec3(0.0f)))) {
-      fields.fail(table.get("size_m"), "size_m", "every edge length must be greater than 0");
+      fields.fail(fields.node("size_m"), "size_m", "every edge length must be greater than 0");
     }
-    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-6f, 1e4f);
+    fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
     object.mesh = make_box(params);
   } else if (mesh == "triangles") {
     // Written out: for the shapes no procedure makes (open and non-manifold sheets,
     // zero-area and repeated triangles: the hard cases).
     constexpr size_t kMaxInlineVertices = 4096, kMaxInlineTriangles = 4096;
-    const std::vector<glm::vec3> vertices = fields.vec3_list("vertices_m", kMaxInlineVertices, 1e6f);
+    const std::vector<glm::vec3> vertices = read_points(fields, "vertices_m", kMaxInlineVertices);
     const std::vector<std::array<uint32_t, 3>> triangles =
-        fields.index_triples("triangles", kMaxInlineTriangles, vertices.size());
-    const float strokes_per_m = fields.number("strokes_per_m", kDefaultStrokesPerM, 1e-6f, 1e4f);
+        read_triangles(fields, "triangles", kMaxInlineTriangles, vertices.size());
+    float strokes_per_m = kDefaultStrokesPerM;
+    fields.number("strokes_per_m", kStrokesPerM, strokes_per_m);
     object.mesh = make_triangle_mesh(vertices, triangles, strokes_per_m);
   } else if (mesh == "billboard") {
     BillboardParams params;
-    const std::string facing = fields.text("facing", "axis");
+    std::string facing = "axis";
+    fields.text("facing", facing);
     if (facing == "screen") {
       params.facing = BillboardFacing::Screen;
     } else if (facing != "axis") {
-      fields.fail(table.get("facing"), "facing", "expected \"screen\" or \"axis\"");
+      fields.fail(fields.node("facing"), "facing", "expected \"screen\" or \"axis\"");
     }
-    params.axis = fields.vec3("axis", params.axis);
-    if (glm::length(params.axis) <= 0.0f) fields.fail(table.get("axis"), "axis", "must not be zero");
-    params.width_m = fields.number("width_m", params.width_m, 1e-4f, 1e4f);
-    params.height_m = fields.number("height_m", params.height_m, 1e-4f, 1e4f);
-    params.strokes_per_m = fields.number("strokes_per_m", params.strokes_per_m, 1e-4f, 1e4f);
-    if (!parse_sprite(fields.text("sprite", "tree"), object.sprite)) {
-      fields.fail(table.get("sprite"), "sprite", "expected \"tree\", \"figure\" or \"card\"");
+    fields.vec3("axis", kCoordinateLimitM, params.axis);
+    if (glm::length(params.axis) <= 0.0f) fields.fail(fields.node("axis"), "axis", "must not be zero");
+    fields.number("width_m", kBillboardSideM, params.width_m);
+    fields.number("height_m", kBillboardSideM, params.height_m);
+    fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
+    std::string sprite = "tree";
+    fields.text("sprite", sprite);
+    if (!parse_sprite(sprite, object.sprite)) {
+      fields.fail(fields.node("sprite"), "sprite", "expected \"tree\", \"figure\" or \"card\"");
     }
     object.sprite_hatch_per_uv = sprite_hatch_per_uv(params);
     object.mesh = make_billboard(params, billboard_basis(params, camera, translate));
   } else {
-    fields.fail(table.get("mesh"), "mesh",
+    fields.fail(fields.node("mesh"), "mesh",
                 "expected \"trefoil\", \"disc\", \"sphere\", \"plane\", \"box\", \"triangles\" or \"billboard\"");
   }
   fields.reject_unknown();
@@ -219,42 +259,45 @@ SceneObject read_object(const std::string& path, const toml::table& table, size_
 }
 
 // [mixed]: the camera plate. A relative path is taken from the scene file's folder.
-PlateSource read_plate(const std::string& path, const toml::table& table) {
-  FieldReader fields(path, table, "mixed");
+PlateSource read_plate(const TomlReader& fields, const std::string& path) {
   PlateSource plate;
-  plate.path = fields.text("plate", "");
+  fields.text("plate", plate.path);
   if (plate.path == "camera") {
-    plate.camera = glm::ivec2(fields.integer("width_px", 640, 16, 4096), fields.integer("height_px", 360, 16, 4096));
+    glm::ivec2 size_px(640, 360);
+    fields.integer("width_px", kPlateSidePx, size_px.x);
+    fields.integer("height_px", kPlateSidePx, size_px.y);
+    plate.camera = size_px;
   } else if (plate.path.empty()) {
-    fields.fail(table.get("plate"), "plate", "expected \"camera\", a video file or an image sequence");
+    fields.fail(fields.node("plate"), "plate", "expected \"camera\", a video file or an image sequence");
   } else if (std::filesystem::path(plate.path).is_relative()) {
     plate.path = (std::filesystem::path(path).parent_path() / plate.path).string();
   }
-  if (table.get("frames_per_s") != nullptr) plate.frames_per_s = fields.number("frames_per_s", 30.0f, 0.1f, 1000.0f);
-  plate.loop = fields.boolean("loop", plate.loop);
+  if (double frames_per_s = 0.0; fields.number("frames_per_s", Range<double>{0.1, 1000.0}, frames_per_s)) {
+    plate.frames_per_s = frames_per_s;
+  }
+  fields.boolean("loop", plate.loop);
   fields.reject_unknown();
   return plate;
 }
 
-}  // namespace
-
-Scene load_scene_file(const std::string& path) {
-  const toml::table root = parse_toml_file<SceneError>(path);
+Scene read_scene(const TomlReader& top, const std::string& path) {
   Scene scene;
   scene.source_path = path;
-  FieldReader top(path, root, "");
-  scene.name = top.text("name", std::filesystem::path(path).stem().string());
-  scene.camera = read_camera(path, require_table(path, root, "camera"));
-  const toml::table* light = root.get_as<toml::table>("light");
-  if (light != nullptr) scene.light = read_light(path, *light);
-  if (const toml::table* projector = root.get_as<toml::table>("projector")) {
-    scene.projector = read_projector(path, *projector);
+  scene.name = std::filesystem::path(path).stem().string();
+  top.text("name", scene.name);
+  const std::optional<TomlReader> camera = top.section("camera");
+  if (!camera) top.fail(nullptr, "camera", "missing table [camera]");
+  scene.camera = read_camera(*camera);
+  if (const std::optional<TomlReader> light = top.section("light")) scene.light = read_light(*light);
+  if (const std::optional<TomlReader> projector = top.section("projector")) {
+    scene.projector = read_projector(*projector);
   }
-  const toml::table* controls = root.get_as<toml::table>("controls");
-  if (controls != nullptr) scene.initial_controls = read_controls(path, *controls);
-  const toml::table* mixed = root.get_as<toml::table>("mixed");
-  if (mixed != nullptr) scene.plate = read_plate(path, *mixed);
-  const toml::array* objects = root.get_as<toml::array>("object");
+  if (const std::optional<TomlReader> controls = top.section("controls")) {
+    scene.initial_controls = read_controls(*controls);
+  }
+  if (const std::optional<TomlReader> mixed = top.section("mixed")) scene.plate = read_plate(*mixed, path);
+  const toml::node* object_node = top.node("object");
+  const toml::array* objects = object_node ? object_node->as_array() : nullptr;
   if (objects == nullptr || objects->empty()) {
     top.fail(nullptr, "object", "a scene needs at least one [[object]]");
   }
@@ -266,16 +309,20 @@ Scene load_scene_file(const std::string& path) {
   for (size_t i = 0; i < objects->size(); ++i) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");
-    scene.objects.push_back(read_object(path, *table, i, scene.camera));
+    const TomlReader fields(path, "object[" + std::to_string(i) + "]", *table, util::kSceneWording);
+    scene.objects.push_back(read_object(fields, i, scene.camera));
   }
-  for (const auto& [key, node] : root) {
-    std::string name(key.str());
-    if (name != "name" && name != "camera" && name != "light" && name != "controls" &&
-        name != "object" && name != "mixed" && name != "projector") {
-      top.fail(&node, name, "unknown field");
-    }
-  }
+  top.reject_unknown();
   return scene;
+}
+
+}  // namespace
+
+Scene load_scene_file(const std::string& path) {
+  return util::rethrow_as<SceneError>([&] {
+    const toml::table root = util::parse_toml_file(path);
+    return read_scene(TomlReader(path, "", root, util::kSceneWording), path);
+  });
 }
 
 }  // namespace hatchlight::scene
