@@ -28,4 +28,4 @@ endif()
 add_library(hl_camera STATIC camera_config.cpp light_inputs.cpp flashlight_tracker.cpp
                              open_frame_source.cpp)
 hatchlight_layer(hl_camera)
-target_link_libraries(hl_camera PUBLIC hl_frame_sources hl_control hl_mapping PRIVATE PkgConfig::TOMLPP)
+target_link_libraries(hl_camera PUBLIC hl_frame_sources hl_control hl_mapping PRIVATE hl_toml)

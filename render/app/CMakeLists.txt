@@ -3,7 +3,7 @@
 # `hatchlight ctl` and `hatchlight ctl room`.
 add_library(hl_ctl STATIC ctl_command.cpp ctl_room_command.cpp)
 hatchlight_layer(hl_ctl)
-target_link_libraries(hl_ctl PUBLIC hl_transport hl_room hl_room_link CLI11::CLI11)
+target_link_libraries(hl_ctl PUBLIC hl_transport hl_room hl_room_link hl_toml CLI11::CLI11)
 
 # `hatchlight reference` and `hatchlight export`.
 add_library(hl_reference_command STATIC reference_command.cpp export_command.cpp)
@@ -13,7 +13,7 @@ target_link_libraries(hl_reference_command PUBLIC CLI11::CLI11 hl_scene_view_cli
 
 add_executable(hatchlight main.cpp render_command.cpp run_command.cpp bench_command.cpp)
 target_link_libraries(hatchlight PRIVATE hl_kiosk hl_ctl hl_reference_command hl_scene_view_cli
-                      hl_bench CLI11::CLI11 PkgConfig::TOMLPP)
+                      hl_bench CLI11::CLI11)
 if(HATCHLIGHT_HAVE_MR)
   target_compile_definitions(hatchlight PRIVATE HATCHLIGHT_HAVE_MR)
   target_link_libraries(hatchlight PRIVATE hl_mr_command)

@@ -17,7 +17,7 @@ endif()
 # Styles as data (config/styles.toml). No GL.
 add_library(hl_style STATIC style_file.cpp)
 hatchlight_layer(hl_style)
-target_link_libraries(hl_style PUBLIC hl_tam hl_scene hl_control PRIVATE PkgConfig::TOMLPP)
+target_link_libraries(hl_style PUBLIC hl_tam hl_scene hl_control PRIVATE hl_toml)
 
 # The look's GL passes: tonal art map textures, hatching, outlines, glow.
 add_library(hl_npr STATIC tam_textures.cpp hatching_pass.cpp outline_pass.cpp glow_pass.cpp)

@@ -2,6 +2,6 @@
 add_library(hl_scene STATIC mesh.cpp procedural.cpp scene.cpp scene_file.cpp scene_controls.cpp
                             projector.cpp gobo.cpp billboard.cpp)
 hatchlight_layer(hl_scene)
-target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE PkgConfig::TOMLPP)
+target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE hl_toml)
 target_compile_definitions(hl_scene PRIVATE
   HATCHLIGHT_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -2,7 +2,7 @@
 # and the [mqtt] settings section. No libmosquitto: it is tested without a broker.
 add_library(hl_room room_topics.cpp room_payload.cpp update_order.cpp mqtt_settings.cpp)
 hatchlight_layer(hl_room)
-target_link_libraries(hl_room PUBLIC hl_control PkgConfig::TOMLPP)
+target_link_libraries(hl_room PUBLIC hl_control hl_toml)
 
 # hl_room_link: the broker connection. With libmosquitto the real one; without, one whose
 # constructor says that this build has no MQTT support.

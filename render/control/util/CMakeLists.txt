@@ -1,3 +1,9 @@
-# hl_util: small pieces every layer may use: Result, file descriptors, the monotonic clock.
-add_library(hl_util unique_fd.cpp monotonic_clock.cpp)
+# hl_util: small pieces every layer may use: Result, file descriptors, the monotonic clock, and
+# SourceError, the error of every config and data file (file, line, field, message).
+add_library(hl_util unique_fd.cpp monotonic_clock.cpp source_error.cpp)
 hatchlight_layer(hl_util)
+
+# hl_toml: the one TOML reader of both programs (scene, style and settings files; inputd.toml).
+add_library(hl_toml STATIC toml_reader.cpp)
+hatchlight_layer(hl_toml)
+target_link_libraries(hl_toml PUBLIC hl_util PkgConfig::TOMLPP glm::glm)

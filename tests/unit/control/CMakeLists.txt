@@ -7,3 +7,4 @@ hatchlight_add_gtest(control_room_test
   SOURCES room/room_topics_test.cpp room/room_payload_test.cpp room/update_order_test.cpp
           room/mqtt_settings_test.cpp
   LIBS hl_room)
+hatchlight_add_gtest(control_toml_reader_test SOURCES toml_reader_test.cpp LIBS hl_toml)
