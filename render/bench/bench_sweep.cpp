@@ -1,6 +1,9 @@
 #include "bench/bench_sweep.h"
 
 #include <algorithm>
+#include <string_view>
+
+#include "control/technique_names.h"
 
 namespace hatchlight::bench {
 namespace {
@@ -22,10 +25,10 @@ constexpr int kSweptAtMapSizeTexels = 1024;
 
 std::string token(const std::string& key, int value) { return key + "=" + std::to_string(value); }
 
-void add_axis(std::vector<BenchCase>& cases, const std::string& technique, LightKind light,
+void add_axis(std::vector<BenchCase>& cases, std::string_view technique, LightKind light,
               const Axis& axis, SweepSize size, const std::vector<std::string>& fixed) {
   for (int value : size == SweepSize::Full ? axis.full : axis.quick) {
-    BenchCase c{technique, light, fixed};
+    BenchCase c{std::string(technique), light, fixed};
     c.settings.push_back(token(axis.key, value));
     if (axis.key == kPcssSamples.key) c.settings.push_back(token("pcss.blocker_samples", value));
     std::sort(c.settings.begin(), c.settings.end());  // one label per setting
@@ -38,29 +41,34 @@ void add_axis(std::vector<BenchCase>& cases, const std::string& technique, Light
 const char* light_kind_name(LightKind kind) { return kind == LightKind::Hard ? "hard" : "soft"; }
 
 std::vector<BenchCase> bench_sweep(SweepSize size) {
+  using namespace control;
   const std::vector<std::string> at_map_size = {token(kMapSizes.key, kSweptAtMapSizeTexels)};
   std::vector<BenchCase> cases;
+  const auto add_case = [&](std::string_view technique, LightKind light,
+                            std::vector<std::string> settings) {
+    cases.push_back({std::string(technique), light, std::move(settings)});
+  };
   // Hard light: the hard techniques' parameters; pcss and area at radius 0 are hard too.
-  cases.push_back({"planar", LightKind::Hard, {}});
-  cases.push_back({"volume", LightKind::Hard, {}});
-  add_axis(cases, "map", LightKind::Hard, kMapSizes, size, {});
-  add_axis(cases, "pcf", LightKind::Hard, kPcfTaps, size, at_map_size);
+  add_case(kPlanarTechnique, LightKind::Hard, {});
+  add_case(kVolumeTechnique, LightKind::Hard, {});
+  add_axis(cases, kMapTechnique, LightKind::Hard, kMapSizes, size, {});
+  add_axis(cases, kPcfTechnique, LightKind::Hard, kPcfTaps, size, at_map_size);
   if (size == SweepSize::Full) {
-    add_axis(cases, "pcf", LightKind::Hard, kMapSizes, size, {token(kPcfTaps.key, 8)});
+    add_axis(cases, kPcfTechnique, LightKind::Hard, kMapSizes, size, {token(kPcfTaps.key, 8)});
   }
-  cases.push_back({"pcss", LightKind::Hard, at_map_size});
-  cases.push_back({"area", LightKind::Hard, {token(kAreaSamples.key, 1), at_map_size[0]}});
+  add_case(kPcssTechnique, LightKind::Hard, at_map_size);
+  add_case(kAreaTechnique, LightKind::Hard, {token(kAreaSamples.key, 1), at_map_size[0]});
   // Soft light: the soft techniques' parameters against the hard ones at their defaults.
-  cases.push_back({"planar", LightKind::Soft, {}});
-  cases.push_back({"volume", LightKind::Soft, {}});
-  cases.push_back({"map", LightKind::Soft, at_map_size});
-  add_axis(cases, "pcf", LightKind::Soft, kPcfTaps, size, at_map_size);
-  add_axis(cases, "pcss", LightKind::Soft, kPcssSamples, size, at_map_size);
+  add_case(kPlanarTechnique, LightKind::Soft, {});
+  add_case(kVolumeTechnique, LightKind::Soft, {});
+  add_case(kMapTechnique, LightKind::Soft, at_map_size);
+  add_axis(cases, kPcfTechnique, LightKind::Soft, kPcfTaps, size, at_map_size);
+  add_axis(cases, kPcssTechnique, LightKind::Soft, kPcssSamples, size, at_map_size);
   if (size == SweepSize::Full) {
-    add_axis(cases, "pcss", LightKind::Soft, kMapSizes, size, 
+    add_axis(cases, kPcssTechnique, LightKind::Soft, kMapSizes, size, 
              {token(kPcssSamples.key, 16), token("pcss.blocker_samples", 16)});
   }
-  add_axis(cases, "area", LightKind::Soft, kAreaSamples, size, at_map_size);
+  add_axis(cases, kAreaTechnique, LightKind::Soft, kAreaSamples, size, at_map_size);
   // The full sweep's two axes of one technique meet at one point: measure it once.
   std::vector<BenchCase> unique;
   for (BenchCase& c : cases) {

@@ -1,9 +1,12 @@
 #include "bench/pareto_plot.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <spdlog/fmt/fmt.h>
+
+#include "control/technique_names.h"
 
 
 namespace hatchlight::bench {
@@ -16,13 +19,12 @@ constexpr double kPlotWidthPx = kPanelWidthPx - kMarginLeftPx - 16.0;
 constexpr double kPlotHeightPx = kPanelHeightPx - kMarginTopPx - kMarginBottomPx;
 
 const char* technique_colour(const std::string& technique) {
-  static constexpr std::pair<const char*, const char*> kColours[] = {
-      {"planar", "#1b9e77"}, {"volume", "#d95f02"}, {"map", "#7570b3"},
-      {"pcf", "#e7298a"},    {"pcss", "#66a61e"},   {"area", "#e6ab02"}};
-  for (const auto& [name, colour] : kColours) {
-    if (technique == name) return colour;
-  }
-  return "#666666";
+  // One per drawing technique, in control::kDrawingTechniqueNames' order.
+  static constexpr std::array<const char*, control::kDrawingTechniqueNames.size()> kColours = {
+      "#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02"};
+  const auto& names = control::kDrawingTechniqueNames;
+  const auto found = std::find(names.begin(), names.end(), technique);
+  return found != names.end() ? kColours[std::size_t(found - names.begin())] : "#666666";
 }
 
 // The techniques in the table, in the order they first appear.

@@ -5,6 +5,8 @@
 #include <limits>
 #include <system_error>
 
+#include "control/technique_names.h"
+
 namespace hatchlight::control {
 
 namespace {
@@ -42,7 +44,7 @@ std::vector<KeySpec> build_vocabulary() {
       float_key("light.distance", "m", 0.5, 50.0, 6.0, "light distance from the scene centre"),
       float_key("light.radius", "m", 0.0, 5.0, 0.2,
                 "light source radius (soft shadows: pcss, area)"),
-      enum_key("technique", {"planar", "volume", "map", "pcf", "pcss", "area", "auto"}, "pcf",
+      enum_key("technique", {kTechniqueNames.begin(), kTechniqueNames.end()}, kPcfTechnique,
                "shadow technique producing the visibility buffer"),
       int_key("shadow.map_size", "texels", 256, 4096, 1024, "shadow map width and height"),
       int_key("pcf.taps", "", 1, 64, 8, "shadow map samples per pixel for pcf"),

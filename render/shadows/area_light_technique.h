@@ -19,6 +19,7 @@
 // occluder distance (G = 0: an average of N maps has no single occluder); a point light among
 // its casters (beyond one map's 120° cone) is drawn by the cube-mapped `pcf` instead
 // (AmongCastersStandIn: hard-edged there; N cube maps a frame would cost 6N caster passes).
+#include "control/technique_names.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -31,7 +32,7 @@ namespace hatchlight::shadows {
 class AreaLightTechnique final : public ShadowTechnique {
  public:
   AreaLightTechnique();
-  std::string_view name() const override { return "area"; }
+  std::string_view name() const override { return control::kAreaTechnique; }
   void render_visibility(const frame::FrameView& view) override;
 
  private:

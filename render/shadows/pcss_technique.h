@@ -32,6 +32,7 @@
 
 #include <glm/glm.hpp>
 
+#include "control/technique_names.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -45,7 +46,7 @@ namespace hatchlight::shadows {
 class PcssTechnique final : public ShadowTechnique {
  public:
   PcssTechnique();
-  std::string_view name() const override { return "pcss"; }
+  std::string_view name() const override { return control::kPcssTechnique; }
   void render_visibility(const frame::FrameView& view) override;
 
   const LightFrustum& frustum() const { return frustum_; }

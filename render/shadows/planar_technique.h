@@ -16,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include "control/technique_names.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "shadows/shadow_technique.h"
@@ -25,7 +26,7 @@ namespace hatchlight::shadows {
 class PlanarTechnique final : public ShadowTechnique {
  public:
   PlanarTechnique();
-  std::string_view name() const override { return "planar"; }
+  std::string_view name() const override { return control::kPlanarTechnique; }
   void render_visibility(const frame::FrameView& view) override;
 
   // Flat receivers found in the scene (tests read it).

@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "control/technique_names.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -33,7 +34,9 @@ struct ShadowMapOptions {
 class ShadowMapTechnique final : public ShadowTechnique {
  public:
   explicit ShadowMapTechnique(ShadowMapOptions options);
-  std::string_view name() const override { return options_.filtered ? "pcf" : "map"; }
+  std::string_view name() const override {
+    return options_.filtered ? control::kPcfTechnique : control::kMapTechnique;
+  }
   void render_visibility(const frame::FrameView& view) override;
 
   // The frustum of the last frame (tests and the bench read it); with a cube map, its depth

@@ -20,6 +20,7 @@
 
 #include <glm/glm.hpp>
 
+#include "control/technique_names.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -32,7 +33,7 @@ namespace hatchlight::shadows {
 class ShadowVolumeTechnique final : public ShadowTechnique {
  public:
   ShadowVolumeTechnique();
-  std::string_view name() const override { return "volume"; }
+  std::string_view name() const override { return control::kVolumeTechnique; }
   void render_visibility(const frame::FrameView& view) override;
 
  private:
