@@ -56,6 +56,7 @@ add_library(hl_render STATIC
   frame/render_targets.cpp
   frame/gbuffer_pass.cpp
   frame/renderer.cpp
+  frame/frame_settings.cpp
   frame/plate_composite_pass.cpp
   shadows/light_frustum_fit.cpp
   shadows/poisson_disc.cpp

@@ -12,6 +12,7 @@
 
 #include "app/auto_technique.h"
 #include "control/monotonic_clock.h"
+#include "frame/frame_settings.h"
 #include "image/image_files.h"
 #include "scene/scene.h"
 
@@ -268,8 +269,8 @@ void KioskLoop::service_room(const std::vector<pollfd>& fds) {
 // Attract mode: nobody touched a control for a while, so the light drifts round.
 void KioskLoop::drift_light() {
   const bool was_drifting = attract_.drifting();
-  std::optional<double> azimuth =
-      attract_.azimuth_at(control::monotonic_ns(), exhibit_.controls.number("light.azimuth"));
+  std::optional<double> azimuth = attract_.azimuth_at(
+      control::monotonic_ns(), frame::resolve_frame_settings(exhibit_.controls).light.azimuth_deg);
   if (!azimuth) return;
   if (!was_drifting) {
     spdlog::info("attract mode: idle for {} min, the light drifts at {} deg/s",
@@ -282,7 +283,7 @@ void KioskLoop::drift_light() {
 
 #ifdef HATCHLIGHT_HAVE_MIXED
 void KioskLoop::follow_mode() {
-  if (exhibit_.controls.text("mode") != "mixed") {
+  if (frame::resolve_frame_settings(exhibit_.controls).mode != frame::FrameMode::Mixed) {
     plate_feed_.reset();
     plate_feed_failed_ = false;
     return;

@@ -13,7 +13,9 @@
 #include "app/plate_feed.h"
 #endif
 #include "control/monotonic_clock.h"
+#include "control/technique_names.h"
 #include "control/vocabulary.h"
+#include "frame/frame_settings.h"
 #include "frame/frame_stats.h"
 #include "image/image_files.h"
 #include "scene/scene_controls.h"
@@ -79,7 +81,8 @@ int run_render(const RenderOptions& options) {
   exhibit_options.platform = platform::parse_platform_kind(options.platform);
   Exhibit exhibit = open_exhibit(exhibit_options);
   frame::Renderer& renderer = *exhibit.renderer;
-  if (exhibit.controls.text("technique") == "auto") {
+  const frame::FrameSettings opening = frame::resolve_frame_settings(exhibit.controls);
+  if (opening.technique == control::kAutoTechnique) {
     choose_auto_technique(renderer, options.auto_technique);
   }
   auto wants = [&](std::string_view name) {
@@ -95,7 +98,7 @@ int run_render(const RenderOptions& options) {
 #ifdef HATCHLIGHT_HAVE_MIXED
   // mode=mixed: each frame over the next plate frame (composited before the frame's timer runs).
   std::optional<PlateFeed> plate_feed;
-  if (exhibit.controls.text("mode") == "mixed") {
+  if (opening.mode == frame::FrameMode::Mixed) {
     plate_feed.emplace(renderer.scene(), float(renderer.width_px()) / float(renderer.height_px()),
                        std::int64_t(control::monotonic_ns()));
   }

@@ -1,9 +1,9 @@
 #pragma once
 // What a shadow technique is given each frame: the camera, the light, the scene and the
-// framebuffer its visibility goes to. Techniques read this and nothing else of the frame.
+// framebuffer its visibility goes to. Techniques read this and nothing else of the frame
+// (their settings come beside it, as shadows::ShadowSettings).
 #include <glm/glm.hpp>
 
-#include "control/control_state.h"
 #include "frame/gbuffer_inputs.h"
 #include "frame/gpu_scene.h"
 #include "frame/screen_bounds.h"
@@ -48,7 +48,6 @@ struct FrameView {
   scene::Aabb receiver_bounds;  // the receivers' part in the camera's view
 
   const GpuScene* gpu_scene = nullptr;
-  const control::ControlState* controls = nullptr;
   // The camera G-buffer (shaders/gbuffer_read.glsl reads it) ...
   GBufferInputs gbuffer;
   // ... and the RGBA8 visibility target, with the G-buffer's stencil (kStencil* bits; no

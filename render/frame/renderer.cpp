@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "control/monotonic_clock.h"
+#include "control/technique_names.h"
 #include "gl/pipeline_state.h"
 #include "gl/program.h"
 #include "shadows/light_frustum_fit.h"
@@ -67,8 +68,7 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
   }
 }
 
-bool Renderer::select_style(const control::ControlState& controls) {
-  const std::string_view name = controls.text("style");
+bool Renderer::select_style(std::string_view name) {
   for (std::size_t i = 0; i < styles_.size(); ++i) {
     if (styles_[i].name != name || i == style_index_) continue;
     style_index_ = i;
@@ -106,11 +106,13 @@ void Renderer::mark_unavailable(std::string_view name, const std::string& why) {
 }
 
 shadows::ShadowTechnique& Renderer::render_visibility(const FrameView& view,
+                                                      const shadows::ShadowSettings& settings,
                                                       std::string_view requested) {
   for (;;) {
     shadows::ShadowTechnique& technique = technique_for(requested);
     try {
-      technique.render_visibility(view);  // may compile a variant first (e.g. a tap count)
+      // May compile a variant first (e.g. a tap count).
+      technique.render_visibility(view, settings);
       return technique;
     } catch (const gl::ShaderError& error) {
       mark_unavailable(technique.name(), error.what());
@@ -119,7 +121,7 @@ shadows::ShadowTechnique& Renderer::render_visibility(const FrameView& view,
   }
 }
 
-FrameView Renderer::frame_view(const control::ControlState& controls) const {
+FrameView Renderer::frame_view(const scene::LightControls& light) const {
   FrameView view;
   view.width_px = targets_.width_px();
   view.height_px = targets_.height_px();
@@ -127,14 +129,11 @@ FrameView Renderer::frame_view(const control::ControlState& controls) const {
   view.projection = scene_.camera.projection(float(view.width_px) / float(view.height_px));
   view.view_projection = view.projection * view.view;
   view.inverse_view_projection = glm::inverse(view.view_projection);
-  view.light = scene::light_pose(scene_.light, float(controls.number("light.azimuth")),
-                                 float(controls.number("light.elevation")),
-                                 float(controls.number("light.distance")));
+  view.light = scene::light_pose(scene_.light, light);
   view.scene = &scene_;
   view.caster_bounds = caster_bounds_;
   view.receiver_bounds = receiver_bounds_;
   view.gpu_scene = &gpu_scene_;
-  view.controls = &controls;
   view.gbuffer = {targets_.depth_texture(), targets_.gbuffer_texture(),
                   view.inverse_view_projection, view.width_px, view.height_px};
   view.visibility_framebuffer = targets_.visibility_framebuffer();
@@ -153,7 +152,8 @@ bool Renderer::warm_up_next_technique(const control::ControlState& controls) {
   const std::vector<std::string_view>& names = shadows::technique_names();
   if (techniques_warmed_ == 0) render(controls);  // the G-buffer the techniques read
   if (techniques_warmed_ < names.size()) {
-    render_visibility(frame_view(controls), names[techniques_warmed_++]);
+    const FrameSettings settings = resolve_frame_settings(controls);
+    render_visibility(frame_view(settings.light), settings.shadow, names[techniques_warmed_++]);
   }
   stale_.visibility = true;
   stale_.shading = true;
@@ -166,26 +166,25 @@ void Renderer::set_auto_choice(AutoChoice choice) {
   stale_.shading = true;
 }
 
-const control::ControlState& Renderer::resolve_auto(
-    const control::ControlState& controls, std::optional<control::ControlState>& resolved) const {
-  if (controls.text("technique") != "auto") return controls;
-  resolved = controls;
-  const control::Update& choice = controls.number("light.radius") > 0.0 ? auto_choice_.soft_light
-                                                                         : auto_choice_.hard_light;
+FrameSettings Renderer::resolve_auto(const control::ControlState& controls) const {
+  FrameSettings settings = resolve_frame_settings(controls);
+  if (settings.technique != control::kAutoTechnique) return settings;
+  const control::Update& choice = settings.light.radius_m > 0.0 ? auto_choice_.soft_light
+                                                                : auto_choice_.hard_light;
   control::Update update = choice;
-  if (update.empty()) update.push_back({"technique", std::string("pcf")});
-  if (control::Result<control::ChangeSet> applied = resolved->apply(update); !applied) {
+  if (update.empty()) update.push_back({"technique", std::string(control::kPcfTechnique)});
+  control::ControlState chosen = controls;
+  if (control::Result<control::ChangeSet> applied = chosen.apply(update); !applied) {
     // The choice was validated when it was made; a vocabulary change since is a bug.
     throw std::logic_error("technique=auto: " + applied.error().message);
   }
-  return *resolved;
+  return resolve_frame_settings(chosen);
 }
 
-PassesRun Renderer::render(const control::ControlState& requested_controls) {
+PassesRun Renderer::render(const control::ControlState& controls) {
   PassesRun ran;
   if (!stale_.any()) return ran;
-  std::optional<control::ControlState> auto_controls;  // only for technique=auto
-  const control::ControlState& controls = resolve_auto(requested_controls, auto_controls);
+  const FrameSettings frame_settings = resolve_auto(controls);
   uint64_t mark_ns = 0;
   auto lap_ms = [&] {
     if (!pass_timing_) return 0.0;
@@ -197,8 +196,8 @@ PassesRun Renderer::render(const control::ControlState& requested_controls) {
   };
   lap_ms();
   // Hatch angles and density are in the G-buffer.
-  if (select_style(controls)) stale_.gbuffer = true;
-  FrameView view = frame_view(controls);
+  if (select_style(frame_settings.ink.style_name)) stale_.gbuffer = true;
+  FrameView view = frame_view(frame_settings.light);
   if (stale_.gbuffer) {
     const npr::TonalArtMapParams tam = npr::tonal_art_map_params(style());
     GBufferSettings settings{view.view_projection, style().light_hatch_angle_deg,
@@ -213,21 +212,22 @@ PassesRun Renderer::render(const control::ControlState& requested_controls) {
     ran.gbuffer_ms = lap_ms();
   }
   if (stale_.visibility || stale_.gbuffer) {
-    active_technique_ = std::string(render_visibility(view, controls.text("technique")).name());
+    active_technique_ =
+        std::string(render_visibility(view, frame_settings.shadow, frame_settings.technique).name());
     ran.visibility = true;
     ran.visibility_ms = lap_ms();
   }
   const npr::HatchingInputs ink = hatching_inputs(view, targets_.output_framebuffer());
   hatching_pass_.draw(ink, style());
-  if (controls.boolean("outline.enabled")) {
+  if (frame_settings.ink.outline_enabled) {
     outline_pass_.draw(view.gbuffer, ink.target_framebuffer, ink.surface_rect,
-                       {float(controls.number("outline.width_px")) * style().outline_width_scale,
+                       {frame_settings.ink.outline_width_px * style().outline_width_scale,
                         scene_.camera.near_m, scene_.camera.far_m, style().ink_srgb});
   }
   // The plate after the outlines (no ink lines drawn round the approximate real geometry) and
   // before the glow (a halo shines over the photo too).
-  if (controls.text("mode") == "mixed") draw_plate(view);
-  if (controls.boolean("glow.enabled")) {
+  if (frame_settings.mode == FrameMode::Mixed) draw_plate(view);
+  if (frame_settings.ink.glow_enabled) {
     glow_pass_.draw(view.gbuffer, ink.target_framebuffer, style().glow_srgb);
   }
   ran.shading = true;
@@ -295,7 +295,8 @@ std::vector<float> Renderer::read_visibility() const {
 
 std::vector<float> Renderer::read_tone_target(const control::ControlState& controls) {
   const size_t count = size_t(width_px()) * size_t(height_px());
-  hatching_pass_.draw(hatching_inputs(frame_view(controls), targets_.tone_target_framebuffer()),
+  const FrameView view = frame_view(resolve_frame_settings(controls).light);
+  hatching_pass_.draw(hatching_inputs(view, targets_.tone_target_framebuffer()),
                       style(), npr::HatchingOutput::ToneTarget);
   const std::vector<GLuint> bits = read_rgba<GLuint>(targets_.tone_target_framebuffer(), width_px(),
                                                      height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);

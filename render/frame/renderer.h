@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/control_state.h"
+#include "frame/frame_settings.h"
 #include "frame/gbuffer_pass.h"
 #include "frame/gpu_scene.h"
 #include "frame/pass_invalidation.h"
@@ -98,14 +99,15 @@ class Renderer {
   shadows::ShadowTechnique& technique_for(std::string_view requested);
   void mark_unavailable(std::string_view name, const std::string& why);
   // Runs the requested technique, or the first simpler one that builds and runs.
-  shadows::ShadowTechnique& render_visibility(const FrameView& view, std::string_view requested);
-  FrameView frame_view(const control::ControlState& controls) const;
-  // `controls`, or with technique=auto its choice applied (into `resolved`).
-  const control::ControlState& resolve_auto(const control::ControlState& controls,
-                                            std::optional<control::ControlState>& resolved) const;
+  shadows::ShadowTechnique& render_visibility(const FrameView& view,
+                                              const shadows::ShadowSettings& settings,
+                                              std::string_view requested);
+  FrameView frame_view(const scene::LightControls& light) const;
+  // The settings of `controls`, or with technique=auto of its choice applied to them.
+  FrameSettings resolve_auto(const control::ControlState& controls) const;
   npr::HatchingInputs hatching_inputs(const FrameView& view, GLuint target_framebuffer) const;
-  // Selects the style the controls name; true when it differs from the one drawn.
-  bool select_style(const control::ControlState& controls);
+  // Selects the style named; true when it differs from the one drawn.
+  bool select_style(std::string_view name);
   // mode=mixed: the plate over what is not a virtual object (said once while there is none).
   void draw_plate(const FrameView& view);
 

@@ -15,13 +15,16 @@ CameraView camera_view(const scene::Scene& scene, int width_px, int height_px) {
   return camera;
 }
 
+ReferenceLight reference_light(const scene::Scene& scene, const scene::LightControls& light) {
+  ReferenceLight reference;
+  reference.distance_m = float(light.distance_m);
+  reference.pose = scene::light_pose(scene.light, light);
+  reference.radius_m = float(light.radius_m);
+  return reference;
+}
+
 ReferenceLight reference_light(const scene::Scene& scene, const control::ControlState& controls) {
-  ReferenceLight light;
-  light.distance_m = float(controls.number("light.distance"));
-  light.pose = scene::light_pose(scene.light, float(controls.number("light.azimuth")),
-                                 float(controls.number("light.elevation")), light.distance_m);
-  light.radius_m = float(controls.number("light.radius"));
-  return light;
+  return reference_light(scene, scene::resolve_light_controls(controls));
 }
 
 SceneView open_scene_view(const SceneViewOptions& options) {

@@ -28,8 +28,10 @@ struct SceneView {
 // Throws std::runtime_error (scene or control errors) naming the file, key or token.
 SceneView open_scene_view(const SceneViewOptions& options);
 
-// The camera and light that `controls` put into `scene`, as the renderer computes them.
+// The camera and light that the controls put into `scene`, as the renderer computes them.
 CameraView camera_view(const scene::Scene& scene, int width_px, int height_px);
+ReferenceLight reference_light(const scene::Scene& scene, const scene::LightControls& light);
+// The same for the light.* controls of `controls` (scene::resolve_light_controls).
 ReferenceLight reference_light(const scene::Scene& scene, const control::ControlState& controls);
 
 }  // namespace hatchlight::reference

@@ -31,6 +31,11 @@ LightPose light_pose(const LightRig& rig, float azimuth_deg, float elevation_deg
   return pose;
 }
 
+LightPose light_pose(const LightRig& rig, const LightControls& controls) {
+  return light_pose(rig, float(controls.azimuth_deg), float(controls.elevation_deg),
+                    float(controls.distance_m));
+}
+
 Aabb Scene::bounds(bool casters, bool receivers) const {
   Aabb box = Aabb::empty();
   for (const SceneObject& object : objects) {

@@ -61,6 +61,17 @@ struct LightPose {
 // azimuth about +y from +z towards +x, elevation above the xz-plane.
 LightPose light_pose(const LightRig& rig, float azimuth_deg, float elevation_deg, float distance_m);
 
+// The light as the controls set it (light.azimuth, .elevation, .distance, .radius), typed:
+// scene_controls.h resolves it from a control state. Doubles, as the controls hold them (the
+// attract mode drifts the azimuth from it); what draws narrows them to float.
+struct LightControls {
+  double azimuth_deg = 0.0;
+  double elevation_deg = 0.0;
+  double distance_m = 0.0;
+  double radius_m = 0.0;  // 0: a point, hard shadows
+};
+LightPose light_pose(const LightRig& rig, const LightControls& controls);
+
 struct SceneObject {
   std::string name;
   Mesh mesh;

@@ -22,6 +22,13 @@ control::ChangeSet apply_tokens(control::ControlState& state, const std::vector<
   return changes.value();
 }
 
+LightControls resolve_light_controls(const control::ControlState& state) {
+  return {.azimuth_deg = state.number("light.azimuth"),
+          .elevation_deg = state.number("light.elevation"),
+          .distance_m = state.number("light.distance"),
+          .radius_m = state.number("light.radius")};
+}
+
 control::ControlState initial_controls(const Scene& scene, const std::vector<std::string>& set_tokens) {
   control::ControlState state;
   control::Result<control::ChangeSet> from_scene = state.apply(scene.initial_controls);

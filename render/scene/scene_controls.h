@@ -18,4 +18,8 @@ control::ChangeSet apply_tokens(control::ControlState& state, const std::vector<
 // Throws SceneError or std::runtime_error naming the file, key or token.
 control::ControlState initial_controls(const Scene& scene, const std::vector<std::string>& set_tokens);
 
+// The light.* controls of `state`, typed. The frame's resolver (frame/frame_settings.h) and
+// the reference, which is pure CPU, both read the light through this.
+LightControls resolve_light_controls(const control::ControlState& state);
+
 }  // namespace hatchlight::scene

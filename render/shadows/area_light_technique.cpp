@@ -78,15 +78,14 @@ void AreaLightTechnique::ensure_count_target(const frame::FrameView& view) {
   count_stencil_ = GLuint(stencil_name);
 }
 
-void AreaLightTechnique::render_visibility(const frame::FrameView& view) {
-  if (among_casters_.render_if_needed(view)) return;
-  const control::ControlState& controls = *view.controls;
-  const int map_size_texels = int(controls.integer("shadow.map_size"));
-  const float radius_m = float(controls.number("light.radius"));
+void AreaLightTechnique::render_visibility(const frame::FrameView& view,
+                                           const ShadowSettings& settings) {
+  if (among_casters_.render_if_needed(view, settings)) return;
+  const int map_size_texels = settings.map.map_size_texels;
+  const float radius_m = settings.area.light_radius_m;
   // A zero-size light is one point: every sample would be the same hard map.
-  const int samples =
-      radius_m > 0.0f ? std::clamp(int(controls.integer("area.samples")), 1, kMaxSamples) : 1;
-  const float distance_m = float(controls.number("light.distance"));
+  const int samples = radius_m > 0.0f ? std::clamp(settings.area.samples, 1, kMaxSamples) : 1;
+  const float distance_m = settings.area.light_distance_m;
   const bool directional = view.light.type == scene::LightType::Directional;
   const scene::Aabb& casters = view.caster_bounds;
   const scene::Aabb& receivers = view.receiver_bounds;

@@ -33,7 +33,7 @@ class AreaLightTechnique final : public ShadowTechnique {
  public:
   AreaLightTechnique();
   std::string_view name() const override { return control::kAreaTechnique; }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const frame::FrameView& view, const ShadowSettings& settings) override;
 
  private:
   // The blocked-count target: an RGBA8 screen texture sharing the visibility target's

@@ -51,18 +51,19 @@ const gl::Program& PcssTechnique::visibility_program(int blocker_taps, int filte
   return found->second;
 }
 
-void PcssTechnique::render_visibility(const frame::FrameView& view) {
-  if (among_casters_.render_if_needed(view)) return;
-  const control::ControlState& controls = *view.controls;
-  const int map_size_texels = int(controls.integer("shadow.map_size"));
+void PcssTechnique::render_visibility(const frame::FrameView& view,
+                                      const ShadowSettings& settings) {
+  if (among_casters_.render_if_needed(view, settings)) return;
+  const PcssSettings& pcss = settings.pcss;
+  const int map_size_texels = settings.map.map_size_texels;
   frustum_ = fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds,
                                map_size_texels);
   depth_map_.render(view, frustum_, map_size_texels);
   if (begin_receiver_pass(view, frustum_).empty()) return;
 
   const bool directional = view.light.type == scene::LightType::Directional;
-  const int blocker_taps = std::clamp(int(controls.integer("pcss.blocker_samples")), 1, kMaxPoissonTaps);
-  const int filter_taps = std::clamp(int(controls.integer("pcss.filter_samples")), 1, kMaxPoissonTaps);
+  const int blocker_taps = std::clamp(pcss.blocker_taps, 1, kMaxPoissonTaps);
+  const int filter_taps = std::clamp(pcss.filter_taps, 1, kMaxPoissonTaps);
   const gl::Program& p = visibility_program(blocker_taps, filter_taps, directional);
   p.use();
   frame::bind_gbuffer_inputs(p, view.gbuffer, 2);
@@ -74,12 +75,10 @@ void PcssTechnique::render_visibility(const frame::FrameView& view) {
 
   // The map's width: at unit depth (perspective) or everywhere (orthographic), in metres.
   const float map_width_m = frustum_.texel_m_at_unit_distance * float(map_size_texels);
-  const float light_radius_m = float(controls.number("light.radius"));
   // A directional light of radius R at distance D subtends R / D: its penumbra grows by
   // R / D per metre from blocker to receiver, whatever the depth.
-  const float light_distance_scale =
-      directional ? 1.0f / float(controls.number("light.distance")) : 1.0f;
-  p.set("u_light_radius_uv", light_radius_m * light_distance_scale / map_width_m);
+  const float light_distance_scale = directional ? 1.0f / pcss.light_distance_m : 1.0f;
+  p.set("u_light_radius_uv", pcss.light_radius_m * light_distance_scale / map_width_m);
   p.set("u_near_m", frustum_.near_m);
   const float texel_uv = 1.0f / float(map_size_texels);
   p.set("u_filter_radius_range_uv",

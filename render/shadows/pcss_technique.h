@@ -47,7 +47,7 @@ class PcssTechnique final : public ShadowTechnique {
  public:
   PcssTechnique();
   std::string_view name() const override { return control::kPcssTechnique; }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const frame::FrameView& view, const ShadowSettings& settings) override;
 
   const LightFrustum& frustum() const { return frustum_; }
 

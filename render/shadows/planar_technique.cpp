@@ -45,7 +45,7 @@ void PlanarTechnique::ensure_receivers(const scene::Scene& scene) {
   receiver_scene_ = &scene;
 }
 
-void PlanarTechnique::render_visibility(const frame::FrameView& view) {
+void PlanarTechnique::render_visibility(const frame::FrameView& view, const ShadowSettings&) {
   ensure_receivers(*view.scene);
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   glViewport(0, 0, view.width_px, view.height_px);

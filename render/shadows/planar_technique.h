@@ -27,7 +27,7 @@ class PlanarTechnique final : public ShadowTechnique {
  public:
   PlanarTechnique();
   std::string_view name() const override { return control::kPlanarTechnique; }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const frame::FrameView& view, const ShadowSettings& settings) override;
 
   // Flat receivers found in the scene (tests read it).
   size_t planar_receiver_count() const { return receivers_.size(); }

@@ -66,11 +66,10 @@ frame::ScreenRect ShadowMapTechnique::prepare_cube_map(const frame::FrameView& v
   return rect;
 }
 
-void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
-  const control::ControlState& controls = *view.controls;
-  const int map_size_texels = int(controls.integer("shadow.map_size"));
-  const int taps = options_.filtered ? std::clamp(int(controls.integer("pcf.taps")), 1, kMaxPoissonTaps)
-                                       : 1;
+void ShadowMapTechnique::render_visibility(const frame::FrameView& view,
+                                           const ShadowSettings& settings) {
+  const int map_size_texels = settings.map.map_size_texels;
+  const int taps = options_.filtered ? std::clamp(settings.pcf.taps, 1, kMaxPoissonTaps) : 1;
   used_cube_map_ = needs_cube_map(view.light, view.caster_bounds);
   shaded_rect_ = used_cube_map_ ? prepare_cube_map(view, map_size_texels, taps)
                                 : prepare_single_map(view, map_size_texels, taps);
@@ -95,10 +94,11 @@ void ShadowMapTechnique::render_visibility(const frame::FrameView& view) {
   end_receiver_pass();
 }
 
-bool AmongCastersStandIn::render_if_needed(const frame::FrameView& view) {
+bool AmongCastersStandIn::render_if_needed(const frame::FrameView& view,
+                                           const ShadowSettings& settings) {
   if (!needs_cube_map(view.light, view.caster_bounds)) return false;
   if (!pcf_) pcf_.emplace(ShadowMapOptions{});
-  pcf_->render_visibility(view);
+  pcf_->render_visibility(view, settings);
   return true;
 }
 

@@ -37,7 +37,7 @@ class ShadowMapTechnique final : public ShadowTechnique {
   std::string_view name() const override {
     return options_.filtered ? control::kPcfTechnique : control::kMapTechnique;
   }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const frame::FrameView& view, const ShadowSettings& settings) override;
 
   // The frustum of the last frame (tests and the bench read it); with a cube map, its depth
   // range and texel size.
@@ -75,7 +75,7 @@ class ShadowMapTechnique final : public ShadowTechnique {
 class AmongCastersStandIn {
  public:
   // Draws this frame's visibility and returns true when the light needs a cube map.
-  bool render_if_needed(const frame::FrameView& view);
+  bool render_if_needed(const frame::FrameView& view, const ShadowSettings& settings);
 
  private:
   std::optional<ShadowMapTechnique> pcf_;  // created the first time a light needs it

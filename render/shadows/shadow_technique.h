@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "frame/frame_view.h"
+#include "shadows/shadow_settings.h"
 
 namespace hatchlight::shadows {
 
@@ -14,8 +15,8 @@ class ShadowTechnique {
   virtual ~ShadowTechnique() = default;
   virtual std::string_view name() const = 0;
   // Writes R = visibility (1 lit ... 0 shadowed), G = occluder distance / kOccluderRangeM,
-  // A = 1 for every visible surface pixel of view.visibility_framebuffer.
-  virtual void render_visibility(const frame::FrameView& view) = 0;
+  // A = 1 for every visible surface pixel of view.visibility_framebuffer, as `settings` ask.
+  virtual void render_visibility(const frame::FrameView& view, const ShadowSettings& settings) = 0;
 };
 
 }  // namespace hatchlight::shadows

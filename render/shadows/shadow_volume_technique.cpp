@@ -94,7 +94,8 @@ void ShadowVolumeTechnique::ensure_targets(const frame::FrameView& view) {
   depth_valid_ = false;
 }
 
-void ShadowVolumeTechnique::render_visibility(const frame::FrameView& view) {
+void ShadowVolumeTechnique::render_visibility(const frame::FrameView& view,
+                                              const ShadowSettings& settings) {
   ensure_casters(*view.scene);
   ensure_targets(view);
   const glm::mat4 view_projection = infinite_far_projection(view.projection) * view.view;
@@ -133,14 +134,15 @@ void ShadowVolumeTechnique::render_visibility(const frame::FrameView& view) {
 
   // The volumes of every caster, counted in the stencil: z-pass while the caster is clear of
   // the near-plane clip volume (cheaper: no caps), z-fail with caps otherwise.
-  const std::string mode = view.controls->text("volume.mode");
+  const VolumeCounting counting = settings.volume.counting;
   const glm::vec4 light_world = homogeneous_light(view.light);
   const NearClipVolume near_clip(view.inverse_view_projection, light_world);
   volume_vertex_data_.clear();
   ranges_.clear();
   for (const Caster& caster : casters_) {
-    const bool zfail = mode == "zfail" ||
-                       (mode == "auto" && near_clip.may_intersect(caster.centre_m, caster.radius_m));
+    const bool zfail = counting == VolumeCounting::ZFail ||
+                       (counting == VolumeCounting::Auto &&
+                        near_clip.may_intersect(caster.centre_m, caster.radius_m));
     const glm::vec4 light_model = glm::inverse(caster.model) * light_world;
     const GLint first = GLint(volume_vertex_data_.size());
     append_shadow_volume({&caster.adjacency, &caster.positions, caster.indices}, light_model,

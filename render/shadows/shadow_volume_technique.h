@@ -34,7 +34,7 @@ class ShadowVolumeTechnique final : public ShadowTechnique {
  public:
   ShadowVolumeTechnique();
   std::string_view name() const override { return control::kVolumeTechnique; }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const frame::FrameView& view, const ShadowSettings& settings) override;
 
  private:
   struct Caster {

@@ -2,7 +2,7 @@
 
 namespace hatchlight::shadows {
 
-void UnshadowedTechnique::render_visibility(const frame::FrameView& view) {
+void UnshadowedTechnique::render_visibility(const frame::FrameView& view, const ShadowSettings&) {
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   glViewport(0, 0, view.width_px, view.height_px);
   glDisable(GL_SCISSOR_TEST);

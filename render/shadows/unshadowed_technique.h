@@ -8,7 +8,7 @@ namespace hatchlight::shadows {
 class UnshadowedTechnique final : public ShadowTechnique {
  public:
   std::string_view name() const override { return "none"; }
-  void render_visibility(const frame::FrameView& view) override;
+  void render_visibility(const frame::FrameView& view, const ShadowSettings& settings) override;
 };
 
 }  // namespace hatchlight::shadows
