@@ -32,6 +32,7 @@
 
 #include <glm/glm.hpp>
 
+#include "control/technique_names.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -45,8 +46,8 @@ namespace hatchlight::shadows {
 class PcssTechnique final : public ShadowTechnique {
  public:
   PcssTechnique();
-  std::string_view name() const override { return "pcss"; }
-  void render_visibility(const view::FrameView& view) override;
+  std::string_view name() const override { return control::kPcssTechnique; }
+  void render_visibility(const view::FrameView& view, const ShadowSettings& settings) override;
 
   const LightFrustum& frustum() const { return frustum_; }
 

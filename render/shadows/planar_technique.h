@@ -16,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include "control/technique_names.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "shadows/shadow_technique.h"
@@ -25,8 +26,8 @@ namespace hatchlight::shadows {
 class PlanarTechnique final : public ShadowTechnique {
  public:
   PlanarTechnique();
-  std::string_view name() const override { return "planar"; }
-  void render_visibility(const view::FrameView& view) override;
+  std::string_view name() const override { return control::kPlanarTechnique; }
+  void render_visibility(const view::FrameView& view, const ShadowSettings& settings) override;
 
   // Flat receivers found in the scene (tests read it).
   size_t planar_receiver_count() const { return receivers_.size(); }

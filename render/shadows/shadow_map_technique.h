@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "control/technique_names.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -33,8 +34,10 @@ struct ShadowMapOptions {
 class ShadowMapTechnique final : public ShadowTechnique {
  public:
   explicit ShadowMapTechnique(ShadowMapOptions options);
-  std::string_view name() const override { return options_.filtered ? "pcf" : "map"; }
-  void render_visibility(const view::FrameView& view) override;
+  std::string_view name() const override {
+    return options_.filtered ? control::kPcfTechnique : control::kMapTechnique;
+  }
+  void render_visibility(const view::FrameView& view, const ShadowSettings& settings) override;
 
   // The frustum of the last frame (tests and the bench read it); with a cube map, its depth
   // range and texel size.
@@ -72,7 +75,7 @@ class ShadowMapTechnique final : public ShadowTechnique {
 class AmongCastersStandIn {
  public:
   // Draws this frame's visibility and returns true when the light needs a cube map.
-  bool render_if_needed(const view::FrameView& view);
+  bool render_if_needed(const view::FrameView& view, const ShadowSettings& settings);
 
  private:
   std::optional<ShadowMapTechnique> pcf_;  // created the first time a light needs it

@@ -20,6 +20,7 @@
 
 #include <glm/glm.hpp>
 
+#include "control/technique_names.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -32,8 +33,8 @@ namespace hatchlight::shadows {
 class ShadowVolumeTechnique final : public ShadowTechnique {
  public:
   ShadowVolumeTechnique();
-  std::string_view name() const override { return "volume"; }
-  void render_visibility(const view::FrameView& view) override;
+  std::string_view name() const override { return control::kVolumeTechnique; }
+  void render_visibility(const view::FrameView& view, const ShadowSettings& settings) override;
 
  private:
   struct Caster {
