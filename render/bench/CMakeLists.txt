@@ -9,4 +9,4 @@ add_library(hl_bench STATIC
   technique_choice.cpp
   bench_cache.cpp)
 hatchlight_layer(hl_bench)
-target_link_libraries(hl_bench PUBLIC hl_image PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(hl_bench PUBLIC hl_image hl_control PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
