@@ -13,7 +13,7 @@ using util::TomlReader;
 constexpr double kMaxFocalPx = 100'000.0;
 constexpr int kMaxSidePx = 4096;
 constexpr Range<int> kSidePx{16, kMaxSidePx};
-constexpr Range<int> kAreaPx{1, kMaxSidePx * kMaxSidePx};
+constexpr Range<int> kAreaPx{1, kMaxSidePx* kMaxSidePx};
 constexpr Range<int> kFramesToSwitch{1, 1000};
 constexpr Range<double> kFocalPx{0.0, kMaxFocalPx, true};
 constexpr Range<double> kPrincipalPointPx{-kMaxSidePx, 2.0 * kMaxSidePx};
@@ -48,12 +48,14 @@ CameraConfig read_camera(const TomlReader& fields) {
   } else if (source == "synthetic") {
     config.source = CameraConfig::Source::Synthetic;
   } else {
-    fields.fail(fields.node("source"), "source", "'" + source + "' is not one of libcamera, file, synthetic");
+    fields.fail(fields.node("source"), "source",
+                "'" + source + "' is not one of libcamera, file, synthetic");
   }
   fields.non_empty_text("camera_id", config.camera_id);
   fields.non_empty_text("path", config.path);
   if (config.source == CameraConfig::Source::File && config.path.empty()) {
-    fields.fail(nullptr, "path", "missing: source = \"file\" needs the video or image sequence to play");
+    fields.fail(nullptr, "path",
+                "missing: source = \"file\" needs the video or image sequence to play");
   }
   fields.boolean("loop", config.loop);
   fields.integer("width", kSidePx, config.width_px);
@@ -64,7 +66,8 @@ CameraConfig read_camera(const TomlReader& fields) {
   }
 
   // Without intrinsics: a ~65° horizontal field of view centred on the frame.
-  config.intrinsics = {0.78 * config.width_px, 0.78 * config.width_px, 0.5 * config.width_px, 0.5 * config.height_px};
+  config.intrinsics = {0.78 * config.width_px, 0.78 * config.width_px, 0.5 * config.width_px,
+                       0.5 * config.height_px};
   if (const std::optional<TomlReader> intrinsics = fields.section("intrinsics")) {
     intrinsics->number("fx", kFocalPx, config.intrinsics.fx_px);
     intrinsics->number("fy", kFocalPx, config.intrinsics.fy_px);
@@ -85,12 +88,14 @@ CameraConfig read_camera(const TomlReader& fields) {
   fields.non_empty_text("azimuth_input", config.azimuth_input);
   fields.non_empty_text("elevation_input", config.elevation_input);
   if (config.azimuth_input == config.elevation_input) {
-    fields.fail(fields.node("elevation_input"), "elevation_input", "must differ from azimuth_input");
+    fields.fail(fields.node("elevation_input"), "elevation_input",
+                "must differ from azimuth_input");
   }
   fields.integer("loss_timeout_ms", Range<int>{50, 60'000}, config.loss_timeout_ms);
   if (const toml::node* node = fields.node("synthetic_gap_s")) {
     const toml::array* pair = node->as_array();
-    if (!pair || pair->size() != 2) fields.fail(node, "synthetic_gap_s", "expected [from, to] in seconds");
+    if (!pair || pair->size() != 2)
+      fields.fail(node, "synthetic_gap_s", "expected [from, to] in seconds");
     config.synthetic_gap_from_s = fields.number_at(*pair->get(0), "synthetic_gap_s", kGapS);
     config.synthetic_gap_to_s = fields.number_at(*pair->get(1), "synthetic_gap_s", kGapS);
     if (*config.synthetic_gap_to_s <= *config.synthetic_gap_from_s) {
@@ -103,7 +108,8 @@ CameraConfig read_camera(const TomlReader& fields) {
 
 }  // namespace
 
-control::Result<CameraConfig, SourceError> parse_camera_config(std::string_view toml_text, const std::string& file) {
+control::Result<CameraConfig, SourceError> parse_camera_config(std::string_view toml_text,
+                                                               const std::string& file) {
   return util::as_result([&] {
     const toml::table root = util::parse_toml(toml_text, file);
     const TomlReader sections(file, "", root, util::kDaemonWording);

@@ -74,7 +74,8 @@ double angle_between_deg(LightDirection a, LightDirection b) {
   unit_vector(a, u);
   unit_vector(b, v);
   // atan2 of |u×v| and u·v stays accurate for small angles, where acos does not.
-  const double cross[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  const double cross[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                           u[0] * v[1] - u[1] * v[0]};
   return std::atan2(std::sqrt(dot(cross, cross)), dot(u, v)) * kDegPerRad;
 }
 

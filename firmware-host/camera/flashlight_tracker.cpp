@@ -19,7 +19,8 @@ std::optional<PixelPoint> FlashlightTracker::detect(const cv::Mat& bgr, int& are
   }
   double brightest = 0.0;
   cv::minMaxLoc(blurred_, nullptr, &brightest);
-  const double level = std::max<double>(config_.absolute_threshold, config_.relative_threshold * brightest);
+  const double level =
+      std::max<double>(config_.absolute_threshold, config_.relative_threshold * brightest);
   // Pixels strictly above `level` are candidates; a frame whose brightest pixel is the level
   // itself (flat, all saturated) has none.
   cv::threshold(blurred_, mask_, level, 255, cv::THRESH_BINARY);
@@ -33,8 +34,9 @@ std::optional<PixelPoint> FlashlightTracker::detect(const cv::Mat& bgr, int& are
   for (int label = 1; label < count; ++label) {
     const int area = stats_.at<int>(label, cv::CC_STAT_AREA);
     if (area < config_.min_area_px || area > config_.max_area_px) continue;
-    const cv::Rect box(stats_.at<int>(label, cv::CC_STAT_LEFT), stats_.at<int>(label, cv::CC_STAT_TOP),
-                       stats_.at<int>(label, cv::CC_STAT_WIDTH), stats_.at<int>(label, cv::CC_STAT_HEIGHT));
+    const cv::Rect box(
+        stats_.at<int>(label, cv::CC_STAT_LEFT), stats_.at<int>(label, cv::CC_STAT_TOP),
+        stats_.at<int>(label, cv::CC_STAT_WIDTH), stats_.at<int>(label, cv::CC_STAT_HEIGHT));
     double mass = 0.0;
     double sum_x = 0.0;
     double sum_y = 0.0;

@@ -18,12 +18,12 @@ namespace hatchlight::camera {
 
 struct TrackerConfig {
   double blur_sigma_px = 1.5;
-  int absolute_threshold = 200;       // 8-bit luma after blur
-  double relative_threshold = 0.85;   // of the frame's brightest blurred luma
-  int min_area_px = 30;               // blobs outside [min, max] are not a flashlight
+  int absolute_threshold = 200;      // 8-bit luma after blur
+  double relative_threshold = 0.85;  // of the frame's brightest blurred luma
+  int min_area_px = 30;              // blobs outside [min, max] are not a flashlight
   int max_area_px = 5000;
   double smoothing_time_constant_ms = 30.0;  // 0: no smoothing
-  int frames_to_switch_on = 2;   // consecutive detections before the light follows
+  int frames_to_switch_on = 2;               // consecutive detections before the light follows
   int frames_to_switch_off = 5;  // consecutive misses before the flashlight counts as off
 };
 

@@ -16,7 +16,8 @@ FramePacer::FramePacer(double frames_per_s) {
     throw std::runtime_error("frame rate must be in (0, 1000] frames/s");
   }
   fd_.reset(timerfd_create(CLOCK_MONOTONIC, TFD_NONBLOCK | TFD_CLOEXEC));
-  if (fd_.get() < 0) throw std::runtime_error(std::string("timerfd_create: ") + std::strerror(errno));
+  if (fd_.get() < 0)
+    throw std::runtime_error(std::string("timerfd_create: ") + std::strerror(errno));
   const auto period_ns = static_cast<long long>(std::llround(1e9 / frames_per_s));
   itimerspec spec{};
   spec.it_interval.tv_sec = static_cast<time_t>(period_ns / 1'000'000'000);

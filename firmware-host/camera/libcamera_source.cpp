@@ -27,7 +27,8 @@ std::vector<std::string> LibcameraSource::list_cameras() {
   libcamera::CameraManager manager;
   if (manager.start() != 0) return {};
   std::vector<std::string> ids;
-  for (const std::shared_ptr<libcamera::Camera>& camera : manager.cameras()) ids.push_back(camera->id());
+  for (const std::shared_ptr<libcamera::Camera>& camera : manager.cameras())
+    ids.push_back(camera->id());
   manager.stop();
   return ids;
 }
@@ -40,15 +41,19 @@ LibcameraSource::LibcameraSource(const LibcameraSettings& settings)
   const std::vector<std::shared_ptr<libcamera::Camera>> cameras = manager_->cameras();
   if (cameras.empty()) throw std::runtime_error("libcamera: no camera found");
   camera_ = settings.camera_id.empty() ? cameras.front() : manager_->get(settings.camera_id);
-  if (!camera_) throw std::runtime_error("libcamera: no camera with id '" + settings.camera_id + "'");
-  if (int code = camera_->acquire(); code != 0) throw failure("camera " + camera_->id() + " is busy", code);
+  if (!camera_)
+    throw std::runtime_error("libcamera: no camera with id '" + settings.camera_id + "'");
+  if (int code = camera_->acquire(); code != 0)
+    throw failure("camera " + camera_->id() + " is busy", code);
 
   std::unique_ptr<libcamera::CameraConfiguration> config =
       camera_->generateConfiguration({libcamera::StreamRole::Viewfinder});
-  if (!config || config->size() != 1) throw std::runtime_error("libcamera: no viewfinder configuration");
+  if (!config || config->size() != 1)
+    throw std::runtime_error("libcamera: no viewfinder configuration");
   libcamera::StreamConfiguration& stream_config = config->at(0);
   stream_config.pixelFormat = libcamera::formats::RGB888;
-  stream_config.size = libcamera::Size(static_cast<unsigned>(settings.width_px), static_cast<unsigned>(settings.height_px));
+  stream_config.size = libcamera::Size(static_cast<unsigned>(settings.width_px),
+                                       static_cast<unsigned>(settings.height_px));
   if (config->validate() == libcamera::CameraConfiguration::Invalid) {
     throw std::runtime_error("libcamera: camera refuses a viewfinder stream");
   }
@@ -64,17 +69,20 @@ LibcameraSource::LibcameraSource(const LibcameraSettings& settings)
   stride_bytes_ = static_cast<int>(stream_config.stride);
 
   allocator_ = std::make_unique<libcamera::FrameBufferAllocator>(camera_);
-  if (int count = allocator_->allocate(stream_); count <= 0) throw failure("buffer allocation", count);
+  if (int count = allocator_->allocate(stream_); count <= 0)
+    throw failure("buffer allocation", count);
   for (const std::unique_ptr<libcamera::FrameBuffer>& buffer : allocator_->buffers(stream_)) {
     for (const libcamera::FrameBuffer::Plane& plane : buffer->planes()) {
       const int fd = plane.fd.get();
       const std::size_t end = static_cast<std::size_t>(plane.offset) + plane.length;
-      auto known = std::find_if(mappings_.begin(), mappings_.end(), [&](const auto& m) { return m.first == fd; });
+      auto known = std::find_if(mappings_.begin(), mappings_.end(),
+                                [&](const auto& m) { return m.first == fd; });
       if (known != mappings_.end() && known->second.length >= end) continue;
       // Map the whole dmabuf from 0 (offsets need not be page-aligned); planes that share a
       // dmabuf share its mapping.
       const off_t size = lseek(fd, 0, SEEK_END);
-      const std::size_t length = std::max<std::size_t>(end, size > 0 ? static_cast<std::size_t>(size) : 0);
+      const std::size_t length =
+          std::max<std::size_t>(end, size > 0 ? static_cast<std::size_t>(size) : 0);
       void* address = mmap(nullptr, length, PROT_READ, MAP_SHARED, fd, 0);
       if (address == MAP_FAILED) throw failure("mmap of a frame buffer", errno);
       if (known != mappings_.end()) {
@@ -86,7 +94,8 @@ LibcameraSource::LibcameraSource(const LibcameraSettings& settings)
     }
     std::unique_ptr<libcamera::Request> request = camera_->createRequest();
     if (!request) throw std::runtime_error("libcamera: cannot create a request");
-    if (int code = request->addBuffer(stream_, buffer.get()); code != 0) throw failure("addBuffer", code);
+    if (int code = request->addBuffer(stream_, buffer.get()); code != 0)
+      throw failure("addBuffer", code);
     requests_.push_back(std::move(request));
   }
 
@@ -94,9 +103,11 @@ LibcameraSource::LibcameraSource(const LibcameraSettings& settings)
   if (int code = camera_->start(); code != 0) throw failure("start", code);
   started_ = true;
   for (const std::unique_ptr<libcamera::Request>& request : requests_) {
-    if (int code = camera_->queueRequest(request.get()); code != 0) throw failure("queueRequest", code);
+    if (int code = camera_->queueRequest(request.get()); code != 0)
+      throw failure("queueRequest", code);
   }
-  description_ = "libcamera " + camera_->id() + " " + std::to_string(width_px_) + "x" + std::to_string(height_px_);
+  description_ = "libcamera " + camera_->id() + " " + std::to_string(width_px_) + "x" +
+                 std::to_string(height_px_);
 }
 
 LibcameraSource::~LibcameraSource() {
@@ -136,7 +147,8 @@ FrameRead LibcameraSource::read() {
   for (libcamera::Request* request : done) {
     if (request->status() == libcamera::Request::RequestCancelled) continue;  // stopping
     FrameRead read = copy_out(request);
-    if (read.status == FrameRead::Status::Frame || newest.status != FrameRead::Status::Frame) newest = std::move(read);
+    if (read.status == FrameRead::Status::Frame || newest.status != FrameRead::Status::Frame)
+      newest = std::move(read);
     request->reuse(libcamera::Request::ReuseBuffers);
     if (int code = camera_->queueRequest(request); code != 0) {
       newest.status = FrameRead::Status::Failed;
@@ -156,10 +168,12 @@ FrameRead LibcameraSource::copy_out(libcamera::Request* request) {
     return read;
   }
   const libcamera::FrameBuffer::Plane& plane = buffer->planes().front();
-  auto mapping = std::find_if(mappings_.begin(), mappings_.end(), [&](const auto& m) { return m.first == plane.fd.get(); });
+  auto mapping = std::find_if(mappings_.begin(), mappings_.end(),
+                              [&](const auto& m) { return m.first == plane.fd.get(); });
   if (mapping == mappings_.end()) {
     read.status = FrameRead::Status::Failed;
-    read.error = "libcamera: frame " + std::to_string(metadata.sequence) + " is in a buffer that was never mapped";
+    read.error = "libcamera: frame " + std::to_string(metadata.sequence) +
+                 " is in a buffer that was never mapped";
     return read;
   }
   const PlaneLayout layout{
@@ -170,8 +184,9 @@ FrameRead LibcameraSource::copy_out(libcamera::Request* request) {
       .height_px = height_px_,
       .stride_bytes = static_cast<std::size_t>(stride_bytes_)};
   std::string problem;
-  std::optional<cv::Mat> pixels = copy_rgb888_plane(static_cast<const std::uint8_t*>(mapping->second.address),
-                                                    mapping->second.length, layout, problem);
+  std::optional<cv::Mat> pixels =
+      copy_rgb888_plane(static_cast<const std::uint8_t*>(mapping->second.address),
+                        mapping->second.length, layout, problem);
   if (!pixels) {
     read.status = FrameRead::Status::Failed;
     read.error = "libcamera: frame " + std::to_string(metadata.sequence) + ": " + problem;

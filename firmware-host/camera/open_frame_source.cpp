@@ -18,17 +18,20 @@ std::unique_ptr<FrameSource> open_frame_source(const CameraConfig& config, std::
       scene.height_px = config.height_px;
       scene.frames_per_s = config.frames_per_s.value_or(scene.frames_per_s);
       std::optional<FrameGap> gap;
-      if (config.synthetic_gap_from_s) gap = FrameGap{*config.synthetic_gap_from_s, *config.synthetic_gap_to_s};
+      if (config.synthetic_gap_from_s)
+        gap = FrameGap{*config.synthetic_gap_from_s, *config.synthetic_gap_to_s};
       return std::make_unique<SyntheticSource>(scene, gap, epoch_ns);
     }
     case CameraConfig::Source::File:
       return std::make_unique<VideoFileSource>(config.path, config.frames_per_s, config.loop);
     case CameraConfig::Source::Libcamera:
 #ifdef HATCHLIGHT_HAVE_LIBCAMERA
-      return std::make_unique<LibcameraSource>(
-          LibcameraSettings{.camera_id = config.camera_id, .width_px = config.width_px, .height_px = config.height_px});
+      return std::make_unique<LibcameraSource>(LibcameraSettings{.camera_id = config.camera_id,
+                                                                 .width_px = config.width_px,
+                                                                 .height_px = config.height_px});
 #else
-      throw std::runtime_error("built without libcamera (pkg-config libcamera was not found at build time)");
+      throw std::runtime_error(
+          "built without libcamera (pkg-config libcamera was not found at build time)");
 #endif
   }
   throw std::runtime_error("unknown camera source");

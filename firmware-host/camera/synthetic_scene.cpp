@@ -12,7 +12,8 @@ namespace {
 
 // A disc of `peak` out to `core` of the radius, falling linearly to nothing at the radius
 // (max-blended, so it never darkens what is under it).
-void draw_glow(cv::Mat& bgr, PixelPoint centre, double radius_px, double core_fraction, double peak) {
+void draw_glow(cv::Mat& bgr, PixelPoint centre, double radius_px, double core_fraction,
+               double peak) {
   const int x0 = std::max(0, static_cast<int>(std::floor(centre.x_px - radius_px)));
   const int x1 = std::min(bgr.cols - 1, static_cast<int>(std::ceil(centre.x_px + radius_px)));
   const int y0 = std::max(0, static_cast<int>(std::floor(centre.y_px - radius_px)));
@@ -38,8 +39,9 @@ SyntheticScene::SyntheticScene(SyntheticSceneConfig config) : config_(config) {
     for (int x = 0; x < config_.width_px; ++x) {
       // A dim room, a little warmer on the left.
       const double t = static_cast<double>(x) / config_.width_px;
-      row[x] = cv::Vec3b(static_cast<std::uint8_t>(50 + 30 * t), static_cast<std::uint8_t>(60 + 20 * t),
-                         static_cast<std::uint8_t>(80 - 10 * t));
+      row[x] =
+          cv::Vec3b(static_cast<std::uint8_t>(50 + 30 * t), static_cast<std::uint8_t>(60 + 20 * t),
+                    static_cast<std::uint8_t>(80 - 10 * t));
     }
   }
   if (config_.noise_sigma > 0.0) {
@@ -65,8 +67,8 @@ SyntheticScene::SyntheticScene(SyntheticSceneConfig config) : config_(config) {
   draw_glow(background_, {0.12 * w, 0.14 * h}, 0.035 * w, 0.3, 185.0);
   // Window: large and blown out.
   cv::rectangle(background_, cv::Point(static_cast<int>(0.72 * w), static_cast<int>(0.03 * h)),
-                cv::Point(static_cast<int>(0.92 * w), static_cast<int>(0.22 * h)), cv::Scalar(250, 252, 252),
-                cv::FILLED);
+                cv::Point(static_cast<int>(0.92 * w), static_cast<int>(0.22 * h)),
+                cv::Scalar(250, 252, 252), cv::FILLED);
 }
 
 SyntheticFrame SyntheticScene::render(std::int64_t frame_index) const {
@@ -81,13 +83,15 @@ SyntheticFrame SyntheticScene::render(std::int64_t frame_index) const {
   const double h = config_.height_px;
   const double phase = 2.0 * std::numbers::pi * t_s / config_.orbit_period_s;
   // The ellipse keeps clear of the lamp and window so a distractor is never *on* the light.
-  frame.truth.flashlight = {0.5 * w + 0.27 * w * std::cos(phase), 0.6 * h + 0.22 * h * std::sin(phase)};
+  frame.truth.flashlight = {0.5 * w + 0.27 * w * std::cos(phase),
+                            0.6 * h + 0.22 * h * std::sin(phase)};
   frame.truth.flashlight_on =
-      config_.off_every_s <= 0.0 || std::fmod(t_s, config_.off_every_s) < config_.off_every_s - config_.off_for_s;
+      config_.off_every_s <= 0.0 ||
+      std::fmod(t_s, config_.off_every_s) < config_.off_every_s - config_.off_for_s;
 
-  const bool burst = config_.burst_every_frames > 0 &&
-                     (n % config_.burst_every_frames == 0 || (n - 1) % config_.burst_every_frames == 0) &&
-                     n > 1;
+  const bool burst =
+      config_.burst_every_frames > 0 &&
+      (n % config_.burst_every_frames == 0 || (n - 1) % config_.burst_every_frames == 0) && n > 1;
   if (burst) {
     frame.truth.burst = true;
     frame.bgr = cv::Mat(config_.height_px, config_.width_px, CV_8UC3, cv::Scalar(255, 255, 255));

@@ -19,9 +19,9 @@ struct SyntheticSceneConfig {
   int width_px = 640;
   int height_px = 480;
   double frames_per_s = 30.0;
-  double orbit_period_s = 6.0;     // one turn of the flashlight's ellipse
+  double orbit_period_s = 6.0;  // one turn of the flashlight's ellipse
   double flashlight_radius_px = 14.0;
-  bool distractors = true;         // reflection, lamp, window
+  bool distractors = true;  // reflection, lamp, window
   // Every Nth frame (0: never), counted from frame 1: empty, or fully saturated for 2 frames.
   int dropout_every_frames = 47;
   int burst_every_frames = 71;
@@ -29,7 +29,7 @@ struct SyntheticSceneConfig {
   double off_every_s = 5.0;
   double off_for_s = 0.8;
   std::uint64_t noise_seed = 7;
-  double noise_sigma = 4.0;        // 8-bit levels
+  double noise_sigma = 4.0;  // 8-bit levels
 };
 
 struct SyntheticTruth {
@@ -53,7 +53,7 @@ class SyntheticScene {
  private:
   SyntheticSceneConfig config_;
   static constexpr int kNoisePatterns = 5;
-  cv::Mat background_;  // gradient, lamp and window: everything that does not move
+  cv::Mat background_;               // gradient, lamp and window: everything that does not move
   std::vector<cv::Mat> noise_up_;    // per pattern: noise > 0, as 8-bit
   std::vector<cv::Mat> noise_down_;  // per pattern: -noise where noise < 0
 };

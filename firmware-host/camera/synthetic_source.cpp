@@ -4,7 +4,8 @@
 
 namespace hatchlight::camera {
 
-SyntheticSource::SyntheticSource(SyntheticSceneConfig config, std::optional<FrameGap> gap, std::int64_t now_ns)
+SyntheticSource::SyntheticSource(SyntheticSceneConfig config, std::optional<FrameGap> gap,
+                                 std::int64_t now_ns)
     : scene_(config), gap_(gap), pacer_(config.frames_per_s), start_ns_(now_ns) {}
 
 FrameRead SyntheticSource::read() {

@@ -11,7 +11,8 @@ namespace {
 constexpr double kFallbackFramesPerS = 30.0;
 }  // namespace
 
-VideoFileSource::VideoFileSource(const std::string& path, std::optional<double> frames_per_s, bool loop)
+VideoFileSource::VideoFileSource(const std::string& path, std::optional<double> frames_per_s,
+                                 bool loop)
     : loop_(loop), description_("file " + path) {
   // An explicit backend: CAP_ANY also tries GStreamer and the camera backends for a path that
   // does not open (slow, and it enumerates USB devices, leaking in libusb).
@@ -43,7 +44,9 @@ FrameRead VideoFileSource::read() {
   }
   if (!got) {
     read.status = loop_ && frames_read_ == 0 ? FrameRead::Status::Failed : FrameRead::Status::Ended;
-    read.error = description_ + (read.status == FrameRead::Status::Ended ? ": end of file" : ": no frame could be read");
+    read.error =
+        description_ +
+        (read.status == FrameRead::Status::Ended ? ": end of file" : ": no frame could be read");
     return read;
   }
   ++frames_read_;

@@ -25,11 +25,13 @@ std::vector<TimedInput> EvdevInputs::on_events(std::span<const EvdevEvent> event
     }
     if (dropping_) continue;
     if (event.type == EV_REL && !routes_.turn_input.empty() &&
-        std::find(routes_.turn_axes.begin(), routes_.turn_axes.end(), event.code) != routes_.turn_axes.end()) {
+        std::find(routes_.turn_axes.begin(), routes_.turn_axes.end(), event.code) !=
+            routes_.turn_axes.end()) {
       frame_counts_ += routes_.invert ? -event.value : event.value;
     } else if (event.type == EV_KEY && !routes_.button_input.empty() && event.value != 2) {
-      frame_keys_.push_back({.input = routes_.button_input,
-                             .kind = event.value != 0 ? InputEvent::Kind::Press : InputEvent::Kind::Release});
+      frame_keys_.push_back(
+          {.input = routes_.button_input,
+           .kind = event.value != 0 ? InputEvent::Kind::Press : InputEvent::Kind::Release});
     }
   }
   return out;
@@ -41,7 +43,9 @@ void EvdevInputs::end_frame(std::int64_t t_ns, std::vector<TimedInput>& out) {
   const std::int64_t detents = pending_counts_ / routes_.counts_per_detent;  // truncates to zero
   pending_counts_ -= detents * routes_.counts_per_detent;
   if (detents != 0) {
-    out.push_back({t_ns, InputEvent{.input = routes_.turn_input, .kind = InputEvent::Kind::Turn, .detents = detents}});
+    out.push_back({t_ns, InputEvent{.input = routes_.turn_input,
+                                    .kind = InputEvent::Kind::Turn,
+                                    .detents = detents}});
   }
   for (InputEvent& key : frame_keys_) out.push_back({t_ns, std::move(key)});
   frame_keys_.clear();

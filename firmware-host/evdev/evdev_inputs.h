@@ -23,11 +23,11 @@ struct EvdevEvent {
 };
 
 struct EvdevRoutes {
-  std::string turn_input;              // what relative motion drives; empty: ignored
+  std::string turn_input;                // what relative motion drives; empty: ignored
   std::vector<std::uint16_t> turn_axes;  // REL_* codes that count as turning
   std::int32_t counts_per_detent = 1;
-  bool invert = false;                 // counter-clockwise reports positive
-  std::string button_input;            // what any key drives; empty: ignored
+  bool invert = false;       // counter-clockwise reports positive
+  std::string button_input;  // what any key drives; empty: ignored
 };
 
 class EvdevInputs {

@@ -28,7 +28,8 @@ EvdevEvent to_evdev_event(const input_event& event) {
           event.type, event.code, event.value};
 }
 
-EvdevNode::EvdevNode(const std::string& path) : fd_(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)) {
+EvdevNode::EvdevNode(const std::string& path)
+    : fd_(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)) {
   if (!fd_.valid()) throw node_error(path, "cannot open");
   info_.path = path;
   input_id id{};
@@ -38,11 +39,13 @@ EvdevNode::EvdevNode(const std::string& path) : fd_(::open(path.c_str(), O_RDONL
   std::array<char, 256> name{};
   if (ioctl(fd_.get(), EVIOCGNAME(name.size() - 1), name.data()) >= 0) info_.name = name.data();
   int clock = CLOCK_MONOTONIC;
-  if (ioctl(fd_.get(), EVIOCSCLOCKID, &clock) < 0) throw node_error(path, "cannot switch to CLOCK_MONOTONIC");
+  if (ioctl(fd_.get(), EVIOCSCLOCKID, &clock) < 0)
+    throw node_error(path, "cannot switch to CLOCK_MONOTONIC");
 }
 
 void EvdevNode::grab() {
-  if (ioctl(fd_.get(), EVIOCGRAB, 1) < 0) throw node_error(info_.path, "cannot grab (another process holds it?)");
+  if (ioctl(fd_.get(), EVIOCGRAB, 1) < 0)
+    throw node_error(info_.path, "cannot grab (another process holds it?)");
 }
 
 EvdevRead EvdevNode::read() {

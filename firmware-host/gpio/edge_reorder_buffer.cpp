@@ -5,8 +5,9 @@
 namespace hatchlight::gpio {
 
 std::vector<EdgeEvent> EdgeReorderBuffer::push(const EdgeEvent& event) {
-  const auto later = std::upper_bound(held_.begin(), held_.end(), event.t_ns,
-                                      [](std::int64_t t, const EdgeEvent& held) { return t < held.t_ns; });
+  const auto later =
+      std::upper_bound(held_.begin(), held_.end(), event.t_ns,
+                       [](std::int64_t t, const EdgeEvent& held) { return t < held.t_ns; });
   held_.insert(later, event);
   newest_t_ns_ = std::max(newest_t_ns_, event.t_ns);
   return release_until(newest_t_ns_);
@@ -14,7 +15,8 @@ std::vector<EdgeEvent> EdgeReorderBuffer::push(const EdgeEvent& event) {
 
 std::vector<EdgeEvent> EdgeReorderBuffer::release_until(std::int64_t now_ns) {
   const std::int64_t cutoff = now_ns - window_ns_;
-  const auto end = std::find_if(held_.begin(), held_.end(), [cutoff](const EdgeEvent& e) { return e.t_ns > cutoff; });
+  const auto end = std::find_if(held_.begin(), held_.end(),
+                                [cutoff](const EdgeEvent& e) { return e.t_ns > cutoff; });
   std::vector<EdgeEvent> released(held_.begin(), end);
   held_.erase(held_.begin(), end);
   return released;

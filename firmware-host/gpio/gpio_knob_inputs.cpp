@@ -9,7 +9,9 @@ using mapping::InputEvent;
 using mapping::TimedInput;
 
 GpioKnobInputs::GpioKnobInputs(GpioKnobSetup setup, const LineLevels& initial)
-    : setup_(std::move(setup)), encoder_(setup_.encoder, initial), debouncer_(setup_.button, initial.sw) {}
+    : setup_(std::move(setup)),
+      encoder_(setup_.encoder, initial),
+      debouncer_(setup_.button, initial.sw) {}
 
 std::vector<TimedInput> GpioKnobInputs::on_edges(std::span<const EdgeEvent> edges) {
   std::vector<TimedInput> out;
@@ -37,16 +39,19 @@ std::optional<std::int64_t> GpioKnobInputs::next_deadline_ns() const {
   return encoder ? encoder : button;
 }
 
-void GpioKnobInputs::add_steps(const std::vector<EncoderStep>& steps, std::vector<TimedInput>& out) {
+void GpioKnobInputs::add_steps(const std::vector<EncoderStep>& steps,
+                               std::vector<TimedInput>& out) {
   for (const EncoderStep& step : steps) {
     std::int64_t detents = step.direction;
     if (setup_.acceleration) {
       const std::int64_t interval =
           last_step_ns_ ? step.t_ns - *last_step_ns_ : setup_.acceleration->slow_interval_ns;
-      detents *= std::max<std::int64_t>(1, std::llround(acceleration_gain(*setup_.acceleration, interval)));
+      detents *= std::max<std::int64_t>(
+          1, std::llround(acceleration_gain(*setup_.acceleration, interval)));
     }
     last_step_ns_ = step.t_ns;
-    out.push_back({step.t_ns, InputEvent{.input = setup_.turn_input, .kind = InputEvent::Kind::Turn,
+    out.push_back({step.t_ns, InputEvent{.input = setup_.turn_input,
+                                         .kind = InputEvent::Kind::Turn,
                                          .detents = detents}});
   }
 }
@@ -58,10 +63,10 @@ void GpioKnobInputs::add_button_events(const std::vector<ButtonEvent>& events,
     // Long presses are detected downstream for every source alike (the daemon's
     // LongPressDetector), so the debouncer's own long-press timer is not passed on.
     if (event.kind == ButtonEventKind::long_press) continue;
-    out.push_back({event.t_ns,
-                   InputEvent{.input = setup_.button_input,
-                              .kind = event.kind == ButtonEventKind::pressed ? InputEvent::Kind::Press
-                                                                             : InputEvent::Kind::Release}});
+    out.push_back({event.t_ns, InputEvent{.input = setup_.button_input,
+                                          .kind = event.kind == ButtonEventKind::pressed
+                                                      ? InputEvent::Kind::Press
+                                                      : InputEvent::Kind::Release}});
   }
 }
 

@@ -36,7 +36,8 @@ class GpioKnobInputs {
 
  private:
   void add_steps(const std::vector<EncoderStep>& steps, std::vector<mapping::TimedInput>& out);
-  void add_button_events(const std::vector<ButtonEvent>& events, std::vector<mapping::TimedInput>& out) const;
+  void add_button_events(const std::vector<ButtonEvent>& events,
+                         std::vector<mapping::TimedInput>& out) const;
 
   GpioKnobSetup setup_;
   RotaryEncoder encoder_;

@@ -39,7 +39,10 @@ void parse_init(const std::vector<std::string>& words, LineLevels& levels, const
     const std::string& word = words[i];
     const auto eq = word.find('=');
     const std::string name = word.substr(0, eq);
-    bool* target = name == "A" ? &levels.a : name == "B" ? &levels.b : name == "SW" ? &levels.sw : nullptr;
+    bool* target = name == "A"    ? &levels.a
+                   : name == "B"  ? &levels.b
+                   : name == "SW" ? &levels.sw
+                                  : nullptr;
     if (target == nullptr) ctx.fail("init", "expected A=, B= or SW=, got '" + word + "'");
     if (eq == std::string::npos || !parse_level(word.substr(eq + 1), *target)) {
       ctx.fail("init " + name, "level must be 0 or 1, got '" + word + "'");

@@ -31,7 +31,8 @@ GpiodEncoderLines::GpiodEncoderLines(const EncoderPins& pins) {
     gpiod_line* line = gpiod_chip_get_line(chip_, *offsets[i]);
     if (line == nullptr || gpiod_line_request(line, &config, 0) != 0 ||
         (levels[i] = gpiod_line_get_value(line)) < 0) {
-      const auto error = gpio_error("cannot request line " + std::to_string(*offsets[i]) + " on '" + pins.chip + "'");
+      const auto error = gpio_error("cannot request line " + std::to_string(*offsets[i]) + " on '" +
+                                    pins.chip + "'");
       gpiod_chip_close(chip_);  // also releases the lines requested so far
       throw error;
     }
@@ -68,13 +69,15 @@ std::vector<EdgeEvent> GpiodEncoderLines::wait_for_edges(int timeout_ms) {
     if (count < 0) throw gpio_error("reading events");
     for (int j = 0; j < count; ++j) {
       const auto& ts = events[j].ts;
-      edges.push_back({static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec,
-                       static_cast<EncoderLine>(i),
-                       events[j].event_type == GPIOD_LINE_EVENT_RISING_EDGE ? Edge::rising : Edge::falling});
+      edges.push_back(
+          {static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec,
+           static_cast<EncoderLine>(i),
+           events[j].event_type == GPIOD_LINE_EVENT_RISING_EDGE ? Edge::rising : Edge::falling});
     }
   }
   // Lines are read one after another; the kernel timestamps restore the real order.
-  std::stable_sort(edges.begin(), edges.end(), [](const EdgeEvent& x, const EdgeEvent& y) { return x.t_ns < y.t_ns; });
+  std::stable_sort(edges.begin(), edges.end(),
+                   [](const EdgeEvent& x, const EdgeEvent& y) { return x.t_ns < y.t_ns; });
   return edges;
 }
 

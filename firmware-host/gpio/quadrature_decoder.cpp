@@ -16,7 +16,8 @@ void validate(const QuadratureConfig& config) {
     throw std::invalid_argument("steps per detent must be 1, 2 or 4, got " + std::to_string(k));
   }
   if (config.rest_state > 0b11) {
-    throw std::invalid_argument("rest state must be 0..3, got " + std::to_string(config.rest_state));
+    throw std::invalid_argument("rest state must be 0..3, got " +
+                                std::to_string(config.rest_state));
   }
 }
 

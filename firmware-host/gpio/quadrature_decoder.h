@@ -19,7 +19,7 @@ namespace hatchlight::gpio {
 using QuadratureState = std::uint8_t;  // 0..3, bit 1 = A, bit 0 = B
 
 struct QuadratureConfig {
-  int transitions_per_detent = 4;  // 1, 2 or 4
+  int transitions_per_detent = 4;     // 1, 2 or 4
   QuadratureState rest_state = 0b11;  // both lines high: switches open, pull-ups
 };
 

@@ -52,11 +52,14 @@ void add_replay_gpio_command(CLI::App& app) {
   auto options = std::make_shared<ReplayOptions>();
   CLI::App* command = app.add_subcommand(
       "replay-gpio", "Decode an encoder edge trace: one line per detent step, then the net total");
-  command->add_option("TRACE", options->trace_path, "Trace file: '<t_ns> <A|B|SW> <rising|falling>' lines")
+  command
+      ->add_option("TRACE", options->trace_path,
+                   "Trace file: '<t_ns> <A|B|SW> <rising|falling>' lines")
       ->required();
   command
-      ->add_option("--steps-per-detent", options->steps_per_detent,
-                   "Quadrature transitions per detent: 4 (full cycle), 2 (detents at 00 and 11) or 1")
+      ->add_option(
+          "--steps-per-detent", options->steps_per_detent,
+          "Quadrature transitions per detent: 4 (full cycle), 2 (detents at 00 and 11) or 1")
       ->check(CLI::IsMember({1, 2, 4}))
       ->capture_default_str();
   command->callback([options] { replay(*options); });

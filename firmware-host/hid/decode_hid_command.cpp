@@ -24,10 +24,13 @@ nlohmann::ordered_json report_json(std::int64_t t_us, const DecodedReport& repor
   for (const DecodedField& field : report.fields) {
     fields.push_back({{"page", field.page},
                       {"usage", field.usage},
-                      {"value", field.is_null ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(field.value)},
+                      {"value", field.is_null ? nlohmann::ordered_json(nullptr)
+                                              : nlohmann::ordered_json(field.value)},
                       {"relative", field.relative}});
   }
-  return {{"t", static_cast<double>(t_us) / 1e6}, {"report_id", report.report_id}, {"fields", std::move(fields)}};
+  return {{"t", static_cast<double>(t_us) / 1e6},
+          {"report_id", report.report_id},
+          {"fields", std::move(fields)}};
 }
 
 void decode_recording(const std::string& path) {
@@ -51,9 +54,12 @@ void decode_recording(const std::string& path) {
   int rejected = 0;
   for (const RecordedReport& recorded : recording.reports) {
     try {
-      std::cout << report_json(recorded.t_us, decode_input_report(descriptor, recorded.bytes)).dump() << '\n';
+      std::cout
+          << report_json(recorded.t_us, decode_input_report(descriptor, recorded.bytes)).dump()
+          << '\n';
     } catch (const ReportDecodeError& error) {
-      std::cerr << "decode-hid: " << path << ":" << recorded.source_line << ": report: " << error.what() << '\n';
+      std::cerr << "decode-hid: " << path << ":" << recorded.source_line
+                << ": report: " << error.what() << '\n';
       ++rejected;
     }
   }

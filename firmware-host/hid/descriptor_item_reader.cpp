@@ -19,10 +19,14 @@ std::string hex_byte(std::uint8_t value) {
 
 std::int32_t DescriptorItem::signed_data() const {
   switch (data_size) {
-    case 1: return static_cast<std::int8_t>(data);
-    case 2: return static_cast<std::int16_t>(data);
-    case 4: return static_cast<std::int32_t>(data);
-    default: return 0;
+    case 1:
+      return static_cast<std::int8_t>(data);
+    case 2:
+      return static_cast<std::int16_t>(data);
+    case 4:
+      return static_cast<std::int32_t>(data);
+    default:
+      return 0;
   }
 }
 
@@ -33,7 +37,8 @@ std::optional<DescriptorItem> DescriptorItemReader::next() {
   const std::uint8_t prefix = bytes_[position_];
   const std::size_t remaining = bytes_.size() - position_ - 1;
   auto truncated = [&](std::size_t needed) {
-    return DescriptorError("byte " + std::to_string(item.offset) + ": item " + hex_byte(prefix) + " truncated: needs " + std::to_string(needed) +
+    return DescriptorError("byte " + std::to_string(item.offset) + ": item " + hex_byte(prefix) +
+                           " truncated: needs " + std::to_string(needed) +
                            " more bytes, descriptor has " + std::to_string(remaining));
   };
   if (prefix == kLongItemPrefix) {

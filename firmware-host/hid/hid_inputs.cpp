@@ -13,8 +13,9 @@ namespace {
 
 bool field_has_usage(const ReportField& field, ExtendedUsage usage) {
   if (field.kind != ReportKind::input || field.is_constant) return false;
-  return std::any_of(field.usages.begin(), field.usages.end(),
-                     [&](const UsageRange& range) { return usage >= range.first && usage <= range.last; });
+  return std::any_of(field.usages.begin(), field.usages.end(), [&](const UsageRange& range) {
+    return usage >= range.first && usage <= range.last;
+  });
 }
 
 }  // namespace
@@ -70,7 +71,8 @@ void HidInputs::route_report(RouteState& state, const DecodedReport& report, std
     const double detents = std::trunc(state.pending_counts / state.counts_per_detent);
     if (detents == 0.0) return;
     state.pending_counts -= detents * state.counts_per_detent;
-    out.push_back({t_ns, InputEvent{.input = route.input, .kind = InputEvent::Kind::Turn,
+    out.push_back({t_ns, InputEvent{.input = route.input,
+                                    .kind = InputEvent::Kind::Turn,
                                     .detents = static_cast<std::int64_t>(detents)}});
     return;
   }
@@ -81,17 +83,21 @@ void HidInputs::route_report(RouteState& state, const DecodedReport& report, std
   if (is_button) {
     const bool down = *value != 0;
     if (!previous && !down) return;  // first report, button up: nothing happened
-    out.push_back({t_ns, InputEvent{.input = route.input,
-                                    .kind = down ? InputEvent::Kind::Press : InputEvent::Kind::Release}});
+    out.push_back(
+        {t_ns, InputEvent{.input = route.input,
+                          .kind = down ? InputEvent::Kind::Press : InputEvent::Kind::Release}});
   } else if (route.wrap_modulus > 0) {
     if (!previous) return;  // the first reading only sets where the counter is
     const std::int64_t m = route.wrap_modulus;
     std::int64_t delta = ((*value - *previous) % m + m) % m;  // 0..m-1
-    if (delta >= (m + 1) / 2) delta -= m;                      // the shorter way round
-    out.push_back({t_ns, InputEvent{.input = route.input, .kind = InputEvent::Kind::Turn, .detents = delta}});
+    if (delta >= (m + 1) / 2) delta -= m;                     // the shorter way round
+    out.push_back(
+        {t_ns, InputEvent{.input = route.input, .kind = InputEvent::Kind::Turn, .detents = delta}});
   } else {
-    out.push_back({t_ns, InputEvent{.input = route.input, .kind = InputEvent::Kind::Position,
-                                    .position = *value, .position_min = state.logical_minimum,
+    out.push_back({t_ns, InputEvent{.input = route.input,
+                                    .kind = InputEvent::Kind::Position,
+                                    .position = *value,
+                                    .position_min = state.logical_minimum,
                                     .position_max = state.logical_maximum}});
   }
 }

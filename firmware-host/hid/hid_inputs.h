@@ -46,8 +46,8 @@ class HidInputs {
     std::int64_t logical_minimum = 0;
     std::int64_t logical_maximum = 0;
     double counts_per_detent = 1.0;
-    double pending_counts = 0.0;          // relative: counts not yet a whole detent
-    std::optional<std::int64_t> last = {};// absolute/button: last value seen
+    double pending_counts = 0.0;            // relative: counts not yet a whole detent
+    std::optional<std::int64_t> last = {};  // absolute/button: last value seen
   };
   void route_report(RouteState& state, const DecodedReport& report, std::int64_t t_ns,
                     std::vector<mapping::TimedInput>& out);

@@ -33,11 +33,13 @@ std::vector<std::string> split_words(const std::string& text) {
 }
 
 template <typename Number>
-Number parse_number(const std::string& text, int base, const LineContext& ctx, const std::string& field) {
+Number parse_number(const std::string& text, int base, const LineContext& ctx,
+                    const std::string& field) {
   Number value{};
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value, base);
   if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-    ctx.fail(field, "expected a " + std::string(base == 16 ? "hex" : "decimal") + " number, got '" + text + "'");
+    ctx.fail(field, "expected a " + std::string(base == 16 ? "hex" : "decimal") + " number, got '" +
+                        text + "'");
   }
   return value;
 }
@@ -54,7 +56,8 @@ std::vector<std::uint8_t> parse_byte_list(const std::vector<std::string>& words,
     bytes.push_back(parse_number<std::uint8_t>(words[i], 16, ctx, field));
   }
   if (bytes.size() != length) {
-    ctx.fail(what + " length", "says " + std::to_string(length) + " bytes, line has " + std::to_string(bytes.size()));
+    ctx.fail(what + " length",
+             "says " + std::to_string(length) + " bytes, line has " + std::to_string(bytes.size()));
   }
   return bytes;
 }
@@ -64,8 +67,10 @@ std::int64_t parse_timestamp(const std::string& text, const LineContext& ctx) {
   if (dot == std::string::npos || text.size() - dot - 1 != 6) {
     ctx.fail("timestamp", "expected <seconds>.<6-digit microseconds>, got '" + text + "'");
   }
-  const auto seconds = parse_number<std::int64_t>(text.substr(0, dot), 10, ctx, "timestamp seconds");
-  const auto micros = parse_number<std::int64_t>(text.substr(dot + 1), 10, ctx, "timestamp microseconds");
+  const auto seconds =
+      parse_number<std::int64_t>(text.substr(0, dot), 10, ctx, "timestamp seconds");
+  const auto micros =
+      parse_number<std::int64_t>(text.substr(dot + 1), 10, ctx, "timestamp microseconds");
   // A recording spans seconds to days; anything that would overflow microseconds is corrupt.
   constexpr std::int64_t kMaxSeconds = std::numeric_limits<std::int64_t>::max() / 1'000'000 - 1;
   if (seconds < 0 || seconds > kMaxSeconds) {
@@ -85,7 +90,8 @@ HidRecording read_hid_recording(std::istream& in, const std::string& source_name
     const LineContext ctx(source_name, line_number);
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (text.empty() || text[0] == '#') continue;
-    if (text.size() < 2 || text[1] != ':') ctx.fail("tag", "expected '<letter>: ...', got '" + text + "'");
+    if (text.size() < 2 || text[1] != ':')
+      ctx.fail("tag", "expected '<letter>: ...', got '" + text + "'");
     const char tag = text[0];
     const std::string rest = text.substr(2);
     const auto words = split_words(rest);
@@ -95,16 +101,23 @@ HidRecording read_hid_recording(std::istream& in, const std::string& source_name
         recording.report_descriptor = parse_byte_list(words, 0, ctx, "descriptor");
         have_descriptor = true;
         break;
-      case 'N': recording.name = without_leading_spaces(rest); break;
-      case 'P': recording.physical_path = words.empty() ? "" : words[0]; break;
+      case 'N':
+        recording.name = without_leading_spaces(rest);
+        break;
+      case 'P':
+        recording.physical_path = words.empty() ? "" : words[0];
+        break;
       case 'I':
-        if (words.size() != 3) ctx.fail("I", "expected '<bus> <vid> <pid>', got " + std::to_string(words.size()) + " fields");
+        if (words.size() != 3)
+          ctx.fail("I",
+                   "expected '<bus> <vid> <pid>', got " + std::to_string(words.size()) + " fields");
         recording.bus = parse_number<std::uint32_t>(words[0], 16, ctx, "bus");
         recording.vendor_id = parse_number<std::uint16_t>(words[1], 16, ctx, "vendor id");
         recording.product_id = parse_number<std::uint16_t>(words[2], 16, ctx, "product id");
         break;
       case 'D':
-        if (words.size() != 1 || words[0] != "0") ctx.fail("D", "only single-device recordings (D: 0) are supported");
+        if (words.size() != 1 || words[0] != "0")
+          ctx.fail("D", "only single-device recordings (D: 0) are supported");
         break;
       case 'E': {
         if (words.empty()) ctx.fail("timestamp", "missing");
@@ -115,7 +128,8 @@ HidRecording read_hid_recording(std::istream& in, const std::string& source_name
         recording.reports.push_back(std::move(report));
         break;
       }
-      default: ctx.fail("tag", std::string("unknown tag '") + tag + "'");
+      default:
+        ctx.fail("tag", std::string("unknown tag '") + tag + "'");
     }
   }
   if (!have_descriptor) throw HidRecordingError(source_name + ": no 'R:' report descriptor line");

@@ -11,8 +11,15 @@ namespace {
 
 // Generic Desktop usages a knob, slider or joystick controller reports (HUT 1.4, section 4).
 constexpr std::array<std::pair<std::string_view, std::uint16_t>, 9> kDesktopUsages = {{
-    {"x", 0x30}, {"y", 0x31}, {"z", 0x32}, {"rx", 0x33}, {"ry", 0x34}, {"rz", 0x35},
-    {"slider", 0x36}, {"dial", 0x37}, {"wheel", 0x38},
+    {"x", 0x30},
+    {"y", 0x31},
+    {"z", 0x32},
+    {"rx", 0x33},
+    {"ry", 0x34},
+    {"rz", 0x35},
+    {"slider", 0x36},
+    {"dial", 0x37},
+    {"wheel", 0x38},
 }};
 constexpr std::string_view kButtonPrefix = "button.";
 
@@ -57,7 +64,8 @@ std::string usage_name(ExtendedUsage usage) {
       if (id == known_id) return std::string(known);
     }
   }
-  if (page == usage_pages::button && id != 0) return std::string(kButtonPrefix) + std::to_string(id);
+  if (page == usage_pages::button && id != 0)
+    return std::string(kButtonPrefix) + std::to_string(id);
   std::array<char, 16> text{};
   std::snprintf(text.data(), text.size(), "0x%04x:0x%04x", page, id);
   return text.data();

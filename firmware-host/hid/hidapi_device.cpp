@@ -25,7 +25,8 @@ std::string narrow(const wchar_t* text) {
 }
 
 hid_device* checked_open(hid_device* device, const std::string& what) {
-  if (device == nullptr) throw std::runtime_error("hid: cannot open " + what + ": " + narrow(hid_error(nullptr)));
+  if (device == nullptr)
+    throw std::runtime_error("hid: cannot open " + what + ": " + narrow(hid_error(nullptr)));
   if (hid_set_nonblocking(device, 1) != 0) {
     hid_close(device);
     throw std::runtime_error("hid: cannot make " + what + " non-blocking");

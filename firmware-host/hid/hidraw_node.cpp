@@ -40,7 +40,8 @@ HidrawNode::HidrawNode(const std::string& path)
     throw node_error(path, "cannot read the report descriptor size");
   }
   descriptor->size = static_cast<std::uint32_t>(size);
-  if (ioctl(fd_.get(), HIDIOCGRDESC, descriptor.get()) < 0) throw node_error(path, "cannot read the report descriptor");
+  if (ioctl(fd_.get(), HIDIOCGRDESC, descriptor.get()) < 0)
+    throw node_error(path, "cannot read the report descriptor");
   info_.report_descriptor.assign(descriptor->value, descriptor->value + size);
 }
 

@@ -32,6 +32,7 @@ class ReportDecodeError : public std::runtime_error {
 
 // `report` is what the device sent, report ID byte first when the descriptor uses IDs.
 // Throws ReportDecodeError for an unknown report ID or a report shorter than its layout.
-DecodedReport decode_input_report(const ReportDescriptor& descriptor, std::span<const std::uint8_t> report);
+DecodedReport decode_input_report(const ReportDescriptor& descriptor,
+                                  std::span<const std::uint8_t> report);
 
 }  // namespace hatchlight::hid

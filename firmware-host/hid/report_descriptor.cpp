@@ -10,39 +10,68 @@ namespace hatchlight::hid {
 namespace {
 
 namespace main_tag {
-constexpr std::uint8_t input = 0x8, output = 0x9, collection = 0xA, feature = 0xB, end_collection = 0xC;
+constexpr std::uint8_t input = 0x8, output = 0x9, collection = 0xA, feature = 0xB,
+                       end_collection = 0xC;
 }
 namespace global_tag {
-constexpr std::uint8_t usage_page = 0x0, logical_minimum = 0x1, logical_maximum = 0x2, physical_minimum = 0x3,
-                       physical_maximum = 0x4, unit_exponent = 0x5, unit = 0x6, report_size = 0x7,
-                       report_id = 0x8, report_count = 0x9, push = 0xA, pop = 0xB;
+constexpr std::uint8_t usage_page = 0x0, logical_minimum = 0x1, logical_maximum = 0x2,
+                       physical_minimum = 0x3, physical_maximum = 0x4, unit_exponent = 0x5,
+                       unit = 0x6, report_size = 0x7, report_id = 0x8, report_count = 0x9,
+                       push = 0xA, pop = 0xB;
 }
 namespace local_tag {
 constexpr std::uint8_t usage = 0x0, usage_minimum = 0x1, usage_maximum = 0x2, delimiter = 0xA;
 }
 
 const char* item_name(const DescriptorItem& item) {
-  static constexpr const char* kMain[16] = {"main item 0x0", "main item 0x1", "main item 0x2", "main item 0x3",
-                                            "main item 0x4", "main item 0x5", "main item 0x6", "main item 0x7",
-                                            "Input",         "Output",        "Collection",    "Feature",
-                                            "End Collection", "main item 0xD", "main item 0xE", "main item 0xF"};
-  static constexpr const char* kGlobal[16] = {"Usage Page",   "Logical Minimum", "Logical Maximum",
-                                              "Physical Minimum", "Physical Maximum", "Unit Exponent",
-                                              "Unit",         "Report Size",     "Report ID",
-                                              "Report Count", "Push",            "Pop",
-                                              "global item 0xC", "global item 0xD", "global item 0xE",
+  static constexpr const char* kMain[16] = {
+      "main item 0x0",  "main item 0x1", "main item 0x2", "main item 0x3",
+      "main item 0x4",  "main item 0x5", "main item 0x6", "main item 0x7",
+      "Input",          "Output",        "Collection",    "Feature",
+      "End Collection", "main item 0xD", "main item 0xE", "main item 0xF"};
+  static constexpr const char* kGlobal[16] = {"Usage Page",
+                                              "Logical Minimum",
+                                              "Logical Maximum",
+                                              "Physical Minimum",
+                                              "Physical Maximum",
+                                              "Unit Exponent",
+                                              "Unit",
+                                              "Report Size",
+                                              "Report ID",
+                                              "Report Count",
+                                              "Push",
+                                              "Pop",
+                                              "global item 0xC",
+                                              "global item 0xD",
+                                              "global item 0xE",
                                               "global item 0xF"};
-  static constexpr const char* kLocal[16] = {"Usage", "Usage Minimum", "Usage Maximum", "Designator Index",
-                                             "Designator Minimum", "Designator Maximum", "local item 0x6",
-                                             "String Index", "String Minimum", "String Maximum", "Delimiter",
-                                             "local item 0xB", "local item 0xC", "local item 0xD",
-                                             "local item 0xE", "local item 0xF"};
+  static constexpr const char* kLocal[16] = {"Usage",
+                                             "Usage Minimum",
+                                             "Usage Maximum",
+                                             "Designator Index",
+                                             "Designator Minimum",
+                                             "Designator Maximum",
+                                             "local item 0x6",
+                                             "String Index",
+                                             "String Minimum",
+                                             "String Maximum",
+                                             "Delimiter",
+                                             "local item 0xB",
+                                             "local item 0xC",
+                                             "local item 0xD",
+                                             "local item 0xE",
+                                             "local item 0xF"};
   switch (item.type) {
-    case ItemType::main: return kMain[item.tag];
-    case ItemType::global: return kGlobal[item.tag];
-    case ItemType::local: return kLocal[item.tag];
-    case ItemType::reserved: return "reserved item";
-    case ItemType::long_item: return "long item";
+    case ItemType::main:
+      return kMain[item.tag];
+    case ItemType::global:
+      return kGlobal[item.tag];
+    case ItemType::local:
+      return kLocal[item.tag];
+    case ItemType::reserved:
+      return "reserved item";
+    case ItemType::long_item:
+      return "long item";
   }
   return "item";
 }
@@ -76,7 +105,8 @@ std::int64_t maximum_value(const DescriptorItem& item, std::int64_t minimum) {
 // Unit Exponent is a 4-bit two's-complement nibble (HID 6.2.2.7); some descriptors
 // write it as a full signed byte instead, which a value above 0xF reveals.
 std::int32_t unit_exponent_value(const DescriptorItem& item) {
-  if (item.data <= 0xF) return item.data >= 8 ? static_cast<std::int32_t>(item.data) - 16 : item.data;
+  if (item.data <= 0xF)
+    return item.data >= 8 ? static_cast<std::int32_t>(item.data) - 16 : item.data;
   return item.signed_data();
 }
 
@@ -86,11 +116,18 @@ class DescriptorParser {
 
   void take(const DescriptorItem& item) {
     switch (item.type) {
-      case ItemType::main: take_main(item); break;
-      case ItemType::global: take_global(item); break;
-      case ItemType::local: take_local(item); break;
-      case ItemType::reserved:   // no meaning defined: skipped like the Linux HID core does
-      case ItemType::long_item: break;
+      case ItemType::main:
+        take_main(item);
+        break;
+      case ItemType::global:
+        take_global(item);
+        break;
+      case ItemType::local:
+        take_local(item);
+        break;
+      case ItemType::reserved:  // no meaning defined: skipped like the Linux HID core does
+      case ItemType::long_item:
+        break;
     }
   }
 
@@ -100,7 +137,8 @@ class DescriptorParser {
                             std::to_string(open_collections_.size()) + " collection(s) still open");
     }
     if (local_.in_delimiter) {
-      throw DescriptorError("byte " + std::to_string(end_offset) + ": end of descriptor inside a Delimiter set");
+      throw DescriptorError("byte " + std::to_string(end_offset) +
+                            ": end of descriptor inside a Delimiter set");
     }
     apply_resolution_multipliers();
     return std::move(descriptor_);
@@ -108,27 +146,44 @@ class DescriptorParser {
 
  private:
   [[noreturn]] void fail(const DescriptorItem& item, const std::string& what) const {
-    throw DescriptorError("byte " + std::to_string(item.offset) + ": " + item_name(item) + ": " + what);
+    throw DescriptorError("byte " + std::to_string(item.offset) + ": " + item_name(item) + ": " +
+                          what);
   }
 
   void take_global(const DescriptorItem& item) {
     switch (item.tag) {
       case global_tag::usage_page:
-        if (item.data > 0xFFFF) fail(item, "page " + std::to_string(item.data) + " exceeds 16 bits");
+        if (item.data > 0xFFFF)
+          fail(item, "page " + std::to_string(item.data) + " exceeds 16 bits");
         global_.usage_page = static_cast<std::uint16_t>(item.data);
         break;
-      case global_tag::logical_minimum: global_.logical_minimum = item.signed_data(); break;
-      case global_tag::logical_maximum: global_.logical_maximum = maximum_value(item, global_.logical_minimum); break;
-      case global_tag::physical_minimum: global_.physical_minimum = item.signed_data(); break;
+      case global_tag::logical_minimum:
+        global_.logical_minimum = item.signed_data();
+        break;
+      case global_tag::logical_maximum:
+        global_.logical_maximum = maximum_value(item, global_.logical_minimum);
+        break;
+      case global_tag::physical_minimum:
+        global_.physical_minimum = item.signed_data();
+        break;
       case global_tag::physical_maximum:
         global_.physical_maximum = maximum_value(item, global_.physical_minimum);
         break;
-      case global_tag::unit_exponent: global_.unit_exponent = unit_exponent_value(item); break;
-      case global_tag::unit: global_.unit = item.data; break;
-      case global_tag::report_size: global_.report_size = item.data; break;
-      case global_tag::report_count: global_.report_count = item.data; break;
+      case global_tag::unit_exponent:
+        global_.unit_exponent = unit_exponent_value(item);
+        break;
+      case global_tag::unit:
+        global_.unit = item.data;
+        break;
+      case global_tag::report_size:
+        global_.report_size = item.data;
+        break;
+      case global_tag::report_count:
+        global_.report_count = item.data;
+        break;
       case global_tag::report_id:
-        if (item.data == 0 || item.data > 0xFF) fail(item, std::to_string(item.data) + " is not 1..255");
+        if (item.data == 0 || item.data > 0xFF)
+          fail(item, std::to_string(item.data) + " is not 1..255");
         if (!descriptor_.uses_report_ids && !descriptor_.fields.empty()) {
           fail(item, "first Report ID comes after main items that had none");
         }
@@ -146,13 +201,16 @@ class DescriptorParser {
         global_ = global_stack_.back();
         global_stack_.pop_back();
         break;
-      default: break;  // reserved global tags carry nothing we use
+      default:
+        break;  // reserved global tags carry nothing we use
     }
   }
 
   ExtendedUsage usage_value(const DescriptorItem& item) const {
     // A 4-byte usage carries its own page; shorter ones take the current Usage Page.
-    return item.data_size == 4 ? item.data : extended_usage(global_.usage_page, static_cast<std::uint16_t>(item.data));
+    return item.data_size == 4
+               ? item.data
+               : extended_usage(global_.usage_page, static_cast<std::uint16_t>(item.data));
   }
 
   void take_local(const DescriptorItem& item) {
@@ -174,7 +232,9 @@ class DescriptorParser {
       case local_tag::usage:
         if (!alternative_set) local_.usages.push_back({usage_value(item), usage_value(item)});
         break;
-      case local_tag::usage_minimum: local_.usage_minimum = usage_value(item); break;
+      case local_tag::usage_minimum:
+        local_.usage_minimum = usage_value(item);
+        break;
       case local_tag::usage_maximum: {
         if (!local_.usage_minimum) fail(item, "without a preceding Usage Minimum");
         const ExtendedUsage first = *local_.usage_minimum;
@@ -185,15 +245,22 @@ class DescriptorParser {
         local_.usage_minimum.reset();
         break;
       }
-      default: break;  // designators and strings name things; decoding does not need them
+      default:
+        break;  // designators and strings name things; decoding does not need them
     }
   }
 
   void take_main(const DescriptorItem& item) {
     switch (item.tag) {
-      case main_tag::input: add_field(item, ReportKind::input); break;
-      case main_tag::output: add_field(item, ReportKind::output); break;
-      case main_tag::feature: add_field(item, ReportKind::feature); break;
+      case main_tag::input:
+        add_field(item, ReportKind::input);
+        break;
+      case main_tag::output:
+        add_field(item, ReportKind::output);
+        break;
+      case main_tag::feature:
+        add_field(item, ReportKind::feature);
+        break;
       case main_tag::collection: {
         if (open_collections_.size() >= limits_.max_collection_depth) {
           fail(item, "nested deeper than " + std::to_string(limits_.max_collection_depth));
@@ -211,7 +278,8 @@ class DescriptorParser {
         if (open_collections_.empty()) fail(item, "without an open Collection");
         open_collections_.pop_back();
         break;
-      default: break;  // reserved main tags: skipped like the Linux HID core does
+      default:
+        break;  // reserved main tags: skipped like the Linux HID core does
     }
     local_ = LocalState{};  // local items apply to the next main item only
   }
@@ -273,13 +341,16 @@ class DescriptorParser {
   // collection (the nearest logical ancestor), or of the whole report if it has none.
   void apply_resolution_multipliers() {
     for (const ReportField& multiplier : descriptor_.fields) {
-      if (multiplier.is_constant || !multiplier.is_variable || multiplier.variable_usage(0) != kResolutionMultiplier) {
+      if (multiplier.is_constant || !multiplier.is_variable ||
+          multiplier.variable_usage(0) != kResolutionMultiplier) {
         continue;
       }
       // Linux sets the multiplier to its logical maximum; its physical value is the multiplier.
       const std::int64_t logical_range = multiplier.logical_maximum - multiplier.logical_minimum;
-      const double effective = logical_range == 0 ? 1.0 : static_cast<double>(multiplier.physical_maximum);
-      const double value = effective > 0 ? effective : 1.0;  // a zero multiplier would divide by zero
+      const double effective =
+          logical_range == 0 ? 1.0 : static_cast<double>(multiplier.physical_maximum);
+      const double value =
+          effective > 0 ? effective : 1.0;  // a zero multiplier would divide by zero
       std::optional<std::size_t> scope = multiplier.collection;
       while (scope && descriptor_.collections[*scope].type != kLogicalCollection &&
              descriptor_.collections[*scope].parent) {
@@ -287,7 +358,8 @@ class DescriptorParser {
       }
       for (ReportField& control : descriptor_.fields) {
         if (control.kind != ReportKind::input) continue;
-        if (scope ? is_within(control.collection, *scope) : control.report_id == multiplier.report_id) {
+        if (scope ? is_within(control.collection, *scope)
+                  : control.report_id == multiplier.report_id) {
           control.resolution_multiplier = value;
         }
       }
@@ -306,7 +378,8 @@ class DescriptorParser {
 
 std::uint64_t ReportField::usage_count() const {
   std::uint64_t total = 0;
-  for (const UsageRange& range : usages) total += static_cast<std::uint64_t>(range.last - range.first) + 1;
+  for (const UsageRange& range : usages)
+    total += static_cast<std::uint64_t>(range.last - range.first) + 1;
   return total;
 }
 
@@ -331,7 +404,8 @@ const ReportLayout* ReportDescriptor::find_report(ReportKind kind, std::uint8_t 
   return found == reports.end() ? nullptr : &*found;
 }
 
-ReportDescriptor parse_report_descriptor(std::span<const std::uint8_t> bytes, const DescriptorLimits& limits) {
+ReportDescriptor parse_report_descriptor(std::span<const std::uint8_t> bytes,
+                                         const DescriptorLimits& limits) {
   DescriptorItemReader reader(bytes);
   DescriptorParser parser(limits);
   while (const auto item = reader.next()) parser.take(*item);

@@ -19,8 +19,12 @@ using ExtendedUsage = std::uint32_t;
 constexpr ExtendedUsage extended_usage(std::uint16_t page, std::uint16_t id) {
   return (static_cast<ExtendedUsage>(page) << 16) | id;
 }
-constexpr std::uint16_t usage_page_of(ExtendedUsage usage) { return static_cast<std::uint16_t>(usage >> 16); }
-constexpr std::uint16_t usage_id_of(ExtendedUsage usage) { return static_cast<std::uint16_t>(usage & 0xFFFF); }
+constexpr std::uint16_t usage_page_of(ExtendedUsage usage) {
+  return static_cast<std::uint16_t>(usage >> 16);
+}
+constexpr std::uint16_t usage_id_of(ExtendedUsage usage) {
+  return static_cast<std::uint16_t>(usage & 0xFFFF);
+}
 
 namespace usage_pages {
 constexpr std::uint16_t generic_desktop = 0x01;
@@ -59,7 +63,7 @@ struct ReportField {
   std::int64_t physical_maximum = 0;
   std::uint32_t unit = 0;
   std::int32_t unit_exponent = 0;
-  std::vector<UsageRange> usages;  // in declaration order
+  std::vector<UsageRange> usages;         // in declaration order
   std::optional<std::size_t> collection;  // innermost open collection
   // Counts per detent from a Resolution Multiplier in the same logical collection,
   // taken at its maximum (what Linux programs into the device); 1 when there is none.
@@ -81,7 +85,7 @@ struct ReportLayout {
 struct ReportDescriptor {
   bool uses_report_ids = false;
   std::vector<Collection> collections;
-  std::vector<ReportField> fields;   // in descriptor order
+  std::vector<ReportField> fields;    // in descriptor order
   std::vector<ReportLayout> reports;  // in order of first appearance
 
   const ReportLayout* find_report(ReportKind kind, std::uint8_t report_id) const;

@@ -37,7 +37,8 @@ std::vector<DeviceChange> UdevMonitor::drain() {
   std::vector<DeviceChange> changes;
   // The monitor's socket is non-blocking: receive returns nullptr once nothing is left.
   while (udev_device* device = udev_monitor_receive_device(monitor_)) {
-    changes.push_back({text(udev_device_get_action(device)), text(udev_device_get_subsystem(device)),
+    changes.push_back({text(udev_device_get_action(device)),
+                       text(udev_device_get_subsystem(device)),
                        text(udev_device_get_devnode(device))});
     udev_device_unref(device);
   }

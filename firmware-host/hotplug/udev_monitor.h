@@ -12,9 +12,9 @@ struct udev_monitor;
 namespace hatchlight::hotplug {
 
 struct DeviceChange {
-  std::string action;     // "add", "remove", "change", ...
+  std::string action;  // "add", "remove", "change", ...
   std::string subsystem;
-  std::string devnode;    // empty for devices without a node
+  std::string devnode;  // empty for devices without a node
 };
 
 class UdevMonitor {

@@ -49,7 +49,8 @@ void CameraInput::append_poll_fds(std::vector<pollfd>& fds) const {
   if (source_) fds.push_back({source_->fd(), POLLIN, 0});
 }
 
-std::vector<mapping::TimedInput> CameraInput::service(std::span<const pollfd> ready, std::int64_t now_ns) {
+std::vector<mapping::TimedInput> CameraInput::service(std::span<const pollfd> ready,
+                                                      std::int64_t now_ns) {
   std::vector<mapping::TimedInput> out;
   if (!source_) {
     if (now_ns >= next_open_ns_) try_open(now_ns);
@@ -62,8 +63,8 @@ std::vector<mapping::TimedInput> CameraInput::service(std::span<const pollfd> re
     lost_since_ns_ = now_ns;
   }
   if (source_ && !watchdog_.live() && now_ns - lost_since_ns_ >= kReopenAfterLossNs) {
-    spdlog::info("inputd: {}: reopening {} after {} s without frames", kDeviceName, source_->description(),
-                 kReopenAfterLossNs / 1'000'000'000);
+    spdlog::info("inputd: {}: reopening {} after {} s without frames", kDeviceName,
+                 source_->description(), kReopenAfterLossNs / 1'000'000'000);
     source_.reset();
     lost_since_ns_ = now_ns;  // the next reopen, if this one delivers nothing either, in 5 s
     try_open(now_ns);
@@ -71,7 +72,8 @@ std::vector<mapping::TimedInput> CameraInput::service(std::span<const pollfd> re
   return out;
 }
 
-std::vector<mapping::TimedInput> CameraInput::take_frame(camera::FrameRead read, std::int64_t now_ns) {
+std::vector<mapping::TimedInput> CameraInput::take_frame(camera::FrameRead read,
+                                                         std::int64_t now_ns) {
   using Status = camera::FrameRead::Status;
   switch (read.status) {
     case Status::NotReady:
@@ -98,10 +100,11 @@ std::vector<mapping::TimedInput> CameraInput::take_frame(camera::FrameRead read,
     spdlog::info("inputd: {}: frames again from {}", kDeviceName, source_->description());
   }
   const camera::TrackerUpdate update = tracker_.process(read.frame.bgr, read.frame.t_ns);
-  if (update.switched) spdlog::info("inputd: {}: flashlight {}", kDeviceName, update.on ? "seen" : "gone");
+  if (update.switched)
+    spdlog::info("inputd: {}: flashlight {}", kDeviceName, update.on ? "seen" : "gone");
   if (!update.on || !update.smoothed) return {};
-  return camera::light_inputs(geometry_.direction_of(*update.smoothed), read.frame.t_ns, config_.azimuth_input,
-                              config_.elevation_input);
+  return camera::light_inputs(geometry_.direction_of(*update.smoothed), read.frame.t_ns,
+                              config_.azimuth_input, config_.elevation_input);
 }
 
 void CameraInput::bad_frame(const std::string& why) {

@@ -28,7 +28,8 @@ class CameraInput : public LiveInputs {
   CameraInput(const camera::CameraConfig& config, SourceOpener open, std::int64_t now_ns);
 
   void append_poll_fds(std::vector<pollfd>& fds) const override;
-  std::vector<mapping::TimedInput> service(std::span<const pollfd> ready, std::int64_t now_ns) override;
+  std::vector<mapping::TimedInput> service(std::span<const pollfd> ready,
+                                           std::int64_t now_ns) override;
   std::optional<std::int64_t> next_deadline_ns() const override;
   std::vector<control::DevicePresence> devices() const override;
 
@@ -45,9 +46,9 @@ class CameraInput : public LiveInputs {
   camera::FlashlightTracker tracker_;
   camera::CameraGeometry geometry_;
   camera::FeedWatchdog watchdog_;
-  std::int64_t next_open_ns_ = 0;     // while the source is closed
-  std::int64_t lost_since_ns_ = 0;    // while the feed is lost
-  bool warned_unopened_ = false;     // "cannot open" said once until it opens
+  std::int64_t next_open_ns_ = 0;   // while the source is closed
+  std::int64_t lost_since_ns_ = 0;  // while the feed is lost
+  bool warned_unopened_ = false;    // "cannot open" said once until it opens
   camera::BadFrameRun bad_frames_;
 };
 

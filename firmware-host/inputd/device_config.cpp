@@ -1,6 +1,5 @@
 #include "inputd/device_config.h"
 
-
 #include "control/util/toml_reader.h"
 #include "hid/hid_usage_name.h"
 
@@ -16,7 +15,8 @@ constexpr Range<unsigned> kGpioLine{0, 1023};
 constexpr Range<std::uint16_t> kUsbId{0, 0xFFFF};
 
 // vid/pid: both or neither.
-std::pair<std::optional<std::uint16_t>, std::optional<std::uint16_t>> ids(const TomlReader& fields) {
+std::pair<std::optional<std::uint16_t>, std::optional<std::uint16_t>> ids(
+    const TomlReader& fields) {
   std::uint16_t vid = 0, pid = 0;
   const bool has_vid = fields.integer("vid", kUsbId, vid);
   const bool has_pid = fields.integer("pid", kUsbId, pid);
@@ -45,7 +45,8 @@ GpioKnobDevice read_gpio(const TomlReader& fields, const std::string& name) {
   } else if (const toml::node* button = fields.node("button")) {
     fields.fail(button, "button", "needs `sw`, the switch's line");
   }
-  if (device.pins.a == device.pins.b || (device.pins.sw && (*device.pins.sw == device.pins.a || *device.pins.sw == device.pins.b))) {
+  if (device.pins.a == device.pins.b ||
+      (device.pins.sw && (*device.pins.sw == device.pins.a || *device.pins.sw == device.pins.b))) {
     fields.fail(nullptr, "", "a, b and sw must be different lines");
   }
   if (fields.integer("steps_per_detent", Range<int>{1, 4}, device.steps_per_detent) &&
@@ -60,18 +61,23 @@ HidControllerDevice read_hid(const TomlReader& fields, const std::string& name) 
   HidControllerDevice device{.name = name};
   std::tie(device.vendor_id, device.product_id) = ids(fields);
   const toml::node* node = fields.node("usages");
-  if (!node) fields.fail(nullptr, "usages", "missing: which usage drives which input, e.g. { dial = \"knob0\" }");
+  if (!node)
+    fields.fail(nullptr, "usages",
+                "missing: which usage drives which input, e.g. { dial = \"knob0\" }");
   const toml::table* usages = node->as_table();
-  if (!usages || usages->empty()) fields.fail(node, "usages", "expected a table of usage = \"input\"");
+  if (!usages || usages->empty())
+    fields.fail(node, "usages", "expected a table of usage = \"input\"");
   for (const auto& [usage_name, input] : *usages) {
     const std::string field = "usages." + std::string(usage_name.str());
     const std::optional<hid::ExtendedUsage> usage = hid::parse_usage_name(usage_name.str());
     if (!usage) {
-      fields.fail(&input, field, "unknown usage (expected x, y, z, rx, ry, rz, slider, dial, wheel, "
-                                 "button.N or 0xPAGE:0xID)");
+      fields.fail(&input, field,
+                  "unknown usage (expected x, y, z, rx, ry, rz, slider, dial, wheel, "
+                  "button.N or 0xPAGE:0xID)");
     }
     const std::optional<std::string> target = input.value_exact<std::string>();
-    if (!target || target->empty()) fields.fail(&input, field, "must name an input, e.g. \"knob0\"");
+    if (!target || target->empty())
+      fields.fail(&input, field, "must name an input, e.g. \"knob0\"");
     device.usages.push_back({*usage, *target});
   }
   return device;
@@ -95,10 +101,12 @@ EvdevInputDevice read_evdev(const TomlReader& fields, const std::string& name) {
 
 // Every [SECTION.NAME] table, read by `read`.
 template <class Device, class Read>
-void read_section(const TomlReader& root, std::string_view section, std::vector<Device>& out, Read read) {
+void read_section(const TomlReader& root, std::string_view section, std::vector<Device>& out,
+                  Read read) {
   const toml::node* node = root.node(section);
   if (!node) return;
-  if (!node->is_table()) root.fail(node, section, "expected [" + std::string(section) + ".NAME] tables");
+  if (!node->is_table())
+    root.fail(node, section, "expected [" + std::string(section) + ".NAME] tables");
   const TomlReader tables = *root.section(section);
   for (const auto& [name, entry] : tables.table()) {
     const TomlReader fields = *tables.section(name.str());
@@ -111,7 +119,8 @@ void read_section(const TomlReader& root, std::string_view section, std::vector<
 
 }  // namespace
 
-control::Result<DeviceConfig, SourceError> parse_device_config(std::string_view toml_text, const std::string& file) {
+control::Result<DeviceConfig, SourceError> parse_device_config(std::string_view toml_text,
+                                                               const std::string& file) {
   return util::as_result([&] {
     const toml::table root = util::parse_toml(toml_text, file);
     const TomlReader sections(file, "", root, util::kDaemonWording);

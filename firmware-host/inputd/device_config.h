@@ -27,7 +27,7 @@ namespace hatchlight::inputd {
 
 struct GpioKnobDevice {
   std::string name = {};  // the table's NAME, also the input its turns drive
-  int line = 0;      // of the table, for messages
+  int line = 0;           // of the table, for messages
   gpio::EncoderPins pins = {};
   std::string button_input = {};  // empty without `sw`
   int steps_per_detent = 4;

@@ -13,15 +13,16 @@ namespace hatchlight::inputd {
 struct DeviceQuirk {
   std::uint16_t vendor_id = 0;
   std::uint16_t product_id = 0;
-  hid::ExtendedUsage usage = 0;       // HID: the usage it concerns; evdev rows: 0 (the turn axis)
-  double counts_per_detent = 0.0;     // 0: as the descriptor says
-  std::int64_t wrap_modulus = 0;      // 0: not a wrapping counter
+  hid::ExtendedUsage usage = 0;    // HID: the usage it concerns; evdev rows: 0 (the turn axis)
+  double counts_per_detent = 0.0;  // 0: as the descriptor says
+  std::int64_t wrap_modulus = 0;   // 0: not a wrapping counter
   bool invert = false;
   std::string_view why;
 };
 
 std::span<const DeviceQuirk> device_quirks();
 // The row for this controller and usage, or nullptr.
-const DeviceQuirk* find_quirk(std::uint16_t vendor_id, std::uint16_t product_id, hid::ExtendedUsage usage);
+const DeviceQuirk* find_quirk(std::uint16_t vendor_id, std::uint16_t product_id,
+                              hid::ExtendedUsage usage);
 
 }  // namespace hatchlight::inputd

@@ -24,9 +24,12 @@ constexpr std::int64_t kRescanIntervalNs = 2'000'000'000;
 }  // namespace
 
 DeviceSet::DeviceSet(DeviceConfig config, std::int64_t now_ns) : config_(std::move(config)) {
-  for (const GpioKnobDevice& device : config_.gpio) slots_.push_back({"gpio." + device.name, nullptr});
-  for (const HidControllerDevice& device : config_.hid) slots_.push_back({"hid." + device.name, nullptr});
-  for (const EvdevInputDevice& device : config_.evdev) slots_.push_back({"evdev." + device.name, nullptr});
+  for (const GpioKnobDevice& device : config_.gpio)
+    slots_.push_back({"gpio." + device.name, nullptr});
+  for (const HidControllerDevice& device : config_.hid)
+    slots_.push_back({"hid." + device.name, nullptr});
+  for (const EvdevInputDevice& device : config_.evdev)
+    slots_.push_back({"evdev." + device.name, nullptr});
 #ifdef HATCHLIGHT_HAVE_UDEV
   try {
     monitor_ = std::make_unique<hotplug::UdevMonitor>();
@@ -50,7 +53,8 @@ void DeviceSet::append_poll_fds(std::vector<pollfd>& fds) const {
 #endif
 }
 
-std::vector<mapping::TimedInput> DeviceSet::service(std::span<const pollfd> ready, std::int64_t now_ns) {
+std::vector<mapping::TimedInput> DeviceSet::service(std::span<const pollfd> ready,
+                                                    std::int64_t now_ns) {
   std::vector<mapping::TimedInput> out;
   auto take = [&](std::vector<mapping::TimedInput> inputs) {
     for (mapping::TimedInput& input : inputs) out.push_back(std::move(input));
@@ -66,7 +70,8 @@ std::vector<mapping::TimedInput> DeviceSet::service(std::span<const pollfd> read
     if (readable) take(slot.source->on_readable(now_ns));
     take(slot.source->advance_to(now_ns));
     if (slot.source->gone()) {
-      if (presence_.observe(slot.label, false)) spdlog::warn("inputd: {} unplugged ({})", slot.label, slot.source->node());
+      if (presence_.observe(slot.label, false))
+        spdlog::warn("inputd: {} unplugged ({})", slot.label, slot.source->node());
       slot.source.reset();
       lost = true;
     }
@@ -110,14 +115,18 @@ void DeviceSet::rescan(std::int64_t now_ns) {
     Slot& slot = slots_[index++];
     if (slot.source) return;
     slot.source = open(device);
-    const std::optional<hotplug::PresenceChange> change = presence_.observe(slot.label, slot.source != nullptr);
+    const std::optional<hotplug::PresenceChange> change =
+        presence_.observe(slot.label, slot.source != nullptr);
     if (slot.source && change) spdlog::info("inputd: {} on {}", slot.label, slot.source->node());
     if (!slot.source && change) spdlog::warn("inputd: {} absent; waiting for it", slot.label);
     missing = missing || !slot.source;
   };
-  for (const auto& device : config_.gpio) open_slot([&](const auto& d) { return open_gpio(d); }, device);
-  for (const auto& device : config_.hid) open_slot([&](const auto& d) { return open_hid(d); }, device);
-  for (const auto& device : config_.evdev) open_slot([&](const auto& d) { return open_evdev(d); }, device);
+  for (const auto& device : config_.gpio)
+    open_slot([&](const auto& d) { return open_gpio(d); }, device);
+  for (const auto& device : config_.hid)
+    open_slot([&](const auto& d) { return open_hid(d); }, device);
+  for (const auto& device : config_.evdev)
+    open_slot([&](const auto& d) { return open_evdev(d); }, device);
   next_rescan_ns_ = missing ? now_ns + kRescanIntervalNs : 0;
 }
 
@@ -126,7 +135,8 @@ bool DeviceSet::node_in_use(const std::string& node) const {
                      [&](const Slot& slot) { return slot.source && slot.source->node() == node; });
 }
 
-std::unique_ptr<EventSource> DeviceSet::open_gpio([[maybe_unused]] const GpioKnobDevice& device) const {
+std::unique_ptr<EventSource> DeviceSet::open_gpio(
+    [[maybe_unused]] const GpioKnobDevice& device) const {
 #ifdef HATCHLIGHT_HAVE_GPIOD
   try {
     return std::make_unique<GpioKnobSource>(device);
@@ -145,11 +155,13 @@ std::unique_ptr<EventSource> DeviceSet::open_hid(const HidControllerDevice& devi
     if (node_in_use(path)) continue;
     try {
       hid::HidrawNode node(path);
-      hid::ReportDescriptor descriptor = hid::parse_report_descriptor(node.info().report_descriptor);
+      hid::ReportDescriptor descriptor =
+          hid::parse_report_descriptor(node.info().report_descriptor);
       std::optional<std::vector<hid::HidRoute>> routes =
           hid_routes_for(device, descriptor, node.info().vendor_id, node.info().product_id);
       if (!routes) continue;
-      return std::make_unique<HidSource>(std::move(node), std::move(descriptor), std::move(*routes));
+      return std::make_unique<HidSource>(std::move(node), std::move(descriptor),
+                                         std::move(*routes));
     } catch (const std::runtime_error& error) {  // no permission, or a descriptor we cannot parse
       spdlog::debug("inputd: hid.{}: skipping {}: {}", device.name, path, error.what());
     }

@@ -25,7 +25,8 @@ class DeviceSet : public LiveInputs {
   ~DeviceSet() override;
 
   void append_poll_fds(std::vector<pollfd>& fds) const override;
-  std::vector<mapping::TimedInput> service(std::span<const pollfd> ready, std::int64_t now_ns) override;
+  std::vector<mapping::TimedInput> service(std::span<const pollfd> ready,
+                                           std::int64_t now_ns) override;
   std::optional<std::int64_t> next_deadline_ns() const override;
   std::vector<control::DevicePresence> devices() const override;
 
@@ -44,7 +45,7 @@ class DeviceSet : public LiveInputs {
   std::vector<Slot> slots_;  // gpio, then hid, then evdev tables, in file order
   hotplug::PresenceReporter presence_;
   std::unique_ptr<hotplug::UdevMonitor> monitor_;  // null without libudev
-  std::int64_t next_rescan_ns_ = 0;               // without a monitor, while a device is missing
+  std::int64_t next_rescan_ns_ = 0;                // without a monitor, while a device is missing
 };
 
 }  // namespace hatchlight::inputd

@@ -8,7 +8,9 @@ namespace hatchlight::inputd {
 
 bool evdev_matches(const EvdevInputDevice& device, const evdev::EvdevInfo& info) {
   if (!device.device_name.empty() && device.device_name != info.name) return false;
-  if (device.vendor_id && (*device.vendor_id != info.vendor_id || *device.product_id != info.product_id)) return false;
+  if (device.vendor_id &&
+      (*device.vendor_id != info.vendor_id || *device.product_id != info.product_id))
+    return false;
   return true;
 }
 
@@ -17,7 +19,8 @@ evdev::EvdevRoutes evdev_routes_for(const EvdevInputDevice& device, const evdev:
                             .turn_axes = {REL_DIAL, REL_WHEEL, REL_X},
                             .button_input = device.button_input};
   if (const DeviceQuirk* quirk = find_quirk(info.vendor_id, info.product_id, 0)) {
-    if (quirk->counts_per_detent > 0.0) routes.counts_per_detent = static_cast<std::int32_t>(quirk->counts_per_detent);
+    if (quirk->counts_per_detent > 0.0)
+      routes.counts_per_detent = static_cast<std::int32_t>(quirk->counts_per_detent);
     routes.invert = quirk->invert;
   }
   return routes;

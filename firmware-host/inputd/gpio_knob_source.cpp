@@ -12,7 +12,9 @@ gpio::GpioKnobSetup gpio_knob_setup(const GpioKnobDevice& device) {
 }
 
 GpioKnobSource::GpioKnobSource(const GpioKnobDevice& device)
-    : chip_(device.pins.chip), lines_(device.pins), inputs_(gpio_knob_setup(device), lines_.levels_at_start()) {}
+    : chip_(device.pins.chip),
+      lines_(device.pins),
+      inputs_(gpio_knob_setup(device), lines_.levels_at_start()) {}
 
 std::vector<mapping::TimedInput> GpioKnobSource::on_readable(std::int64_t now_ns) {
   try {

@@ -17,8 +17,12 @@ class GpioKnobSource : public EventSource {
 
   std::vector<int> fds() const override { return lines_.event_fds(); }
   std::vector<mapping::TimedInput> on_readable(std::int64_t now_ns) override;
-  std::vector<mapping::TimedInput> advance_to(std::int64_t now_ns) override { return inputs_.advance_to(now_ns); }
-  std::optional<std::int64_t> next_deadline_ns() const override { return inputs_.next_deadline_ns(); }
+  std::vector<mapping::TimedInput> advance_to(std::int64_t now_ns) override {
+    return inputs_.advance_to(now_ns);
+  }
+  std::optional<std::int64_t> next_deadline_ns() const override {
+    return inputs_.next_deadline_ns();
+  }
   bool gone() const override { return gone_; }
   const std::string& node() const override { return chip_; }
 

@@ -9,8 +9,10 @@ namespace hatchlight::inputd {
 
 std::optional<std::vector<hid::HidRoute>> hid_routes_for(const HidControllerDevice& device,
                                                          const hid::ReportDescriptor& descriptor,
-                                                         std::uint16_t vendor_id, std::uint16_t product_id) {
-  if (device.vendor_id && (*device.vendor_id != vendor_id || *device.product_id != product_id)) return std::nullopt;
+                                                         std::uint16_t vendor_id,
+                                                         std::uint16_t product_id) {
+  if (device.vendor_id && (*device.vendor_id != vendor_id || *device.product_id != product_id))
+    return std::nullopt;
   std::vector<hid::HidRoute> routes;
   bool any_declared = false;
   for (const HidUsageInput& usage : device.usages) {
@@ -26,8 +28,11 @@ std::optional<std::vector<hid::HidRoute>> hid_routes_for(const HidControllerDevi
   return routes;
 }
 
-HidSource::HidSource(hid::HidrawNode node, hid::ReportDescriptor descriptor, std::vector<hid::HidRoute> routes)
-    : node_(std::move(node)), descriptor_(std::move(descriptor)), inputs_(descriptor_, std::move(routes)) {}
+HidSource::HidSource(hid::HidrawNode node, hid::ReportDescriptor descriptor,
+                     std::vector<hid::HidRoute> routes)
+    : node_(std::move(node)),
+      descriptor_(std::move(descriptor)),
+      inputs_(descriptor_, std::move(routes)) {}
 
 std::vector<mapping::TimedInput> HidSource::on_readable(std::int64_t now_ns) {
   std::vector<mapping::TimedInput> out;
@@ -40,11 +45,13 @@ std::vector<mapping::TimedInput> HidSource::on_readable(std::int64_t now_ns) {
     }
     const auto& report = std::get<std::vector<std::uint8_t>>(read);
     try {
-      for (mapping::TimedInput& input : inputs_.on_report(hid::decode_input_report(descriptor_, report), now_ns)) {
+      for (mapping::TimedInput& input :
+           inputs_.on_report(hid::decode_input_report(descriptor_, report), now_ns)) {
         out.push_back(std::move(input));
       }
     } catch (const hid::ReportDecodeError& error) {
-      if (!warned_bad_report_) spdlog::warn("hid: {}: report ignored: {}", node_.info().path, error.what());
+      if (!warned_bad_report_)
+        spdlog::warn("hid: {}: report ignored: {}", node_.info().path, error.what());
       warned_bad_report_ = true;
     }
   }

@@ -16,11 +16,13 @@ namespace hatchlight::inputd {
 // of the configured usages).
 std::optional<std::vector<hid::HidRoute>> hid_routes_for(const HidControllerDevice& device,
                                                          const hid::ReportDescriptor& descriptor,
-                                                         std::uint16_t vendor_id, std::uint16_t product_id);
+                                                         std::uint16_t vendor_id,
+                                                         std::uint16_t product_id);
 
 class HidSource : public EventSource {
  public:
-  HidSource(hid::HidrawNode node, hid::ReportDescriptor descriptor, std::vector<hid::HidRoute> routes);
+  HidSource(hid::HidrawNode node, hid::ReportDescriptor descriptor,
+            std::vector<hid::HidRoute> routes);
 
   std::vector<int> fds() const override { return {node_.fd()}; }
   std::vector<mapping::TimedInput> on_readable(std::int64_t now_ns) override;

@@ -65,7 +65,8 @@ InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> 
 bool InputDaemon::finished() const {
   const bool socket_done = !options_.local_socket || (client_.connected() && last_sent_seq_ != 0 &&
                                                       last_acked_seq_ >= last_sent_seq_);
-  return player_ && !options_.loop && player_->finished() && socket_done && (!room_ || room_->idle());
+  return player_ && !options_.loop && player_->finished() && socket_done &&
+         (!room_ || room_->idle());
 }
 
 void InputDaemon::step(std::chrono::milliseconds max_wait) {
@@ -81,21 +82,25 @@ void InputDaemon::step(std::chrono::milliseconds max_wait) {
   const std::size_t devices_end = fds.size();
   if (room_) room_->append_poll_fds(fds);
   int timeout_ms = poll_timeout_ms(now, max_wait);
-  if (const int room_ms = room_ ? room_->poll_timeout_ms() : -1; room_ms >= 0) timeout_ms = std::min(timeout_ms, room_ms);
+  if (const int room_ms = room_ ? room_->poll_timeout_ms() : -1; room_ms >= 0)
+    timeout_ms = std::min(timeout_ms, room_ms);
   const int ready = poll(fds.data(), fds.size(), timeout_ms);
   if (ready < 0 && errno != EINTR) spdlog::warn("inputd: poll: {}", std::strerror(errno));
   now = control::monotonic_ns();
   if (ready > 0 && fds[0].revents != 0) read_replies(fds[0].revents, now);
   std::vector<mapping::TimedInput> inputs = due_timeline_inputs(now);
   if (live_) {
-    if (ready < 0) for (pollfd& entry : fds) entry.revents = 0;
+    if (ready < 0)
+      for (pollfd& entry : fds) entry.revents = 0;
     for (mapping::TimedInput& input :
-         live_->service(std::span<const pollfd>(fds).subspan(1, devices_end - 1), static_cast<std::int64_t>(now))) {
+         live_->service(std::span<const pollfd>(fds).subspan(1, devices_end - 1),
+                        static_cast<std::int64_t>(now))) {
       inputs.push_back(std::move(input));
     }
   }
   if (room_) {
-    if (ready < 0) for (pollfd& entry : fds) entry.revents = 0;
+    if (ready < 0)
+      for (pollfd& entry : fds) entry.revents = 0;
     room_->service(fds);
   }
   deliver(std::move(inputs), now);
@@ -109,8 +114,8 @@ int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds
       const std::uint64_t due = timeline_start_ns_ + to_ns(*next);
       wait_ns = std::min(wait_ns, due > now_ns ? due - now_ns : 0);
     } else if (options_.loop) {
-      const std::uint64_t restart = timeline_start_ns_ + to_ns(player_->duration()) +
-                                    to_ns(options_.loop_pause);
+      const std::uint64_t restart =
+          timeline_start_ns_ + to_ns(player_->duration()) + to_ns(options_.loop_pause);
       wait_ns = std::min(wait_ns, restart > now_ns ? restart - now_ns : 0);
     }
   }
@@ -159,7 +164,8 @@ void InputDaemon::send_set(control::Update update, std::uint64_t t_ns) {
 }
 
 std::vector<control::DevicePresence> InputDaemon::devices() const {
-  std::vector<control::DevicePresence> devices = live_ ? live_->devices() : std::vector<control::DevicePresence>{};
+  std::vector<control::DevicePresence> devices =
+      live_ ? live_->devices() : std::vector<control::DevicePresence>{};
   if (player_) devices.push_back({"sim.timeline", true});
   return devices;
 }
@@ -203,16 +209,18 @@ void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
 std::vector<mapping::TimedInput> InputDaemon::due_timeline_inputs(std::uint64_t now_ns) {
   if (!player_) return {};
   if (player_->finished() && options_.loop) {
-    const std::uint64_t restart = timeline_start_ns_ + to_ns(player_->duration()) +
-                                  to_ns(options_.loop_pause);
+    const std::uint64_t restart =
+        timeline_start_ns_ + to_ns(player_->duration()) + to_ns(options_.loop_pause);
     if (now_ns < restart) return {};
     timeline_start_ns_ = restart;
     player_->rewind();
   }
   if (now_ns < timeline_start_ns_) return {};
   std::vector<mapping::TimedInput> inputs;
-  for (sim::TimelineEvent& event : player_->due(std::chrono::nanoseconds(now_ns - timeline_start_ns_))) {
-    inputs.push_back({static_cast<std::int64_t>(timeline_start_ns_ + to_ns(event.at)), std::move(event.event)});
+  for (sim::TimelineEvent& event :
+       player_->due(std::chrono::nanoseconds(now_ns - timeline_start_ns_))) {
+    inputs.push_back(
+        {static_cast<std::int64_t>(timeline_start_ns_ + to_ns(event.at)), std::move(event.event)});
   }
   return inputs;
 }

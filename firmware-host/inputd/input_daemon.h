@@ -3,8 +3,9 @@
 // device and timeline inputs through the long-press detector and the mapping and keeps the
 // renderer in step. Decoder deadlines (reorder window, debounce, long press) bound the wait.
 // On every (re)connect it sends the full mapped state first, then one `set` per batch of
-// inputs, and a `devices` report whenever a device comes or goes; while the renderer is away it keeps mapping inputs (nothing is lost: the next full
-// state carries them) and retries with exponential backoff.
+// inputs, and a `devices` report whenever a device comes or goes; while the renderer is away it
+// keeps mapping inputs (nothing is lost: the next full state carries them) and retries with
+// exponential backoff.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -70,14 +71,14 @@ class InputDaemon {
 
   std::uint64_t timeline_start_ns_;
   std::uint64_t next_seq_ = 1;
-  std::uint64_t last_sent_seq_ = 0;   // 0 until something was sent on a connection
+  std::uint64_t last_sent_seq_ = 0;  // 0 until something was sent on a connection
   std::uint64_t last_acked_seq_ = 0;
   std::uint64_t rejected_ = 0;
   std::uint64_t next_connect_ns_ = 0;
   std::chrono::milliseconds backoff_;
   bool warned_absent_ = false;  // log the renderer's absence once, not every retry
   std::optional<std::vector<control::DevicePresence>> reported_devices_;  // on this connection
-  std::unique_ptr<RoomPublisher> room_;  // [mqtt] enabled
+  std::unique_ptr<RoomPublisher> room_;                                   // [mqtt] enabled
 };
 
 }  // namespace hatchlight::inputd

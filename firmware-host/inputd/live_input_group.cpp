@@ -15,7 +15,8 @@ void LiveInputGroup::append_poll_fds(std::vector<pollfd>& fds) const {
   }
 }
 
-std::vector<mapping::TimedInput> LiveInputGroup::service(std::span<const pollfd> ready, std::int64_t now_ns) {
+std::vector<mapping::TimedInput> LiveInputGroup::service(std::span<const pollfd> ready,
+                                                         std::int64_t now_ns) {
   std::vector<mapping::TimedInput> out;
   std::size_t offset = 0;
   for (std::size_t i = 0; i < members_.size(); ++i) {

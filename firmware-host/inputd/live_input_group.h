@@ -13,7 +13,8 @@ class LiveInputGroup : public LiveInputs {
   explicit LiveInputGroup(std::vector<std::unique_ptr<LiveInputs>> members);
 
   void append_poll_fds(std::vector<pollfd>& fds) const override;
-  std::vector<mapping::TimedInput> service(std::span<const pollfd> ready, std::int64_t now_ns) override;
+  std::vector<mapping::TimedInput> service(std::span<const pollfd> ready,
+                                           std::int64_t now_ns) override;
   std::optional<std::int64_t> next_deadline_ns() const override;
   std::vector<control::DevicePresence> devices() const override;
 

@@ -20,7 +20,8 @@ class LiveInputs {
   virtual void append_poll_fds(std::vector<pollfd>& fds) const = 0;
   // After poll(): `ready` holds the entries this object appended, in order, with revents.
   // Returns the inputs read or due by now_ns, in time order per device.
-  virtual std::vector<mapping::TimedInput> service(std::span<const pollfd> ready, std::int64_t now_ns) = 0;
+  virtual std::vector<mapping::TimedInput> service(std::span<const pollfd> ready,
+                                                   std::int64_t now_ns) = 0;
   // When service() must run even if no fd is ready.
   virtual std::optional<std::int64_t> next_deadline_ns() const = 0;
   // Every configured device and whether it is open now, in configuration order.

@@ -21,17 +21,20 @@ std::vector<mapping::TimedInput> LongPressDetector::advance_to(std::int64_t now_
       ++held;
       continue;
     }
-    fired.push_back({held->second, InputEvent{.input = held->first, .kind = InputEvent::Kind::LongPress}});
+    fired.push_back(
+        {held->second, InputEvent{.input = held->first, .kind = InputEvent::Kind::LongPress}});
     held = due_ns_.erase(held);
   }
-  std::sort(fired.begin(), fired.end(), [](const auto& x, const auto& y) { return x.t_ns < y.t_ns; });
+  std::sort(fired.begin(), fired.end(),
+            [](const auto& x, const auto& y) { return x.t_ns < y.t_ns; });
   return fired;
 }
 
 std::optional<std::int64_t> LongPressDetector::next_deadline_ns() const {
   if (due_ns_.empty()) return std::nullopt;
   return std::min_element(due_ns_.begin(), due_ns_.end(),
-                          [](const auto& x, const auto& y) { return x.second < y.second; })->second;
+                          [](const auto& x, const auto& y) { return x.second < y.second; })
+      ->second;
 }
 
 }  // namespace hatchlight::inputd

@@ -15,7 +15,8 @@ namespace room = control::room;
 
 // No subscriptions: the daemon only publishes.
 room::LinkSettings link_settings(const room::MqttSettings& settings) {
-  return room::link_settings_for(settings, "hatchlight-inputd-" + settings.exhibit + "-" + settings.name);
+  return room::link_settings_for(settings,
+                                 "hatchlight-inputd-" + settings.exhibit + "-" + settings.name);
 }
 
 std::uint64_t random_session() {
@@ -30,8 +31,8 @@ RoomPublisher::RoomPublisher(const room::MqttSettings& settings)
       origin_(settings.name),
       session_(random_session()),
       link_(link_settings(settings)) {
-  spdlog::info("inputd: publishing the controls of exhibit '{}' to {} as origin '{}'", settings.exhibit,
-               topic_, origin_);
+  spdlog::info("inputd: publishing the controls of exhibit '{}' to {} as origin '{}'",
+               settings.exhibit, topic_, origin_);
 }
 
 void RoomPublisher::service(const std::vector<pollfd>& fds) {

@@ -56,8 +56,11 @@ void warn_if_camera_enabled(const std::string& config) {
   try {
     const toml::table root = util::parse_toml_file(config);
     if (root["camera"]["enabled"].value_or(false)) {
-      spdlog::warn("inputd: {}: [camera] is enabled, but this build has no camera support (OpenCV core, imgproc "
-                   "and videoio were not found when it was built); ignoring it", config);
+      spdlog::warn(
+          "inputd: {}: [camera] is enabled, but this build has no camera support (OpenCV core, "
+          "imgproc "
+          "and videoio were not found when it was built); ignoring it",
+          config);
     }
   } catch (const util::SourceError&) {
     // The mapping has already read this file and reported any syntax error.
@@ -78,7 +81,8 @@ control::room::MqttSettings load_room_settings(const std::string& config) {
   } catch (const util::SourceError& error) {
     fail(error.describe());
   }
-  auto settings = control::room::read_mqtt_section(root, config, control::room::MqttRole::Publisher);
+  auto settings =
+      control::room::read_mqtt_section(root, config, control::room::MqttRole::Publisher);
   if (!settings) fail(settings.error().describe());
   return std::move(settings).value();
 }
@@ -90,7 +94,8 @@ void run(const RunOptions& options) {
   auto devices = load_device_config(config);
   if (!devices) fail(devices.error().describe());
   control::room::MqttSettings room = load_room_settings(config);
-  if (options.no_socket && !room.enabled) fail("--no-socket needs [mqtt] enabled = true in " + config);
+  if (options.no_socket && !room.enabled)
+    fail("--no-socket needs [mqtt] enabled = true in " + config);
 #ifdef HATCHLIGHT_HAVE_CAMERA
   auto camera = camera::load_camera_config(config);
   if (!camera) fail(camera.error().describe());
@@ -118,16 +123,20 @@ void run(const RunOptions& options) {
   std::unique_ptr<LiveInputs> live;
   if (!timeline) {
     if (devices.value().empty() && !camera_enabled) {
-      spdlog::warn("inputd: {} configures no [gpio], [hid] or [evdev] devices and no enabled [camera]", config);
+      spdlog::warn(
+          "inputd: {} configures no [gpio], [hid] or [evdev] devices and no enabled [camera]",
+          config);
     }
     const auto now_ns = static_cast<std::int64_t>(control::monotonic_ns());
     live = std::make_unique<DeviceSet>(std::move(devices).value(), now_ns);
 #ifdef HATCHLIGHT_HAVE_CAMERA
     if (camera_enabled) {
-      for (const std::string& input : {camera.value().azimuth_input, camera.value().elevation_input}) {
+      for (const std::string& input :
+           {camera.value().azimuth_input, camera.value().elevation_input}) {
         if (!mapping.value().maps(input)) {
-          spdlog::warn("inputd: {}: [camera] drives input '{}', which no [input.{}] binds; it does nothing",
-                       config, input, input);
+          spdlog::warn(
+              "inputd: {}: [camera] drives input '{}', which no [input.{}] binds; it does nothing",
+              config, input, input);
         }
       }
       // The device set first, then the camera: its presence is listed after the devices.
@@ -137,7 +146,8 @@ void run(const RunOptions& options) {
       // The camera's loss timeout runs from now, not from before the device scan (which can
       // take a while): a stale start would report a loss before the first frame was due.
       members.push_back(std::make_unique<CameraInput>(
-          camera_config, [camera_config, now_ns] { return camera::open_frame_source(camera_config, now_ns); },
+          camera_config,
+          [camera_config, now_ns] { return camera::open_frame_source(camera_config, now_ns); },
           static_cast<std::int64_t>(control::monotonic_ns())));
       live = std::make_unique<LiveInputGroup>(std::move(members));
     }
@@ -167,8 +177,8 @@ void add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run_command = app.add_subcommand("run", "map inputs to the renderer's controls");
   run_command->add_option("--config", options->config,
-                          std::string("input mapping (default ") + kInstalledConfig +
-                              ", else " + kSourceTreeConfig + ")");
+                          std::string("input mapping (default ") + kInstalledConfig + ", else " +
+                              kSourceTreeConfig + ")");
   run_command->add_option("--sim", options->sim, "play this timeline instead of devices")
       ->check(CLI::ExistingFile);
   run_command->add_option("--socket", options->socket_path, "renderer control socket")

@@ -9,16 +9,16 @@ namespace hatchlight::mapping {
 
 struct InputEvent {
   enum class Kind {
-    Turn,       // a relative control moved by `detents`
+    Turn,  // a relative control moved by `detents`
     Press,
     Release,
     LongPress,  // a press held past the long-press time (after its Press, before its Release)
     Position,   // an absolute control now reads `position` within [position_min, position_max]
   };
-  std::string input;           // "knob0", "button0", ...
+  std::string input;  // "knob0", "button0", ...
   Kind kind = Kind::Turn;
-  std::int64_t detents = 0;    // Turn: signed number of detents, clockwise positive
-  std::int64_t position = 0;   // Position: the raw reading
+  std::int64_t detents = 0;       // Turn: signed number of detents, clockwise positive
+  std::int64_t position = 0;      // Position: the raw reading
   std::int64_t position_min = 0;  // Position: the device's range for it (both 0: unknown)
   std::int64_t position_max = 0;
   bool operator==(const InputEvent&) const = default;

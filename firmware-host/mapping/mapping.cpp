@@ -71,14 +71,15 @@ void read_key_range(const TomlReader& fields, Binding& binding) {
   if (!range) return;
   std::tie(binding.lo, binding.hi) = read_range(fields, *range, "range");
   if (binding.lo < spec.min || binding.hi > spec.max) {
-    fields.fail(range, "range", "outside " + std::string(spec.key) + "'s range " +
-                                    control::describe_range(spec));
+    fields.fail(range, "range",
+                "outside " + std::string(spec.key) + "'s range " + control::describe_range(spec));
   }
 }
 
 const KeySpec& key_spec(const TomlReader& fields) {
   std::string name;
-  if (!fields.text("key", name)) fields.fail(nullptr, "key", "missing: which control key this input drives");
+  if (!fields.text("key", name))
+    fields.fail(nullptr, "key", "missing: which control key this input drives");
   const KeySpec* spec = control::find_key(name);
   if (!spec) fields.fail(fields.node("key"), "key", "unknown control key '" + name + "'");
   return *spec;
@@ -98,9 +99,9 @@ Binding::Action action(const TomlReader& fields) {
 void require_type(const TomlReader& fields, const KeySpec& spec,
                   std::initializer_list<ValueType> types, std::string_view action) {
   if (std::find(types.begin(), types.end(), spec.type) != types.end()) return;
-  fields.fail(fields.node("key"), "key", std::string(action) + " cannot drive " +
-                                             std::string(control::type_name(spec.type)) + " key '" +
-                                             std::string(spec.key) + "'");
+  fields.fail(fields.node("key"), "key",
+              std::string(action) + " cannot drive " + std::string(control::type_name(spec.type)) +
+                  " key '" + std::string(spec.key) + "'");
 }
 
 // A field of another action: present, an error; absent, not one this action knows.
@@ -116,10 +117,11 @@ control::Value numeric_initial(const TomlReader& fields, const Binding& binding)
   double initial = as_double(binding.spec->default_value);
   if (const toml::node* given = fields.node("initial")) {
     initial = fields.number_at(*given, "initial", util::kAnyFiniteNumber);
-    const bool inside = initial >= binding.lo &&
-                        (binding.wrap ? initial < binding.hi : initial <= binding.hi);
+    const bool inside =
+        initial >= binding.lo && (binding.wrap ? initial < binding.hi : initial <= binding.hi);
     if (!inside) fields.fail(given, "initial", "outside the range of this input");
-    if (integral && initial != std::round(initial)) fields.fail(given, "initial", "must be a whole number");
+    if (integral && initial != std::round(initial))
+      fields.fail(given, "initial", "must be a whole number");
   }
   return step_value(binding, initial);
 }
@@ -149,8 +151,9 @@ control::Value read_step(const TomlReader& fields, Binding& binding) {
   read_key_range(fields, binding);
 
   if (!binding.wrap && spec.max_exclusive && binding.hi >= spec.max) {
-    fields.fail(fields.node("range"), "range", "clamping needs a high end below " +
-                                                   control::format_value(spec.max) + " (or mode = \"wrap\")");
+    fields.fail(fields.node("range"), "range",
+                "clamping needs a high end below " + control::format_value(spec.max) +
+                    " (or mode = \"wrap\")");
   }
 
   return numeric_initial(fields, binding);
@@ -162,7 +165,8 @@ control::Value read_absolute(const TomlReader& fields, Binding& binding) {
   for (std::string_view field : {"step", "mode", "values"}) forbid(fields, field, "absolute");
   read_key_range(fields, binding);
   if (spec.max_exclusive && binding.hi >= spec.max) {
-    fields.fail(fields.node("range"), "range", "needs a high end below " + control::format_value(spec.max));
+    fields.fail(fields.node("range"), "range",
+                "needs a high end below " + control::format_value(spec.max));
   }
   if (const toml::node* range = fields.node("input_range")) {
     std::tie(binding.input_lo, binding.input_hi) = read_range(fields, *range, "input_range");
@@ -174,13 +178,16 @@ control::Value read_absolute(const TomlReader& fields, Binding& binding) {
 control::Value read_cycle(const TomlReader& fields, Binding& binding) {
   const KeySpec& spec = *binding.spec;
   require_type(fields, spec, {ValueType::Enum}, "cycle");
-  for (std::string_view field : {"step", "mode", "range", "input_range"}) forbid(fields, field, "cycle");
+  for (std::string_view field : {"step", "mode", "range", "input_range"})
+    forbid(fields, field, "cycle");
   if (const toml::node* values = fields.node("values")) {
     const toml::array* names = values->as_array();
-    if (!names || names->empty()) fields.fail(values, "values", "expected a non-empty list of names");
+    if (!names || names->empty())
+      fields.fail(values, "values", "expected a non-empty list of names");
     for (const toml::node& entry : *names) {
       const std::optional<std::string> name = entry.value<std::string>();
-      if (!name || std::find(spec.choices.begin(), spec.choices.end(), *name) == spec.choices.end()) {
+      if (!name ||
+          std::find(spec.choices.begin(), spec.choices.end(), *name) == spec.choices.end()) {
         fields.fail(&entry, "values", "expected one of " + control::describe_range(spec));
       }
       if (std::find(binding.cycle.begin(), binding.cycle.end(), *name) != binding.cycle.end()) {
@@ -197,7 +204,8 @@ control::Value read_cycle(const TomlReader& fields, Binding& binding) {
   }
   if (const toml::node* given = fields.node("initial")) {
     const std::optional<std::string> name = given->value<std::string>();
-    if (!name || std::find(binding.cycle.begin(), binding.cycle.end(), *name) == binding.cycle.end()) {
+    if (!name ||
+        std::find(binding.cycle.begin(), binding.cycle.end(), *name) == binding.cycle.end()) {
       fields.fail(given, "initial", "must be one of the cycled values");
     }
     initial = *name;
@@ -228,10 +236,18 @@ std::pair<Binding, control::Value> read_binding(const TomlReader& fields, const 
   }
   control::Value initial;
   switch (binding.action) {
-    case Binding::Action::Step: initial = read_step(fields, binding); break;
-    case Binding::Action::Cycle: initial = read_cycle(fields, binding); break;
-    case Binding::Action::Toggle: initial = read_toggle(fields, binding); break;
-    case Binding::Action::Absolute: initial = read_absolute(fields, binding); break;
+    case Binding::Action::Step:
+      initial = read_step(fields, binding);
+      break;
+    case Binding::Action::Cycle:
+      initial = read_cycle(fields, binding);
+      break;
+    case Binding::Action::Toggle:
+      initial = read_toggle(fields, binding);
+      break;
+    case Binding::Action::Absolute:
+      initial = read_absolute(fields, binding);
+      break;
   }
   fields.reject_unknown();
   return {std::move(binding), std::move(initial)};
@@ -258,10 +274,13 @@ std::optional<control::Value> next_value(const Binding& binding, const InputEven
       return !std::get<bool>(current);
     case Binding::Action::Absolute: {
       if (event.kind != Kind::Position) return std::nullopt;
-      const double in_lo = binding.has_input_range ? binding.input_lo : static_cast<double>(event.position_min);
-      const double in_hi = binding.has_input_range ? binding.input_hi : static_cast<double>(event.position_max);
+      const double in_lo =
+          binding.has_input_range ? binding.input_lo : static_cast<double>(event.position_min);
+      const double in_hi =
+          binding.has_input_range ? binding.input_hi : static_cast<double>(event.position_max);
       if (!(in_lo < in_hi)) return std::nullopt;  // no range known: nothing sensible to map
-      const double fraction = std::clamp((static_cast<double>(event.position) - in_lo) / (in_hi - in_lo), 0.0, 1.0);
+      const double fraction =
+          std::clamp((static_cast<double>(event.position) - in_lo) / (in_hi - in_lo), 0.0, 1.0);
       return step_value(binding, binding.lo + fraction * (binding.hi - binding.lo));
     }
   }

@@ -18,9 +18,9 @@ namespace hatchlight::mapping {
 // How one input drives one control key.
 struct Binding {
   enum class Action {
-    Step,    // Turn: add `step` per detent (Float/Int keys), wrapping or clamping in [lo, hi]
-    Cycle,   // Press: advance an Enum key through `cycle`
-    Toggle,  // Press: flip a Bool key
+    Step,      // Turn: add `step` per detent (Float/Int keys), wrapping or clamping in [lo, hi]
+    Cycle,     // Press: advance an Enum key through `cycle`
+    Toggle,    // Press: flip a Bool key
     Absolute,  // Position: map the reading's range linearly onto [lo, hi] (Float/Int keys)
   };
   std::string input;

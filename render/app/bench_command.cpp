@@ -137,7 +137,8 @@ int run_bench(const BenchOptions& options) {
   if (options.if_stale && !options.cache_dir.empty()) {
     const bench::CachedTable cached = bench::load_cached_table(options.cache_dir, source);
     if (cached.table) {
-      std::cout << bench::cache_file_path(options.cache_dir, source) << ": fresh, not measured again\n";
+      std::cout << bench::cache_file_path(options.cache_dir, source)
+                << ": fresh, not measured again\n";
       return 0;
     }
     spdlog::info("measuring: {}", cached.why_not);
@@ -166,7 +167,8 @@ int run_bench(const BenchOptions& options) {
     control::ControlState light_controls = exhibit.controls;
     scene::apply_tokens(light_controls, {light_token(light, soft_radius_m)}, "bench");
     reference::LightSampling sampling;
-    sampling.mode = light == bench::LightKind::Hard ? reference::LightMode::Hard : reference::LightMode::Area;
+    sampling.mode =
+        light == bench::LightKind::Hard ? reference::LightMode::Hard : reference::LightMode::Area;
     sampling.strata_per_axis = options.strata_per_axis;
     const std::vector<float> exact =
         reference::surface_visibility(scene, casters, hits, options.view.width_px,
@@ -214,15 +216,17 @@ void add_bench_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "bench", "every technique's time per frame against its error from the exact reference");
   reference::add_scene_view_options(*command, options->view);
-  command->add_option("--out", options->out_dir, "folder for bench.csv, bench.json, bench.md, pareto.svg");
+  command->add_option("--out", options->out_dir,
+                      "folder for bench.csv, bench.json, bench.md, pareto.svg");
   command->add_option("--cache-dir", options->cache_dir,
                       "also store the table where technique=auto looks for it");
   command->add_flag("--quick", options->quick, "every technique, fewer parameter values");
   command->add_option("--frames", options->frames, "timed frames per setting (after 3 warm-up)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  command->add_option("--samples", options->strata_per_axis,
-                      "soft reference: N for N×N stratified rays per pixel")
+  command
+      ->add_option("--samples", options->strata_per_axis,
+                   "soft reference: N for N×N stratified rays per pixel")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   command->add_option("--platform", options->platform, "surfaceless or device")

@@ -51,7 +51,8 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
   std::string temp = (dir / ("." + path.filename().string() + ".XXXXXX")).string();
   const int fd = mkstemp(temp.data());
-  if (fd < 0) fail(kExitErrorReply, "cannot create a file in " + dir.string() + ": " + std::strerror(errno));
+  if (fd < 0)
+    fail(kExitErrorReply, "cannot create a file in " + dir.string() + ": " + std::strerror(errno));
   std::size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = write(fd, bytes.data() + written, bytes.size() - written);
@@ -70,8 +71,10 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
 }
 
 bool looks_like_png(std::span<const std::uint8_t> bytes) {
-  static constexpr std::array<std::uint8_t, 8> kSignature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  return bytes.size() >= kSignature.size() && std::equal(kSignature.begin(), kSignature.end(), bytes.begin());
+  static constexpr std::array<std::uint8_t, 8> kSignature = {0x89, 'P',  'N',  'G',
+                                                             '\r', '\n', 0x1a, '\n'};
+  return bytes.size() >= kSignature.size() &&
+         std::equal(kSignature.begin(), kSignature.end(), bytes.begin());
 }
 
 // Sends one request and returns the renderer's answer; exits on no server or an error reply.

@@ -28,8 +28,8 @@ constexpr int kExitNoKiosks = 1;
 constexpr int kExitNoBroker = 2;
 constexpr std::uint64_t kNsPerMs = 1'000'000;
 // The columns printed, in order; the rest of a kiosk's status is left out.
-const std::vector<std::string> kColumns = {"fps", "frame_ms_p95", "technique", "latency_ms_p99", "scene",
-                                           "room", "rejected", "uptime_s"};
+const std::vector<std::string> kColumns = {"fps",   "frame_ms_p95", "technique", "latency_ms_p99",
+                                           "scene", "room",         "rejected",  "uptime_s"};
 
 struct RoomOptions {
   std::string config_path;
@@ -78,7 +78,8 @@ room::MqttSettings settings_from(const RoomOptions& options) {
   if (!options.username.empty()) settings.username = options.username;
   if (!options.password_file.empty()) settings.password_file = options.password_file;
   if (!options.exhibit.empty()) settings.exhibit = options.exhibit;
-  if (settings.exhibit.empty()) fail(kExitNoBroker, "which exhibit? give EXHIBIT or a --config with [mqtt] exhibit");
+  if (settings.exhibit.empty())
+    fail(kExitNoBroker, "which exhibit? give EXHIBIT or a --config with [mqtt] exhibit");
   if (std::optional<control::Error> error = room::check_name("EXHIBIT", settings.exhibit)) {
     fail(kExitNoBroker, error->field + ": " + error->message);
   }
@@ -93,7 +94,8 @@ room::MqttSettings settings_from(const RoomOptions& options) {
   return settings;
 }
 
-void print_room(const std::map<std::string, room::InboundMessage>& statuses, const std::string& topic) {
+void print_room(const std::map<std::string, room::InboundMessage>& statuses,
+                const std::string& topic) {
   if (statuses.empty()) fail(kExitNoKiosks, "no kiosk has reported on " + topic);
   std::vector<std::vector<std::string>> rows = {{"kiosk", "state"}};
   rows[0].insert(rows[0].end(), kColumns.begin(), kColumns.end());
@@ -119,7 +121,8 @@ void print_room(const std::map<std::string, room::InboundMessage>& statuses, con
   }
   for (const auto& row : rows) {
     for (std::size_t i = 0; i < row.size(); ++i) {
-      std::cout << std::left << std::setw(static_cast<int>(i + 1 < row.size() ? widths[i] + 2 : 0)) << row[i];
+      std::cout << std::left << std::setw(static_cast<int>(i + 1 < row.size() ? widths[i] + 2 : 0))
+                << row[i];
     }
     std::cout << "\n";
   }
@@ -142,15 +145,18 @@ void run_room(const RoomOptions& options) {
   }
   std::map<std::string, room::InboundMessage> statuses;
   const std::uint64_t start = control::monotonic_ns();
-  const std::uint64_t connect_deadline = start + std::uint64_t(options.connect_timeout_ms) * kNsPerMs;
+  const std::uint64_t connect_deadline =
+      start + std::uint64_t(options.connect_timeout_ms) * kNsPerMs;
   std::uint64_t done_at = 0;  // set once connected
   for (;;) {
     const std::uint64_t now = control::monotonic_ns();
-    if (done_at == 0 && link->connected()) done_at = now + std::uint64_t(options.wait_ms) * kNsPerMs;
+    if (done_at == 0 && link->connected())
+      done_at = now + std::uint64_t(options.wait_ms) * kNsPerMs;
     if (done_at != 0 && now >= done_at) break;
     if (done_at == 0 && now >= connect_deadline) {
-      fail(kExitNoBroker, "no answer from the broker " + settings.host + ":" + std::to_string(settings.port) +
-                              " within " + std::to_string(options.connect_timeout_ms) + " ms");
+      fail(kExitNoBroker, "no answer from the broker " + settings.host + ":" +
+                              std::to_string(settings.port) + " within " +
+                              std::to_string(options.connect_timeout_ms) + " ms");
     }
     std::vector<pollfd> fds;
     link->append_poll_fds(fds);
@@ -160,7 +166,8 @@ void run_room(const RoomOptions& options) {
     timeout_ms = timeout_ms < 0 ? left_ms : std::min(timeout_ms, left_ms);
     poll(fds.data(), fds.size(), timeout_ms);
     for (room::InboundMessage& message : link->service(fds)) {
-      std::optional<std::string> kiosk = room::kiosk_of_status_topic(settings.prefix, settings.exhibit, message.topic);
+      std::optional<std::string> kiosk =
+          room::kiosk_of_status_topic(settings.prefix, settings.exhibit, message.topic);
       if (kiosk && !message.payload.empty()) statuses[*kiosk] = std::move(message);
     }
   }
@@ -171,14 +178,20 @@ void run_room(const RoomOptions& options) {
 
 void add_ctl_room_command(CLI::App& ctl) {
   auto options = std::make_shared<RoomOptions>();
-  CLI::App* room_command = ctl.add_subcommand("room", "list the kiosks of an exhibit and their status (MQTT)");
-  room_command->add_option("--config", options->config_path, "a hatchlight.toml whose [mqtt] names the broker");
-  room_command->add_option("--broker", options->broker, "HOST or HOST:PORT (default: the config's, else localhost:1883)");
-  room_command->add_option("--prefix", options->prefix, "topic prefix (default: the config's, else hatchlight)");
+  CLI::App* room_command =
+      ctl.add_subcommand("room", "list the kiosks of an exhibit and their status (MQTT)");
+  room_command->add_option("--config", options->config_path,
+                           "a hatchlight.toml whose [mqtt] names the broker");
+  room_command->add_option("--broker", options->broker,
+                           "HOST or HOST:PORT (default: the config's, else localhost:1883)");
+  room_command->add_option("--prefix", options->prefix,
+                           "topic prefix (default: the config's, else hatchlight)");
   room_command->add_option("--ca-file", options->ca_file, "TLS: the broker's CA certificate");
   room_command->add_option("--username", options->username, "MQTT user");
-  room_command->add_option("--password-file", options->password_file, "file holding the MQTT password (mode o-rwx)");
-  room_command->add_option("--wait-ms", options->wait_ms, "how long to collect statuses after connecting")
+  room_command->add_option("--password-file", options->password_file,
+                           "file holding the MQTT password (mode o-rwx)");
+  room_command
+      ->add_option("--wait-ms", options->wait_ms, "how long to collect statuses after connecting")
       ->capture_default_str()
       ->check(CLI::Range(1, 60000));
   room_command->add_option("exhibit", options->exhibit, "the exhibit (default: the config's)");

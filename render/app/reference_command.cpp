@@ -50,14 +50,17 @@ int run_reference(const ReferenceOptions& options) {
 
 void add_reference_command(CLI::App& app) {
   auto options = std::make_shared<ReferenceOptions>();
-  CLI::App* command = app.add_subcommand(
-      "reference", "exact CPU ray-cast visibility of the view (visibility.pfm)");
+  CLI::App* command =
+      app.add_subcommand("reference", "exact CPU ray-cast visibility of the view (visibility.pfm)");
   reference::add_scene_view_options(*command, options->view);
-  command->add_option("--mode", options->mode, "hard: the light as a point; area: a disc of light.radius")
+  command
+      ->add_option("--mode", options->mode,
+                   "hard: the light as a point; area: a disc of light.radius")
       ->check(CLI::IsMember({"hard", "area"}))
       ->capture_default_str();
-  command->add_option("--samples", options->strata_per_axis,
-                      "area mode: N for N×N stratified samples of the disc")
+  command
+      ->add_option("--samples", options->strata_per_axis,
+                   "area mode: N for N×N stratified samples of the disc")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   command->add_option("--out", options->out_dir, "output folder")->required();

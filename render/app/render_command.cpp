@@ -117,26 +117,25 @@ int run_render(const RenderOptions& options) {
     frame::PassesRun ran = renderer.render(exhibit.controls);
     glFinish();
     if (options.pass_timing) {
-      std::cerr << fmt::format("frame {}: gbuffer {:.1f} ms, visibility {:.1f} ms, shading {:.1f} ms\n",
-                               i, ran.gbuffer_ms, ran.visibility_ms, ran.shading_ms);
+      std::cerr << fmt::format(
+          "frame {}: gbuffer {:.1f} ms, visibility {:.1f} ms, shading {:.1f} ms\n", i,
+          ran.gbuffer_ms, ran.visibility_ms, ran.shading_ms);
     }
     stats.add_frame_ms(double(control::monotonic_ns() - start_ns) / 1e6);
     if (options.out_dir.empty()) continue;
     std::string stem = fmt::format("{}/{{}}-{:04d}", options.out_dir, i);
-    image::write_file_atomically(
-        fmt::format(fmt::runtime(stem), "frame") + ".png",
-        image::encode_png_rgb(renderer.read_output_rgba(), renderer.width_px(),
-                              renderer.height_px()));
+    image::write_file_atomically(fmt::format(fmt::runtime(stem), "frame") + ".png",
+                                 image::encode_png_rgb(renderer.read_output_rgba(),
+                                                       renderer.width_px(), renderer.height_px()));
     if (write_visibility) {
       image::write_file_atomically(
           fmt::format(fmt::runtime(stem), "visibility") + ".pfm",
           image::encode_pfm(renderer.read_visibility(), renderer.width_px(), renderer.height_px()));
     }
     if (write_tone) {
-      image::write_file_atomically(
-          fmt::format(fmt::runtime(stem), "tone") + ".pfm",
-          image::encode_pfm(renderer.read_tone_target(exhibit.controls), renderer.width_px(),
-                            renderer.height_px()));
+      image::write_file_atomically(fmt::format(fmt::runtime(stem), "tone") + ".pfm",
+                                   image::encode_pfm(renderer.read_tone_target(exhibit.controls),
+                                                     renderer.width_px(), renderer.height_px()));
     }
   }
   std::cout << stats.summary(std::string(renderer.active_technique()), frame::peak_rss_kb())
@@ -162,18 +161,22 @@ void add_render_command(CLI::App& app) {
   command->add_option("--frames", options->frames, "frames to render")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
-  command->add_option("--aux", options->aux, "extra buffers per frame: visibility, tone (comma-separated)")
+  command
+      ->add_option("--aux", options->aux,
+                   "extra buffers per frame: visibility, tone (comma-separated)")
       ->delimiter(',')
       ->check(CLI::IsMember({"visibility", "tone"}));
   command->add_option("--out", options->out_dir, "output folder (omit to only time frames)");
   command->add_option("--sweep", options->sweep, "KEY=FROM:TO: move a control over the frames");
   command->add_flag("--pass-timing", options->pass_timing,
                     "print each pass's time (stalls between passes)");
-  command->add_option("--cache-dir", options->auto_technique.cache_dir,
-                      "technique=auto: where `hatchlight bench --cache-dir` left its tables")
+  command
+      ->add_option("--cache-dir", options->auto_technique.cache_dir,
+                   "technique=auto: where `hatchlight bench --cache-dir` left its tables")
       ->capture_default_str();
-  command->add_option("--frame-budget-ms", options->auto_technique.frame_budget_ms,
-                      "technique=auto: the most accurate technique whose frame fits this")
+  command
+      ->add_option("--frame-budget-ms", options->auto_technique.frame_budget_ms,
+                   "technique=auto: the most accurate technique whose frame fits this")
       ->check(CLI::Range(0.1, 10000.0))
       ->capture_default_str();
   command->add_option("--platform", options->platform, "surfaceless or device")

@@ -66,7 +66,8 @@ constexpr int kDisplayLostExitStatus = 3;
 
 void add_run_command(CLI::App& app) {
   auto flags = std::make_shared<RunFlags>();
-  CLI::App* command = app.add_subcommand("run", "the kiosk: fullscreen, driven by the control socket");
+  CLI::App* command =
+      app.add_subcommand("run", "the kiosk: fullscreen, driven by the control socket");
   command->add_option("--config", flags->config_path,
                       std::string("settings file (default: ") + kInstalledConfig + " if present)");
   command->add_option("--platform", flags->platform, "auto, kms, surfaceless or device")
@@ -74,8 +75,10 @@ void add_run_command(CLI::App& app) {
   command->add_option("--scene", flags->scene, "scene name or .toml file");
   command->add_option("--set", flags->set, "initial control K=V (repeatable)");
   command->add_option("--socket", flags->socket_path, "control socket path");
-  command->add_option("--width", flags->width_px, "offscreen width (px)")->check(CLI::Range(16, 8192));
-  command->add_option("--height", flags->height_px, "offscreen height (px)")->check(CLI::Range(16, 8192));
+  command->add_option("--width", flags->width_px, "offscreen width (px)")
+      ->check(CLI::Range(16, 8192));
+  command->add_option("--height", flags->height_px, "offscreen height (px)")
+      ->check(CLI::Range(16, 8192));
   command->add_option("--record", flags->record_dir, "also write every frame drawn as PNG here");
   command->callback([flags] {
     RendererConfig config = settings_from(*flags);
@@ -89,7 +92,8 @@ void add_run_command(CLI::App& app) {
     options.allowed_gid = group_id(config.group);
     options.record_dir = flags->record_dir;
     options.config = config;
-    if (!settings_path(*flags).empty()) options.reload_config = [flags] { return settings_from(*flags); };
+    if (!settings_path(*flags).empty())
+      options.reload_config = [flags] { return settings_from(*flags); };
     options.scene_overrides = flags->set;
     KioskLoop loop(open_exhibit(exhibit), std::move(options));
     int code = 0;

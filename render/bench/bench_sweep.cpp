@@ -65,7 +65,7 @@ std::vector<BenchCase> bench_sweep(SweepSize size) {
   add_axis(cases, kPcfTechnique, LightKind::Soft, kPcfTaps, size, at_map_size);
   add_axis(cases, kPcssTechnique, LightKind::Soft, kPcssSamples, size, at_map_size);
   if (size == SweepSize::Full) {
-    add_axis(cases, kPcssTechnique, LightKind::Soft, kMapSizes, size, 
+    add_axis(cases, kPcssTechnique, LightKind::Soft, kMapSizes, size,
              {token(kPcssSamples.key, 16), token("pcss.blocker_samples", 16)});
   }
   add_axis(cases, kAreaTechnique, LightKind::Soft, kAreaSamples, size, at_map_size);
@@ -75,7 +75,8 @@ std::vector<BenchCase> bench_sweep(SweepSize size) {
     const auto same = [&](const BenchCase& u) {
       return u.light == c.light && case_label(u) == case_label(c);
     };
-    if (std::find_if(unique.begin(), unique.end(), same) == unique.end()) unique.push_back(std::move(c));
+    if (std::find_if(unique.begin(), unique.end(), same) == unique.end())
+      unique.push_back(std::move(c));
   }
   return unique;
 }

@@ -16,7 +16,8 @@ using nlohmann::json;
 LightKind light_kind(const std::string& name, const std::string& origin) {
   if (name == "hard") return LightKind::Hard;
   if (name == "soft") return LightKind::Soft;
-  throw std::runtime_error(origin + ": rows.light: expected \"hard\" or \"soft\", got \"" + name + "\"");
+  throw std::runtime_error(origin + ": rows.light: expected \"hard\" or \"soft\", got \"" + name +
+                           "\"");
 }
 
 }  // namespace
@@ -112,8 +113,10 @@ BenchTable decode_json(const std::string& text, const std::string& origin) {
     for (const json& r : root.at(field)) {
       BenchRow row;
       field = "rows.technique", row.bench_case.technique = r.at("technique").get<std::string>();
-      field = "rows.light", row.bench_case.light = light_kind(r.at("light").get<std::string>(), origin);
-      field = "rows.settings", row.bench_case.settings = r.at("settings").get<std::vector<std::string>>();
+      field = "rows.light",
+      row.bench_case.light = light_kind(r.at("light").get<std::string>(), origin);
+      field = "rows.settings",
+      row.bench_case.settings = r.at("settings").get<std::vector<std::string>>();
       field = "rows.shown", row.shown = r.at("shown").get<std::string>();
       field = "rows.median_ms", row.median_ms = r.at("median_ms").get<double>();
       field = "rows.p95_ms", row.p95_ms = r.at("p95_ms").get<double>();
@@ -125,7 +128,8 @@ BenchTable decode_json(const std::string& text, const std::string& origin) {
       field = "rows.mismatched_px", row.error.mismatched_px = r.at("mismatched_px").get<size_t>();
       field = "rows.mismatch_percent";
       row.error.mismatch_fraction = r.at("mismatch_percent").get<double>() / 100.0;
-      field = "rows.mean_abs_error", row.error.mean_abs_error = r.at("mean_abs_error").get<double>();
+      field = "rows.mean_abs_error",
+      row.error.mean_abs_error = r.at("mean_abs_error").get<double>();
       field = "rows.p95_abs_error", row.error.p95_abs_error = r.at("p95_abs_error").get<double>();
       field = "rows.pareto", row.pareto = r.at("pareto").get<bool>();
       table.rows.push_back(std::move(row));
@@ -162,17 +166,19 @@ std::string encode_markdown(const BenchTable& table) {
       s.scene, s.width_px, s.height_px, s.renderer, s.measured_utc, s.soft_radius_m,
       s.reference_strata, s.reference_strata,
       table.rows.empty() || table.rows.front().timer == "wall" ? "wall time" : "GPU timer queries");
-  out += "| light | technique | settings | median ms | p95 ms | wall ms | % px off > 0.5 | mean abs error | p95 abs error | |\n";
+  out +=
+      "| light | technique | settings | median ms | p95 ms | wall ms | % px off > 0.5 | mean abs "
+      "error | p95 abs error | |\n";
   out += "|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
   for (const BenchRow& r : table.rows) {
     const std::string technique = r.shown == r.bench_case.technique
                                       ? r.bench_case.technique
                                       : r.bench_case.technique + " (showed " + r.shown + ")";
-    out += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {:.4f} | {:.3f} | {} |\n",
-                       light_kind_name(r.bench_case.light), technique,
-                       settings_text(r.bench_case), r.median_ms, r.p95_ms, r.wall_median_ms,
-                       100.0 * r.error.mismatch_fraction, r.error.mean_abs_error,
-                       r.error.p95_abs_error, r.pareto ? "★" : "");
+    out +=
+        fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {:.4f} | {:.3f} | {} |\n",
+                    light_kind_name(r.bench_case.light), technique, settings_text(r.bench_case),
+                    r.median_ms, r.p95_ms, r.wall_median_ms, 100.0 * r.error.mismatch_fraction,
+                    r.error.mean_abs_error, r.error.p95_abs_error, r.pareto ? "★" : "");
   }
   return out;
 }

@@ -17,10 +17,10 @@ struct BenchRow {
   BenchCase bench_case;
   double median_ms = 0.0;
   double p95_ms = 0.0;
-  int frames = 0;              // timed frames behind the median
-  std::string timer = "wall";  // "gpu" (timer queries) or "wall" (glFinish each frame)
+  int frames = 0;               // timed frames behind the median
+  std::string timer = "wall";   // "gpu" (timer queries) or "wall" (glFinish each frame)
   double wall_median_ms = 0.0;  // wall time with glFinish, also where the GPU's is the median
-  std::string shown;           // the technique that drew (a fallback when it is unavailable)
+  std::string shown;            // the technique that drew (a fallback when it is unavailable)
   VisibilityError error;
   bool pareto = false;  // on its light's Pareto front of (median_ms, headline error)
 };
@@ -32,9 +32,9 @@ const char* headline_error_name(LightKind light);
 
 // Who measured, what and where: the cache key of technique=auto.
 struct BenchSource {
-  std::string scene;          // name
-  std::string scene_hash;     // content_hash of the scene file
-  std::string renderer;       // "GL_RENDERER | GL_VERSION"
+  std::string scene;       // name
+  std::string scene_hash;  // content_hash of the scene file
+  std::string renderer;    // "GL_RENDERER | GL_VERSION"
   int width_px = 0;
   int height_px = 0;
   float soft_radius_m = 0.0f;  // the soft light's radius

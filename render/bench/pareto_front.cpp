@@ -8,7 +8,8 @@ std::vector<bool> pareto_front(std::span<const CostPoint> points) {
   for (size_t i = 0; i < points.size(); ++i) {
     for (size_t j = 0; j < points.size() && front[i]; ++j) {
       const CostPoint &a = points[i], &b = points[j];
-      const bool dominates = b.ms <= a.ms && b.error <= a.error && (b.ms < a.ms || b.error < a.error);
+      const bool dominates =
+          b.ms <= a.ms && b.error <= a.error && (b.ms < a.ms || b.error < a.error);
       if (dominates) front[i] = false;
     }
   }

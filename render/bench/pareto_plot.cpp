@@ -8,7 +8,6 @@
 
 #include "control/technique_names.h"
 
-
 namespace hatchlight::bench {
 namespace {
 
@@ -117,7 +116,8 @@ std::string panel(const BenchTable& table, LightKind light, double offset_x_px) 
     for (const BenchRow* r : rows) {
       if (r->bench_case.technique != technique) continue;
       out += fmt::format(
-          "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\"{}><title>{}: {:.2f} ms, {:.4g}</title></circle>\n",
+          "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\"{}><title>{}: {:.2f} ms, "
+          "{:.4g}</title></circle>\n",
           axes.x(r->median_ms), axes.y(headline_error(*r)), r->pareto ? 5 : 3.5,
           r->pareto ? " stroke=\"#000\" stroke-width=\"1.5\"" : "", case_label(r->bench_case),
           r->median_ms, headline_error(*r));
@@ -143,8 +143,7 @@ std::string encode_pareto_svg(const BenchTable& table) {
     out += fmt::format(
         "<circle cx=\"{:.0f}\" cy=\"{:.0f}\" r=\"4\" fill=\"{}\"/><text x=\"{:.0f}\" y=\"{:.0f}\" "
         "font-size=\"12\">{}</text>\n",
-        x, kPanelHeightPx + 10, technique_colour(technique), x + 8,
-        kPanelHeightPx + 14, technique);
+        x, kPanelHeightPx + 10, technique_colour(technique), x + 8, kPanelHeightPx + 14, technique);
     x += 80;
   }
   out += fmt::format(

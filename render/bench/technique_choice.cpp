@@ -37,8 +37,8 @@ std::string stale_reason(const BenchSource& cached, const BenchSource& wanted) {
     return fmt::format("measured on '{}', this is '{}'", cached.renderer, wanted.renderer);
   }
   if (cached.width_px != wanted.width_px || cached.height_px != wanted.height_px) {
-    return fmt::format("measured at {}x{}, this screen is {}x{}", cached.width_px,
-                       cached.height_px, wanted.width_px, wanted.height_px);
+    return fmt::format("measured at {}x{}, this screen is {}x{}", cached.width_px, cached.height_px,
+                       wanted.width_px, wanted.height_px);
   }
   return "";
 }

@@ -12,7 +12,7 @@ namespace hatchlight::bench {
 struct TechniqueChoice {
   BenchCase bench_case;  // technique and the settings it was measured with
   double median_ms = 0.0;
-  double error = 0.0;     // headline_error of its row
+  double error = 0.0;        // headline_error of its row
   bool fits_budget = false;  // false: nothing fitted, this is the fastest
 };
 

@@ -60,8 +60,7 @@ template <class T>
 const T& typed(const Value& value, std::string_view key, std::string_view wanted) {
   const T* v = std::get_if<T>(&value);
   if (!v) {
-    throw std::logic_error("control key '" + std::string(key) + "' is not " +
-                           std::string(wanted));
+    throw std::logic_error("control key '" + std::string(key) + "' is not " + std::string(wanted));
   }
   return *v;
 }

@@ -41,9 +41,9 @@ class ControlState {
   // Typed getters. Asking for an unknown key or with the wrong type is a programming error:
   // they throw std::logic_error.
   const Value& value(std::string_view key) const;
-  double number(std::string_view key) const;          // Float keys
-  std::int64_t integer(std::string_view key) const;   // Int keys
-  bool boolean(std::string_view key) const;           // Bool keys
+  double number(std::string_view key) const;            // Float keys
+  std::int64_t integer(std::string_view key) const;     // Int keys
+  bool boolean(std::string_view key) const;             // Bool keys
   const std::string& text(std::string_view key) const;  // Enum keys
 
   // The current values of `keys` (which must be vocabulary keys), in the given order.

@@ -105,7 +105,8 @@ std::optional<Error> parse_arguments(Request& request, std::span<const std::stri
     case Command::Get:
       if (args.empty()) return Error{"arguments", "get needs at least one key"};
       for (std::string_view key : args) {
-        if (!find_key(key)) return Error{std::string(key.substr(0, kQuotedTokenMax)), "unknown key"};
+        if (!find_key(key))
+          return Error{std::string(key.substr(0, kQuotedTokenMax)), "unknown key"};
         for (const std::string& earlier : request.keys) {
           if (earlier == key) return Error{earlier, "key given twice"};
         }
@@ -152,11 +153,16 @@ std::string as_message(std::string_view text) {
 
 std::string_view command_name(Command command) {
   switch (command) {
-    case Command::Set: return "set";
-    case Command::Get: return "get";
-    case Command::Status: return "status";
-    case Command::Screenshot: return "screenshot";
-    case Command::Devices: return "devices";
+    case Command::Set:
+      return "set";
+    case Command::Get:
+      return "get";
+    case Command::Status:
+      return "status";
+    case Command::Screenshot:
+      return "screenshot";
+    case Command::Devices:
+      return "devices";
   }
   return "?";
 }
@@ -165,8 +171,9 @@ Result<Request, RequestError> parse_request(std::string_view line) {
   if (std::optional<Error> error = check_line(line)) return RequestError{0, *error};
   const std::vector<std::string_view> tokens = split_tokens(line);
   if (tokens[0] != kProtocolVersion) {
-    return RequestError{0, {"version", "unsupported protocol " + quoted(tokens[0]) +
-                                           ", expected " + std::string(kProtocolVersion)}};
+    return RequestError{0,
+                        {"version", "unsupported protocol " + quoted(tokens[0]) + ", expected " +
+                                        std::string(kProtocolVersion)}};
   }
   Request request;
   std::optional<std::uint64_t> seq = tokens.size() > 1 ? parse_u64(tokens[1]) : std::nullopt;
@@ -179,7 +186,8 @@ Result<Request, RequestError> parse_request(std::string_view line) {
   request.t_ns = *t_ns;
   std::optional<Command> command = tokens.size() > 3 ? parse_command(tokens[3]) : std::nullopt;
   if (!command) {
-    return RequestError{request.seq, {"command", "expected set, get, status, screenshot or devices"}};
+    return RequestError{request.seq,
+                        {"command", "expected set, get, status, screenshot or devices"}};
   }
   request.command = *command;
   const std::span<const std::string_view> args(tokens.begin() + 4, tokens.end());
@@ -251,23 +259,22 @@ Result<Reply> parse_reply(std::string_view line) {
       if (equals == 0 || equals == std::string_view::npos) {
         return Error{std::string(tokens[i].substr(0, kQuotedTokenMax)), "expected key=value"};
       }
-      fields.push_back({std::string(tokens[i].substr(0, equals)),
-                        std::string(tokens[i].substr(equals + 1))});
+      fields.push_back(
+          {std::string(tokens[i].substr(0, equals)), std::string(tokens[i].substr(equals + 1))});
     }
     return Reply::ok(*seq, std::move(fields));
   }
   if (kind == "error") {
     if (tokens.size() < 3) return Error{"field", "error reply without a field"};
     // The message is the exact rest of the line after the field token and one space.
-    const std::size_t field_end = static_cast<std::size_t>(tokens[2].data() - line.data()) +
-                                  tokens[2].size();
+    const std::size_t field_end =
+        static_cast<std::size_t>(tokens[2].data() - line.data()) + tokens[2].size();
     const std::string_view message =
         field_end < line.size() ? line.substr(field_end + 1) : std::string_view{};
     return Reply::failure(*seq, {std::string(tokens[2]), std::string(message)});
   }
   if (kind == "png") {
-    std::optional<std::uint64_t> nbytes =
-        tokens.size() == 3 ? parse_u64(tokens[2]) : std::nullopt;
+    std::optional<std::uint64_t> nbytes = tokens.size() == 3 ? parse_u64(tokens[2]) : std::nullopt;
     if (!nbytes) return Error{"nbytes", "expected the payload size"};
     if (*nbytes > kMaxPngBytes) {
       return Error{"nbytes", "payload larger than " + std::to_string(kMaxPngBytes) + " bytes"};
@@ -288,7 +295,8 @@ std::string encode_fields(const std::vector<ReplyField>& fields) {
 std::string encode_reply(const Reply& reply) {
   const std::string seq = std::to_string(reply.seq);
   switch (reply.kind) {
-    case Reply::Kind::Ok: return "ok " + seq + encode_fields(reply.fields);
+    case Reply::Kind::Ok:
+      return "ok " + seq + encode_fields(reply.fields);
     case Reply::Kind::Error: {
       // The field is one token; '=' stays (it splits only ok fields), so a rejected "=v"
       // token is named as it was sent.
@@ -297,7 +305,8 @@ std::string encode_reply(const Reply& reply) {
       if (!reply.error.message.empty()) line += " " + as_message(reply.error.message);
       return line;
     }
-    case Reply::Kind::Png: return "png " + seq + " " + std::to_string(reply.png_bytes);
+    case Reply::Kind::Png:
+      return "png " + seq + " " + std::to_string(reply.png_bytes);
   }
   return "error " + seq + " reply unencodable reply";
 }

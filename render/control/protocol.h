@@ -48,8 +48,8 @@ struct Request {
   std::uint64_t seq = 0;
   std::uint64_t t_ns = 0;
   Command command = Command::Status;
-  Update assignments = {};        // Set: validated against the vocabulary, no key twice
-  std::vector<std::string> keys = {};  // Get: vocabulary keys
+  Update assignments = {};                   // Set: validated against the vocabulary, no key twice
+  std::vector<std::string> keys = {};        // Get: vocabulary keys
   std::vector<DevicePresence> devices = {};  // Devices: no name twice
   bool operator==(const Request&) const = default;
 };
@@ -79,8 +79,8 @@ struct Reply {
   Kind kind = Kind::Ok;
   std::uint64_t seq = 0;
   std::vector<ReplyField> fields = {};  // Ok: e.g. the values asked for by get, or status facts
-  Error error = {};                // Error: the offending field and a human message
-  std::uint64_t png_bytes = 0;     // Png: size of the payload that follows the header line
+  Error error = {};                     // Error: the offending field and a human message
+  std::uint64_t png_bytes = 0;          // Png: size of the payload that follows the header line
 
   static Reply ok(std::uint64_t seq, std::vector<ReplyField> fields = {});
   static Reply failure(std::uint64_t seq, Error error);

@@ -17,9 +17,8 @@ inline constexpr std::string_view kAreaTechnique = "area";
 // Not a technique of its own: the one the bench chose for the scene, device and light.
 inline constexpr std::string_view kAutoTechnique = "auto";
 
-inline constexpr std::array kTechniqueNames = {kPlanarTechnique, kVolumeTechnique,
-                                               kMapTechnique,    kPcfTechnique,
-                                               kPcssTechnique,   kAreaTechnique,
+inline constexpr std::array kTechniqueNames = {kPlanarTechnique, kVolumeTechnique, kMapTechnique,
+                                               kPcfTechnique,    kPcssTechnique,   kAreaTechnique,
                                                kAutoTechnique};
 static_assert(kTechniqueNames.back() == kAutoTechnique);
 

@@ -13,14 +13,24 @@ namespace {
 
 KeySpec float_key(std::string_view key, std::string_view unit, double min, double max,
                   double default_value, std::string_view help) {
-  return KeySpec{.key = key, .type = ValueType::Float, .unit = unit, .min = min, .max = max,
-                 .default_value = default_value, .help = help};
+  return KeySpec{.key = key,
+                 .type = ValueType::Float,
+                 .unit = unit,
+                 .min = min,
+                 .max = max,
+                 .default_value = default_value,
+                 .help = help};
 }
 
 KeySpec int_key(std::string_view key, std::string_view unit, double min, double max,
                 std::int64_t default_value, std::string_view help) {
-  return KeySpec{.key = key, .type = ValueType::Int, .unit = unit, .min = min, .max = max,
-                 .default_value = default_value, .help = help};
+  return KeySpec{.key = key,
+                 .type = ValueType::Int,
+                 .unit = unit,
+                 .min = min,
+                 .max = max,
+                 .default_value = default_value,
+                 .help = help};
 }
 
 KeySpec bool_key(std::string_view key, bool default_value, std::string_view help) {
@@ -29,8 +39,11 @@ KeySpec bool_key(std::string_view key, bool default_value, std::string_view help
 
 KeySpec enum_key(std::string_view key, std::vector<std::string_view> choices,
                  std::string_view default_value, std::string_view help) {
-  return KeySpec{.key = key, .type = ValueType::Enum, .choices = std::move(choices),
-                 .default_value = std::string(default_value), .help = help};
+  return KeySpec{.key = key,
+                 .type = ValueType::Enum,
+                 .choices = std::move(choices),
+                 .default_value = std::string(default_value),
+                 .help = help};
 }
 
 std::vector<KeySpec> build_vocabulary() {
@@ -52,7 +65,8 @@ std::vector<KeySpec> build_vocabulary() {
                "shadow volume counting: z-pass or z-fail chosen per caster, or forced"),
       int_key("pcss.blocker_samples", "", 1, 64, 16, "pcss blocker-search taps per pixel"),
       int_key("pcss.filter_samples", "", 1, 64, 16, "pcss filter taps per pixel"),
-      int_key("area.samples", "", 1, 256, 16, "area: point samples on the disc light (one shadow map each)"),
+      int_key("area.samples", "", 1, 256, 16,
+              "area: point samples on the disc light (one shadow map each)"),
       enum_key("style", {"ink", "copper"}, "ink", "pen style: paper and ink palette"),
       bool_key("outline.enabled", true, "draw depth and normal edge outlines"),
       float_key("outline.width_px", "px", 0.0, 8.0, 1.5, "outline stroke width"),
@@ -93,10 +107,14 @@ const KeySpec* find_key(std::string_view key) {
 
 std::string_view type_name(ValueType type) {
   switch (type) {
-    case ValueType::Float: return "float";
-    case ValueType::Int: return "int";
-    case ValueType::Bool: return "bool";
-    case ValueType::Enum: return "enum";
+    case ValueType::Float:
+      return "float";
+    case ValueType::Int:
+      return "int";
+    case ValueType::Bool:
+      return "bool";
+    case ValueType::Enum:
+      return "enum";
   }
   return "?";
 }
@@ -107,7 +125,8 @@ std::string describe_range(const KeySpec& spec) {
     case ValueType::Int:
       return "[" + format_bound(spec.min) + ", " + format_bound(spec.max) +
              (spec.max_exclusive ? ")" : "]");
-    case ValueType::Bool: return "true|false";
+    case ValueType::Bool:
+      return "true|false";
     case ValueType::Enum: {
       std::string names;
       for (std::string_view choice : spec.choices) {
@@ -122,8 +141,8 @@ std::string describe_range(const KeySpec& spec) {
 
 std::optional<Error> check_value(const KeySpec& spec, const Value& value) {
   const auto wrong_type = [&] {
-    return error_for(spec, "expected " + std::string(type_name(spec.type)) + " " +
-                               describe_range(spec));
+    return error_for(spec,
+                     "expected " + std::string(type_name(spec.type)) + " " + describe_range(spec));
   };
   const auto in_range = [&](double v) {
     return v >= spec.min && (spec.max_exclusive ? v < spec.max : v <= spec.max);
@@ -188,7 +207,9 @@ Result<Value> parse_value(const KeySpec& spec, std::string_view text) {
         return not_a("a boolean");
       }
       break;
-    case ValueType::Enum: value = std::string(text); break;
+    case ValueType::Enum:
+      value = std::string(text);
+      break;
   }
   if (std::optional<Error> error = check_value(spec, value)) return *error;
   return value;

@@ -23,10 +23,10 @@ struct KeySpec {
   std::string_view key = {};  // "light.azimuth"
   ValueType type = ValueType::Float;
   std::string_view unit = {};  // "deg", "m", "texels", "px", or "" when unitless
-  double min = 0.0;       // Float/Int: inclusive lower bound
-  double max = 0.0;       // Float/Int: upper bound, inclusive unless max_exclusive
+  double min = 0.0;            // Float/Int: inclusive lower bound
+  double max = 0.0;            // Float/Int: upper bound, inclusive unless max_exclusive
   bool max_exclusive = false;
-  bool wraps = false;     // a mapping normalises values into [min, max) instead of clamping
+  bool wraps = false;  // a mapping normalises values into [min, max) instead of clamping
   std::vector<std::string_view> choices = {};  // Enum: the allowed names, in cycling order
   Value default_value = {};
   std::string_view help = {};

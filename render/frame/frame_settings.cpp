@@ -24,17 +24,16 @@ FrameSettings resolve_frame_settings(const control::ControlState& controls) {
   // The soft techniques narrow the light's size to float, as they draw with it.
   const float light_radius_m = float(settings.light.radius_m);
   const float light_distance_m = float(settings.light.distance_m);
-  settings.shadow = {
-      .map = {.map_size_texels = int(controls.integer("shadow.map_size"))},
-      .pcf = {.taps = int(controls.integer("pcf.taps"))},
-      .volume = {.counting = volume_counting(controls.text("volume.mode"))},
-      .pcss = {.blocker_taps = int(controls.integer("pcss.blocker_samples")),
-               .filter_taps = int(controls.integer("pcss.filter_samples")),
-               .light_radius_m = light_radius_m,
-               .light_distance_m = light_distance_m},
-      .area = {.samples = int(controls.integer("area.samples")),
-               .light_radius_m = light_radius_m,
-               .light_distance_m = light_distance_m}};
+  settings.shadow = {.map = {.map_size_texels = int(controls.integer("shadow.map_size"))},
+                     .pcf = {.taps = int(controls.integer("pcf.taps"))},
+                     .volume = {.counting = volume_counting(controls.text("volume.mode"))},
+                     .pcss = {.blocker_taps = int(controls.integer("pcss.blocker_samples")),
+                              .filter_taps = int(controls.integer("pcss.filter_samples")),
+                              .light_radius_m = light_radius_m,
+                              .light_distance_m = light_distance_m},
+                     .area = {.samples = int(controls.integer("area.samples")),
+                              .light_radius_m = light_radius_m,
+                              .light_distance_m = light_distance_m}};
   settings.ink = {.style_name = controls.text("style"),
                   .outline_enabled = controls.boolean("outline.enabled"),
                   .outline_width_px = float(controls.number("outline.width_px")),

@@ -47,9 +47,10 @@ void GBufferPass::draw(const view::GpuScene& scene, GLuint framebuffer, int widt
     p.set("u_object_id", GLuint(object.index + 1));
     p.set("u_receives_shadow", int(object.receives_shadow));
     view::set_sprite_uniforms(p, object);
-    glStencilFunc(GL_ALWAYS,
-                  GLint(view::kStencilPresent | (object.receives_shadow ? view::kStencilReceiver : 0u)),
-                  0xFFu);
+    glStencilFunc(
+        GL_ALWAYS,
+        GLint(view::kStencilPresent | (object.receives_shadow ? view::kStencilReceiver : 0u)),
+        0xFFu);
   });
   glDisable(GL_STENCIL_TEST);
 }

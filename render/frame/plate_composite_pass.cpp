@@ -25,7 +25,8 @@ void PlateCompositePass::set_plate(const scene::Plate& plate) {
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glBindTexture(GL_TEXTURE_2D, picture_.get());
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width_px_, height_px_, GL_RGB, GL_UNSIGNED_BYTE, plate.rgb.data());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width_px_, height_px_, GL_RGB, GL_UNSIGNED_BYTE,
+                  plate.rgb.data());
   glBindTexture(GL_TEXTURE_2D, real_shadow_.get());
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width_px_, height_px_, GL_RED, GL_UNSIGNED_BYTE,
                   plate.real_shadow.data());
@@ -35,7 +36,8 @@ void PlateCompositePass::set_plate(const scene::Plate& plate) {
     objects[size_t(id * 4 + 3)] = id == 0 || plate.real[size_t(id)] ? 255 : 0;  // id 0: background
   }
   glBindTexture(GL_TEXTURE_2D, objects_.get());
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, scene::kPlateObjectSlots, 1, GL_RGBA, GL_UNSIGNED_BYTE, objects.data());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, scene::kPlateObjectSlots, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                  objects.data());
   glBindTexture(GL_TEXTURE_2D, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
@@ -49,8 +51,8 @@ void PlateCompositePass::draw(const view::GBufferInputs& gbuffer, GLuint visibil
   glDisable(GL_SCISSOR_TEST);
   const gl::Program& p = program_;
   p.use();
-  const GLuint textures[] = {gbuffer.gbuffer_texture, visibility_texture, picture_.get(), real_shadow_.get(),
-                             objects_.get()};
+  const GLuint textures[] = {gbuffer.gbuffer_texture, visibility_texture, picture_.get(),
+                             real_shadow_.get(), objects_.get()};
   const char* names[] = {"u_gbuffer", "u_visibility", "u_plate", "u_real_shadow", "u_objects"};
   for (int unit = 0; unit < 5; ++unit) {
     glActiveTexture(GLenum(GL_TEXTURE0 + unit));

@@ -15,7 +15,8 @@ class PlateCompositePass {
   PlateCompositePass();
   // Uploads a new plate (the textures are reallocated only when its size changes).
   void set_plate(const scene::Plate& plate);
-  void draw(const view::GBufferInputs& gbuffer, GLuint visibility_texture, GLuint target_framebuffer);
+  void draw(const view::GBufferInputs& gbuffer, GLuint visibility_texture,
+            GLuint target_framebuffer);
 
  private:
   gl::Program program_;

@@ -57,15 +57,16 @@ RenderTargets::RenderTargets(int width_px, int height_px)
 void RenderTargets::copy_gbuffer_stencil() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gbuffer_fbo_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, visibility_fbo_.get());
-  glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_,
-                    GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_, GL_STENCIL_BUFFER_BIT,
+                    GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
 }
 
 GLuint RenderTargets::tone_target_framebuffer() {
   if (!tone_target_) {
-    tone_target_ = gl::ColourTarget::create(GL_R32UI, width_px_, height_px_, GL_NEAREST, "tone target");
+    tone_target_ =
+        gl::ColourTarget::create(GL_R32UI, width_px_, height_px_, GL_NEAREST, "tone target");
   }
   return tone_target_->framebuffer.get();
 }

@@ -54,8 +54,8 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
       glow_pass_(width_px, height_px, glowing_object_ids(scene_)),
       caster_bounds_(scene_.bounds(true, false)),
       receiver_bounds_(shadows::receivers_in_view(
-          scene_.bounds(false, true), scene_.camera.projection(float(width_px) / float(height_px)) *
-                                          scene_.camera.view())),
+          scene_.bounds(false, true),
+          scene_.camera.projection(float(width_px) / float(height_px)) * scene_.camera.view())),
       surface_bounds_(scene_.bounds(true, true)) {
   if (styles_.empty()) throw std::invalid_argument("Renderer: no style");
   // The scene file refuses more; a scene built in code is held to the same G-buffer ids.
@@ -137,9 +137,9 @@ view::FrameView Renderer::frame_view(const scene::LightControls& light) const {
   view.gbuffer = {targets_.depth_texture(), targets_.gbuffer_texture(),
                   view.inverse_view_projection, view.width_px, view.height_px};
   view.visibility_framebuffer = targets_.visibility_framebuffer();
-  view.receiver_rect = view::project_box_to_screen(receiver_bounds_.min_m, receiver_bounds_.max_m,
-                                             view.view_projection, view.width_px,
-                                             view.height_px);
+  view.receiver_rect =
+      view::project_box_to_screen(receiver_bounds_.min_m, receiver_bounds_.max_m,
+                                  view.view_projection, view.width_px, view.height_px);
   return view;
 }
 
@@ -169,8 +169,8 @@ void Renderer::set_auto_choice(AutoChoice choice) {
 FrameSettings Renderer::resolve_auto(const control::ControlState& controls) const {
   FrameSettings settings = resolve_frame_settings(controls);
   if (settings.technique != control::kAutoTechnique) return settings;
-  const control::Update& choice = settings.light.radius_m > 0.0 ? auto_choice_.soft_light
-                                                                : auto_choice_.hard_light;
+  const control::Update& choice =
+      settings.light.radius_m > 0.0 ? auto_choice_.soft_light : auto_choice_.hard_light;
   control::Update update = choice;
   if (update.empty()) update.push_back({"technique", std::string(control::kPcfTechnique)});
   control::ControlState chosen = controls;
@@ -200,9 +200,12 @@ PassesRun Renderer::render(const control::ControlState& controls) {
   view::FrameView view = frame_view(frame_settings.light);
   if (stale_.gbuffer) {
     const npr::TonalArtMapParams tam = npr::tonal_art_map_params(style());
-    GBufferSettings settings{view.view_projection, style().light_hatch_angle_deg,
-                             style().shadow_hatch_angle_deg, style().hatch_density,
-                             tam.size_texels, tonal_art_maps_[style_index_].level_count()};
+    GBufferSettings settings{view.view_projection,
+                             style().light_hatch_angle_deg,
+                             style().shadow_hatch_angle_deg,
+                             style().hatch_density,
+                             tam.size_texels,
+                             tonal_art_maps_[style_index_].level_count()};
     gbuffer_pass_.draw(gpu_scene_, targets_.gbuffer_framebuffer(), view.width_px, view.height_px,
                        settings);
     targets_.copy_gbuffer_stencil();
@@ -212,8 +215,8 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     ran.gbuffer_ms = lap_ms();
   }
   if (stale_.visibility || stale_.gbuffer) {
-    active_technique_ =
-        std::string(render_visibility(view, frame_settings.shadow, frame_settings.technique).name());
+    active_technique_ = std::string(
+        render_visibility(view, frame_settings.shadow, frame_settings.technique).name());
     ran.visibility = true;
     ran.visibility_ms = lap_ms();
   }
@@ -254,9 +257,12 @@ void Renderer::draw_plate(const view::FrameView& view) {
 
 npr::HatchingInputs Renderer::hatching_inputs(const view::FrameView& view,
                                               GLuint target_framebuffer) const {
-  return {view.gbuffer, view.light, targets_.visibility_texture(), target_framebuffer,
-          view::project_box_to_screen(surface_bounds_.min_m, surface_bounds_.max_m, view.view_projection,
-                                view.width_px, view.height_px),
+  return {view.gbuffer,
+          view.light,
+          targets_.visibility_texture(),
+          target_framebuffer,
+          view::project_box_to_screen(surface_bounds_.min_m, surface_bounds_.max_m,
+                                      view.view_projection, view.width_px, view.height_px),
           &tonal_art_maps_[style_index_]};
 }
 
@@ -296,8 +302,8 @@ std::vector<float> Renderer::read_visibility() const {
 std::vector<float> Renderer::read_tone_target(const control::ControlState& controls) {
   const size_t count = size_t(width_px()) * size_t(height_px());
   const view::FrameView view = frame_view(resolve_frame_settings(controls).light);
-  hatching_pass_.draw(hatching_inputs(view, targets_.tone_target_framebuffer()),
-                      style(), npr::HatchingOutput::ToneTarget);
+  hatching_pass_.draw(hatching_inputs(view, targets_.tone_target_framebuffer()), style(),
+                      npr::HatchingOutput::ToneTarget);
   const std::vector<GLuint> bits = read_rgba<GLuint>(targets_.tone_target_framebuffer(), width_px(),
                                                      height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);
   const std::vector<int> ids = read_object_ids();

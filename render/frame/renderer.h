@@ -114,7 +114,7 @@ class Renderer {
   scene::Scene scene_;
   std::vector<npr::Style> styles_;
   std::vector<npr::TamTextures> tonal_art_maps_;  // one per style
-  std::size_t style_index_ = 0;  // the style the G-buffer and ink were drawn with
+  std::size_t style_index_ = 0;                   // the style the G-buffer and ink were drawn with
   RenderTargets targets_;
   view::GpuScene gpu_scene_;
   GBufferPass gbuffer_pass_;
@@ -132,7 +132,7 @@ class Renderer {
   scene::Aabb surface_bounds_;
   StalePasses stale_ = StalePasses::all();
   std::optional<PlateCompositePass> plate_pass_;  // made with the first plate
-  bool said_no_plate_ = false;  // mode=mixed before any plate came: said once
+  bool said_no_plate_ = false;                    // mode=mixed before any plate came: said once
   std::size_t techniques_warmed_ = 0;
   bool pass_timing_ = false;
 };

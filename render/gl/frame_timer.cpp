@@ -21,16 +21,18 @@ const TimerQueryApi& timer_query_api() {
   static const TimerQueryApi api = [] {
     TimerQueryApi loaded;
     if (!has_extension(reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS)),
-                                 "GL_EXT_disjoint_timer_query")) {
+                       "GL_EXT_disjoint_timer_query")) {
       return loaded;
     }
     loaded.gen = reinterpret_cast<PFNGLGENQUERIESEXTPROC>(eglGetProcAddress("glGenQueriesEXT"));
-    loaded.remove = reinterpret_cast<PFNGLDELETEQUERIESEXTPROC>(eglGetProcAddress("glDeleteQueriesEXT"));
+    loaded.remove =
+        reinterpret_cast<PFNGLDELETEQUERIESEXTPROC>(eglGetProcAddress("glDeleteQueriesEXT"));
     loaded.begin = reinterpret_cast<PFNGLBEGINQUERYEXTPROC>(eglGetProcAddress("glBeginQueryEXT"));
     loaded.end = reinterpret_cast<PFNGLENDQUERYEXTPROC>(eglGetProcAddress("glEndQueryEXT"));
     loaded.result = reinterpret_cast<PFNGLGETQUERYOBJECTUI64VEXTPROC>(
         eglGetProcAddress("glGetQueryObjectui64vEXT"));
-    if (!loaded.gen || !loaded.remove || !loaded.begin || !loaded.end || !loaded.result) return TimerQueryApi{};
+    if (!loaded.gen || !loaded.remove || !loaded.begin || !loaded.end || !loaded.result)
+      return TimerQueryApi{};
     return loaded;
   }();
   return api;

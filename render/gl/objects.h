@@ -38,14 +38,14 @@ class Object {
   GLuint name_ = 0;
 };
 
-#define HATCHLIGHT_GL_GEN_TRAITS(TraitsName, gen, del)       \
-  struct TraitsName {                                        \
-    static GLuint create() {                                 \
-      GLuint name = 0;                                       \
-      gen(1, &name);                                         \
-      return name;                                           \
-    }                                                        \
-    static void destroy(GLuint name) { del(1, &name); }      \
+#define HATCHLIGHT_GL_GEN_TRAITS(TraitsName, gen, del)  \
+  struct TraitsName {                                   \
+    static GLuint create() {                            \
+      GLuint name = 0;                                  \
+      gen(1, &name);                                    \
+      return name;                                      \
+    }                                                   \
+    static void destroy(GLuint name) { del(1, &name); } \
   };
 
 HATCHLIGHT_GL_GEN_TRAITS(TextureTraits, glGenTextures, glDeleteTextures)

@@ -7,8 +7,8 @@
 namespace hatchlight::gl {
 
 void reset_pipeline_state() {
-  for (GLenum capability : {GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_DEPTH_TEST, GL_BLEND,
-                            GL_CULL_FACE, GL_POLYGON_OFFSET_FILL}) {
+  for (GLenum capability : {GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE,
+                            GL_POLYGON_OFFSET_FILL}) {
     glDisable(capability);
   }
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

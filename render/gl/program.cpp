@@ -83,7 +83,8 @@ bool fault_injected(std::string_view file_name) {
 GLuint compile(GLenum stage, std::string_view file_name, std::string_view defines) {
   ComposedSource composed = compose_shader(file_name, defines);
   if (fault_injected(file_name)) {
-    composed.text.insert(composed.text.find('\n') + 1, "#error injected by HATCHLIGHT_FAULT_SHADER\n");
+    composed.text.insert(composed.text.find('\n') + 1,
+                         "#error injected by HATCHLIGHT_FAULT_SHADER\n");
   }
   GLuint shader = glCreateShader(stage);
   const char* text = composed.text.data();

@@ -96,7 +96,8 @@ void write_file_atomically(const std::string& path, std::span<const uint8_t> byt
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  write_file_atomically(path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+  write_file_atomically(path,
+                        std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
 }  // namespace hatchlight::image

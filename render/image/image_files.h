@@ -12,7 +12,8 @@ namespace hatchlight::image {
 // rows top to bottom). Fast compression: frames are written every frame.
 std::vector<uint8_t> encode_png_rgb(std::span<const uint8_t> rgba_bottom_up, int width, int height);
 
-// Greyscale PFM ("Pf"), little-endian, scale -1.0, rows bottom to top (docs/architecture.md, "Formats").
+// Greyscale PFM ("Pf"), little-endian, scale -1.0, rows bottom to top (docs/architecture.md,
+// "Formats").
 std::vector<uint8_t> encode_pfm(std::span<const float> values_bottom_up, int width, int height);
 
 struct PfmImage {

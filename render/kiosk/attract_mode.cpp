@@ -24,8 +24,9 @@ uint64_t AttractMode::idle_ns() const {
 void AttractMode::set_settings(AttractSettings settings, uint64_t now_ns) {
   if (drift_ && settings.enabled()) {
     // Keep the light where it is; the new speed applies from now.
-    drift_ = Drift{now_ns, wrap_degrees(drift_->start_deg + settings_.azimuth_deg_per_s *
-                                                               double(now_ns - drift_->start_ns) / 1e9)};
+    drift_ = Drift{now_ns,
+                   wrap_degrees(drift_->start_deg + settings_.azimuth_deg_per_s *
+                                                        double(now_ns - drift_->start_ns) / 1e9)};
   } else {
     drift_.reset();
   }

@@ -8,8 +8,8 @@
 namespace hatchlight::app {
 
 struct AttractSettings {
-  double idle_minutes = 0.0;        // 0: off
-  double azimuth_deg_per_s = 3.0;   // negative: clockwise seen from above
+  double idle_minutes = 0.0;       // 0: off
+  double azimuth_deg_per_s = 3.0;  // negative: clockwise seen from above
   bool enabled() const { return idle_minutes > 0.0 && azimuth_deg_per_s != 0.0; }
   bool operator==(const AttractSettings&) const = default;
 };

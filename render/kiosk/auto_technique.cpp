@@ -34,7 +34,9 @@ control::Update chosen_update(const bench::BenchTable& table, bench::LightKind l
   spdlog::info("technique=auto, {} light: {} ({:.1f} ms, error {:.4g}{})",
                bench::light_kind_name(light), bench::case_label(choice->bench_case),
                choice->median_ms, choice->error,
-               choice->fits_budget ? "" : fmt::format("; nothing fits {} ms, this is the fastest", frame_budget_ms));
+               choice->fits_budget
+                   ? ""
+                   : fmt::format("; nothing fits {} ms, this is the fastest", frame_budget_ms));
   return update;
 }
 
@@ -53,7 +55,8 @@ bench::BenchSource bench_source_of(const frame::Renderer& renderer) {
 }
 
 void choose_auto_technique(frame::Renderer& renderer, const AutoTechniqueSettings& settings) {
-  const bench::CachedTable cached = bench::load_cached_table(settings.cache_dir, bench_source_of(renderer));
+  const bench::CachedTable cached =
+      bench::load_cached_table(settings.cache_dir, bench_source_of(renderer));
   if (!cached.table) {
     spdlog::info("technique=auto: {}; it shows pcf until `hatchlight bench --cache-dir {}` has run",
                  cached.why_not, settings.cache_dir);

@@ -28,9 +28,9 @@ Exhibit open_exhibit(const ExhibitOptions& options) {
   exhibit.display = platform::open_platform(options.platform, options.size);
   spdlog::info("{}: {}, {}x{}", exhibit.display->name(), gl_device_name(),
                exhibit.display->width_px(), exhibit.display->height_px());
-  exhibit.renderer = std::make_unique<frame::Renderer>(
-      std::move(scene), exhibit.display->width_px(), exhibit.display->height_px(),
-      npr::load_shipped_styles());
+  exhibit.renderer =
+      std::make_unique<frame::Renderer>(std::move(scene), exhibit.display->width_px(),
+                                        exhibit.display->height_px(), npr::load_shipped_styles());
   return exhibit;
 }
 

@@ -131,7 +131,9 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"platform", std::string(exhibit_.display->name())},
       {"scene", options_.config.scene},
       {"scene_loading", scene_load_ ? scene_load_->scene_name() : "none"},
-      {"attract", attract_.drifting() ? "drifting" : attract_.settings().enabled() ? "waiting" : "off"},
+      {"attract", attract_.drifting()             ? "drifting"
+                  : attract_.settings().enabled() ? "waiting"
+                                                  : "off"},
       {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
       {"room", room_ ? room_->state() : "off"},
   };
@@ -172,8 +174,8 @@ void KioskLoop::draw_frame() {
 void KioskLoop::answer_screenshots() {
   if (screenshots_.empty()) return;
   frame::Renderer& renderer = *exhibit_.renderer;
-  std::vector<uint8_t> png = image::encode_png_rgb(renderer.read_output_rgba(),
-                                                   renderer.width_px(), renderer.height_px());
+  std::vector<uint8_t> png =
+      image::encode_png_rgb(renderer.read_output_rgba(), renderer.width_px(), renderer.height_px());
   for (const PendingScreenshot& shot : screenshots_) server_.send_png(shot.client, shot.seq, png);
   screenshots_.clear();
 }
@@ -253,7 +255,8 @@ void KioskLoop::service_room(const std::vector<pollfd>& fds) {
   for (const control::Update& update : room_->service(fds)) {
     control::Result<control::ChangeSet> changes = exhibit_.controls.apply(update);
     if (!changes) {
-      spdlog::error("mqtt: update rejected: {}: {}; state unchanged", changes.error().field, changes.error().message);
+      spdlog::error("mqtt: update rejected: {}: {}; state unchanged", changes.error().field,
+                    changes.error().message);
       continue;
     }
     exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
@@ -307,8 +310,8 @@ int KioskLoop::run() {
   service_.ready();
   std::vector<pollfd> fds;
   for (;;) {
-    const bool frame_due = exhibit_.renderer->has_stale_passes() &&
-                           exhibit_.display->ready_for_frame();
+    const bool frame_due =
+        exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame();
     fds.clear();
     fds.push_back({signal_fd, POLLIN, 0});
     if (exhibit_.display->event_fd() >= 0) fds.push_back({exhibit_.display->event_fd(), POLLIN, 0});
@@ -320,7 +323,8 @@ int KioskLoop::run() {
 #endif
     // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
     // nothing drawn.
-    int timeout_ms = (frame_due || !screenshots_.empty() || scene_load_) ? 0 : service_.poll_timeout_ms();
+    int timeout_ms =
+        (frame_due || !screenshots_.empty() || scene_load_) ? 0 : service_.poll_timeout_ms();
     // Each of these may want the loop awake sooner (-1: no wish).
     auto wake_within = [&timeout_ms](int ms) {
       if (ms >= 0 && (timeout_ms < 0 || ms < timeout_ms)) timeout_ms = ms;
@@ -330,7 +334,8 @@ int KioskLoop::run() {
     if (room_) wake_within(room_->poll_timeout_ms(now_ns));
 #ifdef HATCHLIGHT_HAVE_MIXED
     if (plate_feed_ && plate_feed_->deadline_ns()) {
-      wake_within(int(std::max<std::int64_t>(0, (*plate_feed_->deadline_ns() - std::int64_t(now_ns)) / 1'000'000 + 1)));
+      wake_within(int(std::max<std::int64_t>(
+          0, (*plate_feed_->deadline_ns() - std::int64_t(now_ns)) / 1'000'000 + 1)));
     }
 #endif
     if (poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
@@ -355,7 +360,9 @@ int KioskLoop::run() {
     server_.service(fds, *this);
     if (room_) service_room(fds);
 #ifdef HATCHLIGHT_HAVE_MIXED
-    if (plate_feed_) plate_feed_->service(fds, exhibit_.controls, *exhibit_.renderer, std::int64_t(control::monotonic_ns()));
+    if (plate_feed_)
+      plate_feed_->service(fds, exhibit_.controls, *exhibit_.renderer,
+                           std::int64_t(control::monotonic_ns()));
 #endif
     drift_light();
     service_.ping_if_due();

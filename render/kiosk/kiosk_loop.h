@@ -53,7 +53,7 @@ class KioskLoop final : public control::RequestHandler {
   void drift_light();
   void answer_screenshots();
   std::vector<control::ReplyField> status_fields() const;
-  std::string devices_field() const;  // "gpio.knob0:connected,hid.dial:absent", or "none"
+  std::string devices_field() const;      // "gpio.knob0:connected,hid.dial:absent", or "none"
   std::string unavailable_field() const;  // techniques that failed to build here, or "none"
   // Applies what the room's control topic brought, publishes this kiosk's status when due.
   void service_room(const std::vector<pollfd>& fds);

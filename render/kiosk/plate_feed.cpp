@@ -19,7 +19,8 @@ namespace {
 constexpr std::int64_t kPlateLossTimeoutNs = 1'000'000'000;
 
 std::unique_ptr<camera::FrameSource> open_plate_source(const scene::Scene& scene) {
-  if (!scene.plate) throw std::runtime_error(scene.source_path + ": mode=mixed needs a [mixed] table with a plate");
+  if (!scene.plate)
+    throw std::runtime_error(scene.source_path + ": mode=mixed needs a [mixed] table with a plate");
   if (scene.plate->camera) {
 #ifdef HATCHLIGHT_HAVE_LIBCAMERA
     return std::make_unique<camera::LibcameraSource>(camera::LibcameraSettings{
@@ -28,7 +29,8 @@ std::unique_ptr<camera::FrameSource> open_plate_source(const scene::Scene& scene
     throw std::runtime_error(scene.source_path + ": [mixed] camera: built without libcamera");
 #endif
   }
-  return std::make_unique<camera::VideoFileSource>(scene.plate->path, scene.plate->frames_per_s, scene.plate->loop);
+  return std::make_unique<camera::VideoFileSource>(scene.plate->path, scene.plate->frames_per_s,
+                                                   scene.plate->loop);
 }
 
 }  // namespace
@@ -54,7 +56,8 @@ bool PlateFeed::service(std::span<const pollfd> ready, const control::ControlSta
         drop_frame(*problem);
       } else {
         try {
-          renderer.set_plate(compositor_.composite(read.frame.bgr, reference::reference_light(scene_, controls)));
+          renderer.set_plate(
+              compositor_.composite(read.frame.bgr, reference::reference_light(scene_, controls)));
           plate_set = true;
           if (const std::optional<std::int64_t> bad = bad_frames_.good()) {
             spdlog::info("mixed reality: good plate frames again after {} bad", *bad);
@@ -77,7 +80,8 @@ bool PlateFeed::service(std::span<const pollfd> ready, const control::ControlSta
   return plate_set;
 }
 
-bool PlateFeed::next(const control::ControlState& controls, frame::Renderer& renderer, int timeout_ms) {
+bool PlateFeed::next(const control::ControlState& controls, frame::Renderer& renderer,
+                     int timeout_ms) {
   pollfd fd{source_->fd(), POLLIN, 0};
   if (poll(&fd, 1, timeout_ms) <= 0) fd.revents = 0;
   return service({&fd, 1}, controls, renderer, std::int64_t(control::monotonic_ns()));

@@ -27,11 +27,13 @@ class PlateFeed {
   // Opens the scene's plate source; throws std::runtime_error naming it when it cannot.
   PlateFeed(const scene::Scene& scene, float view_aspect, std::int64_t now_ns);
 
-  void append_poll_fds(std::vector<pollfd>& fds) const { fds.push_back({source_->fd(), POLLIN, 0}); }
+  void append_poll_fds(std::vector<pollfd>& fds) const {
+    fds.push_back({source_->fd(), POLLIN, 0});
+  }
   // After poll(): reads a waiting frame and, when it is good, composites it with the light of
   // `controls` and sets it on `renderer`. True when a new plate was set.
-  bool service(std::span<const pollfd> ready, const control::ControlState& controls, frame::Renderer& renderer,
-               std::int64_t now_ns);
+  bool service(std::span<const pollfd> ready, const control::ControlState& controls,
+               frame::Renderer& renderer, std::int64_t now_ns);
   // The offline path (hatchlight render): waits up to `timeout_ms` for the next frame.
   bool next(const control::ControlState& controls, frame::Renderer& renderer, int timeout_ms);
   // When the watchdog next needs looking at (loss timeout), for poll()'s timeout.

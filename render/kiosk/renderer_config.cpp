@@ -21,7 +21,8 @@ RendererConfig read_config(const TomlReader& root, const std::string& path) {
     display->reject_unknown();
     if (config.platform != "auto" && config.platform != "kms" && config.platform != "surfaceless" &&
         config.platform != "device") {
-      display->fail(display->node("platform"), "platform", "expected auto, kms, surfaceless or device");
+      display->fail(display->node("platform"), "platform",
+                    "expected auto, kms, surfaceless or device");
     }
   }
   if (const std::optional<TomlReader> exhibit = root.section("exhibit")) {
@@ -35,7 +36,8 @@ RendererConfig read_config(const TomlReader& root, const std::string& path) {
   }
   if (const std::optional<TomlReader> attract = root.section("attract")) {
     attract->number("idle_minutes", Range<double>{0.0, 24.0 * 60.0}, config.attract.idle_minutes);
-    attract->number("azimuth_deg_per_s", Range<double>{-90.0, 90.0}, config.attract.azimuth_deg_per_s);
+    attract->number("azimuth_deg_per_s", Range<double>{-90.0, 90.0},
+                    config.attract.azimuth_deg_per_s);
     attract->reject_unknown();
   }
   if (const std::optional<TomlReader> auto_technique = root.section("auto")) {
@@ -61,7 +63,8 @@ RendererConfig load_renderer_config(const std::string& path) {
   });
 }
 
-std::vector<ConfigChange> config_changes(const RendererConfig& before, const RendererConfig& after) {
+std::vector<ConfigChange> config_changes(const RendererConfig& before,
+                                         const RendererConfig& after) {
   std::vector<ConfigChange> changes;
   auto compare = [&changes](const char* field, const auto& old_value, const auto& new_value,
                             bool live) {
@@ -81,7 +84,8 @@ std::vector<ConfigChange> config_changes(const RendererConfig& before, const Ren
   compare("auto.cache_dir", before.auto_technique.cache_dir, after.auto_technique.cache_dir, true);
   compare("auto.frame_budget_ms", before.auto_technique.frame_budget_ms,
           after.auto_technique.frame_budget_ms, true);
-  if (!before.mqtt.same_connection(after.mqtt)) changes.push_back({"mqtt", "(before)", "(changed)", false});
+  if (!before.mqtt.same_connection(after.mqtt))
+    changes.push_back({"mqtt", "(before)", "(changed)", false});
   return changes;
 }
 

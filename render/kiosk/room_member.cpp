@@ -16,7 +16,8 @@ constexpr std::chrono::milliseconds kLeaveTimeout{500};
 
 std::string join_keys(const control::Update& update) {
   std::string keys;
-  for (const control::Assignment& assignment : update) keys += (keys.empty() ? "" : ",") + assignment.key;
+  for (const control::Assignment& assignment : update)
+    keys += (keys.empty() ? "" : ",") + assignment.key;
   return keys;
 }
 
@@ -38,8 +39,8 @@ RoomMember::RoomMember(const room::MqttSettings& settings)
 }
 
 room::LinkSettings RoomMember::link_settings(const room::MqttSettings& settings) const {
-  room::LinkSettings link =
-      room::link_settings_for(settings, "hatchlight-kiosk-" + settings.exhibit + "-" + settings.name);
+  room::LinkSettings link = room::link_settings_for(
+      settings, "hatchlight-kiosk-" + settings.exhibit + "-" + settings.name);
   link.will = room::LinkSettings::Will{status_topic_, room::encode_status_payload({false, {}})};
   link.subscriptions = {control_topic_};  // control only: a kiosk never publishes it
   link.max_payload_bytes = room::kMaxControlPayloadBytes;
@@ -48,14 +49,17 @@ room::LinkSettings RoomMember::link_settings(const room::MqttSettings& settings)
 
 int RoomMember::poll_timeout_ms(std::uint64_t now_ns) const {
   const int link_ms = link_.poll_timeout_ms();
-  const int status_ms = next_status_ns_ > now_ns ? static_cast<int>((next_status_ns_ - now_ns + 999'999) / 1'000'000) : 0;
+  const int status_ms = next_status_ns_ > now_ns
+                            ? static_cast<int>((next_status_ns_ - now_ns + 999'999) / 1'000'000)
+                            : 0;
   return link_ms < 0 ? status_ms : std::min(link_ms, status_ms);
 }
 
 std::vector<control::Update> RoomMember::service(const std::vector<pollfd>& fds) {
   std::vector<control::Update> updates;
   for (room::InboundMessage& message : link_.service(fds)) {
-    if (message.topic != control_topic_) continue;  // not subscribed; ignore what a broker sends anyway
+    if (message.topic != control_topic_)
+      continue;  // not subscribed; ignore what a broker sends anyway
     control::Result<room::ControlMessage> parsed =
         message.payload_bytes > room::kMaxControlPayloadBytes
             ? control::Result<room::ControlMessage>(control::Error{
@@ -64,29 +68,32 @@ std::vector<control::Update> RoomMember::service(const std::vector<pollfd>& fds)
             : room::parse_control_payload(message.payload);
     if (!parsed) {
       ++rejected_;
-      spdlog::error("mqtt: {}: rejected: {}: {}; state unchanged", message.topic, parsed.error().field,
-                    parsed.error().message);
+      spdlog::error("mqtt: {}: rejected: {}: {}; state unchanged", message.topic,
+                    parsed.error().field, parsed.error().message);
       continue;
     }
     const room::ControlMessage& control = parsed.value();
     const room::UpdateStamp stamp{control.origin, control.session, control.request.seq};
-    room::OrderDecision decision = order_.accept(stamp, message.retained, control.request.assignments);
+    room::OrderDecision decision =
+        order_.accept(stamp, message.retained, control.request.assignments);
     switch (decision.verdict) {
       case room::Verdict::Stale:
-        spdlog::debug("mqtt: {}: seq {} from {} already applied; dropped", message.topic, stamp.seq, stamp.origin);
+        spdlog::debug("mqtt: {}: seq {} from {} already applied; dropped", message.topic, stamp.seq,
+                      stamp.origin);
         break;
       case room::Verdict::KeptLocal:
-        spdlog::info("mqtt: retained seq {} from {}: kept the local {} (changed here since)", stamp.seq,
-                     stamp.origin, join(decision.kept_local));
+        spdlog::info("mqtt: retained seq {} from {}: kept the local {} (changed here since)",
+                     stamp.seq, stamp.origin, join(decision.kept_local));
         break;
       case room::Verdict::Apply:
         if (!decision.kept_local.empty()) {
-          spdlog::info("mqtt: retained seq {} from {}: kept the local {} (changed here since)", stamp.seq,
-                       stamp.origin, join(decision.kept_local));
+          spdlog::info("mqtt: retained seq {} from {}: kept the local {} (changed here since)",
+                       stamp.seq, stamp.origin, join(decision.kept_local));
         }
         // The room test measures the spread between kiosks from these lines (SPDLOG_LEVEL=debug).
-        spdlog::debug("mqtt: applied origin={} seq={} retained={} keys={} at_ns={}", stamp.origin, stamp.seq,
-                      message.retained ? 1 : 0, join_keys(decision.to_apply), control::monotonic_ns());
+        spdlog::debug("mqtt: applied origin={} seq={} retained={} keys={} at_ns={}", stamp.origin,
+                      stamp.seq, message.retained ? 1 : 0, join_keys(decision.to_apply),
+                      control::monotonic_ns());
         updates.push_back(std::move(decision.to_apply));
         break;
     }

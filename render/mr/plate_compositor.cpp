@@ -40,7 +40,8 @@ cv::Mat top_down(const std::vector<T>& bottom_up, int width_px, int height_px, i
 
 }  // namespace
 
-PlateCompositor::PlateCompositor(const scene::Scene& scene, float view_aspect, DetectionParams params)
+PlateCompositor::PlateCompositor(const scene::Scene& scene, float view_aspect,
+                                 DetectionParams params)
     : view_aspect_(view_aspect), params_(params) {
   real_scene_.camera = scene.camera;
   real_scene_.light = scene.light;
@@ -54,14 +55,16 @@ PlateCompositor::PlateCompositor(const scene::Scene& scene, float view_aspect, D
 
 void PlateCompositor::locate_real_surfaces(int width_px, int height_px) {
   std::vector<int32_t> objects;
-  for (const reference::SurfaceHit& hit :
-       reference::visible_surfaces(real_scene_, reference::camera_view(real_scene_, width_px, height_px))) {
+  for (const reference::SurfaceHit& hit : reference::visible_surfaces(
+           real_scene_, reference::camera_view(real_scene_, width_px, height_px))) {
     objects.push_back(hit.object);
   }
   real_object_ = top_down(objects, width_px, height_px, CV_32SC1);
-  estimate_size_ = {std::max(1, width_px / kEstimateDownscale), std::max(1, height_px / kEstimateDownscale)};
+  estimate_size_ = {std::max(1, width_px / kEstimateDownscale),
+                    std::max(1, height_px / kEstimateDownscale)};
   estimate_hits_ = reference::visible_surfaces(
-      real_scene_, reference::camera_view(real_scene_, estimate_size_.width, estimate_size_.height));
+      real_scene_,
+      reference::camera_view(real_scene_, estimate_size_.width, estimate_size_.height));
   material_regions_.clear();
   for (size_t i = 0; i < real_scene_.objects.size(); ++i) {
     cv::Mat& region = material_regions_[real_scene_.objects[i].material];
@@ -73,23 +76,28 @@ void PlateCompositor::locate_real_surfaces(int width_px, int height_px) {
 
 void PlateCompositor::estimate_real_shadows(const reference::ReferenceLight& light) {
   if (estimated_for_ && same_light(*estimated_for_, light.pose)) return;
-  const cv::Mat visibility = top_down(reference::surface_visibility(real_scene_, *real_casters_, estimate_hits_, estimate_size_.width,
-                                                                   light, {reference::LightMode::Hard, 1}),
-                                      estimate_size_.width, estimate_size_.height, CV_32FC1);
+  const cv::Mat visibility = top_down(
+      reference::surface_visibility(real_scene_, *real_casters_, estimate_hits_,
+                                    estimate_size_.width, light, {reference::LightMode::Hard, 1}),
+      estimate_size_.width, estimate_size_.height, CV_32FC1);
   // Shadowed: a real surface (≥ 0) that sees less than half the light.
   const cv::Mat coarse = (visibility >= 0.0f) & (visibility < 0.5f);
   cv::resize(coarse, estimate_, real_object_.size(), 0.0, 0.0, cv::INTER_NEAREST);
   estimated_for_ = light.pose;
 }
 
-scene::Plate PlateCompositor::composite(const cv::Mat& bgr, const reference::ReferenceLight& light) {
-  if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("camera frame: expected 8-bit BGR pixels");
+scene::Plate PlateCompositor::composite(const cv::Mat& bgr,
+                                        const reference::ReferenceLight& light) {
+  if (bgr.empty() || bgr.type() != CV_8UC3)
+    throw std::invalid_argument("camera frame: expected 8-bit BGR pixels");
   const float aspect = float(bgr.cols) / float(bgr.rows);
   if (std::abs(aspect / view_aspect_ - 1.0f) > kAspectTolerance) {
-    throw std::invalid_argument("camera frame: " + std::to_string(bgr.cols) + "×" + std::to_string(bgr.rows) +
-                                " does not have the view's aspect " + std::to_string(view_aspect_));
+    throw std::invalid_argument("camera frame: " + std::to_string(bgr.cols) + "×" +
+                                std::to_string(bgr.rows) + " does not have the view's aspect " +
+                                std::to_string(view_aspect_));
   }
-  if (real_object_.cols != bgr.cols || real_object_.rows != bgr.rows) locate_real_surfaces(bgr.cols, bgr.rows);
+  if (real_object_.cols != bgr.cols || real_object_.rows != bgr.rows)
+    locate_real_surfaces(bgr.cols, bgr.rows);
   estimate_real_shadows(light);
   detection_ = detect_shadow(bgr, estimate_, params_);
 

@@ -37,16 +37,16 @@ class PlateCompositor {
   void locate_real_surfaces(int width_px, int height_px);
   void estimate_real_shadows(const reference::ReferenceLight& light);
 
-  scene::Scene real_scene_;                // the scene's real objects only
-  std::vector<int> scene_index_;           // real_scene_ object → the scene's object index
+  scene::Scene real_scene_;       // the scene's real objects only
+  std::vector<int> scene_index_;  // real_scene_ object → the scene's object index
   std::optional<reference::LightVisibility> real_casters_;  // their shadow rays' BVH, built once
   float view_aspect_;
   DetectionParams params_;
-  cv::Mat real_object_;                    // CV_32SC1, rows top to bottom: real_scene_ index or -1
-  std::map<std::string, cv::Mat> material_regions_;  // CV_8UC1, 255 where the material is seen
-  cv::Size estimate_size_;                           // the estimate's coarser grid
+  cv::Mat real_object_;  // CV_32SC1, rows top to bottom: real_scene_ index or -1
+  std::map<std::string, cv::Mat> material_regions_;   // CV_8UC1, 255 where the material is seen
+  cv::Size estimate_size_;                            // the estimate's coarser grid
   std::vector<reference::SurfaceHit> estimate_hits_;  // on it, bottom row first
-  std::optional<scene::LightPose> estimated_for_;    // the light estimate_ was made with
+  std::optional<scene::LightPose> estimated_for_;     // the light estimate_ was made with
   cv::Mat estimate_;
   ShadowDetection detection_;
 };

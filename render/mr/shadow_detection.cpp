@@ -19,8 +19,8 @@ constexpr int kLevelScale = 8;
 
 // Mean of `gray` over the pixels of `reference` (0/255) in a square window around every pixel
 // of the small grid; `fallback` where the window holds no reference pixel. CV_32F, small size.
-cv::Mat local_mean_small(const cv::Mat& gray, const cv::Mat& reference, cv::Size small, int window_px,
-                         double fallback) {
+cv::Mat local_mean_small(const cv::Mat& gray, const cv::Mat& reference, cv::Size small,
+                         int window_px, double fallback) {
   cv::Mat masked;
   cv::bitwise_and(gray, reference, masked);
   cv::Mat masked_small;
@@ -35,7 +35,8 @@ cv::Mat local_mean_small(const cv::Mat& gray, const cv::Mat& reference, cv::Size
   const int window_small = std::max(1, window_px / kLevelScale) | 1;
   cv::Mat sum;
   cv::Mat weight;
-  cv::boxFilter(masked_f, sum, CV_32F, {window_small, window_small}, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
+  cv::boxFilter(masked_f, sum, CV_32F, {window_small, window_small}, cv::Point(-1, -1), false,
+                cv::BORDER_CONSTANT);
   cv::boxFilter(reference_f, weight, CV_32F, {window_small, window_small}, cv::Point(-1, -1), false,
                 cv::BORDER_CONSTANT);
   cv::Mat mean(small, CV_32F, cv::Scalar(fallback));
@@ -53,9 +54,10 @@ struct LocalLevels {
   cv::Mat contrast;
 };
 
-LocalLevels local_levels(const cv::Mat& gray, const cv::Mat& shadow_reference, const cv::Mat& lit_reference,
-                         int window_px) {
-  const cv::Size small((gray.cols + kLevelScale - 1) / kLevelScale, (gray.rows + kLevelScale - 1) / kLevelScale);
+LocalLevels local_levels(const cv::Mat& gray, const cv::Mat& shadow_reference,
+                         const cv::Mat& lit_reference, int window_px) {
+  const cv::Size small((gray.cols + kLevelScale - 1) / kLevelScale,
+                       (gray.rows + kLevelScale - 1) / kLevelScale);
   const double shadow_level = cv::mean(gray, shadow_reference)[0];
   const double lit_level = cv::mean(gray, lit_reference)[0];
   const cv::Mat shadow = local_mean_small(gray, shadow_reference, small, window_px, shadow_level);
@@ -80,7 +82,8 @@ cv::Mat distance_inside(const cv::Mat& mask) {
 
 }  // namespace
 
-std::array<double, 3> shadow_scale(const cv::Mat& bgr, const cv::Mat& hard_mask, const cv::Mat& region) {
+std::array<double, 3> shadow_scale(const cv::Mat& bgr, const cv::Mat& hard_mask,
+                                   const cv::Mat& region) {
   std::array<double, 3> rho = {1.0, 1.0, 1.0};
   cv::Mat lit = hard_mask < 128;
   cv::Mat shadow = hard_mask >= 128;
@@ -101,7 +104,8 @@ cv::Mat soften_border(const cv::Mat& hard_mask, int border_px) {
   // Coverage of a (2·border+1)² box: a linear ramp across a straight edge, 255 deep inside,
   // 0 far outside; then the quadratic ease (2t² up to the middle, 1 − 2(1−t)² after it).
   cv::Mat coverage;
-  cv::blur(shadow, coverage, {2 * border_px + 1, 2 * border_px + 1}, cv::Point(-1, -1), cv::BORDER_REPLICATE);
+  cv::blur(shadow, coverage, {2 * border_px + 1, 2 * border_px + 1}, cv::Point(-1, -1),
+           cv::BORDER_REPLICATE);
   cv::Mat ease(1, 256, CV_8U);
   for (int i = 0; i < 256; ++i) {
     const double t = i / 255.0;
@@ -117,10 +121,12 @@ namespace {
 
 // The grown real-shadow region (255/0) of one window of the photo that holds the whole estimate
 // and its surroundings (see detect_shadow).
-cv::Mat grow_shadow_region(const cv::Mat& bgr, const cv::Mat& estimate, const DetectionParams& params) {
+cv::Mat grow_shadow_region(const cv::Mat& bgr, const cv::Mat& estimate,
+                           const DetectionParams& params) {
   cv::Mat gray;
   cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
-  if (params.blur_sigma_px > 0.0) cv::GaussianBlur(gray, gray, cv::Size(0, 0), params.blur_sigma_px);
+  if (params.blur_sigma_px > 0.0)
+    cv::GaussianBlur(gray, gray, cv::Size(0, 0), params.blur_sigma_px);
 
   // Where the estimate is sure (farther than the band from its border) and where it is not.
   const cv::Mat expected = estimate >= 128;
@@ -141,7 +147,8 @@ cv::Mat grow_shadow_region(const cv::Mat& bgr, const cv::Mat& estimate, const De
   if (cv::countNonZero(shadow_reference) == 0) shadow_reference = expected;  // a thin estimate
   cv::Mat lit_reference = lit_ring;
   if (cv::countNonZero(lit_reference) == 0) lit_reference = ~expected;
-  const LocalLevels levels = local_levels(gray, shadow_reference, lit_reference, 8 * params.band_px + 1);
+  const LocalLevels levels =
+      local_levels(gray, shadow_reference, lit_reference, 8 * params.band_px + 1);
   const cv::Mat& contrast = levels.contrast;
   const cv::Mat dark = (gray < levels.midpoint) & contrast;
 
@@ -170,7 +177,8 @@ cv::Mat grow_shadow_region(const cv::Mat& bgr, const cv::Mat& estimate, const De
   for (int y = 0; y < labels.rows; ++y) {
     const int* label = labels.ptr<int>(y);
     std::uint8_t* out = region.ptr<std::uint8_t>(y);
-    for (int x = 0; x < labels.cols; ++x) out[x] = label[x] > 0 && seeded[static_cast<std::size_t>(label[x])] ? 255 : 0;
+    for (int x = 0; x < labels.cols; ++x)
+      out[x] = label[x] > 0 && seeded[static_cast<std::size_t>(label[x])] ? 255 : 0;
   }
   // The barrier pixels themselves: shadow where dark and next to the grown region.
   cv::Mat grown;
@@ -178,7 +186,8 @@ cv::Mat grow_shadow_region(const cv::Mat& bgr, const cv::Mat& estimate, const De
   region |= grown & barrier & dark;
   region |= sure_shadow | (band_mask & ~contrast & expected);
   // Small holes (texture, a highlight) inside the shadow.
-  cv::morphologyEx(region, region, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  cv::morphologyEx(region, region, cv::MORPH_CLOSE,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
 
   return region;
 }
@@ -194,12 +203,15 @@ cv::Rect expanded(cv::Rect box, int margin_px, cv::Size size) {
 
 }  // namespace
 
-ShadowDetection detect_shadow(const cv::Mat& bgr, const cv::Mat& estimate, const DetectionParams& params) {
+ShadowDetection detect_shadow(const cv::Mat& bgr, const cv::Mat& estimate,
+                              const DetectionParams& params) {
   if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("image must be 8-bit BGR");
-  if (estimate.type() != CV_8UC1) throw std::invalid_argument("estimate must be an 8-bit single-channel mask");
+  if (estimate.type() != CV_8UC1)
+    throw std::invalid_argument("estimate must be an 8-bit single-channel mask");
   if (estimate.size() != bgr.size()) {
-    throw std::invalid_argument("estimate is " + std::to_string(estimate.cols) + "x" + std::to_string(estimate.rows) +
-                                ", image " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows));
+    throw std::invalid_argument("estimate is " + std::to_string(estimate.cols) + "x" +
+                                std::to_string(estimate.rows) + ", image " +
+                                std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows));
   }
   ShadowDetection result;
   result.hard_mask = cv::Mat::zeros(bgr.size(), CV_8UC1);
@@ -218,7 +230,8 @@ ShadowDetection detect_shadow(const cv::Mat& bgr, const cv::Mat& estimate, const
   result.lit_px = static_cast<std::int64_t>(result.hard_mask.total()) - result.shadow_px;
   result.mask = cv::Mat::zeros(bgr.size(), CV_8UC1);
   if (result.shadow_px > 0) {
-    const cv::Rect border = expanded(cv::boundingRect(result.hard_mask), params.soft_border_px + 2, bgr.size());
+    const cv::Rect border =
+        expanded(cv::boundingRect(result.hard_mask), params.soft_border_px + 2, bgr.size());
     soften_border(result.hard_mask(border), params.soft_border_px).copyTo(result.mask(border));
   }
   result.rho_bgr = shadow_scale(bgr, result.hard_mask);

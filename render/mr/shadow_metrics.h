@@ -6,9 +6,9 @@
 namespace hatchlight::mr {
 
 struct MaskScore {
-  double ber = 0.0;             // percent; 0 perfect, 50 chance
-  double shadow_recall = 0.0;   // TP / Np
-  double lit_recall = 0.0;      // TN / Nn
+  double ber = 0.0;            // percent; 0 perfect, 50 chance
+  double shadow_recall = 0.0;  // TP / Np
+  double lit_recall = 0.0;     // TN / Nn
 };
 
 // Both CV_8UC1 and the same size; a class absent from the truth counts as fully recalled.

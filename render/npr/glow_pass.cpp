@@ -17,13 +17,16 @@ GlowPass::GlowPass(int width_px, int height_px, std::vector<int> glowing_ids)
       glow_width_px_(std::max(width_px / 2, 1)),
       glow_height_px_(std::max(height_px / 2, 1)),
       kernel_(gaussian_half_kernel(0.5f * kGlowSigmaPx)) {
-  if (kernel_.size() > std::size_t(kMaxBlurRadiusPx) + 1) throw std::invalid_argument("glow blur too wide");
+  if (kernel_.size() > std::size_t(kMaxBlurRadiusPx) + 1)
+    throw std::invalid_argument("glow blur too wide");
   for (int id : glowing_ids_) {
-    if (id < 1 || id > 255) throw std::invalid_argument("glow: object id outside the G-buffer's 8 bits");
+    if (id < 1 || id > 255)
+      throw std::invalid_argument("glow: object id outside the G-buffer's 8 bits");
   }
   if (!has_glowing_objects()) return;  // nothing is made for an effect the scene does not use
   mask_ = gl::ColourTarget::create(GL_R8, glow_width_px_, glow_height_px_, GL_LINEAR, "glow mask");
-  across_ = gl::ColourTarget::create(GL_R8, glow_width_px_, glow_height_px_, GL_LINEAR, "glow blur");
+  across_ =
+      gl::ColourTarget::create(GL_R8, glow_width_px_, glow_height_px_, GL_LINEAR, "glow blur");
   mask_program_ = gl::Program::from_files("fullscreen.vert", "glow_mask.frag");
   blur_program_ = gl::Program::from_files("fullscreen.vert", "gaussian_blur.frag");
   composite_program_ = gl::Program::from_files("fullscreen.vert", "glow_composite.frag");
@@ -76,8 +79,8 @@ void GlowPass::draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffe
   composite_program_.set("u_glow", 0);
   composite_program_.set("u_glow_srgb", glow_srgb);
   composite_program_.set("u_strength", kGlowStrength);
-  composite_program_.set("u_inverse_output_px",
-                         glm::vec2(1.0f / float(gbuffer.width_px), 1.0f / float(gbuffer.height_px)));
+  composite_program_.set("u_inverse_output_px", glm::vec2(1.0f / float(gbuffer.width_px),
+                                                          1.0f / float(gbuffer.height_px)));
   fullscreen_.draw();
   glDisable(GL_BLEND);
 }

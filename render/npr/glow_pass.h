@@ -15,8 +15,8 @@
 
 namespace hatchlight::npr {
 
-inline constexpr float kGlowSigmaPx = 8.0f;     // at full resolution
-inline constexpr float kGlowStrength = 0.8f;    // tint at the middle of a glowing object
+inline constexpr float kGlowSigmaPx = 8.0f;   // at full resolution
+inline constexpr float kGlowStrength = 0.8f;  // tint at the middle of a glowing object
 
 class GlowPass {
  public:
@@ -25,7 +25,8 @@ class GlowPass {
   bool has_glowing_objects() const { return !glowing_ids_.empty(); }
   // The G-buffer changed: the next draw makes the mask and blur again.
   void invalidate() { blurred_ = false; }
-  void draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer, const glm::vec3& glow_srgb);
+  void draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer,
+            const glm::vec3& glow_srgb);
 
  private:
   void blur_pass(const gl::ColourTarget& source, const gl::ColourTarget& target, glm::ivec2 step);
@@ -33,7 +34,7 @@ class GlowPass {
   std::vector<int> glowing_ids_;
   int glow_width_px_;
   int glow_height_px_;
-  gl::ColourTarget mask_;  // the mask, then the blur's second pass
+  gl::ColourTarget mask_;    // the mask, then the blur's second pass
   gl::ColourTarget across_;  // the blur's first pass
   std::vector<float> kernel_;
   bool blurred_ = false;

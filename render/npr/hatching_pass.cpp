@@ -21,10 +21,10 @@ constexpr float kSpotSoftEdgeDeg = 3.0f;
 glm::vec2 spot_cone(const scene::LightPose& light) {
   if (light.type != scene::LightType::Spot) return {-2.0f, 1.0f};
   const float outer = std::cos(glm::radians(light.spot_half_angle_deg));
-  const float inner = std::cos(glm::radians(std::max(light.spot_half_angle_deg - kSpotSoftEdgeDeg, 0.0f)));
+  const float inner =
+      std::cos(glm::radians(std::max(light.spot_half_angle_deg - kSpotSoftEdgeDeg, 0.0f)));
   return {outer, 1.0f / std::max(inner - outer, 1e-4f)};
 }
-
 
 // Paper to ink in 256 steps, mixed in linear light and stored sRGB-encoded: the shader's
 // one fetch replaces a per-pixel pow().
@@ -126,9 +126,9 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
   p.set("u_visibility", 0);
   p.set("u_tam", 1);
   view::bind_gbuffer_inputs(p, inputs.gbuffer, 3);
-  p.set("u_window_to_world", view::window_to_world(inputs.gbuffer.inverse_view_projection,
-                                                    inputs.gbuffer.width_px,
-                                                    inputs.gbuffer.height_px));
+  p.set("u_window_to_world",
+        view::window_to_world(inputs.gbuffer.inverse_view_projection, inputs.gbuffer.width_px,
+                              inputs.gbuffer.height_px));
   if (directional) {
     p.set("u_to_light", -glm::normalize(inputs.light.direction));
   } else {

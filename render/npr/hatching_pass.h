@@ -1,7 +1,7 @@
 #pragma once
-// Inks the visible surfaces over the G-buffer (stencil: surface pixels only): tone from N·L through the tonal art map, crossing
-// hatch where the visibility texture says shadow. Reads the visibility texture only —
-// never a shadow technique.
+// Inks the visible surfaces over the G-buffer (stencil: surface pixels only): tone from N·L through
+// the tonal art map, crossing hatch where the visibility texture says shadow. Reads the visibility
+// texture only — never a shadow technique.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -20,8 +20,8 @@ struct HatchingInputs {
   view::GBufferInputs gbuffer;
   scene::LightPose light;
   GLuint visibility_texture = 0;
-  GLuint target_framebuffer = 0;  // with the G-buffer's stencil (frame/frame_view.h bits)
-  view::ScreenRect surface_rect;  // the surfaces' screen bounds; outside is paper
+  GLuint target_framebuffer = 0;     // with the G-buffer's stencil (frame/frame_view.h bits)
+  view::ScreenRect surface_rect;     // the surfaces' screen bounds; outside is paper
   const TamTextures* tam = nullptr;  // the style's tonal art map
 };
 
@@ -41,7 +41,7 @@ class HatchingPass {
   gl::Texture ink_ramp_;
   Style ramp_style_;  // the style ink_ramp_ was made for
   std::array<uint8_t, 4> paper_rgba_{};
-  gl::Program programs_[2];  // point, directional light
+  gl::Program programs_[2];       // point, directional light
   gl::Program tone_programs_[2];  // the same for HatchingOutput::ToneTarget, built when first asked
   gl::FullscreenTriangle fullscreen_;
   std::optional<scene::Projector> projector_;

@@ -18,8 +18,8 @@
 namespace hatchlight::npr {
 
 struct OutlineSettings {
-  float width_px = 1.5f;    // rounded; below 0.5 draws none
-  float near_m = 0.1f;      // the camera's planes, for 1/z from window depth
+  float width_px = 1.5f;  // rounded; below 0.5 draws none
+  float near_m = 0.1f;    // the camera's planes, for 1/z from window depth
   float far_m = 60.0f;
   glm::vec3 ink_srgb{0.0f};
 };

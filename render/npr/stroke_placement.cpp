@@ -20,8 +20,9 @@ struct StrokeSegment {
 };
 
 StrokeSegment segment_in_texels(const HatchStroke& stroke, int size) {
-  return {stroke.center_u * float(size), stroke.center_v * float(size), std::cos(stroke.angle_radians),
-          std::sin(stroke.angle_radians), 0.5f * stroke.length_fraction * float(size)};
+  return {stroke.center_u * float(size), stroke.center_v * float(size),
+          std::cos(stroke.angle_radians), std::sin(stroke.angle_radians),
+          0.5f * stroke.length_fraction * float(size)};
 }
 
 // Calls visit(texel_index, stroke_coverage) once per texel the stroke touches.
@@ -101,29 +102,31 @@ HatchStroke random_stroke(std::mt19937& rng, const StrokeStyle& style) {
   HatchStroke stroke;
   stroke.center_u = unit_float(rng);
   stroke.center_v = unit_float(rng);
-  stroke.length_fraction =
-      style.length_fraction * (1.0f + style.length_jitter_fraction * (2.0f * unit_float(rng) - 1.0f));
+  stroke.length_fraction = style.length_fraction *
+                           (1.0f + style.length_jitter_fraction * (2.0f * unit_float(rng) - 1.0f));
   stroke.angle_radians = style.angle_jitter_radians * (2.0f * unit_float(rng) - 1.0f);
   return stroke;
 }
 
 double stroke_ink_gain(const CoverageImage& image, const HatchStroke& stroke, float width_texels) {
   double gain = 0.0;
-  for_each_stroke_texel(image.size_texels, stroke, width_texels, [&](std::size_t index, float coverage) {
-    gain += std::max(0.0f, coverage - image.ink[index]);
-  });
+  for_each_stroke_texel(image.size_texels, stroke, width_texels,
+                        [&](std::size_t index, float coverage) {
+                          gain += std::max(0.0f, coverage - image.ink[index]);
+                        });
   return gain;
 }
 
 double draw_stroke(CoverageImage& image, const HatchStroke& stroke, float width_texels) {
   double gain = 0.0;
-  for_each_stroke_texel(image.size_texels, stroke, width_texels, [&](std::size_t index, float coverage) {
-    float& ink = image.ink[index];
-    if (coverage > ink) {
-      gain += coverage - ink;
-      ink = coverage;
-    }
-  });
+  for_each_stroke_texel(image.size_texels, stroke, width_texels,
+                        [&](std::size_t index, float coverage) {
+                          float& ink = image.ink[index];
+                          if (coverage > ink) {
+                            gain += coverage - ink;
+                            ink = coverage;
+                          }
+                        });
   return gain;
 }
 

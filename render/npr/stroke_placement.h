@@ -19,16 +19,16 @@ struct HatchStroke {
   float center_v = 0.0f;         // [0,1), wraps
   float length_fraction = 0.0f;  // of the texture width
   float angle_radians = 0.0f;    // from +u towards +v
-  int tone = 0;   // tone it was added to; also present in every darker tone (< tone)
+  int tone = 0;                  // tone it was added to; also present in every darker tone (< tone)
   int level = 0;  // mip level it was added at; also present at every finer level (< level)
 };
 
 // How strokes vary so the hatching looks hand-drawn.
 struct StrokeStyle {
-  float width_texels = 2.0f;                 // same at every level
-  float length_fraction = 0.5f;              // mean length, of the texture width
-  float length_jitter_fraction = 0.25f;      // length uniform in mean * (1 ± this)
-  float angle_jitter_radians = 0.04f;        // angle uniform in ± this
+  float width_texels = 2.0f;             // same at every level
+  float length_fraction = 0.5f;          // mean length, of the texture width
+  float length_jitter_fraction = 0.25f;  // length uniform in mean * (1 ± this)
+  float angle_jitter_radians = 0.04f;    // angle uniform in ± this
 };
 
 // Square ink-coverage image of one (tone, level) while it is being built:

@@ -22,7 +22,7 @@ struct Style {
   float occluder_falloff_m = 2.5f;
   glm::vec3 ink_srgb{0.08f, 0.07f, 0.09f};
   glm::vec3 paper_srgb{0.97f, 0.95f, 0.90f};
-  float outline_width_scale = 1.0f;      // outline width = outline.width_px control x this
+  float outline_width_scale = 1.0f;         // outline width = outline.width_px control x this
   glm::vec3 glow_srgb{1.0f, 0.78f, 0.25f};  // the tint round glowing objects (glow.enabled)
 };
 

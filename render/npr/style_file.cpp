@@ -45,13 +45,15 @@ std::vector<Style> read_styles(const TomlReader& top) {
   for (const auto& [key, node] : top.table()) {
     const std::string name(key.str());
     if (std::find(spec.choices.begin(), spec.choices.end(), name) == spec.choices.end()) {
-      top.fail(&node, name, "not a value of the style control (" + control::describe_range(spec) + ")");
+      top.fail(&node, name,
+               "not a value of the style control (" + control::describe_range(spec) + ")");
     }
     if (!node.is_table()) top.fail(&node, name, "expected a table [" + name + "]");
     styles.push_back(read_style(*top.section(name), name));
   }
   for (std::string_view choice : spec.choices) {
-    if (std::none_of(styles.begin(), styles.end(), [&](const Style& s) { return s.name == choice; })) {
+    if (std::none_of(styles.begin(), styles.end(),
+                     [&](const Style& s) { return s.name == choice; })) {
       top.fail(nullptr, std::string(choice), "missing table [" + std::string(choice) + "]");
     }
   }

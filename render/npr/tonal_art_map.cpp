@@ -10,7 +10,9 @@ namespace hatchlight::npr {
 namespace {
 
 void validate(const TonalArtMapParams& params) {
-  auto fail = [](const char* what) { throw std::invalid_argument(std::string("tonal art map: ") + what); };
+  auto fail = [](const char* what) {
+    throw std::invalid_argument(std::string("tonal art map: ") + what);
+  };
   if (params.tone_count < 2) fail("tone_count must be at least 2");
   if (params.size_texels < 1 || !std::has_single_bit(unsigned(params.size_texels)))
     fail("size_texels must be a power of two");
@@ -37,9 +39,9 @@ void validate(const TonalArtMapParams& params) {
 // level) until that level's mean ink is as close to target as one more stroke
 // could get it: stop when the next stroke would overshoot by more than the
 // shortfall it removes.
-void fill_level_to_target(std::vector<CoverageImage>& images, std::vector<double>& ink_sums, int tone,
-                          int level, float target, const TonalArtMapParams& params, std::mt19937& rng,
-                          std::vector<HatchStroke>& strokes) {
+void fill_level_to_target(std::vector<CoverageImage>& images, std::vector<double>& ink_sums,
+                          int tone, int level, float target, const TonalArtMapParams& params,
+                          std::mt19937& rng, std::vector<HatchStroke>& strokes) {
   const CoverageImage& image = images[level];
   const double target_sum = double(target) * double(image.ink.size());
   const float width = params.stroke.width_texels;
@@ -47,12 +49,14 @@ void fill_level_to_target(std::vector<CoverageImage>& images, std::vector<double
   // parameter set needs.
   const std::size_t max_strokes = image.ink.size();
   for (std::size_t added = 0; ink_sums[level] < target_sum && added < max_strokes; ++added) {
-    HatchStroke stroke = best_candidate_stroke(image, rng, params.stroke, params.candidates_per_stroke);
+    HatchStroke stroke =
+        best_candidate_stroke(image, rng, params.stroke, params.candidates_per_stroke);
     stroke.tone = tone;
     stroke.level = level;
     const double shortfall = target_sum - ink_sums[level];
     if (stroke_ink_gain(image, stroke, width) - shortfall > shortfall) break;
-    for (int finer = level; finer >= 0; --finer) ink_sums[finer] += draw_stroke(images[finer], stroke, width);
+    for (int finer = level; finer >= 0; --finer)
+      ink_sums[finer] += draw_stroke(images[finer], stroke, width);
     strokes.push_back(stroke);
   }
 }
@@ -62,8 +66,9 @@ CoverageImage box_downsample(const CoverageImage& fine) {
   CoverageImage coarse(size);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x)
-      coarse.ink[std::size_t(y) * size + x] = 0.25f * (fine.at(2 * x, 2 * y) + fine.at(2 * x + 1, 2 * y) +
-                                                       fine.at(2 * x, 2 * y + 1) + fine.at(2 * x + 1, 2 * y + 1));
+      coarse.ink[std::size_t(y) * size + x] =
+          0.25f * (fine.at(2 * x, 2 * y) + fine.at(2 * x + 1, 2 * y) + fine.at(2 * x, 2 * y + 1) +
+                   fine.at(2 * x + 1, 2 * y + 1));
   return coarse;
 }
 
@@ -72,15 +77,17 @@ float mean_run_spacing_texels(const CoverageImage& image) {
   std::size_t run_starts = 0;
   for (int x = 0; x < size; ++x)
     for (int y = 0; y < size; ++y)
-      if (image.at(x, y) >= kInkedCoverage && image.at(x, (y + size - 1) % size) < kInkedCoverage) ++run_starts;
+      if (image.at(x, y) >= kInkedCoverage && image.at(x, (y + size - 1) % size) < kInkedCoverage)
+        ++run_starts;
   const double texels = double(size) * double(size);
   return run_starts == 0 ? float(size) : float(texels / double(run_starts));
 }
 
 void store_quantized(const CoverageImage& image, int tone, TamMipLevel& level) {
   const std::size_t texels = image.ink.size();
-  std::transform(image.ink.begin(), image.ink.end(), level.coverage.begin() + std::ptrdiff_t(tone * texels),
-                 [](float ink) { return std::uint8_t(std::lround(std::clamp(ink, 0.0f, 1.0f) * 255.0f)); });
+  std::transform(
+      image.ink.begin(), image.ink.end(), level.coverage.begin() + std::ptrdiff_t(tone * texels),
+      [](float ink) { return std::uint8_t(std::lround(std::clamp(ink, 0.0f, 1.0f) * 255.0f)); });
 }
 
 }  // namespace
@@ -99,24 +106,29 @@ TonalArtMap generate_tonal_art_map(const TonalArtMapParams& params) {
   map.tone_target_ink = tone_target_ink(params);
 
   const int level_count = std::countr_zero(unsigned(params.size_texels)) + 1;
-  const int stroke_level_count = level_count - std::countr_zero(unsigned(params.min_stroke_level_size_texels));
+  const int stroke_level_count =
+      level_count - std::countr_zero(unsigned(params.min_stroke_level_size_texels));
   for (int level = 0; level < level_count; ++level) {
     const int size = params.size_texels >> level;
-    map.levels.push_back({size, std::vector<std::uint8_t>(std::size_t(params.tone_count) * size * size)});
+    map.levels.push_back(
+        {size, std::vector<std::uint8_t>(std::size_t(params.tone_count) * size * size)});
   }
 
   // Working images carry from the lightest tone to the darkest, which is what
   // nests every tone's strokes inside all darker tones.
   std::vector<CoverageImage> images;
-  for (int level = 0; level < stroke_level_count; ++level) images.emplace_back(params.size_texels >> level);
+  for (int level = 0; level < stroke_level_count; ++level)
+    images.emplace_back(params.size_texels >> level);
   std::vector<double> ink_sums(std::size_t(stroke_level_count), 0.0);
   map.mean_stroke_spacing_texels.resize(std::size_t(params.tone_count));
   std::mt19937 rng(params.seed);
 
   for (int tone = params.tone_count - 1; tone >= 0; --tone) {
     for (int level = stroke_level_count - 1; level >= 0; --level)
-      fill_level_to_target(images, ink_sums, tone, level, map.tone_target_ink[tone], params, rng, map.strokes);
-    for (int level = 0; level < stroke_level_count; ++level) store_quantized(images[level], tone, map.levels[level]);
+      fill_level_to_target(images, ink_sums, tone, level, map.tone_target_ink[tone], params, rng,
+                           map.strokes);
+    for (int level = 0; level < stroke_level_count; ++level)
+      store_quantized(images[level], tone, map.levels[level]);
     CoverageImage coarser = images.back();
     for (int level = stroke_level_count; level < level_count; ++level) {
       coarser = box_downsample(coarser);
@@ -136,7 +148,8 @@ std::span<const std::uint8_t> TonalArtMap::tone_image(int level, int tone) const
 ToneBlendWeights tone_blend_weights(float t, int tone_count) {
   // Knot j < tone_count is tone image j at t = j / tone_count; knot
   // tone_count is paper at t = 1. Mirrors the GLSL in the header.
-  if (tone_count < 1) throw std::invalid_argument("tone_blend_weights: tone_count must be at least 1");
+  if (tone_count < 1)
+    throw std::invalid_argument("tone_blend_weights: tone_count must be at least 1");
   ToneBlendWeights weights;
   weights.tone.assign(std::size_t(tone_count), 0.0f);
   const float s = std::clamp(t, 0.0f, 1.0f) * float(tone_count);
@@ -153,7 +166,8 @@ ToneBlendWeights tone_blend_weights(float t, int tone_count) {
 float expected_ink(float t, std::span<const float> tone_target_ink) {
   const ToneBlendWeights weights = tone_blend_weights(t, int(tone_target_ink.size()));
   float ink = 0.0f;
-  for (std::size_t tone = 0; tone < tone_target_ink.size(); ++tone) ink += weights.tone[tone] * tone_target_ink[tone];
+  for (std::size_t tone = 0; tone < tone_target_ink.size(); ++tone)
+    ink += weights.tone[tone] * tone_target_ink[tone];
   return ink;
 }
 

@@ -35,13 +35,13 @@
 namespace hatchlight::npr {
 
 struct TonalArtMapParams {
-  int tone_count = 6;                         // >= 2; 6+ for a smooth ramp
-  int size_texels = 256;                      // finest level, power of two
-  int min_stroke_level_size_texels = 16;      // coarsest level with strokes, power of two
-  float darkest_ink_coverage = 0.92f;         // target of tone 0; t = 0 reads near black
-  StrokeStyle stroke;                         // width, length and jitter
-  int candidates_per_stroke = 32;             // best-candidate K
-  std::uint32_t seed = 0x4A7C11u;             // std::mt19937 seed
+  int tone_count = 6;                     // >= 2; 6+ for a smooth ramp
+  int size_texels = 256;                  // finest level, power of two
+  int min_stroke_level_size_texels = 16;  // coarsest level with strokes, power of two
+  float darkest_ink_coverage = 0.92f;     // target of tone 0; t = 0 reads near black
+  StrokeStyle stroke;                     // width, length and jitter
+  int candidates_per_stroke = 32;         // best-candidate K
+  std::uint32_t seed = 0x4A7C11u;         // std::mt19937 seed
 };
 
 // One mip level: tone_count images of size_texels^2 texels back to back
@@ -55,9 +55,9 @@ struct TamMipLevel {
 
 struct TonalArtMap {
   TonalArtMapParams params;
-  std::vector<float> tone_target_ink;    // per tone, index 0 darkest
-  std::vector<TamMipLevel> levels;       // [0] finest ... last 1x1
-  std::vector<HatchStroke> strokes;      // every stroke, in the order added
+  std::vector<float> tone_target_ink;  // per tone, index 0 darkest
+  std::vector<TamMipLevel> levels;     // [0] finest ... last 1x1
+  std::vector<HatchStroke> strokes;    // every stroke, in the order added
   // Per tone at the finest level: size^2 / (number of ink runs along v over
   // all columns) - the mean centre-to-centre distance of strokes across the
   // hatch direction, for choosing a blur sigma. It grows towards the lightest

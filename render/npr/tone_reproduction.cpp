@@ -25,8 +25,8 @@ cv::Mat masked_blur(const cv::Mat& values, const cv::Mat& weight, const cv::Mat&
 
 }  // namespace
 
-ToneReport compare_tone(std::span<const float> rendered, std::span<const float> target,
-                        int width, int height, double sigma_px) {
+ToneReport compare_tone(std::span<const float> rendered, std::span<const float> target, int width,
+                        int height, double sigma_px) {
   const std::size_t count = std::size_t(width) * std::size_t(height);
   if (rendered.size() != count || target.size() != count || !(sigma_px > 0.0)) {
     throw std::invalid_argument("compare_tone: images must be width x height, sigma > 0");

@@ -30,7 +30,7 @@ struct ToneReport {
 
 // `rendered` and `target` are width x height, same layout; target < 0 marks background
 // (not compared, not blurred in). sigma_px > 0.
-ToneReport compare_tone(std::span<const float> rendered, std::span<const float> target,
-                        int width, int height, double sigma_px);
+ToneReport compare_tone(std::span<const float> rendered, std::span<const float> target, int width,
+                        int height, double sigma_px);
 
 }  // namespace hatchlight::npr

@@ -30,17 +30,19 @@ void check_presented(std::string_view platform, bool swap_ok) {
   if (!swap_ok) {
     const EGLint egl_error = eglGetError();
     throw DisplayLost(fmt::format("{}: presenting failed (EGL error 0x{:04x}{})", platform,
-                                  egl_error, egl_error == EGL_CONTEXT_LOST ? ", context lost" : ""));
+                                  egl_error,
+                                  egl_error == EGL_CONTEXT_LOST ? ", context lost" : ""));
   }
   const GLenum gl_error = glGetError();
   if (gl_error == kGlContextLost) throw DisplayLost(fmt::format("{}: GL context lost", platform));
   if (gl_error != GL_NO_ERROR && !reported_gl_error) {
-    spdlog::warn("{}: GL error 0x{:04x} by frame {} (reported once)", platform, gl_error, presented);
+    spdlog::warn("{}: GL error 0x{:04x} by frame {} (reported once)", platform, gl_error,
+                 presented);
     reported_gl_error = true;
   }
   if (loss_frame > 0 && presented >= loss_frame) {
-    throw DisplayLost(fmt::format("{}: display lost at frame {} (HATCHLIGHT_FAULT_DISPLAY_LOST_AFTER)",
-                                  platform, presented));
+    throw DisplayLost(fmt::format(
+        "{}: display lost at frame {} (HATCHLIGHT_FAULT_DISPLAY_LOST_AFTER)", platform, presented));
   }
 }
 

@@ -30,10 +30,21 @@ EglContext::EglContext(EGLDisplay display, EGLint surface_type, EGLint native_vi
     throw PlatformError("eglBindAPI(EGL_OPENGL_ES_API) failed");
   }
   // 8-bit stencil: the shadow-volume technique counts in it.
-  const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT,
-                                      EGL_SURFACE_TYPE, surface_type,
-                                      EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                      EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8, EGL_NONE};
+  const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE,
+                                      EGL_OPENGL_ES3_BIT,
+                                      EGL_SURFACE_TYPE,
+                                      surface_type,
+                                      EGL_RED_SIZE,
+                                      8,
+                                      EGL_GREEN_SIZE,
+                                      8,
+                                      EGL_BLUE_SIZE,
+                                      8,
+                                      EGL_DEPTH_SIZE,
+                                      24,
+                                      EGL_STENCIL_SIZE,
+                                      8,
+                                      EGL_NONE};
   EGLint count = 0;
   eglChooseConfig(display_, config_attributes, nullptr, 0, &count);
   std::vector<EGLConfig> configs(static_cast<size_t>(count));

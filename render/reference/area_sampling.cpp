@@ -1,6 +1,5 @@
 #include "reference/area_sampling.h"
 
-
 namespace hatchlight::reference {
 namespace {
 
@@ -27,8 +26,8 @@ std::vector<glm::vec2> stratified_area_samples(scene::AreaShape shape, float asp
     for (int column = 0; column < strata_per_axis; ++column) {
       const float u = (float(column) + unit_float(state)) * stratum;
       const float v = (float(row) + unit_float(state)) * stratum;
-      samples.push_back(
-          scene::area_light_point(shape, aspect, glm::min(glm::vec2(u, v), glm::vec2(1.0f - 0x1.0p-24f))));
+      samples.push_back(scene::area_light_point(
+          shape, aspect, glm::min(glm::vec2(u, v), glm::vec2(1.0f - 0x1.0p-24f))));
     }
   }
   return samples;

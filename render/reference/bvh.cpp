@@ -151,8 +151,8 @@ void Bvh::build(std::vector<BuildItem>& items) {
       for (int split = 1; split < kSahBinCount; ++split) {
         left.expand(bin_box[split - 1]);
         count += bin_count[split - 1];
-        const float cost = left.half_area() * float(count) +
-                           right_area[split] * float(right_count[split]);
+        const float cost =
+            left.half_area() * float(count) + right_area[split] * float(right_count[split]);
         if (count > 0 && right_count[split] > 0 && cost < best_cost) {
           best_cost = cost;
           best_axis = axis;
@@ -168,13 +168,11 @@ void Bvh::build(std::vector<BuildItem>& items) {
 
     const float lo = centroid_bounds.min_m[best_axis];
     const float bins_per_m = float(kSahBinCount) / (centroid_bounds.max_m[best_axis] - lo);
-    auto middle = std::partition(items.begin() + task.begin, items.begin() + task.end,
-                                 [&](const BuildItem& item) {
-                                   int bin = std::min(kSahBinCount - 1,
-                                                      int((item.centroid[best_axis] - lo) *
-                                                          bins_per_m));
-                                   return bin < best_split;
-                                 });
+    auto middle = std::partition(
+        items.begin() + task.begin, items.begin() + task.end, [&](const BuildItem& item) {
+          int bin = std::min(kSahBinCount - 1, int((item.centroid[best_axis] - lo) * bins_per_m));
+          return bin < best_split;
+        });
     const uint32_t mid = uint32_t(middle - items.begin());
     const uint32_t left_child = uint32_t(nodes_.size());
     node.first = left_child;

@@ -35,8 +35,8 @@ class Bvh {
   Hit traverse(const Ray& ray) const;
 
   std::vector<Node> nodes_;
-  std::vector<Triangle> triangles_;        // in leaf order
-  std::vector<uint32_t> original_index_;   // leaf order → constructor order
+  std::vector<Triangle> triangles_;       // in leaf order
+  std::vector<uint32_t> original_index_;  // leaf order → constructor order
 };
 
 }  // namespace hatchlight::reference

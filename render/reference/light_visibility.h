@@ -34,8 +34,7 @@ class LightVisibility {
 
   // 1 lit … 0 shadowed. `seed` fixes the area samples' jitter (one seed per pixel).
   float visibility(const glm::vec3& point_m, const glm::vec3& geometric_normal,
-                   const ReferenceLight& light, const LightSampling& sampling,
-                   uint64_t seed) const;
+                   const ReferenceLight& light, const LightSampling& sampling, uint64_t seed) const;
 
  private:
   bool blocked(const glm::vec3& origin_m, const glm::vec3& sample_offset_m,

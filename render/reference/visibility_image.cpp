@@ -44,7 +44,8 @@ float shadow_ray_offset_m(const scene::Scene& scene) {
   const glm::vec3 farthest = glm::max(glm::abs(box.min_m), glm::abs(box.max_m));
   const float scale_m =
       std::max({glm::length(box.max_m - box.min_m), farthest.x, farthest.y, farthest.z});
-  return kShadowRayOffsetPerSceneScale * (std::isfinite(scale_m) && scale_m > 0.0f ? scale_m : 1.0f);
+  return kShadowRayOffsetPerSceneScale *
+         (std::isfinite(scale_m) && scale_m > 0.0f ? scale_m : 1.0f);
 }
 
 std::vector<SurfaceHit> visible_surfaces(const scene::Scene& scene, const CameraView& camera) {
@@ -61,7 +62,8 @@ std::vector<SurfaceHit> visible_surfaces(const scene::Scene& scene, const Camera
         const Triangle& surface = visible.triangles[hit.triangle];
         SurfaceHit& out = hits[size_t(j) * size_t(camera.width_px) + size_t(i)];
         out.object = int32_t(visible.object_index[hit.triangle]);
-        out.point_m = hit.barycentric.x * surface.a + hit.barycentric.y * surface.b + hit.barycentric.z * surface.c;
+        out.point_m = hit.barycentric.x * surface.a + hit.barycentric.y * surface.b +
+                      hit.barycentric.z * surface.c;
         out.normal = geometric_normal(surface, -glm::normalize(ray.direction));
       }
     }
@@ -76,8 +78,8 @@ LightVisibility scene_casters(const scene::Scene& scene) {
 }
 
 std::vector<float> surface_visibility(const scene::Scene& scene, const LightVisibility& shadows,
-                                      std::span<const SurfaceHit> hits, int width_px, const ReferenceLight& light,
-                                      const LightSampling& sampling) {
+                                      std::span<const SurfaceHit> hits, int width_px,
+                                      const ReferenceLight& light, const LightSampling& sampling) {
   std::vector<float> values(hits.size(), kBackgroundVisibility);
   for_each_tile(width_px, int(hits.size() / size_t(width_px)), kTilePx, [&](const TileRect& tile) {
     for (int j = tile.y_begin; j < tile.y_end; ++j) {
@@ -85,9 +87,10 @@ std::vector<float> surface_visibility(const scene::Scene& scene, const LightVisi
         const size_t pixel = size_t(j) * size_t(width_px) + size_t(i);
         if (hits[pixel].object == kNoObject) continue;
         const SurfaceHit& hit = hits[pixel];
-        values[pixel] = scene.objects[size_t(hit.object)].receives_shadow
-                            ? shadows.visibility(hit.point_m, hit.normal, light, sampling, kSampleSeed ^ pixel)
-                            : 1.0f;
+        values[pixel] =
+            scene.objects[size_t(hit.object)].receives_shadow
+                ? shadows.visibility(hit.point_m, hit.normal, light, sampling, kSampleSeed ^ pixel)
+                : 1.0f;
       }
     }
   });
@@ -96,8 +99,8 @@ std::vector<float> surface_visibility(const scene::Scene& scene, const LightVisi
 
 std::vector<float> render_visibility(const scene::Scene& scene, const CameraView& camera,
                                      const ReferenceLight& light, const LightSampling& sampling) {
-  return surface_visibility(scene, scene_casters(scene), visible_surfaces(scene, camera), camera.width_px, light,
-                            sampling);
+  return surface_visibility(scene, scene_casters(scene), visible_surfaces(scene, camera),
+                            camera.width_px, light, sampling);
 }
 
 }  // namespace hatchlight::reference

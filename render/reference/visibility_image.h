@@ -1,7 +1,7 @@
 #pragma once
 // The exact visibility image: for each pixel centre of the camera, the visible surface and
-// how much of the light it sees, in the renderer's visibility format (docs/architecture.md, "Formats"): rows bottom
-// to top, 1 lit … 0 shadowed, −1 where no surface is hit.
+// how much of the light it sees, in the renderer's visibility format (docs/architecture.md,
+// "Formats"): rows bottom to top, 1 lit … 0 shadowed, −1 where no surface is hit.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -57,7 +57,7 @@ LightVisibility scene_casters(const scene::Scene& scene);
 // callers that keep both while the light moves. `hits`: an image `width_px` wide, as
 // visible_surfaces makes it; `shadows`: scene_casters(scene). Uses every core.
 std::vector<float> surface_visibility(const scene::Scene& scene, const LightVisibility& shadows,
-                                      std::span<const SurfaceHit> hits, int width_px, const ReferenceLight& light,
-                                      const LightSampling& sampling);
+                                      std::span<const SurfaceHit> hits, int width_px,
+                                      const ReferenceLight& light, const LightSampling& sampling);
 
 }  // namespace hatchlight::reference

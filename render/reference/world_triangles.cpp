@@ -19,8 +19,8 @@ WorldTriangles collect_world_triangles(const scene::Scene& scene, const ObjectFi
     const std::vector<glm::vec3> positions = world_positions(object);
     const std::vector<uint32_t>& indices = object.mesh.indices;
     for (size_t i = 0; i + 2 < indices.size(); i += 3) {
-      out.triangles.push_back({positions[indices[i]], positions[indices[i + 1]],
-                               positions[indices[i + 2]]});
+      out.triangles.push_back(
+          {positions[indices[i]], positions[indices[i + 1]], positions[indices[i + 2]]});
       out.object_index.push_back(object_index);
     }
   }

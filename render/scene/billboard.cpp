@@ -10,7 +10,9 @@ namespace {
 // Below this fraction of the eye's distance the eye is taken to be on the axis.
 constexpr float kOnAxisFraction = 1e-4f;
 
-glm::vec3 camera_forward(const Camera& camera) { return glm::normalize(camera.target_m - camera.eye_m); }
+glm::vec3 camera_forward(const Camera& camera) {
+  return glm::normalize(camera.target_m - camera.eye_m);
+}
 
 // The camera's screen up: camera.up made perpendicular to where it looks.
 glm::vec3 screen_up(const Camera& camera) {
@@ -52,7 +54,8 @@ Mesh make_billboard(const BillboardParams& params, const BillboardBasis& basis) 
   const glm::vec2 hatch = sprite_hatch_per_uv(params);
   for (int corner = 0; corner < 4; ++corner) {
     const glm::vec2 uv(float(corner & 1), float(corner >> 1));
-    const glm::vec3 p = basis.right * ((uv.x - 0.5f) * params.width_m) + basis.up * (uv.y * params.height_m);
+    const glm::vec3 p =
+        basis.right * ((uv.x - 0.5f) * params.width_m) + basis.up * (uv.y * params.height_m);
     mesh.vertices.push_back({p, basis.normal, uv * hatch});
   }
   mesh.indices = {0, 1, 2, 1, 3, 2};
@@ -60,10 +63,14 @@ Mesh make_billboard(const BillboardParams& params, const BillboardBasis& basis) 
 }
 
 bool parse_sprite(std::string_view name, Sprite& sprite) {
-  if (name == "tree") sprite = Sprite::Tree;
-  else if (name == "figure") sprite = Sprite::Figure;
-  else if (name == "card") sprite = Sprite::Card;
-  else return false;
+  if (name == "tree")
+    sprite = Sprite::Tree;
+  else if (name == "figure")
+    sprite = Sprite::Figure;
+  else if (name == "card")
+    sprite = Sprite::Card;
+  else
+    return false;
   return true;
 }
 

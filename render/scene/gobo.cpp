@@ -13,7 +13,8 @@ constexpr int kStripeTexels = 16;
 
 bool window_glass(int x, int y) {
   const int n = kGoboSizeTexels;
-  const bool frame = x < kFrameTexels || y < kFrameTexels || x >= n - kFrameTexels || y >= n - kFrameTexels;
+  const bool frame =
+      x < kFrameTexels || y < kFrameTexels || x >= n - kFrameTexels || y >= n - kFrameTexels;
   const bool bars = std::abs(2 * x + 1 - n) < kBarTexels || std::abs(2 * y + 1 - n) < kBarTexels;
   return !frame && !bars;
 }

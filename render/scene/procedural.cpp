@@ -49,8 +49,7 @@ Mesh make_trefoil_knot(const TrefoilParams& params) {
                            glm::dot(closing, normal[0]));
 
   const float tiles_along = whole_tiles(curve_length_m, params.strokes_per_m);
-  const float tiles_around =
-      whole_tiles(two_pi * params.tube_radius_m, params.strokes_per_m);
+  const float tiles_around = whole_tiles(two_pi * params.tube_radius_m, params.strokes_per_m);
 
   Mesh mesh;
   mesh.vertices.reserve(size_t(along + 1) * size_t(around + 1));
@@ -65,7 +64,8 @@ Mesh make_trefoil_knot(const TrefoilParams& params) {
     for (int j = 0; j <= around; ++j) {
       float angle = two_pi * float(j) / float(around);
       glm::vec3 radial = n0 * std::cos(angle) + b0 * std::sin(angle);
-      mesh.vertices.push_back({centre[k] + params.tube_radius_m * radial, radial,
+      mesh.vertices.push_back({centre[k] + params.tube_radius_m * radial,
+                               radial,
                                {fraction * tiles_along, float(j) / float(around) * tiles_around}});
     }
   }
@@ -109,7 +109,8 @@ Mesh make_disc(const DiscParams& params) {
 Mesh make_sphere(const SphereParams& params) {
   Mesh mesh;
   const int around = params.segments_around, rings = params.rings;
-  const float tiles_around = whole_tiles(glm::two_pi<float>() * params.radius_m, params.strokes_per_m);
+  const float tiles_around =
+      whole_tiles(glm::two_pi<float>() * params.radius_m, params.strokes_per_m);
   const float tiles_up = std::max(1.0f, glm::pi<float>() * params.radius_m * params.strokes_per_m);
   for (int r = 0; r <= rings; ++r) {
     float polar = glm::pi<float>() * float(r) / float(rings);
@@ -117,9 +118,10 @@ Mesh make_sphere(const SphereParams& params) {
       float azimuth = glm::two_pi<float>() * float(a) / float(around);
       glm::vec3 n(std::sin(polar) * std::cos(azimuth), std::cos(polar),
                   std::sin(polar) * std::sin(azimuth));
-      mesh.vertices.push_back({params.radius_m * n, n,
-                               {float(a) / float(around) * tiles_around,
-                                float(r) / float(rings) * tiles_up}});
+      mesh.vertices.push_back(
+          {params.radius_m * n,
+           n,
+           {float(a) / float(around) * tiles_around, float(r) / float(rings) * tiles_up}});
     }
   }
   const uint32_t row = uint32_t(around + 1);
@@ -157,16 +159,20 @@ Mesh make_box(const BoxParams& params) {
   Mesh mesh;
   const glm::vec3 half = 0.5f * params.size_m;
   // Each face: its normal and two in-plane axes (u × v = normal, so the quad winds outwards).
-  const glm::vec3 faces[6][3] = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-                                 {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
-                                 {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
+  const glm::vec3 faces[6][3] = {
+      {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+      {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+      {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
   for (const auto& [normal, u, v] : faces) {
     const uint32_t first = uint32_t(mesh.vertices.size());
-    for (const glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+    for (const glm::vec2 corner :
+         {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
       const glm::vec3 p = half * (normal + corner.x * u + corner.y * v);
-      mesh.vertices.push_back({p, normal, glm::vec2(glm::dot(p, u), glm::dot(p, v)) * params.strokes_per_m});
+      mesh.vertices.push_back(
+          {p, normal, glm::vec2(glm::dot(p, u), glm::dot(p, v)) * params.strokes_per_m});
     }
-    mesh.indices.insert(mesh.indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+    mesh.indices.insert(mesh.indices.end(),
+                        {first, first + 1, first + 2, first, first + 2, first + 3});
   }
   return mesh;
 }
@@ -175,10 +181,12 @@ Mesh make_triangle_mesh(std::span<const glm::vec3> vertices_m,
                         std::span<const std::array<uint32_t, 3>> triangles, float strokes_per_m) {
   Mesh mesh;
   for (const std::array<uint32_t, 3>& triangle : triangles) {
-    const glm::vec3 a = vertices_m[triangle[0]], b = vertices_m[triangle[1]], c = vertices_m[triangle[2]];
+    const glm::vec3 a = vertices_m[triangle[0]], b = vertices_m[triangle[1]],
+                    c = vertices_m[triangle[2]];
     const glm::vec3 cross = glm::cross(b - a, c - a);
     const float length = glm::length(cross);
-    const glm::vec3 normal = length > 0.0f && std::isfinite(length) ? cross / length : glm::vec3(0, 1, 0);
+    const glm::vec3 normal =
+        length > 0.0f && std::isfinite(length) ? cross / length : glm::vec3(0, 1, 0);
     // Hatch coordinates: the two axes of the plane the normal points least along.
     const glm::vec3 n = glm::abs(normal);
     const int drop = n.x >= n.y && n.x >= n.z ? 0 : (n.y >= n.z ? 1 : 2);

@@ -8,10 +8,10 @@
 namespace hatchlight::scene {
 
 struct TrefoilParams {
-  float knot_scale_m = 0.45f;    // the curve (sin t + 2 sin 2t, ...) spans about ±3 units
+  float knot_scale_m = 0.45f;  // the curve (sin t + 2 sin 2t, ...) spans about ±3 units
   float tube_radius_m = 0.32f;
-  int segments_along = 360;      // rings along the curve
-  int segments_around = 24;      // vertices per ring
+  int segments_along = 360;  // rings along the curve
+  int segments_around = 24;  // vertices per ring
   float strokes_per_m = kDefaultStrokesPerM;
 };
 
@@ -41,7 +41,8 @@ struct BoxParams {
   float strokes_per_m = kDefaultStrokesPerM;
 };
 
-// An axis-aligned box centred at the origin: four vertices a face with the face's normal, so edges stay sharp; strokes run along each face's first axis.
+// An axis-aligned box centred at the origin: four vertices a face with the face's normal, so edges
+// stay sharp; strokes run along each face's first axis.
 Mesh make_box(const BoxParams& params);
 
 // A UV sphere centred at the origin; strokes run along the parallels.

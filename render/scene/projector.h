@@ -15,9 +15,9 @@ struct Projector {
   glm::vec3 target_m{0.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fov_y_deg = 30.0f;
-  float aspect = 1.0f;         // slide width / height
+  float aspect = 1.0f;          // slide width / height
   std::string gobo = "window";  // scene/gobo.h names the slides
-  float intensity = 0.6f;      // tone added where the slide is clear and the surface faces it
+  float intensity = 0.6f;       // tone added where the slide is clear and the surface faces it
 
   glm::mat4 view_projection() const;
 };

@@ -51,7 +51,7 @@ struct LightRig {
 
 struct LightPose {
   LightType type = LightType::Point;
-  glm::vec3 position_m{0.0f};  // point light
+  glm::vec3 position_m{0.0f};              // point light
   glm::vec3 direction{0.0f, -1.0f, 0.0f};  // towards the scene (directional; spot: its aim), unit
   float spot_half_angle_deg = 180.0f;      // spot: half the cone; others light every way
   AreaShape area_shape = AreaShape::Disc;  // as LightRig
@@ -83,7 +83,7 @@ struct SceneObject {
   // by its material's ρ), and shadows virtual objects as a caster.
   bool real = false;
   std::string material = {};  // real objects of one material share ρ; default: the object's name
-  bool glow = false;  // haloed when the glow.enabled control is on
+  bool glow = false;          // haloed when the glow.enabled control is on
   Sprite sprite = Sprite::None;  // a billboard's shape (alpha-tested), else None
   glm::vec2 sprite_hatch_per_uv{1.0f};
 };
@@ -93,8 +93,8 @@ struct PlateSource {
   // The live camera (libcamera's first) at this size in pixels; the renderer owns it then, so
   // the input daemon must not also use it for the flashlight.
   std::optional<glm::ivec2> camera;
-  std::string path;                     // else: a video file or image sequence ("shots/%04d.png")
-  std::optional<double> frames_per_s;   // the file's own rate when absent
+  std::string path;                    // else: a video file or image sequence ("shots/%04d.png")
+  std::optional<double> frames_per_s;  // the file's own rate when absent
   bool loop = true;
 };
 
@@ -110,8 +110,8 @@ struct Scene {
   LightRig light;
   std::vector<SceneObject> objects;
   std::optional<Projector> projector;  // [projector]: a slide projector, if the scene has one
-  control::Update initial_controls;  // from the file's [controls] table, validated
-  std::optional<PlateSource> plate;  // the [mixed] table: what mode=mixed composites over
+  control::Update initial_controls;    // from the file's [controls] table, validated
+  std::optional<PlateSource> plate;    // the [mixed] table: what mode=mixed composites over
 
   Aabb bounds(bool casters, bool receivers) const;  // world space, objects matching either flag
 };
@@ -119,8 +119,9 @@ struct Scene {
 // Parses a scene file. Throws SceneError "FILE:LINE: FIELD: message".
 Scene load_scene_file(const std::string& path);
 
-// `name_or_path`: a file path (ends in .toml, or starts with / or .), or a name looked up as scenes/NAME.toml in the config
-// directories (HATCHLIGHT_CONFIG_DIR, the build's source config/, /etc/hatchlight, /usr/share/hatchlight).
+// `name_or_path`: a file path (ends in .toml, or starts with / or .), or a name looked up as
+// scenes/NAME.toml in the config directories (HATCHLIGHT_CONFIG_DIR, the build's source config/,
+// /etc/hatchlight, /usr/share/hatchlight).
 std::string resolve_scene_path(const std::string& name_or_path);
 // The first of HATCHLIGHT_CONFIG_DIR, the build's source config/, /etc/hatchlight and
 // /usr/share/hatchlight that holds relative_path ("styles.toml"), or none.

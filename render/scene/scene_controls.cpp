@@ -4,8 +4,8 @@
 
 namespace hatchlight::scene {
 
-control::ChangeSet apply_tokens(control::ControlState& state, const std::vector<std::string>& tokens,
-                                const std::string& origin) {
+control::ChangeSet apply_tokens(control::ControlState& state,
+                                const std::vector<std::string>& tokens, const std::string& origin) {
   control::Update update;
   for (const std::string& token : tokens) {
     control::Result<control::Assignment> assignment = control::parse_assignment(token);
@@ -17,7 +17,8 @@ control::ChangeSet apply_tokens(control::ControlState& state, const std::vector<
   }
   control::Result<control::ChangeSet> changes = state.apply(update);
   if (!changes) {
-    throw std::runtime_error(origin + ": " + changes.error().field + ": " + changes.error().message);
+    throw std::runtime_error(origin + ": " + changes.error().field + ": " +
+                             changes.error().message);
   }
   return changes.value();
 }
@@ -29,7 +30,8 @@ LightControls resolve_light_controls(const control::ControlState& state) {
           .radius_m = state.number("light.radius")};
 }
 
-control::ControlState initial_controls(const Scene& scene, const std::vector<std::string>& set_tokens) {
+control::ControlState initial_controls(const Scene& scene,
+                                       const std::vector<std::string>& set_tokens) {
   control::ControlState state;
   control::Result<control::ChangeSet> from_scene = state.apply(scene.initial_controls);
   if (!from_scene) {

@@ -12,11 +12,12 @@ namespace hatchlight::scene {
 
 // Parses and applies "K=V" tokens all or nothing; throws std::runtime_error
 // "ORIGIN: FIELD: message" naming the bad token or key.
-control::ChangeSet apply_tokens(control::ControlState& state, const std::vector<std::string>& tokens,
-                                const std::string& origin);
+control::ChangeSet apply_tokens(control::ControlState& state,
+                                const std::vector<std::string>& tokens, const std::string& origin);
 
 // Throws SceneError or std::runtime_error naming the file, key or token.
-control::ControlState initial_controls(const Scene& scene, const std::vector<std::string>& set_tokens);
+control::ControlState initial_controls(const Scene& scene,
+                                       const std::vector<std::string>& set_tokens);
 
 // The light.* controls of `state`, typed. The frame's resolver (frame/frame_settings.h) and
 // the reference, which is pure CPU, both read the light through this.

@@ -68,7 +68,8 @@ LightRig read_light(const TomlReader& fields) {
     fields.fail(fields.node("type"), "type", "expected \"point\", \"spot\" or \"directional\"");
   }
   fields.vec3("orbit_centre_m", kCoordinateLimitM, rig.orbit_centre_m);
-  if (rig.type == LightType::Spot) fields.number("cone_deg", Range<float>{1.0f, 120.0f}, rig.spot_cone_deg);
+  if (rig.type == LightType::Spot)
+    fields.number("cone_deg", Range<float>{1.0f, 120.0f}, rig.spot_cone_deg);
   std::string shape = "disc";
   fields.text("area_shape", shape);
   if (shape == "rectangle") {
@@ -95,7 +96,8 @@ Projector read_projector(const TomlReader& fields) {
     fields.fail(fields.node("gobo"), "gobo", "expected \"window\" or \"stripes\"");
   }
   const glm::vec3 aim = projector.target_m - projector.position_m;
-  if (glm::length(aim) <= 0.0f) fields.fail(fields.node("target_m"), "target_m", "must differ from position_m");
+  if (glm::length(aim) <= 0.0f)
+    fields.fail(fields.node("target_m"), "target_m", "must differ from position_m");
   require_up_off_aim(fields, aim, projector.up, "the projector's aim");
   return projector;
 }
@@ -138,7 +140,8 @@ const toml::array& bounded_array(const TomlReader& fields, std::string_view fiel
 }
 
 // [[x, y, z], ...]: at least one, at most max_count points.
-std::vector<glm::vec3> read_points(const TomlReader& fields, std::string_view field, size_t max_count) {
+std::vector<glm::vec3> read_points(const TomlReader& fields, std::string_view field,
+                                   size_t max_count) {
   std::vector<glm::vec3> points;
   for (const toml::node& item : bounded_array(fields, field, max_count, "points [x, y, z]")) {
     points.push_back(fields.vec3_at(item, field, kCoordinateLimitM));
@@ -147,8 +150,9 @@ std::vector<glm::vec3> read_points(const TomlReader& fields, std::string_view fi
 }
 
 // [[i, j, k], ...]: at least one triangle, at most max_count, every index < vertex_count.
-std::vector<std::array<uint32_t, 3>> read_triangles(const TomlReader& fields, std::string_view field,
-                                                    size_t max_count, size_t vertex_count) {
+std::vector<std::array<uint32_t, 3>> read_triangles(const TomlReader& fields,
+                                                    std::string_view field, size_t max_count,
+                                                    size_t vertex_count) {
   std::vector<std::array<uint32_t, 3>> triangles;
   for (const toml::node& item : bounded_array(fields, field, max_count, "triangles [i, j, k]")) {
     const toml::array* ijk = item.as_array();
@@ -157,7 +161,8 @@ std::vector<std::array<uint32_t, 3>> read_triangles(const TomlReader& fields, st
     for (size_t i = 0; i < 3; ++i) {
       std::optional<int64_t> index = ijk->get(i)->value_exact<int64_t>();
       if (!index || *index < 0 || size_t(*index) >= vertex_count) {
-        fields.fail(&item, field, "indices must be integers in [0, " + std::to_string(vertex_count - 1) + "]");
+        fields.fail(&item, field,
+                    "indices must be integers in [0, " + std::to_string(vertex_count - 1) + "]");
       }
       triangle[i] = uint32_t(*index);
     }
@@ -238,7 +243,8 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
       fields.fail(fields.node("facing"), "facing", "expected \"screen\" or \"axis\"");
     }
     fields.vec3("axis", kCoordinateLimitM, params.axis);
-    if (glm::length(params.axis) <= 0.0f) fields.fail(fields.node("axis"), "axis", "must not be zero");
+    if (glm::length(params.axis) <= 0.0f)
+      fields.fail(fields.node("axis"), "axis", "must not be zero");
     fields.number("width_m", kBillboardSideM, params.width_m);
     fields.number("height_m", kBillboardSideM, params.height_m);
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
@@ -251,7 +257,8 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
     object.mesh = make_billboard(params, billboard_basis(params, camera, translate));
   } else {
     fields.fail(fields.node("mesh"), "mesh",
-                "expected \"trefoil\", \"disc\", \"sphere\", \"plane\", \"box\", \"triangles\" or \"billboard\"");
+                "expected \"trefoil\", \"disc\", \"sphere\", \"plane\", \"box\", \"triangles\" or "
+                "\"billboard\"");
   }
   fields.reject_unknown();
   object.model = glm::scale(glm::translate(glm::mat4(1.0f), translate), glm::vec3(scale));
@@ -268,11 +275,13 @@ PlateSource read_plate(const TomlReader& fields, const std::string& path) {
     fields.integer("height_px", kPlateSidePx, size_px.y);
     plate.camera = size_px;
   } else if (plate.path.empty()) {
-    fields.fail(fields.node("plate"), "plate", "expected \"camera\", a video file or an image sequence");
+    fields.fail(fields.node("plate"), "plate",
+                "expected \"camera\", a video file or an image sequence");
   } else if (std::filesystem::path(plate.path).is_relative()) {
     plate.path = (std::filesystem::path(path).parent_path() / plate.path).string();
   }
-  if (double frames_per_s = 0.0; fields.number("frames_per_s", Range<double>{0.1, 1000.0}, frames_per_s)) {
+  if (double frames_per_s = 0.0;
+      fields.number("frames_per_s", Range<double>{0.1, 1000.0}, frames_per_s)) {
     plate.frames_per_s = frames_per_s;
   }
   fields.boolean("loop", plate.loop);
@@ -288,14 +297,16 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
   const std::optional<TomlReader> camera = top.section("camera");
   if (!camera) top.fail(nullptr, "camera", "missing table [camera]");
   scene.camera = read_camera(*camera);
-  if (const std::optional<TomlReader> light = top.section("light")) scene.light = read_light(*light);
+  if (const std::optional<TomlReader> light = top.section("light"))
+    scene.light = read_light(*light);
   if (const std::optional<TomlReader> projector = top.section("projector")) {
     scene.projector = read_projector(*projector);
   }
   if (const std::optional<TomlReader> controls = top.section("controls")) {
     scene.initial_controls = read_controls(*controls);
   }
-  if (const std::optional<TomlReader> mixed = top.section("mixed")) scene.plate = read_plate(*mixed, path);
+  if (const std::optional<TomlReader> mixed = top.section("mixed"))
+    scene.plate = read_plate(*mixed, path);
   const toml::node* object_node = top.node("object");
   const toml::array* objects = object_node ? object_node->as_array() : nullptr;
   if (objects == nullptr || objects->empty()) {
@@ -303,8 +314,9 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
   }
   if (objects->size() > kMaxSceneObjects) {
     top.fail(objects->get(kMaxSceneObjects), "object",
-             "at most " + std::to_string(kMaxSceneObjects) + " [[object]] tables in a scene (this one has " +
-                 std::to_string(objects->size()) + "; the G-buffer's object id is 8 bits)");
+             "at most " + std::to_string(kMaxSceneObjects) +
+                 " [[object]] tables in a scene (this one has " + std::to_string(objects->size()) +
+                 "; the G-buffer's object id is 8 bits)");
   }
   for (size_t i = 0; i < objects->size(); ++i) {
     const toml::table* table = objects->get(i)->as_table();

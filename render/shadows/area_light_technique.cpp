@@ -31,8 +31,8 @@ scene::LightPose sample_pose(const scene::LightPose& centre, float radius_m, flo
 }  // namespace
 
 AreaLightTechnique::AreaLightTechnique()
-    : point_sample_program_(gl::Program::from_files("fullscreen.vert", "area_sample_visibility.frag",
-                                                    "#define DIRECTIONAL_LIGHT 0\n")),
+    : point_sample_program_(gl::Program::from_files(
+          "fullscreen.vert", "area_sample_visibility.frag", "#define DIRECTIONAL_LIGHT 0\n")),
       directional_sample_program_(gl::Program::from_files(
           "fullscreen.vert", "area_sample_visibility.frag", "#define DIRECTIONAL_LIGHT 1\n")),
       resolve_program_(gl::Program::from_files("fullscreen.vert", "area_resolve.frag")),
@@ -113,7 +113,7 @@ void AreaLightTechnique::render_visibility(const view::FrameView& view,
     const view::ScreenRect rect = view::intersect(
         view.receiver_rect,
         view::project_to_screen(view::frustum_corners(frustum.view_projection),
-                                 view.view_projection, view.width_px, view.height_px));
+                                view.view_projection, view.width_px, view.height_px));
     if (rect.empty()) continue;
     glBindFramebuffer(GL_FRAMEBUFFER, count_framebuffer_.get());
     glViewport(0, 0, view.width_px, view.height_px);
@@ -125,8 +125,8 @@ void AreaLightTechnique::render_visibility(const view::FrameView& view,
     glColorMask(first_channel, !first_channel, GL_FALSE, GL_FALSE);
     p.use();
     view::bind_gbuffer_inputs(p, view.gbuffer, 1);
-    p.set("u_window_to_world", view::window_to_world(view.inverse_view_projection, view.width_px,
-                                                      view.height_px));
+    p.set("u_window_to_world",
+          view::window_to_world(view.inverse_view_projection, view.width_px, view.height_px));
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, depth_map_.texture());
     glBindSampler(0, compare_sampler_.get());

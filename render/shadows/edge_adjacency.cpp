@@ -72,8 +72,8 @@ EdgeAdjacency::EdgeAdjacency(const std::vector<glm::vec3>& positions,
     const uint32_t kept = uint32_t(triangles_.size());
     triangles_.push_back(tri);
     source_triangle_.push_back(uint32_t(t / 3));
-    triangle_normals_.push_back(glm::cross(positions_[tri.y] - positions_[tri.x],
-                                           positions_[tri.z] - positions_[tri.x]));
+    triangle_normals_.push_back(
+        glm::cross(positions_[tri.y] - positions_[tri.x], positions_[tri.z] - positions_[tri.x]));
     for (int k = 0; k < 3; ++k) {
       uint32_t from = tri[k], to = tri[(k + 1) % 3];
       uint32_t low = std::min(from, to), high = std::max(from, to);

@@ -44,7 +44,7 @@ class EdgeAdjacency {
   const std::vector<glm::uvec3>& triangles() const { return triangles_; }
   uint32_t source_triangle(size_t t) const { return source_triangle_[t]; }
   size_t edge_count() const { return edge_offsets_.size() - 1; }
-  size_t open_edge_count() const { return open_edges_; }          // one triangle
+  size_t open_edge_count() const { return open_edges_; }                  // one triangle
   size_t non_manifold_edge_count() const { return non_manifold_edges_; }  // three or more
   // Every edge's orientations cancel: the mesh bounds a volume (non-manifold allowed).
   bool closed() const { return closed_; }

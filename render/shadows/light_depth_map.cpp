@@ -68,8 +68,8 @@ gl::Sampler depth_compare_sampler(GLenum filter) {
 gl::Sampler raw_depth_sampler() { return clamped_sampler(GL_NEAREST); }
 
 glm::mat4 light_texture_matrix(const LightFrustum& frustum) {
-  const glm::mat4 to_texture(0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 0.5f,
-                             0.0f, 0.5f, 0.5f, 0.5f, 1.0f);
+  const glm::mat4 to_texture(0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f,
+                             0.5f, 0.5f, 0.5f, 1.0f);
   return to_texture * frustum.view_projection;
 }
 
@@ -104,10 +104,10 @@ view::ScreenRect begin_receiver_pass(const view::FrameView& view, const LightFru
   // Shaded only where a shadow can be: inside the screen bounds of the light frustum — every
   // receiver point outside it reads "outside the map", lit — intersected with the receivers'.
   return begin_receiver_pass(
-      view, view::intersect(view.receiver_rect,
-                             view::project_to_screen(view::frustum_corners(frustum.view_projection),
-                                                      view.view_projection, view.width_px,
-                                                      view.height_px)));
+      view, view::intersect(
+                view.receiver_rect,
+                view::project_to_screen(view::frustum_corners(frustum.view_projection),
+                                        view.view_projection, view.width_px, view.height_px)));
 }
 
 view::ScreenRect begin_receiver_pass(const view::FrameView& view, const view::ScreenRect& rect) {

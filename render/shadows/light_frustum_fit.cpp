@@ -60,7 +60,8 @@ LightFrustum fit_light_frustum(const scene::LightPose& light, const scene::Aabb&
     // Nothing behind the light matters; keep near/far ≤ 1e5 for depth precision.
     frustum.far_m = std::max(farthest, 1e-3f) * 1.01f;
     // Every caster inside the cone is at least this deep along its axis.
-    frustum.near_m = std::max((distance_m - radius_m) * std::cos(half_angle), frustum.far_m * 1e-5f);
+    frustum.near_m =
+        std::max((distance_m - radius_m) * std::cos(half_angle), frustum.far_m * 1e-5f);
     frustum.view = glm::lookAt(light.position_m, light.position_m + forward, up_for(forward));
     frustum.projection = glm::perspective(2.0f * half_angle, 1.0f, frustum.near_m, frustum.far_m);
     frustum.texel_m_at_unit_distance = 2.0f * std::tan(half_angle) / float(map_size_texels);
@@ -96,8 +97,9 @@ scene::Aabb receivers_in_view(const scene::Aabb& receivers, const glm::mat4& vie
   const glm::mat4 inverse = glm::inverse(view_projection);
   scene::Aabb frustum_box = scene::Aabb::empty();
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec4 p = inverse * glm::vec4((corner & 1) ? 1.0f : -1.0f, (corner & 2) ? 1.0f : -1.0f,
-                                            (corner & 4) ? 1.0f : -1.0f, 1.0f);
+    const glm::vec4 p =
+        inverse * glm::vec4((corner & 1) ? 1.0f : -1.0f, (corner & 2) ? 1.0f : -1.0f,
+                            (corner & 4) ? 1.0f : -1.0f, 1.0f);
     frustum_box.expand(glm::vec3(p) / p.w);
   }
   const scene::Aabb visible{glm::max(receivers.min_m, frustum_box.min_m),
@@ -117,13 +119,16 @@ bool needs_cube_map(const scene::LightPose& light, const scene::Aabb& casters) {
 CubeFrustum fit_cube_frustum(const scene::LightPose& light, const scene::Aabb& casters,
                              const scene::Aabb& receivers, int map_size_texels) {
   // GL's cube-map face order and orientation: each face looks down its axis with these ups.
-  static const glm::vec3 kAxes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  static const glm::vec3 kUps[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+  static const glm::vec3 kAxes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                     {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+  static const glm::vec3 kUps[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
+                                    {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
   CubeFrustum cube;
   float farthest_m = 1e-3f;
   for (const scene::Aabb* box : {&casters, &receivers}) {
     for (int corner = 0; corner < 8; ++corner) {
-      glm::vec3 p((corner & 1) ? box->max_m.x : box->min_m.x, (corner & 2) ? box->max_m.y : box->min_m.y,
+      glm::vec3 p((corner & 1) ? box->max_m.x : box->min_m.x,
+                  (corner & 2) ? box->max_m.y : box->min_m.y,
                   (corner & 4) ? box->max_m.z : box->min_m.z);
       farthest_m = std::max(farthest_m, glm::length(p - light.position_m));
     }

@@ -32,10 +32,9 @@ NearClipVolume::NearClipVolume(const glm::mat4& inverse_view_projection, const g
   const bool directional = light.w == 0.0f;
   const glm::vec3 towards_light = directional ? glm::vec3(light) : glm::vec3(light) - centre;
   // A point strictly inside the hull: between the rectangle's centre and the light.
-  const glm::vec3 inside = centre + 0.5f * (directional ? glm::normalize(towards_light)
-                                                        : towards_light);
-  const glm::vec3 rectangle_normal =
-      glm::cross(corners[1] - corners[0], corners[3] - corners[0]);
+  const glm::vec3 inside =
+      centre + 0.5f * (directional ? glm::normalize(towards_light) : towards_light);
+  const glm::vec3 rectangle_normal = glm::cross(corners[1] - corners[0], corners[3] - corners[0]);
   add_plane(planes_, rectangle_normal, centre, inside);
   for (int i = 0; i < 4; ++i) {
     const glm::vec3& a = corners[size_t(i)];

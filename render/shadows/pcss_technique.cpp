@@ -51,13 +51,12 @@ const gl::Program& PcssTechnique::visibility_program(int blocker_taps, int filte
   return found->second;
 }
 
-void PcssTechnique::render_visibility(const view::FrameView& view,
-                                      const ShadowSettings& settings) {
+void PcssTechnique::render_visibility(const view::FrameView& view, const ShadowSettings& settings) {
   if (among_casters_.render_if_needed(view, settings)) return;
   const PcssSettings& pcss = settings.pcss;
   const int map_size_texels = settings.map.map_size_texels;
-  frustum_ = fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds,
-                               map_size_texels);
+  frustum_ =
+      fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds, map_size_texels);
   depth_map_.render(view, frustum_, map_size_texels);
   if (begin_receiver_pass(view, frustum_).empty()) return;
 
@@ -67,8 +66,8 @@ void PcssTechnique::render_visibility(const view::FrameView& view,
   const gl::Program& p = visibility_program(blocker_taps, filter_taps, directional);
   p.use();
   view::bind_gbuffer_inputs(p, view.gbuffer, 2);
-  p.set("u_window_to_world", view::window_to_world(view.inverse_view_projection, view.width_px,
-                                                    view.height_px));
+  p.set("u_window_to_world",
+        view::window_to_world(view.inverse_view_projection, view.width_px, view.height_px));
   bind_depth_lookup(p, depth_map_.texture(), compare_sampler_.get(), raw_sampler_.get());
   set_light_lookup_uniforms(p, view.light, frustum_, kBias);
   p.set_array("u_taps", taps_.data(), std::max(blocker_taps, filter_taps));

@@ -84,9 +84,8 @@ void PlanarTechnique::render_visibility(const view::FrameView& view, const Shado
     p.set("u_receiver_id", GLuint(receiver_plane.object_index + 1));
     // Every caster, the receiver too if it casts: what lies on or behind the plane is
     // discarded per fragment by its height, so no caster needs sorting out here.
-    view.gpu_scene->draw(view::DrawSet::Casters, [&](const view::DrawnObject& object) {
-      p.set("u_model", object.model);
-    });
+    view.gpu_scene->draw(view::DrawSet::Casters,
+                         [&](const view::DrawnObject& object) { p.set("u_model", object.model); });
   }
   glDisable(GL_SCISSOR_TEST);
   clear_shadowed_bit();

@@ -28,9 +28,9 @@ const gl::Program& ShadowMapTechnique::visibility_program(int taps, bool directi
 }
 
 view::ScreenRect ShadowMapTechnique::prepare_single_map(const view::FrameView& view,
-                                                         int map_size_texels, int taps) {
-  frustum_ = fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds,
-                               map_size_texels);
+                                                        int map_size_texels, int taps) {
+  frustum_ =
+      fit_light_frustum(view.light, view.caster_bounds, view.receiver_bounds, map_size_texels);
   depth_map_.render(view, frustum_, map_size_texels);
   const view::ScreenRect rect = begin_receiver_pass(view, frustum_);
   if (rect.empty()) return rect;
@@ -42,9 +42,9 @@ view::ScreenRect ShadowMapTechnique::prepare_single_map(const view::FrameView& v
 }
 
 view::ScreenRect ShadowMapTechnique::prepare_cube_map(const view::FrameView& view,
-                                                       int map_size_texels, int taps) {
-  const CubeFrustum cube = fit_cube_frustum(view.light, view.caster_bounds, view.receiver_bounds,
-                                            map_size_texels);
+                                                      int map_size_texels, int taps) {
+  const CubeFrustum cube =
+      fit_cube_frustum(view.light, view.caster_bounds, view.receiver_bounds, map_size_texels);
   if (!cube_map_) cube_map_.emplace();
   cube_map_->render(view, cube, map_size_texels);
   // The lookup uniforms need only the depth range and texel size.
@@ -75,11 +75,11 @@ void ShadowMapTechnique::render_visibility(const view::FrameView& view,
                                 : prepare_single_map(view, map_size_texels, taps);
   if (shaded_rect_.empty()) return;
 
-  const gl::Program& p = visibility_program(taps, view.light.type == scene::LightType::Directional,
-                                            used_cube_map_);
+  const gl::Program& p =
+      visibility_program(taps, view.light.type == scene::LightType::Directional, used_cube_map_);
   view::bind_gbuffer_inputs(p, view.gbuffer, 2);
-  p.set("u_window_to_world", view::window_to_world(view.inverse_view_projection, view.width_px,
-                                                    view.height_px));
+  p.set("u_window_to_world",
+        view::window_to_world(view.inverse_view_projection, view.width_px, view.height_px));
   set_light_lookup_uniforms(p, view.light, frustum_,
                             DepthBias{.constant_m = options_.constant_bias_m,
                                       .normal_offset_texels = options_.normal_offset_texels});

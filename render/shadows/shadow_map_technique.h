@@ -25,9 +25,9 @@
 namespace hatchlight::shadows {
 
 struct ShadowMapOptions {
-  bool filtered = true;              // pcf: Poisson taps with hardware 2×2 compare; map: 1 NEAREST tap
-  float constant_bias_m = 0.01f;     // towards the light
-  float normal_offset_texels = 1.5f; // along the normal, scaled by slope
+  bool filtered = true;  // pcf: Poisson taps with hardware 2×2 compare; map: 1 NEAREST tap
+  float constant_bias_m = 0.01f;      // towards the light
+  float normal_offset_texels = 1.5f;  // along the normal, scaled by slope
   float filter_radius_texels = 1.5f;
 };
 

@@ -58,8 +58,8 @@ void ShadowVolumeTechnique::ensure_casters(const scene::Scene& scene) {
     for (const scene::Vertex& v : object.mesh.vertices) positions.push_back(v.position_m);
     const float diagonal_m = glm::distance(object.mesh.bounds_min(), object.mesh.bounds_max());
     EdgeAdjacency adjacency(positions, object.mesh.indices, kWeldToleranceFraction * diagonal_m);
-    const scene::Aabb world = scene::transform_bounds(
-        {object.mesh.bounds_min(), object.mesh.bounds_max()}, object.model);
+    const scene::Aabb world =
+        scene::transform_bounds({object.mesh.bounds_min(), object.mesh.bounds_max()}, object.model);
     casters_.push_back(Caster{int(i), object.model, std::move(positions), &object.mesh.indices,
                               std::move(adjacency), world.centre(), world.radius_m()});
   }
@@ -72,8 +72,7 @@ void ShadowVolumeTechnique::ensure_targets(const view::FrameView& view) {
   GLint visibility_texture = 0;
   glBindFramebuffer(GL_FRAMEBUFFER, view.visibility_framebuffer);
   glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
-                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
-                                        &visibility_texture);
+                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &visibility_texture);
   if (GLuint(visibility_texture) == attached_visibility_texture_ && view.width_px == width_px_ &&
       view.height_px == height_px_) {
     return;
@@ -145,8 +144,8 @@ void ShadowVolumeTechnique::render_visibility(const view::FrameView& view,
                         near_clip.may_intersect(caster.centre_m, caster.radius_m));
     const glm::vec4 light_model = glm::inverse(caster.model) * light_world;
     const GLint first = GLint(volume_vertex_data_.size());
-    append_shadow_volume({&caster.adjacency, &caster.positions, caster.indices}, light_model,
-                         zfail, weights_, silhouette_, volume_vertex_data_);
+    append_shadow_volume({&caster.adjacency, &caster.positions, caster.indices}, light_model, zfail,
+                         weights_, silhouette_, volume_vertex_data_);
     const GLsizei count = GLsizei(volume_vertex_data_.size()) - first;
     if (count > 0) ranges_.push_back({&caster, first, count, zfail});
   }

@@ -11,15 +11,14 @@ GpuScene::GpuScene(const scene::Scene& scene) {
     mesh.vertices = gl::Buffer::create();
     mesh.indices = gl::Buffer::create();
     mesh.index_count = GLsizei(object.mesh.indices.size());
-    mesh.object = {object.model, object.casts_shadow, object.receives_shadow, int(meshes_.size()),
-                   object.sprite, object.sprite_hatch_per_uv};
+    mesh.object = {object.model,        object.casts_shadow, object.receives_shadow,
+                   int(meshes_.size()), object.sprite,       object.sprite_hatch_per_uv};
     glBindVertexArray(mesh.vertex_array.get());
     glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.get());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(object.mesh.vertices.size() * sizeof(scene::Vertex)),
                  object.mesh.vertices.data(), GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.get());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 GLsizeiptr(object.mesh.indices.size() * sizeof(uint32_t)),
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(object.mesh.indices.size() * sizeof(uint32_t)),
                  object.mesh.indices.data(), GL_STATIC_DRAW);
     auto attribute = [](GLuint location, GLint size, size_t offset) {
       glEnableVertexAttribArray(location);

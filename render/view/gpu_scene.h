@@ -22,7 +22,7 @@ struct DrawnObject {
   glm::mat4 model{1.0f};
   bool casts_shadow = true;
   bool receives_shadow = true;
-  int index = 0;  // position in the scene's object list
+  int index = 0;                               // position in the scene's object list
   scene::Sprite sprite = scene::Sprite::None;  // alpha-tested billboard shape (sprite_alpha.glsl)
   glm::vec2 sprite_hatch_per_uv{1.0f};
 };

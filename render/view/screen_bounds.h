@@ -57,8 +57,8 @@ inline std::array<glm::vec3, 8> frustum_corners(const glm::mat4& view_projection
 // clamped to the screen and grown by `margin_px`. A corner on or behind the camera plane
 // (w ≤ near epsilon) makes the projection unbounded: the whole screen is returned.
 inline ScreenRect project_to_screen(const std::array<glm::vec3, 8>& corners,
-                                    const glm::mat4& view_projection, int width_px,
-                                    int height_px, int margin_px = 2) {
+                                    const glm::mat4& view_projection, int width_px, int height_px,
+                                    int margin_px = 2) {
   const ScreenRect screen = full_screen(width_px, height_px);
   float min_x = 1e30f, min_y = 1e30f, max_x = -1e30f, max_y = -1e30f;
   for (const glm::vec3& corner : corners) {

@@ -41,21 +41,24 @@ class BenchCommand : public ::testing::Test {
     dir_ = new std::string(::testing::TempDir() + "/bench_command_test");
     std::filesystem::remove_all(*dir_);
     const std::string command = std::string(HATCHLIGHT_BINARY) + " bench --scene default --quick " +
-                                kSize + " --frames 2 --samples 4 --out " + *dir_ + "/out --cache-dir " +
-                                *dir_ + "/cache > " + *dir_ + ".stdout 2> " + *dir_ + ".stderr";
+                                kSize + " --frames 2 --samples 4 --out " + *dir_ +
+                                "/out --cache-dir " + *dir_ + "/cache > " + *dir_ + ".stdout 2> " +
+                                *dir_ + ".stderr";
     status_ = std::system(command.c_str());
   }
   static void TearDownTestSuite() {
     std::filesystem::remove_all(*dir_);
     delete dir_;
   }
-  static BenchTable table() { return decode_json(read_text(*dir_ + "/out/bench.json"), "bench.json"); }
+  static BenchTable table() {
+    return decode_json(read_text(*dir_ + "/out/bench.json"), "bench.json");
+  }
   // Runs `hatchlight render --technique auto`; returns its log (which names the choice).
   static std::string render_auto(const std::string& extra, const std::string& cache = "/cache") {
     const std::string log = *dir_ + ".render.stderr";
-    const std::string command = std::string(HATCHLIGHT_BINARY) + " render --scene default " + kSize +
-                                " --technique auto --cache-dir " + *dir_ + cache + " " + extra +
-                                " > " + *dir_ + ".render.stdout 2> " + log;
+    const std::string command = std::string(HATCHLIGHT_BINARY) + " render --scene default " +
+                                kSize + " --technique auto --cache-dir " + *dir_ + cache + " " +
+                                extra + " > " + *dir_ + ".render.stdout 2> " + log;
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     return read_text(log) + read_text(*dir_ + ".render.stdout");
   }
@@ -104,8 +107,9 @@ TEST_F(BenchCommand, ParetoFrontIsExactlyTheUndominatedRows) {
     bool dominated = false;
     for (const BenchRow& b : t.rows) {
       if (b.bench_case.light != a.bench_case.light) continue;
-      dominated = dominated || (b.median_ms <= a.median_ms && headline_error(b) <= headline_error(a) &&
-                                (b.median_ms < a.median_ms || headline_error(b) < headline_error(a)));
+      dominated =
+          dominated || (b.median_ms <= a.median_ms && headline_error(b) <= headline_error(a) &&
+                        (b.median_ms < a.median_ms || headline_error(b) < headline_error(a)));
     }
     EXPECT_EQ(a.pareto, !dominated) << case_label(a.bench_case);
   }
@@ -121,7 +125,9 @@ TEST_F(BenchCommand, CsvMarkdownSvgAndCacheAgreeWithTheJson) {
   const std::string svg = read_text(*dir_ + "/out/pareto.svg");
   EXPECT_TRUE(svg.starts_with("<svg ") && svg.ends_with("</svg>\n"));
   size_t circles = 0;
-  for (size_t at = svg.find("<circle cx"); at != std::string::npos; at = svg.find("<circle cx", at + 1)) ++circles;
+  for (size_t at = svg.find("<circle cx"); at != std::string::npos;
+       at = svg.find("<circle cx", at + 1))
+    ++circles;
   EXPECT_EQ(circles, t.rows.size() + 6) << "one point per row, one legend dot per technique";
   const CachedTable cached = load_cached_table(*dir_ + "/cache", t.source);
   ASSERT_TRUE(cached.table) << cached.why_not;

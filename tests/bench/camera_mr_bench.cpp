@@ -35,7 +35,8 @@ void BM_TrackFlashlight_640x480(benchmark::State& state) {
     camera::TrackerUpdate update = tracker.process(frames[i++ % frames.size()], t_ns += 33'333'333);
     benchmark::DoNotOptimize(update);
   }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_TrackFlashlight_640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -74,7 +75,8 @@ void BM_DetectShadow_640x480(benchmark::State& state) {
     mr::ShadowDetection detection = mr::detect_shadow(photo, estimate);
     benchmark::DoNotOptimize(detection);
   }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DetectShadow_640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -98,7 +100,8 @@ void BM_CompositePlate_640x480(benchmark::State& state) {
     benchmark::DoNotOptimize(plate);
   }
   state.SetLabel(state.range(0) == 0 ? "light still" : "light moving");
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CompositePlate_640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string_view text(reinterpret_cast<const char*>(data), size);
   auto config = hatchlight::camera::parse_camera_config(text, "fuzz.toml");
   if (config) {
-    const hatchlight::camera::CameraGeometry geometry(config.value().intrinsics, config.value().pose);
+    const hatchlight::camera::CameraGeometry geometry(config.value().intrinsics,
+                                                      config.value().pose);
     geometry.direction_of({0.0, 0.0});
     hatchlight::camera::FlashlightTracker tracker(config.value().tracker);
   } else if (config.error().field.rfind("camera", 0) != 0 && config.error().field != "") {

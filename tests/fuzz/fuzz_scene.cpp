@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Meshes are generated from the file's parameters; keep inputs small so a huge mesh
   // request is the loader's to refuse rather than the fuzzer's time to spend.
   if (size > 4096) return 0;
-  static const std::string path = "/tmp/hatchlight-fuzz-scene-" + std::to_string(getpid()) + ".toml";
+  static const std::string path =
+      "/tmp/hatchlight-fuzz-scene-" + std::to_string(getpid()) + ".toml";
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), std::streamsize(size));

@@ -15,7 +15,8 @@ TEST(FuzzCorpus, EveryFileIsHandled) {
   for (const auto& entry : std::filesystem::directory_iterator(HATCHLIGHT_FUZZ_CORPUS)) {
     if (!entry.is_regular_file()) continue;
     std::ifstream in(entry.path(), std::ios::binary);
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                    std::istreambuf_iterator<char>());
     SCOPED_TRACE(entry.path().string());
     EXPECT_EQ(LLVMFuzzerTestOneInput(bytes.data(), bytes.size()), 0);
     ++files;

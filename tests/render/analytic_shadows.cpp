@@ -55,7 +55,8 @@ std::vector<PredictedPixel> predict_hard_shadows(const std::vector<Sphere>& cast
     for (int x = 0; x < width; ++x) {
       const glm::vec2 ndc((float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
                           (float(y) + 0.5f) / float(height) * 2.0f - 1.0f);
-      glm::vec4 near = inverse * glm::vec4(ndc, -1.0f, 1.0f), far = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+      glm::vec4 near = inverse * glm::vec4(ndc, -1.0f, 1.0f),
+                far = inverse * glm::vec4(ndc, 1.0f, 1.0f);
       const glm::vec3 origin = glm::vec3(near) / near.w;
       const glm::vec3 direction = glm::normalize(glm::vec3(far) / far.w - origin);
       PredictedPixel& pixel = pixels[size_t(y) * size_t(width) + size_t(x)];
@@ -88,9 +89,10 @@ std::vector<PredictedPixel> predict_hard_shadows(const std::vector<Sphere>& cast
       }
       // Near a receiver's rim the pixel may see either side of it.
       const FlatReceiver& seen = receivers[size_t(pixel.receiver)];
-      const float rim_m = seen.disc ? seen.half_size_m - std::hypot(pixel.point_m.x, pixel.point_m.z)
-                                    : seen.half_size_m - std::max(std::abs(pixel.point_m.x),
-                                                                  std::abs(pixel.point_m.z));
+      const float rim_m =
+          seen.disc
+              ? seen.half_size_m - std::hypot(pixel.point_m.x, pixel.point_m.z)
+              : seen.half_size_m - std::max(std::abs(pixel.point_m.x), std::abs(pixel.point_m.z));
       if (rim_m < 0.02f * seen.half_size_m) continue;
       bool shadowed = false, near_edge = false;
       for (const Sphere& s : casters) {
@@ -98,7 +100,9 @@ std::vector<PredictedPixel> predict_hard_shadows(const std::vector<Sphere>& cast
         shadowed = shadowed || d < s.radius_m * (1.0f - margin_fraction);
         near_edge = near_edge || std::abs(d - s.radius_m) <= s.radius_m * margin_fraction;
       }
-      pixel.shadow = shadowed ? Predicted::Shadowed : near_edge ? Predicted::Undecided : Predicted::Lit;
+      pixel.shadow = shadowed    ? Predicted::Shadowed
+                     : near_edge ? Predicted::Undecided
+                                 : Predicted::Lit;
     }
   }
   return pixels;

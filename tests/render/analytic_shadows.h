@@ -54,7 +54,9 @@ std::vector<PredictedPixel> predict_hard_shadows(const std::vector<Sphere>& cast
 // on decided pixels (of `receiver` only, unless -1).
 struct Agreement {
   size_t shadowed = 0, shadowed_dark = 0, lit = 0, lit_bright = 0;
-  double shadowed_fraction() const { return shadowed ? double(shadowed_dark) / double(shadowed) : 0.0; }
+  double shadowed_fraction() const {
+    return shadowed ? double(shadowed_dark) / double(shadowed) : 0.0;
+  }
   double lit_fraction() const { return lit ? double(lit_bright) / double(lit) : 0.0; }
 };
 Agreement agreement(const std::vector<PredictedPixel>& predicted,

@@ -36,7 +36,8 @@ mesh = "billboard"
 facing = "axis"
 width_m = 1.6
 height_m = 2.4
-sprite = ")" + sprite + R"("
+sprite = ")" +
+         sprite + R"("
 receives_shadow = false
 
 [[object]]
@@ -46,7 +47,8 @@ facing = "screen"
 width_m = 0.6
 height_m = 1.2
 translate_m = [-1.8, 0.0, 0.5]
-sprite = ")" + sprite + R"("
+sprite = ")" +
+         sprite + R"("
 receives_shadow = false
 
 [[object]]
@@ -90,9 +92,10 @@ TEST(Billboards, SpritesAreAlphaTestedHatchedAndShadowThroughTheirAlpha) {
   const SpriteFrame card = render_sprites("card");
   const SpriteFrame tree = render_sprites("tree");
   const SpriteFrame figure = render_sprites("figure");
-  std::printf("pixels card/tree-or-figure sprite: tree %zu/%zu, figure %zu/%zu, floor shadow %zu/%zu\n",
-              card.tree_pixels, tree.tree_pixels, card.figure_pixels, figure.figure_pixels,
-              card.shadow_pixels, tree.shadow_pixels);
+  std::printf(
+      "pixels card/tree-or-figure sprite: tree %zu/%zu, figure %zu/%zu, floor shadow %zu/%zu\n",
+      card.tree_pixels, tree.tree_pixels, card.figure_pixels, figure.figure_pixels,
+      card.shadow_pixels, tree.shadow_pixels);
   ASSERT_GT(card.tree_pixels, 1000u);
   ASSERT_GT(card.figure_pixels, 200u);
   // The sprite's transparent texels are not drawn: fewer pixels than the whole quad.
@@ -115,8 +118,8 @@ TEST(Billboards, HardCaseCameraDownTheUpAxisIsFiniteAndStable) {
     app::Exhibit exhibit = open_test_exhibit("hard/billboard_along_up_axis", kWidth, kHeight);
     for (const scene::SceneObject& object : exhibit.renderer->scene().objects) {
       for (const scene::Vertex& v : object.mesh.vertices) {
-        EXPECT_TRUE(std::isfinite(v.position_m.x + v.position_m.y + v.position_m.z +
-                                  v.normal.x + v.normal.y + v.normal.z))
+        EXPECT_TRUE(std::isfinite(v.position_m.x + v.position_m.y + v.position_m.z + v.normal.x +
+                                  v.normal.y + v.normal.z))
             << object.name;
       }
     }
@@ -135,8 +138,9 @@ TEST(Billboards, HardCaseCameraDownTheUpAxisIsFiniteAndStable) {
     shadow += first.object_ids[i] == kFloorId && first.visibility[i] < 0.5f;
     figure += first.object_ids[i] == kFigureId;
   }
-  std::printf("seen from straight above: %zu floor pixels in shadow, the screen-facing figure %zu px\n",
-              shadow, figure);
+  std::printf(
+      "seen from straight above: %zu floor pixels in shadow, the screen-facing figure %zu px\n",
+      shadow, figure);
   EXPECT_GT(shadow, 300u) << "the edge-on tree still casts its shadow";
   EXPECT_GT(figure, 50u) << "the screen billboard faces the camera";
   EXPECT_EQ(first.rgba, render().rgba) << "the same picture every time";

@@ -30,7 +30,8 @@ RenderedExhibit render_default(const std::vector<std::string>& set = {}) {
 }
 
 float luminance(const std::vector<uint8_t>& rgba, size_t pixel) {
-  return (0.2126f * rgba[pixel * 4] + 0.7152f * rgba[pixel * 4 + 1] + 0.0722f * rgba[pixel * 4 + 2]) /
+  return (0.2126f * rgba[pixel * 4] + 0.7152f * rgba[pixel * 4 + 1] +
+          0.0722f * rgba[pixel * 4 + 2]) /
          255.0f;
 }
 
@@ -100,7 +101,8 @@ TEST(DefaultExhibit, IsHatchedNotBlankNotSolid) {
       }
     }
   }
-  ASSERT_GT(surface, size_t(kWidth * kHeight / 5)) << "the exhibit should fill a good part of the frame";
+  ASSERT_GT(surface, size_t(kWidth * kHeight / 5))
+      << "the exhibit should fill a good part of the frame";
   double mean = luminance_sum / double(surface);
   double contrast = neighbour_difference / double(pairs);
   EXPECT_GT(mean, 0.35) << "surfaces are nearly solid ink";

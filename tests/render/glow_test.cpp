@@ -30,7 +30,8 @@ name = "lamp"
 mesh = "sphere"
 radius_m = 0.6
 translate_m = [0.0, 1.0, 0.0]
-glow = )") + (glows ? "true" : "false") + R"(
+glow = )") +
+         (glows ? "true" : "false") + R"(
 
 [[object]]
 name = "floor"
@@ -50,7 +51,8 @@ double mean_change(const InkedFrame& with, const InkedFrame& without, const Mask
   size_t count = 0;
   for (size_t i = 0; i < sphere.bits.size(); ++i) {
     if (!outer.bits[i] || inner.bits[i]) continue;
-    for (int c = 0; c < 3; ++c) sum += std::abs(int(with.rgba[i * 4 + c]) - int(without.rgba[i * 4 + c]));
+    for (int c = 0; c < 3; ++c)
+      sum += std::abs(int(with.rgba[i * 4 + c]) - int(without.rgba[i * 4 + c]));
     ++count;
   }
   return count == 0 ? 0.0 : sum / double(count);

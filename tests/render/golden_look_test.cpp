@@ -21,15 +21,16 @@ constexpr double kSigmaPx = 2.0;
 
 // The golden as tone in `style`'s ink and paper, rows bottom to top like GL read-backs.
 std::vector<float> golden_tone(const std::string& name, const npr::Style& style) {
-  const cv::Mat bgr = cv::imread(std::string(HATCHLIGHT_SOURCE_DIR) + "/tests/render/golden/" + name,
-                                 cv::IMREAD_COLOR);
+  const cv::Mat bgr = cv::imread(
+      std::string(HATCHLIGHT_SOURCE_DIR) + "/tests/render/golden/" + name, cv::IMREAD_COLOR);
   EXPECT_EQ(bgr.cols, kWidth);
   EXPECT_EQ(bgr.rows, kHeight);
   std::vector<uint8_t> rgba(size_t(kWidth) * kHeight * 4, 255);
   for (int y = 0; y < bgr.rows; ++y) {
     for (int x = 0; x < bgr.cols; ++x) {
       const cv::Vec3b pixel = bgr.at<cv::Vec3b>(bgr.rows - 1 - y, x);
-      for (int c = 0; c < 3; ++c) rgba[(size_t(y) * kWidth + size_t(x)) * 4 + size_t(c)] = pixel[2 - c];
+      for (int c = 0; c < 3; ++c)
+        rgba[(size_t(y) * kWidth + size_t(x)) * 4 + size_t(c)] = pixel[2 - c];
     }
   }
   return npr::tone_of_rgba(rgba, style.ink_srgb, style.paper_srgb);

@@ -71,14 +71,18 @@ TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) {
 
   const double all_lit = headline(bench::compare_visibility(flat_image(exact, 1.0f), exact), soft);
   const double all_dark = headline(bench::compare_visibility(flat_image(exact, 0.0f), exact), soft);
-  std::printf("%s: an all-lit image scores %.4g, an all-dark one %.4g\n", c.scene, all_lit, all_dark);
+  std::printf("%s: an all-lit image scores %.4g, an all-dark one %.4g\n", c.scene, all_lit,
+              all_dark);
 
   for (const auto& [technique, bound] : c.bound) {
-    EXPECT_LT(bound, kLoosest * all_dark) << technique << ": a bound this loose passes an all-dark image";
+    EXPECT_LT(bound, kLoosest * all_dark)
+        << technique << ": a bound this loose passes an all-dark image";
     if (all_lit > (soft ? 0.01 : 1.0)) {  // the case has shadows worth losing
-      EXPECT_LT(bound, kLoosest * all_lit) << technique << ": a bound this loose passes an all-lit image";
+      EXPECT_LT(bound, kLoosest * all_lit)
+          << technique << ": a bound this loose passes an all-lit image";
     }
-    control::ChangeSet changes = scene::apply_tokens(exhibit.controls, {"technique=" + technique}, "test");
+    control::ChangeSet changes =
+        scene::apply_tokens(exhibit.controls, {"technique=" + technique}, "test");
     exhibit.renderer->invalidate(frame::passes_invalidated_by(changes));
     exhibit.renderer->render(exhibit.controls);
     const std::vector<float> visibility = exhibit.renderer->read_visibility();
@@ -101,24 +105,45 @@ TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) {
 // and tessellation, rounded up; where a technique is far from exact, why.
 const HardCase kCases[] = {
     // Planar leaves the ball's own far side lit (no self-shadowing).
-    {"grazing_light", {{"planar", 0.8}, {"volume", 0.1}, {"map", 0.4}, {"pcf", 0.4}, {"pcss", 0.4}, {"area", 0.4}}},
+    {"grazing_light",
+     {{"planar", 0.8}, {"volume", 0.1}, {"map", 0.4}, {"pcf", 0.4}, {"pcss", 0.4}, {"area", 0.4}}},
     // pcss and area hand a light among its casters to the cube-mapped pcf (their one map holds
     // at most 120°; before, this case left 10.6 % of pixels unshadowed).
-    {"light_near_occluder", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
-    {"camera_inside_volume", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.15}, {"pcf", 0.15}, {"pcss", 0.15}, {"area", 0.15}}},
-    {"near_plane_cuts_volume", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
+    {"light_near_occluder",
+     {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
+    {"camera_inside_volume",
+     {{"planar", 0.1},
+      {"volume", 0.1},
+      {"map", 0.15},
+      {"pcf", 0.15},
+      {"pcss", 0.15},
+      {"area", 0.15}}},
+    {"near_plane_cuts_volume",
+     {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
     // Planar shadows only the disc: the knot's shadows on itself are missing.
-    {"directional_knot", {{"planar", 6.5}, {"volume", 0.1}, {"map", 1.5}, {"pcf", 1.5}, {"pcss", 1.5}, {"area", 1.5}}},
+    {"directional_knot",
+     {{"planar", 6.5}, {"volume", 0.1}, {"map", 1.5}, {"pcf", 1.5}, {"pcss", 1.5}, {"area", 1.5}}},
     // A 2048 map over a floor to the horizon: texels of metres at the dome's shadow tip. Planar
     // shadows only the floor (the dome's own shading side is missing).
-    {"large_scale", {{"planar", 3.5}, {"volume", 0.1}, {"map", 0.8}, {"pcf", 0.8}, {"pcss", 0.8}, {"area", 0.8}}},
+    {"large_scale",
+     {{"planar", 3.5}, {"volume", 0.1}, {"map", 0.8}, {"pcf", 0.8}, {"pcss", 0.8}, {"area", 0.8}}},
     // Soft: pcss, hardening at the contact, beats every hard technique; area is closest.
-    {"contact", {{"planar", 0.005}, {"volume", 0.005}, {"map", 0.005}, {"pcf", 0.005}, {"pcss", 0.0025}, {"area", 0.0015}}},
-    {"zero_size_area_light", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
-    {"open_nonmanifold", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
-    {"degenerate_triangles", {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
+    {"contact",
+     {{"planar", 0.005},
+      {"volume", 0.005},
+      {"map", 0.005},
+      {"pcf", 0.005},
+      {"pcss", 0.0025},
+      {"area", 0.0015}}},
+    {"zero_size_area_light",
+     {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
+    {"open_nonmanifold",
+     {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
+    {"degenerate_triangles",
+     {{"planar", 0.1}, {"volume", 0.1}, {"map", 0.1}, {"pcf", 0.1}, {"pcss", 0.1}, {"area", 0.1}}},
     // Almost no shadow can be seen; none may appear where there is none.
-    {"light_along_view", {{"planar", 0.2}, {"volume", 0.2}, {"map", 0.2}, {"pcf", 0.2}, {"pcss", 0.2}, {"area", 0.2}}},
+    {"light_along_view",
+     {{"planar", 0.2}, {"volume", 0.2}, {"map", 0.2}, {"pcf", 0.2}, {"pcss", 0.2}, {"area", 0.2}}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Scenes, HardCases, ::testing::ValuesIn(kCases),

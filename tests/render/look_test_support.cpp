@@ -12,9 +12,10 @@ namespace hatchlight::testing {
 InkedFrame read_frame(app::Exhibit& exhibit) {
   frame::Renderer& renderer = *exhibit.renderer;
   renderer.render(exhibit.controls);
-  InkedFrame frame{renderer.read_output_rgba(), {}, renderer.read_visibility(),
-                   renderer.read_object_ids()};
-  frame.tone = npr::tone_of_rgba(frame.rgba, renderer.style().ink_srgb, renderer.style().paper_srgb);
+  InkedFrame frame{
+      renderer.read_output_rgba(), {}, renderer.read_visibility(), renderer.read_object_ids()};
+  frame.tone =
+      npr::tone_of_rgba(frame.rgba, renderer.style().ink_srgb, renderer.style().paper_srgb);
   return frame;
 }
 
@@ -31,10 +32,10 @@ bool gl_clean() {
 
 std::string write_temp_scene(const std::string& text) {
   static int counter = 0;
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("hatchlight_look_" + std::to_string(getpid()) + "_" +
-                             std::to_string(counter++) + ".toml"))
-                               .string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() /
+       ("hatchlight_look_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".toml"))
+          .string();
   std::ofstream(path) << text;
   return path;
 }

@@ -58,41 +58,47 @@ casts_shadow = false
 [[object]]
 name = "box"
 mesh = "box"
-size_m = [)" + std::to_string(box_size_m) + ", " + std::to_string(1.6f * box_size_m) + ", " +
+size_m = [)" +
+         std::to_string(box_size_m) + ", " + std::to_string(1.6f * box_size_m) + ", " +
          std::to_string(box_size_m) + R"(]
-translate_m = [-1.2, )" + std::to_string(0.8f * box_size_m) + R"(, 0.0]
+translate_m = [-1.2, )" +
+         std::to_string(0.8f * box_size_m) + R"(, 0.0]
 real = true
 material = "cardboard"
 [[object]]
 name = "sphere"
 mesh = "sphere"
 radius_m = 0.36
-translate_m = [0.25, 0.36, )" + std::to_string(sphere_z_m) + R"(]
+translate_m = [0.25, 0.36, )" +
+         std::to_string(sphere_z_m) + R"(]
 )";
 }
 
 // Per pixel of the plate (rows top to bottom): the object seen, and whether the true real
 // scene (table and true box only) shadows it.
 struct Truth {
-  cv::Mat object;        // CV_32SC1: scene object index, -1 none
-  cv::Mat real_shadow;   // CV_8UC1: 255 where the photo shows a real shadow
-  cv::Mat all_shadow;    // CV_8UC1: 255 where anything (real or virtual) shadows the surface
+  cv::Mat object;       // CV_32SC1: scene object index, -1 none
+  cv::Mat real_shadow;  // CV_8UC1: 255 where the photo shows a real shadow
+  cv::Mat all_shadow;   // CV_8UC1: 255 where anything (real or virtual) shadows the surface
 };
 
 cv::Mat top_down(const std::vector<float>& bottom_up) {
   cv::Mat image(kHeight, kWidth, CV_32FC1);
   for (int row = 0; row < kHeight; ++row) {
-    std::copy_n(bottom_up.data() + size_t(kHeight - 1 - row) * kWidth, kWidth, image.ptr<float>(row));
+    std::copy_n(bottom_up.data() + size_t(kHeight - 1 - row) * kWidth, kWidth,
+                image.ptr<float>(row));
   }
   return image;
 }
 
 // The scene object index seen at each pixel (rows top to bottom), -1 for none.
 cv::Mat objects_seen(const reference::SceneView& view) {
-  const std::vector<reference::SurfaceHit> hits = reference::visible_surfaces(view.scene, view.camera);
+  const std::vector<reference::SurfaceHit> hits =
+      reference::visible_surfaces(view.scene, view.camera);
   cv::Mat objects(kHeight, kWidth, CV_32SC1);
   for (int row = 0; row < kHeight; ++row) {
-    for (int x = 0; x < kWidth; ++x) objects.at<int32_t>(row, x) = hits[size_t(kHeight - 1 - row) * kWidth + size_t(x)].object;
+    for (int x = 0; x < kWidth; ++x)
+      objects.at<int32_t>(row, x) = hits[size_t(kHeight - 1 - row) * kWidth + size_t(x)].object;
   }
   return objects;
 }
@@ -103,8 +109,10 @@ Truth find_truth(const reference::SceneView& full) {
   Truth truth;
   truth.object = objects_seen(full);
   const reference::LightSampling hard{reference::LightMode::Hard, 1};
-  const cv::Mat real_visibility = top_down(reference::render_visibility(real.scene, real.camera, real.light, hard));
-  const cv::Mat all_visibility = top_down(reference::render_visibility(full.scene, full.camera, full.light, hard));
+  const cv::Mat real_visibility =
+      top_down(reference::render_visibility(real.scene, real.camera, real.light, hard));
+  const cv::Mat all_visibility =
+      top_down(reference::render_visibility(full.scene, full.camera, full.light, hard));
   truth.real_shadow = (real_visibility >= 0.0f) & (real_visibility < 0.5f);
   truth.all_shadow = (all_visibility >= 0.0f) & (all_visibility < 0.5f);
   return truth;
@@ -119,7 +127,9 @@ cv::Mat make_photo(const Truth& truth, const cv::Mat& photo_objects, unsigned se
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {
       const int object = photo_objects.at<int32_t>(y, x);
-      glm::vec3 rgb = object == 0 ? glm::vec3(205, 185, 150) : object == 1 ? glm::vec3(150, 120, 95) : glm::vec3(70, 75, 80);
+      glm::vec3 rgb = object == 0   ? glm::vec3(205, 185, 150)
+                      : object == 1 ? glm::vec3(150, 120, 95)
+                                    : glm::vec3(70, 75, 80);
       rgb *= 1.0f + 0.04f * std::sin(0.7f * float(x)) * std::sin(0.5f * float(y));  // wood grain
       if (truth.real_shadow.at<uint8_t>(y, x) != 0) rgb *= kTrueRho;
       for (int c = 0; c < 3; ++c) {
@@ -145,12 +155,14 @@ cv::Mat output_top_down(const frame::Renderer& renderer) {
 class MixedRealityTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("hatchlight-mixed-" + std::to_string(::getpid()));
+    dir_ =
+        std::filesystem::temp_directory_path() / ("hatchlight-mixed-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir_);
     // The photo is of the true box (0.8 m); the scene's approximation is 6 % bigger.
     write(dir_ / "true.toml", scene_text(0.8f));
     write(dir_ / "scene.toml", scene_text(0.85f));
-    reference::SceneView full = reference::open_scene_view({(dir_ / "true.toml").string(), {}, kWidth, kHeight});
+    reference::SceneView full =
+        reference::open_scene_view({(dir_ / "true.toml").string(), {}, kWidth, kHeight});
     truth_ = find_truth(full);
     reference::SceneView real = full;
     real.scene.objects.resize(2);
@@ -163,7 +175,9 @@ class MixedRealityTest : public ::testing::Test {
     }
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
-  static void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }
+  static void write(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+  }
 
   std::filesystem::path dir_;
   Truth truth_;
@@ -184,7 +198,8 @@ glm::vec3 median_ratio(const cv::Mat& output_rgb, const cv::Mat& photo_bgr, cons
   }
   glm::vec3 median(0.0f);
   for (int c = 0; c < 3; ++c) {
-    std::nth_element(ratios[c].begin(), ratios[c].begin() + long(ratios[c].size() / 2), ratios[c].end());
+    std::nth_element(ratios[c].begin(), ratios[c].begin() + long(ratios[c].size() / 2),
+                     ratios[c].end());
     median[c] = ratios[c][ratios[c].size() / 2];
   }
   return median;
@@ -197,10 +212,12 @@ cv::Mat interior(const cv::Mat& mask) {
 }
 
 TEST_F(MixedRealityTest, CompositesVirtualShadowsOverThePlateWithoutDarkeningRealShadowsTwice) {
-  app::Exhibit exhibit = testing::open_test_exhibit((dir_ / "scene.toml").string(), kWidth, kHeight, {"mode=mixed"});
+  app::Exhibit exhibit =
+      testing::open_test_exhibit((dir_ / "scene.toml").string(), kWidth, kHeight, {"mode=mixed"});
   frame::Renderer& renderer = *exhibit.renderer;
   mr::PlateCompositor compositor(renderer.scene(), float(kWidth) / float(kHeight));
-  const reference::ReferenceLight light = reference::reference_light(renderer.scene(), exhibit.controls);
+  const reference::ReferenceLight light =
+      reference::reference_light(renderer.scene(), exhibit.controls);
   const scene::Plate plate = compositor.composite(photos_[0], light);
   renderer.set_plate(plate);
   renderer.render(exhibit.controls);
@@ -220,10 +237,11 @@ TEST_F(MixedRealityTest, CompositesVirtualShadowsOverThePlateWithoutDarkeningRea
   const glm::vec3 lit = median_ratio(mixed, photos_[0], lit_table);
   const glm::vec3 background = median_ratio(mixed, photos_[0], interior(nothing | box));
   const glm::vec3 darkened = median_ratio(mixed, photos_[0], virtual_shadow_only);
-  std::printf("plate / output medians: lit %.3f %.3f %.3f, background %.3f, virtual shadow %.3f %.3f %.3f "
-              "(true rho %.2f %.2f %.2f; measured on the table %.3f %.3f %.3f)\n",
-              lit.r, lit.g, lit.b, background.g, darkened.r, darkened.g, darkened.b, kTrueRho.r, kTrueRho.g,
-              kTrueRho.b, plate.rho_rgb[1].r, plate.rho_rgb[1].g, plate.rho_rgb[1].b);
+  std::printf(
+      "plate / output medians: lit %.3f %.3f %.3f, background %.3f, virtual shadow %.3f %.3f %.3f "
+      "(true rho %.2f %.2f %.2f; measured on the table %.3f %.3f %.3f)\n",
+      lit.r, lit.g, lit.b, background.g, darkened.r, darkened.g, darkened.b, kTrueRho.r, kTrueRho.g,
+      kTrueRho.b, plate.rho_rgb[1].r, plate.rho_rgb[1].g, plate.rho_rgb[1].b);
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(lit[c], 1.0f, 0.02f) << "channel " << c;
     EXPECT_NEAR(background[c], 1.0f, 0.02f) << "channel " << c;
@@ -231,11 +249,12 @@ TEST_F(MixedRealityTest, CompositesVirtualShadowsOverThePlateWithoutDarkeningRea
   }
   if (cv::countNonZero(both_shadows) > 0) {
     const glm::vec3 doubled = median_ratio(mixed, photos_[0], both_shadows);
-    std::printf("real and virtual shadow: %.3f %.3f %.3f (%d px)\n", doubled.r, doubled.g, doubled.b,
-                cv::countNonZero(both_shadows));
+    std::printf("real and virtual shadow: %.3f %.3f %.3f (%d px)\n", doubled.r, doubled.g,
+                doubled.b, cv::countNonZero(both_shadows));
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(doubled[c], 1.0f, 0.03f) << "channel " << c;
   }
-  ASSERT_GT(cv::countNonZero(both_shadows), 50) << "the sphere's shadow must overlap the box's somewhere";
+  ASSERT_GT(cv::countNonZero(both_shadows), 50)
+      << "the sphere's shadow must overlap the box's somewhere";
 
   // The virtual sphere is inked exactly as in the ordinary mode.
   scene::apply_tokens(exhibit.controls, {"mode=normal"}, "test");
@@ -246,7 +265,8 @@ TEST_F(MixedRealityTest, CompositesVirtualShadowsOverThePlateWithoutDarkeningRea
   cv::absdiff(normal, mixed, difference);
   cv::split(difference, channels);
   const cv::Mat differs = cv::max(cv::max(channels[0], channels[1]), channels[2]) > 0;
-  EXPECT_EQ(cv::countNonZero(differs & interior(sphere)), 0) << "the sphere's ink changed with the mode";
+  EXPECT_EQ(cv::countNonZero(differs & interior(sphere)), 0)
+      << "the sphere's ink changed with the mode";
   EXPECT_GT(cv::countNonZero(differs & table), kWidth * kHeight / 10)
       << "the table must show the plate in mixed mode, paper and ink otherwise";
 }
@@ -254,14 +274,16 @@ TEST_F(MixedRealityTest, CompositesVirtualShadowsOverThePlateWithoutDarkeningRea
 TEST_F(MixedRealityTest, TheRealBoxShadowsTheVirtualSphere) {
   // The sphere moved back into the box's shadow.
   write(dir_ / "behind_box.toml", scene_text(0.8f, 0.4f));
-  app::Exhibit exhibit = testing::open_test_exhibit((dir_ / "behind_box.toml").string(), kWidth, kHeight, {"mode=mixed"});
+  app::Exhibit exhibit = testing::open_test_exhibit((dir_ / "behind_box.toml").string(), kWidth,
+                                                    kHeight, {"mode=mixed"});
   frame::Renderer& renderer = *exhibit.renderer;
   renderer.render(exhibit.controls);
   const std::vector<float> visibility = renderer.read_visibility();
   const cv::Mat shown = top_down(visibility) < 0.5f;
   // Where the reference says the box alone shadows the sphere, the renderer agrees on nearly
   // every pixel.
-  reference::SceneView box_only = reference::open_scene_view({(dir_ / "behind_box.toml").string(), {}, kWidth, kHeight});
+  reference::SceneView box_only =
+      reference::open_scene_view({(dir_ / "behind_box.toml").string(), {}, kWidth, kHeight});
   box_only.scene.objects[2].casts_shadow = false;
   const Truth truth = find_truth(box_only);
   const cv::Mat sphere = interior(truth.object == 2);
@@ -269,16 +291,19 @@ TEST_F(MixedRealityTest, TheRealBoxShadowsTheVirtualSphere) {
   const int expected = cv::countNonZero(box_shadow_on_sphere);
   ASSERT_GT(expected, 20);
   const int agreed = cv::countNonZero(box_shadow_on_sphere & shown);
-  std::printf("sphere pixels shadowed: %d by the reference, %d of them by the renderer\n", expected, agreed);
+  std::printf("sphere pixels shadowed: %d by the reference, %d of them by the renderer\n", expected,
+              agreed);
   EXPECT_GE(agreed, expected * 9 / 10);
 }
 
 TEST_F(MixedRealityTest, RefusesAFrameOfAnotherShape) {
-  reference::SceneView view = reference::open_scene_view({(dir_ / "scene.toml").string(), {}, kWidth, kHeight});
+  reference::SceneView view =
+      reference::open_scene_view({(dir_ / "scene.toml").string(), {}, kWidth, kHeight});
   mr::PlateCompositor compositor(view.scene, float(kWidth) / float(kHeight));
   const cv::Mat square(200, 200, CV_8UC3, cv::Scalar(128, 128, 128));
   EXPECT_THROW(compositor.composite(square, view.light), std::invalid_argument);
-  EXPECT_THROW(compositor.composite(cv::Mat(kHeight, kWidth, CV_8UC1), view.light), std::invalid_argument);
+  EXPECT_THROW(compositor.composite(cv::Mat(kHeight, kWidth, CV_8UC1), view.light),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ TEST(Outlines, InkOnSurfacesAtAConstantWidthInPixels) {
   for (size_t i = 0; i < thick_lines.bits.size(); ++i) {
     if (!thick_lines.bits[i]) continue;
     ASSERT_GE(thick.visibility[i], 0.0f) << "outline off the surfaces at pixel " << i;
-    for (int c = 0; c < 3; ++c) ASSERT_NEAR(float(thick.rgba[i * 4 + c]), ink[c], 1.0f) << "pixel " << i;
+    for (int c = 0; c < 3; ++c)
+      ASSERT_NEAR(float(thick.rgba[i * 4 + c]), ink[c], 1.0f) << "pixel " << i;
   }
   ASSERT_GT(thin_lines.count(), 200u) << "the knot and disc should be outlined";
   // Twice the width: about twice the pixels (lines of constant width in pixels, whatever

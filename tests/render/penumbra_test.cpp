@@ -13,9 +13,9 @@ constexpr int kBins = 5;
 constexpr size_t kMinBinPixels = 150;
 
 TEST(Penumbra, InkDarkensSteadilyAcrossThePenumbra) {
-  app::Exhibit exhibit = open_test_exhibit("analytic/sphere_over_plane", kWidth, kHeight,
-                                           {"technique=pcss", "light.radius=1.0",
-                                            "outline.enabled=false"});
+  app::Exhibit exhibit =
+      open_test_exhibit("analytic/sphere_over_plane", kWidth, kHeight,
+                        {"technique=pcss", "light.radius=1.0", "outline.enabled=false"});
   const InkedFrame frame = read_frame(exhibit);
   const std::vector<float> target = exhibit.renderer->read_tone_target(exhibit.controls);
   double tone_sum[kBins] = {}, target_sum[kBins] = {};
@@ -29,7 +29,8 @@ TEST(Penumbra, InkDarkensSteadilyAcrossThePenumbra) {
   }
   double previous_tone = -1.0, previous_target = -1.0;
   for (int bin = 0; bin < kBins; ++bin) {
-    ASSERT_GE(pixels[bin], kMinBinPixels) << "visibility bin " << bin << ": the penumbra should be wide";
+    ASSERT_GE(pixels[bin], kMinBinPixels)
+        << "visibility bin " << bin << ": the penumbra should be wide";
     const double tone = tone_sum[bin] / double(pixels[bin]);
     const double target_tone = target_sum[bin] / double(pixels[bin]);
     std::printf("visibility [%.1f, %.1f): %5zu px, mean ink tone %.3f, target %.3f\n",

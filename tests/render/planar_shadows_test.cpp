@@ -35,10 +35,10 @@ Rendered render(const std::string& scene, const std::vector<std::string>& set) {
   out.rgba = out.exhibit.renderer->read_output_rgba();
   const scene::Scene& s = out.exhibit.renderer->scene();
   out.analytic = analytic_scene(s, out.exhibit.controls);
-  out.predicted = predict_hard_shadows(out.analytic.casters, out.analytic.receivers,
-                                       out.analytic.light_m,
-                                       s.camera.projection(float(kWidth) / float(kHeight)) * s.camera.view(),
-                                       kWidth, kHeight, kMarginFraction);
+  out.predicted =
+      predict_hard_shadows(out.analytic.casters, out.analytic.receivers, out.analytic.light_m,
+                           s.camera.projection(float(kWidth) / float(kHeight)) * s.camera.view(),
+                           kWidth, kHeight, kMarginFraction);
   return out;
 }
 
@@ -49,15 +49,17 @@ TEST(PlanarShadows, SphereOverPlaneCastsTheDiscOfTheKnownRadius) {
   ASSERT_GT(a.shadowed, 1000u);
   EXPECT_GT(a.shadowed_fraction(), 0.995) << a.shadowed_dark << " of " << a.shadowed;
   EXPECT_GT(a.lit_fraction(), 0.995) << a.lit_bright << " of " << a.lit;
-  const float expected_m = umbra_radius_m(r.analytic.casters.at(0), r.analytic.receivers.at(0).height_m,
-                                          r.analytic.light_m);
+  const float expected_m = umbra_radius_m(r.analytic.casters.at(0),
+                                          r.analytic.receivers.at(0).height_m, r.analytic.light_m);
   float farthest_dark_m = 0.0f, nearest_lit_m = 1e9f;
   for (size_t i = 0; i < r.predicted.size(); ++i) {
     if (r.predicted[i].receiver < 0 || r.visibility[i] < 0.0f) continue;
     const float d = std::hypot(r.predicted[i].point_m.x - r.analytic.light_m.x,
                                r.predicted[i].point_m.z - r.analytic.light_m.z);
-    if (r.visibility[i] < 0.5f) farthest_dark_m = std::max(farthest_dark_m, d);
-    else nearest_lit_m = std::min(nearest_lit_m, d);
+    if (r.visibility[i] < 0.5f)
+      farthest_dark_m = std::max(farthest_dark_m, d);
+    else
+      nearest_lit_m = std::min(nearest_lit_m, d);
   }
   EXPECT_NEAR(farthest_dark_m, expected_m, 0.03f * expected_m);
   EXPECT_NEAR(nearest_lit_m, expected_m, 0.03f * expected_m);
@@ -90,7 +92,8 @@ TEST(PlanarShadows, OverlappingCastersShadeOnce) {
   Rendered r = render(analytic_scene_path("planar_edges"), {});
   auto inside = [&](const glm::vec3& p, const Sphere& s) {
     const glm::vec3 to_light = r.analytic.light_m - p;
-    const float t = glm::clamp(glm::dot(s.centre_m - p, to_light) / glm::dot(to_light, to_light), 0.0f, 1.0f);
+    const float t =
+        glm::clamp(glm::dot(s.centre_m - p, to_light) / glm::dot(to_light, to_light), 0.0f, 1.0f);
     return glm::distance(s.centre_m, p + t * to_light) < 0.9f * s.radius_m;
   };
   const Sphere& left = r.analytic.casters.at(0);
@@ -99,10 +102,12 @@ TEST(PlanarShadows, OverlappingCastersShadeOnce) {
   double both_luminance = 0.0, one_luminance = 0.0;
   for (size_t i = 0; i < r.predicted.size(); ++i) {
     if (r.predicted[i].shadow != Predicted::Shadowed || r.predicted[i].receiver != 0) continue;
-    const bool in_left = inside(r.predicted[i].point_m, left), in_right = inside(r.predicted[i].point_m, right);
+    const bool in_left = inside(r.predicted[i].point_m, left),
+               in_right = inside(r.predicted[i].point_m, right);
     if (!in_left && !in_right) continue;
     EXPECT_EQ(r.visibility[i], 0.0f);
-    const double luminance = (r.rgba[i * 4] + r.rgba[i * 4 + 1] + r.rgba[i * 4 + 2]) / (3.0 * 255.0);
+    const double luminance =
+        (r.rgba[i * 4] + r.rgba[i * 4 + 1] + r.rgba[i * 4 + 2]) / (3.0 * 255.0);
     if (in_left && in_right) {
       ++both;
       both_luminance += luminance;
@@ -117,7 +122,8 @@ TEST(PlanarShadows, OverlappingCastersShadeOnce) {
 }
 
 TEST(PlanarShadows, NothingFromALightBelowTheReceiver) {
-  Rendered r = render(analytic_scene_path("sphere_over_plane"), {"technique=planar", "light.elevation=-40"});
+  Rendered r =
+      render(analytic_scene_path("sphere_over_plane"), {"technique=planar", "light.elevation=-40"});
   size_t surface = 0, dark = 0;
   for (float v : r.visibility) {
     if (v < 0.0f) continue;
@@ -138,7 +144,8 @@ TEST(PlanarShadows, DefaultExhibitAgreesWithPcfOnTheDisc) {
     if (pcf.predicted[i].receiver < 0) disc_only[i] = -1.0f;
   }
   size_t compared = 0;
-  const double agree = agreement_away_from_edges(disc_only, planar.visibility, kWidth, kHeight, compared);
+  const double agree =
+      agreement_away_from_edges(disc_only, planar.visibility, kWidth, kHeight, compared);
   ASSERT_GT(compared, size_t(kWidth * kHeight / 8));
   EXPECT_GE(agree, 0.95) << "over " << compared << " pixels";
 }

@@ -36,16 +36,19 @@ std::string without_projector(const std::string& text) {
 // horizon; `sphere_radius_m` > 0: none where the ray meets that sphere first.
 std::optional<glm::vec3> floor_point(const scene::Scene& scene, int x, int y,
                                      const glm::vec3& sphere_centre_m, float sphere_radius_m) {
-  const glm::mat4 inverse = glm::inverse(
-      scene.camera.projection(float(kWidth) / float(kHeight)) * scene.camera.view());
-  const glm::vec2 ndc((float(x) + 0.5f) / kWidth * 2.0f - 1.0f, (float(y) + 0.5f) / kHeight * 2.0f - 1.0f);
-  glm::vec4 near = inverse * glm::vec4(ndc, -1.0f, 1.0f), far = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+  const glm::mat4 inverse =
+      glm::inverse(scene.camera.projection(float(kWidth) / float(kHeight)) * scene.camera.view());
+  const glm::vec2 ndc((float(x) + 0.5f) / kWidth * 2.0f - 1.0f,
+                      (float(y) + 0.5f) / kHeight * 2.0f - 1.0f);
+  glm::vec4 near = inverse * glm::vec4(ndc, -1.0f, 1.0f),
+            far = inverse * glm::vec4(ndc, 1.0f, 1.0f);
   const glm::vec3 origin = glm::vec3(near) / near.w;
   const glm::vec3 direction = glm::normalize(glm::vec3(far) / far.w - origin);
   if (sphere_radius_m > 0.0f) {
     const glm::vec3 to_centre = sphere_centre_m - origin;
     const float along = glm::dot(to_centre, direction);
-    if (glm::dot(to_centre, to_centre) - along * along <= sphere_radius_m * sphere_radius_m) return std::nullopt;
+    if (glm::dot(to_centre, to_centre) - along * along <= sphere_radius_m * sphere_radius_m)
+      return std::nullopt;
   }
   if (direction.y >= -1e-6f) return std::nullopt;
   return origin + direction * (-origin.y / direction.y);
@@ -81,7 +84,8 @@ casts_shadow = false
   app::Exhibit with = open_test_exhibit(write_temp_scene(scene_text), kWidth, kHeight);
   with.renderer->render(with.controls);
   const std::vector<float> lit = with.renderer->read_tone_target(with.controls);
-  app::Exhibit without = open_test_exhibit(write_temp_scene(without_projector(scene_text)), kWidth, kHeight);
+  app::Exhibit without =
+      open_test_exhibit(write_temp_scene(without_projector(scene_text)), kWidth, kHeight);
   without.renderer->render(without.controls);
   const std::vector<float> plain = without.renderer->read_tone_target(without.controls);
   ASSERT_TRUE(gl_clean());
@@ -129,8 +133,9 @@ casts_shadow = false
   ASSERT_GT(glass, 500u);
   ASSERT_GT(bar, 100u);
   ASSERT_GT(outside, 500u);
-  std::printf("projector tone gain: glass %.3f (%zu px), bars %.4f (%zu px), outside %.4f (%zu px)\n",
-              glass_gain / glass, glass, bar_gain / bar, bar, outside_gain / outside, outside);
+  std::printf(
+      "projector tone gain: glass %.3f (%zu px), bars %.4f (%zu px), outside %.4f (%zu px)\n",
+      glass_gain / glass, glass, bar_gain / bar, bar, outside_gain / outside, outside);
   EXPECT_GT(glass_gain / glass, 0.15) << "the clear panes lighten the floor";
   EXPECT_LT(bar_gain / bar, 0.01) << "the bars leave it";
   EXPECT_LT(outside_gain / outside, 1e-4) << "nothing outside the frustum";
@@ -141,7 +146,8 @@ TEST(Projector, HardCaseBehindTheReceiverProjectsNothingBackwards) {
   app::Exhibit with = open_test_exhibit(path, kWidth, kHeight);
   const InkedFrame frame = read_frame(with);
   const std::vector<float> lit = with.renderer->read_tone_target(with.controls);
-  app::Exhibit without = open_test_exhibit(write_temp_scene(without_projector(read_text(path))), kWidth, kHeight);
+  app::Exhibit without =
+      open_test_exhibit(write_temp_scene(without_projector(read_text(path))), kWidth, kHeight);
   without.renderer->render(without.controls);
   const std::vector<float> plain = without.renderer->read_tone_target(without.controls);
   ASSERT_TRUE(gl_clean()) << "GL errors";
@@ -159,7 +165,8 @@ TEST(Projector, HardCaseBehindTheReceiverProjectsNothingBackwards) {
       const bool changed = std::abs(lit[p] - plain[p]) > 1e-4f;
       lit_pixels += changed;
       // The sphere (as in the scene file, with a margin) hides the floor it covers.
-      std::optional<glm::vec3> point = floor_point(with.renderer->scene(), x, y, {0.0f, 1.0f, 0.0f}, 0.85f);
+      std::optional<glm::vec3> point =
+          floor_point(with.renderer->scene(), x, y, {0.0f, 1.0f, 0.0f}, 0.85f);
       if (!point || glm::dot(*point - projector.position_m, aim) > -0.05f) continue;
       ++behind;
       behind_lit += changed;

@@ -65,7 +65,8 @@ float lit_radius_m(const Hover& hover) {
 struct Images {
   std::vector<float> rendered;
   std::vector<float> reference;
-  std::vector<float> radius_m;  // per pixel: distance on the plane from the light's foot; < 0 not plane
+  std::vector<float>
+      radius_m;  // per pixel: distance on the plane from the light's foot; < 0 not plane
 };
 
 // The plane radius of each pixel centre; −1 where the camera sees the sphere (inflated by
@@ -211,10 +212,11 @@ void expect_matches_reference(const SoftCase& c) {
   EXPECT_LT(mae, c.max_mae);
   EXPECT_NEAR(rendered.contour_m, reference.contour_m, c.contour_tolerance_m);
   EXPECT_NEAR(rendered.width_m, reference.width_m, c.width_tolerance_m);
-  std::printf("%s, %s: analytic penumbra [%.3f, %.3f] m (full width %.3f); reference 0.5 at "
-              "%.3f m, 10-90 %% width %.3f m; rendered 0.5 at %.3f m, width %.3f m; MAE %.4f\n",
-              c.hover.scene, c.set.back().c_str(), umbra, lit, lit - umbra, reference.contour_m,
-              reference.width_m, rendered.contour_m, rendered.width_m, mae);
+  std::printf(
+      "%s, %s: analytic penumbra [%.3f, %.3f] m (full width %.3f); reference 0.5 at "
+      "%.3f m, 10-90 %% width %.3f m; rendered 0.5 at %.3f m, width %.3f m; MAE %.4f\n",
+      c.hover.scene, c.set.back().c_str(), umbra, lit, lit - umbra, reference.contour_m,
+      reference.width_m, rendered.contour_m, rendered.width_m, mae);
 }
 
 // Tolerances (measured on llvmpipe at 480x360, map 1024 texels, in brackets): pcss MAE 0.02
@@ -238,12 +240,17 @@ TEST(SoftShadows, AreaPenumbraMatchesDiscLightReference) {
 // foreshortened by ~0.9).
 TEST(SoftShadows, AreaRectangleLightMatchesReference) {
   const Hover under_rectangle{"sphere_under_rectangle_light", 1.5f};
-  const Images images = render_and_reference(under_rectangle, {"technique=area", "area.samples=64"});
+  const Images images =
+      render_and_reference(under_rectangle, {"technique=area", "area.samples=64"});
   expect_finite(images.rendered);
   const float mae = mean_absolute_error(images);
-  const reference::SceneView view = reference::open_scene_view(
-      {.scene = scene_path(under_rectangle.scene), .set = {}, .width_px = kWidth, .height_px = kHeight});
-  const glm::vec4 clip = view.camera.projection * view.camera.view * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  const reference::SceneView view =
+      reference::open_scene_view({.scene = scene_path(under_rectangle.scene),
+                                  .set = {},
+                                  .width_px = kWidth,
+                                  .height_px = kHeight});
+  const glm::vec4 clip =
+      view.camera.projection * view.camera.view * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   const int cx = int((clip.x / clip.w * 0.5f + 0.5f) * kWidth);
   const int cy = int((clip.y / clip.w * 0.5f + 0.5f) * kHeight);
   auto penumbra_pixels = [&](int dx, int dy) {
@@ -255,8 +262,8 @@ TEST(SoftShadows, AreaRectangleLightMatchesReference) {
     return count;
   };
   const int across_x = penumbra_pixels(1, 0), across_z = penumbra_pixels(0, -1);
-  std::printf("rectangle light: MAE %.4f; reference penumbra %d px across x, %d px across z\n",
-              mae, across_x, across_z);
+  std::printf("rectangle light: MAE %.4f; reference penumbra %d px across x, %d px across z\n", mae,
+              across_x, across_z);
   EXPECT_LT(mae, 0.01f);
   EXPECT_GT(across_z, 2);
   EXPECT_GT(float(across_x), 2.5f * float(across_z));
@@ -310,7 +317,8 @@ TEST(SoftShadows, DirectionalDiscLightMatchesReference) {
 // light.radius = 0: both reduce to the hard shadow map. The fraction of receiver pixels whose
 // visibility differs from `map`'s by more than 0.5.
 float fraction_differing_from_map(const std::string& technique) {
-  const std::vector<float> hard = rendered_visibility(kOverPlane, {"light.radius=0", "technique=map"});
+  const std::vector<float> hard =
+      rendered_visibility(kOverPlane, {"light.radius=0", "technique=map"});
   const std::vector<float> soft =
       rendered_visibility(kOverPlane, {"light.radius=0", "technique=" + technique});
   expect_finite(soft);

@@ -25,7 +25,8 @@ double stroke_normal_orientation(const InkedFrame& frame) {
           frame.visibility[p + kWidth] < 0.0f) {
         continue;
       }
-      const double gx = frame.tone[p + 1] - frame.tone[p], gy = frame.tone[p + kWidth] - frame.tone[p];
+      const double gx = frame.tone[p + 1] - frame.tone[p],
+                   gy = frame.tone[p + kWidth] - frame.tone[p];
       xx += gx * gx;
       yy += gy * gy;
       xy += gx * gy;
@@ -57,9 +58,10 @@ TEST(StyleSwitch, ControlSwitchesPaperInkAndHatchDirection) {
   const InkedFrame copper = read_frame(exhibit);
   expect_paper(copper, npr::find_style(styles, "copper").paper_srgb);
 
-  const double turn_deg = std::abs(glm::degrees(stroke_normal_orientation(copper) -
-                                                stroke_normal_orientation(ink)));
-  const double turn_mod_180 = std::min(std::fmod(turn_deg, 180.0), 180.0 - std::fmod(turn_deg, 180.0));
+  const double turn_deg =
+      std::abs(glm::degrees(stroke_normal_orientation(copper) - stroke_normal_orientation(ink)));
+  const double turn_mod_180 =
+      std::min(std::fmod(turn_deg, 180.0), 180.0 - std::fmod(turn_deg, 180.0));
   std::printf("dominant hatch direction turned %.1f deg from ink to copper\n", turn_mod_180);
   EXPECT_GT(turn_mod_180, 15.0) << "copper's strokes run at another angle";
 }

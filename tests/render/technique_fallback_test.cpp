@@ -30,7 +30,8 @@ Shown render_with_broken(const std::string& broken, const std::string& technique
   app::Exhibit exhibit = open_test_exhibit("default", kWidth, kHeight, {"technique=" + technique});
   exhibit.renderer->render(exhibit.controls);
   unsetenv("HATCHLIGHT_FAULT_SHADER");
-  Shown shown{std::string(exhibit.renderer->active_technique()), exhibit.renderer->read_visibility(), {}};
+  Shown shown{
+      std::string(exhibit.renderer->active_technique()), exhibit.renderer->read_visibility(), {}};
   for (const auto& [name, why] : exhibit.renderer->unavailable_techniques()) {
     EXPECT_NE(why.find("failed to compile"), std::string::npos) << name << ": " << why;
     shown.unavailable.push_back(name);
@@ -49,7 +50,9 @@ TEST(TechniqueFallback, BrokenPcssShowsPcfExactly) {
   size_t differ = 0;
   for (size_t i = 0; i < pcf.visibility.size(); ++i) {
     if (fallback.visibility[i] != pcf.visibility[i]) {
-      if (differ++ < 5) ADD_FAILURE() << "pixel " << i << ": " << fallback.visibility[i] << " vs " << pcf.visibility[i];
+      if (differ++ < 5)
+        ADD_FAILURE() << "pixel " << i << ": " << fallback.visibility[i] << " vs "
+                      << pcf.visibility[i];
     }
   }
   EXPECT_EQ(differ, 0u);
@@ -57,7 +60,8 @@ TEST(TechniqueFallback, BrokenPcssShowsPcfExactly) {
 
 TEST(TechniqueFallback, WalksDownTheChainPastEveryBrokenStep) {
   // area → pcss → pcf → map → planar: the shadow-map family shares one visibility shader.
-  Shown shown = render_with_broken("area_sample_visibility.frag,pcss_visibility.frag,shadow_map_visibility.frag", "area");
+  Shown shown = render_with_broken(
+      "area_sample_visibility.frag,pcss_visibility.frag,shadow_map_visibility.frag", "area");
   EXPECT_EQ(shown.technique, "planar");
   EXPECT_EQ(shown.unavailable, (std::vector<std::string>{"area", "map", "pcf", "pcss"}));
   EXPECT_EQ(shown.visibility, render_with_broken("", "planar").visibility);

@@ -35,8 +35,10 @@ TEST(TemporalCoherence, ASlowlyMovingLightFlipsFewPixels) {
     sum += fraction;
     previous = std::move(current);
   }
-  std::printf("light moving %.1f deg a frame: %.2f %% of surface pixels flip per frame on average, %.2f %% at most\n",
-              kAzimuthStepDeg, 100.0 * sum / (kFrames - 1), 100.0 * worst);
+  std::printf(
+      "light moving %.1f deg a frame: %.2f %% of surface pixels flip per frame on average, %.2f %% "
+      "at most\n",
+      kAzimuthStepDeg, 100.0 * sum / (kFrames - 1), 100.0 * worst);
   EXPECT_LT(worst, 0.03);
 }
 

@@ -36,8 +36,10 @@ TEST(ToneReproduction, DefaultExhibitInkMatchesTheTargetToneInEveryBin) {
   const double sigma_px = kSigmaStrokeSpacings * spacing_px;
   const npr::ToneReport report = npr::compare_tone(rendered, target, kWidth, kHeight, sigma_px);
 
-  std::printf("tone reproduction, default exhibit %dx%d, Gaussian sigma %.1f px (%.1f x %.1f px spacing):\n",
-              kWidth, kHeight, sigma_px, kSigmaStrokeSpacings, spacing_px);
+  std::printf(
+      "tone reproduction, default exhibit %dx%d, Gaussian sigma %.1f px (%.1f x %.1f px "
+      "spacing):\n",
+      kWidth, kHeight, sigma_px, kSigmaStrokeSpacings, spacing_px);
   std::printf("  all: %zu px, RMSE %.4f, bias %+.4f\n", report.pixels, report.rmse, report.bias);
   std::size_t bins_held = 0;
   for (const npr::ToneBin& bin : report.bins) {

@@ -49,31 +49,35 @@ void expect_matches_prediction(const app::Exhibit& exhibit, const std::vector<fl
   const Agreement a = agreement(predict(exhibit), visibility);
   ASSERT_GT(a.shadowed, 1000u) << what << ": the shadow should be in view";
   ASSERT_GT(a.lit, 1000u) << what;
-  EXPECT_GT(a.shadowed_fraction(), 0.995) << what << ": " << a.shadowed_dark << " of " << a.shadowed;
+  EXPECT_GT(a.shadowed_fraction(), 0.995)
+      << what << ": " << a.shadowed_dark << " of " << a.shadowed;
   EXPECT_GT(a.lit_fraction(), 0.995) << what << ": " << a.lit_bright << " of " << a.lit;
 }
 
 class SphereOverPlane : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SphereOverPlane, ShadowIsTheDiscOfTheKnownRadius) {
-  app::Exhibit exhibit = open_test_exhibit(analytic_scene_path("sphere_over_plane"), kWidth, kHeight,
-                                           {"technique=volume", std::string("volume.mode=") + GetParam()});
+  app::Exhibit exhibit =
+      open_test_exhibit(analytic_scene_path("sphere_over_plane"), kWidth, kHeight,
+                        {"technique=volume", std::string("volume.mode=") + GetParam()});
   const std::vector<float> visibility = render_visibility(exhibit);
   expect_matches_prediction(exhibit, visibility, GetParam());
   // The radius by similar triangles, against the farthest shadowed and nearest lit floor
   // points from the spot under the light.
   const AnalyticScene analytic = analytic_scene(exhibit.renderer->scene(), exhibit.controls);
   ASSERT_EQ(analytic.casters.size(), 1u);
-  const float expected_m = umbra_radius_m(analytic.casters[0], analytic.receivers[0].height_m,
-                                          analytic.light_m);
+  const float expected_m =
+      umbra_radius_m(analytic.casters[0], analytic.receivers[0].height_m, analytic.light_m);
   const std::vector<PredictedPixel> predicted = predict(exhibit);
   float farthest_dark_m = 0.0f, nearest_lit_m = 1e9f;
   for (size_t i = 0; i < predicted.size(); ++i) {
     if (predicted[i].receiver < 0 || visibility[i] < 0.0f) continue;
     const float r = std::hypot(predicted[i].point_m.x - analytic.light_m.x,
                                predicted[i].point_m.z - analytic.light_m.z);
-    if (visibility[i] < 0.5f) farthest_dark_m = std::max(farthest_dark_m, r);
-    else nearest_lit_m = std::min(nearest_lit_m, r);
+    if (visibility[i] < 0.5f)
+      farthest_dark_m = std::max(farthest_dark_m, r);
+    else
+      nearest_lit_m = std::min(nearest_lit_m, r);
   }
   EXPECT_NEAR(farthest_dark_m, expected_m, 0.03f * expected_m);
   EXPECT_NEAR(nearest_lit_m, expected_m, 0.03f * expected_m);
@@ -83,16 +87,20 @@ INSTANTIATE_TEST_SUITE_P(Modes, SphereOverPlane, ::testing::Values("auto", "zpas
 
 TEST(ShadowVolumes, DirectionalLightInEveryMode) {
   for (const char* mode : {"auto", "zpass", "zfail"}) {
-    app::Exhibit exhibit = open_test_exhibit(analytic_scene_path("sphere_over_plane_sun"), kWidth,
-                                             kHeight, {"technique=volume", std::string("volume.mode=") + mode});
+    app::Exhibit exhibit =
+        open_test_exhibit(analytic_scene_path("sphere_over_plane_sun"), kWidth, kHeight,
+                          {"technique=volume", std::string("volume.mode=") + mode});
     expect_matches_prediction(exhibit, render_visibility(exhibit), mode);
   }
 }
 
 TEST(ShadowVolumes, ZPassAndZFailAgreeWithTheCameraOutside) {
-  for (const std::string& scene : {analytic_scene_path("sphere_over_plane"), std::string("default")}) {
-    app::Exhibit zpass = open_test_exhibit(scene, kWidth, kHeight, {"technique=volume", "volume.mode=zpass"});
-    app::Exhibit zfail = open_test_exhibit(scene, kWidth, kHeight, {"technique=volume", "volume.mode=zfail"});
+  for (const std::string& scene :
+       {analytic_scene_path("sphere_over_plane"), std::string("default")}) {
+    app::Exhibit zpass =
+        open_test_exhibit(scene, kWidth, kHeight, {"technique=volume", "volume.mode=zpass"});
+    app::Exhibit zfail =
+        open_test_exhibit(scene, kWidth, kHeight, {"technique=volume", "volume.mode=zfail"});
     const std::vector<float> a = render_visibility(zpass), b = render_visibility(zfail);
     size_t surface = 0, differ = 0, shadowed = 0;
     for (size_t i = 0; i < a.size(); ++i) {
@@ -103,7 +111,8 @@ TEST(ShadowVolumes, ZPassAndZFailAgreeWithTheCameraOutside) {
     }
     ASSERT_GT(shadowed, 1000u) << scene;
     // Equal but for rounding where caps and sides meet silhouettes.
-    EXPECT_LT(double(differ) / double(surface), 0.001) << scene << ": " << differ << " of " << surface;
+    EXPECT_LT(double(differ) / double(surface), 0.001)
+        << scene << ": " << differ << " of " << surface;
   }
 }
 
@@ -114,8 +123,8 @@ TEST(ShadowVolumes, ZFailIsRightWithTheCameraInsideAVolume) {
     expect_matches_prediction(exhibit, render_visibility(exhibit), mode);
   }
   // The case is a real one: z-pass, cut open by the near plane, inverts the shadow.
-  app::Exhibit zpass = open_test_exhibit(hard_scene_path("camera_inside_volume"), kWidth,
-                                         kHeight, {"volume.mode=zpass"});
+  app::Exhibit zpass = open_test_exhibit(hard_scene_path("camera_inside_volume"), kWidth, kHeight,
+                                         {"volume.mode=zpass"});
   const Agreement a = agreement(predict(zpass), render_visibility(zpass));
   EXPECT_LT(a.shadowed_fraction(), 0.5) << "z-pass should fail with the camera inside";
 }
@@ -124,8 +133,8 @@ TEST(ShadowVolumes, ThreeHundredOverlappingVolumesWrapCorrectly) {
   // One caster, 300 spheres on the light's axis: floor pixels under them lie inside all 300
   // volumes (a count of 300 wraps to 44, still non-zero), and the camera's rays to the lit
   // floor beyond cross all of them before reaching it.
-  app::Exhibit exhibit = open_test_exhibit(analytic_scene_path("sphere_over_plane"), kWidth, kHeight,
-                                           {"technique=volume"});
+  app::Exhibit exhibit = open_test_exhibit(analytic_scene_path("sphere_over_plane"), kWidth,
+                                           kHeight, {"technique=volume"});
   scene::Scene stack = exhibit.renderer->scene();
   const AnalyticScene single = analytic_scene(stack, exhibit.controls);
   constexpr int kSpheres = 300;
@@ -153,8 +162,8 @@ TEST(ShadowVolumes, ThreeHundredOverlappingVolumesWrapCorrectly) {
   }
   ASSERT_EQ(spheres.size(), size_t(kSpheres));
   for (const char* mode : {"zpass", "zfail"}) {
-    exhibit.renderer = std::make_unique<frame::Renderer>(
-        stack, kWidth, kHeight, std::vector<npr::Style>{npr::Style{}});
+    exhibit.renderer = std::make_unique<frame::Renderer>(stack, kWidth, kHeight,
+                                                         std::vector<npr::Style>{npr::Style{}});
     scene::apply_tokens(exhibit.controls, {std::string("volume.mode=") + mode}, "test");
     const std::vector<float> visibility = render_visibility(exhibit);
     const std::vector<PredictedPixel> predicted =

@@ -25,7 +25,8 @@ namespace {
 constexpr std::uint64_t kPatienceNs = 20'000'000'000;  // generous: a loaded CI machine
 
 std::string broker_binary() {
-  for (const char* path : {"/usr/sbin/mosquitto", "/usr/bin/mosquitto", "/usr/local/sbin/mosquitto"}) {
+  for (const char* path :
+       {"/usr/sbin/mosquitto", "/usr/bin/mosquitto", "/usr/local/sbin/mosquitto"}) {
     if (access(path, X_OK) == 0) return path;
   }
   return "";
@@ -123,7 +124,8 @@ TEST_F(MosquittoLinkTest, OnlyTheNewestPayloadWaitsWhileTheBrokerIsAway) {
   MosquittoLink publisher(settings_for(broker_.port(), "test-publisher"));
   std::vector<InboundMessage> received;
   constexpr int kUpdates = 100'000;
-  for (int i = 0; i < kUpdates; ++i) publisher.publish_retained(topic_, "state-" + std::to_string(i));
+  for (int i = 0; i < kUpdates; ++i)
+    publisher.publish_retained(topic_, "state-" + std::to_string(i));
   EXPECT_FALSE(publisher.idle());
   EXPECT_FALSE(publisher.connected());
   broker_.start();
@@ -146,13 +148,16 @@ TEST_F(MosquittoLinkTest, ReconnectsAndResubscribesAfterTheBrokerRestarts) {
   subscriber_settings.subscriptions = {topic_};
   MosquittoLink subscriber(subscriber_settings);
   std::vector<InboundMessage> received;
-  ASSERT_TRUE(pump({&publisher, &subscriber}, received, [&] { return publisher.connected() && subscriber.connected(); }));
+  ASSERT_TRUE(pump({&publisher, &subscriber}, received,
+                   [&] { return publisher.connected() && subscriber.connected(); }));
   broker_.stop();
-  ASSERT_TRUE(pump({&publisher, &subscriber}, received, [&] { return !publisher.connected() && !subscriber.connected(); }));
+  ASSERT_TRUE(pump({&publisher, &subscriber}, received,
+                   [&] { return !publisher.connected() && !subscriber.connected(); }));
   EXPECT_STREQ(subscriber.state_name(), "retrying");
   broker_.start();
-  ASSERT_TRUE(pump({&publisher, &subscriber}, received, [&] { return publisher.connected() && subscriber.connected(); }))
-      << "no reconnect after the broker came back";
+  ASSERT_TRUE(pump({&publisher, &subscriber}, received, [&] {
+    return publisher.connected() && subscriber.connected();
+  })) << "no reconnect after the broker came back";
   EXPECT_GE(subscriber.reconnects(), 1u);
   publisher.publish_retained(topic_, "after-restart");
   ASSERT_TRUE(pump({&publisher, &subscriber}, received, [&] {

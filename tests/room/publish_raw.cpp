@@ -17,7 +17,8 @@
 int main(int argc, char** argv) {
   using namespace hatchlight::control;
   if (argc != 5 && argc != 8) {
-    std::cerr << "usage: room_publish_raw HOST PORT TOPIC PAYLOAD_FILE [CA_FILE USERNAME PASSWORD_FILE]\n";
+    std::cerr << "usage: room_publish_raw HOST PORT TOPIC PAYLOAD_FILE [CA_FILE USERNAME "
+                 "PASSWORD_FILE]\n";
     return 2;
   }
   std::ifstream in(argv[4], std::ios::binary);

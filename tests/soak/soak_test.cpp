@@ -1,7 +1,7 @@
 // Soak: the default exhibit rendered for 20,000 frames at 160x90 with random control churn
-// (light, technique, shadow map size, taps, style, outlines). After a warm-up the process's resident
-// memory must stay within 5 MB, the number of live GL objects must not change, and no frame
-// may leave a GL error.
+// (light, technique, shadow map size, taps, style, outlines). After a warm-up the process's
+// resident memory must stay within 5 MB, the number of live GL objects must not change, and no
+// frame may leave a GL error.
 //
 // Resident memory is compared like with like: each reading is taken in the same control
 // state, with every technique's shadow maps (2D and cube) brought to one size, after glFinish
@@ -46,8 +46,8 @@ long resident_kb() {
 // Live GL names of each kind, counted by asking the driver about every name up to a bound
 // (drivers hand out small consecutive names; the bound is far above what the renderer uses).
 struct GlObjectCount {
-  int textures = 0, buffers = 0, framebuffers = 0, renderbuffers = 0, programs = 0,
-      shaders = 0, vertex_arrays = 0, samplers = 0;
+  int textures = 0, buffers = 0, framebuffers = 0, renderbuffers = 0, programs = 0, shaders = 0,
+      vertex_arrays = 0, samplers = 0;
   bool operator==(const GlObjectCount&) const = default;
 };
 
@@ -86,15 +86,23 @@ constexpr int kTapLadder[] = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64};
 // One random absolute change, like a visitor on the knobs and buttons.
 std::vector<std::string> random_change(std::mt19937& rng) {
   static const int map_sizes[] = {256, 512};
-  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
   auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
   switch (pick(10)) {
-    case 0: return {std::string("technique=") + kTechniques[pick(7)]};
-    case 1: return {"shadow.map_size=" + std::to_string(map_sizes[pick(2)])};
-    case 2: return {"pcf.taps=" + std::to_string(kTapLadder[pick(std::size(kTapLadder))])};
-    case 3: return {"light.distance=" + std::to_string(uniform(0.5, 20.0))};
-    case 4: return {pick(2) ? "style=ink" : "style=copper"};
-    case 5: return {"outline.width_px=" + std::to_string(uniform(0.0, 8.0))};
+    case 0:
+      return {std::string("technique=") + kTechniques[pick(7)]};
+    case 1:
+      return {"shadow.map_size=" + std::to_string(map_sizes[pick(2)])};
+    case 2:
+      return {"pcf.taps=" + std::to_string(kTapLadder[pick(std::size(kTapLadder))])};
+    case 3:
+      return {"light.distance=" + std::to_string(uniform(0.5, 20.0))};
+    case 4:
+      return {pick(2) ? "style=ink" : "style=copper"};
+    case 5:
+      return {"outline.width_px=" + std::to_string(uniform(0.0, 8.0))};
     default:
       return {"light.azimuth=" + std::to_string(uniform(0.0, 359.9)),
               "light.elevation=" + std::to_string(uniform(5.0, 85.0))};
@@ -131,7 +139,8 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
   for (const char* distance : {"light.distance=0.6", "light.distance=12"}) {
     for (const char* technique : kTechniques) {
       for (int taps : kTapLadder) {
-        apply({std::string("technique=") + technique, "pcf.taps=" + std::to_string(taps), distance});
+        apply(
+            {std::string("technique=") + technique, "pcf.taps=" + std::to_string(taps), distance});
       }
       for (const char* style : {"style=ink", "style=copper"}) {
         for (const char* outline : {"outline.width_px=0", "outline.width_px=2"}) {
@@ -149,7 +158,8 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
     if (!apply(random_change(rng))) continue;
     ++frames;
     GLenum error = glGetError();
-    ASSERT_EQ(error, GLenum(GL_NO_ERROR)) << "GL error 0x" << std::hex << error << " at frame " << std::dec << frames;
+    ASSERT_EQ(error, GLenum(GL_NO_ERROR))
+        << "GL error 0x" << std::hex << error << " at frame " << std::dec << frames;
     if (frames < kWarmUpFrames || frames % kCheckEvery != 0) continue;
     settled_kb.push_back(settled_resident_kb());
     std::printf("frame %d: settled rss=%ld kB (heap in use %zu kB)\n", frames, settled_kb.back(),
@@ -166,7 +176,9 @@ TEST(Soak, TwentyThousandFramesOfChurnLeakNothing) {
   // Compare the median of the first three readings with that of the last three, so that one
   // odd reading (whatever the driver holds at that moment) decides nothing.
   ASSERT_GE(settled_kb.size(), 6u);
-  auto median_of_three = [](long a, long b, long c) { return std::max(std::min(a, b), std::min(std::max(a, b), c)); };
+  auto median_of_three = [](long a, long b, long c) {
+    return std::max(std::min(a, b), std::min(std::max(a, b), c));
+  };
   const size_t n = settled_kb.size();
   const long warm_kb = median_of_three(settled_kb[0], settled_kb[1], settled_kb[2]);
   const long final_kb = median_of_three(settled_kb[n - 3], settled_kb[n - 2], settled_kb[n - 1]);

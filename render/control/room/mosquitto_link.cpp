@@ -34,7 +34,8 @@ std::once_flag library_initialised;
 
 bool numeric_address(const std::string& host) {
   unsigned char address[sizeof(in6_addr)];
-  return inet_pton(AF_INET, host.c_str(), address) == 1 || inet_pton(AF_INET6, host.c_str(), address) == 1;
+  return inet_pton(AF_INET, host.c_str(), address) == 1 ||
+         inet_pton(AF_INET6, host.c_str(), address) == 1;
 }
 
 }  // namespace
@@ -82,10 +83,11 @@ struct MosquittoLink::Impl {
   // The connection is gone or never came: back off, then try again.
   void failed(const std::string& why, std::uint64_t now_ns) {
     if (state == State::Connected) {
-      spdlog::warn("mqtt: lost the broker {} ({}); keeping the last state, reconnecting", where(), why);
+      spdlog::warn("mqtt: lost the broker {} ({}); keeping the last state, reconnecting", where(),
+                   why);
     } else if (failed_attempts == 0) {
-      spdlog::warn("mqtt: broker {} unreachable ({}); retrying with backoff up to {} s", where(), why,
-                   double(settings.reconnect_max.count()) / 1e3);
+      spdlog::warn("mqtt: broker {} unreachable ({}); retrying with backoff up to {} s", where(),
+                   why, double(settings.reconnect_max.count()) / 1e3);
     } else {
       spdlog::debug("mqtt: broker {} unreachable ({})", where(), why);
     }
@@ -93,8 +95,9 @@ struct MosquittoLink::Impl {
     state = State::Retrying;
     ++failed_attempts;
     for (auto& [topic, out] : topics) out.in_flight_mid.reset();  // resent from `last` on connect
-    std::uniform_real_distribution<double> spread(0.75, 1.25);  // kiosks do not retry in step
-    next_attempt_ns = now_ns + static_cast<std::uint64_t>(double(backoff.count()) * spread(jitter)) * kNsPerMs;
+    std::uniform_real_distribution<double> spread(0.75, 1.25);    // kiosks do not retry in step
+    next_attempt_ns =
+        now_ns + static_cast<std::uint64_t>(double(backoff.count()) * spread(jitter)) * kNsPerMs;
     backoff = std::min(backoff * 2, settings.reconnect_max);
   }
 
@@ -116,7 +119,8 @@ struct MosquittoLink::Impl {
       // e.g. "Connection Refused: not authorised." — the credentials themselves are never logged.
       // Once per outage: the retries every reconnect_max would otherwise fill the journal.
       if (!warned_refused) {
-        spdlog::error("mqtt: broker {} refused the connection: {}", where(), mosquitto_connack_string(rc));
+        spdlog::error("mqtt: broker {} refused the connection: {}", where(),
+                      mosquitto_connack_string(rc));
       }
       warned_refused = true;
       return;  // the broker closes the socket; the next read fails and we back off
@@ -156,7 +160,8 @@ struct MosquittoLink::Impl {
       inbox.erase(inbox.begin());
       ++dropped;
     }
-    const std::size_t bytes = message.payloadlen > 0 ? static_cast<std::size_t>(message.payloadlen) : 0;
+    const std::size_t bytes =
+        message.payloadlen > 0 ? static_cast<std::size_t>(message.payloadlen) : 0;
     const std::size_t kept = std::min(bytes, settings.max_payload_bytes + 1);
     inbox.push_back({message.topic ? message.topic : "",
                      std::string(static_cast<const char*>(message.payload), kept), bytes,
@@ -172,11 +177,14 @@ MosquittoLink::MosquittoLink(LinkSettings settings) : impl_(std::make_unique<Imp
   impl.jitter.seed(static_cast<unsigned>(std::hash<std::string>{}(impl.settings.client_id)));
   // libmosquitto resolves the name on every (re)connect with a blocking getaddrinfo().
   if (!numeric_address(impl.settings.host) && impl.settings.host != "localhost") {
-    spdlog::warn("mqtt: host '{}' is a name: every reconnect looks it up, and the loop waits while DNS is "
-                 "slow; an IP address avoids that", impl.settings.host);
+    spdlog::warn(
+        "mqtt: host '{}' is a name: every reconnect looks it up, and the loop waits while DNS is "
+        "slow; an IP address avoids that",
+        impl.settings.host);
   }
   impl.mosq = mosquitto_new(impl.settings.client_id.c_str(), true, &impl);
-  if (!impl.mosq) throw std::runtime_error("mqtt: cannot create a client: " + std::string(std::strerror(errno)));
+  if (!impl.mosq)
+    throw std::runtime_error("mqtt: cannot create a client: " + std::string(std::strerror(errno)));
   mosquitto_int_option(impl.mosq, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V311);
   auto check = [&](int rc, const char* what) {
     if (rc != MOSQ_ERR_SUCCESS) {
@@ -191,23 +199,24 @@ MosquittoLink::MosquittoLink(LinkSettings settings) : impl_(std::make_unique<Imp
           "last will");
   }
   if (!impl.settings.username.empty()) {
-    check(mosquitto_username_pw_set(impl.mosq, impl.settings.username.c_str(),
-                                    impl.settings.password.empty() ? nullptr : impl.settings.password.c_str()),
+    check(mosquitto_username_pw_set(
+              impl.mosq, impl.settings.username.c_str(),
+              impl.settings.password.empty() ? nullptr : impl.settings.password.c_str()),
           "credentials");
   }
   if (!impl.settings.ca_file.empty()) {
-    check(mosquitto_tls_set(impl.mosq, impl.settings.ca_file.c_str(), nullptr, nullptr, nullptr, nullptr),
+    check(mosquitto_tls_set(impl.mosq, impl.settings.ca_file.c_str(), nullptr, nullptr, nullptr,
+                            nullptr),
           ("TLS with CA file " + impl.settings.ca_file).c_str());
   }
-  mosquitto_connect_callback_set(impl.mosq, [](mosquitto*, void* obj, int rc) {
-    static_cast<Impl*>(obj)->on_connect(rc);
-  });
-  mosquitto_publish_callback_set(impl.mosq, [](mosquitto*, void* obj, int mid) {
-    static_cast<Impl*>(obj)->on_publish(mid);
-  });
-  mosquitto_message_callback_set(impl.mosq, [](mosquitto*, void* obj, const mosquitto_message* message) {
-    static_cast<Impl*>(obj)->on_message(*message);
-  });
+  mosquitto_connect_callback_set(
+      impl.mosq, [](mosquitto*, void* obj, int rc) { static_cast<Impl*>(obj)->on_connect(rc); });
+  mosquitto_publish_callback_set(
+      impl.mosq, [](mosquitto*, void* obj, int mid) { static_cast<Impl*>(obj)->on_publish(mid); });
+  mosquitto_message_callback_set(impl.mosq,
+                                 [](mosquitto*, void* obj, const mosquitto_message* message) {
+                                   static_cast<Impl*>(obj)->on_message(*message);
+                                 });
   impl.attempt(monotonic_ns());
 }
 
@@ -229,12 +238,15 @@ std::vector<InboundMessage> MosquittoLink::service(const std::vector<pollfd>& fd
   std::uint64_t now = monotonic_ns();
   const int index = impl.fd_index;
   impl.fd_index = -1;
-  if (impl.state != Impl::State::Retrying && index >= 0 && static_cast<std::size_t>(index) < fds.size() &&
+  if (impl.state != Impl::State::Retrying && index >= 0 &&
+      static_cast<std::size_t>(index) < fds.size() &&
       fds[static_cast<std::size_t>(index)].fd == mosquitto_socket(impl.mosq)) {
     const short revents = fds[static_cast<std::size_t>(index)].revents;
     int rc = MOSQ_ERR_SUCCESS;
     if (revents & (POLLIN | POLLHUP | POLLERR)) {
-      for (int i = 0; i < kReadsPerService && rc == MOSQ_ERR_SUCCESS && mosquitto_socket(impl.mosq) >= 0; ++i) {
+      for (int i = 0;
+           i < kReadsPerService && rc == MOSQ_ERR_SUCCESS && mosquitto_socket(impl.mosq) >= 0;
+           ++i) {
         rc = mosquitto_loop_read(impl.mosq, 1);
       }
     }
@@ -261,7 +273,8 @@ std::vector<InboundMessage> MosquittoLink::service(const std::vector<pollfd>& fd
     impl.attempt(now);
   }
   if (impl.dropped > 0) {
-    spdlog::warn("mqtt: {} message(s) dropped unread (more than {} between two loop turns)", impl.dropped, kMaxInbox);
+    spdlog::warn("mqtt: {} message(s) dropped unread (more than {} between two loop turns)",
+                 impl.dropped, kMaxInbox);
     impl.dropped = 0;
   }
   return std::exchange(impl.inbox, {});
@@ -272,9 +285,13 @@ int MosquittoLink::poll_timeout_ms() const {
   const std::uint64_t now = monotonic_ns();
   switch (impl.state) {
     case Impl::State::Retrying:
-      return impl.next_attempt_ns > now ? static_cast<int>((impl.next_attempt_ns - now + kNsPerMs - 1) / kNsPerMs) : 0;
-    case Impl::State::Connecting: return 100;  // to notice the connect timeout
-    case Impl::State::Connected: return impl.settings.keepalive_s * 1000 / 4;
+      return impl.next_attempt_ns > now
+                 ? static_cast<int>((impl.next_attempt_ns - now + kNsPerMs - 1) / kNsPerMs)
+                 : 0;
+    case Impl::State::Connecting:
+      return 100;  // to notice the connect timeout
+    case Impl::State::Connected:
+      return impl.settings.keepalive_s * 1000 / 4;
   }
   return -1;
 }
@@ -301,9 +318,12 @@ bool MosquittoLink::connected() const { return impl_->state == Impl::State::Conn
 
 const char* MosquittoLink::state_name() const {
   switch (impl_->state) {
-    case Impl::State::Retrying: return "retrying";
-    case Impl::State::Connecting: return "connecting";
-    case Impl::State::Connected: return "connected";
+    case Impl::State::Retrying:
+      return "retrying";
+    case Impl::State::Connecting:
+      return "connecting";
+    case Impl::State::Connected:
+      return "connected";
   }
   return "?";
 }
@@ -318,7 +338,8 @@ void MosquittoLink::close(const std::string& topic, const std::string& payload,
   out.waiting.reset();
   out.in_flight_mid.reset();
   impl.send(topic, out, payload);
-  const std::uint64_t deadline = monotonic_ns() + static_cast<std::uint64_t>(timeout.count()) * kNsPerMs;
+  const std::uint64_t deadline =
+      monotonic_ns() + static_cast<std::uint64_t>(timeout.count()) * kNsPerMs;
   while (out.in_flight_mid && impl.state == Impl::State::Connected && monotonic_ns() < deadline) {
     std::vector<pollfd> fds;
     append_poll_fds(fds);

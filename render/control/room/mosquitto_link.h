@@ -34,7 +34,7 @@ struct LinkSettings {
     std::string topic;
     std::string payload;
   };
-  std::optional<Will> will;  // retained, QoS 1: the broker publishes it if we vanish
+  std::optional<Will> will;                // retained, QoS 1: the broker publishes it if we vanish
   std::vector<std::string> subscriptions;  // QoS 1, (re)subscribed on every connect
   std::chrono::milliseconds reconnect_min{250};
   std::chrono::milliseconds reconnect_max{10000};
@@ -52,15 +52,16 @@ inline LinkSettings link_settings_for(const MqttSettings& settings, std::string 
   link.password = settings.password;
   link.client_id = std::move(client_id);
   link.keepalive_s = settings.keepalive_s;
-  link.reconnect_max = std::chrono::milliseconds(static_cast<std::int64_t>(settings.reconnect_max_s * 1e3));
+  link.reconnect_max =
+      std::chrono::milliseconds(static_cast<std::int64_t>(settings.reconnect_max_s * 1e3));
   return link;
 }
 
 struct InboundMessage {
   std::string topic;
-  std::string payload;  // at most max_payload_bytes + 1 bytes
+  std::string payload;            // at most max_payload_bytes + 1 bytes
   std::size_t payload_bytes = 0;  // as received
-  bool retained = false;  // the broker's stored copy, sent because we subscribed
+  bool retained = false;          // the broker's stored copy, sent because we subscribed
 };
 
 class MosquittoLink {
@@ -94,7 +95,8 @@ class MosquittoLink {
 
   // Publishes `payload` on `topic` (retained), waits up to `timeout` for the broker's ack, then
   // disconnects cleanly (the will is not sent). For a clean shutdown.
-  void close(const std::string& topic, const std::string& payload, std::chrono::milliseconds timeout);
+  void close(const std::string& topic, const std::string& payload,
+             std::chrono::milliseconds timeout);
 
   struct Impl;
 

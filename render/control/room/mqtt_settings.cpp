@@ -54,17 +54,20 @@ MqttSettings read_settings(const TomlReader& fields, MqttRole role) {
   fields.number("reconnect_max_s", Range<double>{0.5, 3600.0}, settings.reconnect_max_s);
   fields.reject_unknown();
   if (!settings.password_file.empty() && settings.username.empty()) {
-    fields.fail(fields.node("password_file"), "username", "missing: password_file needs a username");
+    fields.fail(fields.node("password_file"), "username",
+                "missing: password_file needs a username");
   }
   if (!settings.enabled) return settings;
-  if (settings.exhibit.empty()) fields.fail(nullptr, "exhibit", "missing: the exhibit's name (a topic level)");
+  if (settings.exhibit.empty())
+    fields.fail(nullptr, "exhibit", "missing: the exhibit's name (a topic level)");
   if (settings.name.empty()) settings.name = default_client_name();
   if (!settings.ca_file.empty() && access(settings.ca_file.c_str(), R_OK) != 0) {
     fields.fail(fields.node("ca_file"), "ca_file", "cannot read '" + settings.ca_file + "'");
   }
   if (!settings.password_file.empty()) {
     Result<std::string, SettingsError> password = read_password_file(settings.password_file);
-    if (!password) fields.fail(fields.node("password_file"), "password_file", password.error().describe());
+    if (!password)
+      fields.fail(fields.node("password_file"), "password_file", password.error().describe());
     settings.password = std::move(password).value();
   }
   return settings;
@@ -84,8 +87,8 @@ std::string default_client_name() {
   if (gethostname(host, sizeof host - 1) != 0) return "kiosk";
   std::string name;
   for (const char* c = host; *c != '\0' && *c != '.' && name.size() < kMaxNameBytes; ++c) {
-    const bool ok = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
-                    *c == '_' || *c == '-';
+    const bool ok = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') ||
+                    (*c >= '0' && *c <= '9') || *c == '_' || *c == '-';
     name += ok ? *c : '-';
   }
   return name.empty() ? "kiosk" : name;
@@ -105,14 +108,15 @@ Result<std::string, SettingsError> read_password_file(const std::string& path) {
   }
   std::ifstream in(path);
   std::string password;
-  if (!in || !std::getline(in, password)) return SettingsError{path, 0, "", "cannot read the MQTT password file"};
+  if (!in || !std::getline(in, password))
+    return SettingsError{path, 0, "", "cannot read the MQTT password file"};
   if (!password.empty() && password.back() == '\r') password.pop_back();
   if (password.empty()) return SettingsError{path, 1, "", "the first line (the password) is empty"};
   return password;
 }
 
-Result<MqttSettings, SettingsError> read_mqtt_section(const toml::table& root, const std::string& file,
-                                                      MqttRole role) {
+Result<MqttSettings, SettingsError> read_mqtt_section(const toml::table& root,
+                                                      const std::string& file, MqttRole role) {
   return util::as_result([&] {
     const std::optional<TomlReader> section =
         TomlReader(file, "", root, util::kDaemonWording).section("mqtt");

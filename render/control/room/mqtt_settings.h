@@ -29,13 +29,13 @@ struct MqttSettings {
   bool enabled = false;
   std::string host = "localhost";
   int port = 1883;
-  std::string ca_file;        // non-empty: TLS
+  std::string ca_file;  // non-empty: TLS
   std::string username;
   std::string password_file;
-  std::string password;       // read from password_file; never logged
+  std::string password;  // read from password_file; never logged
   std::string prefix = "hatchlight";
   std::string exhibit;
-  std::string name;           // [mqtt] kiosk (Kiosk) or origin (Publisher)
+  std::string name;  // [mqtt] kiosk (Kiosk) or origin (Publisher)
   double status_interval_s = 2.0;
   int keepalive_s = 30;
   double reconnect_max_s = 10.0;
@@ -48,8 +48,8 @@ using SettingsError = util::SourceError;
 
 // Reads root["mqtt"] (absent: disabled). With enabled = true it also reads the password file
 // and checks that ca_file is readable.
-Result<MqttSettings, SettingsError> read_mqtt_section(const toml::table& root, const std::string& file,
-                                                      MqttRole role);
+Result<MqttSettings, SettingsError> read_mqtt_section(const toml::table& root,
+                                                      const std::string& file, MqttRole role);
 
 // The first line of `path`. Refused when the file is readable or writable by others
 // (mode & 0007) or is not a regular file.

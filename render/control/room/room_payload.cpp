@@ -16,8 +16,8 @@ bool printable(char c) { return c >= 0x20 && c <= 0x7e; }
 
 std::optional<Error> check_printable(std::string_view payload, std::size_t limit) {
   if (payload.size() > limit) {
-    return Error{"payload", std::to_string(payload.size()) + " bytes, more than " +
-                                std::to_string(limit)};
+    return Error{"payload",
+                 std::to_string(payload.size()) + " bytes, more than " + std::to_string(limit)};
   }
   for (std::size_t i = 0; i < payload.size(); ++i) {
     if (!printable(payload[i])) {
@@ -41,7 +41,8 @@ std::optional<std::string_view> take_field(std::string_view& text, std::string_v
 
 std::string encode_control_payload(const ControlMessage& message) {
   char session[kSessionHexDigits + 1];
-  std::snprintf(session, sizeof session, "%016llx", static_cast<unsigned long long>(message.session));
+  std::snprintf(session, sizeof session, "%016llx",
+                static_cast<unsigned long long>(message.session));
   return "origin=" + message.origin + " session=" + session + " " + encode_request(message.request);
 }
 
@@ -71,8 +72,8 @@ Result<ControlMessage> parse_control_payload(std::string_view payload) {
 }
 
 std::string encode_status_payload(const KioskStatus& status) {
-  std::string line = std::string(status.online ? "state=online" : "state=offline") +
-                     encode_fields(status.fields);
+  std::string line =
+      std::string(status.online ? "state=online" : "state=offline") + encode_fields(status.fields);
   if (line.size() > kMaxStatusPayloadBytes) line.resize(kMaxStatusPayloadBytes);
   return line;
 }

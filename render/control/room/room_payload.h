@@ -29,9 +29,9 @@ inline constexpr std::size_t kMaxControlPayloadBytes = kMaxLineBytes + 128;
 inline constexpr std::size_t kMaxStatusPayloadBytes = 4096;
 
 struct ControlMessage {
-  std::string origin;          // the sender's configured name, a topic-level name
-  std::uint64_t session = 0;   // random per run of the sender: seq restarts with a new session
-  Request request;             // a Set request
+  std::string origin;         // the sender's configured name, a topic-level name
+  std::uint64_t session = 0;  // random per run of the sender: seq restarts with a new session
+  Request request;            // a Set request
   bool operator==(const ControlMessage&) const = default;
 };
 

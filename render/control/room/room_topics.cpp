@@ -46,7 +46,8 @@ std::string status_filter(std::string_view prefix, std::string_view exhibit) {
   return std::string(prefix) + "/" + std::string(exhibit) + "/status/+";
 }
 
-std::string status_topic(std::string_view prefix, std::string_view exhibit, std::string_view kiosk) {
+std::string status_topic(std::string_view prefix, std::string_view exhibit,
+                         std::string_view kiosk) {
   return std::string(prefix) + "/" + std::string(exhibit) + "/status/" + std::string(kiosk);
 }
 

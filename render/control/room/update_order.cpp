@@ -22,8 +22,8 @@ OrderDecision UpdateOrder::accept(const UpdateStamp& stamp, bool retained, const
     return decision;
   }
   for (const Assignment& assignment : update) {
-    const bool local = std::find(local_keys_.begin(), local_keys_.end(), assignment.key) !=
-                       local_keys_.end();
+    const bool local =
+        std::find(local_keys_.begin(), local_keys_.end(), assignment.key) != local_keys_.end();
     if (retained && local) {
       decision.kept_local.push_back(assignment.key);
     } else {
@@ -31,7 +31,8 @@ OrderDecision UpdateOrder::accept(const UpdateStamp& stamp, bool retained, const
     }
   }
   for (const Assignment& applied : decision.to_apply) std::erase(local_keys_, applied.key);
-  decision.verdict = decision.to_apply.empty() && !update.empty() ? Verdict::KeptLocal : Verdict::Apply;
+  decision.verdict =
+      decision.to_apply.empty() && !update.empty() ? Verdict::KeptLocal : Verdict::Apply;
   remember(stamp);
   return decision;
 }
@@ -41,8 +42,9 @@ void UpdateOrder::remember(const UpdateStamp& stamp) {
                            [&](const OriginMark& m) { return m.origin == stamp.origin; });
   if (mark == origins_.end()) {
     if (origins_.size() >= kMaxOrigins) {
-      origins_.erase(std::min_element(origins_.begin(), origins_.end(),
-                                      [](const OriginMark& a, const OriginMark& b) { return a.heard < b.heard; }));
+      origins_.erase(std::min_element(
+          origins_.begin(), origins_.end(),
+          [](const OriginMark& a, const OriginMark& b) { return a.heard < b.heard; }));
     }
     origins_.push_back({stamp.origin});
     mark = origins_.end() - 1;

@@ -99,8 +99,8 @@ Result<std::vector<Response>> ControlClient::take_responses() {
     Result<Reply> reply = parse_reply(std::string_view(input_).substr(0, newline));
     input_.erase(0, newline + 1);
     if (!reply) {
-      Status failed = fail("malformed reply (" + reply.error().field + "): " +
-                           reply.error().message);
+      Status failed =
+          fail("malformed reply (" + reply.error().field + "): " + reply.error().message);
       return failed.error();
     }
     if (reply.value().kind == Reply::Kind::Png) {
@@ -140,7 +140,8 @@ Result<Response> ControlClient::call(const Request& request, std::chrono::millis
     if (left.count() <= 0) break;
     pollfd entry{fd_.get(), static_cast<short>(POLLIN | (wants_write() ? POLLOUT : 0)), 0};
     const int ready = poll(&entry, 1, static_cast<int>(left.count()));
-    if (ready < 0 && errno != EINTR) return fail("poll: " + std::string(std::strerror(errno))).error();
+    if (ready < 0 && errno != EINTR)
+      return fail("poll: " + std::string(std::strerror(errno))).error();
     if (ready <= 0) continue;
     Result<std::vector<Response>> responses = on_ready(entry.revents);
     if (!responses) return responses.error();

@@ -15,7 +15,7 @@ namespace hatchlight::control {
 
 struct Response {
   Reply reply = {};
-  std::vector<std::uint8_t> png = {}; // the payload when reply.kind == Reply::Kind::Png
+  std::vector<std::uint8_t> png = {};  // the payload when reply.kind == Reply::Kind::Png
 };
 
 class ControlClient {
@@ -51,8 +51,8 @@ class ControlClient {
 
   std::string path_;
   UniqueFd fd_;
-  std::string output_;  // encoded requests not yet written
-  std::string input_;   // bytes read, not yet a complete response
+  std::string output_;                     // encoded requests not yet written
+  std::string input_;                      // bytes read, not yet a complete response
   std::optional<Reply> awaiting_payload_;  // a png header whose payload is still arriving
 };
 

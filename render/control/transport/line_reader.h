@@ -13,8 +13,8 @@ namespace hatchlight::control {
 class LineReader {
  public:
   struct Line {
-    std::string text;        // without the '\n'; empty when too_long
-    bool too_long = false;   // the line exceeded the limit and was discarded
+    std::string text;       // without the '\n'; empty when too_long
+    bool too_long = false;  // the line exceeded the limit and was discarded
   };
 
   explicit LineReader(std::size_t max_line_bytes);  // limit includes the '\n'

@@ -8,8 +8,8 @@ namespace hatchlight::control {
 
 struct PeerIdentity {
   uid_t uid;
-  gid_t gid;                       // primary group
-  std::span<const gid_t> groups;   // supplementary groups (may be empty)
+  gid_t gid;                      // primary group
+  std::span<const gid_t> groups;  // supplementary groups (may be empty)
 };
 
 // Root, the server's own uid, or (when allowed_gid is set) a member of that group.

@@ -93,14 +93,15 @@ void refuse(UniqueFd fd, const Error& error) {
 
 struct ControlServer::Client {
   Client(ClientId id, UniqueFd fd, const ServerOptions& options)
-      : id(id), fd(std::move(fd)),
+      : id(id),
+        fd(std::move(fd)),
         limiter(options.rate_per_second, options.rate_burst, monotonic_ns()) {}
 
   ClientId id;
   UniqueFd fd;
   LineReader lines{kMaxLineBytes};
-  std::string output;          // replies not yet written
-  std::size_t output_sent = 0; // prefix of `output` already written
+  std::string output;           // replies not yet written
+  std::size_t output_sent = 0;  // prefix of `output` already written
   RateLimiter limiter;
   bool dead = false;
 };
@@ -243,9 +244,8 @@ void ControlServer::read_from(Client& client, RequestHandler& handler) {
 void ControlServer::handle_line(Client& client, const std::string& line, bool too_long,
                                 RequestHandler& handler) {
   if (too_long) {
-    queue(client, encode_reply(Reply::failure(0, {"line", "longer than " +
-                                                              std::to_string(kMaxLineBytes) +
-                                                              " bytes"})));
+    queue(client, encode_reply(Reply::failure(
+                      0, {"line", "longer than " + std::to_string(kMaxLineBytes) + " bytes"})));
     return;
   }
   Result<Request, RequestError> request = parse_request(line);
@@ -291,8 +291,7 @@ void ControlServer::queue(Client& client, std::string_view line) {
 void ControlServer::flush(Client& client) {
   while (client.output_sent < client.output.size()) {
     const ssize_t n = send(client.fd.get(), client.output.data() + client.output_sent,
-                           client.output.size() - client.output_sent,
-                           MSG_NOSIGNAL | MSG_DONTWAIT);
+                           client.output.size() - client.output_sent, MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n > 0) {
       client.output_sent += static_cast<std::size_t>(n);
       continue;

@@ -80,8 +80,7 @@ class ControlServer {
   Client* find(ClientId id) const;
   void accept_clients();
   void read_from(Client& client, RequestHandler& handler);
-  void handle_line(Client& client, const std::string& line, bool too_long,
-                   RequestHandler& handler);
+  void handle_line(Client& client, const std::string& line, bool too_long, RequestHandler& handler);
   void queue(Client& client, std::string_view bytes);
   void flush(Client& client);
   // Removes clients marked dead (hung up, failed I/O, overflowing queue) and tells `handler`.

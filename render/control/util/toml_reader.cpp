@@ -59,7 +59,8 @@ bool TomlReader::non_empty_text(std::string_view field, std::string& value) cons
   const toml::node* at = node(field);
   if (at == nullptr) return false;
   std::optional<std::string> string = at->value_exact<std::string>();
-  if (!string || string->empty()) fail(at, field, std::string(wording_->verb) + " a non-empty string");
+  if (!string || string->empty())
+    fail(at, field, std::string(wording_->verb) + " a non-empty string");
   value = std::move(*string);
   return true;
 }
@@ -94,7 +95,8 @@ double TomlReader::number_at(const toml::node& node, std::string_view field,
   if (!value) fail(&node, field, std::string(wording_->verb) + " " + number_noun(range));
   const bool inside = std::isfinite(*value) && *value <= range.max &&
                       (range.open_min ? *value > range.min : *value >= range.min);
-  if (!inside) fail(&node, field, std::string(wording_->number_range_verb) + " " + number_noun(range));
+  if (!inside)
+    fail(&node, field, std::string(wording_->number_range_verb) + " " + number_noun(range));
   return *value;
 }
 
@@ -116,7 +118,8 @@ glm::vec3 TomlReader::vec3_at(const toml::node& node, std::string_view field, fl
   glm::vec3 xyz;
   for (int i = 0; i < 3; ++i) {
     const toml::node& component = *array->get(size_t(i));
-    const std::optional<double> value = component.is_number() ? component.value<double>() : std::nullopt;
+    const std::optional<double> value =
+        component.is_number() ? component.value<double>() : std::nullopt;
     if (!value || !std::isfinite(*value) || std::abs(*value) > limit) {
       fail(&node, field, "components must be finite numbers within ±" + number_text(limit));
     }

@@ -115,7 +115,8 @@ bool TomlReader::integer(std::string_view field, const Range<T>& range, T& value
   static_assert(std::is_integral_v<T>);
   const toml::node* at = node(field);
   if (at == nullptr) return false;
-  value = static_cast<T>(integer_at(*at, field, {std::int64_t(range.min), std::int64_t(range.max)}));
+  value =
+      static_cast<T>(integer_at(*at, field, {std::int64_t(range.min), std::int64_t(range.max)}));
   return true;
 }
 

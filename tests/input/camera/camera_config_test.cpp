@@ -75,22 +75,32 @@ TEST_P(CameraConfigRejects, NamingLineAndField) {
 
 INSTANTIATE_TEST_SUITE_P(
     Fields, CameraConfigRejects,
-    testing::Values(
-        BadCase{"[camera]\nsource = \"webcam\"\n", "inputd.toml:2: camera.source: 'webcam' is not one of"},
-        BadCase{"[camera]\nsource = \"file\"\n", "inputd.toml:1: camera.path: missing"},
-        BadCase{"[camera]\nenabled = 1\n", "inputd.toml:2: camera.enabled: must be true or false"},
-        BadCase{"[camera]\nwidth = 0\n", "inputd.toml:2: camera.width: must be an integer in 16..4096"},
-        BadCase{"[camera]\n\nframes_per_s = 0\n", "inputd.toml:3: camera.frames_per_s: must be a number in (0"},
-        BadCase{"[camera]\nintrinsics = { fx = -1.0 }\n", "inputd.toml:2: camera.intrinsics.fx: must be a number"},
-        BadCase{"[camera]\nintrinsics = { f = 1.0 }\n", "inputd.toml:2: camera.intrinsics.f: unknown field"},
-        BadCase{"[camera]\npose = { pitch = 90.0 }\n", "inputd.toml:2: camera.pose.pitch: must be a number in [-89, 89]"},
-        BadCase{"[camera]\npose = 3\n", "inputd.toml:2: camera.pose: expected a table"},
-        BadCase{"[camera]\nzoom = 2\n", "inputd.toml:2: camera.zoom: unknown field"},
-        BadCase{"[camera]\nsynthetic_gap_s = [3.0, 1.0]\n", "inputd.toml:2: camera.synthetic_gap_s: the end must come after"},
-        BadCase{"[camera]\nazimuth_input = \"a\"\nelevation_input = \"a\"\n", "inputd.toml:3: camera.elevation_input: must differ"},
-        BadCase{"[camera.tracker]\nmin_area_px = 50\nmax_area_px = 10\n", "inputd.toml:3: camera.tracker.max_area_px: must be at least"},
-        BadCase{"[camera.tracker]\nrelative_threshold = nan\n", "inputd.toml:2: camera.tracker.relative_threshold: must be a number"},
-        BadCase{"camera = 5\n", "inputd.toml:1: camera: expected a table"}));
+    testing::Values(BadCase{"[camera]\nsource = \"webcam\"\n",
+                            "inputd.toml:2: camera.source: 'webcam' is not one of"},
+                    BadCase{"[camera]\nsource = \"file\"\n", "inputd.toml:1: camera.path: missing"},
+                    BadCase{"[camera]\nenabled = 1\n",
+                            "inputd.toml:2: camera.enabled: must be true or false"},
+                    BadCase{"[camera]\nwidth = 0\n",
+                            "inputd.toml:2: camera.width: must be an integer in 16..4096"},
+                    BadCase{"[camera]\n\nframes_per_s = 0\n",
+                            "inputd.toml:3: camera.frames_per_s: must be a number in (0"},
+                    BadCase{"[camera]\nintrinsics = { fx = -1.0 }\n",
+                            "inputd.toml:2: camera.intrinsics.fx: must be a number"},
+                    BadCase{"[camera]\nintrinsics = { f = 1.0 }\n",
+                            "inputd.toml:2: camera.intrinsics.f: unknown field"},
+                    BadCase{"[camera]\npose = { pitch = 90.0 }\n",
+                            "inputd.toml:2: camera.pose.pitch: must be a number in [-89, 89]"},
+                    BadCase{"[camera]\npose = 3\n", "inputd.toml:2: camera.pose: expected a table"},
+                    BadCase{"[camera]\nzoom = 2\n", "inputd.toml:2: camera.zoom: unknown field"},
+                    BadCase{"[camera]\nsynthetic_gap_s = [3.0, 1.0]\n",
+                            "inputd.toml:2: camera.synthetic_gap_s: the end must come after"},
+                    BadCase{"[camera]\nazimuth_input = \"a\"\nelevation_input = \"a\"\n",
+                            "inputd.toml:3: camera.elevation_input: must differ"},
+                    BadCase{"[camera.tracker]\nmin_area_px = 50\nmax_area_px = 10\n",
+                            "inputd.toml:3: camera.tracker.max_area_px: must be at least"},
+                    BadCase{"[camera.tracker]\nrelative_threshold = nan\n",
+                            "inputd.toml:2: camera.tracker.relative_threshold: must be a number"},
+                    BadCase{"camera = 5\n", "inputd.toml:1: camera: expected a table"}));
 
 TEST(CameraConfig, MissingFileIsNamed) {
   auto read = load_camera_config("/nonexistent/inputd.toml");

@@ -42,7 +42,8 @@ TEST(CameraGeometry, RollTurnsTheImage) {
 }
 
 TEST(CameraGeometry, PixelOfInvertsDirectionOf) {
-  const CameraGeometry geometry({620.0, 600.0, 330.5, 250.25}, {.yaw_deg = 200.0, .pitch_deg = 25.0, .roll_deg = 7.0});
+  const CameraGeometry geometry({620.0, 600.0, 330.5, 250.25},
+                                {.yaw_deg = 200.0, .pitch_deg = 25.0, .roll_deg = 7.0});
   for (double x = 0.0; x <= 640.0; x += 80.0) {
     for (double y = 0.0; y <= 480.0; y += 60.0) {
       const std::optional<PixelPoint> back = geometry.pixel_of(geometry.direction_of({x, y}));

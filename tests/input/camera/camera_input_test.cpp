@@ -99,7 +99,8 @@ class CameraInputTest : public testing::Test {
   void idle(CameraInput& input, std::int64_t now_ns) {
     std::vector<pollfd> fds;
     input.append_poll_fds(fds);
-    for (const mapping::TimedInput& event : input.service(fds, now_ns)) mapping_->apply(event.event);
+    for (const mapping::TimedInput& event : input.service(fds, now_ns))
+      mapping_->apply(event.event);
   }
   std::string log() {
     spdlog::default_logger()->flush();
@@ -107,7 +108,8 @@ class CameraInputTest : public testing::Test {
   }
   static int count(const std::string& text, const std::string& what) {
     int n = 0;
-    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+      ++n;
     return n;
   }
 
@@ -133,8 +135,10 @@ TEST_F(CameraInputTest, TrackedFlashlightDrivesTheMappedLight) {
     feed(*input, frame.bgr, (i + 1) * kFrameNs);
     if (i < 10 || frame.truth.dropped || frame.truth.burst) continue;
     const control::Update state = mapping_->full_state();
-    const camera::LightDirection sent{value_of(state, "light.azimuth"), value_of(state, "light.elevation")};
-    worst_deg = std::max(worst_deg, camera::angle_between_deg(sent, geometry.direction_of(frame.truth.flashlight)));
+    const camera::LightDirection sent{value_of(state, "light.azimuth"),
+                                      value_of(state, "light.elevation")};
+    worst_deg = std::max(
+        worst_deg, camera::angle_between_deg(sent, geometry.direction_of(frame.truth.flashlight)));
   }
   std::printf("camera → mapping → light: worst angular error %.3f° over 110 frames\n", worst_deg);
   // Smoothing lag (≈ 0.5°) plus holding through a 2-frame burst (≈ 1.1°).

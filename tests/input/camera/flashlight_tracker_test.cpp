@@ -24,7 +24,8 @@ constexpr std::int64_t kFrameNs = static_cast<std::int64_t>(1e9 / kFramesPerS);
 struct RunStats {
   std::vector<double> raw_error_deg;       // per frame with a raw detection while truly on
   std::vector<double> smoothed_error_deg;  // per frame the tracker is on while truly on
-  int false_on_frames = 0;   // tracker on although the flashlight was off for longer than the off hysteresis
+  int false_on_frames =
+      0;  // tracker on although the flashlight was off for longer than the off hysteresis
   int missed_on_frames = 0;  // tracker off although on for longer than the on hysteresis
   int dropped = 0;
   int bursts = 0;
@@ -64,12 +65,16 @@ RunStats run(const SyntheticSceneConfig& scene_config, const TrackerConfig& trac
     same_truth_for = truth == last_truth ? same_truth_for + 1 : 0;
     last_truth = truth;
     const LightDirection true_direction = geometry.direction_of(frame.truth.flashlight);
-    if (truth && update.raw) stats.raw_error_deg.push_back(angle_between_deg(geometry.direction_of(*update.raw), true_direction));
+    if (truth && update.raw)
+      stats.raw_error_deg.push_back(
+          angle_between_deg(geometry.direction_of(*update.raw), true_direction));
     if (truth && update.on && update.smoothed) {
-      stats.smoothed_error_deg.push_back(angle_between_deg(geometry.direction_of(*update.smoothed), true_direction));
+      stats.smoothed_error_deg.push_back(
+          angle_between_deg(geometry.direction_of(*update.smoothed), true_direction));
     }
     // Bursts and drops delay the hysteresis by a few frames: allow them.
-    const int slack = std::max(tracker_config.frames_to_switch_on, tracker_config.frames_to_switch_off) + 3;
+    const int slack =
+        std::max(tracker_config.frames_to_switch_on, tracker_config.frames_to_switch_off) + 3;
     if (same_truth_for > slack) {
       if (update.on && !truth) ++stats.false_on_frames;
       if (!update.on && truth) ++stats.missed_on_frames;
@@ -79,15 +84,17 @@ RunStats run(const SyntheticSceneConfig& scene_config, const TrackerConfig& trac
 }
 
 void report(const char* name, const RunStats& stats) {
-  std::printf("[%s] %d frames (%d dropped, %d burst): raw error mean %.3f° p95 %.3f° max %.3f°; "
-              "smoothed error mean %.3f° p95 %.3f° max %.3f°; false on %d, missed on %d frames\n",
-              name, stats.frames, stats.dropped, stats.bursts, mean(stats.raw_error_deg),
-              percentile(stats.raw_error_deg, 0.95), percentile(stats.raw_error_deg, 1.0),
-              mean(stats.smoothed_error_deg), percentile(stats.smoothed_error_deg, 0.95),
-              percentile(stats.smoothed_error_deg, 1.0), stats.false_on_frames, stats.missed_on_frames);
+  std::printf(
+      "[%s] %d frames (%d dropped, %d burst): raw error mean %.3f° p95 %.3f° max %.3f°; "
+      "smoothed error mean %.3f° p95 %.3f° max %.3f°; false on %d, missed on %d frames\n",
+      name, stats.frames, stats.dropped, stats.bursts, mean(stats.raw_error_deg),
+      percentile(stats.raw_error_deg, 0.95), percentile(stats.raw_error_deg, 1.0),
+      mean(stats.smoothed_error_deg), percentile(stats.smoothed_error_deg, 0.95),
+      percentile(stats.smoothed_error_deg, 1.0), stats.false_on_frames, stats.missed_on_frames);
 }
 
-const CameraGeometry kGeometry({500.0, 500.0, 320.0, 240.0}, {.yaw_deg = 180.0, .pitch_deg = 35.0, .roll_deg = 0.0});
+const CameraGeometry kGeometry({500.0, 500.0, 320.0, 240.0},
+                               {.yaw_deg = 180.0, .pitch_deg = 35.0, .roll_deg = 0.0});
 
 TEST(FlashlightTracker, CleanSequenceIsTrackedToASmallFractionOfADegree) {
   SyntheticSceneConfig scene;
@@ -149,16 +156,16 @@ TEST(FlashlightTracker, HysteresisIgnoresOneMissedFrameAndSwitchesOffAfterEnough
   cv::circle(lit, {80, 60}, 8, cv::Scalar(255, 255, 255), cv::FILLED);
   std::int64_t t = 0;
   auto step = [&](const cv::Mat& frame) { return tracker.process(frame, t += kFrameNs); };
-  EXPECT_FALSE(step(lit).on);   // one detection is not yet "on"
+  EXPECT_FALSE(step(lit).on);  // one detection is not yet "on"
   const TrackerUpdate second = step(lit);
   EXPECT_TRUE(second.on);
   EXPECT_TRUE(second.switched);
   ASSERT_TRUE(second.smoothed);
   EXPECT_NEAR(second.smoothed->x_px, 80.5, 0.2);
   EXPECT_NEAR(second.smoothed->y_px, 60.5, 0.2);
-  EXPECT_TRUE(step(dark).on);   // one miss holds the light where it was
+  EXPECT_TRUE(step(dark).on);  // one miss holds the light where it was
   EXPECT_TRUE(step(dark).on);
-  EXPECT_TRUE(step(lit).on);    // back before the off hysteresis ran out
+  EXPECT_TRUE(step(lit).on);  // back before the off hysteresis ran out
   step(dark);
   step(dark);
   const TrackerUpdate off = step(dark);
@@ -171,7 +178,8 @@ TEST(FlashlightTracker, FlatOrSaturatedFramesFindNothing) {
   // 640×480: a saturated frame is far larger than the area gate.
   FlashlightTracker tracker({});
   for (int level : {0, 128, 255}) {
-    const TrackerUpdate update = tracker.process(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(level)), 0);
+    const TrackerUpdate update =
+        tracker.process(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(level)), 0);
     EXPECT_EQ(update.detection, TrackerUpdate::Detection::Missed) << "level " << level;
   }
 }

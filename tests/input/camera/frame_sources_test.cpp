@@ -58,7 +58,8 @@ TEST(SyntheticSource, GapDeliversNothingThenFramesReturn) {
   const std::int64_t start = now_ns();
   SyntheticSource source(config, FrameGap{0.0, 0.2}, start);
   FrameRead read;
-  while (read.status != FrameRead::Status::Frame && now_ns() - start < 2'000'000'000) read = next(source);
+  while (read.status != FrameRead::Status::Frame && now_ns() - start < 2'000'000'000)
+    read = next(source);
   ASSERT_EQ(read.status, FrameRead::Status::Frame);
   EXPECT_GE(read.frame.t_ns - start, 200'000'000);
 }
@@ -105,16 +106,19 @@ TEST(VideoFileSource, BadPathIsNamed) {
     VideoFileSource source("/nonexistent/clip-%04d.png", 30.0, true);
     FAIL() << "opened a missing file";
   } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("/nonexistent/clip-%04d.png"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("/nonexistent/clip-%04d.png"), std::string::npos)
+        << error.what();
   }
 }
 
 #ifdef HATCHLIGHT_HAVE_LIBCAMERA
 TEST(LibcameraSource, DeliversBgrFramesFromTheFirstCamera) {
-  if (LibcameraSource::list_cameras().empty()) GTEST_SKIP() << "no camera: libcamera lists none on this machine";
+  if (LibcameraSource::list_cameras().empty())
+    GTEST_SKIP() << "no camera: libcamera lists none on this machine";
   LibcameraSource source({});
   FrameRead read;
-  for (int tries = 0; tries < 20 && read.status != FrameRead::Status::Frame; ++tries) read = next(source, 2000);
+  for (int tries = 0; tries < 20 && read.status != FrameRead::Status::Frame; ++tries)
+    read = next(source, 2000);
   ASSERT_EQ(read.status, FrameRead::Status::Frame) << read.error;
   EXPECT_EQ(read.frame.bgr.type(), CV_8UC3);
   EXPECT_GT(read.frame.t_ns, 0);

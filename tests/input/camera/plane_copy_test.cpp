@@ -13,15 +13,20 @@ namespace {
 TEST(PlaneCopy, SkipsStridePaddingAndHonoursTheOffset) {
   // 2×2 RGB888, rows 8 bytes apart (2 bytes of padding), starting 16 bytes into the buffer.
   std::vector<std::uint8_t> buffer(16 + 8 + 6, 0xEE);
-  std::iota(buffer.begin() + 16, buffer.begin() + 22, 1);  // row 0: 1..6
+  std::iota(buffer.begin() + 16, buffer.begin() + 22, 1);   // row 0: 1..6
   std::iota(buffer.begin() + 24, buffer.begin() + 30, 11);  // row 1: 11..16
   std::string error;
-  const std::optional<cv::Mat> frame = copy_rgb888_plane(
-      buffer.data(), buffer.size(), {.offset = 16, .length = 14, .bytes_used = 14, .width_px = 2, .height_px = 2, .stride_bytes = 8},
-      error);
+  const std::optional<cv::Mat> frame = copy_rgb888_plane(buffer.data(), buffer.size(),
+                                                         {.offset = 16,
+                                                          .length = 14,
+                                                          .bytes_used = 14,
+                                                          .width_px = 2,
+                                                          .height_px = 2,
+                                                          .stride_bytes = 8},
+                                                         error);
   ASSERT_TRUE(frame) << error;
   ASSERT_EQ(frame->type(), CV_8UC3);
-  EXPECT_EQ(frame->at<cv::Vec3b>(0, 0), cv::Vec3b(1, 2, 3));   // bytes as they are: B, G, R
+  EXPECT_EQ(frame->at<cv::Vec3b>(0, 0), cv::Vec3b(1, 2, 3));  // bytes as they are: B, G, R
   EXPECT_EQ(frame->at<cv::Vec3b>(0, 1), cv::Vec3b(4, 5, 6));
   EXPECT_EQ(frame->at<cv::Vec3b>(1, 0), cv::Vec3b(11, 12, 13));
   EXPECT_EQ(frame->at<cv::Vec3b>(1, 1), cv::Vec3b(14, 15, 16));
@@ -31,7 +36,12 @@ TEST(PlaneCopy, SkipsStridePaddingAndHonoursTheOffset) {
 TEST(PlaneCopy, RejectsLayoutsThatReachPastTheBuffer) {
   std::vector<std::uint8_t> buffer(64, 0);
   std::string error;
-  const PlaneLayout fits{.offset = 0, .length = 64, .bytes_used = 64, .width_px = 4, .height_px = 4, .stride_bytes = 12};
+  const PlaneLayout fits{.offset = 0,
+                         .length = 64,
+                         .bytes_used = 64,
+                         .width_px = 4,
+                         .height_px = 4,
+                         .stride_bytes = 12};
   ASSERT_TRUE(copy_rgb888_plane(buffer.data(), buffer.size(), fits, error)) << error;
 
   PlaneLayout short_plane = fits;

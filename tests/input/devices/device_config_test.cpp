@@ -33,14 +33,16 @@ TEST(DeviceConfig, HidByIdsWithUsageNames) {
 vid = 0x045e
 pid = 0x091b
 usages = { dial = "knob0", "button.1" = "button0", "0x000c:0x00e9" = "volume" }
-)", "t.toml");
+)",
+                                    "t.toml");
   ASSERT_TRUE(config.ok()) << config.error().describe();
   const HidControllerDevice& dial = config.value().hid.at(0);
   EXPECT_EQ(dial.vendor_id, 0x045e);
   EXPECT_EQ(dial.product_id, 0x091b);
   ASSERT_EQ(dial.usages.size(), 3u);
   auto input_of = [&](hid::ExtendedUsage usage) {
-    for (const HidUsageInput& entry : dial.usages) if (entry.usage == usage) return entry.input;
+    for (const HidUsageInput& entry : dial.usages)
+      if (entry.usage == usage) return entry.input;
     return std::string("(none)");
   };
   EXPECT_EQ(input_of(hid::extended_usage(0x01, 0x37)), "knob0");
@@ -49,12 +51,14 @@ usages = { dial = "knob0", "button.1" = "button0", "0x000c:0x00e9" = "volume" }
 }
 
 TEST(UsageName, RoundTripsAndRejects) {
-  for (const char* name : {"x", "y", "z", "rx", "ry", "rz", "slider", "dial", "wheel", "button.12", "0x000c:0x00e9"}) {
+  for (const char* name :
+       {"x", "y", "z", "rx", "ry", "rz", "slider", "dial", "wheel", "button.12", "0x000c:0x00e9"}) {
     const auto usage = hid::parse_usage_name(name);
     ASSERT_TRUE(usage) << name;
     EXPECT_EQ(hid::usage_name(*usage), name);
   }
-  for (const char* name : {"", "knob", "button.", "button.0", "button.x", "0x1:", "12:34", "0x10000:0x1"}) {
+  for (const char* name :
+       {"", "knob", "button.", "button.0", "button.x", "0x1:", "12:34", "0x10000:0x1"}) {
     EXPECT_FALSE(hid::parse_usage_name(name)) << name;
   }
 }
@@ -78,16 +82,17 @@ TEST_P(DeviceConfigRejects, NamingFileLineAndKey) {
 INSTANTIATE_TEST_SUITE_P(
     Table, DeviceConfigRejects,
     testing::Values(
-        BadDevices{"gpio = 3\n", 1, "gpio"},
-        BadDevices{"[gpio]\nknob0 = 1\n", 2, "gpio.knob0"},
+        BadDevices{"gpio = 3\n", 1, "gpio"}, BadDevices{"[gpio]\nknob0 = 1\n", 2, "gpio.knob0"},
         BadDevices{"[gpio.knob0]\nb = 27\n", 1, "gpio.knob0.a"},
         BadDevices{"[gpio.knob0]\na = -1\nb = 27\n", 2, "gpio.knob0.a"},
         BadDevices{"[gpio.knob0]\na = 17\nb = \"27\"\n", 3, "gpio.knob0.b"},
         BadDevices{"[gpio.knob0]\na = 17\nb = 27\nsw = 22\n", 1, "gpio.knob0.button"},
         BadDevices{"[gpio.knob0]\na = 17\nb = 27\nbutton = \"b\"\n", 4, "gpio.knob0.button"},
         BadDevices{"[gpio.knob0]\na = 17\nb = 17\n", 1, "gpio.knob0"},
-        BadDevices{"[gpio.knob0]\na = 17\nb = 27\nsteps_per_detent = 3\n", 4, "gpio.knob0.steps_per_detent"},
-        BadDevices{"[gpio.knob0]\na = 17\nb = 27\nacceleration = 1\n", 4, "gpio.knob0.acceleration"},
+        BadDevices{"[gpio.knob0]\na = 17\nb = 27\nsteps_per_detent = 3\n", 4,
+                   "gpio.knob0.steps_per_detent"},
+        BadDevices{"[gpio.knob0]\na = 17\nb = 27\nacceleration = 1\n", 4,
+                   "gpio.knob0.acceleration"},
         BadDevices{"[gpio.knob0]\na = 17\nb = 27\nspeed = 2\n", 4, "gpio.knob0.speed"},
         BadDevices{"[hid.dial]\nvid = 0x045e\nusages = { dial = \"k\" }\n", 1, "hid.dial.pid"},
         BadDevices{"[hid.dial]\nvid = 0x10000\npid = 1\n", 2, "hid.dial.vid"},

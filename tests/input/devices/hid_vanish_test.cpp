@@ -28,10 +28,13 @@ TEST(HidVanish, UnpluggedMidReadDeliversWhatWasSentThenReportsGone) {
   int ends[2];
   ASSERT_EQ(socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_NONBLOCK | SOCK_CLOEXEC, 0, ends), 0);
   control::UniqueFd device_end(ends[1]);
-  HidSource source(hid::HidrawNode(control::UniqueFd(ends[0]),
-                                   {.path = "/dev/hidraw-test", .name = "knob box", .vendor_id = 1,
-                                    .product_id = 2, .report_descriptor = hid::kKnobBox}),
-                   descriptor, routes);
+  HidSource source(
+      hid::HidrawNode(control::UniqueFd(ends[0]), {.path = "/dev/hidraw-test",
+                                                   .name = "knob box",
+                                                   .vendor_id = 1,
+                                                   .product_id = 2,
+                                                   .report_descriptor = hid::kKnobBox}),
+      descriptor, routes);
   // A visitor's turns: dial deltas of -5..+5 per report.
   std::mt19937 rng(7);
   auto turn = [&] {
@@ -51,7 +54,8 @@ TEST(HidVanish, UnpluggedMidReadDeliversWhatWasSentThenReportsGone) {
   device_end.reset();  // pulled out with three reports unread
   EXPECT_EQ(detents(source.on_readable(2)), queued);
   EXPECT_TRUE(source.gone());
-  EXPECT_TRUE(source.on_readable(3).empty()) << "a vanished device reads nothing, and does not throw";
+  EXPECT_TRUE(source.on_readable(3).empty())
+      << "a vanished device reads nothing, and does not throw";
 }
 
 }  // namespace

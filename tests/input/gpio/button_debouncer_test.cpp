@@ -39,8 +39,8 @@ TEST(ButtonDebouncer, LongPressFiresOnceThenRelease) {
   ButtonDebouncer button(config(), true);
   button.on_level(0, false);
   // One late call fires both timers in time order.
-  EXPECT_EQ(button.advance_to(900 * kMs),
-            (Events{{5 * kMs, ButtonEventKind::pressed}, {805 * kMs, ButtonEventKind::long_press}}));
+  EXPECT_EQ(button.advance_to(900 * kMs), (Events{{5 * kMs, ButtonEventKind::pressed},
+                                                  {805 * kMs, ButtonEventKind::long_press}}));
   EXPECT_TRUE(button.advance_to(2000 * kMs).empty());
   EXPECT_TRUE(button.on_level(2000 * kMs, true).empty());
   EXPECT_EQ(button.advance_to(2005 * kMs), (Events{{2005 * kMs, ButtonEventKind::released}}));

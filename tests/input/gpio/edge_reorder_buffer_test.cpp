@@ -15,7 +15,8 @@ TEST(EdgeReorderBuffer, ReleasesSwappedEdgesInTimeOrder) {
   EdgeReorderBuffer buffer(50);
   EXPECT_TRUE(buffer.push({120, EncoderLine::b, Edge::falling}).empty());
   EXPECT_TRUE(buffer.push({100, EncoderLine::a, Edge::falling}).empty());
-  EXPECT_EQ(times(buffer.push({300, EncoderLine::a, Edge::rising})), (std::vector<std::int64_t>{100, 120}));
+  EXPECT_EQ(times(buffer.push({300, EncoderLine::a, Edge::rising})),
+            (std::vector<std::int64_t>{100, 120}));
   EXPECT_EQ(times(buffer.flush()), (std::vector<std::int64_t>{300}));
 }
 

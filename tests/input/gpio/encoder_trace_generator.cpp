@@ -19,7 +19,8 @@ struct Transition {
 
 }  // namespace
 
-GeneratedTrace generate_trace(const std::vector<int>& detent_directions, const TraceOptions& options) {
+GeneratedTrace generate_trace(const std::vector<int>& detent_directions,
+                              const TraceOptions& options) {
   std::mt19937 random(options.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const std::int64_t spacing_ns =
@@ -48,13 +49,15 @@ GeneratedTrace generate_trace(const std::vector<int>& detent_directions, const T
     const Transition& transition = transitions[i];
     const auto edge = [](bool level) { return level ? Edge::rising : Edge::falling; };
     trace.events.push_back({transition.t_ns, transition.line, edge(transition.new_level)});
-    const std::int64_t gap = i + 1 < transitions.size() ? transitions[i + 1].t_ns - transition.t_ns : 10'000'000;
+    const std::int64_t gap =
+        i + 1 < transitions.size() ? transitions[i + 1].t_ns - transition.t_ns : 10'000'000;
     const std::int64_t bounce_ns = std::min(options.max_bounce_ns, gap - kBounceMarginNs);
     if (bounce_ns <= 1000) continue;
     // An even number of extra toggles, so the line settles at its new level.
     const int toggles = 2 * (1 + static_cast<int>(unit(random) * 3));
     std::vector<std::int64_t> offsets;
-    for (int k = 0; k < toggles; ++k) offsets.push_back(1 + static_cast<std::int64_t>(unit(random) * (bounce_ns - 1)));
+    for (int k = 0; k < toggles; ++k)
+      offsets.push_back(1 + static_cast<std::int64_t>(unit(random) * (bounce_ns - 1)));
     std::sort(offsets.begin(), offsets.end());
     for (int k = 0; k < toggles; ++k) {
       const bool level = k % 2 == 0 ? !transition.new_level : transition.new_level;

@@ -33,6 +33,7 @@ struct GeneratedTrace {
 };
 
 // `detent_directions`: +1 or -1 per detent, turned from the rest state 11.
-GeneratedTrace generate_trace(const std::vector<int>& detent_directions, const TraceOptions& options);
+GeneratedTrace generate_trace(const std::vector<int>& detent_directions,
+                              const TraceOptions& options);
 
 }  // namespace hatchlight::gpio::testing

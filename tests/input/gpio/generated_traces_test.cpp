@@ -22,21 +22,26 @@ std::vector<int> random_directions(std::size_t count, unsigned seed) {
   while (directions.size() < count) {
     const int direction = random() % 2 == 0 ? 1 : -1;
     const std::size_t run = 1 + random() % 12;
-    for (std::size_t i = 0; i < run && directions.size() < count; ++i) directions.push_back(direction);
+    for (std::size_t i = 0; i < run && directions.size() < count; ++i)
+      directions.push_back(direction);
   }
   return directions;
 }
 
-std::vector<int> decoded_directions(const GeneratedTrace& trace, int k, std::int64_t reorder_window_ns = 50'000) {
+std::vector<int> decoded_directions(const GeneratedTrace& trace, int k,
+                                    std::int64_t reorder_window_ns = 50'000) {
   RotaryEncoderConfig config;
   config.quadrature.transitions_per_detent = k;
   config.reorder_window_ns = reorder_window_ns;
   std::vector<int> directions;
-  for (const EncoderStep& step : decode_edges(config, trace.initial, trace.events)) directions.push_back(step.direction);
+  for (const EncoderStep& step : decode_edges(config, trace.initial, trace.events))
+    directions.push_back(step.direction);
   return directions;
 }
 
-int net(const std::vector<int>& directions) { return std::accumulate(directions.begin(), directions.end(), 0); }
+int net(const std::vector<int>& directions) {
+  return std::accumulate(directions.begin(), directions.end(), 0);
+}
 
 class GeneratedTraces : public ::testing::TestWithParam<int> {};
 
@@ -111,7 +116,8 @@ TEST(GeneratedTraces, BounceAtK1CancelsInTheTotal) {
   options.max_bounce_ns = 2'000'000;
   const auto decoded = decoded_directions(generate_trace(expected, options), 1);
   EXPECT_EQ(net(decoded), net(expected));
-  EXPECT_GT(decoded.size(), expected.size());  // the pairs are there: K=1 has no detent to filter them
+  EXPECT_GT(decoded.size(),
+            expected.size());  // the pairs are there: K=1 has no detent to filter them
 }
 
 // A dropped edge desynchronises at most one quadrature cycle: one detent at K=4, two
@@ -133,12 +139,14 @@ TEST_P(DroppedEdges, CostAtMostOneQuadratureCycle) {
       options.transitions_per_detent = k;
       options.max_bounce_ns = 1'000'000;
       options.dropped_transitions = {dropped};
-      const auto decoded = decoded_directions(generate_trace(std::vector<int>(kDetents, direction), options), k);
+      const auto decoded =
+          decoded_directions(generate_trace(std::vector<int>(kDetents, direction), options), k);
       const int lost = kDetents - direction * net(decoded);
       EXPECT_GE(lost, 0) << "K=" << k << " dropped " << dropped;
       EXPECT_LE(lost, max_lost) << "K=" << k << " dropped " << dropped;
       if (k == 4) {
-        for (const int step : decoded) EXPECT_EQ(step, direction) << "K=" << k << " dropped " << dropped;
+        for (const int step : decoded)
+          EXPECT_EQ(step, direction) << "K=" << k << " dropped " << dropped;
       }
     }
   }
@@ -148,13 +156,15 @@ TEST(DroppedEdges, ManySpacedDropsEachCostAtMostOneDetentAtK4) {
   constexpr int kDetents = 200;
   TraceOptions options;
   for (std::size_t i = 5; i < kDetents * 4; i += 37) options.dropped_transitions.insert(i);
-  const auto decoded = decoded_directions(generate_trace(std::vector<int>(kDetents, +1), options), 4);
+  const auto decoded =
+      decoded_directions(generate_trace(std::vector<int>(kDetents, +1), options), 4);
   EXPECT_GE(net(decoded), kDetents - static_cast<int>(options.dropped_transitions.size()));
   EXPECT_LT(net(decoded), kDetents);
 }
 
 INSTANTIATE_TEST_SUITE_P(K, GeneratedTraces, ::testing::Values(1, 2, 4));
-INSTANTIATE_TEST_SUITE_P(K, DroppedEdges, ::testing::Values(DropBound{4, 1}, DropBound{2, 2}, DropBound{1, 4}));
+INSTANTIATE_TEST_SUITE_P(K, DroppedEdges,
+                         ::testing::Values(DropBound{4, 1}, DropBound{2, 2}, DropBound{1, 4}));
 
 }  // namespace
 }  // namespace hatchlight::gpio

@@ -48,14 +48,19 @@ TEST(GpioTrace, DefaultLevelsAreHigh) {
 }
 
 TEST(GpioTrace, ErrorsNameFileLineAndField) {
-  EXPECT_EQ(error_of("1 A rising\n2 A up\n"), "knob.trace:2: edge: expected rising or falling, got 'up'");
+  EXPECT_EQ(error_of("1 A rising\n2 A up\n"),
+            "knob.trace:2: edge: expected rising or falling, got 'up'");
   EXPECT_EQ(error_of("\n\n5 C rising\n"), "knob.trace:3: line: expected A, B or SW, got 'C'");
-  EXPECT_EQ(error_of("1.5 A rising\n"), "knob.trace:1: t_ns: expected a non-negative integer, got '1.5'");
-  EXPECT_EQ(error_of("-4 A rising\n"), "knob.trace:1: t_ns: expected a non-negative integer, got '-4'");
-  EXPECT_EQ(error_of("1 A\n"), "knob.trace:1: event: expected '<t_ns> <A|B|SW> <rising|falling>', got 2 fields");
+  EXPECT_EQ(error_of("1.5 A rising\n"),
+            "knob.trace:1: t_ns: expected a non-negative integer, got '1.5'");
+  EXPECT_EQ(error_of("-4 A rising\n"),
+            "knob.trace:1: t_ns: expected a non-negative integer, got '-4'");
+  EXPECT_EQ(error_of("1 A\n"),
+            "knob.trace:1: event: expected '<t_ns> <A|B|SW> <rising|falling>', got 2 fields");
   EXPECT_EQ(error_of("init A=2\n"), "knob.trace:1: init A: level must be 0 or 1, got 'A=2'");
   EXPECT_EQ(error_of("init X=1\n"), "knob.trace:1: init: expected A=, B= or SW=, got 'X=1'");
-  EXPECT_EQ(error_of("1 A rising\ninit A=1\n"), "knob.trace:2: init: must come before the first event");
+  EXPECT_EQ(error_of("1 A rising\ninit A=1\n"),
+            "knob.trace:2: init: must come before the first event");
 }
 
 }  // namespace

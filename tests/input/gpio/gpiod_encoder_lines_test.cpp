@@ -24,15 +24,18 @@ TEST(GpiodEncoderLines, MissingChipIsAClearError) {
     GpiodEncoderLines lines(EncoderPins{"no-such-gpiochip", 0, 1, 2});
     FAIL() << "opened a chip that does not exist";
   } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("no-such-gpiochip"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("no-such-gpiochip"), std::string::npos)
+        << error.what();
   }
 }
 
 // On a bench machine: HATCHLIGHT_TEST_GPIO="<chip> <A> <B> <SW>" names an encoder's wiring.
 TEST(GpiodEncoderLines, RequestsWiredEncoderAndPollsIt) {
-  if (!any_gpiochip()) GTEST_SKIP() << "no /dev/gpiochip*: the libgpiod backend needs GPIO hardware";
+  if (!any_gpiochip())
+    GTEST_SKIP() << "no /dev/gpiochip*: the libgpiod backend needs GPIO hardware";
   const char* wiring = std::getenv("HATCHLIGHT_TEST_GPIO");
-  if (wiring == nullptr) GTEST_SKIP() << "set HATCHLIGHT_TEST_GPIO=\"<chip> <A> <B> <SW>\" to test on this machine";
+  if (wiring == nullptr)
+    GTEST_SKIP() << "set HATCHLIGHT_TEST_GPIO=\"<chip> <A> <B> <SW>\" to test on this machine";
   EncoderPins pins;
   unsigned sw = 0;
   std::istringstream(wiring) >> pins.chip >> pins.a >> pins.b >> sw;
@@ -40,7 +43,8 @@ TEST(GpiodEncoderLines, RequestsWiredEncoderAndPollsIt) {
   GpiodEncoderLines lines(pins);
   EXPECT_EQ(lines.event_fds().size(), 3u);
   // The knob at rest: pulled up, and no edges in 10 ms.
-  EXPECT_TRUE(lines.levels_at_start().a && lines.levels_at_start().b) << "encoder not at rest or no pull-up";
+  EXPECT_TRUE(lines.levels_at_start().a && lines.levels_at_start().b)
+      << "encoder not at rest or no pull-up";
   EXPECT_TRUE(lines.wait_for_edges(10).empty());
 }
 

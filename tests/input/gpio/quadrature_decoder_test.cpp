@@ -41,7 +41,8 @@ TEST(QuadratureDecoder, HalfTurnAndBackEmitsNothing) {
 
 TEST(QuadratureDecoder, RepeatedStateIsNoTransition) {
   auto decoder = decoder_for(4);
-  EXPECT_EQ(feed(decoder, {0b01, 0b01, 0b00, 0b00, 0b10, 0b11, 0b11}), (std::vector<int>{0, 0, 0, 0, 0, 1, 0}));
+  EXPECT_EQ(feed(decoder, {0b01, 0b01, 0b00, 0b00, 0b10, 0b11, 0b11}),
+            (std::vector<int>{0, 0, 0, 0, 0, 1, 0}));
 }
 
 TEST(QuadratureDecoder, DoubleTransitionResynchronisesWithoutEmitting) {
@@ -62,7 +63,8 @@ TEST(QuadratureDecoder, K2HasDetentsAt00And11) {
 
 TEST(QuadratureDecoder, K1CountsEveryValidTransition) {
   auto decoder = decoder_for(1);
-  EXPECT_EQ(feed(decoder, {0b01, 0b00, 0b10, 0b11, 0b10, 0b01}), (std::vector<int>{+1, +1, +1, +1, -1, 0}));
+  EXPECT_EQ(feed(decoder, {0b01, 0b00, 0b10, 0b11, 0b10, 0b01}),
+            (std::vector<int>{+1, +1, +1, +1, -1, 0}));
 }
 
 TEST(QuadratureDecoder, RestStateIsConfigurable) {

@@ -17,10 +17,12 @@ struct CommandRun {
   std::string err;
 };
 
-CommandRun run_replay(const std::string& trace_text, const std::vector<std::string>& extra_args = {}) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("replay-gpio-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-                     ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".trace");
+CommandRun run_replay(const std::string& trace_text,
+                      const std::vector<std::string>& extra_args = {}) {
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      ("replay-gpio-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".trace");
   std::ofstream(path) << trace_text;
   CLI::App app("test");
   add_replay_gpio_command(app);

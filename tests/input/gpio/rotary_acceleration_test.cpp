@@ -18,7 +18,8 @@ TEST(RotaryAcceleration, SlowStepsHaveUnitGainAndFastOnesTheMaximum) {
 TEST(RotaryAcceleration, GainRisesMonotonicallyWithSpeed) {
   const AccelerationConfig config;
   double previous = 1.0;
-  for (std::int64_t interval = config.slow_interval_ns; interval >= config.fast_interval_ns; interval -= 1'000'000) {
+  for (std::int64_t interval = config.slow_interval_ns; interval >= config.fast_interval_ns;
+       interval -= 1'000'000) {
     const double gain = acceleration_gain(config, interval);
     EXPECT_GE(gain, previous) << interval;
     previous = gain;

@@ -49,12 +49,15 @@ TEST(HidRecording, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("R: 2 05 01\nE: 0.1 1 00\n"),
             "dial.hid:2: timestamp: expected <seconds>.<6-digit microseconds>, got '0.1'");
   EXPECT_EQ(error_of("R: 3 05 01\n"), "dial.hid:1: descriptor length: says 3 bytes, line has 2");
-  EXPECT_EQ(error_of("R: 2 05 0g\n"), "dial.hid:1: descriptor byte 2: expected a hex number, got '0g'");
+  EXPECT_EQ(error_of("R: 2 05 0g\n"),
+            "dial.hid:1: descriptor byte 2: expected a hex number, got '0g'");
   EXPECT_EQ(error_of("R: 1 05\nE: 0.000001 2 01 100\n"),
             "dial.hid:2: report byte 2: expected two hex digits, got '100'");
-  EXPECT_EQ(error_of("R: 1 05\nI: 3 zz 1\n"), "dial.hid:2: vendor id: expected a hex number, got 'zz'");
+  EXPECT_EQ(error_of("R: 1 05\nI: 3 zz 1\n"),
+            "dial.hid:2: vendor id: expected a hex number, got 'zz'");
   EXPECT_EQ(error_of("R: 1 05\nQ: what\n"), "dial.hid:2: tag: unknown tag 'Q'");
-  EXPECT_EQ(error_of("R: 1 05\nD: 1\n"), "dial.hid:2: D: only single-device recordings (D: 0) are supported");
+  EXPECT_EQ(error_of("R: 1 05\nD: 1\n"),
+            "dial.hid:2: D: only single-device recordings (D: 0) are supported");
   EXPECT_EQ(error_of("N: nothing\n"), "dial.hid: no 'R:' report descriptor line");
 }
 

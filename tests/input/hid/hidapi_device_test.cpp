@@ -13,7 +13,8 @@ namespace hatchlight::hid {
 namespace {
 
 TEST(HidapiDevice, DescriptorComesFromSysfsBesideTheHidrawNode) {
-  EXPECT_EQ(hidraw_report_descriptor_path("/dev/hidraw3"), "/sys/class/hidraw/hidraw3/device/report_descriptor");
+  EXPECT_EQ(hidraw_report_descriptor_path("/dev/hidraw3"),
+            "/sys/class/hidraw/hidraw3/device/report_descriptor");
 }
 
 TEST(HidapiDevice, MissingDeviceIsAClearError) {
@@ -23,7 +24,8 @@ TEST(HidapiDevice, MissingDeviceIsAClearError) {
 // On a bench machine: HATCHLIGHT_TEST_HID=/dev/hidrawN names a connected device.
 TEST(HidapiDevice, OpensParsesAndReadsAConnectedDevice) {
   const char* path = std::getenv("HATCHLIGHT_TEST_HID");
-  if (path == nullptr) GTEST_SKIP() << "set HATCHLIGHT_TEST_HID=/dev/hidrawN to test with a connected HID device";
+  if (path == nullptr)
+    GTEST_SKIP() << "set HATCHLIGHT_TEST_HID=/dev/hidrawN to test with a connected HID device";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " does not exist";
   HidapiDevice device = HidapiDevice::open_path(path);
   const ReportDescriptor descriptor = parse_report_descriptor(device.read_report_descriptor());

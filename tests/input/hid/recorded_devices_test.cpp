@@ -19,8 +19,8 @@ namespace {
 
 const std::filesystem::path kDataDir = std::filesystem::path(HATCHLIGHT_SHARED_DATA_DIR) / "hid";
 
-#define SKIP_WITHOUT(file)                                                                      \
-  if (!std::filesystem::exists(kDataDir / (file)))                                              \
+#define SKIP_WITHOUT(file)                         \
+  if (!std::filesystem::exists(kDataDir / (file))) \
   GTEST_SKIP() << "recording " << (kDataDir / (file)).string() << " not present (shared data)"
 
 HidRecording load(const std::string& file) {
@@ -38,9 +38,10 @@ struct ListedField {
 };
 
 std::ostream& operator<<(std::ostream& os, const ListedField& f) {
-  return os << "{kind " << static_cast<int>(f.kind) << " id " << f.report_id << " offset " << f.bit_offset
-            << " size " << f.bit_size << " count " << f.count << " const " << f.constant << " var " << f.variable
-            << " rel " << f.relative << " logical " << f.logical_minimum << ".." << f.logical_maximum << "}";
+  return os << "{kind " << static_cast<int>(f.kind) << " id " << f.report_id << " offset "
+            << f.bit_offset << " size " << f.bit_size << " count " << f.count << " const "
+            << f.constant << " var " << f.variable << " rel " << f.relative << " logical "
+            << f.logical_minimum << ".." << f.logical_maximum << "}";
 }
 
 // A small interpreter of the decode's text ("Report Size (8)," ...): globals and main items only.
@@ -70,11 +71,15 @@ std::vector<ListedField> listed_fields(const std::filesystem::path& decoded_txt)
       stack.pop_back();
     }
     if ((name == "Input" || name == "Output" || name == "Feature") && globals.count > 0) {
-      const ReportKind kind = name == "Input" ? ReportKind::input : name == "Output" ? ReportKind::output : ReportKind::feature;
+      const ReportKind kind = name == "Input"    ? ReportKind::input
+                              : name == "Output" ? ReportKind::output
+                                                 : ReportKind::feature;
       std::uint32_t& offset = offsets[{static_cast<int>(kind), globals.report_id}];
       fields.push_back({kind, globals.report_id, offset, globals.size, globals.count,
-                        arg.find("Constant") != std::string::npos, arg.find("Variable") != std::string::npos,
-                        arg.find("Relative") != std::string::npos, globals.logical_minimum, globals.logical_maximum});
+                        arg.find("Constant") != std::string::npos,
+                        arg.find("Variable") != std::string::npos,
+                        arg.find("Relative") != std::string::npos, globals.logical_minimum,
+                        globals.logical_maximum});
       offset += globals.size * globals.count;
     }
   }
@@ -87,11 +92,12 @@ TEST_P(PublishedDecodes, ParserAgreesWithThePublishersDecode) {
   const std::string name = GetParam();
   SKIP_WITHOUT(name + ".hid");
   SKIP_WITHOUT(name + ".decoded.txt");
-  const ReportDescriptor descriptor = parse_report_descriptor(load(name + ".hid").report_descriptor);
+  const ReportDescriptor descriptor =
+      parse_report_descriptor(load(name + ".hid").report_descriptor);
   std::vector<ListedField> parsed;
   for (const ReportField& f : descriptor.fields) {
-    parsed.push_back({f.kind, f.report_id, f.bit_offset, f.bit_size, f.count, f.is_constant, f.is_variable,
-                      f.is_relative, f.logical_minimum, f.logical_maximum});
+    parsed.push_back({f.kind, f.report_id, f.bit_offset, f.bit_size, f.count, f.is_constant,
+                      f.is_variable, f.is_relative, f.logical_minimum, f.logical_maximum});
   }
   const std::vector<ListedField> listed = listed_fields(kDataDir / (name + ".decoded.txt"));
   ASSERT_FALSE(listed.empty());
@@ -100,11 +106,13 @@ TEST_P(PublishedDecodes, ParserAgreesWithThePublishersDecode) {
 
 INSTANTIATE_TEST_SUITE_P(Recordings, PublishedDecodes,
                          ::testing::Values("huion-kd200_256c_0064_if0", "huion-kd200_256c_0064_if1",
-                                           "xp-pen-ack05_28bd_0202_if0", "xp-pen-ack05_28bd_0202_if1",
+                                           "xp-pen-ack05_28bd_0202_if0",
+                                           "xp-pen-ack05_28bd_0202_if1",
                                            "xp-pen-ack05_28bd_0202_if2"),
                          [](const auto& info) {
                            std::string n = info.param;
-                           for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           for (char& c : n)
+                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            return n;
                          });
 
@@ -116,7 +124,8 @@ TEST(RecordedDevices, EveryRecordingParses) {
     const HidRecording recording = load(entry.path().filename().string());
     const ReportDescriptor descriptor = parse_report_descriptor(recording.report_descriptor);
     for (const RecordedReport& report : recording.reports) {
-      EXPECT_NO_THROW(decode_input_report(descriptor, report.bytes)) << entry.path() << ":" << report.source_line;
+      EXPECT_NO_THROW(decode_input_report(descriptor, report.bytes))
+          << entry.path() << ":" << report.source_line;
     }
     ++recordings;
   }
@@ -169,11 +178,14 @@ TEST(RecordedDevices, SurfaceDialMultiplierBelongsToTheDial) {
   EXPECT_EQ(report1->bit_length, 64u);
   std::vector<ExtendedUsage> multiplied;
   for (const ReportField& f : descriptor.fields) {
-    if (f.kind == ReportKind::input && f.resolution_multiplier != 1.0) multiplied.push_back(f.variable_usage(0));
+    if (f.kind == ReportKind::input && f.resolution_multiplier != 1.0)
+      multiplied.push_back(f.variable_usage(0));
   }
-  EXPECT_EQ(multiplied, (std::vector<ExtendedUsage>{extended_usage(usage_pages::generic_desktop, 0x37)}));
+  EXPECT_EQ(multiplied,
+            (std::vector<ExtendedUsage>{extended_usage(usage_pages::generic_desktop, 0x37)}));
   // Dial turned one unit back, button down: button 1, touch 0, dial -1, X 0, Y 0.
-  const DecodedReport turn = decode_input_report(descriptor, std::vector<std::uint8_t>{1, 0x01, 0xFF, 0xFF, 0, 0, 0, 0, 0});
+  const DecodedReport turn = decode_input_report(
+      descriptor, std::vector<std::uint8_t>{1, 0x01, 0xFF, 0xFF, 0, 0, 0, 0, 0});
   ASSERT_GE(turn.fields.size(), 3u);
   EXPECT_EQ(turn.fields[0].value, 1);
   EXPECT_EQ(turn.fields[2].usage, 0x37);
@@ -202,10 +214,11 @@ TEST(DecodeHidCommand, PrintsOneJsonObjectPerReport) {
   std::vector<std::string> objects;
   for (std::string line; std::getline(lines, line);) objects.push_back(line);
   ASSERT_EQ(objects.size(), 14u);
-  EXPECT_EQ(objects[0],
-            R"({"t":2.2e-05,"report_id":37,"fields":[{"page":12,"usage":0,"value":135,"relative":false},)"
-            R"({"page":12,"usage":0,"value":238,"relative":false},{"page":12,"usage":0,"value":163,"relative":false},)"
-            R"({"page":12,"usage":0,"value":11,"relative":false}]})");
+  EXPECT_EQ(
+      objects[0],
+      R"({"t":2.2e-05,"report_id":37,"fields":[{"page":12,"usage":0,"value":135,"relative":false},)"
+      R"({"page":12,"usage":0,"value":238,"relative":false},{"page":12,"usage":0,"value":163,"relative":false},)"
+      R"({"page":12,"usage":0,"value":11,"relative":false}]})");
 }
 
 }  // namespace

@@ -108,8 +108,11 @@ action = "absolute"
 input_range = [0, 100]
 )");
   auto position = [](const std::string& input, std::int64_t value) {
-    return InputEvent{.input = input, .kind = InputEvent::Kind::Position, .position = value,
-                      .position_min = 0, .position_max = 255};
+    return InputEvent{.input = input,
+                      .kind = InputEvent::Kind::Position,
+                      .position = value,
+                      .position_min = 0,
+                      .position_max = 255};
   };
   EXPECT_EQ(mapping.apply(position("slider0", 255)), (Update{{"light.elevation", 80.0}}));
   EXPECT_EQ(mapping.apply(position("slider0", 0)), (Update{{"light.elevation", 10.0}}));
@@ -118,7 +121,8 @@ input_range = [0, 100]
   const control::KeySpec& taps = *control::find_key("pcf.taps");
   EXPECT_EQ(mapping.apply(position("slider1", 200)),
             (Update{{"pcf.taps", static_cast<std::int64_t>(taps.max)}}));
-  EXPECT_EQ(mapping.apply(position("slider1", 0)), (Update{{"pcf.taps", static_cast<std::int64_t>(taps.min)}}));
+  EXPECT_EQ(mapping.apply(position("slider1", 0)),
+            (Update{{"pcf.taps", static_cast<std::int64_t>(taps.min)}}));
 }
 
 TEST(Mapping, OneButtonShortAndLongPress) {
@@ -160,48 +164,91 @@ INSTANTIATE_TEST_SUITE_P(
     Table, MappingRejects,
     testing::Values(
         BadConfig{"[input.knob0\nkey = 1\n", 1, ""},  // TOML syntax
-        BadConfig{"\n[knobs]\n", 2, "knobs"},
-        BadConfig{"[input]\nknob0 = 3\n", 2, "input.knob0"},
+        BadConfig{"\n[knobs]\n", 2, "knobs"}, BadConfig{"[input]\nknob0 = 3\n", 2, "input.knob0"},
         BadConfig{"[input.knob0]\naction = \"step\"\nstep = 1\n", 1, "input.knob0.key"},
-        BadConfig{"[input.knob0]\nkey = \"light.height\"\naction = \"step\"\n", 2, "input.knob0.key"},
+        BadConfig{"[input.knob0]\nkey = \"light.height\"\naction = \"step\"\n", 2,
+                  "input.knob0.key"},
         BadConfig{"[input.knob0]\nkey = 7\n", 2, "input.knob0.key"},
-        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"spin\"\n", 3, "input.knob0.action"},
-        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\n", 1, "input.knob0.step"},
-        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\n\nstep = 0\n", 5, "input.knob0.step"},
-        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = \"x\"\n", 4, "input.knob0.step"},
-        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = nan\n", 4, "input.knob0.step"},
-        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\nspeed = 2\n", 5, "input.knob0.speed"},
-        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\nmode = \"bounce\"\n", 5, "input.knob0.mode"},
-        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\nrange = [0, 100]\n", 5, "input.knob0.range"},
-        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\nrange = [50, 10]\n", 5, "input.knob0.range"},
-        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\nrange = [10]\n", 5, "input.knob0.range"},
-        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\nmode = \"clamp\"\n", 1, "input.knob0.range"},
-        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\ninitial = 95\n", 5, "input.knob0.initial"},
-        BadConfig{"[input.knob0]\nkey = \"pcf.taps\"\naction = \"step\"\nstep = 1.5\n", 4, "input.knob0.step"},
-        BadConfig{"[input.knob0]\nkey = \"pcf.taps\"\naction = \"step\"\nstep = 1\nmode = \"wrap\"\n", 5, "input.knob0.mode"},
-        BadConfig{"[input.knob0]\nkey = \"technique\"\naction = \"step\"\nstep = 1\n", 2, "input.knob0.key"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"spin\"\n", 3,
+                  "input.knob0.action"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\n", 1,
+                  "input.knob0.step"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\n\nstep = 0\n", 5,
+                  "input.knob0.step"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = \"x\"\n", 4,
+                  "input.knob0.step"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = nan\n", 4,
+                  "input.knob0.step"},
+        BadConfig{
+            "[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\nspeed = 2\n", 5,
+            "input.knob0.speed"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\nmode = "
+                  "\"bounce\"\n",
+                  5, "input.knob0.mode"},
+        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\nrange = "
+                  "[0, 100]\n",
+                  5, "input.knob0.range"},
+        BadConfig{"[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\nrange = "
+                  "[50, 10]\n",
+                  5, "input.knob0.range"},
+        BadConfig{
+            "[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\nrange = [10]\n",
+            5, "input.knob0.range"},
+        BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\nmode = "
+                  "\"clamp\"\n",
+                  1, "input.knob0.range"},
+        BadConfig{
+            "[input.knob0]\nkey = \"light.elevation\"\naction = \"step\"\nstep = 1\ninitial = 95\n",
+            5, "input.knob0.initial"},
+        BadConfig{"[input.knob0]\nkey = \"pcf.taps\"\naction = \"step\"\nstep = 1.5\n", 4,
+                  "input.knob0.step"},
+        BadConfig{
+            "[input.knob0]\nkey = \"pcf.taps\"\naction = \"step\"\nstep = 1\nmode = \"wrap\"\n", 5,
+            "input.knob0.mode"},
+        BadConfig{"[input.knob0]\nkey = \"technique\"\naction = \"step\"\nstep = 1\n", 2,
+                  "input.knob0.key"},
         BadConfig{"[input.b]\nkey = \"light.azimuth\"\naction = \"cycle\"\n", 2, "input.b.key"},
-        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"pcf\", \"laser\"]\n", 4, "input.b.values"},
-        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"pcf\", \"pcf\"]\n", 4, "input.b.values"},
-        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = []\n", 4, "input.b.values"},
-        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nstep = 1\n", 4, "input.b.step"},
-        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"map\"]\ninitial = \"pcf\"\n", 5, "input.b.initial"},
-        BadConfig{"[input.b]\nkey = \"glow.enabled\"\naction = \"toggle\"\ninitial = 1\n", 4, "input.b.initial"},
+        BadConfig{
+            "[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"pcf\", \"laser\"]\n",
+            4, "input.b.values"},
+        BadConfig{
+            "[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"pcf\", \"pcf\"]\n", 4,
+            "input.b.values"},
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = []\n", 4,
+                  "input.b.values"},
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nstep = 1\n", 4,
+                  "input.b.step"},
+        BadConfig{"[input.b]\nkey = \"technique\"\naction = \"cycle\"\nvalues = [\"map\"]\ninitial "
+                  "= \"pcf\"\n",
+                  5, "input.b.initial"},
+        BadConfig{"[input.b]\nkey = \"glow.enabled\"\naction = \"toggle\"\ninitial = 1\n", 4,
+                  "input.b.initial"},
         BadConfig{"[input.b]\nkey = \"technique\"\naction = \"toggle\"\n", 2, "input.b.key"},
-        BadConfig{"[input.s]\nkey = \"light.elevation\"\naction = \"absolute\"\nstep = 1\n", 4, "input.s.step"},
-        BadConfig{"[input.s]\nkey = \"light.elevation\"\naction = \"absolute\"\ninput_range = [5, 5]\n", 4, "input.s.input_range"},
-        BadConfig{"[input.s]\nkey = \"light.azimuth\"\naction = \"absolute\"\n", 1, "input.s.range"},
+        BadConfig{"[input.s]\nkey = \"light.elevation\"\naction = \"absolute\"\nstep = 1\n", 4,
+                  "input.s.step"},
+        BadConfig{
+            "[input.s]\nkey = \"light.elevation\"\naction = \"absolute\"\ninput_range = [5, 5]\n",
+            4, "input.s.input_range"},
+        BadConfig{"[input.s]\nkey = \"light.azimuth\"\naction = \"absolute\"\n", 1,
+                  "input.s.range"},
         BadConfig{"[input.s]\nkey = \"technique\"\naction = \"absolute\"\n", 2, "input.s.key"},
-        BadConfig{"[input.k]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\ninput_range = [0, 1]\n", 5, "input.k.input_range"},
-        BadConfig{"[input.b]\nkey = \"glow.enabled\"\naction = \"toggle\"\ntrigger = \"double\"\n", 4, "input.b.trigger"},
-        BadConfig{"[input.k]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\ntrigger = \"press\"\n", 5, "input.k.trigger"},
-        BadConfig{"[input.b]\ninput = \"\"\nkey = \"glow.enabled\"\naction = \"toggle\"\n", 2, "input.b.input"}));
+        BadConfig{"[input.k]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\ninput_range = "
+                  "[0, 1]\n",
+                  5, "input.k.input_range"},
+        BadConfig{"[input.b]\nkey = \"glow.enabled\"\naction = \"toggle\"\ntrigger = \"double\"\n",
+                  4, "input.b.trigger"},
+        BadConfig{"[input.k]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1\ntrigger = "
+                  "\"press\"\n",
+                  5, "input.k.trigger"},
+        BadConfig{"[input.b]\ninput = \"\"\nkey = \"glow.enabled\"\naction = \"toggle\"\n", 2,
+                  "input.b.input"}));
 
 // [mqtt] belongs to the room publisher (control/room/mqtt_settings.h): the mapping skips it.
 TEST(Mapping, AcceptsTheMqttSection) {
-  auto mapping = Mapping::parse("[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 2\n"
-                                "[mqtt]\nenabled = true\nexhibit = \"gallery\"\n",
-                                "inputd.toml");
+  auto mapping = Mapping::parse(
+      "[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 2\n"
+      "[mqtt]\nenabled = true\nexhibit = \"gallery\"\n",
+      "inputd.toml");
   EXPECT_TRUE(mapping.ok()) << mapping.error().describe();
 }
 
@@ -214,7 +261,8 @@ TEST(Mapping, MissingFileIsNamed) {
 TEST(ShippedConfig, LoadsAndDrivesTheDemoInputs) {
   auto mapping = Mapping::load(HATCHLIGHT_SOURCE_DIR "/config/inputd.toml");
   ASSERT_TRUE(mapping.ok()) << mapping.error().describe();
-  for (const char* input : {"knob0", "knob1", "button0"}) EXPECT_TRUE(mapping.value().maps(input)) << input;
+  for (const char* input : {"knob0", "knob1", "button0"})
+    EXPECT_TRUE(mapping.value().maps(input)) << input;
   EXPECT_EQ(mapping.value().apply(press("button0")), (Update{{"technique", std::string("map")}}));
 }
 

@@ -18,7 +18,8 @@ using namespace std::chrono_literals;
 
 class LatencyRecorder : public control::RequestHandler {
  public:
-  std::optional<control::Reply> handle(control::ClientId, const control::Request& request) override {
+  std::optional<control::Reply> handle(control::ClientId,
+                                       const control::Request& request) override {
     const std::uint64_t now = control::monotonic_ns();
     std::lock_guard lock(mutex);
     if (request.t_ns != 0) latencies_ns.push_back(static_cast<std::int64_t>(now - request.t_ns));
@@ -47,10 +48,12 @@ TEST(InputDaemonLatency, InputToRendererP99IsWellUnderFiveMilliseconds) {
   // 200 detents, 5 ms apart: a brisk turn, one message per detent.
   std::string timeline;
   for (int i = 0; i < 200; ++i) timeline += std::to_string(0.1 + i * 0.005) + " knob0 +1\n";
-  auto mapping = mapping::Mapping::parse("[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1.0\n", "t.toml");
+  auto mapping = mapping::Mapping::parse(
+      "[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 1.0\n", "t.toml");
   auto parsed = sim::parse_timeline(timeline, "t.timeline");
   ASSERT_TRUE(mapping.ok() && parsed.ok());
-  InputDaemon daemon(std::move(mapping).value(), std::move(parsed).value(), DaemonOptions{.socket_path = socket});
+  InputDaemon daemon(std::move(mapping).value(), std::move(parsed).value(),
+                     DaemonOptions{.socket_path = socket});
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (!daemon.finished() && std::chrono::steady_clock::now() < deadline) daemon.step(100ms);
   stop = true;
@@ -62,7 +65,8 @@ TEST(InputDaemonLatency, InputToRendererP99IsWellUnderFiveMilliseconds) {
   const std::int64_t p50 = percentile(renderer.latencies_ns, 0.50);
   const std::int64_t p99 = percentile(renderer.latencies_ns, 0.99);
   std::printf("input->renderer latency over %zu messages: p50 %.3f ms, p99 %.3f ms\n",
-              renderer.latencies_ns.size(), static_cast<double>(p50) / 1e6, static_cast<double>(p99) / 1e6);
+              renderer.latencies_ns.size(), static_cast<double>(p50) / 1e6,
+              static_cast<double>(p99) / 1e6);
   RecordProperty("latency_p50_us", static_cast<int>(p50 / 1000));
   RecordProperty("latency_p99_us", static_cast<int>(p99 / 1000));
   EXPECT_GE(p50, 0);

@@ -38,7 +38,8 @@ std::string test_timeline() {
 
 class RecordingRenderer : public control::RequestHandler {
  public:
-  std::optional<control::Reply> handle(control::ClientId, const control::Request& request) override {
+  std::optional<control::Reply> handle(control::ClientId,
+                                       const control::Request& request) override {
     if (request.command == control::Command::Devices) {
       device_reports.push_back(request.devices);
       return control::Reply::ok(request.seq);
@@ -58,7 +59,9 @@ class FakeDevices : public LiveInputs {
  public:
   explicit FakeDevices(std::vector<control::DevicePresence>* presence) : presence_(presence) {}
   void append_poll_fds(std::vector<pollfd>&) const override {}
-  std::vector<mapping::TimedInput> service(std::span<const pollfd>, std::int64_t) override { return {}; }
+  std::vector<mapping::TimedInput> service(std::span<const pollfd>, std::int64_t) override {
+    return {};
+  }
   std::optional<std::int64_t> next_deadline_ns() const override { return std::nullopt; }
   std::vector<control::DevicePresence> devices() const override { return *presence_; }
 
@@ -73,14 +76,16 @@ class InputDaemonTest : public testing::Test {
     auto timeline = sim::parse_timeline(test_timeline(), "test.timeline");
     if (!mapping) ADD_FAILURE() << mapping.error().describe();
     if (!timeline) ADD_FAILURE() << timeline.error().describe();
-    return InputDaemon(std::move(mapping).value(), std::move(timeline).value(),
-                       DaemonOptions{.socket_path = socket, .reconnect_min = 5ms, .reconnect_max = 20ms},
-                       std::move(live));
+    return InputDaemon(
+        std::move(mapping).value(), std::move(timeline).value(),
+        DaemonOptions{.socket_path = socket, .reconnect_min = 5ms, .reconnect_max = 20ms},
+        std::move(live));
   }
 
   // Alternates daemon and server (if any) until `done` or 5 s pass.
   template <class Done>
-  void run_until(InputDaemon& daemon, ControlServer* server, RecordingRenderer& renderer, Done done) {
+  void run_until(InputDaemon& daemon, ControlServer* server, RecordingRenderer& renderer,
+                 Done done) {
     const auto deadline = std::chrono::steady_clock::now() + 5s;
     while (!done() && std::chrono::steady_clock::now() < deadline) {
       daemon.step(1ms);
@@ -123,7 +128,8 @@ TEST_F(InputDaemonTest, ReconnectsAfterRendererRestartAndResendsFullState) {
   RecordingRenderer first_renderer;
   auto server = std::make_unique<ControlServer>(control::ServerOptions{.socket_path = socket});
   InputDaemon daemon = make_daemon();
-  run_until(daemon, server.get(), first_renderer, [&] { return first_renderer.received.size() >= 4; });
+  run_until(daemon, server.get(), first_renderer,
+            [&] { return first_renderer.received.size() >= 4; });
 
   server.reset();  // the renderer dies; inputs keep coming while it is away
   const auto away_until = std::chrono::steady_clock::now() + 80ms;

@@ -14,7 +14,8 @@ using mapping::InputEvent;
 
 TEST(Timeline, ParsesEventsCommentsAndBlankLines) {
   auto timeline = parse_timeline(
-      "# demo\n\n0.000 knob0 +1\n0.5\tknob0 -3   # back\n2.500 button0 press\n2.6 button0 release", "t");
+      "# demo\n\n0.000 knob0 +1\n0.5\tknob0 -3   # back\n2.500 button0 press\n2.6 button0 release",
+      "t");
   ASSERT_TRUE(timeline.ok()) << timeline.error().describe();
   const std::vector<TimelineEvent> expected = {
       {0ms, {"knob0", InputEvent::Kind::Turn, 1}, 3},
@@ -38,7 +39,9 @@ TEST_P(TimelineRejects, NamingFileLineAndField) {
   ASSERT_FALSE(timeline.ok()) << GetParam().text;
   EXPECT_EQ(timeline.error().line, GetParam().line) << timeline.error().describe();
   EXPECT_EQ(timeline.error().field, GetParam().field) << timeline.error().describe();
-  EXPECT_EQ(timeline.error().describe().rfind("sim/bad.timeline:" + std::to_string(GetParam().line) + ": ", 0), 0u);
+  EXPECT_EQ(timeline.error().describe().rfind(
+                "sim/bad.timeline:" + std::to_string(GetParam().line) + ": ", 0),
+            0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -48,9 +51,9 @@ INSTANTIATE_TEST_SUITE_P(
                     BadLine{"x knob0 +1\n", 1, "time"}, BadLine{"-1 knob0 +1\n", 1, "time"},
                     BadLine{"nan knob0 +1\n", 1, "time"}, BadLine{"1e9 knob0 +1\n", 1, "time"},
                     BadLine{"2 knob0 +1\n1 knob0 +1\n", 2, "time"},
-                    BadLine{"0 knob/0 +1\n", 1, "input"},
-                    BadLine{"0 knob0 1\n", 1, "event"}, BadLine{"0 knob0 +0\n", 1, "event"},
-                    BadLine{"0 knob0 +\n", 1, "event"}, BadLine{"0 knob0 +1.5\n", 1, "event"},
+                    BadLine{"0 knob/0 +1\n", 1, "input"}, BadLine{"0 knob0 1\n", 1, "event"},
+                    BadLine{"0 knob0 +0\n", 1, "event"}, BadLine{"0 knob0 +\n", 1, "event"},
+                    BadLine{"0 knob0 +1.5\n", 1, "event"},
                     BadLine{"0 button0 push\n", 1, "event"}));
 
 TEST(Timeline, UnreadableFileIsNamed) {

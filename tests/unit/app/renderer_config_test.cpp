@@ -15,9 +15,10 @@ class RendererConfigTest : public ::testing::Test {
     return path_.string();
   }
   void TearDown() override { std::filesystem::remove(path_); }
-  std::filesystem::path path_ = std::filesystem::temp_directory_path() /
-                                ("hatchlight-config-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                 "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".toml");
+  std::filesystem::path path_ =
+      std::filesystem::temp_directory_path() /
+      ("hatchlight-config-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+       "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".toml");
 };
 
 TEST_F(RendererConfigTest, ShippedConfigLoadsWithAttractMode) {
@@ -29,7 +30,8 @@ TEST_F(RendererConfigTest, ShippedConfigLoadsWithAttractMode) {
 }
 
 TEST_F(RendererConfigTest, AutoTechniqueSettings) {
-  const RendererConfig shipped = load_renderer_config(HATCHLIGHT_SOURCE_DIR "/config/hatchlight.toml");
+  const RendererConfig shipped =
+      load_renderer_config(HATCHLIGHT_SOURCE_DIR "/config/hatchlight.toml");
   EXPECT_EQ(shipped.auto_technique.cache_dir, "/var/cache/hatchlight");
   EXPECT_DOUBLE_EQ(shipped.auto_technique.frame_budget_ms, 33.0);
   const RendererConfig config =
@@ -45,7 +47,8 @@ TEST_F(RendererConfigTest, AutoTechniqueSettings) {
     load_renderer_config(path);
     FAIL() << "a zero frame budget was accepted";
   } catch (const ConfigError& error) {
-    EXPECT_EQ(std::string(error.what()), path + ":4: auto.frame_budget_ms: expected a number in [1, 10000]");
+    EXPECT_EQ(std::string(error.what()),
+              path + ":4: auto.frame_budget_ms: expected a number in [1, 10000]");
   }
   EXPECT_THROW(load_renderer_config(write("[auto]\nbudget_ms = 5\n")), ConfigError);
 }
@@ -97,7 +100,8 @@ TEST_F(RendererConfigTest, MqttSectionIsReadAndItsErrorsNameFileLineAndField) {
   EXPECT_TRUE(config.mqtt.enabled);
   EXPECT_EQ(config.mqtt.host, "techbox");
   EXPECT_EQ(config.mqtt.name, "k2");
-  std::string path = write("[exhibit]\nscene = \"default\"\n[mqtt]\nenabled = true\nexhibit = \"gallery\"\nport = 0\n");
+  std::string path = write(
+      "[exhibit]\nscene = \"default\"\n[mqtt]\nenabled = true\nexhibit = \"gallery\"\nport = 0\n");
   try {
     load_renderer_config(path);
     FAIL() << "expected a ConfigError";

@@ -13,7 +13,8 @@ const std::set<std::string> kTechniques = {"planar", "volume", "map", "pcf", "pc
 TEST(BenchSweep, EveryTechniqueUnderBothLights) {
   for (SweepSize size : {SweepSize::Full, SweepSize::Quick}) {
     std::set<std::string> hard, soft;
-    for (const BenchCase& c : bench_sweep(size)) (c.light == LightKind::Hard ? hard : soft).insert(c.technique);
+    for (const BenchCase& c : bench_sweep(size))
+      (c.light == LightKind::Hard ? hard : soft).insert(c.technique);
     EXPECT_EQ(hard, kTechniques);
     EXPECT_EQ(soft, kTechniques);
   }

@@ -28,11 +28,12 @@ BenchRow row(const std::string& technique, LightKind light, double ms, double mi
 
 BenchTable sample_table() {
   BenchTable table;
-  table.source = {"trefoil", "0123456789abcdef", "llvmpipe | OpenGL ES 3.2 Mesa", 320, 180, 0.2f, 16,
-                  "2026-12-14T03:00:00Z"};
-  table.rows = {row("map", LightKind::Hard, 10, 0.02, 0.02), row("pcf", LightKind::Hard, 20, 0.01, 0.015),
-                row("volume", LightKind::Hard, 30, 0.015, 0.015),
-                row("pcss", LightKind::Soft, 25, 0.03, 0.01), row("area", LightKind::Soft, 80, 0.02, 0.004)};
+  table.source = {"trefoil", "0123456789abcdef",    "llvmpipe | OpenGL ES 3.2 Mesa", 320, 180, 0.2f,
+                  16,        "2026-12-14T03:00:00Z"};
+  table.rows = {
+      row("map", LightKind::Hard, 10, 0.02, 0.02), row("pcf", LightKind::Hard, 20, 0.01, 0.015),
+      row("volume", LightKind::Hard, 30, 0.015, 0.015),
+      row("pcss", LightKind::Soft, 25, 0.03, 0.01), row("area", LightKind::Soft, 80, 0.02, 0.004)};
   mark_pareto_fronts(table.rows);
   return table;
 }
@@ -85,7 +86,8 @@ TEST(BenchTable, CsvAndMarkdownHaveOneLinePerRow) {
   EXPECT_TRUE(csv.starts_with("technique,light,settings,"));
   const std::string md = encode_markdown(table);
   size_t table_lines = 0;
-  for (size_t at = md.find("\n|"); at != std::string::npos; at = md.find("\n|", at + 1)) ++table_lines;
+  for (size_t at = md.find("\n|"); at != std::string::npos; at = md.find("\n|", at + 1))
+    ++table_lines;
   EXPECT_EQ(table_lines, table.rows.size() + 2);  // header, rule, rows
 }
 

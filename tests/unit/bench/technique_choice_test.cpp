@@ -21,9 +21,9 @@ BenchRow row(const std::string& technique, LightKind light, double ms, double er
 }
 
 const std::vector<BenchRow> kRows = {
-    row("planar", LightKind::Hard, 5, 3.0),  row("map", LightKind::Hard, 12, 1.0),
-    row("pcf", LightKind::Hard, 20, 0.5),    row("volume", LightKind::Hard, 35, 0.1),
-    row("pcss", LightKind::Soft, 30, 2.0),   row("area", LightKind::Soft, 90, 0.3)};
+    row("planar", LightKind::Hard, 5, 3.0), row("map", LightKind::Hard, 12, 1.0),
+    row("pcf", LightKind::Hard, 20, 0.5),   row("volume", LightKind::Hard, 35, 0.1),
+    row("pcss", LightKind::Soft, 30, 2.0),  row("area", LightKind::Soft, 90, 0.3)};
 
 TEST(TechniqueChoice, MostAccurateWithinTheBudget) {
   EXPECT_EQ(choose_technique(kRows, LightKind::Hard, 25.0)->bench_case.technique, "pcf");
@@ -41,19 +41,22 @@ TEST(TechniqueChoice, NothingFitsTakesTheFastest) {
 }
 
 TEST(TechniqueChoice, TiesGoToTheFaster) {
-  std::vector<BenchRow> rows = {row("volume", LightKind::Hard, 30, 0.0), row("planar", LightKind::Hard, 6, 0.0)};
+  std::vector<BenchRow> rows = {row("volume", LightKind::Hard, 30, 0.0),
+                                row("planar", LightKind::Hard, 6, 0.0)};
   EXPECT_EQ(choose_technique(rows, LightKind::Hard, 50.0)->bench_case.technique, "planar");
 }
 
 TEST(TechniqueChoice, SkipsFallbacksAndNonFiniteRows) {
   std::vector<BenchRow> rows = kRows;
-  rows[3].shown = "map";           // volume was unavailable: its figures are map's
+  rows[3].shown = "map";            // volume was unavailable: its figures are map's
   rows[2].error.non_finite_px = 4;  // pcf wrote NaN
   EXPECT_EQ(choose_technique(rows, LightKind::Hard, 40.0)->bench_case.technique, "map");
   EXPECT_FALSE(choose_technique({}, LightKind::Hard, 40.0));
 }
 
-BenchSource source() { return {"trefoil", "aaaa", "llvmpipe | GLES 3.2", 1280, 720, 0.2f, 16, "t"}; }
+BenchSource source() {
+  return {"trefoil", "aaaa", "llvmpipe | GLES 3.2", 1280, 720, 0.2f, 16, "t"};
+}
 
 TEST(BenchCache, StaleWhenSceneDeviceOrResolutionDiffers) {
   EXPECT_EQ(stale_reason(source(), source()), "");

@@ -40,7 +40,8 @@ TEST(Vocabulary, EveryDefaultIsValidAndKeysAreUnique) {
 
 TEST(ControlState, ApplyReportsOnlyRealChanges) {
   ControlState state;
-  Result<ChangeSet> changes = state.apply({{"light.azimuth", 35.0}, {"technique", std::string("pcf")}});
+  Result<ChangeSet> changes =
+      state.apply({{"light.azimuth", 35.0}, {"technique", std::string("pcf")}});
   ASSERT_TRUE(changes.ok());
   EXPECT_EQ(changes.value().keys(), std::vector<std::string_view>{"light.azimuth"});
   EXPECT_TRUE(changes.value().any_with_prefix("light."));

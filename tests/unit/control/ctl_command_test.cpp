@@ -62,7 +62,9 @@ class CtlCommandTest : public testing::Test {
 };
 
 TEST_F(CtlCommandTest, SetAndGetPrintValues) {
-  EXPECT_EQ(run_ctl(&server, renderer, socket, {"set", "light.azimuth=35", "technique=map"}).exit_code, 0);
+  EXPECT_EQ(
+      run_ctl(&server, renderer, socket, {"set", "light.azimuth=35", "technique=map"}).exit_code,
+      0);
   CtlRun get = run_ctl(&server, renderer, socket, {"get", "light.azimuth", "technique"});
   EXPECT_EQ(get.exit_code, 0);
   EXPECT_EQ(get.out, "light.azimuth=35\ntechnique=map\n");
@@ -85,7 +87,8 @@ TEST_F(CtlCommandTest, ScreenshotIsWrittenWholeWithNoTempFileLeft) {
   const std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
   EXPECT_EQ(bytes.size(), 11u);
   int files = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.file(""))) ++files;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.file("")))
+    ++files;
   EXPECT_EQ(files, 2);  // control.sock and shot.png
 }
 

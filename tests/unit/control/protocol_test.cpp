@@ -30,15 +30,16 @@ INSTANTIATE_TEST_SUITE_P(
         Rejected{"hatchlight/1 1 0 set light.azimuth=3\t", "line"},
         Rejected{"hatchlight/1 1 0 set light.azimuth=\x80", "line"},
         Rejected{"hatchlight/1 1 0 set light.azimuth=" + std::string(4100, '1'), "line"},
-        Rejected{"hatchlight/2 1 0 status", "version"}, Rejected{"HATCHLIGHT/1 1 0 status", "version"},
-        Rejected{"status", "version"},
+        Rejected{"hatchlight/2 1 0 status", "version"},
+        Rejected{"HATCHLIGHT/1 1 0 status", "version"}, Rejected{"status", "version"},
         Rejected{"hatchlight/1", "seq"}, Rejected{"hatchlight/1 x 0 status", "seq"},
         Rejected{"hatchlight/1 -1 0 status", "seq"}, Rejected{"hatchlight/1 +1 0 status", "seq"},
         Rejected{"hatchlight/1 18446744073709551616 0 status", "seq"},
         Rejected{"hatchlight/1 1", "t_ns"}, Rejected{"hatchlight/1 1 1.5 status", "t_ns"},
         Rejected{"hatchlight/1 1 0", "command"}, Rejected{"hatchlight/1 1 0 SET a=1", "command"},
         Rejected{"hatchlight/1 1 0 reboot", "command"},
-        Rejected{"hatchlight/1 1 0 set", "arguments"}, Rejected{"hatchlight/1 1 0 get", "arguments"},
+        Rejected{"hatchlight/1 1 0 set", "arguments"},
+        Rejected{"hatchlight/1 1 0 get", "arguments"},
         Rejected{"hatchlight/1 1 0 status now", "arguments"},
         Rejected{"hatchlight/1 1 0 screenshot out.png", "arguments"},
         Rejected{"hatchlight/1 1 0 set light.azimuth", "light.azimuth"},
@@ -127,12 +128,18 @@ TEST(RequestRoundTrip, ParseOfEncodeIsIdentity) {
       {.seq = 1, .t_ns = 0, .command = Command::Status},
       {.seq = 2, .t_ns = 99, .command = Command::Screenshot},
       {.seq = 3, .t_ns = 5, .command = Command::Get, .keys = {"light.azimuth", "style"}},
-      {.seq = 4, .t_ns = 7, .command = Command::Set,
-       .assignments = {{"light.azimuth", 0.1 + 0.2}, {"light.elevation", -12.345678901234567},
-                       {"pcf.taps", std::int64_t{64}}, {"glow.enabled", true},
+      {.seq = 4,
+       .t_ns = 7,
+       .command = Command::Set,
+       .assignments = {{"light.azimuth", 0.1 + 0.2},
+                       {"light.elevation", -12.345678901234567},
+                       {"pcf.taps", std::int64_t{64}},
+                       {"glow.enabled", true},
                        {"technique", std::string("map")}}},
       {.seq = 5, .t_ns = 0, .command = Command::Devices},
-      {.seq = 6, .t_ns = 0, .command = Command::Devices,
+      {.seq = 6,
+       .t_ns = 0,
+       .command = Command::Devices,
        .devices = {{"gpio.knob0", true}, {"hid.dial", false}}},
   };
   for (const Request& request : requests) {
@@ -146,7 +153,8 @@ TEST(RequestRoundTrip, ParseOfEncodeIsIdentity) {
 
 TEST(RequestRoundTrip, EveryDefaultValueSurvives) {
   Request request{.seq = 9, .command = Command::Set};
-  for (const KeySpec& spec : vocabulary()) request.assignments.push_back({std::string(spec.key), spec.default_value});
+  for (const KeySpec& spec : vocabulary())
+    request.assignments.push_back({std::string(spec.key), spec.default_value});
   Result<Request, RequestError> parsed = parse_request(encode_request(request));
   ASSERT_TRUE(parsed.ok()) << parsed.error().error.message;
   EXPECT_EQ(parsed.value(), request);
@@ -173,14 +181,22 @@ TEST(ReplyRoundTrip, ParseOfEncodeIsIdentity) {
 TEST(ReplyEncoding, KeepsTheLineStructureWhateverTheContent) {
   const std::string line = encode_reply(Reply::ok(1, {{"scene name", "two words\n"}}));
   EXPECT_EQ(line, "ok 1 scene_name=two_words_");
-  EXPECT_EQ(encode_reply(Reply::failure(2, {"a b", "line one\nline two"})), "error 2 a_b line one line two");
+  EXPECT_EQ(encode_reply(Reply::failure(2, {"a b", "line one\nline two"})),
+            "error 2 a_b line one line two");
 }
 
 TEST(ReplyRejected, Table) {
-  for (const auto& [line, field] : std::vector<std::pair<std::string, std::string>>{
-           {"", "line"}, {"ok", "seq"}, {"ok x", "seq"}, {"ok 1 novalue", "novalue"},
-           {"ok 1 =v", "=v"}, {"error 1", "field"}, {"png 1", "nbytes"}, {"png 1 -4", "nbytes"},
-           {"png 1 99999999999", "nbytes"}, {"hello 1", "reply"}}) {
+  for (const auto& [line, field] :
+       std::vector<std::pair<std::string, std::string>>{{"", "line"},
+                                                        {"ok", "seq"},
+                                                        {"ok x", "seq"},
+                                                        {"ok 1 novalue", "novalue"},
+                                                        {"ok 1 =v", "=v"},
+                                                        {"error 1", "field"},
+                                                        {"png 1", "nbytes"},
+                                                        {"png 1 -4", "nbytes"},
+                                                        {"png 1 99999999999", "nbytes"},
+                                                        {"hello 1", "reply"}}) {
     Result<Reply> parsed = parse_reply(line);
     ASSERT_FALSE(parsed.ok()) << line;
     EXPECT_EQ(parsed.error().field, field) << line;

@@ -23,9 +23,9 @@ namespace hatchlight::control {
 namespace {
 
 using namespace std::chrono_literals;
+using testing_support::FakeRenderer;
 using testing_support::serve_once;
 using testing_support::TempDir;
-using testing_support::FakeRenderer;
 using testing_support::while_serving;
 
 Request set_request(std::uint64_t seq, Update update) {
@@ -89,8 +89,14 @@ TEST_F(ServerClientTest, SetThenGetThenStatus) {
     ControlClient client(server.path());
     EXPECT_TRUE(client.connect().ok());
     std::vector<Reply> got;
-    got.push_back(client.call(set_request(1, {{"light.azimuth", 35.0}, {"style", std::string("copper")}}), 2s).value().reply);
-    got.push_back(client.call({.seq = 2, .command = Command::Get, .keys = {"light.azimuth", "style"}}, 2s).value().reply);
+    got.push_back(
+        client.call(set_request(1, {{"light.azimuth", 35.0}, {"style", std::string("copper")}}), 2s)
+            .value()
+            .reply);
+    got.push_back(
+        client.call({.seq = 2, .command = Command::Get, .keys = {"light.azimuth", "style"}}, 2s)
+            .value()
+            .reply);
     got.push_back(client.call({.seq = 3, .command = Command::Status}, 2s).value().reply);
     return got;
   });
@@ -133,7 +139,8 @@ TEST_F(ServerClientTest, DeferredScreenshotDeliversExactPayload) {
   }
   ASSERT_EQ(renderer.pending_screenshots.size(), 1u);
   for (int frame = 0; frame < 3; ++frame) serve_once(server, renderer, 1ms);  // frames pass
-  server.send_png(renderer.pending_screenshots[0].first, renderer.pending_screenshots[0].second, png);
+  server.send_png(renderer.pending_screenshots[0].first, renderer.pending_screenshots[0].second,
+                  png);
   while (future.wait_for(0s) != std::future_status::ready) serve_once(server, renderer);
   Result<Response> response = future.get();
   ASSERT_TRUE(response.ok()) << response.error().message;
@@ -146,7 +153,8 @@ TEST_F(ServerClientTest, DisconnectedPeerIsDroppedAndLateRepliesIgnored) {
   {
     UniqueFd fd = raw_connect(server.path());
     write_all(fd.get(), "hatchlight/1 1 0 screenshot\nhatchlight/1 2 0 set light.azim");
-    for (int i = 0; i < 20 && renderer.pending_screenshots.empty(); ++i) serve_once(server, renderer);
+    for (int i = 0; i < 20 && renderer.pending_screenshots.empty(); ++i)
+      serve_once(server, renderer);
     EXPECT_EQ(server.client_count(), 1u);
   }  // the peer closes mid-line with a screenshot pending
   for (int i = 0; i < 20 && renderer.disconnected.empty(); ++i) serve_once(server, renderer);
@@ -181,7 +189,8 @@ TEST_F(ServerClientTest, RateLimitAnswersExcessWithErrors) {
   ControlServer server(limited);
   UniqueFd fd = raw_connect(server.path());
   std::string burst;
-  for (int seq = 1; seq <= 20; ++seq) burst += "hatchlight/1 " + std::to_string(seq) + " 0 status\n";
+  for (int seq = 1; seq <= 20; ++seq)
+    burst += "hatchlight/1 " + std::to_string(seq) + " 0 status\n";
   write_all(fd.get(), burst);
   auto reader = std::async(std::launch::async, [&] { return read_lines(fd.get(), 20); });
   while (reader.wait_for(0s) != std::future_status::ready) serve_once(server, renderer);
@@ -208,7 +217,10 @@ TEST_F(ServerClientTest, ManyClientsAreServedIndependently) {
     }
     std::vector<Reply> got;
     for (std::size_t i = 0; i < clients.size(); ++i) {
-      got.push_back(clients[i].call(set_request(i + 1, {{"pcf.taps", std::int64_t(i + 1)}}), 2s).value().reply);
+      got.push_back(clients[i]
+                        .call(set_request(i + 1, {{"pcf.taps", std::int64_t(i + 1)}}), 2s)
+                        .value()
+                        .reply);
     }
     return got;
   });
@@ -252,7 +264,8 @@ std::string first_line_as_other_user(ControlServer& server, FakeRenderer& render
     if (setgid(gid) != 0 || setuid(65534) != 0) _exit(2);
     UniqueFd fd(socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0));
     const sockaddr_un address = unix_address(server.path()).value();
-    if (connect(fd.get(), reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) _exit(3);
+    if (connect(fd.get(), reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0)
+      _exit(3);
     const std::string status = "hatchlight/1 5 0 status\n";
     // A refused peer may find the socket closed already; what the server said is still there.
     [[maybe_unused]] ssize_t sent = send(fd.get(), status.data(), status.size(), MSG_NOSIGNAL);
@@ -267,7 +280,8 @@ std::string first_line_as_other_user(ControlServer& server, FakeRenderer& render
     waitpid(child, &status, 0);
     return status;
   });
-  EXPECT_TRUE(WIFEXITED(exit_status) && WEXITSTATUS(exit_status) == 0) << "child status " << exit_status;
+  EXPECT_TRUE(WIFEXITED(exit_status) && WEXITSTATUS(exit_status) == 0)
+      << "child status " << exit_status;
   char buffer[512];
   const ssize_t n = read(pipe_fds[0], buffer, sizeof buffer);
   close(pipe_fds[0]);

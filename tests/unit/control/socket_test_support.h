@@ -18,7 +18,8 @@ namespace hatchlight::control::testing_support {
 class TempDir {
  public:
   TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "hatchlight-test-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "hatchlight-test-XXXXXX").string();
     if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
     path_ = pattern;
   }
@@ -42,13 +43,15 @@ class FakeRenderer : public RequestHandler {
         if (!changes) return Reply::failure(request.seq, changes.error());
         return Reply::ok(request.seq);
       }
-      case Command::Get: return Reply::ok(request.seq, to_fields(state.values(request.keys)));
+      case Command::Get:
+        return Reply::ok(request.seq, to_fields(state.values(request.keys)));
       case Command::Status:
         return Reply::ok(request.seq, {{"changes", std::to_string(state.change_count())}});
       case Command::Screenshot:
         pending_screenshots.push_back({client, request.seq});
         return std::nullopt;
-      case Command::Devices: return Reply::ok(request.seq);
+      case Command::Devices:
+        return Reply::ok(request.seq);
     }
     return std::nullopt;
   }

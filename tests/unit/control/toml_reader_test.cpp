@@ -54,7 +54,9 @@ TEST_F(TomlReaderTest, ReadsPresentFieldsAndLeavesAbsentOnes) {
 TEST_F(TomlReaderTest, ErrorNamesFileLineAndDottedField) {
   const TomlReader reader = box("\n[box]\n\nwidth_m = 20\n");
   double width_m = 0.0;
-  const SourceError error = error_of([&] { reader.number("width_m", Range<double>{0.0, 10.0}, width_m); });
+  const SourceError error = error_of([&] {
+    reader.number("width_m", Range<double>{0.0, 10.0}, width_m);
+  });
   EXPECT_EQ(error.file, "f.toml");
   EXPECT_EQ(error.line, 4);
   EXPECT_EQ(error.field, "box.width_m");
@@ -66,28 +68,39 @@ TEST_F(TomlReaderTest, BoundsAreInclusiveUnlessTheMinimumIsOpen) {
   double value = 0.0;
   EXPECT_NO_THROW(reader.number("low", Range<double>{0.0, 10.0}, value));
   EXPECT_NO_THROW(reader.number("high", Range<double>{0.0, 10.0}, value));
-  EXPECT_EQ(error_of([&] { reader.number("low", Range<double>{0.0, 10.0, true}, value); }).message,
+  EXPECT_EQ(error_of([&] {
+              reader.number("low", Range<double>{0.0, 10.0, true}, value);
+            }).message,
             "must be a number in (0, 10]");
-  EXPECT_EQ(error_of([&] { reader.number("nan", Range<double>{0.0, 10.0}, value); }).message,
+  EXPECT_EQ(error_of([&] {
+              reader.number("nan", Range<double>{0.0, 10.0}, value);
+            }).message,
             "must be a number in [0, 10]");
   EXPECT_EQ(error_of([&] { reader.number("nan", kAnyFiniteNumber, value); }).message,
             "must be a finite number");
   int count = 0;
-  EXPECT_EQ(error_of([&] { reader.integer("big", Range<int>{0, 10}, count); }).message,
+  EXPECT_EQ(error_of([&] {
+              reader.integer("big", Range<int>{0, 10}, count);
+            }).message,
             "must be an integer in 0..10");
 }
 
 TEST_F(TomlReaderTest, TypesAreNotConverted) {
-  const TomlReader reader = box("[box]\none = 1\nhalf = 1.5\nwhole = 2.0\nword = \"x\"\nempty = \"\"\n");
+  const TomlReader reader =
+      box("[box]\none = 1\nhalf = 1.5\nwhole = 2.0\nword = \"x\"\nempty = \"\"\n");
   bool flag = false;
   int count = 0;
   double number = 0.0;
   std::string text;
   EXPECT_EQ(error_of([&] { reader.boolean("one", flag); }).message, "must be true or false");
-  EXPECT_EQ(error_of([&] { reader.integer("half", Range<int>{0, 9}, count); }).message,
+  EXPECT_EQ(error_of([&] {
+              reader.integer("half", Range<int>{0, 9}, count);
+            }).message,
             "must be an integer in 0..9");
   EXPECT_EQ(error_of([&] { reader.integer("whole", Range<int>{0, 9}, count); }).field, "box.whole");
-  EXPECT_EQ(error_of([&] { reader.number("word", Range<double>{0.0, 1.0}, number); }).message,
+  EXPECT_EQ(error_of([&] {
+              reader.number("word", Range<double>{0.0, 1.0}, number);
+            }).message,
             "must be a number in [0, 1]");
   EXPECT_EQ(error_of([&] { reader.text("one", text); }).message, "must be a string");
   EXPECT_NO_THROW(reader.text("empty", text));
@@ -101,18 +114,26 @@ TEST_F(TomlReaderTest, SceneWordingSaysExpected) {
   int count = 0;
   float number = 0.0f;
   EXPECT_EQ(error_of([&] { reader.boolean("one", flag); }).message, "expected true or false");
-  EXPECT_EQ(error_of([&] { reader.integer("big", Range<int>{0, 10}, count); }).message,
+  EXPECT_EQ(error_of([&] {
+              reader.integer("big", Range<int>{0, 10}, count);
+            }).message,
             "expected an integer in [0, 10]");
-  EXPECT_EQ(error_of([&] { reader.number("word", Range<float>{0.25f, 4.0f}, number); }).message,
+  EXPECT_EQ(error_of([&] {
+              reader.number("word", Range<float>{0.25f, 4.0f}, number);
+            }).message,
             "expected a number in [0.25, 4]");
-  EXPECT_EQ(error_of([&] { reader.number("big", Range<float>{0.25f, 4.0f}, number); }).message,
+  EXPECT_EQ(error_of([&] {
+              reader.number("big", Range<float>{0.25f, 4.0f}, number);
+            }).message,
             "must be a number in [0.25, 4]");
 }
 
 TEST_F(TomlReaderTest, SettingsWordingSaysExpectedForRangesToo) {
   const TomlReader reader = box("[box]\nbig = 11\n", kSettingsWording);
   double number = 0.0;
-  EXPECT_EQ(error_of([&] { reader.number("big", Range<double>{1.0, 10.0}, number); }).message,
+  EXPECT_EQ(error_of([&] {
+              reader.number("big", Range<double>{1.0, 10.0}, number);
+            }).message,
             "expected a number in [1, 10]");
 }
 
@@ -125,7 +146,8 @@ TEST_F(TomlReaderTest, UnknownFieldsAreRejectedAtTheirLine) {
   EXPECT_EQ(error.describe(), "f.toml:3: box.widht_m: unknown field (expected width_m, depth_m)");
 
   const TomlReader scene = box("[box]\nwidht_m = 2\n", kSceneWording);
-  EXPECT_EQ(error_of([&] { scene.reject_unknown(); }).describe(), "f.toml:2: box.widht_m: unknown field");
+  EXPECT_EQ(error_of([&] { scene.reject_unknown(); }).describe(),
+            "f.toml:2: box.widht_m: unknown field");
 }
 
 TEST_F(TomlReaderTest, SectionsAreReadersOfTheirOwn) {
@@ -134,16 +156,21 @@ TEST_F(TomlReaderTest, SectionsAreReadersOfTheirOwn) {
   ASSERT_TRUE(pose);
   EXPECT_FALSE(reader.section("tracker"));
   double yaw = 0.0;
-  EXPECT_EQ(error_of([&] { pose->number("yaw", Range<double>{-360.0, 360.0}, yaw); }).describe(),
+  EXPECT_EQ(error_of([&] {
+              pose->number("yaw", Range<double>{-360.0, 360.0}, yaw);
+            }).describe(),
             "f.toml:2: box.pose.yaw: must be a number in [-360, 360]");
-  EXPECT_EQ(error_of([&] { reader.section("size"); }).describe(), "f.toml:3: box.size: expected a table");
-  EXPECT_EQ(error_of([&] { reader.fail(nullptr, "", "incomplete"); }).describe(), "f.toml:1: box: incomplete");
+  EXPECT_EQ(error_of([&] { reader.section("size"); }).describe(),
+            "f.toml:3: box.size: expected a table");
+  EXPECT_EQ(error_of([&] { reader.fail(nullptr, "", "incomplete"); }).describe(),
+            "f.toml:1: box: incomplete");
 }
 
 TEST_F(TomlReaderTest, Vec3AndColour) {
-  const TomlReader reader = box("[box]\nat_m = [1, 2.5, -3]\nshort = [1, 2]\nfar = [0, 0, 1e9]\n"
-                                "ink = [0, 0.5, 1]\nbright = [2, 0, 0]\nnegative = [-0.5, 0, 0]\n",
-                                kSceneWording);
+  const TomlReader reader =
+      box("[box]\nat_m = [1, 2.5, -3]\nshort = [1, 2]\nfar = [0, 0, 1e9]\n"
+          "ink = [0, 0.5, 1]\nbright = [2, 0, 0]\nnegative = [-0.5, 0, 0]\n",
+          kSceneWording);
   glm::vec3 value(0.0f);
   EXPECT_TRUE(reader.vec3("at_m", 1e6f, value));
   EXPECT_EQ(value, glm::vec3(1.0f, 2.5f, -3.0f));
@@ -153,7 +180,8 @@ TEST_F(TomlReaderTest, Vec3AndColour) {
   EXPECT_TRUE(reader.colour("ink", value));
   EXPECT_EQ(error_of([&] { reader.colour("bright", value); }).message,
             "components must be finite numbers within ±1");
-  EXPECT_EQ(error_of([&] { reader.colour("negative", value); }).message, "components must be in [0, 1]");
+  EXPECT_EQ(error_of([&] { reader.colour("negative", value); }).message,
+            "components must be in [0, 1]");
 }
 
 TEST(TomlParse, SyntaxErrorsAndUnreadableFilesAreSourceErrors) {
@@ -164,7 +192,8 @@ TEST(TomlParse, SyntaxErrorsAndUnreadableFilesAreSourceErrors) {
   EXPECT_EQ(error_of([] { parse_toml_file("/nonexistent/f.toml"); }).describe(),
             "/nonexistent/f.toml: cannot open");
   const std::string path = (std::filesystem::temp_directory_path() /
-                            ("hatchlight-toml-reader-" + std::to_string(getpid()) + ".toml")).string();
+                            ("hatchlight-toml-reader-" + std::to_string(getpid()) + ".toml"))
+                               .string();
   std::ofstream(path) << "a = 1\n";
   EXPECT_EQ(parse_toml_file(path)["a"].value<int>(), 1);
   std::filesystem::remove(path);

@@ -22,11 +22,16 @@ control::ControlState state_with(const control::Update& update) {
 }
 
 TEST(FrameSettings, CarriesShadowValuesIntoTheTechniquesSettings) {
-  const frame::FrameSettings settings = frame::resolve_frame_settings(state_with(
-      {{"technique", std::string("pcss")}, {"pcf.taps", std::int64_t(12)},
-       {"shadow.map_size", std::int64_t(2048)}, {"pcss.blocker_samples", std::int64_t(5)},
-       {"pcss.filter_samples", std::int64_t(7)}, {"area.samples", std::int64_t(32)},
-       {"volume.mode", std::string("zfail")}, {"light.radius", 0.05}, {"light.distance", 9.5}}));
+  const frame::FrameSettings settings =
+      frame::resolve_frame_settings(state_with({{"technique", std::string("pcss")},
+                                                {"pcf.taps", std::int64_t(12)},
+                                                {"shadow.map_size", std::int64_t(2048)},
+                                                {"pcss.blocker_samples", std::int64_t(5)},
+                                                {"pcss.filter_samples", std::int64_t(7)},
+                                                {"area.samples", std::int64_t(32)},
+                                                {"volume.mode", std::string("zfail")},
+                                                {"light.radius", 0.05},
+                                                {"light.distance", 9.5}}));
   EXPECT_EQ(settings.technique, "pcss");
   EXPECT_EQ(settings.shadow.pcf.taps, 12);
   EXPECT_EQ(settings.shadow.map.map_size_texels, 2048);
@@ -41,9 +46,11 @@ TEST(FrameSettings, CarriesShadowValuesIntoTheTechniquesSettings) {
 }
 
 TEST(FrameSettings, CarriesTheLightAsTheControlsHoldIt) {
-  const frame::FrameSettings settings = frame::resolve_frame_settings(
-      state_with({{"light.azimuth", 123.25}, {"light.elevation", -12.5},
-                  {"light.distance", 3.75}, {"light.radius", 0.05}}));
+  const frame::FrameSettings settings =
+      frame::resolve_frame_settings(state_with({{"light.azimuth", 123.25},
+                                                {"light.elevation", -12.5},
+                                                {"light.distance", 3.75},
+                                                {"light.radius", 0.05}}));
   EXPECT_EQ(settings.light.azimuth_deg, 123.25);
   EXPECT_EQ(settings.light.elevation_deg, -12.5);
   EXPECT_EQ(settings.light.distance_m, 3.75);
@@ -51,10 +58,12 @@ TEST(FrameSettings, CarriesTheLightAsTheControlsHoldIt) {
 }
 
 TEST(FrameSettings, CarriesTheInkAndMode) {
-  const frame::FrameSettings settings = frame::resolve_frame_settings(
-      state_with({{"style", std::string("copper")}, {"outline.enabled", false},
-                  {"outline.width_px", 3.5}, {"glow.enabled", true},
-                  {"mode", std::string("mixed")}}));
+  const frame::FrameSettings settings =
+      frame::resolve_frame_settings(state_with({{"style", std::string("copper")},
+                                                {"outline.enabled", false},
+                                                {"outline.width_px", 3.5},
+                                                {"glow.enabled", true},
+                                                {"mode", std::string("mixed")}}));
   EXPECT_EQ(settings.ink.style_name, "copper");
   EXPECT_FALSE(settings.ink.outline_enabled);
   EXPECT_FLOAT_EQ(settings.ink.outline_width_px, 3.5f);
@@ -84,8 +93,8 @@ TEST(FrameSettings, KeysHaveTheTypeAndUnitTheSettingsSay) {
   const Expected expected[] = {
       {"light.azimuth", control::ValueType::Float, "deg"},  // LightControls::azimuth_deg
       {"light.elevation", control::ValueType::Float, "deg"},
-      {"light.distance", control::ValueType::Float, "m"},   // ::distance_m
-      {"light.radius", control::ValueType::Float, "m"},     // ::radius_m, Pcss::light_radius_m
+      {"light.distance", control::ValueType::Float, "m"},      // ::distance_m
+      {"light.radius", control::ValueType::Float, "m"},        // ::radius_m, Pcss::light_radius_m
       {"shadow.map_size", control::ValueType::Int, "texels"},  // ::map_size_texels
       {"pcf.taps", control::ValueType::Int, ""},
       {"pcss.blocker_samples", control::ValueType::Int, ""},

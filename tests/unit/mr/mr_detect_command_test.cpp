@@ -54,8 +54,8 @@ class MrDetectCommand : public testing::Test {
 };
 
 TEST_F(MrDetectCommand, WritesTheMaskAndScale) {
-  ASSERT_EQ(run({"--image", path("photo.png"), "--estimate", path("estimate.png"), "--out", path("mask.png"),
-                 "--scale-out", path("rho.json")}),
+  ASSERT_EQ(run({"--image", path("photo.png"), "--estimate", path("estimate.png"), "--out",
+                 path("mask.png"), "--scale-out", path("rho.json")}),
             "");
   const cv::Mat mask = cv::imread(path("mask.png"), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(mask.type(), CV_8UC1);
@@ -68,11 +68,17 @@ TEST_F(MrDetectCommand, WritesTheMaskAndScale) {
 }
 
 TEST_F(MrDetectCommand, BadInputsAreNamed) {
-  const std::string missing = run({"--image", path("nope.jpg"), "--estimate", path("estimate.png"), "--out", path("m.png")});
-  EXPECT_NE(missing.find(path("nope.jpg") + ": --image: no such file"), std::string::npos) << missing;
-  const std::string corrupt = run({"--image", path("corrupt.jpg"), "--estimate", path("estimate.png"), "--out", path("m.png")});
-  EXPECT_NE(corrupt.find(path("corrupt.jpg") + ": --image: not a readable image"), std::string::npos) << corrupt;
-  const std::string size = run({"--image", path("photo.png"), "--estimate", path("small.png"), "--out", path("m.png")});
+  const std::string missing = run(
+      {"--image", path("nope.jpg"), "--estimate", path("estimate.png"), "--out", path("m.png")});
+  EXPECT_NE(missing.find(path("nope.jpg") + ": --image: no such file"), std::string::npos)
+      << missing;
+  const std::string corrupt = run(
+      {"--image", path("corrupt.jpg"), "--estimate", path("estimate.png"), "--out", path("m.png")});
+  EXPECT_NE(corrupt.find(path("corrupt.jpg") + ": --image: not a readable image"),
+            std::string::npos)
+      << corrupt;
+  const std::string size =
+      run({"--image", path("photo.png"), "--estimate", path("small.png"), "--out", path("m.png")});
   EXPECT_NE(size.find("--estimate is 10x10 but"), std::string::npos) << size;
   EXPECT_FALSE(fs::exists(path("m.png")));
 }

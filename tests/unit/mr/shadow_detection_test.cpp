@@ -100,8 +100,9 @@ TEST(DetectShadow, RecoversAShadowFromAnEstimateTwelvePixelsOff) {
   const ShadowDetection detection = detect_shadow(photo.bgr, estimate);
   const double before = score_mask(estimate, photo.truth).ber;
   const double after = score_mask(detection.mask, photo.truth).ber;
-  std::printf("generated photo: BER estimate %.2f %% → detected %.2f %%; rho b %.3f g %.3f r %.3f\n", before,
-              after, detection.rho_bgr[0], detection.rho_bgr[1], detection.rho_bgr[2]);
+  std::printf(
+      "generated photo: BER estimate %.2f %% → detected %.2f %%; rho b %.3f g %.3f r %.3f\n",
+      before, after, detection.rho_bgr[0], detection.rho_bgr[1], detection.rho_bgr[2]);
   EXPECT_LT(after, 1.0);
   EXPECT_LT(after, before / 4.0);
   EXPECT_NEAR(detection.rho_bgr[0], 0.45, 0.03);
@@ -109,14 +110,16 @@ TEST(DetectShadow, RecoversAShadowFromAnEstimateTwelvePixelsOff) {
   // The soft border is grey, the rest black or white.
   int grey = 0;
   for (int y = 0; y < detection.mask.rows; ++y) {
-    for (int x = 0; x < detection.mask.cols; ++x) grey += detection.mask.at<std::uint8_t>(y, x) % 255 != 0;
+    for (int x = 0; x < detection.mask.cols; ++x)
+      grey += detection.mask.at<std::uint8_t>(y, x) % 255 != 0;
   }
   EXPECT_GT(grey, 100);
 }
 
 TEST(DetectShadow, EmptyEstimateFindsNoShadow) {
   const GeneratedPhoto photo = generated_photo({0.5, 0.5, 0.5});
-  const ShadowDetection detection = detect_shadow(photo.bgr, cv::Mat::zeros(photo.bgr.size(), CV_8UC1));
+  const ShadowDetection detection =
+      detect_shadow(photo.bgr, cv::Mat::zeros(photo.bgr.size(), CV_8UC1));
   EXPECT_EQ(detection.shadow_px, 0);
   EXPECT_EQ(cv::countNonZero(detection.mask), 0);
 }

@@ -27,7 +27,8 @@ cv::Mat perturbed(const cv::Mat& truth, std::mt19937& rng, int variant) {
   std::uniform_real_distribution<double> distance(4.0, 12.0);
   const double a = angle(rng);
   const double d = distance(rng);
-  const cv::Mat move = (cv::Mat_<double>(2, 3) << 1, 0, std::round(d * std::cos(a)), 0, 1, std::round(d * std::sin(a)));
+  const cv::Mat move = (cv::Mat_<double>(2, 3) << 1, 0, std::round(d * std::cos(a)), 0, 1,
+                        std::round(d * std::sin(a)));
   cv::Mat estimate;
   cv::warpAffine(truth, estimate, move, truth.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
   std::uniform_int_distribution<int> radius(2, 6);
@@ -83,8 +84,9 @@ TEST(ShadowEvaluation, DetectorLowersTheBalancedErrorRateOnRealPhotos) {
   }
   const double mean_estimate = sum_estimate / cases;
   const double mean_detected = sum_detected / cases;
-  std::printf("mean BER over %d estimates: estimate %.2f %%, detected %.2f %% (%d of %d improved)\n", cases,
-              mean_estimate, mean_detected, improved, cases);
+  std::printf(
+      "mean BER over %d estimates: estimate %.2f %%, detected %.2f %% (%d of %d improved)\n", cases,
+      mean_estimate, mean_detected, improved, cases);
   EXPECT_LT(mean_detected, mean_estimate);
 }
 

@@ -15,10 +15,10 @@ const std::string kBoth = "[ink]\n[copper]\n";
 
 std::string write_styles(const std::string& text) {
   static int counter = 0;
-  std::string path = (std::filesystem::temp_directory_path() /
-                      ("hatchlight_styles_" + std::to_string(getpid()) + "_" +
-                       std::to_string(counter++) + ".toml"))
-                         .string();
+  std::string path =
+      (std::filesystem::temp_directory_path() / ("hatchlight_styles_" + std::to_string(getpid()) +
+                                                 "_" + std::to_string(counter++) + ".toml"))
+          .string();
   std::ofstream(path) << text;
   return path;
 }
@@ -81,7 +81,8 @@ TEST(StyleFile, ErrorsNameLineAndField) {
       {"[ink]\nhatch_density = \"dense\"\n[copper]\n", ":2: ink.hatch_density: expected a number"},
       {"[ink]\nink_srgb = [0.1, 0.2]\n[copper]\n", ":2: ink.ink_srgb: expected [x, y, z]"},
       {"[ink]\npaper_srgb = [1.5, 0.2, 0.1]\n[copper]\n", ":2: ink.paper_srgb: components must be"},
-      {"[ink]\npaper_srgb = [-0.5, 0.2, 0.1]\n[copper]\n", ":2: ink.paper_srgb: components must be in [0, 1]"},
+      {"[ink]\npaper_srgb = [-0.5, 0.2, 0.1]\n[copper]\n",
+       ":2: ink.paper_srgb: components must be in [0, 1]"},
       {"[ink]\nink_srgb = [0.9, 0.9, 0.9]\npaper_srgb = [0.92, 0.9, 0.9]\n[copper]\n",
        ":2: ink.ink_srgb: too close to paper_srgb"},
       {"[ink\n", ":1:"},  // TOML syntax error

@@ -26,7 +26,8 @@ double mean_ink(std::span<const std::uint8_t> image) {
 
 int stroke_level_count(const TonalArtMap& map) {
   int count = 0;
-  while (count < map.level_count() && map.levels[count].size_texels >= map.params.min_stroke_level_size_texels)
+  while (count < map.level_count() &&
+         map.levels[count].size_texels >= map.params.min_stroke_level_size_texels)
     ++count;
   return count;
 }
@@ -62,7 +63,8 @@ TEST(TonalArtMap, MipChainRunsFromSizeDownToOneTexel) {
   ASSERT_EQ(map.level_count(), 9);
   for (int level = 0; level < map.level_count(); ++level) {
     EXPECT_EQ(map.levels[level].size_texels, 256 >> level);
-    EXPECT_EQ(map.levels[level].coverage.size(), std::size_t(map.tone_count()) * (256 >> level) * (256 >> level));
+    EXPECT_EQ(map.levels[level].coverage.size(),
+              std::size_t(map.tone_count()) * (256 >> level) * (256 >> level));
   }
 }
 
@@ -77,7 +79,8 @@ TEST(TonalArtMap, TargetsAreEvenlySpacedFromLightestToDarkest) {
 TEST(TonalArtMap, FinestLevelMeanInkWithinTwoHundredthsOfTarget) {
   const TonalArtMap& map = default_map();
   for (int tone = 0; tone < map.tone_count(); ++tone)
-    EXPECT_NEAR(mean_ink(map.tone_image(0, tone)), map.tone_target_ink[tone], 0.02) << "tone " << tone;
+    EXPECT_NEAR(mean_ink(map.tone_image(0, tone)), map.tone_target_ink[tone], 0.02)
+        << "tone " << tone;
 }
 
 // The fill stops within half a stroke of the target, so a level's error is
@@ -90,7 +93,8 @@ TEST(TonalArtMap, CoarserLevelsMeanInkWithinHalfAStrokeOfTarget) {
   const int stroke_levels = stroke_level_count(map);
   for (int level = 1; level < map.level_count(); ++level) {
     const float size = float(map.levels[std::min(level, stroke_levels - 1)].size_texels);
-    const double stroke_ink = (longest * size + style.width_texels + 1.0f) * (style.width_texels + 1.0f);
+    const double stroke_ink =
+        (longest * size + style.width_texels + 1.0f) * (style.width_texels + 1.0f);
     const double tolerance = 0.5 * stroke_ink / double(size * size) + 0.01;
     for (int tone = 0; tone < map.tone_count(); ++tone)
       EXPECT_NEAR(mean_ink(map.tone_image(level, tone)), map.tone_target_ink[tone], tolerance)
@@ -105,7 +109,8 @@ TEST(TonalArtMap, DarkerTonesKeepEveryInkedTexelOfLighterTones) {
       const auto lighter = map.tone_image(level, tone);
       const auto darker = map.tone_image(level, tone - 1);
       std::size_t lost = 0;
-      for (std::size_t i = 0; i < lighter.size(); ++i) lost += lighter[i] >= kInkedByte && darker[i] < kInkedByte;
+      for (std::size_t i = 0; i < lighter.size(); ++i)
+        lost += lighter[i] >= kInkedByte && darker[i] < kInkedByte;
       EXPECT_EQ(lost, 0u) << "level " << level << " tone " << tone;
     }
 }
@@ -122,8 +127,9 @@ TEST(TonalArtMap, StrokesAppearAtFinerLevelsAndDarkerTonesButNotLighter) {
   // Strokes are recorded at every stroke level and tone, coarsest level first within a tone.
   for (int tone = 0; tone < map.tone_count(); ++tone)
     for (int level = 0; level < stroke_level_count(map); ++level)
-      EXPECT_TRUE(std::any_of(map.strokes.begin(), map.strokes.end(),
-                              [&](const HatchStroke& s) { return s.tone == tone && s.level == level; }))
+      EXPECT_TRUE(
+          std::any_of(map.strokes.begin(), map.strokes.end(),
+                      [&](const HatchStroke& s) { return s.tone == tone && s.level == level; }))
           << "tone " << tone << " level " << level;
 }
 
@@ -137,10 +143,11 @@ TEST(TonalArtMap, LevelsBelowTheStrokeLevelsAreBoxMeans) {
       for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
           auto at = [&](int fx, int fy) { return double(fine[std::size_t(fy) * 2 * size + fx]); };
-          const double box = 0.25 * (at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) +
-                                     at(2 * x + 1, 2 * y + 1));
+          const double box = 0.25 * (at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) +
+                                     at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1));
           // Each level is rounded from floats, so allow a byte of drift per level.
-          EXPECT_NEAR(coarse[std::size_t(y) * size + x], box, 1.0 * (level - stroke_level_count(map) + 1));
+          EXPECT_NEAR(coarse[std::size_t(y) * size + x], box,
+                      1.0 * (level - stroke_level_count(map) + 1));
         }
     }
   }
@@ -153,13 +160,16 @@ TEST(TonalArtMap, StrokeCrossingTheSeamContinuesOnTheOtherSide) {
     const float half = 0.5f * stroke.length_fraction;
     const float du = std::cos(stroke.angle_radians), dv = std::sin(stroke.angle_radians);
     // Walk from the centre towards the seam it crosses and a few texels beyond.
-    const float direction = stroke.center_u + half > 1.0f ? 1.0f : stroke.center_u - half < 0.0f ? -1.0f : 0.0f;
+    const float direction = stroke.center_u + half > 1.0f   ? 1.0f
+                            : stroke.center_u - half < 0.0f ? -1.0f
+                                                            : 0.0f;
     if (direction == 0.0f) continue;
     const float beyond = direction > 0 ? (1.0f - stroke.center_u) : stroke.center_u;
     const float along = std::min(half - 3.0f / 256.0f, beyond + 3.0f / 256.0f);
     if (along <= beyond) continue;  // the stroke ends too close to the seam to tell
     ++crossing;
-    const float u = stroke.center_u + direction * along * du, v = stroke.center_v + direction * along * dv;
+    const float u = stroke.center_u + direction * along * du,
+                v = stroke.center_v + direction * along * dv;
     EXPECT_GE(sample(map, 0, stroke.tone, u, v), kInkedByte) << "stroke at u=" << stroke.center_u;
   }
   EXPECT_GT(crossing, 10);
@@ -175,7 +185,8 @@ TEST(TonalArtMap, SeamColumnsAreNoLessContinuousThanInteriorColumns) {
     auto column_step = [&](int left, int right) {
       double sum = 0.0;
       for (int y = 0; y < size; ++y)
-        sum += std::abs(int(image[std::size_t(y) * size + left]) - int(image[std::size_t(y) * size + right]));
+        sum += std::abs(int(image[std::size_t(y) * size + left]) -
+                        int(image[std::size_t(y) * size + right]));
       return sum / size;
     };
     double interior = 0.0;
@@ -195,8 +206,9 @@ TEST(TonalArtMap, BestCandidatePlacementIsMoreEvenThanRandomPlacement) {
   constexpr int kRandomDraws = 8;
   std::mt19937 rng(12345u);
   for (int tone = 0; tone < map.tone_count(); ++tone) {
-    const std::size_t count = std::size_t(std::count_if(map.strokes.begin(), map.strokes.end(),
-                                                        [&](const HatchStroke& s) { return s.tone >= tone; }));
+    const std::size_t count =
+        std::size_t(std::count_if(map.strokes.begin(), map.strokes.end(),
+                                  [&](const HatchStroke& s) { return s.tone >= tone; }));
     double random_variance = 0.0;
     for (int draw = 0; draw < kRandomDraws; ++draw) {
       CoverageImage random(size);
@@ -207,7 +219,8 @@ TEST(TonalArtMap, BestCandidatePlacementIsMoreEvenThanRandomPlacement) {
     const auto bytes = map.tone_image(0, tone);
     std::vector<float> placed(bytes.begin(), bytes.end());
     for (float& ink : placed) ink /= 255.0f;
-    EXPECT_LT(block_variance(placed, size, kBlockTexels), 0.75 * random_variance) << "tone " << tone;
+    EXPECT_LT(block_variance(placed, size, kBlockTexels), 0.75 * random_variance)
+        << "tone " << tone;
   }
 }
 
@@ -224,7 +237,8 @@ TEST(TonalArtMap, MeanStrokeSpacingGrowsTowardsLighterTones) {
   // stops meaning the count of strokes.
   for (int tone = 1; tone < map.tone_count(); ++tone)
     if (map.tone_target_ink[tone - 1] <= 0.5f) {
-      EXPECT_GT(map.mean_stroke_spacing_texels[tone], map.mean_stroke_spacing_texels[tone - 1]) << "tone " << tone;
+      EXPECT_GT(map.mean_stroke_spacing_texels[tone], map.mean_stroke_spacing_texels[tone - 1])
+          << "tone " << tone;
     }
 }
 
@@ -249,8 +263,10 @@ TEST(TonalArtMap, RejectsInvalidParams) {
     change(params);
     return params;
   };
-  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.size_texels = 200; })), std::invalid_argument);
-  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.tone_count = 1; })), std::invalid_argument);
+  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.size_texels = 200; })),
+               std::invalid_argument);
+  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.tone_count = 1; })),
+               std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.min_stroke_level_size_texels = 512; })),
                std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.min_stroke_level_size_texels = 8; })),

@@ -52,16 +52,17 @@ TEST(AnalyticShadow, SphereUmbraRadiusOnPlaneBySimilarTriangles) {
   const ReferenceLight light = point_light_above(light_height_m, 0.0f);
   // The shadow cone touches the sphere: sin(half angle) = r / (L − h).
   const float to_centre_m = light_height_m - sphere_height_m;
-  const float umbra_radius_m = light_height_m * sphere_radius_m /
-                               std::sqrt(to_centre_m * to_centre_m - sphere_radius_m * sphere_radius_m);
+  const float umbra_radius_m =
+      light_height_m * sphere_radius_m /
+      std::sqrt(to_centre_m * to_centre_m - sphere_radius_m * sphere_radius_m);
   for (float azimuth_deg : {0.0f, 37.0f, 90.0f, 200.0f}) {
     const glm::vec3 along(std::cos(glm::radians(azimuth_deg)), 0.0f,
                           std::sin(glm::radians(azimuth_deg)));
     for (float fraction = 0.0f; fraction <= 2.0f; fraction += 0.01f) {
       // The tessellated sphere is inscribed: allow its 0.01 % shrink and 0.5 % either side.
       if (std::abs(fraction - 1.0f) < 0.005f) continue;
-      const float visibility = shadows.visibility(fraction * umbra_radius_m * along, kUp, light,
-                                                  LightSampling{}, 0);
+      const float visibility =
+          shadows.visibility(fraction * umbra_radius_m * along, kUp, light, LightSampling{}, 0);
       EXPECT_EQ(visibility, fraction < 1.0f ? 0.0f : 1.0f)
           << "at " << fraction << " of the umbra radius, azimuth " << azimuth_deg;
     }
@@ -79,11 +80,12 @@ TEST(AnalyticShadow, DiscLightPenumbraOfStraightEdge) {
   // is a horizontal disc of radius R facing down.
   const float light_height_m = 5.0f, occluder_height_m = 2.0f, light_radius_m = 0.4f;
   const float plate_m = 50.0f;
-  const std::vector<Triangle> plate{
-      {{-plate_m, occluder_height_m, -plate_m}, {0.0f, occluder_height_m, -plate_m},
-       {0.0f, occluder_height_m, plate_m}},
-      {{-plate_m, occluder_height_m, -plate_m}, {0.0f, occluder_height_m, plate_m},
-       {-plate_m, occluder_height_m, plate_m}}};
+  const std::vector<Triangle> plate{{{-plate_m, occluder_height_m, -plate_m},
+                                     {0.0f, occluder_height_m, -plate_m},
+                                     {0.0f, occluder_height_m, plate_m}},
+                                    {{-plate_m, occluder_height_m, -plate_m},
+                                     {0.0f, occluder_height_m, plate_m},
+                                     {-plate_m, occluder_height_m, plate_m}}};
   const LightVisibility shadows(plate, kRayOffsetM);
   const ReferenceLight light = point_light_above(light_height_m, light_radius_m);
   const LightSampling area{LightMode::Area, 32};
@@ -92,7 +94,8 @@ TEST(AnalyticShadow, DiscLightPenumbraOfStraightEdge) {
   // spans 2R·(d_r − d_o)/d_o on the receiver (R the disc's radius), centred under the edge's
   // projection from the light centre (x = 0 here).
   const float d_occluder_m = light_height_m - occluder_height_m, d_receiver_m = light_height_m;
-  const float penumbra_width_m = 2.0f * light_radius_m * (d_receiver_m - d_occluder_m) / d_occluder_m;
+  const float penumbra_width_m =
+      2.0f * light_radius_m * (d_receiver_m - d_occluder_m) / d_occluder_m;
   // 32×32 stratified samples along a straight edge: about 45 strata are cut, so the standard
   // error is under 0.004; allow five of them.
   const float tolerance = 0.02f;
@@ -102,8 +105,8 @@ TEST(AnalyticShadow, DiscLightPenumbraOfStraightEdge) {
     // Where the line from this receiver point over the edge meets the light's plane.
     const float light_x_m = -x_m * d_occluder_m / (d_receiver_m - d_occluder_m);
     const float expected = disc_fraction_beyond(light_x_m / light_radius_m);
-    const float actual = shadows.visibility({x_m, 0.0f, 0.3f}, kUp, light, area,
-                                            uint64_t(samples) * 7919u);
+    const float actual =
+        shadows.visibility({x_m, 0.0f, 0.3f}, kUp, light, area, uint64_t(samples) * 7919u);
     EXPECT_NEAR(actual, expected, tolerance) << "x = " << x_m << " m";
     if (std::abs(x_m) > 0.5f * penumbra_width_m + 1e-4f) {
       EXPECT_EQ(actual, x_m < 0.0f ? 0.0f : 1.0f) << "outside the penumbra at x = " << x_m;

@@ -32,8 +32,8 @@ struct Soup {
 // short segments so t_max matters.
 Soup random_soup(uint32_t seed, int triangle_count, int ray_count) {
   std::mt19937 random(seed);
-  std::uniform_real_distribution<float> position(-5.0f, 5.0f), unit(-1.0f, 1.0f),
-      size(0.01f, 2.0f), origin(-7.0f, 7.0f), length(0.5f, 20.0f);
+  std::uniform_real_distribution<float> position(-5.0f, 5.0f), unit(-1.0f, 1.0f), size(0.01f, 2.0f),
+      origin(-7.0f, 7.0f), length(0.5f, 20.0f);
   Soup soup;
   for (int i = 0; i < triangle_count; ++i) {
     const glm::vec3 centre(position(random), position(random), position(random));

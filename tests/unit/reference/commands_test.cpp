@@ -61,7 +61,8 @@ TEST(ExportCommand, RoundTripsTrianglesAndCamera) {
       size_t i, j, k;
       fields >> i >> j >> k;
       ASSERT_TRUE(i >= 1 && j >= 1 && k >= 1 && i <= vertices.size() && j <= vertices.size() &&
-                  k <= vertices.size()) << line;
+                  k <= vertices.size())
+          << line;
       faces.push_back({vertices[i - 1], vertices[j - 1], vertices[k - 1]});
     } else {
       FAIL() << "only v and f lines: " << line;
@@ -81,7 +82,8 @@ TEST(ExportCommand, RoundTripsTrianglesAndCamera) {
   const auto expect_matrix = [&](const char* field, const glm::mat4& expected) {
     ASSERT_EQ(json.at(field).size(), 16u) << field;
     for (int i = 0; i < 16; ++i) {
-      EXPECT_EQ(json.at(field)[i].get<float>(), glm::value_ptr(expected)[i]) << field << "[" << i << "]";
+      EXPECT_EQ(json.at(field)[i].get<float>(), glm::value_ptr(expected)[i])
+          << field << "[" << i << "]";
     }
   };
   expect_matrix("view", view.scene.camera.view());

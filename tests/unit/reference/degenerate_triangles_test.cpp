@@ -26,8 +26,7 @@ scene::Mesh mesh_of(const std::vector<Triangle>& triangles) {
 std::vector<Triangle> awkward_occluder() {
   const glm::vec3 a(-0.5f, 1.0f, -0.5f), b(0.5f, 1.0f, -0.5f), c(0.5f, 1.0f, 0.5f),
       d(-0.5f, 1.0f, 0.5f);
-  return {{a, b, c}, {a, c, d}, {a, b, c}, {a, c, d},
-          {a, a, c}, {a, 0.5f * (a + c), c}, {b, b, b}};
+  return {{a, b, c}, {a, c, d}, {a, b, c}, {a, c, d}, {a, a, c}, {a, 0.5f * (a + c), c}, {b, b, b}};
 }
 
 TEST(DegenerateTriangles, BvhQueriesStayFinite) {

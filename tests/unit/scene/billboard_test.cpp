@@ -51,11 +51,13 @@ TEST(Billboard, LookingDownTheAxisIsFiniteAndEdgeOn) {
   expect_orthonormal(exact);
   EXPECT_NEAR(std::abs(glm::dot(exact.normal, glm::vec3(0, 1, 0))), 0.0f, 1e-6f) << "edge-on";
   // A hair off the axis: still finite and orthonormal, whichever branch it takes.
-  const BillboardBasis near = billboard_basis({}, camera_at({1e-6f, 9, 0}, {0, 0, 0}, {0, 0, -1}), {0, 0, 0});
+  const BillboardBasis near =
+      billboard_basis({}, camera_at({1e-6f, 9, 0}, {0, 0, 0}, {0, 0, -1}), {0, 0, 0});
   expect_orthonormal(near);
   const Mesh quad = make_billboard({}, exact);
   for (const Vertex& v : quad.vertices) {
-    EXPECT_TRUE(std::isfinite(v.position_m.x) && std::isfinite(v.position_m.y) && std::isfinite(v.position_m.z));
+    EXPECT_TRUE(std::isfinite(v.position_m.x) && std::isfinite(v.position_m.y) &&
+                std::isfinite(v.position_m.z));
   }
 }
 
@@ -68,7 +70,8 @@ TEST(Billboard, QuadSpansItsSizeFromTheFoot) {
   BillboardParams params;
   params.width_m = 2.0f;
   params.height_m = 3.0f;
-  const Mesh quad = make_billboard(params, billboard_basis(params, camera_at({0, 1, 5}, {0, 1, 0}), {}));
+  const Mesh quad =
+      make_billboard(params, billboard_basis(params, camera_at({0, 1, 5}, {0, 1, 0}), {}));
   EXPECT_NEAR(quad.bounds_min().y, 0.0f, 1e-6f);
   EXPECT_NEAR(quad.bounds_max().y, 3.0f, 1e-6f);
   EXPECT_NEAR(quad.bounds_max().x - quad.bounds_min().x, 2.0f, 1e-6f);

@@ -126,8 +126,8 @@ TEST(ProceduralMeshes, KnotSeamClosesWithoutACrack) {
   const size_t ring = size_t(params.segments_around + 1);
   const size_t last = size_t(params.segments_along) * ring;
   for (size_t j = 0; j < ring; ++j) {
-    EXPECT_NEAR(glm::distance(knot.vertices[j].position_m, knot.vertices[last + j].position_m), 0.0f,
-                1e-4f)
+    EXPECT_NEAR(glm::distance(knot.vertices[j].position_m, knot.vertices[last + j].position_m),
+                0.0f, 1e-4f)
         << "seam vertex " << j;
   }
 }

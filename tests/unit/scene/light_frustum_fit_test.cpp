@@ -90,7 +90,8 @@ TEST(LightFrustumFit, StraightDownHasAValidUpVector) {
 const scene::Aabb kCasters{glm::vec3(-1.0f), glm::vec3(1.0f)};  // radius √3 m
 const scene::Aabb kReceivers{glm::vec3(-5.0f, -1.5f, -5.0f), glm::vec3(5.0f, -1.0f, 5.0f)};
 
-scene::LightPose point_at(const glm::vec3& position, scene::LightType type = scene::LightType::Point) {
+scene::LightPose point_at(const glm::vec3& position,
+                          scene::LightType type = scene::LightType::Point) {
   scene::LightPose light;
   light.type = type;
   light.position_m = position;
@@ -103,7 +104,8 @@ TEST(NeedsCubeMap, OnlyForAPointLightAmongOrNearItsCasters) {
   EXPECT_TRUE(needs_cube_map(point_at({0.0f, 1.9f, 0.0f}), kCasters));   // cone > 120°
   EXPECT_FALSE(needs_cube_map(point_at({0.0f, 6.0f, 0.0f}), kCasters));  // asin(√3/6) ≈ 17°
   EXPECT_FALSE(needs_cube_map(point_at({0.0f, 0.5f, 0.0f}, scene::LightType::Spot), kCasters));
-  EXPECT_FALSE(needs_cube_map(point_at({0.0f, 0.5f, 0.0f}, scene::LightType::Directional), kCasters));
+  EXPECT_FALSE(
+      needs_cube_map(point_at({0.0f, 0.5f, 0.0f}, scene::LightType::Directional), kCasters));
 }
 
 TEST(FitLightFrustum, SpotUsesItsConeWhereNarrowerThanTheCasters) {
@@ -111,7 +113,8 @@ TEST(FitLightFrustum, SpotUsesItsConeWhereNarrowerThanTheCasters) {
   scene::LightPose spot = point_at({0.0f, 4.0f, 0.0f}, scene::LightType::Spot);
   spot.spot_half_angle_deg = 10.0f;  // the casters subtend asin(√3/4) ≈ 25.7°
   const LightFrustum narrow = fit_light_frustum(spot, kCasters, kReceivers, kTexels);
-  EXPECT_NEAR(narrow.texel_m_at_unit_distance, 2.0f * std::tan(glm::radians(10.0f)) / kTexels, 1e-7f);
+  EXPECT_NEAR(narrow.texel_m_at_unit_distance, 2.0f * std::tan(glm::radians(10.0f)) / kTexels,
+              1e-7f);
   spot.spot_half_angle_deg = 50.0f;
   const LightFrustum wide = fit_light_frustum(spot, kCasters, kReceivers, kTexels);
   const float casters_half_angle = std::asin(std::sqrt(3.0f) / 4.0f);
@@ -129,7 +132,8 @@ TEST(FitCubeFrustum, FacesLookDownTheAxesAndDepthBracketsTheScene) {
   const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (int face = 0; face < 6; ++face) {
     // A point 2 m down the face's axis lands at the face's centre, in front of the light.
-    glm::vec4 clip = cube.face_view_projection[size_t(face)] * glm::vec4(light.position_m + 2.0f * axes[face], 1.0f);
+    glm::vec4 clip = cube.face_view_projection[size_t(face)] *
+                     glm::vec4(light.position_m + 2.0f * axes[face], 1.0f);
     EXPECT_NEAR(clip.x / clip.w, 0.0f, 1e-5f) << face;
     EXPECT_NEAR(clip.y / clip.w, 0.0f, 1e-5f) << face;
     EXPECT_GT(clip.w, 0.0f) << face;
@@ -139,18 +143,20 @@ TEST(FitCubeFrustum, FacesLookDownTheAxesAndDepthBracketsTheScene) {
 TEST(ReceiversInView, AClosePerCameraSeesPartOfALargeFloor) {
   const scene::Aabb floor{{-20.0f, 0.0f, -20.0f}, {20.0f, 0.0f, 20.0f}};
   // Looking straight down at (5, 0, 5) from 3 m with a 40° field of view: about 2.2 m across.
-  const glm::mat4 view_projection = glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 4.0f) *
-                                    glm::lookAt(glm::vec3(5.0f, 3.0f, 5.0f), glm::vec3(5.0f, 0.0f, 5.0f),
-                                                glm::vec3(0.0f, 0.0f, -1.0f));
+  const glm::mat4 view_projection =
+      glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 4.0f) *
+      glm::lookAt(glm::vec3(5.0f, 3.0f, 5.0f), glm::vec3(5.0f, 0.0f, 5.0f),
+                  glm::vec3(0.0f, 0.0f, -1.0f));
   const scene::Aabb visible = receivers_in_view(floor, view_projection);
   EXPECT_NEAR(visible.centre().x, 5.0f, 0.01f);
   EXPECT_NEAR(visible.centre().z, 5.0f, 0.01f);
   EXPECT_LT(visible.max_m.x - visible.min_m.x, 3.0f);  // the far plane's 2.9 m at 4 m
   EXPECT_GT(visible.max_m.x - visible.min_m.x, 2.0f);
   // Looking away: nothing of the floor in view keeps the whole floor.
-  const glm::mat4 looking_up = glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 4.0f) *
-                               glm::lookAt(glm::vec3(0.0f, 10.0f, 0.0f), glm::vec3(0.0f, 20.0f, 0.0f),
-                                           glm::vec3(0.0f, 0.0f, -1.0f));
+  const glm::mat4 looking_up =
+      glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 4.0f) *
+      glm::lookAt(glm::vec3(0.0f, 10.0f, 0.0f), glm::vec3(0.0f, 20.0f, 0.0f),
+                  glm::vec3(0.0f, 0.0f, -1.0f));
   const scene::Aabb none = receivers_in_view(floor, looking_up);
   EXPECT_EQ(none.min_m, floor.min_m);
   EXPECT_EQ(none.max_m, floor.max_m);
@@ -179,7 +185,8 @@ TEST(FitLightFrustum, DirectionalCloseUpGetsFinerTexelsAndStillHoldsWhatIsSeen) 
   EXPECT_LT(close_up.texel_m_at_unit_distance, 0.6f * whole.texel_m_at_unit_distance);
   expect_inside(close_up, seen, "receiver in view");
   // Casters between the sun and what is seen are inside the box's depth range.
-  glm::vec4 above = close_up.view_projection * glm::vec4(0.7f - 0.3f * 1.5f, 1.5f, 0.7f - 0.2f * 1.5f, 1.0f);
+  glm::vec4 above =
+      close_up.view_projection * glm::vec4(0.7f - 0.3f * 1.5f, 1.5f, 0.7f - 0.2f * 1.5f, 1.0f);
   EXPECT_GE(above.z / above.w, -1.0f);
 }
 

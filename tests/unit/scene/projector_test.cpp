@@ -46,7 +46,7 @@ TEST(Gobo, WindowHasPanesAndBars) {
   const int n = kGoboSizeTexels;
   EXPECT_EQ(window[size_t(n / 4) * n + size_t(n / 4)], 255);  // a pane
   EXPECT_EQ(window[size_t(n / 2) * n + size_t(n / 4)], 0);    // the cross bar
-  EXPECT_EQ(window[0], 0);                                     // the frame
+  EXPECT_EQ(window[0], 0);                                    // the frame
   EXPECT_THROW(gobo_image("moon"), std::invalid_argument);
 }
 

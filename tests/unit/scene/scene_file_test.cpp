@@ -12,10 +12,10 @@ namespace {
 
 std::string write_scene(const std::string& text) {
   static int counter = 0;
-  std::string path = (std::filesystem::temp_directory_path() /
-                      ("hatchlight_scene_" + std::to_string(getpid()) + "_" +
-                       std::to_string(counter++) + ".toml"))
-                         .string();
+  std::string path =
+      (std::filesystem::temp_directory_path() /
+       ("hatchlight_scene_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".toml"))
+          .string();
   std::ofstream(path) << text;
   return path;
 }
@@ -39,9 +39,9 @@ const std::string kTriangles = "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = 
 
 TEST(SceneFile, TrianglesAreTakenAsWritten) {
   // A quad, a zero-area triangle (repeated index) and the quad's first triangle again.
-  Scene scene = load_scene_file(write_scene(
-      kTriangles + "vertices_m = [[0, 0, 0], [1, 0, 0], [1, 0, -1], [0, 0, -1]]\n"
-                   "triangles = [[0, 1, 2], [0, 2, 3], [0, 0, 1], [0, 1, 2]]\n"));
+  Scene scene = load_scene_file(
+      write_scene(kTriangles + "vertices_m = [[0, 0, 0], [1, 0, 0], [1, 0, -1], [0, 0, -1]]\n"
+                               "triangles = [[0, 1, 2], [0, 2, 3], [0, 0, 1], [0, 1, 2]]\n"));
   const Mesh& mesh = scene.objects.at(0).mesh;
   ASSERT_EQ(mesh.indices.size(), 12u);
   ASSERT_EQ(mesh.vertices.size(), 12u);  // flat: three vertices of its own per triangle
@@ -75,43 +75,58 @@ TEST(SceneFile, ErrorsNameLineAndField) {
     std::string expected;  // after "PATH"
   };
   const Case cases[] = {
-      {"[camera]\neye_m = [0, 2]\n[[object]]\nmesh = \"disc\"\n", ":2: camera.eye_m: expected [x, y, z]"},
+      {"[camera]\neye_m = [0, 2]\n[[object]]\nmesh = \"disc\"\n",
+       ":2: camera.eye_m: expected [x, y, z]"},
       {"[camera]\nfov_y_deg = 500\n[[object]]\nmesh = \"disc\"\n", ":2: camera.fov_y_deg: must be"},
       {"[camera]\nfov = 40\n[[object]]\nmesh = \"disc\"\n", ":2: camera.fov: unknown field"},
       {kMinimal + "radius_m = -1\n", ":5: object[0].radius_m: must be"},
       {kMinimal + "[[object]]\nmesh = \"teapot\"\n", ":6: object[1].mesh: expected"},
       {kMinimal + "[controls]\n\"light.azimuth\" = 400\n", ":6: controls.light.azimuth:"},
-      {kMinimal + "[controls]\n\"light.colour\" = 1\n", ":6: controls.light.colour: unknown control key"},
+      {kMinimal + "[controls]\n\"light.colour\" = 1\n",
+       ":6: controls.light.colour: unknown control key"},
       {kMinimal + "[light]\ntype = \"torch\"\n", ":6: light.type: expected"},
       {kMinimal + "[light]\ntype = \"spot\"\ncone_deg = 150\n", ":7: light.cone_deg: must be"},
-      {kMinimal + "[light]\ntype = \"point\"\ncone_deg = 30\n", ":7: light.cone_deg: unknown field"},
+      {kMinimal + "[light]\ntype = \"point\"\ncone_deg = 30\n",
+       ":7: light.cone_deg: unknown field"},
       {kMinimal + "[light]\narea_shape = \"ring\"\n", ":6: light.area_shape: expected"},
-      {kMinimal + "[light]\narea_shape = \"rectangle\"\narea_aspect = 50\n", ":7: light.area_aspect: must be"},
+      {kMinimal + "[light]\narea_shape = \"rectangle\"\narea_aspect = 50\n",
+       ":7: light.area_aspect: must be"},
       {"[camera]\neye_m = [0, 2, 5\n", ":2:"},  // TOML syntax error
       {"[camera]\neye_m = [0, 2, 5]\n", ": object: a scene needs at least one [[object]]"},
       {"[camera]\neye_m = [0, 0, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
        "camera.target_m: must differ from eye_m"},
       {kMinimal + "colour = 3\n", ":5: object[0].colour: unknown field"},
-      {kMinimal + "[[object]]\nmesh = \"box\"\nsize_m = [1, 0, 1]\n", ":7: object[1].size_m: every edge length"},
+      {kMinimal + "[[object]]\nmesh = \"box\"\nsize_m = [1, 0, 1]\n",
+       ":7: object[1].size_m: every edge length"},
       {kMinimal + "real = \"yes\"\n", ":5: object[0].real: expected true or false"},
-      {kMinimal + "[mixed]\nframes_per_s = 30\n", ": mixed.plate: expected \"camera\", a video file"},
+      {kMinimal + "[mixed]\nframes_per_s = 30\n",
+       ": mixed.plate: expected \"camera\", a video file"},
       {kMinimal + "[mixed]\nplate = \"a.mp4\"\nfps = 30\n", ":7: mixed.fps: unknown field"},
-      {kMinimal + "[mixed]\nplate = \"a.mp4\"\nwidth_px = 640\n", ":7: mixed.width_px: unknown field"},
-      {kMinimal + "[mixed]\nplate = \"camera\"\nwidth_px = 8\n", ":7: mixed.width_px: expected an integer"},
-      {kMinimal + "[mixed]\nplate = \"a.mp4\"\nframes_per_s = 0\n", ":7: mixed.frames_per_s: must be"},
+      {kMinimal + "[mixed]\nplate = \"a.mp4\"\nwidth_px = 640\n",
+       ":7: mixed.width_px: unknown field"},
+      {kMinimal + "[mixed]\nplate = \"camera\"\nwidth_px = 8\n",
+       ":7: mixed.width_px: expected an integer"},
+      {kMinimal + "[mixed]\nplate = \"a.mp4\"\nframes_per_s = 0\n",
+       ":7: mixed.frames_per_s: must be"},
       {kTriangles + "vertices_m = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\ntriangles = [[0, 1, 3]]\n",
        ":6: object[0].triangles: indices must be integers in [0, 2]"},
       {kTriangles + "vertices_m = [[0, 0, 0], [1, 0, nan], [0, 1, 0]]\ntriangles = [[0, 1, 2]]\n",
        ":5: object[0].vertices_m: components must be finite"},
-      {kTriangles + "vertices_m = []\ntriangles = [[0, 1, 2]]\n", ":5: object[0].vertices_m: expected 1 to"},
-      {kTriangles + "vertices_m = [[0, 0, 0]]\ntriangles = [[0, 0]]\n", ":6: object[0].triangles: expected [i, j, k]"},
+      {kTriangles + "vertices_m = []\ntriangles = [[0, 1, 2]]\n",
+       ":5: object[0].vertices_m: expected 1 to"},
+      {kTriangles + "vertices_m = [[0, 0, 0]]\ntriangles = [[0, 0]]\n",
+       ":6: object[0].triangles: expected [i, j, k]"},
       {kTriangles + "vertices_m = [[0, 0, 0]]\n", ": object[0].triangles: expected 1 to"},
-      {kMinimal + "[[object]]\nmesh = \"billboard\"\nsprite = \"cloud\"\n", ":7: object[1].sprite: expected"},
-      {kMinimal + "[[object]]\nmesh = \"billboard\"\nfacing = \"light\"\n", ":7: object[1].facing: expected"},
-      {kMinimal + "[[object]]\nmesh = \"billboard\"\naxis = [0, 0, 0]\n", ":7: object[1].axis: must not be zero"},
+      {kMinimal + "[[object]]\nmesh = \"billboard\"\nsprite = \"cloud\"\n",
+       ":7: object[1].sprite: expected"},
+      {kMinimal + "[[object]]\nmesh = \"billboard\"\nfacing = \"light\"\n",
+       ":7: object[1].facing: expected"},
+      {kMinimal + "[[object]]\nmesh = \"billboard\"\naxis = [0, 0, 0]\n",
+       ":7: object[1].axis: must not be zero"},
       {"[camera]\neye_m = [0, 5, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
        "camera.up: must not be parallel to the view direction"},
-      {kMinimal + "[projector]\ngobo = \"moon\"\n", ":6: projector.gobo: expected \"window\" or \"stripes\""},
+      {kMinimal + "[projector]\ngobo = \"moon\"\n",
+       ":6: projector.gobo: expected \"window\" or \"stripes\""},
       {kMinimal + "[projector]\nfov_y_deg = 170\n", ":6: projector.fov_y_deg: must be"},
       {kMinimal + "[projector]\nlens = 1\n", ":6: projector.lens: unknown field"},
       {kMinimal + "[projector]\nposition_m = [0, 5, 0]\ntarget_m = [0, 0, 0]\n",
@@ -128,14 +143,16 @@ TEST(SceneFile, ErrorsNameLineAndField) {
 TEST(SceneFile, HoldsAtMostAsManyObjectsAsTheGBufferHasIds) {
   std::string text = "[camera]\neye_m = [0, 2, 5]\n";  // 2 lines, then 3 per object
   auto add_objects = [&](std::size_t count) {
-    for (std::size_t i = 0; i < count; ++i) text += "[[object]]\nmesh = \"disc\"\nsegments_around = 3\n";
+    for (std::size_t i = 0; i < count; ++i)
+      text += "[[object]]\nmesh = \"disc\"\nsegments_around = 3\n";
   };
   add_objects(kMaxSceneObjects);
   EXPECT_EQ(load_scene_file(write_scene(text)).objects.size(), kMaxSceneObjects);
   add_objects(1);
   const std::string first_refused_line = std::to_string(2 + 3 * kMaxSceneObjects + 1);
-  EXPECT_NE(load_error(text).find(":" + first_refused_line + ": object: at most 255 [[object]] tables"),
-            std::string::npos)
+  EXPECT_NE(
+      load_error(text).find(":" + first_refused_line + ": object: at most 255 [[object]] tables"),
+      std::string::npos)
       << load_error(text);
 }
 
@@ -154,7 +171,8 @@ TEST(SceneFile, MixedRealitySceneHasRealObjectsAndAPlate) {
   EXPECT_FALSE(scene.objects[2].real);
   EXPECT_EQ(scene.objects[1].mesh.indices.size(), 36u);  // a box: 6 faces, 2 triangles each
 
-  Scene live = load_scene_file(write_scene(kMinimal + "[mixed]\nplate = \"camera\"\nwidth_px = 1280\nheight_px = 720\n"));
+  Scene live = load_scene_file(
+      write_scene(kMinimal + "[mixed]\nplate = \"camera\"\nwidth_px = 1280\nheight_px = 720\n"));
   ASSERT_TRUE(live.plate && live.plate->camera);
   EXPECT_EQ(*live.plate->camera, glm::ivec2(1280, 720));
 }

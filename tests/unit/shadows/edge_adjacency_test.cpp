@@ -112,8 +112,10 @@ TEST(EdgeAdjacency, FoldFacingBothWaysCountsItsHingeTwice) {
   ASSERT_EQ(edges.size(), 5u);
   int hinge = 0;
   for (const SilhouetteEdge& e : edges) {
-    if (std::min(e.a, e.b) == 0 && std::max(e.a, e.b) == 1) hinge = e.count;
-    else EXPECT_EQ(std::abs(e.count), 1);
+    if (std::min(e.a, e.b) == 0 && std::max(e.a, e.b) == 1)
+      hinge = e.count;
+    else
+      EXPECT_EQ(std::abs(e.count), 1);
   }
   EXPECT_EQ(std::abs(hinge), 2);
 }
@@ -145,8 +147,9 @@ TEST(EdgeAdjacency, NonManifoldClosedEdgeSumsBothVolumes) {
   EXPECT_EQ(joined.non_manifold_edge_count(), 1u);
   EXPECT_EQ(joined.open_edge_count(), 0u);
   EdgeAdjacency alone_up(up, up_indices, kToleranceM), alone_down(down, down_indices, kToleranceM);
-  for (const glm::vec4& light : {glm::vec4(0.2f, 3.0f, 2.0f, 1.0f), glm::vec4(1.0f, 0.1f, 0.3f, 0.0f),
-                                 glm::vec4(-2.0f, -1.0f, 0.5f, 1.0f)}) {
+  for (const glm::vec4& light :
+       {glm::vec4(0.2f, 3.0f, 2.0f, 1.0f), glm::vec4(1.0f, 0.1f, 0.3f, 0.0f),
+        glm::vec4(-2.0f, -1.0f, 0.5f, 1.0f)}) {
     auto expected = multiplicities(alone_up, light);
     for (const auto& [edge, count] : multiplicities(alone_down, light)) expected[edge] += count;
     std::erase_if(expected, [](const auto& entry) { return entry.second == 0; });
@@ -157,8 +160,8 @@ TEST(EdgeAdjacency, NonManifoldClosedEdgeSumsBothVolumes) {
 
 TEST(EdgeAdjacency, NonManifoldOpenFinsEachCastTheirOwnOutline) {
   // Three fins (single triangles) on one spine: an open, non-manifold edge of three sheets.
-  const std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0.5f, -0.5f, 0.8f},
-                                    {0.5f, -0.5f, -0.8f}};
+  const std::vector<glm::vec3> p = {
+      {0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0.5f, -0.5f, 0.8f}, {0.5f, -0.5f, -0.8f}};
   const std::vector<uint32_t> indices = {0, 1, 2, 0, 1, 3, 1, 0, 4};
   EdgeAdjacency adjacency(p, indices, kToleranceM);
   EXPECT_FALSE(adjacency.closed());

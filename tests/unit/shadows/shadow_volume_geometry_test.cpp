@@ -22,7 +22,8 @@ struct Caster {
   std::vector<uint32_t> indices;
   EdgeAdjacency adjacency;
   explicit Caster(const scene::Mesh& mesh)
-      : positions(positions_of(mesh)), indices(mesh.indices),
+      : positions(positions_of(mesh)),
+        indices(mesh.indices),
         adjacency(positions, indices, kToleranceM) {}
   static std::vector<glm::vec3> positions_of(const scene::Mesh& mesh) {
     std::vector<glm::vec3> out;
@@ -48,15 +49,18 @@ glm::vec3 finite(const glm::vec4& v, const glm::vec4& light) {
 // corners, sides the welded ones).
 bool closed(const std::vector<glm::vec3>& triangles) {
   auto key = [](const glm::vec3& p) {
-    return std::make_tuple(std::lround(p.x * 1e4f), std::lround(p.y * 1e4f), std::lround(p.z * 1e4f));
+    return std::make_tuple(std::lround(p.x * 1e4f), std::lround(p.y * 1e4f),
+                           std::lround(p.z * 1e4f));
   };
   std::map<std::pair<decltype(key(glm::vec3())), decltype(key(glm::vec3()))>, int> edges;
   for (size_t t = 0; t < triangles.size(); t += 3) {
     for (int k = 0; k < 3; ++k) {
       auto a = key(triangles[t + size_t(k)]), b = key(triangles[t + size_t((k + 1) % 3)]);
       if (a == b) continue;
-      if (a < b) ++edges[{a, b}];
-      else --edges[{b, a}];
+      if (a < b)
+        ++edges[{a, b}];
+      else
+        --edges[{b, a}];
     }
   }
   for (const auto& [edge, balance] : edges) {
@@ -73,7 +77,8 @@ double signed_volume(const std::vector<glm::vec3>& triangles) {
   return volume;
 }
 
-std::vector<glm::vec3> finite_triangles(const std::vector<glm::vec4>& vertices, const glm::vec4& light) {
+std::vector<glm::vec3> finite_triangles(const std::vector<glm::vec4>& vertices,
+                                        const glm::vec4& light) {
   std::vector<glm::vec3> out;
   for (const glm::vec4& v : vertices) out.push_back(finite(v, light));
   return out;

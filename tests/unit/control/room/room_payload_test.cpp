@@ -18,7 +18,8 @@ ControlMessage azimuth_message() {
 
 TEST(ControlPayload, EncodesOriginSessionAndTheSocketsSetRequest) {
   EXPECT_EQ(encode_control_payload(azimuth_message()),
-            "origin=dial session=00c0ffee12345678 hatchlight/1 42 123456789 set light.azimuth=35 technique=map");
+            "origin=dial session=00c0ffee12345678 hatchlight/1 42 123456789 set light.azimuth=35 "
+            "technique=map");
 }
 
 TEST(ControlPayload, RoundTrips) {
@@ -30,10 +31,11 @@ TEST(ControlPayload, RoundTrips) {
 // The same rejection, field and message as on the control socket.
 TEST(ControlPayload, RejectsWhatTheSocketRejectsWithTheSameField) {
   const std::string head = "origin=dial session=0000000000000001 ";
-  for (const char* body : {"hatchlight/1 1 0 set light.elevation=500", "hatchlight/1 1 0 set light.azimuth=nan",
-                           "hatchlight/1 1 0 set no.such.key=1", "hatchlight/1 1 0 set technique=laser",
-                           "hatchlight/1 1 0 set light.azimuth=1 light.azimuth=2", "hatchlight/2 1 0 set light.azimuth=1",
-                           "hatchlight/1 x 0 set light.azimuth=1"}) {
+  for (const char* body :
+       {"hatchlight/1 1 0 set light.elevation=500", "hatchlight/1 1 0 set light.azimuth=nan",
+        "hatchlight/1 1 0 set no.such.key=1", "hatchlight/1 1 0 set technique=laser",
+        "hatchlight/1 1 0 set light.azimuth=1 light.azimuth=2",
+        "hatchlight/2 1 0 set light.azimuth=1", "hatchlight/1 x 0 set light.azimuth=1"}) {
     Result<Request, RequestError> socket = parse_request(body);
     ASSERT_FALSE(socket) << body;
     Result<ControlMessage> network = parse_control_payload(head + body);
@@ -47,17 +49,22 @@ TEST(ControlPayload, RejectsOtherCommandsBadHeadersGarbageAndOversizedPayloads) 
     Result<ControlMessage> parsed = parse_control_payload(payload);
     return parsed ? std::string("accepted") : parsed.error().field;
   };
-  EXPECT_EQ(field_of("origin=dial session=0000000000000001 hatchlight/1 1 0 get light.azimuth"), "command");
+  EXPECT_EQ(field_of("origin=dial session=0000000000000001 hatchlight/1 1 0 get light.azimuth"),
+            "command");
   EXPECT_EQ(field_of("origin=dial session=0000000000000001 hatchlight/1 1 0 status"), "command");
   EXPECT_EQ(field_of("hatchlight/1 1 0 set light.azimuth=1"), "origin");
-  EXPECT_EQ(field_of("origin=a/b session=0000000000000001 hatchlight/1 1 0 set light.azimuth=1"), "origin");
+  EXPECT_EQ(field_of("origin=a/b session=0000000000000001 hatchlight/1 1 0 set light.azimuth=1"),
+            "origin");
   EXPECT_EQ(field_of("origin=dial hatchlight/1 1 0 set light.azimuth=1"), "session");
   EXPECT_EQ(field_of("origin=dial session=12 hatchlight/1 1 0 set light.azimuth=1"), "session");
-  EXPECT_EQ(field_of("origin=dial session=000000000000000g hatchlight/1 1 0 set light.azimuth=1"), "session");
+  EXPECT_EQ(field_of("origin=dial session=000000000000000g hatchlight/1 1 0 set light.azimuth=1"),
+            "session");
   EXPECT_EQ(field_of(""), "origin");
   EXPECT_EQ(field_of(std::string("\x00\xff\x13garbage", 10)), "payload");
-  EXPECT_EQ(field_of("origin=dial session=0000000000000001 hatchlight/1 1 0 set light.azimuth=1\n"), "payload");
-  std::string oversized = "origin=dial session=0000000000000001 hatchlight/1 1 0 set light.azimuth=1";
+  EXPECT_EQ(field_of("origin=dial session=0000000000000001 hatchlight/1 1 0 set light.azimuth=1\n"),
+            "payload");
+  std::string oversized =
+      "origin=dial session=0000000000000001 hatchlight/1 1 0 set light.azimuth=1";
   oversized += std::string(kMaxControlPayloadBytes, ' ');
   EXPECT_EQ(field_of(oversized), "payload");
 }

@@ -7,7 +7,8 @@ namespace {
 
 TEST(RoomTopics, BuildsTheThreeTopicsOfAnExhibit) {
   EXPECT_EQ(control_topic("hatchlight", "gallery"), "hatchlight/gallery/control");
-  EXPECT_EQ(status_topic("museum/hatchlight", "gallery", "kiosk1"), "museum/hatchlight/gallery/status/kiosk1");
+  EXPECT_EQ(status_topic("museum/hatchlight", "gallery", "kiosk1"),
+            "museum/hatchlight/gallery/status/kiosk1");
   EXPECT_EQ(status_filter("hatchlight", "gallery"), "hatchlight/gallery/status/+");
 }
 

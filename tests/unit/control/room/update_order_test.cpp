@@ -17,8 +17,10 @@ TEST(UpdateOrder, AppliesNewUpdatesAndDropsDuplicates) {
   UpdateOrder order;
   EXPECT_EQ(order.accept(stamp(7, 1), kLive, kAzimuthAndTechnique).verdict, Verdict::Apply);
   EXPECT_EQ(order.accept(stamp(7, 2), kLive, kAzimuthAndTechnique).verdict, Verdict::Apply);
-  EXPECT_EQ(order.accept(stamp(7, 2), kLive, kAzimuthAndTechnique).verdict, Verdict::Stale);  // QoS 1 duplicate
-  EXPECT_EQ(order.accept(stamp(7, 1), kLive, kAzimuthAndTechnique).verdict, Verdict::Stale);  // older
+  EXPECT_EQ(order.accept(stamp(7, 2), kLive, kAzimuthAndTechnique).verdict,
+            Verdict::Stale);  // QoS 1 duplicate
+  EXPECT_EQ(order.accept(stamp(7, 1), kLive, kAzimuthAndTechnique).verdict,
+            Verdict::Stale);  // older
 }
 
 // The broker hands out its retained copy again on every reconnect: seen already, so dropped,
@@ -42,8 +44,10 @@ TEST(UpdateOrder, UnseenRetainedUpdateKeepsLocallyChangedKeys) {
   EXPECT_EQ(decision.kept_local, std::vector<std::string>{"light.azimuth"});
   // Only locally changed keys: nothing to apply, but the update counts as seen.
   order.local_change({"technique"});
-  EXPECT_EQ(order.accept(stamp(7, 10), kRetained, {{"technique", std::string("pcf")}}).verdict, Verdict::KeptLocal);
-  EXPECT_EQ(order.accept(stamp(7, 10), kLive, {{"technique", std::string("pcf")}}).verdict, Verdict::Stale);
+  EXPECT_EQ(order.accept(stamp(7, 10), kRetained, {{"technique", std::string("pcf")}}).verdict,
+            Verdict::KeptLocal);
+  EXPECT_EQ(order.accept(stamp(7, 10), kLive, {{"technique", std::string("pcf")}}).verdict,
+            Verdict::Stale);
 }
 
 // A live update is news: it overrides the local change, and the key follows the room again.
