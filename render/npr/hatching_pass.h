@@ -20,7 +20,7 @@ struct HatchingInputs {
   view::GBufferInputs gbuffer;
   scene::LightPose light;
   GLuint visibility_texture = 0;
-  GLuint target_framebuffer = 0;     // with the G-buffer's stencil (frame/frame_view.h bits)
+  GLuint target_framebuffer = 0;     // with the G-buffer's stencil (view/frame_view.h bits)
   view::ScreenRect surface_rect;     // the surfaces' screen bounds; outside is paper
   const TamTextures* tam = nullptr;  // the style's tonal art map
 };
