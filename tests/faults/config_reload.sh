@@ -64,14 +64,20 @@ cmp -s "$work/shown.png" "$work/expected/frame-0000.png" \
   || fail "after the reload the screen differs from a fresh render of the new scene"
 
 # Bad reloads change nothing.
+# Each file stays until the renderer has said what it made of it: two SIGHUPs close together
+# are one signal, and a slow renderer (under ASan) would read only the second file.
+wait_for_log() {
+  local deadline=$((SECONDS + 30))
+  while (( SECONDS < deadline )); do grep -q "$1" "$work/renderer.log" && return 0; sleep 0.05; done
+  return 1
+}
 printf '[exhibit\nscene = "default"\n' >"$work/hatchlight.toml"
 kill -HUP "$renderer_pid"
+wait_for_log "hatchlight.toml:1:.*keeping the current settings" \
+  || fail "a broken settings file was not reported with its line"
 settings no_such_scene
 kill -HUP "$renderer_pid"
-deadline=$((SECONDS + 30))
-while (( SECONDS < deadline )); do grep -q "keeping scene '$new_scene'" "$work/renderer.log" && break; sleep 0.05; done
-grep -q "hatchlight.toml:1:.*keeping the current settings" "$work/renderer.log" \
-  || fail "a broken settings file was not reported with its line"
+wait_for_log "keeping scene '$new_scene'" || true
 grep -q "no_such_scene.*keeping scene '$new_scene'" "$work/renderer.log" \
   || fail "an unknown scene was not reported"
 status=$(ctl status) || fail "renderer died on a bad reload"
