@@ -19,7 +19,6 @@
 #include "bench/bench_table.h"
 #include "bench/pareto_plot.h"
 #include "control/vocabulary.h"
-#include "frame/frame_settings.h"
 #include "gl/frame_timer.h"
 #include "image/image_files.h"
 #include "reference/scene_view.h"
@@ -143,7 +142,7 @@ int run_bench(const BenchOptions& options) {
     }
     spdlog::info("measuring: {}", cached.why_not);
   }
-  const double scene_radius_m = frame::resolve_frame_settings(exhibit.controls).light.radius_m;
+  const double scene_radius_m = scene::resolve_light_controls(exhibit.controls).radius_m;
   const double soft_radius_m = scene_radius_m > 0.0 ? scene_radius_m : kDefaultSoftRadiusM;
   source.soft_radius_m = float(soft_radius_m);
   source.reference_strata = options.strata_per_axis;

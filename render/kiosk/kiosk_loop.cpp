@@ -13,6 +13,7 @@
 #include "kiosk/auto_technique.h"
 #include "control/util/monotonic_clock.h"
 #include "frame/frame_settings.h"
+#include "scene/scene_controls.h"
 #include "image/image_files.h"
 #include "scene/scene.h"
 
@@ -273,7 +274,7 @@ void KioskLoop::service_room(const std::vector<pollfd>& fds) {
 void KioskLoop::drift_light() {
   const bool was_drifting = attract_.drifting();
   std::optional<double> azimuth = attract_.azimuth_at(
-      control::monotonic_ns(), frame::resolve_frame_settings(exhibit_.controls).light.azimuth_deg);
+      control::monotonic_ns(), scene::resolve_light_controls(exhibit_.controls).azimuth_deg);
   if (!azimuth) return;
   if (!was_drifting) {
     spdlog::info("attract mode: idle for {} min, the light drifts at {} deg/s",
