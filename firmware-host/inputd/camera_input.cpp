@@ -32,9 +32,10 @@ void CameraInput::try_open(std::int64_t now_ns) {
     source_ = open_();
     spdlog::info("inputd: {} on {}", kDeviceName, source_->description());
     warned_unopened_ = false;
-    // The first frame is due within the timeout from now; a feed already lost (reopened
-    // after a loss) stays lost, and said so once, until a frame comes.
-    if (watchdog_.live()) watchdog_.good_frame(now_ns);
+    // The first frame is due within the timeout from the first service after opening, not from
+    // `now_ns`: opening can take longer than the timeout (libcamera's start, a loaded machine),
+    // and a loss reported before a frame was due would be false.
+    watch_from_next_service_ = true;
   } catch (const std::runtime_error& error) {
     if (!warned_unopened_) {
       spdlog::warn("inputd: {} absent ({}); trying again every {} s", kDeviceName, error.what(),
@@ -55,6 +56,11 @@ std::vector<mapping::TimedInput> CameraInput::service(std::span<const pollfd> re
   if (!source_) {
     if (now_ns >= next_open_ns_) try_open(now_ns);
     return out;
+  }
+  if (watch_from_next_service_) {
+    // A feed already lost (reopened after a loss) stays lost, and said so once, until a frame.
+    if (watchdog_.live()) watchdog_.good_frame(now_ns);
+    watch_from_next_service_ = false;
   }
   if (!ready.empty() && ready.front().revents != 0) out = take_frame(source_->read(), now_ns);
   if (source_ && watchdog_.check(now_ns) == camera::FeedWatchdog::Change::Lost) {

@@ -46,9 +46,10 @@ class CameraInput : public LiveInputs {
   camera::FlashlightTracker tracker_;
   camera::CameraGeometry geometry_;
   camera::FeedWatchdog watchdog_;
-  std::int64_t next_open_ns_ = 0;   // while the source is closed
-  std::int64_t lost_since_ns_ = 0;  // while the feed is lost
-  bool warned_unopened_ = false;    // "cannot open" said once until it opens
+  std::int64_t next_open_ns_ = 0;         // while the source is closed
+  std::int64_t lost_since_ns_ = 0;        // while the feed is lost
+  bool warned_unopened_ = false;          // "cannot open" said once until it opens
+  bool watch_from_next_service_ = false;  // just opened: the timeout starts at the next service
   camera::BadFrameRun bad_frames_;
 };
 

@@ -183,6 +183,18 @@ TEST_F(CameraInputTest, StalledFeedKeepsTheLightReportsOnceAndRecovers) {
   EXPECT_NE(mapping_->full_state(), before);
 }
 
+TEST_F(CameraInputTest, SlowOpenIsNotALoss) {
+  // Opened at 0, but the daemon first serves it at 0.8 s (opening took that long under load):
+  // the first frame is due 0.5 s after that, not 0.5 s after 0.
+  auto input = make_input(0);
+  idle(*input, 800'000'000);
+  idle(*input, 1'200'000'000);
+  EXPECT_EQ(count(log(), "no frame for"), 0) << log();
+  EXPECT_EQ(input->devices(), (std::vector<control::DevicePresence>{{"camera.flashlight", true}}));
+  idle(*input, 1'300'000'000);
+  EXPECT_EQ(count(log(), "no frame for"), 1) << log();
+}
+
 TEST_F(CameraInputTest, FeedLostForLongIsReopened) {
   int opened = 0;
   CameraInput input(
