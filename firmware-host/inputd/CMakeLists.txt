@@ -27,4 +27,4 @@ if(HATCHLIGHT_HAVE_CAMERA)
 endif()
 
 add_executable(hatchlight-inputd main.cpp)
-target_link_libraries(hatchlight-inputd PRIVATE hl_inputd_core hl_gpio hl_hid)
+target_link_libraries(hatchlight-inputd PRIVATE hl_inputd_core hl_gpio hl_hid hl_logging)

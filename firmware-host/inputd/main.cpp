@@ -1,18 +1,18 @@
 // hatchlight-inputd: turns knobs, HID controllers and sim timelines into control messages.
 #include <CLI/CLI.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 
+#include "control/util/logging.h"
 #include "gpio/replay_gpio_command.h"
 #include "hid/decode_hid_command.h"
 #include "inputd/run_command.h"
 
 int main(int argc, char** argv) {
-  // Logs go to stderr (journald keeps them); stdout carries results only (replay-gpio,
+  // Logs go to stderr (the journal, under systemd); stdout carries results only (replay-gpio,
   // decode-hid print their output there).
-  spdlog::set_default_logger(spdlog::stderr_color_mt("hatchlight-inputd"));
+  hatchlight::util::start_logging("hatchlight-inputd", "[%Y-%m-%d %H:%M:%S.%e] [%n] [%l] %v");
   CLI::App app{"hatchlight-inputd: knobs, HID controllers and sim timelines into control messages"};
   app.require_subcommand(1);
+  hatchlight::util::add_log_level_option(app);
   hatchlight::inputd::add_run_command(app);
   hatchlight::gpio::add_replay_gpio_command(app);
   hatchlight::hid::add_decode_hid_command(app);

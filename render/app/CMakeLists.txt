@@ -13,7 +13,7 @@ target_link_libraries(hl_reference_command PUBLIC CLI11::CLI11 hl_scene_view_cli
 
 add_executable(hatchlight main.cpp render_command.cpp run_command.cpp bench_command.cpp)
 target_link_libraries(hatchlight PRIVATE hl_kiosk hl_ctl hl_reference_command hl_scene_view_cli
-                      hl_bench CLI11::CLI11)
+                      hl_bench hl_logging CLI11::CLI11)
 # build/render/hatchlight, where deploy/demo.sh and the README's commands find it.
 set_target_properties(hatchlight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/render)
 if(HATCHLIGHT_HAVE_MR)

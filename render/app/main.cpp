@@ -2,8 +2,6 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
-#include <spdlog/cfg/env.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "app/bench_command.h"
@@ -12,17 +10,17 @@
 #include "app/reference_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
+#include "control/util/logging.h"
 #ifdef HATCHLIGHT_HAVE_MR
 #include "mr/mr_detect_command.h"
 #endif
 
 int main(int argc, char** argv) {
-  // Logs go to stderr (journald keeps them); stdout carries results only.
-  spdlog::set_default_logger(spdlog::stderr_color_mt("hatchlight"));
-  spdlog::set_pattern("%^%l%$ %v");
-  spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug for diagnosis (and the room test)
+  // Logs go to stderr (the journal, under systemd); stdout carries results only.
+  hatchlight::util::start_logging("hatchlight", "%^%l%$ %v");
   CLI::App app("hatchlight: real-time pen-and-ink shadows for exhibits");
   app.require_subcommand(1);
+  hatchlight::util::add_log_level_option(app);
   hatchlight::app::add_run_command(app);
   hatchlight::app::add_render_command(app);
   hatchlight::app::add_ctl_command(app);

@@ -30,3 +30,8 @@ add_test(NAME e2e_auto_technique
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/auto_technique.sh $<TARGET_FILE:hatchlight>
                  $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e_auto_technique PROPERTIES LABELS e2e TIMEOUT 300)
+# Log lines as the journal receives them: priorities, no second timestamp, --log-level.
+add_test(NAME e2e_journal_priorities
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/journal_priorities.sh $<TARGET_FILE:hatchlight>
+                 $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e_journal_priorities PROPERTIES LABELS e2e TIMEOUT 60)

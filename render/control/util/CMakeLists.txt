@@ -7,3 +7,8 @@ hatchlight_layer(hl_util)
 add_library(hl_toml STATIC toml_reader.cpp)
 hatchlight_layer(hl_toml)
 target_link_libraries(hl_toml PUBLIC hl_util PkgConfig::TOMLPP glm::glm)
+
+# hl_logging: both programs' log setup (journal priorities under systemd, --log-level).
+add_library(hl_logging STATIC logging.cpp)
+hatchlight_layer(hl_logging)
+target_link_libraries(hl_logging PUBLIC CLI11::CLI11 spdlog::spdlog)
