@@ -13,8 +13,8 @@ TEST(JournalStream, NamesTheFileByDeviceAndInode) {
 }
 
 TEST(JournalStream, MalformedValuesNameNothing) {
-  for (const char* value : {"", ":", "8:", ":1234", "8", "8:1234x", "x8:1234", "8;1234", "-8:1234",
-                            "8:1234:5"}) {
+  for (const char* value :
+       {"", ":", "8:", ":1234", "8", "8:1234x", "x8:1234", "8;1234", "-8:1234", "8:1234:5"}) {
     EXPECT_FALSE(journal_stream_is(value, 8, 1234)) << value;
   }
 }
