@@ -6,9 +6,10 @@
 # usage: deploy/install-test.sh [BUILD_DIR]        (as root; BUILD_DIR defaults to build/)
 #
 # 1. `cpack -G DEB` in BUILD_DIR makes hatchlight-renderer_*.deb and hatchlight-inputd_*.deb.
-# 2. A minimal bookworm root is made once with debootstrap from the mirror this machine's apt
-#    uses and cached as BUILD_DIR/install-test/bookworm-root.tar (reruns unpack it); the .debs'
-#    dependencies that apt downloads are cached in BUILD_DIR/install-test/apt-archives.
+# 2. A minimal bookworm root (deploy/clean-root.sh) is made once with debootstrap from the
+#    mirror this machine's apt uses and cached as BUILD_DIR/install-test/bookworm-root.tar
+#    (reruns unpack it); the .debs' dependencies that apt downloads are cached in
+#    BUILD_DIR/install-test/apt-archives.
 # 3. In a chroot (with /proc and a minimal /dev, always unmounted on exit): apt-get install
 #    ./hatchlight-*.deb, then the checks: user and group `hatchlight`, /etc/hatchlight/*.toml,
 #    and `hatchlight render --scene default` (surfaceless llvmpipe) writes a PNG.
@@ -19,31 +20,12 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$root/build}" && pwd)
 work="$build/install-test"
-tarball="$work/bookworm-root.tar"
-archives="$work/apt-archives"
-chroot_dir="$work/root"
-skip=77
 started=$(date +%s)
 
 say() { echo "install-test: $*"; }
-skip() { say "SKIPPED: $*"; exit "$skip"; }
-
-(( EUID == 0 )) || skip "needs root (debootstrap, chroot, mount)"
-
-# The Debian mirror apt uses here (deb822 URIs: or one-line deb), else deb.debian.org.
-mirror=$(grep -hoE '^(URIs:[[:space:]]*|deb[[:space:]]+)(\[[^]]*\][[:space:]]*)?https?://[^[:space:]]+/debian/?([[:space:]]|$)' \
-           /etc/apt/sources.list /etc/apt/sources.list.d/*.list /etc/apt/sources.list.d/*.sources \
-           2>/dev/null | grep -oE 'https?://[^[:space:]]+' | head -n1 || true)
-mirror=${HATCHLIGHT_DEBIAN_MIRROR:-${mirror:-http://deb.debian.org/debian}}
-mirror=${mirror%/}
-curl -fsS --max-time 20 -o /dev/null "$mirror/dists/bookworm/Release" \
-  || skip "the Debian mirror $mirror can't be reached"
-
-if ! command -v debootstrap >/dev/null; then
-  say "installing debootstrap"
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends debootstrap \
-    || skip "debootstrap is missing and can't be installed"
-fi
+clean_root_skip() { say "SKIPPED: $*"; exit 77; }
+# shellcheck source=deploy/clean-root.sh
+source "$root/deploy/clean-root.sh"
 
 # --- the packages -----------------------------------------------------------------------
 say "building the .deb packages (cpack) in $build"
@@ -55,63 +37,14 @@ rm -f "$build"/hatchlight-*.deb
 debs=("$build"/hatchlight-renderer_*.deb "$build"/hatchlight-inputd_*.deb)
 for deb in "${debs[@]}"; do [[ -f $deb ]] || { say "FAILED: cpack made no $deb"; exit 1; }; done
 
-# --- the clean root, cached -------------------------------------------------------------
-mkdir -p "$work" "$archives"
-mounts=()
-cleanup() {
-  local i
-  for (( i=${#mounts[@]}-1; i>=0; i-- )); do
-    umount "${mounts[i]}" 2>/dev/null || umount -l "${mounts[i]}" 2>/dev/null || true
-  done
-  # Remove the root only once nothing is mounted in it (never delete through a bind mount).
-  if [[ -d $chroot_dir ]] && ! grep -q " $chroot_dir/" /proc/self/mounts; then
-    rm -rf "$chroot_dir"
-  fi
-}
-trap cleanup EXIT
-# A root left behind by a killed run: unmount what is still mounted there, then start over.
-for stale in $(grep -o " $chroot_dir/[^ ]*" /proc/self/mounts | sort -r); do
-  umount -l "$stale" || true
-done
-rm -rf "$chroot_dir"
-
-if [[ ! -f $tarball ]]; then
-  say "debootstrap bookworm from $mirror (once; cached as $tarball)"
-  debootstrap --variant=minbase bookworm "$chroot_dir.new" "$mirror" >"$work/debootstrap.log" 2>&1 || {
-    tail -n 20 "$work/debootstrap.log"
-    rm -rf "$chroot_dir.new"
-    if grep -qiE 'failed to download|unable to (fetch|connect)|could not resolve|connection (refused|timed out)' \
-         "$work/debootstrap.log"; then
-      skip "debootstrap can't download from $mirror"
-    fi
-    say "FAILED: debootstrap (log: $work/debootstrap.log)"; exit 1
-  }
-  chroot "$chroot_dir.new" apt-get update -qq
-  chroot "$chroot_dir.new" apt-get clean
-  tar -C "$chroot_dir.new" -cf "$tarball.tmp" . && mv "$tarball.tmp" "$tarball"
-  rm -rf "$chroot_dir.new"
-fi
-mkdir -p "$chroot_dir"
-tar -C "$chroot_dir" -xf "$tarball"
-
-# --- the chroot: /proc, a minimal /dev, the apt cache, the packages ---------------------
-mount -t proc proc "$chroot_dir/proc"; mounts+=("$chroot_dir/proc")
-mount -t tmpfs -o mode=0755,nosuid dev "$chroot_dir/dev"; mounts+=("$chroot_dir/dev")
-for node in null:1:3 zero:1:5 full:1:7 random:1:8 urandom:1:9 tty:5:0; do
-  IFS=: read -r name major minor <<<"$node"
-  mknod -m 666 "$chroot_dir/dev/$name" c "$major" "$minor"
-done
-mkdir -p "$chroot_dir/dev/shm" "$chroot_dir/dev/pts"
-mount --bind "$archives" "$chroot_dir/var/cache/apt/archives"
-mounts+=("$chroot_dir/var/cache/apt/archives")
-cp /etc/resolv.conf "$chroot_dir/etc/resolv.conf" 2>/dev/null || true
-printf '#!/bin/sh\nexit 101\n' >"$chroot_dir/usr/sbin/policy-rc.d"  # start no services
-chmod +x "$chroot_dir/usr/sbin/policy-rc.d"
+# --- the clean root (cached) and the chroot ----------------------------------------------
+clean_root_prepare "$work"
+clean_root_chroot
+chroot_dir=$clean_root
 mkdir -p "$chroot_dir/tmp/debs"
 cp "${debs[@]}" "$chroot_dir/tmp/debs/"
 
-in_root() { chroot "$chroot_dir" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin \
-              DEBIAN_FRONTEND=noninteractive "$@"; }
+in_root() { clean_root_run "$@"; }
 inside_debs=()
 for deb in "${debs[@]}"; do inside_debs+=("/tmp/debs/${deb##*/}"); done
 install_debs() { in_root apt-get install -y -qq --no-install-recommends "${inside_debs[@]}"; }
