@@ -34,8 +34,10 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_RENDERER_PACKAGE_NAME hatchlight-renderer)
 set(CPACK_DEBIAN_DAEMON_PACKAGE_NAME hatchlight-inputd)
-set(CPACK_DEBIAN_RENDERER_PACKAGE_DEPENDS "adduser, libgl1-mesa-dri, libegl-mesa0")
-set(CPACK_DEBIAN_DAEMON_PACKAGE_DEPENDS "adduser")
+# udev: the groups the units name (video, render, input) and our rules; procps: /bin/kill,
+# the units' ExecReload (a minimal Debian root has neither, and the units fail without them).
+set(CPACK_DEBIAN_RENDERER_PACKAGE_DEPENDS "adduser, udev, procps, libgl1-mesa-dri, libegl-mesa0")
+set(CPACK_DEBIAN_DAEMON_PACKAGE_DEPENDS "adduser, udev, procps")
 set(CPACK_DEBIAN_RENDERER_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/deploy/debian/postinst
     ${PROJECT_SOURCE_DIR}/deploy/debian/renderer/conffiles)
 set(CPACK_DEBIAN_DAEMON_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/deploy/debian/postinst

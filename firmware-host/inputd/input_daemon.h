@@ -44,6 +44,8 @@ class InputDaemon {
   void step(std::chrono::milliseconds max_wait);
   // A non-looping timeline has been played and its last message acknowledged.
   bool finished() const;
+  // Every driven key with its current value (what a reload carries over to the new mapping).
+  control::Update full_state() const { return mapping_.full_state(); }
   // Replies that were errors (the renderer rejected a message).
   std::uint64_t rejected() const { return rejected_; }
 

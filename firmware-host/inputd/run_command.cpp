@@ -8,8 +8,9 @@
 
 #include <spdlog/spdlog.h>
 
-#include "control/util/monotonic_clock.h"
 #include "control/room/mqtt_settings.h"
+#include "control/util/monotonic_clock.h"
+#include "control/util/service_notifier.h"
 #include "control/transport/socket_path.h"
 #include "control/util/toml_reader.h"
 #include "inputd/device_config.h"
@@ -34,8 +35,10 @@ constexpr const char* kSourceTreeConfig = "config/inputd.toml";
 constexpr std::chrono::milliseconds kMaxWait{200};
 
 std::atomic<bool> stop_requested{false};
+std::atomic<bool> reload_requested{false};
 
 void request_stop(int) { stop_requested = true; }
+void request_reload(int) { reload_requested = true; }
 
 struct RunOptions {
   std::string config;
@@ -74,36 +77,113 @@ void warn_if_camera_enabled(const std::string& config) {
 }
 
 // The [mqtt] section (the mapping has already checked that the file parses).
-control::room::MqttSettings load_room_settings(const std::string& config) {
+control::Result<control::room::MqttSettings, std::string> load_room_settings(
+    const std::string& config) {
   toml::table root;
   try {
     root = util::parse_toml_file(config);
   } catch (const util::SourceError& error) {
-    fail(error.describe());
+    return error.describe();
   }
   auto settings =
       control::room::read_mqtt_section(root, config, control::room::MqttRole::Publisher);
-  if (!settings) fail(settings.error().describe());
+  if (!settings) return settings.error().describe();
   return std::move(settings).value();
+}
+
+// Everything inputd.toml configures, read and checked: at the start and on each SIGHUP.
+struct DaemonSettings {
+  mapping::Mapping mapping;
+  DeviceConfig devices;
+  control::room::MqttSettings room;
+#ifdef HATCHLIGHT_HAVE_CAMERA
+  camera::CameraConfig camera;
+#endif
+};
+
+// The first error found, as FILE:LINE: field: message.
+control::Result<DaemonSettings, std::string> read_settings(const std::string& config,
+                                                           const RunOptions& options) {
+  auto mapping = mapping::Mapping::load(config);
+  if (!mapping) return mapping.error().describe();
+  auto devices = load_device_config(config);
+  if (!devices) return devices.error().describe();
+  auto room = load_room_settings(config);
+  if (!room) return room.error();
+  if (options.no_socket && !room.value().enabled)
+    return "--no-socket needs [mqtt] enabled = true in " + config;
+#ifdef HATCHLIGHT_HAVE_CAMERA
+  auto camera = camera::load_camera_config(config);
+  if (!camera) return camera.error().describe();
+  return DaemonSettings{std::move(mapping).value(), std::move(devices).value(),
+                        std::move(room).value(), std::move(camera).value()};
+#else
+  warn_if_camera_enabled(config);
+  return DaemonSettings{std::move(mapping).value(), std::move(devices).value(),
+                        std::move(room).value()};
+#endif
+}
+
+// The configured devices and camera, opened.
+std::unique_ptr<LiveInputs> open_live_inputs(DaemonSettings& settings, const std::string& config) {
+#ifdef HATCHLIGHT_HAVE_CAMERA
+  const bool camera_enabled = settings.camera.enabled;
+#else
+  const bool camera_enabled = false;
+#endif
+  if (settings.devices.empty() && !camera_enabled) {
+    spdlog::warn(
+        "inputd: {} configures no [gpio], [hid] or [evdev] devices and no enabled [camera]",
+        config);
+  }
+  const auto now_ns = static_cast<std::int64_t>(control::monotonic_ns());
+  std::unique_ptr<LiveInputs> live = std::make_unique<DeviceSet>(settings.devices, now_ns);
+#ifdef HATCHLIGHT_HAVE_CAMERA
+  if (camera_enabled) {
+    for (const std::string& input :
+         {settings.camera.azimuth_input, settings.camera.elevation_input}) {
+      if (!settings.mapping.maps(input)) {
+        spdlog::warn(
+            "inputd: {}: [camera] drives input '{}', which no [input.{}] binds; it does nothing",
+            config, input, input);
+      }
+    }
+    // The device set first, then the camera: its presence is listed after the devices.
+    std::vector<std::unique_ptr<LiveInputs>> members;
+    members.push_back(std::move(live));
+    const camera::CameraConfig camera_config = settings.camera;
+    members.push_back(std::make_unique<CameraInput>(
+        camera_config,
+        [camera_config, now_ns] { return camera::open_frame_source(camera_config, now_ns); },
+        now_ns));
+    live = std::make_unique<LiveInputGroup>(std::move(members));
+  }
+#endif
+  return live;
+}
+
+std::unique_ptr<InputDaemon> start_daemon(DaemonSettings settings, const std::string& config,
+                                          std::optional<sim::Timeline> timeline,
+                                          const RunOptions& options) {
+  // A timeline stands in for the devices; without one the configured devices are opened.
+  std::unique_ptr<LiveInputs> live;
+  if (!timeline) live = open_live_inputs(settings, config);
+  try {
+    return std::make_unique<InputDaemon>(std::move(settings.mapping), std::move(timeline),
+                                         DaemonOptions{.socket_path = options.socket_path,
+                                                       .loop = options.loop,
+                                                       .local_socket = !options.no_socket,
+                                                       .room = std::move(settings.room)},
+                                         std::move(live));
+  } catch (const std::runtime_error& error) {  // e.g. [mqtt] in a build without libmosquitto
+    fail(error.what());
+  }
 }
 
 void run(const RunOptions& options) {
   const std::string config = options.config.empty() ? default_config() : options.config;
-  auto mapping = mapping::Mapping::load(config);
-  if (!mapping) fail(mapping.error().describe());
-  auto devices = load_device_config(config);
-  if (!devices) fail(devices.error().describe());
-  control::room::MqttSettings room = load_room_settings(config);
-  if (options.no_socket && !room.enabled)
-    fail("--no-socket needs [mqtt] enabled = true in " + config);
-#ifdef HATCHLIGHT_HAVE_CAMERA
-  auto camera = camera::load_camera_config(config);
-  if (!camera) fail(camera.error().describe());
-  const bool camera_enabled = camera.value().enabled;
-#else
-  const bool camera_enabled = false;
-  warn_if_camera_enabled(config);
-#endif
+  auto settings = read_settings(config, options);
+  if (!settings) fail(settings.error());
   std::optional<sim::Timeline> timeline;
   if (!options.sim.empty()) {
     auto read = sim::read_timeline(options.sim);
@@ -112,59 +192,43 @@ void run(const RunOptions& options) {
     spdlog::info("inputd: playing {} ({} events{})", options.sim, timeline->events.size(),
                  options.loop ? ", looping" : "");
   }
+  const bool playing = timeline.has_value();
 
   // Without SA_RESTART, so poll() returns at once on a signal.
   struct sigaction action {};
   action.sa_handler = request_stop;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  action.sa_handler = request_reload;
+  sigaction(SIGHUP, &action, nullptr);
 
-  // A timeline stands in for the devices; without one the configured devices are opened.
-  std::unique_ptr<LiveInputs> live;
-  if (!timeline) {
-    if (devices.value().empty() && !camera_enabled) {
-      spdlog::warn(
-          "inputd: {} configures no [gpio], [hid] or [evdev] devices and no enabled [camera]",
-          config);
+  util::ServiceNotifier service;
+  std::unique_ptr<InputDaemon> daemon =
+      start_daemon(std::move(settings).value(), config, std::move(timeline), options);
+  service.ready();
+  while (!stop_requested && !daemon->finished()) {
+    daemon->step(kMaxWait);
+    service.ping_if_due();
+    if (!reload_requested.exchange(false)) continue;
+    if (playing) {
+      spdlog::warn("reload: playing a timeline ({}); nothing re-read", options.sim);
+      continue;
     }
-    const auto now_ns = static_cast<std::int64_t>(control::monotonic_ns());
-    live = std::make_unique<DeviceSet>(std::move(devices).value(), now_ns);
-#ifdef HATCHLIGHT_HAVE_CAMERA
-    if (camera_enabled) {
-      for (const std::string& input :
-           {camera.value().azimuth_input, camera.value().elevation_input}) {
-        if (!mapping.value().maps(input)) {
-          spdlog::warn(
-              "inputd: {}: [camera] drives input '{}', which no [input.{}] binds; it does nothing",
-              config, input, input);
-        }
-      }
-      // The device set first, then the camera: its presence is listed after the devices.
-      std::vector<std::unique_ptr<LiveInputs>> members;
-      members.push_back(std::move(live));
-      const camera::CameraConfig camera_config = camera.value();
-      // The camera's loss timeout runs from now, not from before the device scan (which can
-      // take a while): a stale start would report a loss before the first frame was due.
-      members.push_back(std::make_unique<CameraInput>(
-          camera_config,
-          [camera_config, now_ns] { return camera::open_frame_source(camera_config, now_ns); },
-          static_cast<std::int64_t>(control::monotonic_ns())));
-      live = std::make_unique<LiveInputGroup>(std::move(members));
+    service.reloading();
+    auto next = read_settings(config, options);
+    if (!next) {
+      spdlog::error("reload: {}; keeping the running settings", next.error());
+    } else {
+      // The knobs keep their places: the new mapping starts from the values the old one drove,
+      // so the renderer's full state on reconnect is what it showed before the reload.
+      next.value().mapping.carry_over(daemon->full_state());
+      daemon.reset();  // devices closed (and evdev grabs released) before they are opened again
+      daemon = start_daemon(std::move(next).value(), config, std::nullopt, options);
+      spdlog::info("reload: {} re-read", config);
     }
-#endif
+    service.ready();
   }
-  std::optional<InputDaemon> daemon;
-  try {
-    daemon.emplace(std::move(mapping).value(), std::move(timeline),
-                   DaemonOptions{.socket_path = options.socket_path,
-                                 .loop = options.loop,
-                                 .local_socket = !options.no_socket,
-                                 .room = std::move(room)},
-                   std::move(live));
-  } catch (const std::runtime_error& error) {  // e.g. [mqtt] in a build without libmosquitto
-    fail(error.what());
-  }
-  while (!stop_requested && !daemon->finished()) daemon->step(kMaxWait);
+  service.stopping();
   if (daemon->rejected() > 0) {
     fail("the renderer rejected " + std::to_string(daemon->rejected()) + " message(s)");
   }

@@ -338,6 +338,26 @@ bool Mapping::maps(std::string_view input) const {
 
 control::Update Mapping::full_state() const { return values_; }
 
+void Mapping::carry_over(const control::Update& previous) {
+  for (control::Assignment& current : values_) {
+    auto old = std::find_if(previous.begin(), previous.end(),
+                            [&](const control::Assignment& a) { return a.key == current.key; });
+    if (old == previous.end() || old->value.index() != current.value.index()) continue;
+    control::Value carried = old->value;
+    for (const Binding& binding : bindings_) {
+      if (binding.spec->key != current.key) continue;
+      const bool numeric =
+          binding.action == Binding::Action::Step || binding.action == Binding::Action::Absolute;
+      if (numeric) carried = step_value(binding, as_double(carried));
+      const bool listed = binding.action != Binding::Action::Cycle ||
+                          std::find(binding.cycle.begin(), binding.cycle.end(),
+                                    std::get<std::string>(carried)) != binding.cycle.end();
+      if (!listed) carried = current.value;
+    }
+    current.value = std::move(carried);
+  }
+}
+
 control::Update Mapping::apply(const InputEvent& event) {
   control::Update changed;
   for (const Binding& binding : bindings_) {

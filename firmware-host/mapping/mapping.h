@@ -56,6 +56,10 @@ class Mapping {
   // Every driven key with its current value: what a (re)connect sends first.
   control::Update full_state() const;
 
+  // Takes the values of `previous` (an earlier mapping's full_state) for the keys both drive,
+  // held to this mapping's ranges: a re-read config keeps the knobs where they were.
+  void carry_over(const control::Update& previous);
+
   bool maps(std::string_view input) const;
   const std::vector<Binding>& bindings() const { return bindings_; }
 

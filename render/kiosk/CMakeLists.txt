@@ -1,6 +1,6 @@
 # The kiosk's runtime: an exhibit (scene, renderer, controls), its settings file, the loop that
 # serves the control socket and draws only what changed, attract mode, the room of kiosks,
-# technique=auto, systemd notification and the mixed-reality plate feed. The subcommands in
+# technique=auto and the mixed-reality plate feed. The subcommands in
 # app/ drive it.
 
 # Pure pieces: attract-mode drift and the settings file (parse, reload diff).
@@ -9,14 +9,11 @@ hatchlight_layer(hl_kiosk_settings)
 target_link_libraries(hl_kiosk_settings PUBLIC hl_room hl_scene PRIVATE hl_toml spdlog::spdlog)
 
 add_library(hl_kiosk STATIC exhibit.cpp scene_load.cpp auto_technique.cpp kiosk_loop.cpp
-                            room_member.cpp service_notifier.cpp)
+                            room_member.cpp)
 hatchlight_layer(hl_kiosk)
 target_link_libraries(hl_kiosk PUBLIC hl_kiosk_settings hl_frame hl_platform hl_style hl_bench
-                      hl_transport hl_room hl_room_link hl_image PRIVATE spdlog::spdlog)
-if(HATCHLIGHT_HAVE_SYSTEMD)
-  target_compile_definitions(hl_kiosk PRIVATE HATCHLIGHT_HAVE_SYSTEMD)
-  target_link_libraries(hl_kiosk PRIVATE PkgConfig::SYSTEMD)
-endif()
+                      hl_transport hl_room hl_room_link hl_image hl_service_notifier
+                      PRIVATE spdlog::spdlog)
 # mode=mixed: plates from a video file, image sequence or camera (the camera's frame sources).
 if(HATCHLIGHT_HAVE_MR AND HATCHLIGHT_HAVE_CAMERA)
   target_sources(hl_kiosk PRIVATE plate_feed.cpp)

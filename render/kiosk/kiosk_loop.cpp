@@ -346,7 +346,9 @@ int KioskLoop::run() {
       signalfd_siginfo info{};
       (void)!read(signal_fd, &info, sizeof info);
       if (info.ssi_signo == SIGHUP) {
+        service_.reloading();
         reload();
+        service_.ready();
       } else {
         spdlog::info("signal {}: stopping", info.ssi_signo);
         service_.stopping();

@@ -17,7 +17,7 @@
 #include "kiosk/renderer_config.h"
 #include "kiosk/room_member.h"
 #include "kiosk/scene_load.h"
-#include "kiosk/service_notifier.h"
+#include "control/util/service_notifier.h"
 #include "control/transport/server.h"
 #include "frame/frame_stats.h"
 
@@ -69,7 +69,7 @@ class KioskLoop final : public control::RequestHandler {
   KioskOptions options_;
   control::ControlServer server_;
   frame::FrameStats stats_;
-  ServiceNotifier service_;
+  util::ServiceNotifier service_;
   AttractMode attract_;
   uint64_t started_ns_;
   std::deque<uint64_t> recent_frame_end_ns_;  // the last second's frames, for fps

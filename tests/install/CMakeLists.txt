@@ -7,3 +7,15 @@ set_tests_properties(install_deb_in_clean_debian12 PROPERTIES
   SKIP_RETURN_CODE 77
   RUN_SERIAL TRUE
   TIMEOUT 1800)
+
+# The shipped units under systemd (booted in the clean root) with all their hardening: score,
+# start, journal priorities, reload, end to end, crash and watchdog. Uses the .debs above.
+add_test(NAME service_units_hardened
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/service_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(service_units_hardened PROPERTIES
+  LABELS install
+  SKIP_RETURN_CODE 77
+  RUN_SERIAL TRUE
+  FIXTURES_REQUIRED hatchlight_debs
+  TIMEOUT 900)
+set_tests_properties(install_deb_in_clean_debian12 PROPERTIES FIXTURES_SETUP hatchlight_debs)

@@ -128,7 +128,11 @@ ControlServer::ControlServer(ServerOptions options) : options_(std::move(options
     socket_ino_ = info.st_ino;
   }
   if (chmod(path.c_str(), 0660) != 0) throw_errno(errno, "chmod " + path);
-  if (options_.allowed_gid && chown(path.c_str(), static_cast<uid_t>(-1), *options_.allowed_gid)) {
+  // The socket already has the service's own group (Group=hatchlight): no chown, which the
+  // unit's system call filter refuses.
+  const bool has_group = info.st_ino != 0 && options_.allowed_gid == info.st_gid;
+  if (options_.allowed_gid && !has_group &&
+      chown(path.c_str(), static_cast<uid_t>(-1), *options_.allowed_gid)) {
     spdlog::warn("control: cannot give {} to group {}: {}", path, *options_.allowed_gid,
                  std::strerror(errno));
   }

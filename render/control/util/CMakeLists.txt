@@ -12,3 +12,12 @@ target_link_libraries(hl_toml PUBLIC hl_util PkgConfig::TOMLPP glm::glm)
 add_library(hl_logging STATIC logging.cpp)
 hatchlight_layer(hl_logging)
 target_link_libraries(hl_logging PUBLIC CLI11::CLI11 spdlog::spdlog)
+
+# hl_service_notifier: sd_notify readiness, reload and watchdog for both programs' services.
+add_library(hl_service_notifier STATIC service_notifier.cpp)
+hatchlight_layer(hl_service_notifier)
+target_link_libraries(hl_service_notifier PRIVATE hl_util)
+if(HATCHLIGHT_HAVE_SYSTEMD)
+  target_compile_definitions(hl_service_notifier PRIVATE HATCHLIGHT_HAVE_SYSTEMD)
+  target_link_libraries(hl_service_notifier PRIVATE PkgConfig::SYSTEMD)
+endif()

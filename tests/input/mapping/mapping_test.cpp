@@ -51,6 +51,59 @@ range = [5.0, 85.0]
   EXPECT_EQ(mapping.apply(turn("knob1", -1000)), (Update{{"light.elevation", 5.0}}));
 }
 
+TEST(Mapping, ReloadCarriesTheKnobsOverWithinTheNewRanges) {
+  Mapping before = parse_ok(R"(
+[input.knob0]
+key = "light.azimuth"
+action = "step"
+step = 10.0
+initial = 0.0
+[input.knob1]
+key = "light.elevation"
+action = "step"
+step = 5
+mode = "clamp"
+range = [5.0, 85.0]
+[input.button0]
+key = "technique"
+action = "cycle"
+values = ["pcf", "map", "pcss"]
+)");
+  before.apply(turn("knob0", 4));
+  before.apply(turn("knob1", 100));
+  before.apply(press("button0"));
+  before.apply(press("button0"));
+  ASSERT_EQ(before.full_state(), (Update{{"light.azimuth", 40.0},
+                                         {"light.elevation", 85.0},
+                                         {"technique", std::string("pcss")}}));
+  // The re-read file narrows the elevation, drops pcss from the cycle, adds a key.
+  Mapping after = parse_ok(R"(
+[input.knob0]
+key = "light.azimuth"
+action = "step"
+step = 5.0
+[input.knob1]
+key = "light.elevation"
+action = "step"
+step = 5
+mode = "clamp"
+range = [10.0, 60.0]
+[input.button0]
+key = "technique"
+action = "cycle"
+values = ["pcf", "map"]
+[input.button1]
+key = "glow.enabled"
+action = "toggle"
+)");
+  after.carry_over(before.full_state());
+  EXPECT_EQ(after.full_state(), (Update{{"light.azimuth", 40.0},
+                                        {"light.elevation", 60.0},
+                                        {"technique", std::string("pcf")},
+                                        {"glow.enabled", false}}));
+  EXPECT_EQ(after.apply(turn("knob0", 1)), (Update{{"light.azimuth", 45.0}}));
+}
+
 TEST(Mapping, IntKeysStayIntegers) {
   Mapping mapping = parse_ok("[input.knob2]\nkey = \"pcf.taps\"\naction = \"step\"\nstep = 4\n");
   EXPECT_EQ(mapping.apply(turn("knob2", 2)), (Update{{"pcf.taps", std::int64_t{16}}}));

@@ -1,4 +1,4 @@
-#include "kiosk/service_notifier.h"
+#include "control/util/service_notifier.h"
 
 #include "control/util/monotonic_clock.h"
 
@@ -6,7 +6,7 @@
 #include <systemd/sd-daemon.h>
 #endif
 
-namespace hatchlight::app {
+namespace hatchlight::util {
 
 #ifdef HATCHLIGHT_HAVE_SYSTEMD
 ServiceNotifier::ServiceNotifier() {
@@ -15,6 +15,7 @@ ServiceNotifier::ServiceNotifier() {
   last_ping_ns_ = control::monotonic_ns();
 }
 void ServiceNotifier::ready() { sd_notify(0, "READY=1"); }
+void ServiceNotifier::reloading() { sd_notify(0, "RELOADING=1"); }
 void ServiceNotifier::stopping() { sd_notify(0, "STOPPING=1"); }
 void ServiceNotifier::ping_if_due() {
   if (watchdog_interval_ns_ == 0) return;
@@ -26,6 +27,7 @@ void ServiceNotifier::ping_if_due() {
 #else
 ServiceNotifier::ServiceNotifier() = default;
 void ServiceNotifier::ready() {}
+void ServiceNotifier::reloading() {}
 void ServiceNotifier::stopping() {}
 void ServiceNotifier::ping_if_due() {}
 #endif
@@ -37,4 +39,4 @@ int ServiceNotifier::poll_timeout_ms() const {
   return int((watchdog_interval_ns_ - elapsed) / 1000000) + 1;
 }
 
-}  // namespace hatchlight::app
+}  // namespace hatchlight::util

@@ -1,14 +1,17 @@
 #pragma once
-// Tells systemd (Type=notify) that the kiosk is up and keeps its watchdog fed. Without
-// libsystemd in the build, or outside systemd, it does nothing.
+// Tells systemd (Type=notify) that a service is up, reloading or stopping, and keeps its
+// watchdog fed; both programs' services use it. Without libsystemd in the build, or outside
+// systemd, it does nothing.
 #include <cstdint>
 
-namespace hatchlight::app {
+namespace hatchlight::util {
 
 class ServiceNotifier {
  public:
   ServiceNotifier();
   void ready();
+  // Re-reading its settings (systemctl reload waits for the ready() that follows).
+  void reloading();
   void stopping();
   // How long poll() may sleep before the next watchdog ping is due; -1 = no watchdog.
   int poll_timeout_ms() const;
@@ -19,4 +22,4 @@ class ServiceNotifier {
   uint64_t last_ping_ns_ = 0;
 };
 
-}  // namespace hatchlight::app
+}  // namespace hatchlight::util
