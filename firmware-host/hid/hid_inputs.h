@@ -5,7 +5,7 @@
 //   absolute usage (X, Slider, …) -> Position with the field's logical range, on change only
 //   absolute usage with a wrapping-counter quirk (a jog wheel that counts mod N) -> Turn
 //   Button page                   -> Press / Release on change (absent from an array = up)
-// Pure: the hidraw backend hands it reports and their times; tests hand it recordings.
+// Pure: the hidapi backend hands it reports and their times; tests hand it recordings.
 #include <cstdint>
 #include <optional>
 #include <set>

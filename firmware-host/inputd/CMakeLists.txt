@@ -5,6 +5,7 @@ add_library(hl_inputd_core
   long_press_detector.cpp
   device_config.cpp
   device_quirks.cpp
+  hid_matching.cpp
   hid_source.cpp
   evdev_source.cpp
   device_set.cpp

@@ -6,9 +6,14 @@
 #include <spdlog/spdlog.h>
 
 #include "hid/report_descriptor.h"
+#include "hid/sysfs_report_descriptor.h"
 #include "hotplug/device_nodes.h"
 #include "inputd/evdev_source.h"
+#include "inputd/hid_matching.h"
 #include "inputd/hid_source.h"
+#ifdef HATCHLIGHT_HAVE_HIDAPI
+#include "hid/hidapi_backend.h"
+#endif
 #ifdef HATCHLIGHT_HAVE_GPIOD
 #include "inputd/gpio_knob_source.h"
 #endif
@@ -21,6 +26,28 @@ namespace hatchlight::inputd {
 namespace {
 // Without a udev monitor, how often to look again for a missing device.
 constexpr std::int64_t kRescanIntervalNs = 2'000'000'000;
+
+std::vector<hid::HidDeviceEntry> enumerate_hid() {
+#ifdef HATCHLIGHT_HAVE_HIDAPI
+  try {
+    return hid::enumerate_hid_devices();
+  } catch (const std::runtime_error& error) {
+    spdlog::warn("inputd: {}", error.what());
+  }
+#else
+  spdlog::debug("inputd: built without hidapi: no HID controllers");
+#endif
+  return {};
+}
+
+std::unique_ptr<hid::ReportReader> open_hid_device(const std::string& path) {
+#ifdef HATCHLIGHT_HAVE_HIDAPI
+  return hid::HidapiDevice::open_path(path);
+#else
+  throw std::runtime_error("hid: cannot open " + path + ": built without hidapi");
+#endif
+}
+
 }  // namespace
 
 DeviceSet::DeviceSet(DeviceConfig config, std::int64_t now_ns) : config_(std::move(config)) {
@@ -123,8 +150,15 @@ void DeviceSet::rescan(std::int64_t now_ns) {
   };
   for (const auto& device : config_.gpio)
     open_slot([&](const auto& d) { return open_gpio(d); }, device);
-  for (const auto& device : config_.hid)
-    open_slot([&](const auto& d) { return open_hid(d); }, device);
+  std::optional<std::vector<hid::HidDeviceEntry>> hid_devices;  // listed once, when needed
+  for (const auto& device : config_.hid) {
+    open_slot(
+        [&](const auto& d) {
+          if (!hid_devices) hid_devices = enumerate_hid();
+          return open_hid(d, *hid_devices);
+        },
+        device);
+  }
   for (const auto& device : config_.evdev)
     open_slot([&](const auto& d) { return open_evdev(d); }, device);
   next_rescan_ns_ = missing ? now_ns + kRescanIntervalNs : 0;
@@ -150,20 +184,26 @@ std::unique_ptr<EventSource> DeviceSet::open_gpio(
 #endif
 }
 
-std::unique_ptr<EventSource> DeviceSet::open_hid(const HidControllerDevice& device) const {
-  for (const std::string& path : hotplug::list_device_nodes("/dev", "hidraw")) {
-    if (node_in_use(path)) continue;
+std::unique_ptr<EventSource> DeviceSet::open_hid(
+    const HidControllerDevice& device, std::span<const hid::HidDeviceEntry> enumerated) const {
+  for (const HidCandidate& candidate : hid_candidates(device, enumerated)) {
+    if (node_in_use(candidate.path)) continue;
     try {
-      hid::HidrawNode node(path);
       hid::ReportDescriptor descriptor =
-          hid::parse_report_descriptor(node.info().report_descriptor);
+          hid::parse_report_descriptor(hid::read_sysfs_report_descriptor(candidate.path));
       std::optional<std::vector<hid::HidRoute>> routes =
-          hid_routes_for(device, descriptor, node.info().vendor_id, node.info().product_id);
-      if (!routes) continue;
-      return std::make_unique<HidSource>(std::move(node), std::move(descriptor),
-                                         std::move(*routes));
+          hid_routes_for(device, descriptor, candidate.vendor_id, candidate.product_id);
+      if (!routes) {
+        spdlog::debug("inputd: hid.{}: skipping {}: reports none of the configured usages",
+                      device.name, candidate.describe());
+        continue;
+      }
+      spdlog::debug("inputd: hid.{}: opening {}", device.name, candidate.describe());
+      return std::make_unique<HidSource>(open_hid_device(candidate.path), candidate.path,
+                                         std::move(descriptor), std::move(*routes));
     } catch (const std::runtime_error& error) {  // no permission, or a descriptor we cannot parse
-      spdlog::debug("inputd: hid.{}: skipping {}: {}", device.name, path, error.what());
+      spdlog::debug("inputd: hid.{}: skipping {}: {}", device.name, candidate.describe(),
+                    error.what());
     }
   }
   return nullptr;

@@ -5,9 +5,11 @@
 // device loses no control state: the mapping holds the absolute values.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "hid/hid_device_entry.h"
 #include "hotplug/presence_reporter.h"
 #include "inputd/device_config.h"
 #include "inputd/event_source.h"
@@ -37,7 +39,9 @@ class DeviceSet : public LiveInputs {
   };
   void rescan(std::int64_t now_ns);
   std::unique_ptr<EventSource> open_gpio(const GpioKnobDevice& device) const;
-  std::unique_ptr<EventSource> open_hid(const HidControllerDevice& device) const;
+  // `enumerated`: what hidapi lists now, shared by every [hid.*] device of one rescan.
+  std::unique_ptr<EventSource> open_hid(const HidControllerDevice& device,
+                                        std::span<const hid::HidDeviceEntry> enumerated) const;
   std::unique_ptr<EventSource> open_evdev(const EvdevInputDevice& device) const;
   bool node_in_use(const std::string& node) const;
 

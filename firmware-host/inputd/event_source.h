@@ -18,7 +18,7 @@ class EventSource {
   // One of fds() is readable: reads all that is pending.
   virtual std::vector<mapping::TimedInput> on_readable(std::int64_t now_ns) = 0;
   // Decoder timers (reorder window, debounce) due by now_ns; a source whose kernel events
-  // are already decoded (evdev, hidraw) has none.
+  // are already decoded (evdev, HID) has none.
   virtual std::vector<mapping::TimedInput> advance_to(std::int64_t /*now_ns*/) { return {}; }
   virtual std::optional<std::int64_t> next_deadline_ns() const { return std::nullopt; }
   virtual bool gone() const = 0;

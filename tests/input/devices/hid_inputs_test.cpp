@@ -10,7 +10,7 @@
 #include "hid/hid_usage_name.h"
 #include "inputd/device_config.h"
 #include "inputd/device_quirks.h"
-#include "inputd/hid_source.h"
+#include "inputd/hid_matching.h"
 #include "knob_box_descriptor.h"
 
 namespace hatchlight::hid {
