@@ -1,8 +1,9 @@
 #pragma once
-// The configured devices, live: enumerated at start, reopened when they come back (libudev
-// monitor where built with it, else a rescan every few seconds while one is missing), dropped
-// on a read error (an unplug). Absence is logged once per device, not every rescan. Losing a
-// device loses no control state: the mapping holds the absolute values.
+// The configured devices, live: enumerated at start (HID controllers with hidapi's
+// hid_enumerate), reopened when they come back (libudev monitor where built with it, else a
+// rescan every few seconds while one is missing), dropped on a read error (an unplug). Absence
+// is logged once per device, not every rescan. Losing a device loses no control state: the
+// mapping holds the absolute values.
 #include <cstdint>
 #include <memory>
 #include <span>
