@@ -30,7 +30,15 @@ constexpr std::int64_t kRescanIntervalNs = 2'000'000'000;
 std::vector<hid::HidDeviceEntry> enumerate_hid() {
 #ifdef HATCHLIGHT_HAVE_HIDAPI
   try {
-    return hid::enumerate_hid_devices();
+    std::vector<hid::HidDeviceEntry> listed = hid::enumerate_hid_devices();
+    // What hidapi sees, for a technician matching a [hid.*] table to a controller.
+    spdlog::debug("inputd: hidapi lists {} HID collection(s)", listed.size());
+    for (const hid::HidDeviceEntry& entry : listed) {
+      spdlog::debug("inputd: hidapi: {} {:04x}:{:04x} usage 0x{:04x}:0x{:04x} \"{}\"", entry.path,
+                    entry.vendor_id, entry.product_id, entry.usage_page, entry.usage,
+                    entry.product);
+    }
+    return listed;
   } catch (const std::runtime_error& error) {
     spdlog::warn("inputd: {}", error.what());
   }
@@ -141,26 +149,37 @@ void DeviceSet::rescan(std::int64_t now_ns) {
   auto open_slot = [&](auto open, const auto& device) {
     Slot& slot = slots_[index++];
     if (slot.source) return;
-    slot.source = open(device);
+    Reasons why;
+    slot.source = open(device, why);
     const std::optional<hotplug::PresenceChange> change =
         presence_.observe(slot.label, slot.source != nullptr);
-    if (slot.source && change) spdlog::info("inputd: {} on {}", slot.label, slot.source->node());
-    if (!slot.source && change) spdlog::warn("inputd: {} absent; waiting for it", slot.label);
-    missing = missing || !slot.source;
+    if (slot.source) {
+      if (change) spdlog::info("inputd: {} on {}", slot.label, slot.source->node());
+      slot.explained.clear();
+      return;
+    }
+    missing = true;
+    if (change) spdlog::warn("inputd: {} absent; waiting for it", slot.label);
+    if (why.empty()) why.push_back("no matching device is present");
+    std::string explained;
+    for (const std::string& reason : why) explained += reason + "\n";
+    if (explained == slot.explained) return;
+    for (const std::string& reason : why) spdlog::info("inputd: {}: {}", slot.label, reason);
+    slot.explained = std::move(explained);
   };
   for (const auto& device : config_.gpio)
-    open_slot([&](const auto& d) { return open_gpio(d); }, device);
+    open_slot([&](const auto& d, Reasons& why) { return open_gpio(d, why); }, device);
   std::optional<std::vector<hid::HidDeviceEntry>> hid_devices;  // listed once, when needed
   for (const auto& device : config_.hid) {
     open_slot(
-        [&](const auto& d) {
+        [&](const auto& d, Reasons& why) {
           if (!hid_devices) hid_devices = enumerate_hid();
-          return open_hid(d, *hid_devices);
+          return open_hid(d, *hid_devices, why);
         },
         device);
   }
   for (const auto& device : config_.evdev)
-    open_slot([&](const auto& d) { return open_evdev(d); }, device);
+    open_slot([&](const auto& d, Reasons& why) { return open_evdev(d, why); }, device);
   next_rescan_ns_ = missing ? now_ns + kRescanIntervalNs : 0;
 }
 
@@ -169,23 +188,24 @@ bool DeviceSet::node_in_use(const std::string& node) const {
                      [&](const Slot& slot) { return slot.source && slot.source->node() == node; });
 }
 
-std::unique_ptr<EventSource> DeviceSet::open_gpio(
-    [[maybe_unused]] const GpioKnobDevice& device) const {
+std::unique_ptr<EventSource> DeviceSet::open_gpio([[maybe_unused]] const GpioKnobDevice& device,
+                                                  Reasons& why) const {
 #ifdef HATCHLIGHT_HAVE_GPIOD
   try {
     return std::make_unique<GpioKnobSource>(device);
-  } catch (const std::runtime_error& error) {
-    spdlog::debug("inputd: gpio.{}: {}", device.name, error.what());
+  } catch (const std::runtime_error& error) {  // the chip absent or refused, a line busy
+    why.push_back(error.what());
     return nullptr;
   }
 #else
-  spdlog::debug("inputd: gpio.{}: built without libgpiod", device.name);
+  why.push_back("this build has no GPIO support (libgpiod was not found when it was built)");
   return nullptr;
 #endif
 }
 
-std::unique_ptr<EventSource> DeviceSet::open_hid(
-    const HidControllerDevice& device, std::span<const hid::HidDeviceEntry> enumerated) const {
+std::unique_ptr<EventSource> DeviceSet::open_hid(const HidControllerDevice& device,
+                                                 std::span<const hid::HidDeviceEntry> enumerated,
+                                                 Reasons& why) const {
   for (const HidCandidate& candidate : hid_candidates(device, enumerated)) {
     if (node_in_use(candidate.path)) continue;
     try {
@@ -194,22 +214,21 @@ std::unique_ptr<EventSource> DeviceSet::open_hid(
       std::optional<std::vector<hid::HidRoute>> routes =
           hid_routes_for(device, descriptor, candidate.vendor_id, candidate.product_id);
       if (!routes) {
-        spdlog::debug("inputd: hid.{}: skipping {}: reports none of the configured usages",
-                      device.name, candidate.describe());
+        why.push_back(candidate.describe() + ": reports none of the configured usages");
         continue;
       }
       spdlog::debug("inputd: hid.{}: opening {}", device.name, candidate.describe());
       return std::make_unique<HidSource>(open_hid_device(candidate.path), candidate.path,
                                          std::move(descriptor), std::move(*routes));
     } catch (const std::runtime_error& error) {  // no permission, or a descriptor we cannot parse
-      spdlog::debug("inputd: hid.{}: skipping {}: {}", device.name, candidate.describe(),
-                    error.what());
+      why.push_back(candidate.describe() + ": " + error.what());
     }
   }
   return nullptr;
 }
 
-std::unique_ptr<EventSource> DeviceSet::open_evdev(const EvdevInputDevice& device) const {
+std::unique_ptr<EventSource> DeviceSet::open_evdev(const EvdevInputDevice& device,
+                                                   Reasons& why) const {
   for (const std::string& path : hotplug::list_device_nodes("/dev/input", "event")) {
     if (node_in_use(path)) continue;
     try {
@@ -218,8 +237,8 @@ std::unique_ptr<EventSource> DeviceSet::open_evdev(const EvdevInputDevice& devic
       if (device.grab) node.grab();
       evdev::EvdevRoutes routes = evdev_routes_for(device, node.info());
       return std::make_unique<EvdevSource>(std::move(node), std::move(routes));
-    } catch (const std::runtime_error& error) {
-      spdlog::debug("inputd: evdev.{}: skipping {}: {}", device.name, path, error.what());
+    } catch (const std::runtime_error& error) {  // no permission, or grabbed by another program
+      why.push_back(error.what());               // names the node
     }
   }
   return nullptr;

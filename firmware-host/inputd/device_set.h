@@ -2,7 +2,9 @@
 // The configured devices, live: enumerated at start (HID controllers with hidapi's
 // hid_enumerate), reopened when they come back (libudev monitor where built with it, else a
 // rescan every few seconds while one is missing), dropped on a read error (an unplug). Absence
-// is logged once per device, not every rescan. Losing a device loses no control state: the
+// is logged once per device, not every rescan, as a warning; why each candidate node was
+// refused (permission, busy, other usages) or that none is present follows at info, again
+// once until the reason changes. Losing a device loses no control state: the
 // mapping holds the absolute values.
 #include <cstdint>
 #include <memory>
@@ -37,13 +39,17 @@ class DeviceSet : public LiveInputs {
   struct Slot {
     std::string label;  // "hid.dial", for logs
     std::unique_ptr<EventSource> source;
+    std::string explained = {};  // the reasons last logged for its absence
   };
+  // Why a device is not open: one line per node refused, or that no node is there.
+  using Reasons = std::vector<std::string>;
   void rescan(std::int64_t now_ns);
-  std::unique_ptr<EventSource> open_gpio(const GpioKnobDevice& device) const;
+  std::unique_ptr<EventSource> open_gpio(const GpioKnobDevice& device, Reasons& why) const;
   // `enumerated`: what hidapi lists now, shared by every [hid.*] device of one rescan.
   std::unique_ptr<EventSource> open_hid(const HidControllerDevice& device,
-                                        std::span<const hid::HidDeviceEntry> enumerated) const;
-  std::unique_ptr<EventSource> open_evdev(const EvdevInputDevice& device) const;
+                                        std::span<const hid::HidDeviceEntry> enumerated,
+                                        Reasons& why) const;
+  std::unique_ptr<EventSource> open_evdev(const EvdevInputDevice& device, Reasons& why) const;
   bool node_in_use(const std::string& node) const;
 
   DeviceConfig config_;

@@ -33,6 +33,16 @@ grep -q '^<[0-7]>\[\?[0-9]\{4\}-' "$work/default.log" && fail "a line with its o
 grep -q '^<4>inputd: .* absent' "$work/default.log" || fail "no absent device at warning priority"
 grep -q '^<6>inputd: ' "$work/default.log" || fail "no info line"
 grep -q '^<7>' "$work/default.log" && fail "debug lines at the default level"
+# Each absent device is explained at info, once: why its candidates were refused, or that none
+# is there (this machine has no GPIO chip, HID controller or PowerMate).
+for device in gpio.knob0 hid.dial evdev.powermate evdev.rotary; do
+  n=$(grep -c "^<6>inputd: $device: " "$work/default.log" || true)
+  (( n >= 1 )) || fail "$device's absence is not explained at info"
+  (( n == $(grep "^<6>inputd: $device: " "$work/default.log" | sort -u | wc -l) )) \
+    || fail "$device's reason repeated"
+done
+grep -q '^<6>inputd: gpio.knob0: gpio: cannot open chip' "$work/default.log" \
+  || fail "the GPIO chip's absence is not the reason given"
 
 inputd_as_journal "$work/debug.log" SPDLOG_LEVEL=debug
 grep -q '^<7>' "$work/debug.log" || fail "SPDLOG_LEVEL=debug wrote no debug line"
