@@ -1,4 +1,6 @@
 // hatchlight-inputd: turns knobs, HID controllers and sim timelines into control messages.
+#include <string>
+
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -12,6 +14,7 @@ int main(int argc, char** argv) {
   // decode-hid print their output there).
   spdlog::set_default_logger(spdlog::stderr_color_mt("hatchlight-inputd"));
   CLI::App app{"hatchlight-inputd: knobs, HID controllers and sim timelines into control messages"};
+  app.set_version_flag("--version", std::string("hatchlight-inputd ") + HATCHLIGHT_VERSION);
   app.require_subcommand(1);
   hatchlight::inputd::add_run_command(app);
   hatchlight::gpio::add_replay_gpio_command(app);

@@ -12,6 +12,9 @@ target_link_libraries(hl_reference_command PUBLIC CLI11::CLI11 hl_scene_view_cli
                       hl_scene PRIVATE spdlog::spdlog)
 
 add_executable(hatchlight main.cpp render_command.cpp run_command.cpp bench_command.cpp)
+# `hatchlight --version`; only main.cpp sees it, so a new version recompiles one file.
+set_property(SOURCE main.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             HATCHLIGHT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hatchlight PRIVATE hl_kiosk hl_ctl hl_reference_command hl_scene_view_cli
                       hl_bench CLI11::CLI11)
 # build/render/hatchlight, where deploy/demo.sh and the README's commands find it.

@@ -20,6 +20,7 @@
 #include "control/util/monotonic_clock.h"
 #include "control/protocol.h"
 #include "control/transport/socket_path.h"
+#include "control/vocabulary.h"
 
 namespace hatchlight::app {
 
@@ -132,6 +133,16 @@ void run_screenshot(const CtlOptions& options) {
   std::cout << "wrote " << options.screenshot_path << " (" << response.png.size() << " bytes)\n";
 }
 
+// The vocabulary, one key a line, tab-separated: key, type, range (or choices, '|'-separated),
+// unit, default, help. Needs no renderer: the bash completion and the man page read it.
+void run_keys() {
+  for (const control::KeySpec& spec : control::vocabulary()) {
+    std::cout << spec.key << '\t' << control::type_name(spec.type) << '\t'
+              << control::describe_range(spec) << '\t' << spec.unit << '\t'
+              << control::format_value(spec.default_value) << '\t' << spec.help << '\n';
+  }
+}
+
 }  // namespace
 
 void add_ctl_command(CLI::App& app) {
@@ -159,6 +170,10 @@ void add_ctl_command(CLI::App& app) {
   CLI::App* screenshot = ctl->add_subcommand("screenshot", "save the next frame as PNG");
   screenshot->add_option("file", options->screenshot_path, "output PNG path")->required();
   screenshot->callback([options] { run_screenshot(*options); });
+
+  CLI::App* keys = ctl->add_subcommand(
+      "keys", "list the control keys (key, type, range, unit, default, help; tab-separated)");
+  keys->callback(run_keys);
 
   add_ctl_room_command(*ctl);
 }

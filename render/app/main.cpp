@@ -1,5 +1,6 @@
 // hatchlight: the renderer. Its subcommands: docs/architecture.md, "Where a change goes".
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/cfg/env.h>
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("%^%l%$ %v");
   spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug for diagnosis (and the room test)
   CLI::App app("hatchlight: real-time pen-and-ink shadows for exhibits");
+  app.set_version_flag("--version", std::string("hatchlight ") + HATCHLIGHT_VERSION);
   app.require_subcommand(1);
   hatchlight::app::add_run_command(app);
   hatchlight::app::add_render_command(app);
