@@ -1,10 +1,25 @@
 # Debian packages via CPack: `cpack -G DEB` in the build folder makes
-#   hatchlight-renderer_<version>_<arch>.deb  (hatchlight, scenes, renderer config, unit)
+#   hatchlight-renderer_<version>_<arch>.deb  (hatchlight, scenes, renderer config, units)
 #   hatchlight-inputd_<version>_<arch>.deb    (hatchlight-inputd, mapping, sim timelines, unit, udev rules)
-# Both create the `hatchlight` system user and group on install (deploy/debian/postinst).
+# Build `hatchlight hatchlight-inputd hatchlight-man` first (cpack's install step builds
+# nothing: CMAKE_SKIP_INSTALL_ALL_DEPENDENCY).
+# Each package has its maintainer scripts (deploy/debian/{postinst,prerm,postrm}.in, filled in
+# per package below): the shared `hatchlight` user and group, its units enabled and started
+# as debhelper would, purge removes what the package made. Conffiles: deploy/debian/*/conffiles.
+# Each ships copyright, changelog.Debian.gz and its lintian overrides; deploy/install-test.sh
+# checks the lot in a clean Debian 12 root, lintian included.
 include(GNUInstallDirs)
+include(ManPages)
 # `cpack` / `make install` need only the installed targets built, not the whole test suite.
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+
+# The packages' version: HATCHLIGHT_PACKAGE_VERSION-HATCHLIGHT_PACKAGE_RELEASE (the Debian
+# revision). The install test sets a lower HATCHLIGHT_PACKAGE_VERSION to build the "older"
+# packages it upgrades from; the programs' --version stays the project's version.
+set(HATCHLIGHT_PACKAGE_VERSION ${PROJECT_VERSION} CACHE STRING
+    "Upstream part of the .deb packages' version (default: the project's version)")
+set(HATCHLIGHT_PACKAGE_RELEASE 1 CACHE STRING "Debian revision of the .deb packages")
+set(hatchlight_maintainer "Hatchlight <kiosk@hatchlight.invalid>")
 
 install(TARGETS hatchlight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT renderer)
 install(FILES config/hatchlight.toml DESTINATION /etc/hatchlight COMPONENT renderer)
@@ -22,23 +37,85 @@ install(FILES deploy/systemd/hatchlight-inputd.service DESTINATION lib/systemd/s
 install(DIRECTORY deploy/udev/ DESTINATION lib/udev/rules.d COMPONENT daemon
         FILES_MATCHING PATTERN "*.rules")
 
+# changelog.Debian.gz, made at configure time (dated by SOURCE_DATE_EPOCH when set).
+string(TIMESTAMP HL_CHANGELOG_DATE "%a, %d %b %Y %H:%M:%S +0000" UTC)
+set(HL_PACKAGE_FULL_VERSION ${HATCHLIGHT_PACKAGE_VERSION}-${HATCHLIGHT_PACKAGE_RELEASE})
+set(HL_MAINTAINER ${hatchlight_maintainer})
+configure_file(deploy/debian/changelog.in ${PROJECT_BINARY_DIR}/debian/changelog.Debian @ONLY)
+execute_process(COMMAND ${HATCHLIGHT_GZIP} -9n -c ${PROJECT_BINARY_DIR}/debian/changelog.Debian
+                OUTPUT_FILE ${PROJECT_BINARY_DIR}/debian/changelog.Debian.gz
+                COMMAND_ERROR_IS_FATAL ANY)
+
+# hatchlight_package(COMPONENT PACKAGE ... OTHER_PACKAGE ... PROGRAM ... SUMMARY ...
+#                    DESCRIPTION ... (plain lines, an empty one between paragraphs) DEPENDS ...
+#                    ENABLE_UNITS ... START_UNITS ... [PURGE_DIRS ...]):
+# the package's maintainer scripts (from the templates), control fields, copyright,
+# changelog, lintian overrides and the program's bash completion.
+#   ENABLE_UNITS  units with an [Install] section (deb-systemd-helper enable, purge)
+#   START_UNITS   started on install, restarted on upgrade, stopped on removal
+#   PURGE_DIRS    what the package's programs create at run time, removed on purge
+function(hatchlight_package component)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "PACKAGE;OTHER_PACKAGE;SUMMARY;DESCRIPTION;DEPENDS;PROGRAM"
+                        "ENABLE_UNITS;START_UNITS;PURGE_DIRS")
+  string(TOUPPER ${component} upper)
+  set(HL_PACKAGE ${arg_PACKAGE})
+  set(HL_OTHER_PACKAGE ${arg_OTHER_PACKAGE})
+  list(JOIN arg_ENABLE_UNITS " " HL_ENABLE_UNITS)
+  list(JOIN arg_START_UNITS " " HL_START_UNITS)
+  list(JOIN arg_PURGE_DIRS " " HL_PURGE_DIRS)
+  set(control ${PROJECT_BINARY_DIR}/debian/${component})
+  foreach(script postinst prerm postrm)
+    configure_file(${PROJECT_SOURCE_DIR}/deploy/debian/${script}.in ${control}/${script} @ONLY
+                   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+                                    GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  endforeach()
+  set(CPACK_DEBIAN_${upper}_PACKAGE_NAME ${arg_PACKAGE} PARENT_SCOPE)
+  set(CPACK_DEBIAN_${upper}_PACKAGE_DEPENDS ${arg_DEPENDS} PARENT_SCOPE)
+  set(CPACK_DEBIAN_${upper}_DESCRIPTION "${arg_SUMMARY}\n${arg_DESCRIPTION}" PARENT_SCOPE)
+  set(CPACK_DEBIAN_${upper}_PACKAGE_CONTROL_EXTRA ${control}/postinst ${control}/prerm
+      ${control}/postrm ${PROJECT_SOURCE_DIR}/deploy/debian/${component}/conffiles PARENT_SCOPE)
+
+  set(doc ${CMAKE_INSTALL_DATADIR}/doc/${arg_PACKAGE})
+  install(FILES deploy/debian/copyright ${PROJECT_BINARY_DIR}/debian/changelog.Debian.gz
+          DESTINATION ${doc} COMPONENT ${component})
+  install(FILES deploy/debian/${component}/lintian-overrides
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides RENAME ${arg_PACKAGE}
+          COMPONENT ${component})
+  install(FILES deploy/bash-completion/hatchlight
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME ${arg_PROGRAM}
+          COMPONENT ${component})
+endfunction()
+
+hatchlight_package(renderer
+  PACKAGE hatchlight-renderer OTHER_PACKAGE hatchlight-inputd PROGRAM hatchlight
+  SUMMARY "Real-time pen-and-ink shadows for museum exhibits"
+  DESCRIPTION "The Hatchlight renderer draws a scene in pen and ink (hatching, outlines)\nwith real-time shadows, fullscreen on a kiosk's display through DRM/KMS, and\nfollows the light and technique set on its control socket. Offscreen, it\nrenders frames and the exact reference visibility, and benchmarks the shadow\ntechniques.\n\nThis package holds the hatchlight program, its scenes and settings, and the\nkiosk's systemd units."
+  DEPENDS "adduser, libgl1-mesa-dri, libegl-mesa0"
+  ENABLE_UNITS hatchlight.service hatchlight-bench.service
+  START_UNITS hatchlight.service
+  PURGE_DIRS /var/cache/hatchlight)
+hatchlight_package(daemon
+  PACKAGE hatchlight-inputd OTHER_PACKAGE hatchlight-renderer PROGRAM hatchlight-inputd
+  SUMMARY "Input daemon for Hatchlight exhibits: knobs, HID dials, camera"
+  DESCRIPTION "hatchlight-inputd turns rotary encoders on GPIO lines, HID dials and pads,\nkernel input devices, a camera following a visitor's flashlight, or a sim\ntimeline into control messages for the Hatchlight renderer.\n\nThis package holds the daemon, its mapping, sim timelines, systemd unit and\nudev rules."
+  DEPENDS "adduser"
+  ENABLE_UNITS hatchlight-inputd.service
+  START_UNITS hatchlight-inputd.service)
+
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME hatchlight)
 set(CPACK_PACKAGE_VENDOR "Hatchlight")
-set(CPACK_PACKAGE_CONTACT "Hatchlight <kiosk@hatchlight.invalid>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Real-time pen-and-ink shadows for museum exhibits")
+set(CPACK_PACKAGE_CONTACT ${hatchlight_maintainer})
+set(CPACK_PACKAGE_VERSION ${HATCHLIGHT_PACKAGE_VERSION})
+set(CPACK_DEBIAN_PACKAGE_RELEASE ${HATCHLIGHT_PACKAGE_RELEASE})
+# No CPACK_PACKAGE_DESCRIPTION_SUMMARY: CPack would put it before each package's own synopsis.
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL renderer daemon)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SOURCE hatchlight)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
-set(CPACK_DEBIAN_RENDERER_PACKAGE_NAME hatchlight-renderer)
-set(CPACK_DEBIAN_DAEMON_PACKAGE_NAME hatchlight-inputd)
-set(CPACK_DEBIAN_RENDERER_PACKAGE_DEPENDS "adduser, libgl1-mesa-dri, libegl-mesa0")
-set(CPACK_DEBIAN_DAEMON_PACKAGE_DEPENDS "adduser")
-set(CPACK_DEBIAN_RENDERER_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/deploy/debian/postinst
-    ${PROJECT_SOURCE_DIR}/deploy/debian/renderer/conffiles)
-set(CPACK_DEBIAN_DAEMON_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/deploy/debian/postinst
-    ${PROJECT_SOURCE_DIR}/deploy/debian/daemon/conffiles)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+set(CPACK_STRIP_FILES ON)
 include(CPack)

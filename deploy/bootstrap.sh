@@ -20,6 +20,8 @@ packages=(
   libsystemd-dev
   # a room of kiosks over MQTT: the client library, and the broker the tests start
   libmosquitto-dev mosquitto
+  # packaging: the programs' man pages (help2man from --help; cmake/ManPages.cmake)
+  help2man
   # tests and benchmarks
   googletest libgtest-dev libbenchmark-dev
 )

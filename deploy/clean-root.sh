@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # A clean Debian 12 (bookworm) root for tests that install the packages: debootstrap once,
 # cached as a tarball, unpacked fresh for every run; chroot mounts and their cleanup.
 # Sourced by bash scripts (set -euo pipefail), not run:

@@ -19,7 +19,7 @@ target_libs=(
   libgtest-dev libbenchmark-dev
 )
 host_tools=(crossbuild-essential-arm64 qemu-user-static cmake pkg-config
-  libglm-dev libcli11-dev nlohmann-json3-dev)
+  libglm-dev libcli11-dev nlohmann-json3-dev help2man)
 
 missing=()
 for package in "${host_tools[@]}" "${target_libs[@]/%/:arm64}"; do
@@ -59,8 +59,7 @@ cmake --build "$build" --target hatchlight hatchlight-inputd -j"$jobs" >/dev/nul
 qemu-aarch64-static "$build/render/hatchlight" --help >/dev/null
 echo "cross-test-aarch64: hatchlight and hatchlight-inputd built in $(( $(date +%s) - start )) s"
 
-# The kiosk's packages, hatchlight-{renderer,inputd}_*_arm64.deb (cpack's install step builds
-# only what they hold, not every test).
-cmake -DCMAKE_SKIP_INSTALL_ALL_DEPENDENCY=ON "$build" >/dev/null
-(cd "$build" && cpack -G DEB >/dev/null)
-ls "$build"/hatchlight-*_arm64.deb
+# The kiosk's packages, hatchlight-{renderer,inputd}_*_arm64.deb (deploy/make-debs.sh builds
+# only what they hold, not every test; the man pages' help2man runs the arm64 programs under
+# qemu-aarch64, CMAKE_CROSSCOMPILING_EMULATOR).
+"$root/deploy/make-debs.sh" "$build" "$build"

@@ -7,3 +7,16 @@ set_tests_properties(install_deb_in_clean_debian12 PROPERTIES
   SKIP_RETURN_CODE 77
   RUN_SERIAL TRUE
   TIMEOUT 1800)
+
+# The bash completion against the built programs (the install test runs it again against
+# the installed ones).
+add_test(NAME install_bash_completion
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/completion_test.sh
+                 ${PROJECT_SOURCE_DIR}/deploy/bash-completion/hatchlight
+                 $<TARGET_FILE_DIR:hatchlight> $<TARGET_FILE_DIR:hatchlight-inputd>)
+set_tests_properties(install_bash_completion PROPERTIES LABELS install)
+
+# The man pages render without roff warnings (built by target hatchlight-man).
+add_test(NAME install_man_pages
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/man_pages_test.sh ${HATCHLIGHT_MAN_DIR})
+set_tests_properties(install_man_pages PROPERTIES LABELS install)
