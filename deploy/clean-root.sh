@@ -97,7 +97,7 @@ clean_root_prepare() {
   tar -C "$clean_root" -xf "$tarball"
 }
 
-# clean_root_chroot: what a chroot needs — /proc, a minimal /dev, the cached apt archives,
+# clean_root_chroot: what a chroot needs — /proc, a minimal /dev (with /dev/fd), the cached apt archives,
 # name resolution — and a policy-rc.d that refuses to start services (as in Debian's build
 # chroots; systemd is not running there anyway).
 clean_root_chroot() {
@@ -109,6 +109,11 @@ clean_root_chroot() {
     mknod -m 666 "$clean_root/dev/$name" c "$major" "$minor"
   done
   mkdir -p "$clean_root/dev/shm" "$clean_root/dev/pts"
+  # bash's process substitution and /dev/stdin-style paths.
+  ln -s /proc/self/fd "$clean_root/dev/fd"
+  for node in stdin:0 stdout:1 stderr:2; do
+    ln -s "/proc/self/fd/${node#*:}" "$clean_root/dev/${node%%:*}"
+  done
   mount --bind "$clean_root_archives" "$clean_root/var/cache/apt/archives"
   clean_root_mounts+=("$clean_root/var/cache/apt/archives")
   cp /etc/resolv.conf "$clean_root/etc/resolv.conf" 2>/dev/null || true

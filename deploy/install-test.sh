@@ -20,10 +20,11 @@
 #
 # systemd does not run in a chroot: the scripts find no /run/systemd/system, start nothing,
 # and deb-systemd-helper still records enablement (the links in /etc/systemd/system/*.wants).
-# From the reinstall on, the test makes /run/systemd/system and puts recording stand-ins for
-# deb-systemd-invoke and systemctl first on PATH, so what the scripts ask systemd to do
-# (start, restart, stop, daemon-reload) is checked too; the units themselves in a booted
-# system are a systemd-in-container test's job.
+# From the reinstall on, the test makes /run/systemd/system, so the scripts call
+# deb-systemd-invoke, which asks policy-rc.d: the test's policy-rc.d records each "UNIT
+# ACTION" and refuses (exit 101), and a stand-in systemctl records daemon-reload. So what the
+# scripts ask systemd to do (restart, stop) is checked, through policy-rc.d as on a real
+# system; the units themselves in a booted system are a systemd-in-container test's job.
 #
 # HATCHLIGHT_DEBIAN_MIRROR=URL overrides the mirror.
 # Exit status: 0 passed, 1 failed, 77 skipped (not root, or the mirror can't be reached).
@@ -74,15 +75,13 @@ cp "${old_debs[@]}" "$chroot_dir/tmp/debs/old/"
 cp "${debs[@]}" "$chroot_dir/tmp/debs/new/"
 cp "$root/tests/install/completion_test.sh" "$chroot_dir/tmp/"
 
-# Recording stand-ins, first on PATH from the reinstall on (see above).
-shims=/tmp/systemd-shims
-mkdir -p "$chroot_dir$shims"
-for tool in deb-systemd-invoke systemctl; do
-  printf '#!/bin/sh\necho "%s $*" >>/tmp/systemd-calls.log\n' "$tool" >"$chroot_dir$shims/$tool"
-  chmod +x "$chroot_dir$shims/$tool"
-done
-path=/usr/sbin:/usr/bin:/sbin:/bin
-in_root() { chroot "$chroot_dir" /usr/bin/env -i PATH="$path" DEBIAN_FRONTEND=noninteractive "$@"; }
+# What the scripts ask systemd to do, recorded (see above): deb-systemd-invoke asks
+# policy-rc.d first, which logs "UNIT ACTION" and still refuses; systemd is not installed in
+# the root, so a stand-in /usr/bin/systemctl logs the rest (daemon-reload).
+calls="$chroot_dir/tmp/systemd-calls.log"
+printf '#!/bin/sh\necho "policy-rc.d $*" >>/tmp/systemd-calls.log\nexit 101\n' >"$chroot_dir/usr/sbin/policy-rc.d"
+[[ ! -e $chroot_dir/usr/bin/systemctl ]] || { say "FAILED: the clean root has systemd; the test expects none"; exit 1; }
+in_root() { clean_root_run "$@"; }
 apt_log="$work/apt.log"
 : >"$apt_log"
 apt_get() {
@@ -199,15 +198,18 @@ png="$chroot_dir/tmp/x/frame-0000.png"
 check "the rendered PNG exists" test -s "$png"
 check "it is a PNG" test "$(head -c 8 "$png" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a
 
-# --- reinstall, with systemd "running" (recording stand-ins) ----------------------------
+# --- reinstall, with systemd "running" (what the scripts ask is recorded) ----------------
+check "install and upgrade without systemd: no start asked" test ! -s "$calls"
 mkdir -p "$chroot_dir/run/systemd/system"
-path=$shims:$path
-calls="$chroot_dir/tmp/systemd-calls.log"
+printf '#!/bin/sh\necho "systemctl $*" >>/tmp/systemd-calls.log\n' >"$chroot_dir/usr/bin/systemctl"
+chmod +x "$chroot_dir/usr/bin/systemctl"
 : >"$calls"
-say "apt-get install --reinstall ${debs[*]##*/} (systemd stand-ins)"
+say "apt-get install --reinstall ${debs[*]##*/} (with /run/systemd/system)"
 apt_get install -y -qq --no-install-recommends --reinstall "${inside_new[@]}"
-check "reinstall: restarts hatchlight.service" grep -qx "deb-systemd-invoke restart hatchlight.service" "$calls"
-check "reinstall: restarts hatchlight-inputd.service" grep -qx "deb-systemd-invoke restart hatchlight-inputd.service" "$calls"
+check "reinstall: asks to restart hatchlight.service (policy-rc.d asked)" \
+  grep -qx "policy-rc.d hatchlight.service restart" "$calls"
+check "reinstall: asks to restart hatchlight-inputd.service (policy-rc.d asked)" \
+  grep -qx "policy-rc.d hatchlight-inputd.service restart" "$calls"
 check "reinstall: systemctl daemon-reload" grep -qx "systemctl --system daemon-reload" "$calls"
 check "reinstall: stops nothing" test -z "$(grep stop "$calls")"
 edits_kept "reinstall"
@@ -221,8 +223,8 @@ check "remove: both packages keep only their configuration" \
   test "$(status_of hatchlight-renderer) $(status_of hatchlight-inputd)" = "config-files config-files"
 check "remove: programs gone" test ! -e "$chroot_dir/usr/bin/hatchlight" -a ! -e "$chroot_dir/usr/bin/hatchlight-inputd"
 check "remove: unit files gone" test ! -e "$chroot_dir/lib/systemd/system/hatchlight.service"
-check "remove: hatchlight.service stopped" grep -qx "deb-systemd-invoke stop hatchlight.service" "$calls"
-check "remove: hatchlight-inputd.service stopped" grep -qx "deb-systemd-invoke stop hatchlight-inputd.service" "$calls"
+check "remove: asks to stop hatchlight.service" grep -qx "policy-rc.d hatchlight.service stop" "$calls"
+check "remove: asks to stop hatchlight-inputd.service" grep -qx "policy-rc.d hatchlight-inputd.service stop" "$calls"
 check "remove: conffiles kept" test -f "$chroot_dir/etc/hatchlight/hatchlight.toml" -a -f "$chroot_dir/etc/hatchlight/inputd.toml"
 edits_kept "remove"
 check "remove: user hatchlight kept (configuration still there)" in_root getent passwd hatchlight
@@ -240,6 +242,7 @@ check "purge: user hatchlight gone" test -z "$(in_root getent passwd hatchlight)
 check "purge: group hatchlight gone" test -z "$(in_root getent group hatchlight)"
 check "purge: no deb-systemd-helper state" \
   test -z "$(find "$chroot_dir/var/lib/systemd/deb-systemd-helper-enabled" "$chroot_dir/var/lib/systemd/deb-systemd-helper-masked" -name '*hatchlight*' 2>/dev/null)"
+rm -f "$chroot_dir/usr/bin/systemctl"  # the test's stand-in, not the packages'
 file_list >"$work/files-after"
 leftovers=$(comm -13 "$work/files-before" "$work/files-after")
 if [[ -z $leftovers ]]; then
