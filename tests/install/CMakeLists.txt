@@ -16,7 +16,8 @@ add_test(NAME install_bash_completion
                  $<TARGET_FILE_DIR:hatchlight> $<TARGET_FILE_DIR:hatchlight-inputd>)
 set_tests_properties(install_bash_completion PROPERTIES LABELS install)
 
-# The man pages render without roff warnings (built by target hatchlight-man).
+# The man pages render without roff warnings (built by target hatchlight-man into build/man,
+# cmake/ManPages.cmake's HATCHLIGHT_MAN_DIR, which is set only after tests/ is read).
 add_test(NAME install_man_pages
-         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/man_pages_test.sh ${HATCHLIGHT_MAN_DIR})
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/man_pages_test.sh ${PROJECT_BINARY_DIR}/man)
 set_tests_properties(install_man_pages PROPERTIES LABELS install)
