@@ -7,6 +7,9 @@
 # A cross build runs the programs through CMAKE_CROSSCOMPILING_EMULATOR (qemu-aarch64-static);
 # without help2man, or cross-compiling without an emulator, the two program pages are left out
 # with a message (the install test and lintian then name what is missing).
+# HATCHLIGHT_MAN_PAGES=OFF (the asan preset) makes and installs none: a sanitizer build is not
+# packaged, and help2man would run its instrumented programs (LeakSanitizer at their exit).
+option(HATCHLIGHT_MAN_PAGES "Make the man pages (part of all) and install them" ON)
 find_program(HATCHLIGHT_HELP2MAN help2man)
 find_program(HATCHLIGHT_GZIP gzip REQUIRED)
 set(HATCHLIGHT_MAN_DIR ${PROJECT_BINARY_DIR}/man)
@@ -18,6 +21,9 @@ set(_man_pages)
 # else from docs/man/PAGE.SECTION.
 function(hatchlight_man_page page section component)
   cmake_parse_arguments(PARSE_ARGV 3 arg "" "PROGRAM" "")
+  if(NOT HATCHLIGHT_MAN_PAGES)
+    return()
+  endif()
   set(out ${HATCHLIGHT_MAN_DIR}/${page}.${section}.gz)
   set(src ${PROJECT_SOURCE_DIR}/docs/man)
   if(arg_PROGRAM)
