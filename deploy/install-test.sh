@@ -15,7 +15,8 @@
 #    edit both conffiles, upgrade to the current .debs (the edits stay), the installed checks
 #    (user, conffiles, units enabled, man pages render, bash completion, --version, a PNG
 #    rendered as the service user), reinstall, remove (programs gone, conffiles and
-#    enablement kept, units stopped), purge (nothing left: every file not in the snapshot
+#    enablement kept, units stopped), purge the renderer (the shared user stays for the
+#    daemon's configuration), purge the daemon (nothing left: every file not in the snapshot
 #    is listed as a failure, and the user, group and deb-systemd-helper state).
 #
 # systemd does not run in a chroot: the scripts find no /run/systemd/system, start nothing,
@@ -234,8 +235,18 @@ check "remove: user hatchlight kept (configuration still there)" in_root getent 
 mkdir -p "$chroot_dir/var/cache/hatchlight"
 echo table >"$chroot_dir/var/cache/hatchlight/bench-table.json"
 in_root chown -R hatchlight:hatchlight /var/cache/hatchlight
-say "apt-get purge hatchlight-renderer hatchlight-inputd"
-apt_get purge -y -qq hatchlight-renderer hatchlight-inputd
+# One at a time: the first purged keeps the user and group the other's configuration needs.
+say "apt-get purge hatchlight-renderer"
+apt_get purge -y -qq hatchlight-renderer
+check "purge renderer: hatchlight.toml gone" test ! -e "$chroot_dir/etc/hatchlight/hatchlight.toml"
+check "purge renderer: /var/cache/hatchlight gone" test ! -e "$chroot_dir/var/cache/hatchlight"
+check "purge renderer: hatchlight.service no longer enabled" \
+  test ! -e "$wants/multi-user.target.wants/hatchlight.service" -a ! -e "$wants/hatchlight.service.wants"
+check "purge renderer: inputd.toml kept (hatchlight-inputd is only removed)" \
+  test -f "$chroot_dir/etc/hatchlight/inputd.toml"
+check "purge renderer: user hatchlight kept for hatchlight-inputd" in_root getent passwd hatchlight
+say "apt-get purge hatchlight-inputd"
+apt_get purge -y -qq hatchlight-inputd
 check "purge: packages gone" \
   test "$(status_of hatchlight-renderer) $(status_of hatchlight-inputd)" = "not-installed not-installed"
 check "purge: user hatchlight gone" test -z "$(in_root getent passwd hatchlight)"

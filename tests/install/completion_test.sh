@@ -52,6 +52,7 @@ expect_only "hatchlight ctl set outline.enabled = " true false
 expect_only "hatchlight ctl get pcss.b" pcss.blocker_samples
 expect "hatchlight render --sc" --scene
 expect "hatchlight render --scene default --wi" --width
+expect_only "hatchlight render --set light.el" light.elevation=
 expect "hatchlight-inputd " run decode-hid replay-gpio
 expect "hatchlight-inputd run --" --config --sim --socket
 expect_only "hatchlight-inputd --vers" --version
