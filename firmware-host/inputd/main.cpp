@@ -1,4 +1,6 @@
 // hatchlight-inputd: turns knobs, HID controllers and sim timelines into control messages.
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "control/util/logging.h"
@@ -11,6 +13,7 @@ int main(int argc, char** argv) {
   // decode-hid print their output there).
   hatchlight::util::start_logging("hatchlight-inputd", "[%Y-%m-%d %H:%M:%S.%e] [%n] [%l] %v");
   CLI::App app{"hatchlight-inputd: knobs, HID controllers and sim timelines into control messages"};
+  app.set_version_flag("--version", std::string("hatchlight-inputd ") + HATCHLIGHT_VERSION);
   app.require_subcommand(1);
   hatchlight::util::add_log_level_option(app);
   hatchlight::inputd::add_run_command(app);

@@ -1,5 +1,6 @@
 // hatchlight: the renderer. Its subcommands: docs/architecture.md, "Where a change goes".
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   // Logs go to stderr (the journal, under systemd); stdout carries results only.
   hatchlight::util::start_logging("hatchlight", "%^%l%$ %v");
   CLI::App app("hatchlight: real-time pen-and-ink shadows for exhibits");
+  app.set_version_flag("--version", std::string("hatchlight ") + HATCHLIGHT_VERSION);
   app.require_subcommand(1);
   hatchlight::util::add_log_level_option(app);
   hatchlight::app::add_run_command(app);

@@ -19,3 +19,17 @@ set_tests_properties(service_units_hardened PROPERTIES
   FIXTURES_REQUIRED hatchlight_debs
   TIMEOUT 900)
 set_tests_properties(install_deb_in_clean_debian12 PROPERTIES FIXTURES_SETUP hatchlight_debs)
+
+# The bash completion against the built programs (the install test runs it again against
+# the installed ones).
+add_test(NAME install_bash_completion
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/completion_test.sh
+                 ${PROJECT_SOURCE_DIR}/deploy/bash-completion/hatchlight
+                 $<TARGET_FILE_DIR:hatchlight> $<TARGET_FILE_DIR:hatchlight-inputd>)
+set_tests_properties(install_bash_completion PROPERTIES LABELS install)
+
+# The man pages render without roff warnings (built by target hatchlight-man into build/man,
+# cmake/ManPages.cmake's HATCHLIGHT_MAN_DIR, which is set only after tests/ is read).
+add_test(NAME install_man_pages
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/man_pages_test.sh ${PROJECT_BINARY_DIR}/man)
+set_tests_properties(install_man_pages PROPERTIES LABELS install)
