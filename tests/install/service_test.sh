@@ -4,12 +4,14 @@
 # container without Docker or systemd-nspawn, which both need a systemd on the host), and the
 # shipped units started, reloaded, crashed and driven end to end.
 #
-# usage: tests/install/service_test.sh BUILD_DIR   (as root; the .debs in BUILD_DIR, made by
-#        deploy/install-test.sh, which ctest runs first: fixture hatchlight_debs)
+# usage: tests/install/service_test.sh BUILD_DIR   (as root; the .debs in
+#        BUILD_DIR/install-test/debs, made by deploy/install-test.sh, which ctest runs first:
+#        fixture hatchlight_debs)
 #
 # Checks, each naming what failed:
 #  1. systemd-analyze security: both units' exposure ≤ 2.5 ("OK").
-#  2. Both units start and report ready (Type=notify) as shipped; the renderer draws with
+#  2. Both units, enabled by the packages, start at boot and report ready (Type=notify); the
+#     renderer draws with
 #     llvmpipe (no GPU here: platform auto picks surfaceless), the daemon finds none of its
 #     devices.
 #  3. The journal: `journalctl -p warning` shows exactly the daemon's absent devices (priority
@@ -20,6 +22,8 @@
 #     the knobs reach the renderer (light.azimuth changes) through the hardened units.
 #  6. Faults: the renderer killed with SIGSEGV is restarted and the daemon reconnects; both
 #     feed a 3 s watchdog for 8 s.
+#  7. The maintainer scripts with systemd running: `apt-get remove` stops the daemon, installing
+#     it again starts it.
 # Exit status: 0 passed, 1 failed, 77 skipped (not root, no mirror, or no .debs).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -32,7 +36,7 @@ clean_root_skip() { say "SKIPPED: $*"; exit 77; }
 # shellcheck source=deploy/clean-root.sh
 source "$root/deploy/clean-root.sh"
 
-debs=("$build"/hatchlight-renderer_*.deb "$build"/hatchlight-inputd_*.deb)
+debs=("$work"/debs/hatchlight-renderer_*.deb "$work"/debs/hatchlight-inputd_*.deb)
 for deb in "${debs[@]}"; do
   [[ -f $deb ]] || clean_root_skip "no $deb (deploy/install-test.sh $build makes it)"
 done
@@ -61,10 +65,11 @@ fi
 # --- the root: the packages and systemd ----------------------------------------------------
 clean_root_prepare "$work"
 clean_root_chroot
-mkdir -p "$clean_root/tmp/debs"
-cp "${debs[@]}" "$clean_root/tmp/debs/"
+# In /root, not /tmp: the booted root gets a /tmp of its own.
+mkdir -p "$clean_root/root/debs"
+cp "${debs[@]}" "$clean_root/root/debs/"
 inside_debs=()
-for deb in "${debs[@]}"; do inside_debs+=("/tmp/debs/${deb##*/}"); done
+for deb in "${debs[@]}"; do inside_debs+=("/root/debs/${deb##*/}"); done
 say "apt-get install systemd dbus ${debs[*]##*/}"
 install() { clean_root_run apt-get install -y -qq --no-install-recommends systemd dbus "${inside_debs[@]}"; }
 if ! install >"$work/service-apt.log" 2>&1; then
@@ -112,7 +117,7 @@ for _ in $(seq 100); do
 done
 [[ -n $init_pid ]] || { cat "$boot_log"; say "FAILED: systemd did not start"; exit 1; }
 inside() { nsenter -t "$init_pid" -m -p -u -i -- "$@"; }
-for _ in $(seq 300); do
+for _ in $(seq 600); do
   state=$(inside systemctl is-system-running 2>/dev/null || true)
   [[ $state == running || $state == degraded ]] && break
   sleep 0.1
@@ -137,12 +142,11 @@ wait_until() {  # wait_until SECONDS COMMAND...: polls COMMAND every 0.2 s
 }
 show_unit() { inside systemctl status --no-pager -l "$1" | tail -n 20 || true; }
 
-# --- 2. start as shipped --------------------------------------------------------------------
-inside systemctl start hatchlight.service || true
-check "hatchlight.service active (ready under its hardening)" active hatchlight.service || show_unit hatchlight.service
-inside systemctl start hatchlight-inputd.service || true
-check "hatchlight-inputd.service active (ready under its hardening)" active hatchlight-inputd.service \
-  || show_unit hatchlight-inputd.service
+# --- 2. started at boot, as the packages enabled them ----------------------------------------
+for unit in hatchlight.service hatchlight-inputd.service; do
+  check "$unit enabled by its package" test "$(inside systemctl is-enabled "$unit")" == enabled || :
+  check "$unit active after boot (ready under its hardening)" active "$unit" || show_unit "$unit"
+done
 devices_absent() { ctl status | grep -q '^devices=.*gpio.knob0:absent'; }
 check "the daemon reports its devices to the renderer" wait_until 10 devices_absent || :
 
@@ -201,6 +205,17 @@ restarted() { active hatchlight.service && [[ $(inside systemctl show -P MainPID
 check "the crashed renderer is restarted" wait_until 20 restarted || :
 reconnected() { ctl status 2>/dev/null | grep -q '^devices='; }
 check "the daemon reconnects to the new renderer" wait_until 20 reconnected || :
+
+# --- 7. remove and install again, with systemd running ---------------------------------------
+rm -rf "$clean_root/etc/systemd/system/hatchlight-inputd.service.d"
+inside systemctl daemon-reload
+apt_inside() { inside env DEBIAN_FRONTEND=noninteractive apt-get -y -qq "$@" >>"$work/service-apt.log" 2>&1; }
+apt_inside remove hatchlight-inputd || :
+inactive() { ! active "$1"; }
+check "apt-get remove stopped the daemon" inactive hatchlight-inputd.service || :
+check "the renderer kept running" active hatchlight.service || :
+apt_inside install --no-install-recommends "${inside_debs[1]}" || :
+check "installing it again started the daemon" wait_until 20 active hatchlight-inputd.service || :
 
 if (( failures > 0 )); then
   say "--- journal of both units"
