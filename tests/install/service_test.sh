@@ -111,7 +111,10 @@ stop_container() {
 }
 trap stop_container EXIT
 for _ in $(seq 100); do
-  init_pid=$(pgrep -P "$unshare_pid" -x systemd || true)
+  # unshare's one child is systemd once it has exec'd (no pgrep: procps may be absent here).
+  child=$(cat "/proc/$unshare_pid/task/$unshare_pid/children" 2>/dev/null || true)
+  child=${child%% *}
+  [[ -n $child && $(cat "/proc/$child/comm" 2>/dev/null) == systemd ]] && init_pid=$child
   [[ -n $init_pid ]] && break
   sleep 0.1
 done
