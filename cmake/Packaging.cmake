@@ -86,14 +86,16 @@ function(hatchlight_package component)
           COMPONENT ${component})
 endfunction()
 
-# Both depend on udev (the groups the units name, video, render and input, and our rules) and
-# procps (/bin/kill, the units' ExecReload): a minimal Debian root has neither, and the units
-# fail to start or reload without them (tests/install/service_test.sh).
+# What both packages' units need: adduser (the shared user), udev (the groups the units name,
+# video, render and input, and our rules) and procps (/bin/kill, the units' ExecReload); a
+# minimal Debian root has neither of the last two, and the units fail to start or reload
+# without them (tests/install/service_test.sh).
+set(hatchlight_unit_depends "adduser, udev, procps")
 hatchlight_package(renderer
   PACKAGE hatchlight-renderer OTHER_PACKAGE hatchlight-inputd PROGRAM hatchlight
   SUMMARY "Real-time pen-and-ink shadows for museum exhibits"
   DESCRIPTION "The Hatchlight renderer draws a scene in pen and ink (hatching, outlines)\nwith real-time shadows, fullscreen on a kiosk's display through DRM/KMS, and\nfollows the light and technique set on its control socket. Offscreen, it\nrenders frames and the exact reference visibility, and benchmarks the shadow\ntechniques.\n\nThis package holds the hatchlight program, its scenes and settings, and the\nkiosk's systemd units."
-  DEPENDS "adduser, udev, procps, libgl1-mesa-dri, libegl-mesa0"
+  DEPENDS "${hatchlight_unit_depends}, libgl1-mesa-dri, libegl-mesa0"
   ENABLE_UNITS hatchlight.service hatchlight-bench.service
   START_UNITS hatchlight.service
   PURGE_DIRS /var/cache/hatchlight)
@@ -101,7 +103,7 @@ hatchlight_package(daemon
   PACKAGE hatchlight-inputd OTHER_PACKAGE hatchlight-renderer PROGRAM hatchlight-inputd
   SUMMARY "Input daemon for Hatchlight exhibits: knobs, HID dials, camera"
   DESCRIPTION "hatchlight-inputd turns rotary encoders on GPIO lines, HID dials and pads,\nkernel input devices, a camera following a visitor's flashlight, or a sim\ntimeline into control messages for the Hatchlight renderer.\n\nThis package holds the daemon, its mapping, sim timelines, systemd unit and\nudev rules."
-  DEPENDS "adduser, udev, procps"
+  DEPENDS "${hatchlight_unit_depends}"
   ENABLE_UNITS hatchlight-inputd.service
   START_UNITS hatchlight-inputd.service)
 

@@ -161,11 +161,9 @@ void DeviceSet::rescan(std::int64_t now_ns) {
     missing = true;
     if (change) spdlog::warn("inputd: {} absent; waiting for it", slot.label);
     if (why.empty()) why.push_back("no matching device is present");
-    std::string explained;
-    for (const std::string& reason : why) explained += reason + "\n";
-    if (explained == slot.explained) return;
+    if (why == slot.explained) return;
     for (const std::string& reason : why) spdlog::info("inputd: {}: {}", slot.label, reason);
-    slot.explained = std::move(explained);
+    slot.explained = std::move(why);
   };
   for (const auto& device : config_.gpio)
     open_slot([&](const auto& d, Reasons& why) { return open_gpio(d, why); }, device);

@@ -36,13 +36,13 @@ class DeviceSet : public LiveInputs {
   std::vector<control::DevicePresence> devices() const override;
 
  private:
+  // Why a device is not open: one line per node refused, or that no node is there.
+  using Reasons = std::vector<std::string>;
   struct Slot {
     std::string label;  // "hid.dial", for logs
     std::unique_ptr<EventSource> source;
-    std::string explained = {};  // the reasons last logged for its absence
+    Reasons explained = {};  // the reasons last logged for its absence
   };
-  // Why a device is not open: one line per node refused, or that no node is there.
-  using Reasons = std::vector<std::string>;
   void rescan(std::int64_t now_ns);
   std::unique_ptr<EventSource> open_gpio(const GpioKnobDevice& device, Reasons& why) const;
   // `enumerated`: what hidapi lists now, shared by every [hid.*] device of one rescan.

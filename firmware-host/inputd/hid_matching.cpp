@@ -1,7 +1,8 @@
 #include "inputd/hid_matching.h"
 
 #include <algorithm>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "inputd/device_quirks.h"
 
@@ -13,21 +14,15 @@ bool ids_fit(const HidControllerDevice& device, std::uint16_t vendor_id, std::ui
   return !device.vendor_id || (*device.vendor_id == vendor_id && *device.product_id == product_id);
 }
 
-std::string hex4(std::uint16_t value) {
-  char text[5];
-  std::snprintf(text, sizeof text, "%04x", value);
-  return text;
-}
-
 }  // namespace
 
 std::string HidCandidate::describe() const {
-  std::string text = path + " (" + hex4(vendor_id) + ":" + hex4(product_id);
+  std::string text = fmt::format("{} ({:04x}:{:04x}", path, vendor_id, product_id);
   if (!product.empty()) text += " \"" + product + "\"";
   if (interface_number >= 0) text += ", interface " + std::to_string(interface_number);
   for (std::size_t i = 0; i < collections.size(); ++i) {
     text += i == 0 ? ", collections " : " ";
-    text += "0x" + hex4(collections[i].first) + ":0x" + hex4(collections[i].second);
+    text += fmt::format("0x{:04x}:0x{:04x}", collections[i].first, collections[i].second);
   }
   return text + ")";
 }

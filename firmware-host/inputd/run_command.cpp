@@ -125,7 +125,8 @@ control::Result<DaemonSettings, std::string> read_settings(const std::string& co
 }
 
 // The configured devices and camera, opened.
-std::unique_ptr<LiveInputs> open_live_inputs(DaemonSettings& settings, const std::string& config) {
+std::unique_ptr<LiveInputs> open_live_inputs(const DaemonSettings& settings,
+                                             const std::string& config) {
 #ifdef HATCHLIGHT_HAVE_CAMERA
   const bool camera_enabled = settings.camera.enabled;
 #else

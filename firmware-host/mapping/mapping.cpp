@@ -346,13 +346,13 @@ void Mapping::carry_over(const control::Update& previous) {
     control::Value carried = old->value;
     for (const Binding& binding : bindings_) {
       if (binding.spec->key != current.key) continue;
-      const bool numeric =
-          binding.action == Binding::Action::Step || binding.action == Binding::Action::Absolute;
-      if (numeric) carried = step_value(binding, as_double(carried));
-      const bool listed = binding.action != Binding::Action::Cycle ||
-                          std::find(binding.cycle.begin(), binding.cycle.end(),
-                                    std::get<std::string>(carried)) != binding.cycle.end();
-      if (!listed) carried = current.value;
+      if (binding.action == Binding::Action::Step || binding.action == Binding::Action::Absolute) {
+        carried = step_value(binding, as_double(carried));  // held to this binding's range
+      } else if (binding.action == Binding::Action::Cycle &&
+                 std::find(binding.cycle.begin(), binding.cycle.end(),
+                           std::get<std::string>(carried)) == binding.cycle.end()) {
+        carried = current.value;  // a choice this cycle no longer offers
+      }
     }
     current.value = std::move(carried);
   }

@@ -11,22 +11,26 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-# Runs the input daemon for 1.5 s with stderr in $1 as the journal's stream; further arguments
-# (VAR=value) go into its environment.
-inputd_as_journal() {
-  local log=$1; shift
+# run_inputd LOG journal|terminal [VAR=value ...] [-- OPTION ...]: the input daemon for 1.5 s
+# with stderr in LOG, which is the journal's stream for `journal`; the VARs in its environment,
+# the OPTIONs before `run`.
+run_inputd() {
+  local log=$1 as=$2
+  shift 2
+  local environment=()
+  while (( $# > 0 )) && [[ $1 != -- ]]; do environment+=("$1"); shift; done
+  (( $# > 0 )) && shift
   : >"$log"
-  local stream
-  stream=$(stat -c '%d:%i' "$log")
-  env JOURNAL_STREAM="$stream" "$@" "$inputd" run --config "$source_dir/config/inputd.toml" \
-    --socket "$work/no-renderer.sock" 2>>"$log" &
+  [[ $as == journal ]] && environment+=("JOURNAL_STREAM=$(stat -c '%d:%i' "$log")")
+  env -u JOURNAL_STREAM "${environment[@]}" "$inputd" "$@" run \
+    --config "$source_dir/config/inputd.toml" --socket "$work/no-renderer.sock" 2>>"$log" &
   local pid=$!
   sleep 1.5
   kill -TERM "$pid"
   wait "$pid" || true
 }
 
-inputd_as_journal "$work/default.log"
+run_inputd "$work/default.log" journal
 cat "$work/default.log"
 grep -qv '^<[0-7]>' "$work/default.log" && fail "a line without a priority: $(grep -v '^<[0-7]>' "$work/default.log" | head -n1)"
 grep -q '^<[0-7]>\[\?[0-9]\{4\}-' "$work/default.log" && fail "a line with its own timestamp"
@@ -44,14 +48,11 @@ done
 grep -q '^<6>inputd: gpio.knob0: gpio: cannot open chip' "$work/default.log" \
   || fail "the GPIO chip's absence is not the reason given"
 
-inputd_as_journal "$work/debug.log" SPDLOG_LEVEL=debug
+run_inputd "$work/debug.log" journal SPDLOG_LEVEL=debug
 grep -q '^<7>' "$work/debug.log" || fail "SPDLOG_LEVEL=debug wrote no debug line"
 
 # --log-level over SPDLOG_LEVEL: only warnings and worse.
-: >"$work/quiet.log"
-JOURNAL_STREAM=$(stat -c '%d:%i' "$work/quiet.log") SPDLOG_LEVEL=debug "$inputd" --log-level warning \
-  run --config "$source_dir/config/inputd.toml" --socket "$work/no-renderer.sock" 2>>"$work/quiet.log" &
-pid=$!; sleep 1.5; kill -TERM "$pid"; wait "$pid" || true
+run_inputd "$work/quiet.log" journal SPDLOG_LEVEL=debug -- --log-level warning
 grep -q '^<4>' "$work/quiet.log" || fail "--log-level warning hid the warnings"
 grep -q '^<[67]>' "$work/quiet.log" && fail "--log-level warning let through: $(grep '^<[67]>' "$work/quiet.log" | head -n1)"
 
@@ -65,9 +66,7 @@ cat "$work/renderer.log"
 grep -q '^<3>.*missing.toml' "$work/renderer.log" || fail "the renderer's error is not at priority 3"
 
 # Not the journal's stream (a terminal, a file of one's own): today's format, no priorities.
-"$inputd" run --config "$source_dir/config/inputd.toml" --socket "$work/no-renderer.sock" \
-  2>"$work/terminal.log" &
-pid=$!; sleep 1.5; kill -TERM "$pid"; wait "$pid" || true
+run_inputd "$work/terminal.log" terminal
 grep -q '^\[[0-9-]* [0-9:.]*\] \[hatchlight-inputd\] \[warning\] inputd: .* absent' "$work/terminal.log" \
   || fail "terminal format changed: $(head -n1 "$work/terminal.log")"
 grep -q '^<' "$work/terminal.log" && fail "priority prefix outside the journal"

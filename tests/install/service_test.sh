@@ -49,15 +49,19 @@ check() {  # check DESCRIPTION COMMAND...: false when it failed, for `|| show ..
 }
 
 # --- 1. the score, from the unit files as shipped ----------------------------------------
-exposure() {  # exposure UNIT-FILE: the overall exposure, e.g. 1.2
-  systemd-analyze security --offline=yes "$1" 2>/dev/null \
-    | sed -n 's/^→ Overall exposure level for [^:]*: \([0-9.]*\).*/\1/p'
-}
-if command -v systemd-analyze >/dev/null; then
+# check_scores DIR [RUNNER ...]: both units in DIR at exposure ≤ 2.5, systemd-analyze run
+# through RUNNER (here, or inside the booted root).
+check_scores() {
+  local dir=$1 unit score
+  shift
   for unit in hatchlight hatchlight-inputd; do
-    score=$(exposure "$root/deploy/systemd/$unit.service")
+    score=$("$@" systemd-analyze security --offline=yes "$dir/$unit.service" 2>/dev/null \
+              | sed -n 's/^→ Overall exposure level for [^:]*: \([0-9.]*\).*/\1/p')
     check "$unit.service exposure $score ≤ 2.5" awk -v s="$score" 'BEGIN { exit !(s != "" && s <= 2.5) }' || :
   done
+}
+if command -v systemd-analyze >/dev/null; then
+  check_scores "$root/deploy/systemd"
 else
   say "no systemd-analyze here: the score is checked inside the root below"
 fi
@@ -129,11 +133,7 @@ say "systemd in the root: $state ($(($(date +%s) - started)) s)"
 [[ $state == running || $state == degraded ]] || { cat "$boot_log"; say "FAILED: systemd did not finish booting"; exit 1; }
 
 if ! command -v systemd-analyze >/dev/null; then
-  for unit in hatchlight hatchlight-inputd; do
-    score=$(inside systemd-analyze security --offline=yes "/lib/systemd/system/$unit.service" 2>/dev/null \
-              | sed -n 's/^→ Overall exposure level for [^:]*: \([0-9.]*\).*/\1/p')
-    check "$unit.service exposure $score ≤ 2.5" awk -v s="$score" 'BEGIN { exit !(s != "" && s <= 2.5) }' || :
-  done
+  check_scores /lib/systemd/system inside
 fi
 
 active() { [[ $(inside systemctl is-active "$1" 2>/dev/null) == active ]]; }
