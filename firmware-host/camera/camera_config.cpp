@@ -1,5 +1,6 @@
 #include "camera/camera_config.h"
 
+#include "control/util/input_file.h"
 #include "control/util/toml_reader.h"
 
 namespace hatchlight::camera {
@@ -119,7 +120,7 @@ control::Result<CameraConfig, SourceError> parse_camera_config(std::string_view 
 }
 
 control::Result<CameraConfig, SourceError> load_camera_config(const std::string& path) {
-  auto text = mapping::read_source_file(path);
+  auto text = util::read_input_file(path, util::kMaxSettingsFileBytes, "a settings file");
   if (!text) return text.error();
   return parse_camera_config(text.value(), path);
 }

@@ -5,6 +5,12 @@
 namespace hatchlight::gpio {
 
 std::vector<EdgeEvent> EdgeReorderBuffer::push(const EdgeEvent& event) {
+  if (newest_t_ns_ != INT64_MIN && event.t_ns < newest_t_ns_ - window_ns_) {
+    std::vector<EdgeEvent> released = flush();
+    released.push_back(event);
+    newest_t_ns_ = event.t_ns;
+    return released;
+  }
   const auto later =
       std::upper_bound(held_.begin(), held_.end(), event.t_ns,
                        [](std::int64_t t, const EdgeEvent& held) { return t < held.t_ns; });

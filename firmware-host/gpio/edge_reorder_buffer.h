@@ -3,8 +3,11 @@
 // A and B edges can be delivered swapped (separate kernel queues, a recorder merging
 // two files); fed to the decoder in arrival order they would read as a reversal.
 // Each edge is held until an edge `window_ns` newer has been seen, or the caller's
-// clock passes it, and released in timestamp order. Edges that arrive later than the
-// window are released as they come: the decoder's resync handles them.
+// clock passes it, and released in timestamp order. An edge that arrives later than the
+// window cannot be put back in place: it is released after every held edge (they came first),
+// and the buffer's clock restarts from it. So one far timestamp, ahead or behind, keeps the
+// arrival order around it (no step lost) and does not stop the reordering of the edges after
+// it; before, a far-ahead edge was held to the end while every later edge overtook it.
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -17,7 +20,8 @@ class EdgeReorderBuffer {
  public:
   explicit EdgeReorderBuffer(std::int64_t window_ns) : window_ns_(window_ns) {}
 
-  // Takes one edge; returns the edges now older than the window, oldest first.
+  // Takes one edge; returns the edges now older than the window, oldest first (or, for a late
+  // edge, every held edge and then it).
   std::vector<EdgeEvent> push(const EdgeEvent& event);
   // Releases the edges with t_ns <= now_ns - window (for a live clock).
   std::vector<EdgeEvent> release_until(std::int64_t now_ns);

@@ -86,6 +86,13 @@ EdgeEvent parse_event(const std::vector<std::string>& words, const LineContext& 
 
 GpioTrace parse_gpio_trace(std::istream& in, const std::string& source_name) {
   GpioTrace trace;
+  int init_line = 0;
+  // Per encoder line (A, B, SW): the file line and time of its latest edge.
+  struct LatestEdge {
+    int file_line = 0;
+    std::int64_t t_ns = 0;
+  };
+  LatestEdge latest[3];
   int line_number = 0;
   for (std::string text; std::getline(in, text);) {
     ++line_number;
@@ -94,10 +101,28 @@ GpioTrace parse_gpio_trace(std::istream& in, const std::string& source_name) {
     if (words.empty()) continue;
     if (words[0] == "init") {
       if (!trace.events.empty()) ctx.fail("init", "must come before the first event");
+      if (init_line != 0) {
+        ctx.fail("init", "a second init line (the first is line " + std::to_string(init_line) +
+                             "); give all start levels on one");
+      }
+      init_line = line_number;
       parse_init(words, trace.initial, ctx);
-    } else {
-      trace.events.push_back(parse_event(words, ctx));
+      continue;
     }
+    if (trace.events.size() == kMaxGpioTraceEvents) {
+      ctx.fail("event", "more than " + std::to_string(kMaxGpioTraceEvents) +
+                            " events; at most that many in a trace");
+    }
+    const EdgeEvent event = parse_event(words, ctx);
+    LatestEdge& previous = latest[static_cast<int>(event.line)];
+    if (previous.file_line != 0 && event.t_ns < previous.t_ns) {
+      ctx.fail("t_ns", std::to_string(event.t_ns) + " is earlier than the " + words[1] +
+                           " edge before it (line " + std::to_string(previous.file_line) + ", " +
+                           std::to_string(previous.t_ns) +
+                           "); one line's edges must be in time order");
+    }
+    previous = {line_number, event.t_ns};
+    trace.events.push_back(event);
   }
   return trace;
 }

@@ -1,11 +1,11 @@
 #include "gpio/replay_gpio_command.h"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 
+#include "control/util/input_file.h"
 #include "gpio/gpio_trace.h"
 #include "gpio/rotary_encoder.h"
 
@@ -22,13 +22,15 @@ struct ReplayOptions {
 constexpr int kBadInputExitCode = 2;
 
 void replay(const ReplayOptions& options) {
-  std::ifstream file(options.trace_path);
-  if (!file) {
-    std::cerr << "replay-gpio: " << options.trace_path << ": cannot open\n";
+  auto text =
+      util::read_input_file(options.trace_path, kMaxGpioTraceBytes, "a GPIO trace");
+  if (!text) {
+    std::cerr << "replay-gpio: " << text.error().describe() << '\n';
     throw CLI::RuntimeError(kBadInputExitCode);
   }
   GpioTrace trace;
   try {
+    std::istringstream file(std::move(text).value());
     trace = parse_gpio_trace(file, options.trace_path);
   } catch (const GpioTraceError& error) {
     std::cerr << "replay-gpio: " << error.what() << '\n';

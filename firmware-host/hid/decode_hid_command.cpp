@@ -1,11 +1,12 @@
 #include "hid/decode_hid_command.h"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
+#include "control/util/input_file.h"
 #include "hid/hid_recording.h"
 #include "hid/report_decoder.h"
 #include "hid/report_descriptor.h"
@@ -34,14 +35,15 @@ nlohmann::ordered_json report_json(std::int64_t t_us, const DecodedReport& repor
 }
 
 void decode_recording(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) {
-    std::cerr << "decode-hid: " << path << ": cannot open\n";
+  auto text = util::read_input_file(path, kMaxHidRecordingBytes, "a hid-recorder file");
+  if (!text) {
+    std::cerr << "decode-hid: " << text.error().describe() << '\n';
     throw CLI::RuntimeError(kBadInputExitCode);
   }
   HidRecording recording;
   ReportDescriptor descriptor;
   try {
+    std::istringstream file(std::move(text).value());
     recording = read_hid_recording(file, path);
     descriptor = parse_report_descriptor(recording.report_descriptor);
   } catch (const HidRecordingError& error) {

@@ -121,6 +121,10 @@ HidRecording read_hid_recording(std::istream& in, const std::string& source_name
         break;
       case 'E': {
         if (words.empty()) ctx.fail("timestamp", "missing");
+        if (recording.reports.size() == kMaxHidRecordingReports) {
+          ctx.fail("E", "more than " + std::to_string(kMaxHidRecordingReports) +
+                            " reports; at most that many in a recording");
+        }
         RecordedReport report;
         report.t_us = parse_timestamp(words[0], ctx);
         report.bytes = parse_byte_list(words, 1, ctx, "report");

@@ -1,5 +1,6 @@
 #include "inputd/device_config.h"
 
+#include "control/util/input_file.h"
 #include "control/util/toml_reader.h"
 #include "hid/hid_usage_name.h"
 
@@ -133,7 +134,7 @@ control::Result<DeviceConfig, SourceError> parse_device_config(std::string_view 
 }
 
 control::Result<DeviceConfig, SourceError> load_device_config(const std::string& path) {
-  auto text = mapping::read_source_file(path);
+  auto text = util::read_input_file(path, util::kMaxSettingsFileBytes, "a settings file");
   if (!text) return text.error();
   return parse_device_config(text.value(), path);
 }

@@ -57,7 +57,7 @@ std::string default_config() {
 // A build without OpenCV has no camera: say so rather than ignore an enabled [camera] silently.
 void warn_if_camera_enabled(const std::string& config) {
   try {
-    const toml::table root = util::parse_toml_file(config);
+    const toml::table root = util::parse_settings_file(config);
     if (root["camera"]["enabled"].value_or(false)) {
       spdlog::warn(
           "inputd: {}: [camera] is enabled, but this build has no camera support (OpenCV core, "
@@ -81,7 +81,7 @@ control::Result<control::room::MqttSettings, std::string> load_room_settings(
     const std::string& config) {
   toml::table root;
   try {
-    root = util::parse_toml_file(config);
+    root = util::parse_settings_file(config);
   } catch (const util::SourceError& error) {
     return error.describe();
   }

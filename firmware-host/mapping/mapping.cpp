@@ -5,6 +5,7 @@
 #include <optional>
 #include <tuple>
 
+#include "control/util/input_file.h"
 #include "control/util/toml_reader.h"
 
 namespace hatchlight::mapping {
@@ -326,7 +327,7 @@ control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
 }
 
 control::Result<Mapping, SourceError> Mapping::load(const std::string& path) {
-  auto text = read_source_file(path);
+  auto text = util::read_input_file(path, util::kMaxSettingsFileBytes, "a settings file");
   if (!text) return text.error();
   return parse(text.value(), path);
 }

@@ -5,7 +5,6 @@
 
 namespace hatchlight::mapping {
 
-using util::read_source_file;
 using util::SourceError;
 
 }  // namespace hatchlight::mapping

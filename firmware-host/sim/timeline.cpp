@@ -5,6 +5,8 @@
 #include <optional>
 #include <system_error>
 
+#include "control/util/input_file.h"
+
 namespace hatchlight::sim {
 
 namespace {
@@ -14,6 +16,12 @@ using mapping::SourceError;
 
 // The longest timeline we accept: a day. Guards the seconds -> nanoseconds conversion.
 constexpr double kMaxSeconds = 86400.0;
+// A scripted demo is a few hundred lines; 16 MB is some 600 000 of them. A 300 MB file used to
+// load into 1.8 GB; past the cap the file is refused unread.
+constexpr std::size_t kMaxTimelineBytes = 16'000'000;
+// Events held in memory (about 80 bytes each: 40 MB at the cap); short lines could otherwise fit
+// two million into kMaxTimelineBytes. Past it the timeline is refused at the first line over.
+constexpr std::size_t kMaxTimelineEvents = 500'000;
 
 std::vector<std::string_view> split_fields(std::string_view line) {
   std::vector<std::string_view> fields;
@@ -68,6 +76,10 @@ control::Result<Timeline, SourceError> parse_timeline(std::string_view text,
     const auto error = [&](std::string field, std::string message) {
       return SourceError{file, line_number, std::move(field), std::move(message)};
     };
+    if (timeline.events.size() == kMaxTimelineEvents) {
+      return error("events", "more than " + std::to_string(kMaxTimelineEvents) +
+                                 " events; at most that many in a timeline");
+    }
     if (fields.size() != 3) {
       return error("line", "expected 'SECONDS INPUT EVENT', got " + std::to_string(fields.size()) +
                                " fields");
@@ -108,7 +120,7 @@ control::Result<Timeline, SourceError> parse_timeline(std::string_view text,
 }
 
 control::Result<Timeline, SourceError> read_timeline(const std::string& path) {
-  auto text = mapping::read_source_file(path);
+  auto text = util::read_input_file(path, kMaxTimelineBytes, "a timeline");
   if (!text) return text.error();
   return parse_timeline(text.value(), path);
 }

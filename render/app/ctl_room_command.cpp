@@ -54,7 +54,7 @@ room::MqttSettings settings_from(const RoomOptions& options) {
   if (!options.config_path.empty()) {
     toml::table root;
     try {
-      root = util::parse_toml_file(options.config_path);
+      root = util::parse_settings_file(options.config_path);
     } catch (const util::SourceError& error) {
       fail(kExitNoBroker, error.describe());
     }

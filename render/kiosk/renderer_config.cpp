@@ -58,7 +58,7 @@ RendererConfig read_config(const TomlReader& root, const std::string& path) {
 
 RendererConfig load_renderer_config(const std::string& path) {
   return util::rethrow_as<ConfigError>([&] {
-    const toml::table root = util::parse_toml_file(path);
+    const toml::table root = util::parse_settings_file(path);
     return read_config(TomlReader(path, "", root, util::kSettingsWording), path);
   });
 }

@@ -331,8 +331,12 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
 }  // namespace
 
 Scene load_scene_file(const std::string& path) {
+  // A hand-written scene is a few kilobytes; the largest the readers allow (255 objects, each an
+  // inline mesh of 4096 points and triangles) is about 80 MB of text, which nobody writes by
+  // hand. 16 MB leaves generated scenes room and refuses a wrong path unread.
+  constexpr std::size_t kMaxSceneFileBytes = 16'000'000;
   return util::rethrow_as<SceneError>([&] {
-    const toml::table root = util::parse_toml_file(path);
+    const toml::table root = util::parse_toml_file(path, kMaxSceneFileBytes, "a scene file");
     return read_scene(TomlReader(path, "", root, util::kSceneWording), path);
   });
 }

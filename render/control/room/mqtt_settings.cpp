@@ -4,9 +4,9 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 
 #include "control/room/room_topics.h"
+#include "control/util/input_file.h"
 #include "control/util/toml_reader.h"
 
 namespace hatchlight::control::room {
@@ -95,8 +95,12 @@ std::string default_client_name() {
 }
 
 Result<std::string, SettingsError> read_password_file(const std::string& path) {
+  // One line; a kilobyte is more than any password and refuses a wrong path unread.
+  constexpr std::size_t kMaxPasswordFileBytes = 1024;
+  auto text = util::read_input_file(path, kMaxPasswordFileBytes, "an MQTT password file");
+  if (!text) return text.error();
   struct stat info {};
-  if (stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
+  if (stat(path.c_str(), &info) != 0) {
     return SettingsError{path, 0, "", "cannot read the MQTT password file"};
   }
   if ((info.st_mode & 0007) != 0) {
@@ -106,10 +110,7 @@ Result<std::string, SettingsError> read_password_file(const std::string& path) {
                          std::string("mode ") + mode +
                              " lets other users read the MQTT password; run chmod o-rwx on it"};
   }
-  std::ifstream in(path);
-  std::string password;
-  if (!in || !std::getline(in, password))
-    return SettingsError{path, 0, "", "cannot read the MQTT password file"};
+  std::string password = text.value().substr(0, text.value().find('\n'));
   if (!password.empty() && password.back() == '\r') password.pop_back();
   if (password.empty()) return SettingsError{path, 1, "", "the first line (the password) is empty"};
   return password;

@@ -4,8 +4,6 @@
 // and the daemon's timelines).
 #include <string>
 
-#include "control/util/result.h"
-
 namespace hatchlight::util {
 
 struct SourceError {
@@ -17,8 +15,5 @@ struct SourceError {
   // "config/inputd.toml:12: input.knob0.step: must not be zero"
   std::string describe() const;
 };
-
-// The whole file, or SourceError{path, 0, "", "cannot open"}.
-control::Result<std::string, SourceError> read_source_file(const std::string& path);
 
 }  // namespace hatchlight::util

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "control/util/input_file.h"
+
 namespace hatchlight::util {
 namespace {
 
@@ -156,10 +158,15 @@ toml::table parse_toml(std::string_view text, const std::string& file) {
   }
 }
 
-toml::table parse_toml_file(const std::string& path) {
-  const control::Result<std::string, SourceError> text = read_source_file(path);
+toml::table parse_toml_file(const std::string& path, std::size_t max_bytes,
+                            std::string_view what) {
+  const control::Result<std::string, SourceError> text = read_input_file(path, max_bytes, what);
   if (!text) throw text.error();
   return parse_toml(text.value(), path);
+}
+
+toml::table parse_settings_file(const std::string& path) {
+  return parse_toml_file(path, kMaxSettingsFileBytes, "a settings file");
 }
 
 }  // namespace hatchlight::util

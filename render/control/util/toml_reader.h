@@ -7,6 +7,7 @@
 //
 // The readers take the value's variable and leave it alone when the field is absent, so a
 // struct's defaults stay the defaults: `fields.number("fov_y_deg", kFovYDeg, camera.fov_y_deg)`.
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -120,10 +121,20 @@ bool TomlReader::integer(std::string_view field, const Range<T>& range, T& value
   return true;
 }
 
+// hatchlight.toml, inputd.toml (and the device, camera and [mqtt] tables in it), styles.toml:
+// written by hand, a few kilobytes each. 4 MB is a thousand times that and still keeps a wrong
+// path (a log, a video) from being read into memory; a bigger file is refused unread.
+inline constexpr std::size_t kMaxSettingsFileBytes = 4'000'000;
+
 // Parses TOML text; a syntax error is a SourceError at its line.
 toml::table parse_toml(std::string_view text, const std::string& file);
-// The same for a file; one that cannot be read is SourceError{path, 0, "", "cannot open"}.
-toml::table parse_toml_file(const std::string& path);
+// The same for a file, read by read_input_file (control/util/input_file.h): a directory, FIFO,
+// device node, missing file or one over `max_bytes` is a SourceError at line 0 naming the path.
+// `what` names the kind of file in that error ("a settings file").
+toml::table parse_toml_file(const std::string& path, std::size_t max_bytes,
+                            std::string_view what);
+// parse_toml_file for a settings file (kMaxSettingsFileBytes).
+toml::table parse_settings_file(const std::string& path);
 
 // `read()`, with a SourceError it throws rethrown as ErrorT(describe()): for the loaders that
 // report by exception (SceneError, StyleError, ConfigError).

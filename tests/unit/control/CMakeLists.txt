@@ -8,4 +8,5 @@ hatchlight_add_gtest(control_room_test
           room/mqtt_settings_test.cpp
   LIBS hl_room)
 hatchlight_add_gtest(control_toml_reader_test SOURCES toml_reader_test.cpp LIBS hl_toml)
+hatchlight_add_gtest(control_input_file_test SOURCES input_file_test.cpp LIBS hl_util)
 hatchlight_add_gtest(control_logging_test SOURCES logging_test.cpp LIBS hl_logging)
