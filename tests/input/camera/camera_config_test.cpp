@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(CameraConfig, MissingFileIsNamed) {
   auto read = load_camera_config("/nonexistent/inputd.toml");
   ASSERT_FALSE(read);
-  EXPECT_EQ(read.error().describe(), "/nonexistent/inputd.toml: cannot open");
+  EXPECT_EQ(read.error().describe(), "/nonexistent/inputd.toml: No such file or directory");
 }
 
 }  // namespace

@@ -37,5 +37,21 @@ TEST(EdgeReorderBuffer, EqualTimesKeepArrivalOrder) {
   EXPECT_EQ(released[1].line, EncoderLine::b);
 }
 
+TEST(EdgeReorderBuffer, AnEdgeLaterThanTheWindowComesAfterTheHeldOnes) {
+  EdgeReorderBuffer buffer(50);
+  buffer.push({1000, EncoderLine::a, Edge::falling});
+  // A far timestamp releases what was held and is held itself ...
+  EXPECT_EQ(times(buffer.push({9'000'000, EncoderLine::b, Edge::falling})),
+            (std::vector<std::int64_t>{1000}));
+  // ... and the next edge, far older, must not overtake it: arrival order is kept.
+  EXPECT_EQ(times(buffer.push({1100, EncoderLine::a, Edge::rising})),
+            (std::vector<std::int64_t>{9'000'000, 1100}));
+  // The clock restarted from 1100, so near-coincident swaps after it are still put right.
+  EXPECT_TRUE(buffer.push({1210, EncoderLine::b, Edge::rising}).empty());
+  EXPECT_TRUE(buffer.push({1200, EncoderLine::a, Edge::falling}).empty());
+  EXPECT_EQ(times(buffer.push({2000, EncoderLine::b, Edge::falling})),
+            (std::vector<std::int64_t>{1200, 1210}));
+}
+
 }  // namespace
 }  // namespace hatchlight::gpio

@@ -162,6 +162,27 @@ TEST(DroppedEdges, ManySpacedDropsEachCostAtMostOneDetentAtK4) {
   EXPECT_LT(net(decoded), kDetents);
 }
 
+// One timestamp far off, ahead or behind (a glitched clock, a hand-edited trace): the edges
+// around it keep their arrival order, so no step is lost and the edges after it are still
+// reordered. Before, a far-ahead edge was held back until the end and every later edge
+// overtook it, which cost a detent and switched the reorder window off for the rest.
+TEST_P(GeneratedTraces, OneFarTimestampLosesNoStep) {
+  const int k = GetParam();
+  const auto expected = random_directions(300, 17);
+  TraceOptions options;
+  options.transitions_per_detent = k;
+  const GeneratedTrace clean = generate_trace(expected, options);
+  for (const std::int64_t far_ns : {std::int64_t{1} << 60, std::int64_t{0}}) {
+    for (const std::size_t outlier : {std::size_t{1}, clean.events.size() / 2,
+                                      clean.events.size() - 2}) {
+      GeneratedTrace trace = clean;
+      trace.events[outlier].t_ns = far_ns;
+      EXPECT_EQ(decoded_directions(trace, k), expected)
+          << "K=" << k << " edge " << outlier << " at " << far_ns;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(K, GeneratedTraces, ::testing::Values(1, 2, 4));
 INSTANTIATE_TEST_SUITE_P(K, DroppedEdges,
                          ::testing::Values(DropBound{4, 1}, DropBound{2, 2}, DropBound{1, 4}));

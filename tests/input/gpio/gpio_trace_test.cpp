@@ -61,6 +61,32 @@ TEST(GpioTrace, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("init X=1\n"), "knob.trace:1: init: expected A=, B= or SW=, got 'X=1'");
   EXPECT_EQ(error_of("1 A rising\ninit A=1\n"),
             "knob.trace:2: init: must come before the first event");
+  EXPECT_EQ(error_of("init A=0\n# and B\ninit B=0\n"),
+            "knob.trace:3: init: a second init line (the first is line 1); give all start "
+            "levels on one");
+}
+
+TEST(GpioTrace, RefusesAnEdgeEarlierThanTheOneBeforeItOnItsLine) {
+  // B's edges may be written a little before A's (the reorder window restores them) ...
+  EXPECT_EQ(parse("1000 A falling\n900 B falling\n2000 A rising\n").events.size(), 3u);
+  // ... but on one line the kernel queues edges in time order: one of these times is wrong.
+  EXPECT_EQ(error_of("1000 A falling\n1500 B falling\n9000000 A rising\n2000 B rising\n"
+                     "3000 A falling\n"),
+            "knob.trace:5: t_ns: 3000 is earlier than the A edge before it (line 3, 9000000); "
+            "one line's edges must be in time order");
+  EXPECT_EQ(parse("5 A falling\n5 A rising\n").events.size(), 2u);  // equal times are in order
+}
+
+TEST(GpioTrace, RefusesMoreEventsThanItsCap) {
+  std::string text;
+  text.reserve((kMaxGpioTraceEvents + 1) * 12);
+  for (std::size_t i = 0; i <= kMaxGpioTraceEvents; ++i) {
+    text += std::to_string(i);
+    text += i % 2 == 0 ? " A falling\n" : " A rising\n";
+  }
+  EXPECT_EQ(error_of(text), "knob.trace:" + std::to_string(kMaxGpioTraceEvents + 1) +
+                                ": event: more than " + std::to_string(kMaxGpioTraceEvents) +
+                                " events; at most that many in a trace");
 }
 
 }  // namespace

@@ -87,6 +87,45 @@ TEST(ReplayGpioCommand, MalformedLineExits2WithNothingOnStdout) {
   EXPECT_NE(run.err.find(".trace:2: edge:"), std::string::npos) << run.err;
 }
 
+TEST(ReplayGpioCommand, AFarTimestampOnALinesLastEdgeLosesNoStep) {
+  // A's rising edge is stamped far ahead of B's that follows it in the file: decoded by time
+  // alone the detent would read as a turn back and forth.
+  const CommandRun run = run_replay(
+      "1000 A falling\n2000 B falling\n999999999999 A rising\n4000 B rising\n");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, "4000 +1\ntotal 1\n");
+}
+
+TEST(ReplayGpioCommand, BackwardsTimeOnALineExits2NamingTheLine) {
+  const CommandRun run = run_replay("1000 A falling\n2000 B falling\n999999 A rising\n"
+                                    "4000 B rising\n5000 A falling\n");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_NE(run.err.find(".trace:5: t_ns: 5000 is earlier than the A edge before it (line 3"),
+            std::string::npos)
+      << run.err;
+}
+
+TEST(ReplayGpioCommand, ADirectoryOrDeviceExits2NamingItsKind) {
+  CLI::App app("test");
+  add_replay_gpio_command(app);
+  for (const auto& [path, kind] : {std::pair<std::string, std::string>{"/tmp", "a directory"},
+                                   {"/dev/null", "a character device"}}) {
+    std::ostringstream err;
+    auto* old_err = std::cerr.rdbuf(err.rdbuf());
+    int exit_code = 0;
+    const std::vector<const char*> argv = {"inputd", "replay-gpio", path.c_str()};
+    try {
+      app.parse(static_cast<int>(argv.size()), argv.data());
+    } catch (const CLI::Error& error) {
+      exit_code = error.get_exit_code();
+    }
+    std::cerr.rdbuf(old_err);
+    EXPECT_EQ(exit_code, 2) << path;
+    EXPECT_EQ(err.str(), "replay-gpio: " + path + ": is " + kind + ", not a file\n");
+  }
+}
+
 TEST(ReplayGpioCommand, RejectsUnsupportedStepsPerDetent) {
   const CommandRun run = run_replay(kTwoDetents, {"--steps-per-detent", "3"});
   EXPECT_NE(run.exit_code, 0);

@@ -308,7 +308,7 @@ TEST(Mapping, AcceptsTheMqttSection) {
 TEST(Mapping, MissingFileIsNamed) {
   auto mapping = Mapping::load("/nonexistent/inputd.toml");
   ASSERT_FALSE(mapping.ok());
-  EXPECT_EQ(mapping.error().describe(), "/nonexistent/inputd.toml: cannot open");
+  EXPECT_EQ(mapping.error().describe(), "/nonexistent/inputd.toml: No such file or directory");
 }
 
 TEST(ShippedConfig, LoadsAndDrivesTheDemoInputs) {

@@ -59,7 +59,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Timeline, UnreadableFileIsNamed) {
   auto timeline = read_timeline("/nonexistent/x.timeline");
   ASSERT_FALSE(timeline.ok());
-  EXPECT_EQ(timeline.error().describe(), "/nonexistent/x.timeline: cannot open");
+  EXPECT_EQ(timeline.error().describe(), "/nonexistent/x.timeline: No such file or directory");
 }
 
 TEST(TimelinePlayer, YieldsEventsWhenTheyComeDue) {

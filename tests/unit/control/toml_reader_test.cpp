@@ -189,13 +189,13 @@ TEST(TomlParse, SyntaxErrorsAndUnreadableFilesAreSourceErrors) {
   EXPECT_EQ(syntax.file, "f.toml");
   EXPECT_EQ(syntax.line, 2);
   EXPECT_EQ(syntax.field, "");
-  EXPECT_EQ(error_of([] { parse_toml_file("/nonexistent/f.toml"); }).describe(),
-            "/nonexistent/f.toml: cannot open");
+  EXPECT_EQ(error_of([] { parse_settings_file("/nonexistent/f.toml"); }).describe(),
+            "/nonexistent/f.toml: No such file or directory");
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("hatchlight-toml-reader-" + std::to_string(getpid()) + ".toml"))
                                .string();
   std::ofstream(path) << "a = 1\n";
-  EXPECT_EQ(parse_toml_file(path)["a"].value<int>(), 1);
+  EXPECT_EQ(parse_settings_file(path)["a"].value<int>(), 1);
   std::filesystem::remove(path);
 }
 
