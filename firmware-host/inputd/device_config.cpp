@@ -21,7 +21,11 @@ std::pair<std::optional<std::uint16_t>, std::optional<std::uint16_t>> ids(
   std::uint16_t vid = 0, pid = 0;
   const bool has_vid = fields.integer("vid", kUsbId, vid);
   const bool has_pid = fields.integer("pid", kUsbId, pid);
-  if (has_vid != has_pid) fields.fail(nullptr, has_vid ? "pid" : "vid", "vid and pid go together");
+  if (has_vid != has_pid) {
+    const std::string_view given = has_vid ? "vid" : "pid";
+    fields.fail(fields.node(given), given,
+                std::string("needs ") + (has_vid ? "pid" : "vid") + " too: vid and pid go together");
+  }
   if (!has_vid) return {};
   return {vid, pid};
 }
@@ -46,9 +50,12 @@ GpioKnobDevice read_gpio(const TomlReader& fields, const std::string& name) {
   } else if (const toml::node* button = fields.node("button")) {
     fields.fail(button, "button", "needs `sw`, the switch's line");
   }
-  if (device.pins.a == device.pins.b ||
-      (device.pins.sw && (*device.pins.sw == device.pins.a || *device.pins.sw == device.pins.b))) {
-    fields.fail(nullptr, "", "a, b and sw must be different lines");
+  // At the line of the field that repeats an earlier one.
+  if (device.pins.a == device.pins.b) {
+    fields.fail(fields.node("b"), "b", "a, b and sw must be different lines");
+  }
+  if (device.pins.sw && (*device.pins.sw == device.pins.a || *device.pins.sw == device.pins.b)) {
+    fields.fail(fields.node("sw"), "sw", "a, b and sw must be different lines");
   }
   if (fields.integer("steps_per_detent", Range<int>{1, 4}, device.steps_per_detent) &&
       device.steps_per_detent == 3) {

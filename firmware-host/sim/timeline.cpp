@@ -16,12 +16,6 @@ using mapping::SourceError;
 
 // The longest timeline we accept: a day. Guards the seconds -> nanoseconds conversion.
 constexpr double kMaxSeconds = 86400.0;
-// A scripted demo is a few hundred lines; 16 MB is some 600 000 of them. A 300 MB file used to
-// load into 1.8 GB; past the cap the file is refused unread.
-constexpr std::size_t kMaxTimelineBytes = 16'000'000;
-// Events held in memory (about 80 bytes each: 40 MB at the cap); short lines could otherwise fit
-// two million into kMaxTimelineBytes. Past it the timeline is refused at the first line over.
-constexpr std::size_t kMaxTimelineEvents = 500'000;
 
 std::vector<std::string_view> split_fields(std::string_view line) {
   std::vector<std::string_view> fields;

@@ -12,6 +12,7 @@
 #include "app/render_command.h"
 #include "app/run_command.h"
 #include "control/util/logging.h"
+#include "image/temporary_files.h"
 #ifdef HATCHLIGHT_HAVE_MR
 #include "mr/mr_detect_command.h"
 #endif
@@ -19,6 +20,8 @@
 int main(int argc, char** argv) {
   // Logs go to stderr (the journal, under systemd); stdout carries results only.
   hatchlight::util::start_logging("hatchlight", "%^%l%$ %v");
+  // render --out, run --record, bench and the rest: no PATH.tmp-PID left by Ctrl-C or SIGTERM.
+  hatchlight::image::remove_temporary_files_on_signal();
   CLI::App app("hatchlight: real-time pen-and-ink shadows for exhibits");
   app.set_version_flag("--version", std::string("hatchlight ") + HATCHLIGHT_VERSION);
   app.require_subcommand(1);

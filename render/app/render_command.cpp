@@ -1,13 +1,13 @@
 #include "app/render_command.h"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 
 #include <spdlog/fmt/fmt.h>
 
 #include "kiosk/auto_technique.h"
+#include "kiosk/control_sweep.h"
 #include "kiosk/exhibit.h"
 #ifdef HATCHLIGHT_HAVE_MIXED
 #include "kiosk/plate_feed.h"
@@ -39,44 +39,10 @@ struct RenderOptions {
   AutoTechniqueSettings auto_technique;
 };
 
-struct Sweep {
-  std::string key;
-  double from = 0.0;
-  double to = 0.0;
-};
-
-Sweep parse_sweep(const std::string& text) {
-  size_t equals = text.find('='), colon = text.find(':');
-  if (equals == std::string::npos || colon == std::string::npos || colon < equals) {
-    throw std::runtime_error("--sweep " + text + ": expected KEY=FROM:TO");
-  }
-  Sweep sweep{text.substr(0, equals), 0.0, 0.0};
-  const control::KeySpec* spec = control::find_key(sweep.key);
-  if (spec == nullptr || spec->type != control::ValueType::Float) {
-    throw std::runtime_error("--sweep: " + sweep.key + ": not a float control key");
-  }
-  try {
-    sweep.from = std::stod(text.substr(equals + 1, colon - equals - 1));
-    sweep.to = std::stod(text.substr(colon + 1));
-  } catch (const std::exception&) {
-    throw std::runtime_error("--sweep " + text + ": FROM and TO must be numbers");
-  }
-  return sweep;
-}
-
-// The swept value for frame i, wrapped into range for wrapping keys (azimuth).
-std::string swept_value(const Sweep& sweep, int frame, int frames) {
-  double t = frames > 1 ? double(frame) / double(frames) : 0.0;
-  double value = sweep.from + (sweep.to - sweep.from) * t;
-  const control::KeySpec* spec = control::find_key(sweep.key);
-  if (spec->wraps) {
-    double span = spec->max - spec->min;
-    value = spec->min + std::fmod(std::fmod(value - spec->min, span) + span, span);
-  }
-  return sweep.key + "=" + fmt::format("{}", value);
-}
-
 int run_render(const RenderOptions& options) {
+  // Checked whole before the scene loads and before any frame is written.
+  std::optional<ControlSweep> sweep;
+  if (!options.sweep.empty()) sweep = parse_control_sweep(options.sweep);
   ExhibitOptions exhibit_options = options.exhibit;
   exhibit_options.platform = platform::parse_platform_kind(options.platform);
   Exhibit exhibit = open_exhibit(exhibit_options);
@@ -91,8 +57,6 @@ int run_render(const RenderOptions& options) {
   const bool write_visibility = wants("visibility");
   const bool write_tone = wants("tone");
   if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
-  std::optional<Sweep> sweep;
-  if (!options.sweep.empty()) sweep = parse_sweep(options.sweep);
 
   renderer.set_pass_timing(options.pass_timing);
 #ifdef HATCHLIGHT_HAVE_MIXED
@@ -111,7 +75,7 @@ int run_render(const RenderOptions& options) {
     uint64_t start_ns = control::monotonic_ns();
     if (sweep) {
       control::ChangeSet changes = scene::apply_tokens(
-          exhibit.controls, {swept_value(*sweep, i, options.frames)}, "--sweep");
+          exhibit.controls, {swept_assignment(*sweep, i, options.frames)}, "--sweep");
       renderer.invalidate(frame::passes_invalidated_by(changes));
     }
     frame::PassesRun ran = renderer.render(exhibit.controls);

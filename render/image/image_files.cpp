@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "image/temporary_files.h"
+
 namespace hatchlight::image {
 
 std::vector<uint8_t> encode_png_rgb(std::span<const uint8_t> rgba_bottom_up, int width,
@@ -83,6 +85,8 @@ PfmImage read_pfm(const std::string& path) {
 
 void write_file_atomically(const std::string& path, std::span<const uint8_t> bytes) {
   std::string temporary = path + ".tmp-" + std::to_string(getpid());
+  // Removed if SIGINT or SIGTERM ends the program before the rename (temporary_files.h).
+  const PendingTemporaryFile pending(temporary);
   FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) throw std::system_error(errno, std::generic_category(), temporary);
   bool ok = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();

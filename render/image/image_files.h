@@ -27,7 +27,9 @@ PfmImage read_pfm(const std::string& path);
 // The whole file, or nullopt when it cannot be opened.
 std::optional<std::string> read_whole_file(const std::string& path);
 
-// Writes to PATH.tmp-PID in the same folder, then renames over PATH. Throws on failure.
+// Writes to PATH.tmp-PID in the same folder, then renames over PATH. Throws on failure. The
+// temporary file is removed if SIGINT or SIGTERM ends the program meanwhile, once main() has
+// called remove_temporary_files_on_signal() (temporary_files.h).
 void write_file_atomically(const std::string& path, std::span<const uint8_t> bytes);
 void write_file_atomically(const std::string& path, const std::string& text);
 

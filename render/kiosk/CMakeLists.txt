@@ -3,8 +3,8 @@
 # technique=auto and the mixed-reality plate feed. The subcommands in
 # app/ drive it.
 
-# Pure pieces: attract-mode drift and the settings file (parse, reload diff).
-add_library(hl_kiosk_settings STATIC attract_mode.cpp renderer_config.cpp)
+# Pure pieces: attract-mode drift, the settings file (parse, reload diff), render --sweep.
+add_library(hl_kiosk_settings STATIC attract_mode.cpp renderer_config.cpp control_sweep.cpp)
 hatchlight_layer(hl_kiosk_settings)
 target_link_libraries(hl_kiosk_settings PUBLIC hl_room hl_scene PRIVATE hl_toml spdlog::spdlog)
 

@@ -21,9 +21,11 @@ std::string gl_device_name() {
 Exhibit open_exhibit(const ExhibitOptions& options) {
   Exhibit exhibit;
   scene::Scene scene = scene::load_scene_file(scene::resolve_scene_path(options.scene));
-  std::vector<std::string> overrides = options.set;
-  if (!options.technique.empty()) overrides.push_back("technique=" + options.technique);
-  exhibit.controls = scene::initial_controls(scene, overrides);
+  exhibit.controls = scene::initial_controls(scene, options.set);
+  // After --set, so that --technique wins; its errors name the option the user typed.
+  if (!options.technique.empty()) {
+    scene::apply_tokens(exhibit.controls, {"technique=" + options.technique}, "--technique");
+  }
 
   exhibit.display = platform::open_platform(options.platform, options.size);
   spdlog::info("{}: {}, {}x{}", exhibit.display->name(), gl_device_name(),

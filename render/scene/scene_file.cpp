@@ -45,9 +45,16 @@ Camera read_camera(const TomlReader& fields) {
   fields.number("near_m", Range<float>{1e-5f, 1e5f}, camera.near_m);
   fields.number("far_m", Range<float>{1e-4f, 1e7f}, camera.far_m);
   fields.reject_unknown();
-  if (camera.far_m <= camera.near_m) fields.fail(nullptr, "far_m", "must be greater than near_m");
+  // A check between two fields fails at the line of the one given (the later, if both are).
+  const auto at_either = [&](std::string_view later, std::string_view earlier) {
+    const toml::node* node = fields.node(later);
+    return node != nullptr ? node : fields.node(earlier);
+  };
+  if (camera.far_m <= camera.near_m) {
+    fields.fail(at_either("far_m", "near_m"), "far_m", "must be greater than near_m");
+  }
   if (glm::length(camera.eye_m - camera.target_m) <= 0.0f) {
-    fields.fail(nullptr, "target_m", "must differ from eye_m");
+    fields.fail(at_either("target_m", "eye_m"), "target_m", "must differ from eye_m");
   }
   require_up_off_aim(fields, camera.target_m - camera.eye_m, camera.up,
                      "the view direction (eye_m to target_m)");

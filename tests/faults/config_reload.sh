@@ -75,6 +75,11 @@ printf '[exhibit\nscene = "default"\n' >"$work/hatchlight.toml"
 kill -HUP "$renderer_pid"
 wait_for_log "hatchlight.toml:1:.*keeping the current settings" \
   || fail "a broken settings file was not reported with its line"
+rm "$work/hatchlight.toml" && mkdir "$work/hatchlight.toml"  # read as empty, it meant scene default
+kill -HUP "$renderer_pid"
+wait_for_log "hatchlight.toml: is a directory, not a file; keeping the current settings" \
+  || fail "a directory as the settings file was not refused by its kind"
+rmdir "$work/hatchlight.toml"
 settings no_such_scene
 kill -HUP "$renderer_pid"
 wait_for_log "keeping scene '$new_scene'" || true

@@ -21,6 +21,14 @@ std::string error_of(const std::string& text) {
   return "(no error)";
 }
 
+TEST(HidRecording, MoreReportsThanTheCapAreRefusedWithTheNumbers) {
+  std::string text = "R: 1 05\n";
+  for (std::size_t i = 0; i <= kMaxHidRecordingReports; ++i) text += "E: 0.000001 1 01\n";
+  EXPECT_EQ(error_of(text), "dial.hid:" + std::to_string(kMaxHidRecordingReports + 2) +
+                                ": E: more than " + std::to_string(kMaxHidRecordingReports) +
+                                " reports; at most that many in a recording");
+}
+
 TEST(HidRecording, ReadsAllLineKinds) {
   const HidRecording recording = read(
       "# hid-recorder output\n"

@@ -1,6 +1,11 @@
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "mapping/mapping.h"
 
@@ -309,6 +314,34 @@ TEST(Mapping, MissingFileIsNamed) {
   auto mapping = Mapping::load("/nonexistent/inputd.toml");
   ASSERT_FALSE(mapping.ok());
   EXPECT_EQ(mapping.error().describe(), "/nonexistent/inputd.toml: No such file or directory");
+}
+
+// inputd.toml's readers (mapping, devices, camera, [mqtt]) all open it this way, at the start
+// and on SIGHUP, where an error keeps the running settings (run_command.cpp). A directory used
+// to read as an empty file: the daemon ran with no mapping, or dropped it on reload.
+TEST(Mapping, AConfigOfTheWrongKindOrSizeIsRefusedByName) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("inputd-kinds-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "inputd.toml");
+  const std::string fifo = (dir / "fifo.toml").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string huge = (dir / "huge.toml").string();
+  std::ofstream{huge};
+  std::filesystem::resize_file(huge, 5'000'000);
+  const std::string locked = (dir / "locked.toml").string();
+  std::ofstream(locked) << "[input.knob0]\n";
+  ::chmod(locked.c_str(), 0);
+
+  const auto error_of = [](const std::string& path) {
+    const auto mapping = Mapping::load(path);
+    return mapping ? std::string("loaded") : mapping.error().describe();
+  };
+  EXPECT_EQ(error_of((dir / "inputd.toml").string()),
+            (dir / "inputd.toml").string() + ": is a directory, not a file");
+  EXPECT_EQ(error_of(fifo), fifo + ": is a FIFO, not a file");  // and did not wait for a writer
+  EXPECT_EQ(error_of(huge), huge + ": 5 MB; at most 4 MB for a settings file");
+  if (::geteuid() != 0) EXPECT_EQ(error_of(locked), locked + ": Permission denied");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ShippedConfig, LoadsAndDrivesTheDemoInputs) {

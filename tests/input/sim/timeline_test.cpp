@@ -1,5 +1,9 @@
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "mapping/mapping.h"
@@ -60,6 +64,28 @@ TEST(Timeline, UnreadableFileIsNamed) {
   auto timeline = read_timeline("/nonexistent/x.timeline");
   ASSERT_FALSE(timeline.ok());
   EXPECT_EQ(timeline.error().describe(), "/nonexistent/x.timeline: No such file or directory");
+}
+
+TEST(Timeline, MoreEventsThanTheCapAreRefusedWithTheNumbers) {
+  std::string text;
+  for (std::size_t i = 0; i <= kMaxTimelineEvents; ++i) text += "0 k +1\n";
+  const auto timeline = parse_timeline(text, "long.timeline");
+  ASSERT_FALSE(timeline.ok());
+  EXPECT_EQ(timeline.error().describe(),
+            "long.timeline:" + std::to_string(kMaxTimelineEvents + 1) + ": events: more than " +
+                std::to_string(kMaxTimelineEvents) + " events; at most that many in a timeline");
+}
+
+TEST(Timeline, ADirectoryOrAFileOverTheCapIsRefusedUnread) {
+  EXPECT_EQ(read_timeline("/tmp").error().describe(), "/tmp: is a directory, not a file");
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("huge-" + std::to_string(::getpid()) + ".timeline"))
+                               .string();
+  std::ofstream{path};
+  std::filesystem::resize_file(path, 300'000'000);  // sparse: takes no disk
+  EXPECT_EQ(read_timeline(path).error().describe(),
+            path + ": 300 MB; at most 16 MB for a timeline");
+  std::filesystem::remove(path);
 }
 
 TEST(TimelinePlayer, YieldsEventsWhenTheyComeDue) {

@@ -1,3 +1,4 @@
-# The kiosk's pure pieces: attract-mode drift and the settings file (parse, reload diff).
+# The kiosk's pure pieces: attract-mode drift, the settings file (parse, reload diff), --sweep.
 hatchlight_add_gtest(app_attract_mode_test SOURCES attract_mode_test.cpp LIBS hl_kiosk_settings)
 hatchlight_add_gtest(app_renderer_config_test SOURCES renderer_config_test.cpp LIBS hl_kiosk_settings)
+hatchlight_add_gtest(app_control_sweep_test SOURCES control_sweep_test.cpp LIBS hl_kiosk_settings)

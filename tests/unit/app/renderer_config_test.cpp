@@ -1,5 +1,8 @@
 #include "kiosk/renderer_config.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -107,6 +110,32 @@ TEST_F(RendererConfigTest, MqttSectionIsReadAndItsErrorsNameFileLineAndField) {
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& error) {
     EXPECT_EQ(std::string(error.what()), path + ":6: mqtt.port: must be an integer in 1..65535");
+  }
+}
+
+// SIGHUP reads hatchlight.toml through this and keeps the current settings when it throws
+// (kiosk_loop.cpp). A directory used to read as an empty file, which meant scene `default`.
+TEST_F(RendererConfigTest, AFileOfTheWrongKindOrSizeIsRefusedByName) {
+  const auto error_of = [](const std::string& path) {
+    try {
+      load_renderer_config(path);
+    } catch (const ConfigError& error) {
+      return std::string(error.what());
+    }
+    return std::string("loaded");
+  };
+  std::filesystem::create_directory(path_);
+  EXPECT_EQ(error_of(path_.string()), path_.string() + ": is a directory, not a file");
+  std::filesystem::remove(path_);
+  ASSERT_EQ(::mkfifo(path_.c_str(), 0600), 0);
+  EXPECT_EQ(error_of(path_.string()), path_.string() + ": is a FIFO, not a file");
+  std::filesystem::remove(path_);
+  std::filesystem::resize_file(write(""), 4'000'001);
+  EXPECT_EQ(error_of(path_.string()), path_.string() + ": 4.1 MB; at most 4 MB for a settings file");
+  std::filesystem::resize_file(path_, 0);
+  if (::geteuid() != 0) {
+    ::chmod(path_.c_str(), 0);
+    EXPECT_EQ(error_of(path_.string()), path_.string() + ": Permission denied");
   }
 }
 

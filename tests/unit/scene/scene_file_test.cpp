@@ -94,7 +94,13 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {"[camera]\neye_m = [0, 2, 5\n", ":2:"},  // TOML syntax error
       {"[camera]\neye_m = [0, 2, 5]\n", ": object: a scene needs at least one [[object]]"},
       {"[camera]\neye_m = [0, 0, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
-       "camera.target_m: must differ from eye_m"},
+       ":3: camera.target_m: must differ from eye_m"},
+      {"[camera]\neye_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",  // target_m's default
+       ":2: camera.target_m: must differ from eye_m"},
+      {"[camera]\nfar_m = 1\nnear_m = 2\n[[object]]\nmesh = \"disc\"\n",
+       ":2: camera.far_m: must be greater than near_m"},
+      {"[camera]\nnear_m = 2e4\n[[object]]\nmesh = \"disc\"\n",
+       ":2: camera.far_m: must be greater than near_m"},
       {kMinimal + "colour = 3\n", ":5: object[0].colour: unknown field"},
       {kMinimal + "[[object]]\nmesh = \"box\"\nsize_m = [1, 0, 1]\n",
        ":7: object[1].size_m: every edge length"},

@@ -1,0 +1,1 @@
+hatchlight_add_gtest(image_temporary_files_test SOURCES temporary_files_test.cpp LIBS hl_image)
