@@ -22,8 +22,7 @@ struct ReplayOptions {
 constexpr int kBadInputExitCode = 2;
 
 void replay(const ReplayOptions& options) {
-  auto text =
-      util::read_input_file(options.trace_path, kMaxGpioTraceBytes, "a GPIO trace");
+  auto text = util::read_input_file(options.trace_path, kMaxGpioTraceBytes, "a GPIO trace");
   if (!text) {
     std::cerr << "replay-gpio: " << text.error().describe() << '\n';
     throw CLI::RuntimeError(kBadInputExitCode);

@@ -23,8 +23,9 @@ std::pair<std::optional<std::uint16_t>, std::optional<std::uint16_t>> ids(
   const bool has_pid = fields.integer("pid", kUsbId, pid);
   if (has_vid != has_pid) {
     const std::string_view given = has_vid ? "vid" : "pid";
-    fields.fail(fields.node(given), given,
-                std::string("needs ") + (has_vid ? "pid" : "vid") + " too: vid and pid go together");
+    fields.fail(
+        fields.node(given), given,
+        std::string("needs ") + (has_vid ? "pid" : "vid") + " too: vid and pid go together");
   }
   if (!has_vid) return {};
   return {vid, pid};

@@ -64,7 +64,8 @@ std::vector<Style> read_styles(const TomlReader& top) {
 
 std::vector<Style> load_style_file(const std::string& path) {
   return util::rethrow_as<StyleError>([&] {
-    const toml::table root = util::parse_toml_file(path, util::kMaxSettingsFileBytes, "a style file");
+    const toml::table root =
+        util::parse_toml_file(path, util::kMaxSettingsFileBytes, "a style file");
     return read_styles(TomlReader(path, "", root, util::kSceneWording));
   });
 }

@@ -35,8 +35,8 @@ SourceError not_a_file(const std::string& path, const char* kind) {
 
 SourceError too_big(const std::string& path, const std::string& size, std::size_t max_bytes,
                     std::string_view what) {
-  return file_error(path, size + "; at most " + describe_size(max_bytes) + " for " +
-                              std::string(what));
+  return file_error(path,
+                    size + "; at most " + describe_size(max_bytes) + " for " + std::string(what));
 }
 
 }  // namespace
@@ -81,7 +81,8 @@ control::Result<std::string, SourceError> read_input_file(const std::string& pat
   std::size_t size = 0;
   while (true) {
     if (size == text.size()) {
-      if (size > max_bytes) return too_big(path, "over " + describe_size(max_bytes), max_bytes, what);
+      if (size > max_bytes)
+        return too_big(path, "over " + describe_size(max_bytes), max_bytes, what);
       text.resize(std::min(max_bytes + 1, std::max<std::size_t>(size * 2, 4096)));
     }
     const ssize_t got = ::read(fd.get(), text.data() + size, text.size() - size);

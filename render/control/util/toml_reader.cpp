@@ -158,8 +158,7 @@ toml::table parse_toml(std::string_view text, const std::string& file) {
   }
 }
 
-toml::table parse_toml_file(const std::string& path, std::size_t max_bytes,
-                            std::string_view what) {
+toml::table parse_toml_file(const std::string& path, std::size_t max_bytes, std::string_view what) {
   const control::Result<std::string, SourceError> text = read_input_file(path, max_bytes, what);
   if (!text) throw text.error();
   return parse_toml(text.value(), path);

@@ -131,8 +131,7 @@ toml::table parse_toml(std::string_view text, const std::string& file);
 // The same for a file, read by read_input_file (control/util/input_file.h): a directory, FIFO,
 // device node, missing file or one over `max_bytes` is a SourceError at line 0 naming the path.
 // `what` names the kind of file in that error ("a settings file").
-toml::table parse_toml_file(const std::string& path, std::size_t max_bytes,
-                            std::string_view what);
+toml::table parse_toml_file(const std::string& path, std::size_t max_bytes, std::string_view what);
 // parse_toml_file for a settings file (kMaxSettingsFileBytes).
 toml::table parse_settings_file(const std::string& path);
 

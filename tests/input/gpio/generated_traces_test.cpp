@@ -173,8 +173,8 @@ TEST_P(GeneratedTraces, OneFarTimestampLosesNoStep) {
   options.transitions_per_detent = k;
   const GeneratedTrace clean = generate_trace(expected, options);
   for (const std::int64_t far_ns : {std::int64_t{1} << 60, std::int64_t{0}}) {
-    for (const std::size_t outlier : {std::size_t{1}, clean.events.size() / 2,
-                                      clean.events.size() - 2}) {
+    for (const std::size_t outlier :
+         {std::size_t{1}, clean.events.size() / 2, clean.events.size() - 2}) {
       GeneratedTrace trace = clean;
       trace.events[outlier].t_ns = far_ns;
       EXPECT_EQ(decoded_directions(trace, k), expected)

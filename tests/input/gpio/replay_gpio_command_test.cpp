@@ -90,15 +90,16 @@ TEST(ReplayGpioCommand, MalformedLineExits2WithNothingOnStdout) {
 TEST(ReplayGpioCommand, AFarTimestampOnALinesLastEdgeLosesNoStep) {
   // A's rising edge is stamped far ahead of B's that follows it in the file: decoded by time
   // alone the detent would read as a turn back and forth.
-  const CommandRun run = run_replay(
-      "1000 A falling\n2000 B falling\n999999999999 A rising\n4000 B rising\n");
+  const CommandRun run =
+      run_replay("1000 A falling\n2000 B falling\n999999999999 A rising\n4000 B rising\n");
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.out, "4000 +1\ntotal 1\n");
 }
 
 TEST(ReplayGpioCommand, BackwardsTimeOnALineExits2NamingTheLine) {
-  const CommandRun run = run_replay("1000 A falling\n2000 B falling\n999999 A rising\n"
-                                    "4000 B rising\n5000 A falling\n");
+  const CommandRun run = run_replay(
+      "1000 A falling\n2000 B falling\n999999 A rising\n"
+      "4000 B rising\n5000 A falling\n");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.out, "");
   EXPECT_NE(run.err.find(".trace:5: t_ns: 5000 is earlier than the A edge before it (line 3"),

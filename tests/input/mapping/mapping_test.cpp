@@ -340,7 +340,9 @@ TEST(Mapping, AConfigOfTheWrongKindOrSizeIsRefusedByName) {
             (dir / "inputd.toml").string() + ": is a directory, not a file");
   EXPECT_EQ(error_of(fifo), fifo + ": is a FIFO, not a file");  // and did not wait for a writer
   EXPECT_EQ(error_of(huge), huge + ": 5 MB; at most 4 MB for a settings file");
-  if (::geteuid() != 0) EXPECT_EQ(error_of(locked), locked + ": Permission denied");
+  if (::geteuid() != 0) {  // root reads anything
+    EXPECT_EQ(error_of(locked), locked + ": Permission denied");
+  }
   std::filesystem::remove_all(dir);
 }
 

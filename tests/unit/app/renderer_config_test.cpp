@@ -131,7 +131,8 @@ TEST_F(RendererConfigTest, AFileOfTheWrongKindOrSizeIsRefusedByName) {
   EXPECT_EQ(error_of(path_.string()), path_.string() + ": is a FIFO, not a file");
   std::filesystem::remove(path_);
   std::filesystem::resize_file(write(""), 4'000'001);
-  EXPECT_EQ(error_of(path_.string()), path_.string() + ": 4.1 MB; at most 4 MB for a settings file");
+  EXPECT_EQ(error_of(path_.string()),
+            path_.string() + ": 4.1 MB; at most 4 MB for a settings file");
   std::filesystem::resize_file(path_, 0);
   if (::geteuid() != 0) {
     ::chmod(path_.c_str(), 0);

@@ -46,14 +46,16 @@ void kill_a_writer_and_check(int signal_number, int delay_ms) {
     }
   }
   // Once a frame has been renamed into place the child is in its loop.
-  while (!fs::exists(dir / "frame-0.png")) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!fs::exists(dir / "frame-0.png"))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   ASSERT_EQ(::kill(child, signal_number), 0);
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number)
       << "the signal still ends the program, status " << status;
-  EXPECT_EQ(temporaries_in(dir), std::vector<std::string>{}) << "killed after " << delay_ms << " ms";
+  EXPECT_EQ(temporaries_in(dir), std::vector<std::string>{})
+      << "killed after " << delay_ms << " ms";
   fs::remove_all(dir);
 }
 

@@ -183,6 +183,21 @@ TEST(SceneFile, MixedRealitySceneHasRealObjectsAndAPlate) {
   EXPECT_EQ(*live.plate->camera, glm::ivec2(1280, 720));
 }
 
+// These used to read as empty: "camera: missing table [camera]".
+TEST(SceneFile, ADirectoryOrDeviceIsRefusedByItsKind) {
+  for (const auto& [path, kind] :
+       {std::pair<std::string, std::string>{std::filesystem::temp_directory_path().string(),
+                                            "a directory"},
+        {"/dev/zero", "a character device"}}) {
+    try {
+      load_scene_file(path);
+      ADD_FAILURE() << path << " loaded";
+    } catch (const SceneError& error) {
+      EXPECT_EQ(std::string(error.what()), path + ": is " + kind + ", not a file");
+    }
+  }
+}
+
 TEST(SceneFile, UnknownSceneNameSaysWhereItLooked) {
   try {
     resolve_scene_path("no-such-exhibit");
