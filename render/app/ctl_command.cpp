@@ -91,7 +91,9 @@ control::Response exchange(const CtlOptions& options, Request request) {
   if (!response) fail(kExitNoServer, response.error().message);
   const Reply& reply = response.value().reply;
   if (reply.kind == Reply::Kind::Error) {
-    fail(kExitErrorReply, "error: " + reply.error.field + ": " + reply.error.message);
+    // seq 0: not an answer to our request but the renderer refusing or dropping us.
+    const std::string what = reply.seq == request.seq ? "error: " : "the renderer refused: ";
+    fail(kExitErrorReply, what + reply.error.field + ": " + reply.error.message);
   }
   return std::move(response).value();
 }

@@ -9,6 +9,10 @@
 
 namespace hatchlight::frame {
 
+bool input_time_counts(std::uint64_t t_ns, std::uint64_t now_ns) {
+  return t_ns <= now_ns && now_ns - t_ns <= kMaxInputAgeNs;
+}
+
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());

@@ -6,6 +6,13 @@
 
 namespace hatchlight::frame {
 
+// An input's t_ns is the sender's word (CLOCK_MONOTONIC): it counts into the latency figures
+// only within [now - kMaxInputAgeNs, now]. 60 s is far beyond any real input-to-frame time; one
+// input stamped from a wrong clock (`t_ns=1`) would otherwise make the median hours. Past it the
+// input still applies and is counted as ignored (FrameStats::add_ignored_input).
+inline constexpr std::uint64_t kMaxInputAgeNs = 60'000'000'000ull;
+bool input_time_counts(std::uint64_t t_ns, std::uint64_t now_ns);
+
 // Nearest-rank percentile (p in [0, 100]) of `values`; 0 when empty.
 double percentile(std::vector<double> values, double p);
 
@@ -25,6 +32,9 @@ class FrameStats {
   double p99_latency_ms() const { return percentile(latency_ms_, 99.0); }
   double p99_input_wait_ms() const { return percentile(wait_ms_, 99.0); }
   size_t latencies() const { return latency_ms_.size(); }
+  // An input whose t_ns failed input_time_counts(): applied, not in the latency figures.
+  void add_ignored_input() { ++ignored_inputs_; }
+  size_t ignored_inputs() const { return ignored_inputs_; }
   // The main job's summary line: frames, median and p95 frame time, technique.
   std::string summary(const std::string& technique, long peak_rss_kb) const;
 
@@ -32,6 +42,7 @@ class FrameStats {
   std::vector<double> frame_ms_;
   std::vector<double> latency_ms_;
   std::vector<double> wait_ms_;
+  size_t ignored_inputs_ = 0;
 };
 
 long peak_rss_kb();  // this process, from getrusage

@@ -54,6 +54,7 @@ KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
         control::ServerOptions server_options;
         server_options.socket_path = options_.socket_path;
         server_options.allowed_gid = options_.allowed_gid;
+        server_options.idle_timeout = std::chrono::seconds(options_.config.idle_timeout_s);
         return server_options;
       }()),
       attract_(options_.config.attract, control::monotonic_ns()),
@@ -73,7 +74,13 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
       if (!changes.value().empty()) {
         if (attract_.drifting()) spdlog::info("attract mode: input, the light stops drifting");
         attract_.on_input(control::monotonic_ns());
-        if (request.t_ns != 0) input_times_ns_.push_back(request.t_ns);
+        if (request.t_ns != 0) {
+          if (frame::input_time_counts(request.t_ns, control::monotonic_ns())) {
+            input_times_ns_.push_back(request.t_ns);
+          } else {
+            stats_.add_ignored_input();  // stamped by a clock far off: applied, not timed
+          }
+        }
         if (room_ && request.t_ns != 0) room_->local_change(changes.value());
       }
       return control::Reply::ok(request.seq);
@@ -126,8 +133,10 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"techniques_unavailable", unavailable_field()},
       {"latency_ms_median", fmt::format("{:.2f}", stats_.median_latency_ms())},
       {"latency_ms_p99", fmt::format("{:.2f}", stats_.p99_latency_ms())},
+      {"latency_ignored", fmt::format("{}", stats_.ignored_inputs())},
       {"input_wait_ms_p99", fmt::format("{:.2f}", stats_.p99_input_wait_ms())},
       {"clients", fmt::format("{}", server_.client_count())},
+      {"clients_output_bytes", fmt::format("{}", server_.output_bytes())},
       {"devices", devices_field()},
       {"platform", std::string(exhibit_.display->name())},
       {"scene", options_.config.scene},
@@ -241,6 +250,10 @@ void KioskLoop::reload() {
       spdlog::info("reload: {} {} -> {}", change.field, change.before, change.after);
     }
   }
+  if (next.idle_timeout_s != current.idle_timeout_s) {
+    current.idle_timeout_s = next.idle_timeout_s;
+    server_.set_idle_timeout(std::chrono::seconds(current.idle_timeout_s));
+  }
   if (!(next.attract == current.attract)) {
     current.attract = next.attract;
     attract_.set_settings(current.attract, control::monotonic_ns());
@@ -332,6 +345,7 @@ int KioskLoop::run() {
     };
     const uint64_t now_ns = control::monotonic_ns();
     wake_within(attract_.timeout_ms(now_ns));
+    wake_within(server_.poll_timeout_ms(now_ns));
     if (room_) wake_within(room_->poll_timeout_ms(now_ns));
 #ifdef HATCHLIGHT_HAVE_MIXED
     if (plate_feed_ && plate_feed_->deadline_ns()) {

@@ -11,6 +11,9 @@ using util::Range;
 using util::TomlReader;
 
 constexpr Range<int> kDisplaySidePx{16, 8192};
+// [control] idle_timeout_s: above the input daemon's 10 s heartbeat with room to spare, and at
+// most an hour, past which a silent connection holding a slot is a lockout.
+constexpr Range<int> kIdleTimeoutS{15, 3600};
 
 RendererConfig read_config(const TomlReader& root, const std::string& path) {
   RendererConfig config;
@@ -32,6 +35,7 @@ RendererConfig read_config(const TomlReader& root, const std::string& path) {
   if (const std::optional<TomlReader> control = root.section("control")) {
     control->text("socket", config.socket_path);
     control->text("group", config.group);
+    control->integer("idle_timeout_s", kIdleTimeoutS, config.idle_timeout_s);
     control->reject_unknown();
   }
   if (const std::optional<TomlReader> attract = root.section("attract")) {
@@ -78,6 +82,7 @@ std::vector<ConfigChange> config_changes(const RendererConfig& before,
   compare("exhibit.scene", before.scene, after.scene, true);
   compare("control.socket", before.socket_path, after.socket_path, false);
   compare("control.group", before.group, after.group, false);
+  compare("control.idle_timeout_s", before.idle_timeout_s, after.idle_timeout_s, true);
   compare("attract.idle_minutes", before.attract.idle_minutes, after.attract.idle_minutes, true);
   compare("attract.azimuth_deg_per_s", before.attract.azimuth_deg_per_s,
           after.attract.azimuth_deg_per_s, true);

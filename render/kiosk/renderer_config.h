@@ -7,6 +7,7 @@
 #include "kiosk/attract_mode.h"
 #include "kiosk/auto_technique_settings.h"
 #include "control/room/mqtt_settings.h"
+#include "control/transport/server_limits.h"
 
 namespace hatchlight::app {
 
@@ -22,6 +23,8 @@ struct RendererConfig {
   std::string scene = "default";
   std::string socket_path;               // empty: control::default_socket_path()
   std::string group;                     // empty: only root and our own user may connect
+  // A connection with no complete request this long is closed; applies at once on reload.
+  int idle_timeout_s = int(control::kDefaultIdleTimeout.count());
   AttractSettings attract;               // [attract]; off unless idle_minutes > 0
   AutoTechniqueSettings auto_technique;  // [auto]
   control::room::MqttSettings mqtt;      // [mqtt]; off unless enabled (a room of kiosks)
@@ -35,7 +38,7 @@ struct ConfigChange {
   std::string field;  // "exhibit.scene"
   std::string before;
   std::string after;
-  bool live = false;  // exhibit.scene, attract.*, auto.*
+  bool live = false;  // exhibit.scene, attract.*, auto.*, control.idle_timeout_s
 };
 std::vector<ConfigChange> config_changes(const RendererConfig& before, const RendererConfig& after);
 

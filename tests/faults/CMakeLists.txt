@@ -13,3 +13,12 @@ add_test(NAME fault_control_rejects_bad_values
                  $<TARGET_FILE:hatchlight> $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:raw_control_lines>)
 set_tests_properties(fault_control_rejects_bad_values PROPERTIES LABELS "e2e;faults" TIMEOUT 120)
+
+# Hostile load on the control socket: slow readers, non-readers and idle connections holding
+# every slot (issue 20). Memory within 1.5 x the idle kiosk's; nobody locked out.
+add_executable(control_load control_load.cpp)
+add_test(NAME fault_control_under_load
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/control_under_load.sh
+                 $<TARGET_FILE:hatchlight> $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:control_load>)
+set_tests_properties(fault_control_under_load PROPERTIES LABELS "e2e;faults" TIMEOUT 60)

@@ -15,9 +15,10 @@ fail() {
   exit 1
 }
 ctl() { "$hatchlight" ctl --socket "$socket" "$@"; }
-# start_renderer LOGNAME: starts `hatchlight run` in the background, waits for its socket.
+# start_renderer LOGNAME [ARGS...]: starts `hatchlight run [ARGS...]` in the background, waits
+# for its socket.
 start_renderer() {
-  "$hatchlight" run --platform surfaceless --width 160 --height 90 --socket "$socket" \
+  "$hatchlight" run --platform surfaceless --width 160 --height 90 --socket "$socket" "${@:2}" \
     >"$work/$1.out" 2>"$work/$1.log" &
   renderer_pid=$!
   for _ in $(seq 300); do ctl status >/dev/null 2>&1 && return 0; sleep 0.1; done

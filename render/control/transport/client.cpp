@@ -72,6 +72,11 @@ Status ControlClient::read_available(bool& closed) {
     }
     if (errno == EINTR) continue;
     if (errno == EAGAIN || errno == EWOULDBLOCK) return success();
+    if (errno == ECONNRESET) {
+      // A hang-up with our requests unread: what it sent before (its error line) still counts.
+      closed = true;
+      return success();
+    }
     return fail("recv: " + std::string(std::strerror(errno)));
   }
 }

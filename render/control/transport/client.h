@@ -29,7 +29,9 @@ class ControlClient {
   const std::string& path() const { return path_; }
 
   // Blocking use: send `request` and wait for the reply carrying its seq (replies to other
-  // seqs are discarded). Error field "socket" on I/O failure, "timeout" when none came.
+  // seqs are discarded), or an error with seq 0 (the server refused or dropped the connection:
+  // too many clients, idle, backlog), which is returned as the reply. Error field "socket" on
+  // I/O failure, "timeout" when none came.
   Result<Response> call(const Request& request, std::chrono::milliseconds timeout);
 
   // Non-blocking use. queue() appends a request to the send buffer and writes what it can;

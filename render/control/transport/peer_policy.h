@@ -12,7 +12,10 @@ struct PeerIdentity {
   std::span<const gid_t> groups;  // supplementary groups (may be empty)
 };
 
-// Root, the server's own uid, or (when allowed_gid is set) a member of that group.
+// Root or the server's own uid: always allowed, and always given a connection slot.
+bool peer_privileged(uid_t uid, uid_t server_uid);
+
+// A privileged peer, or (when allowed_gid is set) a member of that group.
 bool peer_allowed(const PeerIdentity& peer, uid_t server_uid, std::optional<gid_t> allowed_gid);
 
 }  // namespace hatchlight::control

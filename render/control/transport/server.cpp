@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <system_error>
 
 #include <grp.h>
@@ -11,11 +12,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include "control/transport/line_reader.h"
-#include "control/util/monotonic_clock.h"
+#include "control/transport/output_queue.h"
 #include "control/transport/peer_policy.h"
+#include "control/util/monotonic_clock.h"
 #include "control/transport/rate_limiter.h"
 #include "control/transport/unix_address.h"
 
@@ -67,46 +70,68 @@ std::vector<gid_t> supplementary_groups(uid_t uid, gid_t gid) {
   return groups;
 }
 
-bool peer_permitted(int fd, std::optional<gid_t> allowed_gid, std::string& who) {
+struct PeerCheck {
+  bool allowed = false;
+  bool privileged = false;  // root or our own uid: always gets a slot
+  std::string who;          // "uid 1000 pid 42", for the log and the refusal
+};
+
+PeerCheck check_peer(int fd, std::optional<gid_t> allowed_gid) {
   ucred credentials{};
   socklen_t length = sizeof credentials;
   if (getsockopt(fd, SOL_SOCKET, SO_PEERCRED, &credentials, &length) != 0) {
-    who = "unknown peer";
-    return false;
+    return {false, false, "unknown peer"};
   }
-  who = "uid " + std::to_string(credentials.uid) + " pid " + std::to_string(credentials.pid);
+  PeerCheck check{false, peer_privileged(credentials.uid, geteuid()),
+                  "uid " + std::to_string(credentials.uid) + " pid " +
+                      std::to_string(credentials.pid)};
   PeerIdentity peer{credentials.uid, credentials.gid, {}};
-  if (peer_allowed(peer, geteuid(), allowed_gid)) return true;
-  if (!allowed_gid) return false;
-  const std::vector<gid_t> groups = supplementary_groups(credentials.uid, credentials.gid);
-  peer.groups = groups;
-  return peer_allowed(peer, geteuid(), allowed_gid);
+  check.allowed = peer_allowed(peer, geteuid(), allowed_gid);
+  if (!check.allowed && allowed_gid) {
+    const std::vector<gid_t> groups = supplementary_groups(credentials.uid, credentials.gid);
+    peer.groups = groups;
+    check.allowed = peer_allowed(peer, geteuid(), allowed_gid);
+  }
+  return check;
 }
 
-// Best effort: a refused connection learns why before it is closed.
-void refuse(UniqueFd fd, const Error& error) {
-  const std::string line = encode_reply(Reply::failure(0, error)) + "\n";
-  [[maybe_unused]] ssize_t ignored = send(fd.get(), line.data(), line.size(), MSG_NOSIGNAL);
+std::string error_line(std::uint64_t seq, const Error& error) {
+  return encode_reply(Reply::failure(seq, error)) + "\n";
+}
+
+std::uint64_t to_ns(std::chrono::milliseconds duration) {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(duration).count());
 }
 
 }  // namespace
 
 struct ControlServer::Client {
-  Client(ClientId id, UniqueFd fd, const ServerOptions& options)
+  Client(ClientId id, UniqueFd fd, bool privileged, const ServerOptions& options,
+         std::uint64_t now_ns)
       : id(id),
         fd(std::move(fd)),
-        limiter(options.rate_per_second, options.rate_burst, monotonic_ns()) {}
+        privileged(privileged),
+        limiter(options.rate_per_second, options.rate_burst, now_ns),
+        last_request_ns(now_ns) {}
 
   ClientId id;
   UniqueFd fd;
+  bool privileged;
   LineReader lines{kMaxLineBytes};
-  std::string output;           // replies not yet written
-  std::size_t output_sent = 0;  // prefix of `output` already written
+  OutputQueue output;  // replies not yet written
   RateLimiter limiter;
+  std::uint64_t last_request_ns;  // its last complete line, else when it connected
+  // A screenshot from its request until its reply is written whole (one at a time).
+  std::optional<std::uint64_t> screenshot_seq;
+  bool screenshot_answered = false;  // its png reply is queued in `output`
   bool dead = false;
+  std::string last_line;  // dead: the error line it is sent before a graceful close
+  bool linger = false;    // dead: close gracefully (it was dropped, not gone)
 };
 
-ControlServer::ControlServer(ServerOptions options) : options_(std::move(options)) {
+ControlServer::ControlServer(ServerOptions options)
+    : options_(std::move(options)), lingering_(options_.linger, kMaxLingeringConnections) {
   const std::string& path = options_.socket_path;
   const sockaddr_un address = address_or_throw(path);
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
@@ -155,6 +180,12 @@ std::size_t ControlServer::client_count() const {
       clients_.begin(), clients_.end(), [](const auto& entry) { return !entry.second->dead; }));
 }
 
+std::size_t ControlServer::output_bytes() const {
+  std::size_t total = 0;
+  for (const auto& [id, client] : clients_) total += client->output.held_bytes();
+  return total;
+}
+
 bool ControlServer::connected(ClientId client) const { return find(client) != nullptr; }
 
 ControlServer::Client* ControlServer::find(ClientId id) const {
@@ -162,16 +193,45 @@ ControlServer::Client* ControlServer::find(ClientId id) const {
   return it == clients_.end() || it->second->dead ? nullptr : it->second.get();
 }
 
+std::vector<ConnectionSlot> ControlServer::slots() const {
+  std::vector<ConnectionSlot> result;
+  for (const auto& [id, client] : clients_) {
+    if (!client->dead) result.push_back({id, client->privileged, client->last_request_ns});
+  }
+  return result;
+}
+
+std::size_t ControlServer::screenshots_in_flight() const {
+  return static_cast<std::size_t>(
+      std::count_if(clients_.begin(), clients_.end(), [](const auto& entry) {
+        return !entry.second->dead && entry.second->screenshot_seq.has_value();
+      }));
+}
+
 void ControlServer::append_poll_fds(std::vector<pollfd>& fds) const {
   fds.push_back({listener_.get(), POLLIN, 0});
   for (const auto& [id, client] : clients_) {
     if (client->dead) continue;
-    const bool pending = client->output_sent < client->output.size();
+    const bool pending = !client->output.empty();
     fds.push_back({client->fd.get(), static_cast<short>(POLLIN | (pending ? POLLOUT : 0)), 0});
   }
+  lingering_.append_poll_fds(fds);
+}
+
+int ControlServer::poll_timeout_ms(std::uint64_t now_ns) const {
+  std::optional<std::uint64_t> wait_ns =
+      ns_until_next_idle(slots(), now_ns, to_ns(options_.idle_timeout));
+  if (std::optional<std::uint64_t> close_ns = lingering_.ns_until_next_close(now_ns)) {
+    wait_ns = std::min(wait_ns.value_or(*close_ns), *close_ns);
+  }
+  if (!wait_ns) return -1;
+  // Rounded up, so that the loop does not wake just before the deadline and spin.
+  const std::uint64_t ms = (*wait_ns + 999'999) / 1'000'000;
+  return static_cast<int>(std::min<std::uint64_t>(ms, std::numeric_limits<int>::max()));
 }
 
 void ControlServer::service(const std::vector<pollfd>& fds, RequestHandler& handler) {
+  const std::uint64_t now_ns = monotonic_ns();
   bool listener_ready = false;
   for (const pollfd& entry : fds) {
     if (entry.revents == 0) continue;
@@ -183,16 +243,22 @@ void ControlServer::service(const std::vector<pollfd>& fds, RequestHandler& hand
                            [&](const auto& c) { return c.second->fd.get() == entry.fd; });
     if (it == clients_.end() || it->second->dead) continue;
     Client& client = *it->second;
-    if (entry.revents & (POLLIN | POLLHUP | POLLERR)) read_from(client, handler);
+    if (entry.revents & (POLLIN | POLLHUP | POLLERR)) read_from(client, handler, now_ns);
     if (!client.dead && (entry.revents & POLLOUT)) flush(client);
     if (entry.revents & POLLNVAL) client.dead = true;
   }
+  drop_idle_clients(now_ns);
+  lingering_.service(fds, now_ns);
   sweep(handler);
-  // Accept last: a new client may reuse the number of an fd closed above.
-  if (listener_ready) accept_clients();
+  // Accept last: a new client may reuse the number of an fd closed above. Clients dropped to
+  // make room are swept at once.
+  if (listener_ready) {
+    accept_clients(now_ns);
+    sweep(handler);
+  }
 }
 
-void ControlServer::accept_clients() {
+void ControlServer::accept_clients(std::uint64_t now_ns) {
   for (;;) {
     UniqueFd fd(accept4(listener_.get(), nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC));
     if (!fd.valid()) {
@@ -201,24 +267,33 @@ void ControlServer::accept_clients() {
       }
       return;
     }
-    std::string who;
-    if (!peer_permitted(fd.get(), options_.allowed_gid, who)) {
-      spdlog::warn("control: refusing {}", who);
-      refuse(std::move(fd), {"peer", who + " may not use this socket"});
+    const PeerCheck peer = check_peer(fd.get(), options_.allowed_gid);
+    if (!peer.allowed) {
+      spdlog::warn("control: refusing {}", peer.who);
+      lingering_.close_after(std::move(fd),
+                             error_line(0, {"peer", peer.who + " may not use this socket"}), now_ns);
       continue;
     }
-    if (client_count() >= options_.max_clients) {
-      spdlog::warn("control: refusing {}: {} clients already", who, options_.max_clients);
-      refuse(std::move(fd), {"clients", "too many clients"});
+    const SlotDecision slot = decide_slot(slots(), options_.max_clients, peer.privileged);
+    if (!slot.admit) {
+      spdlog::warn("control: refusing {}: {} clients already", peer.who, options_.max_clients);
+      const std::string why = "too many clients (" + std::to_string(options_.max_clients) + ")";
+      lingering_.close_after(std::move(fd), error_line(0, {"clients", why}), now_ns);
       continue;
+    }
+    if (slot.drop) {
+      if (Client* victim = find(*slot.drop)) {
+        drop(*victim, 0, {"clients", "dropped to make room for a privileged client"});
+      }
     }
     const ClientId id = next_id_++;
-    spdlog::debug("control: client {} connected ({})", id, who);
-    clients_.emplace(id, std::make_unique<Client>(id, std::move(fd), options_));
+    spdlog::debug("control: client {} connected ({})", id, peer.who);
+    clients_.emplace(id,
+                     std::make_unique<Client>(id, std::move(fd), peer.privileged, options_, now_ns));
   }
 }
 
-void ControlServer::read_from(Client& client, RequestHandler& handler) {
+void ControlServer::read_from(Client& client, RequestHandler& handler, std::uint64_t now_ns) {
   char buffer[16384];
   std::size_t budget = kReadBudget;
   bool closed = false;
@@ -236,6 +311,7 @@ void ControlServer::read_from(Client& client, RequestHandler& handler) {
   }
   // Answer what arrived even when the peer already closed its end.
   while (std::optional<LineReader::Line> line = client.lines.next()) {
+    if (!line->too_long) client.last_request_ns = now_ns;
     handle_line(client, line->text, line->too_long, handler);
     if (client.dead) return;
   }
@@ -248,21 +324,32 @@ void ControlServer::read_from(Client& client, RequestHandler& handler) {
 void ControlServer::handle_line(Client& client, const std::string& line, bool too_long,
                                 RequestHandler& handler) {
   if (too_long) {
-    queue(client, encode_reply(Reply::failure(
-                      0, {"line", "longer than " + std::to_string(kMaxLineBytes) + " bytes"})));
+    queue(client, 0,
+          encode_reply(Reply::failure(
+              0, {"line", "longer than " + std::to_string(kMaxLineBytes) + " bytes"})));
     return;
   }
   Result<Request, RequestError> request = parse_request(line);
   const std::uint64_t seq = request ? request.value().seq : request.error().seq;
   if (!client.limiter.allow(monotonic_ns())) {
-    queue(client, encode_reply(Reply::failure(seq, {"rate", "too many requests, slow down"})));
+    queue(client, seq, encode_reply(Reply::failure(seq, {"rate", "too many requests, slow down"})));
     return;
   }
   if (!request) {
-    queue(client, encode_reply(Reply::failure(seq, request.error().error)));
+    queue(client, seq, encode_reply(Reply::failure(seq, request.error().error)));
     return;
   }
+  if (request.value().command == Command::Screenshot) {
+    if (std::optional<Error> refusal = screenshot_refusal(
+            client.screenshot_seq, screenshots_in_flight(), options_.max_screenshots_in_flight)) {
+      queue(client, seq, encode_reply(Reply::failure(seq, *refusal)));
+      return;
+    }
+    client.screenshot_seq = seq;
+    client.screenshot_answered = false;
+  }
   if (std::optional<Reply> reply = handler.handle(client.id, request.value())) {
+    if (request.value().command == Command::Screenshot) client.screenshot_seq.reset();  // no png
     send_reply(client.id, *reply);
   }
 }
@@ -275,29 +362,37 @@ void ControlServer::send_reply(ClientId id, const Reply& reply) {
     spdlog::error("control: reply to {} too long ({} bytes), sending an error", id, line.size());
     line = encode_reply(Reply::failure(reply.seq, {"reply", "reply too long"}));
   }
-  queue(*client, line);
+  queue(*client, reply.seq, line);
 }
 
 void ControlServer::send_png(ClientId id, std::uint64_t seq, std::span<const std::uint8_t> png) {
   Client* client = find(id);
   if (!client) return;
-  client->output.append(encode_reply(Reply::png_header(seq, png.size())) + "\n");
-  client->output.append(reinterpret_cast<const char*>(png.data()), png.size());
+  client->output.append_payload(encode_reply(Reply::png_header(seq, png.size())), png);
+  if (client->screenshot_seq == seq) client->screenshot_answered = true;
   flush(*client);
 }
 
-void ControlServer::queue(Client& client, std::string_view line) {
-  client.output.append(line);
-  client.output.push_back('\n');
+void ControlServer::queue(Client& client, std::uint64_t seq, std::string_view line) {
+  client.output.append_line(line);
   flush(client);
+  if (client.dead) return;
+  if (client.output.line_bytes() > options_.max_client_output_bytes) {
+    drop(client, seq,
+         {"clients", "output backlog: over " + std::to_string(options_.max_client_output_bytes) +
+                         " bytes of replies unread"});
+    return;
+  }
+  enforce_total_output();
 }
 
 void ControlServer::flush(Client& client) {
-  while (client.output_sent < client.output.size()) {
-    const ssize_t n = send(client.fd.get(), client.output.data() + client.output_sent,
-                           client.output.size() - client.output_sent, MSG_NOSIGNAL | MSG_DONTWAIT);
+  while (!client.output.empty()) {
+    const std::string_view pending = client.output.front();
+    const ssize_t n =
+        send(client.fd.get(), pending.data(), pending.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n > 0) {
-      client.output_sent += static_cast<std::size_t>(n);
+      client.output.consume(static_cast<std::size_t>(n));
       continue;
     }
     if (n < 0 && errno == EINTR) continue;
@@ -306,19 +401,55 @@ void ControlServer::flush(Client& client) {
     client.dead = true;
     return;
   }
-  if (client.output_sent == client.output.size()) {
-    client.output.clear();
-    client.output_sent = 0;
-  } else if (client.output.size() - client.output_sent > options_.max_pending_output) {
-    spdlog::warn("control: client {} is not reading its replies, dropping it", client.id);
-    client.dead = true;
+  if (client.screenshot_answered && client.output.payload_bytes() == 0) {
+    client.screenshot_seq.reset();  // written whole: the next one may come
+    client.screenshot_answered = false;
+  }
+}
+
+void ControlServer::drop(Client& client, std::uint64_t seq, const Error& why) {
+  spdlog::warn("control: dropping client {}: {}: {}", client.id, why.field, why.message);
+  // A line cannot go into the middle of a half-written reply: then it goes unsaid.
+  if (client.output.at_message_boundary()) client.last_line = error_line(seq, why);
+  client.output.clear();
+  client.dead = true;
+  client.linger = true;
+}
+
+void ControlServer::drop_idle_clients(std::uint64_t now_ns) {
+  const std::chrono::duration<double> timeout = options_.idle_timeout;
+  for (ClientId id : idle_clients(slots(), now_ns, to_ns(options_.idle_timeout))) {
+    drop(*find(id), 0, {"idle", fmt::format("no request for {:g} s", timeout.count())});
+  }
+}
+
+void ControlServer::enforce_total_output() {
+  for (;;) {
+    std::size_t total = 0;
+    Client* largest = nullptr;
+    for (const auto& [id, client] : clients_) {
+      if (client->dead) continue;
+      total += client->output.line_bytes();
+      if (!largest || client->output.line_bytes() > largest->output.line_bytes()) {
+        largest = client.get();
+      }
+    }
+    if (total <= options_.max_total_output_bytes || !largest) return;
+    drop(*largest, 0,
+         {"clients", "output backlog: all clients together over " +
+                         std::to_string(options_.max_total_output_bytes) +
+                         " bytes of replies unread, this one the most"});
   }
 }
 
 void ControlServer::sweep(RequestHandler& handler) {
+  const std::uint64_t now_ns = monotonic_ns();
   for (auto it = clients_.begin(); it != clients_.end();) {
     if (it->second->dead) {
       const ClientId id = it->first;
+      if (it->second->linger) {
+        lingering_.close_after(std::move(it->second->fd), it->second->last_line, now_ns);
+      }
       it = clients_.erase(it);
       handler.on_disconnect(id);
     } else {

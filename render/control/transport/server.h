@@ -9,6 +9,7 @@
 //     poll(fds.data(), fds.size(), timeout);
 //     server.service(fds, handler);
 //   }
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -23,12 +24,13 @@
 #include <sys/types.h>
 
 #include "control/protocol.h"
+#include "control/transport/admission.h"
+#include "control/transport/lingering_closes.h"
+#include "control/transport/server_limits.h"
 #include "control/transport/socket_path.h"
 #include "control/util/unique_fd.h"
 
 namespace hatchlight::control {
-
-using ClientId = std::uint64_t;  // never reused within one server's life
 
 struct ServerOptions {
   std::string socket_path = default_socket_path();
@@ -36,16 +38,22 @@ struct ServerOptions {
   std::optional<gid_t> allowed_gid = std::nullopt;
   double rate_per_second = 1000.0;  // sustained requests per client
   double rate_burst = 1000.0;
-  std::size_t max_clients = 32;
-  // A client whose unsent replies exceed this (it stopped reading) is dropped.
-  std::size_t max_pending_output = 96u << 20;
+  // The caps of server_limits.h (tests make them small).
+  std::size_t max_clients = kMaxClients;
+  std::size_t max_client_output_bytes = kMaxClientOutputBytes;
+  std::size_t max_total_output_bytes = kMaxTotalOutputBytes;
+  std::size_t max_screenshots_in_flight = kMaxScreenshotsInFlight;
+  std::chrono::milliseconds idle_timeout = kDefaultIdleTimeout;
+  std::chrono::milliseconds linger = kLingerTime;
 };
 
 class RequestHandler {
  public:
   virtual ~RequestHandler() = default;
   // A parsed, valid request. Return the reply, or std::nullopt to defer it: then answer later
-  // with ControlServer::send_reply or send_png (e.g. a screenshot after the next frame).
+  // with ControlServer::send_reply or send_png (e.g. a screenshot after the next frame). A
+  // deferred screenshot is answered with send_png: until its payload is written whole, it is
+  // the connection's one screenshot in flight.
   virtual std::optional<Reply> handle(ClientId client, const Request& request) = 0;
   // The client is gone (disconnected, errored or dropped); forget deferred work for it.
   virtual void on_disconnect(ClientId /*client*/) {}
@@ -62,9 +70,15 @@ class ControlServer {
 
   // Appends the listening socket and every client (POLLOUT too while replies are pending).
   void append_poll_fds(std::vector<pollfd>& fds) const;
+  // How soon service() has work that no descriptor announces (an idle timeout, the end of a
+  // lingering close), in ms for poll(); -1: none.
+  int poll_timeout_ms(std::uint64_t now_ns) const;
   // Handles the entries of `fds` that belong to this server (others are ignored): accepts,
-  // reads, parses, calls `handler`, writes replies, drops clients that hung up or misbehaved.
+  // reads, parses, calls `handler`, writes replies, drops clients that hung up, misbehaved or
+  // idled out. Call it after every poll(), also one that timed out.
   void service(const std::vector<pollfd>& fds, RequestHandler& handler);
+  // Applies from now on, to the clients already connected too.
+  void set_idle_timeout(std::chrono::milliseconds timeout) { options_.idle_timeout = timeout; }
 
   // Deferred answers. Silently ignored when the client is gone.
   void send_reply(ClientId client, const Reply& reply);
@@ -72,23 +86,34 @@ class ControlServer {
 
   bool connected(ClientId client) const;
   std::size_t client_count() const;  // live clients
+  std::size_t output_bytes() const;  // memory held for unsent replies, all clients together
   const std::string& path() const { return options_.socket_path; }
 
  private:
   struct Client;
 
   Client* find(ClientId id) const;
-  void accept_clients();
-  void read_from(Client& client, RequestHandler& handler);
+  std::vector<ConnectionSlot> slots() const;  // of the live clients
+  std::size_t screenshots_in_flight() const;
+  void accept_clients(std::uint64_t now_ns);
+  void read_from(Client& client, RequestHandler& handler, std::uint64_t now_ns);
   void handle_line(Client& client, const std::string& line, bool too_long, RequestHandler& handler);
-  void queue(Client& client, std::string_view bytes);
+  // Queues a reply line (for the request `seq`) and enforces the output caps.
+  void queue(Client& client, std::uint64_t seq, std::string_view line);
   void flush(Client& client);
-  // Removes clients marked dead (hung up, failed I/O, overflowing queue) and tells `handler`.
-  // A client that dies in send_reply() stays listed, dead, until the next service().
+  // Marks `client` dead; it is told `error <seq> FIELD MESSAGE` (when no reply is half
+  // written) and closed gracefully by sweep().
+  void drop(Client& client, std::uint64_t seq, const Error& why);
+  void drop_idle_clients(std::uint64_t now_ns);
+  // Over kMaxTotalOutputBytes: drops the clients with the largest backlogs until under it.
+  void enforce_total_output();
+  // Removes clients marked dead (hung up, failed I/O, dropped) and tells `handler`. A client
+  // that dies in send_reply() stays listed, dead, until the next service().
   void sweep(RequestHandler& handler);
 
   ServerOptions options_;
   UniqueFd listener_;
+  LingeringCloses lingering_;
   dev_t socket_dev_ = 0;  // identity of our socket file, so we never unlink a successor's
   ino_t socket_ino_ = 0;
   ClientId next_id_ = 1;

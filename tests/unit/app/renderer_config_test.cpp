@@ -124,6 +124,30 @@ TEST(ConfigChanges, NoneBetweenEqualConfigs) {
   EXPECT_TRUE(config_changes(RendererConfig{}, RendererConfig{}).empty());
 }
 
+TEST_F(RendererConfigTest, IdleTimeoutIsReadCheckedAndLive) {
+  EXPECT_EQ(load_renderer_config(HATCHLIGHT_SOURCE_DIR "/config/hatchlight.toml").idle_timeout_s,
+            30);
+  EXPECT_EQ(load_renderer_config(write("[exhibit]\nscene = \"default\"\n")).idle_timeout_s, 30);
+  const RendererConfig config = load_renderer_config(write("[control]\nidle_timeout_s = 600\n"));
+  EXPECT_EQ(config.idle_timeout_s, 600);
+  const std::vector<ConfigChange> changes = config_changes(RendererConfig{}, config);
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0].field, "control.idle_timeout_s");
+  EXPECT_EQ(changes[0].after, "600");
+  EXPECT_TRUE(changes[0].live);
+  for (const char* bad : {"14", "3601", "\"30\"", "2.5"}) {
+    const std::string path =
+        write(std::string("[control]\ngroup = \"hatchlight\"\nidle_timeout_s = ") + bad + "\n");
+    try {
+      load_renderer_config(path);
+      ADD_FAILURE() << "idle_timeout_s = " << bad << " was accepted";
+    } catch (const ConfigError& error) {
+      EXPECT_TRUE(std::string(error.what()).starts_with(path + ":3: control.idle_timeout_s: "))
+          << error.what();
+    }
+  }
+}
+
 TEST(ConfigChanges, SceneAndAttractAreLiveDisplayIsNot) {
   RendererConfig before;
   RendererConfig after;

@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "app/ctl_command.h"
+#include "control/transport/client.h"
 #include "socket_test_support.h"
 
 namespace hatchlight::app {
@@ -17,6 +18,7 @@ using control::testing_support::TempDir;
 struct CtlRun {
   int exit_code = 0;
   std::string out;
+  std::string err;
 };
 
 // Runs `hatchlight ctl --socket PATH ARGS...` on a thread while serving, as the renderer would.
@@ -36,6 +38,7 @@ CtlRun run_ctl(control::ControlServer* server, FakeRenderer& renderer, const std
     }
   });
   testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
   while (work.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
     if (!server) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -50,7 +53,8 @@ CtlRun run_ctl(control::ControlServer* server, FakeRenderer& renderer, const std
     renderer.pending_screenshots.clear();
   }
   const int code = work.get();
-  return {code, testing::internal::GetCapturedStdout()};
+  std::string out = testing::internal::GetCapturedStdout();
+  return {code, std::move(out), testing::internal::GetCapturedStderr()};
 }
 
 class CtlCommandTest : public testing::Test {
@@ -78,6 +82,19 @@ TEST_F(CtlCommandTest, ErrorReplyExitsOne) {
 
 TEST_F(CtlCommandTest, NoServerExitsTwo) {
   EXPECT_EQ(run_ctl(nullptr, renderer, dir.file("absent.sock"), {"status"}).exit_code, 2);
+}
+
+TEST_F(CtlCommandTest, ARefusalIsPrintedWithItsFieldAndExitsOne) {
+  const std::string full_socket = dir.file("full.sock");
+  control::ControlServer full{{.socket_path = full_socket, .max_clients = 1}};
+  control::ControlClient holder(full_socket);  // takes the one slot and keeps it
+  ASSERT_TRUE(holder.connect().ok());
+  for (int i = 0; i < 100 && full.client_count() == 0; ++i) serve_once(full, renderer);
+  ASSERT_EQ(full.client_count(), 1u);
+  const CtlRun run = run_ctl(&full, renderer, full_socket, {"status"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err, "hatchlight ctl: the renderer refused: clients: too many clients (1)\n");
 }
 
 TEST_F(CtlCommandTest, ScreenshotIsWrittenWholeWithNoTempFileLeft) {

@@ -71,6 +71,20 @@ TEST(FrameStats, NearestRankPercentiles) {
   EXPECT_EQ(frame::percentile({7.0}, 99.0), 7.0);
 }
 
+TEST(FrameStats, OnlyInputsOfTheLastMinuteAreTimed) {
+  const std::uint64_t now = 100'000'000'000;  // 100 s of monotonic time
+  EXPECT_TRUE(frame::input_time_counts(now, now));
+  EXPECT_TRUE(frame::input_time_counts(now - frame::kMaxInputAgeNs, now));
+  EXPECT_FALSE(frame::input_time_counts(now - frame::kMaxInputAgeNs - 1, now));
+  EXPECT_FALSE(frame::input_time_counts(1, now));        // `t_ns=1`: a clock far off
+  EXPECT_FALSE(frame::input_time_counts(now + 1, now));  // from the future
+  frame::FrameStats stats;
+  stats.add_ignored_input();
+  stats.add_ignored_input();
+  EXPECT_EQ(stats.ignored_inputs(), 2u);
+  EXPECT_EQ(stats.latencies(), 0u);
+}
+
 TEST(LightPose, AzimuthAndElevationPlaceTheLight) {
   scene::LightRig rig;
   rig.orbit_centre_m = {0.0f, 1.0f, 0.0f};
