@@ -21,8 +21,8 @@ struct RendererConfig {
   int width_px = 1280;
   int height_px = 720;
   std::string scene = "default";
-  std::string socket_path;               // empty: control::default_socket_path()
-  std::string group;                     // empty: only root and our own user may connect
+  std::string socket_path;  // empty: control::default_socket_path()
+  std::string group;        // empty: only root and our own user may connect
   // A connection with no complete request this long is closed; applies at once on reload.
   int idle_timeout_s = int(control::kDefaultIdleTimeout.count());
   AttractSettings attract;               // [attract]; off unless idle_minutes > 0

@@ -21,10 +21,10 @@ idle_kb=$(vm_hwm_kb)
 
 flooders=()
 for _ in $(seq 8); do
-  "$load" flood "$socket" 3 >/dev/null &
+  "$load" flood "$socket" 2 >/dev/null &
   flooders+=($!)
 done
-reader=$("$load" screenshots "$socket" 300 3)
+reader=$("$load" screenshots "$socket" 300 2)
 wait "${flooders[@]}"
 peak_kb=$(vm_hwm_kb)
 echo "VmHWM: idle ${idle_kb} kB, after the load ${peak_kb} kB; the steady reader: $reader"

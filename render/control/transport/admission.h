@@ -16,7 +16,7 @@ using ClientId = std::uint64_t;  // never reused within one server's life
 
 struct ConnectionSlot {
   ClientId id = 0;
-  bool privileged = false;         // root or the server's own uid (peer_privileged)
+  bool privileged = false;            // root or the server's own uid (peer_privileged)
   std::uint64_t last_request_ns = 0;  // its last complete request line, else when it connected
 };
 

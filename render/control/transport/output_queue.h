@@ -23,7 +23,7 @@ class OutputQueue {
   // A png reply: `header` (without its '\n') and then exactly the payload's bytes.
   void append_payload(std::string_view header, std::span<const std::uint8_t> payload);
 
-  std::string_view front() const;  // the next bytes to write; empty when nothing is pending
+  std::string_view front() const;   // the next bytes to write; empty when nothing is pending
   void consume(std::size_t bytes);  // `bytes` of front() were written
   void clear();
 

@@ -82,9 +82,9 @@ PeerCheck check_peer(int fd, std::optional<gid_t> allowed_gid) {
   if (getsockopt(fd, SOL_SOCKET, SO_PEERCRED, &credentials, &length) != 0) {
     return {false, false, "unknown peer"};
   }
-  PeerCheck check{false, peer_privileged(credentials.uid, geteuid()),
-                  "uid " + std::to_string(credentials.uid) + " pid " +
-                      std::to_string(credentials.pid)};
+  PeerCheck check{
+      false, peer_privileged(credentials.uid, geteuid()),
+      "uid " + std::to_string(credentials.uid) + " pid " + std::to_string(credentials.pid)};
   PeerIdentity peer{credentials.uid, credentials.gid, {}};
   check.allowed = peer_allowed(peer, geteuid(), allowed_gid);
   if (!check.allowed && allowed_gid) {
@@ -270,8 +270,8 @@ void ControlServer::accept_clients(std::uint64_t now_ns) {
     const PeerCheck peer = check_peer(fd.get(), options_.allowed_gid);
     if (!peer.allowed) {
       spdlog::warn("control: refusing {}", peer.who);
-      lingering_.close_after(std::move(fd),
-                             error_line(0, {"peer", peer.who + " may not use this socket"}), now_ns);
+      lingering_.close_after(
+          std::move(fd), error_line(0, {"peer", peer.who + " may not use this socket"}), now_ns);
       continue;
     }
     const SlotDecision slot = decide_slot(slots(), options_.max_clients, peer.privileged);
@@ -288,8 +288,8 @@ void ControlServer::accept_clients(std::uint64_t now_ns) {
     }
     const ClientId id = next_id_++;
     spdlog::debug("control: client {} connected ({})", id, peer.who);
-    clients_.emplace(id,
-                     std::make_unique<Client>(id, std::move(fd), peer.privileged, options_, now_ns));
+    clients_.emplace(
+        id, std::make_unique<Client>(id, std::move(fd), peer.privileged, options_, now_ns));
   }
 }
 

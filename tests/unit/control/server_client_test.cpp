@@ -418,7 +418,8 @@ TEST_F(ServerClientTest, AFullServerGivesAPrivilegedClientTheLongestIdleSlot) {
     heard[0] += read_available(holders[0].output.get());
     return heard[0].find('\n', heard[0].find('\n') + 1) != std::string::npos;
   });
-  EXPECT_EQ(heard[0], "ok 5 changes=0\nerror 0 clients dropped to make room for a privileged client\n");
+  EXPECT_EQ(heard[0],
+            "ok 5 changes=0\nerror 0 clients dropped to make room for a privileged client\n");
   for (int i = 0; i < 5; ++i) serve_once(server, renderer);
   heard[1] += read_available(holders[1].output.get());
   EXPECT_EQ(heard[1], "ok 5 changes=0\n");  // the other one is still served
@@ -476,7 +477,7 @@ TEST_F(ServerClientTest, AnIdleClientIsToldWhyAndClosedWhileAnActiveOneStays) {
     return replies;
   });
   // Served as the kiosk does: poll() sleeps until a descriptor or the server's own deadline.
-  while (active_work.wait_for(0s) != std::future_status::ready) {
+  while (idle_reader.wait_for(0s) != std::future_status::ready) {
     std::vector<pollfd> fds;
     server.append_poll_fds(fds);
     poll(fds.data(), fds.size(), server.poll_timeout_ms(monotonic_ns()));
@@ -485,8 +486,9 @@ TEST_F(ServerClientTest, AnIdleClientIsToldWhyAndClosedWhileAnActiveOneStays) {
   const ReadToEnd got = idle_reader.get();
   EXPECT_EQ(got.text, "error 0 idle no request for 0.3 s\n");
   EXPECT_TRUE(got.end_of_file) << std::strerror(got.error);
+  EXPECT_EQ(server.client_count(), 1u);  // the active one
+  while (active_work.wait_for(0s) != std::future_status::ready) serve_once(server, renderer);
   EXPECT_EQ(active_work.get().size(), 6u);
-  EXPECT_EQ(server.client_count(), 1u);
 }
 
 TEST_F(ServerClientTest, AWaitingCallSurfacesTheServersSeqZeroError) {
@@ -592,9 +594,8 @@ TEST_F(ServerClientTest, AClientThatDoesNotReadIsDroppedAtItsCap) {
     requests += "hatchlight/1 " + std::to_string(seq) +
                 " 0 get light.azimuth light.elevation light.distance pcf.taps style technique\n";
   }
-  auto writer = std::async(std::launch::async, [&] {
-    send(fd.get(), requests.data(), requests.size(), MSG_NOSIGNAL);
-  });
+  auto writer = std::async(std::launch::async,
+                           [&] { send(fd.get(), requests.data(), requests.size(), MSG_NOSIGNAL); });
   serve_until(server, renderer, [&] { return !renderer.disconnected.empty(); });
   ASSERT_EQ(renderer.disconnected.size(), 1u);
   EXPECT_EQ(server.client_count(), 0u);
