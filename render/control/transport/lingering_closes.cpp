@@ -31,8 +31,7 @@ bool drain(int fd) {
 }  // namespace
 
 LingeringCloses::LingeringCloses(std::chrono::milliseconds linger, std::size_t max_connections)
-    : linger_ns_(static_cast<std::uint64_t>(
-          std::chrono::duration_cast<std::chrono::nanoseconds>(linger).count())),
+    : linger_ns_(static_cast<std::uint64_t>(std::chrono::nanoseconds(linger).count())),
       max_connections_(max_connections) {}
 
 void LingeringCloses::close_after(UniqueFd fd, std::string_view last_line, std::uint64_t now_ns) {

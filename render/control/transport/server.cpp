@@ -100,8 +100,7 @@ std::string error_line(std::uint64_t seq, const Error& error) {
 }
 
 std::uint64_t to_ns(std::chrono::milliseconds duration) {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(duration).count());
+  return static_cast<std::uint64_t>(std::chrono::nanoseconds(duration).count());
 }
 
 }  // namespace
