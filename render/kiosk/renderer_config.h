@@ -21,13 +21,13 @@ struct RendererConfig {
   int width_px = 1280;
   int height_px = 720;
   std::string scene = "default";
-  std::string socket_path;  // empty: control::default_socket_path()
-  std::string group;        // empty: only root and our own user may connect
-  // A connection with no complete request this long is closed; applies at once on reload.
-  int idle_timeout_s = int(control::kDefaultIdleTimeout.count());
+  std::string socket_path;               // empty: control::default_socket_path()
+  std::string group;                     // empty: only root and our own user may connect
   AttractSettings attract;               // [attract]; off unless idle_minutes > 0
   AutoTechniqueSettings auto_technique;  // [auto]
   control::room::MqttSettings mqtt;      // [mqtt]; off unless enabled (a room of kiosks)
+  // [control] idle_timeout_s: a connection with no complete request this long is closed.
+  int idle_timeout_s = int(control::kDefaultIdleTimeout.count());
 };
 
 RendererConfig load_renderer_config(const std::string& path);

@@ -1,12 +1,13 @@
 #pragma once
 // The renderer's side of the control socket: a Unix stream socket server that lives inside the
 // renderer's poll() loop. Non-blocking, no threads. The renderer owns the state; the server
-// only parses, rate-limits and routes requests to a RequestHandler and writes the replies.
+// only parses, rate-limits and routes requests to a RequestHandler and writes the replies,
+// within the caps of server_limits.h (memory, slots, idle time).
 //
 //   ControlServer server({.socket_path = default_socket_path()});
 //   for (;;) {
 //     fds.clear(); renderer_fds(fds); server.append_poll_fds(fds);
-//     poll(fds.data(), fds.size(), timeout);
+//     poll(fds.data(), fds.size(), sooner_of(timeout, server.poll_timeout_ms(monotonic_ns())));
 //     server.service(fds, handler);
 //   }
 #include <chrono>
