@@ -2,6 +2,7 @@
 # hatchlight-inputd: the executable, with the gpio/hid subcommands.
 add_library(hl_inputd_core
   input_daemon.cpp
+  update_coalescer.cpp
   long_press_detector.cpp
   device_config.cpp
   device_quirks.cpp

@@ -9,6 +9,7 @@
 
 #include <poll.h>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "control/util/monotonic_clock.h"
@@ -21,18 +22,15 @@ std::uint64_t to_ns(std::chrono::nanoseconds duration) {
   return static_cast<std::uint64_t>(duration.count());
 }
 
-// Folds `more` into `batch`: a later value for a key replaces the earlier one (messages are
-// absolute, and the protocol rejects a key given twice).
-void merge(control::Update& batch, const control::Update& more) {
-  for (const control::Assignment& assignment : more) {
-    auto same = std::find_if(batch.begin(), batch.end(),
-                             [&](const control::Assignment& a) { return a.key == assignment.key; });
-    if (same == batch.end()) {
-      batch.push_back(assignment);
-    } else {
-      same->value = assignment.value;
-    }
-  }
+// One request per `interval`, no burst: the daemon's pace (kMinRequestInterval).
+control::RateLimiter pace(std::chrono::milliseconds interval, std::uint64_t now_ns) {
+  return control::RateLimiter(1000.0 / static_cast<double>(std::max<std::int64_t>(interval.count(), 1)),
+                              1.0, now_ns);
+}
+
+// "1 s", "0.5 s": a back-off as a person reads it.
+std::string seconds(std::chrono::milliseconds duration) {
+  return fmt::format("{:g} s", static_cast<double>(duration.count()) / 1e3);
 }
 
 }  // namespace
@@ -45,7 +43,9 @@ InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> 
       live_(std::move(live)),
       long_press_(to_ns(options_.long_press)),
       timeline_start_ns_(control::monotonic_ns()),
-      backoff_(options_.reconnect_min) {
+      backoff_(options_.reconnect_min),
+      refusal_backoff_(options_.refusal_backoff_min),
+      pace_(pace(options_.request_interval, 0)) {
   if (timeline) {
     std::set<std::string> unmapped;
     for (const sim::TimelineEvent& event : timeline->events) {
@@ -63,8 +63,9 @@ InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> 
 }
 
 bool InputDaemon::finished() const {
-  const bool socket_done = !options_.local_socket || (client_.connected() && last_sent_seq_ != 0 &&
-                                                      last_acked_seq_ >= last_sent_seq_);
+  const bool socket_done =
+      !options_.local_socket || (client_.connected() && last_sent_seq_ != 0 &&
+                                 last_acked_seq_ >= last_sent_seq_ && !pending_.pending());
   return player_ && !options_.loop && player_->finished() && socket_done &&
          (!room_ || room_->idle());
 }
@@ -104,7 +105,7 @@ void InputDaemon::step(std::chrono::milliseconds max_wait) {
     room_->service(fds);
   }
   deliver(std::move(inputs), now);
-  report_devices();
+  send_due(now);
 }
 
 int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds max_wait) const {
@@ -121,6 +122,14 @@ int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds
   }
   if (options_.local_socket && !client_.connected()) {
     wait_ns = std::min(wait_ns, next_connect_ns_ > now_ns ? next_connect_ns_ - now_ns : 0);
+  }
+  // Something to send waits for its turn (never for the in-flight cap: replies wake us).
+  if (client_.connected() && in_flight_ < kMaxRequestsInFlight) {
+    if (pending_.pending() || reported_devices_ != devices()) {
+      wait_ns = std::min(wait_ns, pace_.wait_ns(now_ns));
+    }
+    const std::uint64_t heartbeat = last_request_ns_ + to_ns(options_.heartbeat);
+    wait_ns = std::min(wait_ns, heartbeat > now_ns ? heartbeat - now_ns : 0);
   }
   for (std::optional<std::int64_t> deadline :
        {live_ ? live_->next_deadline_ns() : std::nullopt, long_press_.next_deadline_ns()}) {
@@ -142,25 +151,51 @@ void InputDaemon::try_connect(std::uint64_t now_ns) {
     backoff_ = std::min(backoff_ * 2, options_.reconnect_max);
     return;
   }
-  spdlog::info("inputd: connected to {}", client_.path());
+  // "connected" is said once the renderer answers: it may still refuse the connection.
+  spdlog::debug("inputd: connecting to {}", client_.path());
   warned_absent_ = false;
   backoff_ = options_.reconnect_min;
-  // No input caused the full state, so it carries t_ns 0.
-  send_set(mapping_.full_state(), 0);
-  report_devices();
+  pending_.clear();
+  pace_ = pace(options_.request_interval, now_ns);
+  last_sent_seq_ = last_acked_seq_ = 0;
+  in_flight_ = 0;
+  last_request_ns_ = now_ns;
+  answered_ = false;
+  refusal_.reset();
+  devices_seq_ = 0;
+  reported_devices_.reset();
+  // The full state first; no input caused it, so it carries t_ns 0.
+  pending_.changed(mapping_.full_state(), 0);
+  send_due(now_ns);
 }
 
 void InputDaemon::lost_connection(const std::string& why, std::uint64_t now_ns) {
-  spdlog::warn("inputd: lost the renderer ({}); reconnecting", why);
   client_.close();
-  last_sent_seq_ = 0;
-  reported_devices_.reset();
+  pending_.clear();
+  if (refusal_ || !answered_) {
+    refused(why, now_ns);
+    return;
+  }
+  spdlog::warn("inputd: lost the renderer ({}); reconnecting", why);
   next_connect_ns_ = now_ns + to_ns(options_.reconnect_min);
 }
 
-void InputDaemon::send_set(control::Update update, std::uint64_t t_ns) {
-  if (update.empty()) return;
-  send({.t_ns = t_ns, .command = control::Command::Set, .assignments = std::move(update)});
+void InputDaemon::refused(const std::string& why, std::uint64_t now_ns) {
+  ++refusals_;
+  const std::string reason =
+      refusal_ ? fmt::format("the renderer refused the connection ({}: {})", refusal_->field,
+                             refusal_->message)
+               : fmt::format("the renderer closed the connection before answering ({})", why);
+  const std::string line =
+      fmt::format("inputd: {}; retrying in {}", reason, seconds(refusal_backoff_));
+  if (reason != last_refusal_) {
+    spdlog::warn("{}", line);
+    last_refusal_ = reason;
+  } else {
+    spdlog::debug("{}", line);
+  }
+  next_connect_ns_ = now_ns + to_ns(refusal_backoff_);
+  refusal_backoff_ = std::min(refusal_backoff_ * 2, options_.refusal_backoff_max);
 }
 
 std::vector<control::DevicePresence> InputDaemon::devices() const {
@@ -170,22 +205,47 @@ std::vector<control::DevicePresence> InputDaemon::devices() const {
   return devices;
 }
 
-void InputDaemon::report_devices() {
-  if (!client_.connected()) return;
-  std::vector<control::DevicePresence> now = devices();
-  if (reported_devices_ == now) return;
-  reported_devices_ = now;
-  send({.command = control::Command::Devices, .devices = std::move(now)});
+bool InputDaemon::may_send(std::uint64_t now_ns) const {
+  return client_.connected() && in_flight_ < kMaxRequestsInFlight && pace_.wait_ns(now_ns) == 0;
 }
 
-void InputDaemon::send(control::Request request) {
-  if (!client_.connected()) return;
+bool InputDaemon::devices_due(std::uint64_t now_ns) const {
+  return reported_devices_ != devices() || now_ns >= last_request_ns_ + to_ns(options_.heartbeat);
+}
+
+void InputDaemon::send_due(std::uint64_t now_ns) {
+  if (!may_send(now_ns)) return;
+  const bool set_due = pending_.pending();
+  const bool report_due = devices_due(now_ns);
+  if (!set_due && !report_due) return;
+  pace_.allow(now_ns);
+  if (set_due) {
+    UpdateCoalescer::Set set = pending_.take(mapping_.full_state(), next_seq_);
+    if (!send({.t_ns = set.t_ns,
+               .command = control::Command::Set,
+               .assignments = std::move(set.assignments)},
+              now_ns)) {
+      return;
+    }
+  }
+  if (report_due) {
+    std::vector<control::DevicePresence> now = devices();
+    reported_devices_ = now;
+    devices_seq_ = next_seq_;
+    send({.command = control::Command::Devices, .devices = std::move(now)}, now_ns);
+  }
+}
+
+bool InputDaemon::send(control::Request request, std::uint64_t now_ns) {
   request.seq = next_seq_++;
   if (control::Status queued = client_.queue(request); !queued) {
-    lost_connection(queued.error().message, control::monotonic_ns());
-    return;
+    lost_connection(queued.error().message, now_ns);
+    return false;
   }
   last_sent_seq_ = request.seq;
+  last_request_ns_ = now_ns;
+  ++in_flight_;
+  return true;
 }
 
 void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
@@ -196,7 +256,25 @@ void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
   }
   for (const control::Response& response : responses.value()) {
     const control::Reply& reply = response.reply;
-    if (reply.kind == control::Reply::Kind::Error) {
+    if (in_flight_ > 0) --in_flight_;
+    const bool error = reply.kind == control::Reply::Kind::Error;
+    // seq 0: about no request of ours; the renderer says why before it closes the connection.
+    if (error && reply.seq == 0) refusal_ = reply.error;
+    if (error && reply.seq == 0 && !answered_) continue;
+    if (!answered_) {
+      spdlog::info("inputd: connected to {}", client_.path());
+      answered_ = true;
+      refusal_backoff_ = options_.refusal_backoff_min;
+      last_refusal_.clear();
+    }
+    const bool rate = error && reply.error.field == "rate";
+    pending_.answered(reply.seq, rate);
+    if (rate) {
+      ++rate_limited_;  // its keys are pending again; a refused devices report goes again too
+      if (reply.seq == devices_seq_) reported_devices_.reset();
+      spdlog::debug("inputd: the renderer's rate limit refused message {}; sending it again",
+                    reply.seq);
+    } else if (error) {
       ++rejected_;
       spdlog::error("inputd: renderer rejected message {}: {}: {}", reply.seq, reply.error.field,
                     reply.error.message);
@@ -231,16 +309,17 @@ void InputDaemon::deliver(std::vector<mapping::TimedInput> inputs, std::uint64_t
     inputs.push_back(std::move(held));
   }
   if (inputs.empty()) return;
-  control::Update batch;
   std::int64_t oldest_ns = inputs.front().t_ns;
   for (const mapping::TimedInput& input : inputs) {
-    merge(batch, mapping_.apply(input.event));
+    // A set's time is its oldest input's, so measured latency is the worst case.
+    pending_.changed(mapping_.apply(input.event),
+                     static_cast<std::uint64_t>(std::max<std::int64_t>(input.t_ns, 1)));
     oldest_ns = std::min(oldest_ns, input.t_ns);
   }
-  // The batch's time is its oldest input's, so measured latency is the worst case.
-  const auto t_ns = static_cast<std::uint64_t>(std::max<std::int64_t>(oldest_ns, 1));
-  send_set(std::move(batch), t_ns);
-  if (room_) room_->publish_state(mapping_.full_state(), t_ns);
+  if (room_) {
+    room_->publish_state(mapping_.full_state(),
+                         static_cast<std::uint64_t>(std::max<std::int64_t>(oldest_ns, 1)));
+  }
 }
 
 }  // namespace hatchlight::inputd

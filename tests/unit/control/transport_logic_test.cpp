@@ -56,6 +56,20 @@ TEST(RateLimiter, AllowsBurstThenRate) {
   EXPECT_EQ(allowed, 10);
 }
 
+// The daemon sleeps for wait_ns() and must then be allowed: it would otherwise spin or wait long.
+TEST(RateLimiter, WaitIsTheTimeUntilTheNextToken) {
+  RateLimiter pacer(250.0, 1.0, 0);  // one per 4 ms
+  EXPECT_EQ(pacer.wait_ns(0), 0u);
+  ASSERT_TRUE(pacer.allow(0));
+  EXPECT_NEAR(static_cast<double>(pacer.wait_ns(0)), 4e6, 1.0);
+  EXPECT_NEAR(static_cast<double>(pacer.wait_ns(1'000'000)), 3e6, 1.0);
+  const std::uint64_t next = 1'000'000 + pacer.wait_ns(1'000'000);
+  RateLimiter early = pacer;
+  EXPECT_FALSE(early.allow(next - 1'000));
+  EXPECT_TRUE(pacer.allow(next + 1));
+  EXPECT_EQ(pacer.wait_ns(next + 100'000'000), 0u) << "idle time is credited, up to the burst";
+}
+
 TEST(PeerPolicy, RootSelfAndGroupMembersOnly) {
   const std::vector<gid_t> groups = {20, 44};
   EXPECT_TRUE(peer_allowed({0, 0, {}}, 1000, std::nullopt));
