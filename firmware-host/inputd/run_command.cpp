@@ -230,6 +230,10 @@ void run(const RunOptions& options) {
     service.ready();
   }
   service.stopping();
+  if (daemon->rate_limited() > 0) {
+    spdlog::info("inputd: {} message(s) refused for the renderer's rate limit went again",
+                 daemon->rate_limited());
+  }
   if (daemon->rejected() > 0) {
     fail("the renderer rejected " + std::to_string(daemon->rejected()) + " message(s)");
   }

@@ -14,6 +14,9 @@ if(HATCHLIGHT_HAVE_MOSQUITTO)
                         RUN_SERIAL TRUE)
   hatchlight_add_gtest(room_mosquitto_link_test SOURCES mosquitto_link_test.cpp
                        LIBS hl_room_link hl_transport LABELS room)
+  # The daemon's publisher: a burst is paced and ends in its final state.
+  hatchlight_add_gtest(room_publisher_test SOURCES room_publisher_test.cpp LIBS hl_inputd_core
+                       LABELS room)
 endif()
 if(HATCHLIGHT_HAVE_MOSQUITTO)
   add_test(NAME room_security

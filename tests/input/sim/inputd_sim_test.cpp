@@ -7,7 +7,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/sinks/ostream_sink.h>
@@ -244,9 +246,19 @@ TEST_F(InputDaemonTest, ABurstFasterThanTheRateLimitEndsInItsFinalState) {
   ASSERT_EQ(expected, (Update{{"light.azimuth", 240.0}, {"technique", std::string("pcf")}}));
   ControlServer server({.socket_path = socket});  // the renderer's own limits
   RecordingRenderer renderer;
+  // The renderer on its own thread, the daemon stepping as `hatchlight-inputd run` does: it
+  // wakes for every reply, which is what made the unpaced daemon flood the renderer.
+  std::atomic<bool> stop{false};
+  std::thread serving([&] {
+    while (!stop) serve_once(server, renderer, 1ms);
+  });
   InputDaemon daemon = make_daemon(options(), timeline);
-  run_until(daemon, &server, renderer, [&] { return daemon.finished(); }, 30s);
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (!daemon.finished() && std::chrono::steady_clock::now() < deadline) daemon.step(200ms);
+  stop = true;
+  serving.join();
 
+  ASSERT_TRUE(daemon.finished());
   EXPECT_EQ(renderer.state.values(kDrivenKeys), expected);
   EXPECT_EQ(daemon.rejected(), 0u) << "hatchlight-inputd would exit 1";
   EXPECT_EQ(daemon.rate_limited(), 0u) << "paced under the limit, nothing was refused";
