@@ -24,8 +24,8 @@ std::uint64_t to_ns(std::chrono::nanoseconds duration) {
 
 // One request per `interval`, no burst: the daemon's pace (kMinRequestInterval).
 control::RateLimiter pace(std::chrono::milliseconds interval, std::uint64_t now_ns) {
-  return control::RateLimiter(1000.0 / static_cast<double>(std::max<std::int64_t>(interval.count(), 1)),
-                              1.0, now_ns);
+  return control::RateLimiter(
+      1000.0 / static_cast<double>(std::max<std::int64_t>(interval.count(), 1)), 1.0, now_ns);
 }
 
 // "1 s", "0.5 s": a back-off as a person reads it.
@@ -123,13 +123,13 @@ int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds
   if (options_.local_socket && !client_.connected()) {
     wait_ns = std::min(wait_ns, next_connect_ns_ > now_ns ? next_connect_ns_ - now_ns : 0);
   }
-  // Something to send waits for its turn (never for the in-flight cap: replies wake us).
+  // The next request (something pending, else the heartbeat), never before its turn. At the
+  // in-flight cap there is no deadline: the replies wake us.
   if (client_.connected() && in_flight_ < kMaxRequestsInFlight) {
-    if (pending_.pending() || reported_devices_ != devices()) {
-      wait_ns = std::min(wait_ns, pace_.wait_ns(now_ns));
-    }
-    const std::uint64_t heartbeat = last_request_ns_ + to_ns(options_.heartbeat);
-    wait_ns = std::min(wait_ns, heartbeat > now_ns ? heartbeat - now_ns : 0);
+    std::uint64_t due = last_request_ns_ + to_ns(options_.heartbeat);
+    if (pending_.pending() || reported_devices_ != devices()) due = now_ns;
+    due = std::max(due, now_ns + pace_.wait_ns(now_ns));
+    wait_ns = std::min(wait_ns, due - now_ns);
   }
   for (std::optional<std::int64_t> deadline :
        {live_ ? live_->next_deadline_ns() : std::nullopt, long_press_.next_deadline_ns()}) {

@@ -126,13 +126,13 @@ class InputDaemon {
   control::RateLimiter pace_;
   std::uint64_t last_sent_seq_ = 0;  // 0 until something was sent
   std::uint64_t last_acked_seq_ = 0;
-  std::size_t in_flight_ = 0;         // requests not yet answered
+  std::size_t in_flight_ = 0;  // requests not yet answered
   std::uint64_t last_request_ns_ = 0;
   bool answered_ = false;                  // the renderer replied: it took the connection
   std::optional<control::Error> refusal_;  // its `error 0 …` line, if it sent one
   std::uint64_t devices_seq_ = 0;          // the last devices report's
   std::optional<std::vector<control::DevicePresence>> reported_devices_;
-  std::unique_ptr<RoomPublisher> room_;                                   // [mqtt] enabled
+  std::unique_ptr<RoomPublisher> room_;  // [mqtt] enabled
 };
 
 }  // namespace hatchlight::inputd

@@ -48,7 +48,8 @@ int RoomPublisher::poll_timeout_ms() const {
   const int link_ms = link_.poll_timeout_ms();
   if (!waiting_) return link_ms;
   // Rounded up, so we do not wake a little early and spin.
-  const auto turn_ms = static_cast<int>((pace_.wait_ns(control::monotonic_ns()) + 999'999) / 1'000'000);
+  const auto turn_ms =
+      static_cast<int>((pace_.wait_ns(control::monotonic_ns()) + 999'999) / 1'000'000);
   return link_ms < 0 ? turn_ms : std::min(link_ms, turn_ms);
 }
 

@@ -27,8 +27,7 @@ TEST(RoomPublisher, ABurstIsPacedAndEndsInItsFinalState) {
   settings.exhibit = "gallery";
   settings.name = "dial";
   settings.reconnect_max_s = 0.5;
-  room::LinkSettings listening =
-      room::link_settings_for(settings, "test-subscriber");
+  room::LinkSettings listening = room::link_settings_for(settings, "test-subscriber");
   listening.subscriptions = {room::control_topic(settings.prefix, settings.exhibit)};
   room::MosquittoLink subscriber(listening);
   RoomPublisher publisher(settings);
@@ -73,8 +72,8 @@ TEST(RoomPublisher, ABurstIsPacedAndEndsInItsFinalState) {
   std::printf("%d states in 300 ms: %zu published\n", states, received.size());
   EXPECT_GT(states, 1000);
   // At most one per kMinRoomPublishInterval, and one at once when the burst began.
-  const auto interval_ns = static_cast<std::uint64_t>(
-      std::chrono::nanoseconds(kMinRoomPublishInterval).count());
+  const auto interval_ns =
+      static_cast<std::uint64_t>(std::chrono::nanoseconds(kMinRoomPublishInterval).count());
   EXPECT_LE(received.size(), elapsed_ns / interval_ns + 1);
   EXPECT_GE(received.size(), 2u);
 }

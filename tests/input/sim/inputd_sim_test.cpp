@@ -106,8 +106,8 @@ class InputDaemonTest : public testing::Test {
 
   // Alternates daemon and server (if any) until `done` or `patience` passes.
   template <class Done>
-  void run_until(InputDaemon& daemon, ControlServer* server, RecordingRenderer& renderer,
-                 Done done, std::chrono::seconds patience = 5s) {
+  void run_until(InputDaemon& daemon, ControlServer* server, RecordingRenderer& renderer, Done done,
+                 std::chrono::seconds patience = 5s) {
     const auto deadline = std::chrono::steady_clock::now() + patience;
     while (!done() && std::chrono::steady_clock::now() < deadline) {
       daemon.step(1ms);
@@ -274,7 +274,8 @@ TEST_F(InputDaemonTest, SetsRefusedForRateGoAgainInsideTheNext) {
   ControlServer server({.socket_path = socket, .rate_per_second = 60.0, .rate_burst = 3.0});
   RecordingRenderer renderer;
   InputDaemon daemon = make_daemon(options(), timeline);
-  run_until(daemon, &server, renderer, [&] { return daemon.finished(); }, 20s);
+  run_until(
+      daemon, &server, renderer, [&] { return daemon.finished(); }, 20s);
 
   EXPECT_GT(daemon.rate_limited(), 0u) << "the test did not meet the rate limit";
   EXPECT_EQ(daemon.rejected(), 0u);
