@@ -22,12 +22,6 @@ std::uint64_t to_ns(std::chrono::nanoseconds duration) {
   return static_cast<std::uint64_t>(duration.count());
 }
 
-// One request per `interval`, no burst: the daemon's pace (kMinRequestInterval).
-control::RateLimiter pace(std::chrono::milliseconds interval, std::uint64_t now_ns) {
-  return control::RateLimiter(
-      1000.0 / static_cast<double>(std::max<std::int64_t>(interval.count(), 1)), 1.0, now_ns);
-}
-
 // "1 s", "0.5 s": a back-off as a person reads it.
 std::string seconds(std::chrono::milliseconds duration) {
   return fmt::format("{:g} s", static_cast<double>(duration.count()) / 1e3);
@@ -45,7 +39,7 @@ InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> 
       timeline_start_ns_(control::monotonic_ns()),
       backoff_(options_.reconnect_min),
       refusal_backoff_(options_.refusal_backoff_min),
-      pace_(pace(options_.request_interval, 0)) {
+      pace_(control::RateLimiter::one_per(options_.request_interval, 0)) {
   if (timeline) {
     std::set<std::string> unmapped;
     for (const sim::TimelineEvent& event : timeline->events) {
@@ -156,7 +150,7 @@ void InputDaemon::try_connect(std::uint64_t now_ns) {
   warned_absent_ = false;
   backoff_ = options_.reconnect_min;
   pending_.clear();
-  pace_ = pace(options_.request_interval, now_ns);
+  pace_ = control::RateLimiter::one_per(options_.request_interval, now_ns);
   last_sent_seq_ = last_acked_seq_ = 0;
   in_flight_ = 0;
   last_request_ns_ = now_ns;

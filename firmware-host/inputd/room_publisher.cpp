@@ -32,8 +32,7 @@ RoomPublisher::RoomPublisher(const room::MqttSettings& settings)
     : topic_(room::control_topic(settings.prefix, settings.exhibit)),
       origin_(settings.name),
       session_(random_session()),
-      pace_(1000.0 / static_cast<double>(kMinRoomPublishInterval.count()), 1.0,
-            control::monotonic_ns()),
+      pace_(control::RateLimiter::one_per(kMinRoomPublishInterval, control::monotonic_ns())),
       link_(link_settings(settings)) {
   spdlog::info("inputd: publishing the controls of exhibit '{}' to {} as origin '{}'",
                settings.exhibit, topic_, origin_);

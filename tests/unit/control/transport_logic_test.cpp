@@ -58,7 +58,7 @@ TEST(RateLimiter, AllowsBurstThenRate) {
 
 // The daemon sleeps for wait_ns() and must then be allowed: it would otherwise spin or wait long.
 TEST(RateLimiter, WaitIsTheTimeUntilTheNextToken) {
-  RateLimiter pacer(250.0, 1.0, 0);  // one per 4 ms
+  RateLimiter pacer = RateLimiter::one_per(std::chrono::milliseconds(4), 0);
   EXPECT_EQ(pacer.wait_ns(0), 0u);
   ASSERT_TRUE(pacer.allow(0));
   EXPECT_NEAR(static_cast<double>(pacer.wait_ns(0)), 4e6, 1.0);
