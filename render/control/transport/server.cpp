@@ -121,6 +121,9 @@ struct ControlServer::Client {
   OutputQueue output;  // replies not yet written
   RateLimiter limiter;
   std::uint64_t last_request_ns;  // its last complete line, else when it connected
+  // When it last took a byte of its replies, or its replies last began to wait: stalled past
+  // options.write_stall.
+  std::uint64_t output_progress_ns = 0;
   // A screenshot from its request until its reply is written whole (one at a time).
   std::optional<std::uint64_t> screenshot_seq;
   bool screenshot_answered = false;  // its png reply is queued in `output`
@@ -220,8 +223,9 @@ void ControlServer::append_poll_fds(std::vector<pollfd>& fds) const {
 int ControlServer::poll_timeout_ms(std::uint64_t now_ns) const {
   std::optional<std::uint64_t> wait_ns =
       ns_until_next_idle(slots(), now_ns, to_ns(options_.idle_timeout));
-  if (std::optional<std::uint64_t> close_ns = lingering_.ns_until_next_close(now_ns)) {
-    wait_ns = std::min(wait_ns.value_or(*close_ns), *close_ns);
+  for (std::optional<std::uint64_t> other_ns :
+       {lingering_.ns_until_next_close(now_ns), ns_until_next_stall(now_ns)}) {
+    if (other_ns) wait_ns = std::min(wait_ns.value_or(*other_ns), *other_ns);
   }
   if (!wait_ns) return -1;
   // Rounded up, so that the loop does not wake just before the deadline and spin.
@@ -247,6 +251,7 @@ void ControlServer::service(const std::vector<pollfd>& fds, RequestHandler& hand
     if (entry.revents & POLLNVAL) client.dead = true;
   }
   drop_idle_clients(now_ns);
+  drop_stalled_clients(now_ns);
   lingering_.service(fds, now_ns);
   sweep(handler);
   // Accept last: a new client may reuse the number of an fd closed above. Clients dropped to
@@ -367,12 +372,14 @@ void ControlServer::send_reply(ClientId id, const Reply& reply) {
 void ControlServer::send_png(ClientId id, std::uint64_t seq, std::span<const std::uint8_t> png) {
   Client* client = find(id);
   if (!client) return;
+  if (client->output.empty()) client->output_progress_ns = monotonic_ns();
   client->output.append_payload(encode_reply(Reply::png_header(seq, png.size())), png);
   if (client->screenshot_seq == seq) client->screenshot_answered = true;
   flush(*client);
 }
 
 void ControlServer::queue(Client& client, std::uint64_t seq, std::string_view line) {
+  if (client.output.empty()) client.output_progress_ns = monotonic_ns();
   client.output.append_line(line);
   flush(client);
   if (client.dead) return;
@@ -386,12 +393,14 @@ void ControlServer::queue(Client& client, std::uint64_t seq, std::string_view li
 }
 
 void ControlServer::flush(Client& client) {
+  bool progressed = false;
   while (!client.output.empty()) {
     const std::string_view pending = client.output.front();
     const ssize_t n =
         send(client.fd.get(), pending.data(), pending.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n > 0) {
       client.output.consume(static_cast<std::size_t>(n));
+      progressed = true;
       continue;
     }
     if (n < 0 && errno == EINTR) continue;
@@ -400,6 +409,7 @@ void ControlServer::flush(Client& client) {
     client.dead = true;
     return;
   }
+  if (progressed) client.output_progress_ns = monotonic_ns();
   if (client.screenshot_answered && client.output.payload_bytes() == 0) {
     client.screenshot_seq.reset();  // written whole: the next one may come
     client.screenshot_answered = false;
@@ -420,6 +430,28 @@ void ControlServer::drop_idle_clients(std::uint64_t now_ns) {
   for (ClientId id : idle_clients(slots(), now_ns, to_ns(options_.idle_timeout))) {
     drop(*find(id), 0, {"idle", fmt::format("no request for {:g} s", timeout.count())});
   }
+}
+
+void ControlServer::drop_stalled_clients(std::uint64_t now_ns) {
+  const std::uint64_t stall_ns = to_ns(options_.write_stall);
+  const std::chrono::duration<double> stall = options_.write_stall;
+  for (const auto& [id, client] : clients_) {
+    if (client->dead || client->output.empty()) continue;
+    if (client->output_progress_ns + stall_ns > now_ns) continue;  // progress may be after now_ns
+    drop(*client, 0, {"clients", fmt::format("took no reply for {:g} s", stall.count())});
+  }
+}
+
+std::optional<std::uint64_t> ControlServer::ns_until_next_stall(std::uint64_t now_ns) const {
+  const std::uint64_t stall_ns = to_ns(options_.write_stall);
+  std::optional<std::uint64_t> soonest;
+  for (const auto& [id, client] : clients_) {
+    if (client->dead || client->output.empty()) continue;
+    const std::uint64_t due_ns = client->output_progress_ns + stall_ns;
+    const std::uint64_t wait_ns = due_ns > now_ns ? due_ns - now_ns : 0;
+    soonest = std::min(soonest.value_or(wait_ns), wait_ns);
+  }
+  return soonest;
 }
 
 void ControlServer::enforce_total_output() {

@@ -46,6 +46,7 @@ struct ServerOptions {
   std::size_t max_screenshots_in_flight = kMaxScreenshotsInFlight;
   std::chrono::milliseconds idle_timeout = kDefaultIdleTimeout;
   std::chrono::milliseconds linger = kLingerTime;
+  std::chrono::milliseconds write_stall = kMaxWriteStall;
 };
 
 class RequestHandler {
@@ -106,6 +107,9 @@ class ControlServer {
   // written) and closed gracefully by sweep().
   void drop(Client& client, std::uint64_t seq, const Error& why);
   void drop_idle_clients(std::uint64_t now_ns);
+  // Drops the clients whose waiting replies took no byte for options.write_stall.
+  void drop_stalled_clients(std::uint64_t now_ns);
+  std::optional<std::uint64_t> ns_until_next_stall(std::uint64_t now_ns) const;
   // Over kMaxTotalOutputBytes: drops the clients with the largest backlogs until under it.
   void enforce_total_output();
   // Removes clients marked dead (hung up, failed I/O, dropped) and tells `handler`. A client

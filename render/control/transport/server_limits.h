@@ -36,6 +36,12 @@ inline constexpr std::size_t kMaxScreenshotsInFlight = 4;
 // report every 10 s when it has nothing else to send, so it never idles out.
 inline constexpr std::chrono::seconds kDefaultIdleTimeout{30};
 
+// A client with replies waiting that takes no byte of them for this long is dropped (told
+// `error 0 clients took no reply for 5 s`, best effort): a client that reads drains its socket
+// in milliseconds, while one that stopped reading would otherwise keep its screenshot slot, and
+// with it one of the kMaxScreenshotsInFlight, until a backlog cap caught it (tens of seconds).
+inline constexpr std::chrono::seconds kMaxWriteStall{5};
+
 // A refused or dropped connection is not closed at once: its write side is shut after the
 // error line and its input drained for at most this long, so the peer reads the line (a close
 // with its request unread would reset the connection and lose the line). Past it: closed.

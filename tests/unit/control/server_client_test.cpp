@@ -583,6 +583,41 @@ TEST_F(ServerClientTest, AReaderKeeping300ScreenshotsOutstandingHasOneInFlight) 
   EXPECT_LE(most_output_bytes, png.size() + 2 * kOutputChunkBytes);
 }
 
+TEST_F(ServerClientTest, AClientThatStopsReadingFreesItsScreenshotSlot) {
+  ServerOptions short_stall = options();
+  short_stall.write_stall = 300ms;
+  short_stall.max_screenshots_in_flight = 1;
+  ControlServer server(short_stall);
+  // Far more than the socket's buffers hold, so the payload waits on the peer.
+  const std::vector<std::uint8_t> png(8u << 20, 0x5a);
+  UniqueFd stalled = raw_connect(server.path());
+  write_all(stalled.get(), "hatchlight/1 1 0 screenshot\n");
+  serve_until(server, renderer, [&] { return !renderer.pending_screenshots.empty(); });
+  ASSERT_EQ(renderer.pending_screenshots.size(), 1u);
+  server.send_png(renderer.pending_screenshots[0].first, 1, png);
+  renderer.pending_screenshots.clear();
+  // The one slot is taken: another connection's screenshot is refused while the payload waits.
+  UniqueFd other = raw_connect(server.path());
+  write_all(other.get(), "hatchlight/1 7 0 screenshot\n");
+  const std::vector<std::string> refused =
+      while_serving(server, renderer, [&] { return read_lines(other.get(), 1); });
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_EQ(refused[0].rfind("error 7 screenshot busy", 0), 0u) << refused[0];
+  // Served as the kiosk does: poll() sleeps until a descriptor or the server's own deadline.
+  const auto started = std::chrono::steady_clock::now();
+  while (renderer.disconnected.empty() && std::chrono::steady_clock::now() < started + 5s) {
+    std::vector<pollfd> fds;
+    server.append_poll_fds(fds);
+    poll(fds.data(), fds.size(), server.poll_timeout_ms(monotonic_ns()));
+    server.service(fds, renderer);
+  }
+  ASSERT_EQ(renderer.disconnected.size(), 1u);  // the stalled one, after 0.3 s without progress
+  EXPECT_EQ(server.client_count(), 1u);
+  write_all(other.get(), "hatchlight/1 8 0 screenshot\n");
+  serve_until(server, renderer, [&] { return !renderer.pending_screenshots.empty(); });
+  EXPECT_EQ(renderer.pending_screenshots.size(), 1u);  // the slot is free again
+}
+
 TEST_F(ServerClientTest, AClientThatDoesNotReadIsDroppedAtItsCap) {
   ServerOptions capped = options();
   capped.max_client_output_bytes = 64u << 10;
