@@ -45,6 +45,7 @@ BillboardBasis billboard_basis(const BillboardParams& params, const Camera& came
 // The quad in object space, its foot (bottom middle) at the origin; hatch uv = sprite uv x
 // (width, height) x strokes_per_m, so sprite uv = hatch uv / sprite_hatch_per_uv(params).
 Mesh make_billboard(const BillboardParams& params, const BillboardBasis& basis);
+inline constexpr MeshSize kBillboardMeshSize{4, 2};  // what make_billboard makes: one quad
 glm::vec2 sprite_hatch_per_uv(const BillboardParams& params);
 
 bool parse_sprite(std::string_view name, Sprite& sprite);

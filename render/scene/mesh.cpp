@@ -26,6 +26,10 @@ glm::vec3 Mesh::bounds_max() const {
   return high;
 }
 
+MeshSize size_of(const Mesh& mesh) {
+  return {mesh.vertices.size(), mesh.indices.size() / 3};
+}
+
 Aabb transform_bounds(const Aabb& box, const glm::mat4& transform) {
   Aabb out = Aabb::empty();
   for (int corner = 0; corner < 8; ++corner) {

@@ -26,6 +26,27 @@ struct Mesh {
   glm::vec3 bounds_max() const;
 };
 
+// How big a mesh is, known from a shape's parameters before it is made (procedural.h), so a
+// scene can be refused before anything big is allocated (scene_totals.h).
+struct MeshSize {
+  std::uint64_t vertices = 0;
+  std::uint64_t triangles = 0;
+
+  // Its vertices and indices as the CPU holds them; the GPU copy is the same size.
+  std::uint64_t bytes() const {
+    return vertices * sizeof(Vertex) + triangles * 3 * sizeof(std::uint32_t);
+  }
+  MeshSize& operator+=(const MeshSize& other) {
+    vertices += other.vertices;
+    triangles += other.triangles;
+    return *this;
+  }
+  bool operator==(const MeshSize&) const = default;
+};
+
+// The size of a mesh already made.
+MeshSize size_of(const Mesh& mesh);
+
 struct Aabb {
   glm::vec3 min_m{0.0f};
   glm::vec3 max_m{0.0f};

@@ -199,4 +199,33 @@ Mesh make_triangle_mesh(std::span<const glm::vec3> vertices_m,
   return mesh;
 }
 
+// Each in the order its make_* above emits them.
+MeshSize mesh_size(const BoxParams&) { return {6 * 4, 6 * 2}; }
+
+MeshSize mesh_size(const SphereParams& params) {
+  const std::uint64_t rings = std::uint64_t(params.rings), around = std::uint64_t(params.segments_around);
+  return {(rings + 1) * (around + 1), rings * around * 2};
+}
+
+MeshSize mesh_size(const PlaneParams& params) {
+  const std::uint64_t n = std::uint64_t(params.divisions);
+  return {(n + 1) * (n + 1), n * n * 2};
+}
+
+MeshSize mesh_size(const TrefoilParams& params) {
+  const std::uint64_t along = std::uint64_t(params.segments_along),
+                      around = std::uint64_t(params.segments_around);
+  return {(along + 1) * (around + 1), along * around * 2};
+}
+
+MeshSize mesh_size(const DiscParams& params) {
+  // The centre and a ring of points per ring; a fan round the centre, two per quad outside.
+  const std::uint64_t rings = std::uint64_t(params.rings), around = std::uint64_t(params.segments_around);
+  return {1 + rings * around, around + (rings - 1) * around * 2};
+}
+
+MeshSize triangle_mesh_size(std::size_t triangle_count) {
+  return {3 * std::uint64_t(triangle_count), std::uint64_t(triangle_count)};
+}
+
 }  // namespace hatchlight::scene

@@ -1,6 +1,7 @@
 #pragma once
 // Meshes generated from parameters, so the default exhibit needs no mesh files.
 #include <array>
+#include <cstddef>
 #include <span>
 
 #include "scene/mesh.h"
@@ -64,5 +65,13 @@ Mesh make_triangle_mesh(std::span<const glm::vec3> vertices_m,
 
 // A flat disc in the xz-plane facing +y, centred at the origin; strokes run along x.
 Mesh make_disc(const DiscParams& params);
+
+// The size of what each make_* above makes from these parameters, without making it.
+MeshSize mesh_size(const BoxParams& params);
+MeshSize mesh_size(const SphereParams& params);
+MeshSize mesh_size(const PlaneParams& params);
+MeshSize mesh_size(const TrefoilParams& params);
+MeshSize mesh_size(const DiscParams& params);
+MeshSize triangle_mesh_size(std::size_t triangle_count);
 
 }  // namespace hatchlight::scene

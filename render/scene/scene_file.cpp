@@ -11,6 +11,7 @@
 #include "scene/gobo.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
+#include "scene/scene_totals.h"
 
 namespace hatchlight::scene {
 namespace {
@@ -22,7 +23,11 @@ using util::TomlReader;
 constexpr float kCoordinateLimitM = 1e6f;  // points, offsets and box sizes: within ±1000 km
 constexpr Range<float> kStrokesPerM{1e-6f, 1e4f};
 constexpr Range<float> kRadiusM{1e-6f, 1e6f};
-constexpr Range<int> kSegmentsAround{3, 4096};
+// One object's tessellation: the finest sphere, trefoil or disc (1024 around × 512 across) has
+// 2^20 triangles, the scene's total (kMaxSceneTriangles), so an object that passes its own
+// ranges can always be shown; past them the field is refused.
+constexpr Range<int> kSegmentsAround{3, 1024};
+constexpr int kMaxSegmentsAcross = 512;  // rings, segments along a trefoil, a plane's divisions
 constexpr Range<float> kAspect{0.1f, 10.0f};  // width / height of an area light or a slide
 constexpr Range<float> kBillboardSideM{1e-4f, 1e4f};
 constexpr Range<float> kPlaneSideM{1e-6f, 1e7f};
@@ -171,7 +176,17 @@ std::vector<std::array<uint32_t, 3>> read_triangles(const TomlReader& fields,
   return triangles;
 }
 
-SceneObject read_object(const TomlReader& fields, size_t index, const Camera& camera) {
+// Counts an object's mesh into the scene's totals before it is made. Past a cap the error is at
+// `field`'s line, the parameter that sized the mesh (the table's line where it was left out).
+void count_mesh(const TomlReader& fields, SceneTotals& totals, std::string_view field,
+                const std::string& object, const MeshSize& size) {
+  if (std::optional<std::string> over = totals.add(object, size)) {
+    fields.fail(fields.node(field), field, *over);
+  }
+}
+
+SceneObject read_object(const TomlReader& fields, size_t index, const Camera& camera,
+                        SceneTotals& totals) {
   SceneObject object;
   object.name = "object" + std::to_string(index);
   fields.text("name", object.name);
@@ -187,33 +202,40 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
   object.material = object.name;
   fields.text("material", object.material);
   fields.boolean("glow", object.glow);
+  const std::string counted = "object[" + std::to_string(index) + "] " + mesh;
   if (mesh == "trefoil") {
     TrefoilParams params;
     fields.number("tube_radius_m", Range<float>{1e-4f, 1e4f}, params.tube_radius_m);
-    fields.integer("segments_along", Range<int>{8, 4096}, params.segments_along);
+    fields.integer("segments_along", Range<int>{8, kMaxSegmentsAcross}, params.segments_along);
     fields.integer("segments_around", kSegmentsAround, params.segments_around);
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
+    count_mesh(fields, totals, "segments_along", counted, mesh_size(params));
     object.mesh = make_trefoil_knot(params);
   } else if (mesh == "disc") {
     DiscParams params;
     fields.number("radius_m", kRadiusM, params.radius_m);
     fields.integer("segments_around", kSegmentsAround, params.segments_around);
-    fields.integer("rings", Range<int>{1, 1024}, params.rings);  // concentric: one is a fan
+    // Concentric: one is a fan.
+    fields.integer("rings", Range<int>{1, kMaxSegmentsAcross}, params.rings);
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
+    count_mesh(fields, totals, "rings", counted, mesh_size(params));
     object.mesh = make_disc(params);
   } else if (mesh == "sphere") {
     SphereParams params;
     fields.number("radius_m", kRadiusM, params.radius_m);
     fields.integer("segments_around", kSegmentsAround, params.segments_around);
-    fields.integer("rings", Range<int>{2, 4096}, params.rings);  // pole to pole: one has no area
+    // Pole to pole: one has no area.
+    fields.integer("rings", Range<int>{2, kMaxSegmentsAcross}, params.rings);
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
+    count_mesh(fields, totals, "rings", counted, mesh_size(params));
     object.mesh = make_sphere(params);
   } else if (mesh == "plane") {
     PlaneParams params;
     fields.number("size_x_m", kPlaneSideM, params.size_x_m);
     fields.number("size_z_m", kPlaneSideM, params.size_z_m);
-    fields.integer("divisions", Range<int>{1, 1024}, params.divisions);
+    fields.integer("divisions", Range<int>{1, kMaxSegmentsAcross}, params.divisions);
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
+    count_mesh(fields, totals, "divisions", counted, mesh_size(params));
     object.mesh = make_plane(params);
   } else if (mesh == "box") {
     BoxParams params;
@@ -222,6 +244,7 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
       fields.fail(fields.node("size_m"), "size_m", "every edge length must be greater than 0");
     }
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
+    count_mesh(fields, totals, "mesh", counted, mesh_size(params));
     object.mesh = make_box(params);
   } else if (mesh == "triangles") {
     // Written out: for the shapes no procedure makes (open and non-manifold sheets,
@@ -232,6 +255,7 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
         read_triangles(fields, "triangles", kMaxInlineTriangles, vertices.size());
     float strokes_per_m = kDefaultStrokesPerM;
     fields.number("strokes_per_m", kStrokesPerM, strokes_per_m);
+    count_mesh(fields, totals, "triangles", counted, triangle_mesh_size(triangles.size()));
     object.mesh = make_triangle_mesh(vertices, triangles, strokes_per_m);
   } else if (mesh == "billboard") {
     BillboardParams params;
@@ -254,6 +278,7 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
       fields.fail(fields.node("sprite"), "sprite", "expected \"tree\", \"figure\" or \"card\"");
     }
     object.sprite_hatch_per_uv = sprite_hatch_per_uv(params);
+    count_mesh(fields, totals, "mesh", counted, kBillboardMeshSize);
     object.mesh = make_billboard(params, billboard_basis(params, camera, translate));
   } else {
     fields.fail(fields.node("mesh"), "mesh",
@@ -318,11 +343,12 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
                  " [[object]] tables in a scene (this one has " + std::to_string(objects->size()) +
                  "; the G-buffer's object id is 8 bits)");
   }
+  SceneTotals totals;
   for (size_t i = 0; i < objects->size(); ++i) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");
     const TomlReader fields(path, "object[" + std::to_string(i) + "]", *table, util::kSceneWording);
-    scene.objects.push_back(read_object(fields, i, scene.camera));
+    scene.objects.push_back(read_object(fields, i, scene.camera, totals));
   }
   top.reject_unknown();
   return scene;

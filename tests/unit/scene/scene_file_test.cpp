@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "scene/scene.h"
+#include "scene/scene_totals.h"
 
 namespace hatchlight::scene {
 namespace {
@@ -154,6 +155,30 @@ TEST(SceneFile, HoldsAtMostAsManyObjectsAsTheGBufferHasIds) {
       load_error(text).find(":" + first_refused_line + ": object: at most 255 [[object]] tables"),
       std::string::npos)
       << load_error(text);
+}
+
+// The finest sphere a field allows is the whole scene's triangle budget: it loads, and any
+// object more is refused at the line of the field that sized it, before its mesh is made.
+TEST(SceneFile, TotalsAcrossObjectsAreCheckedAtTheFieldThatPassesThem) {
+  const std::string finest =
+      "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"sphere\"\nsegments_around = 1024\n"
+      "rings = 512\n";
+  EXPECT_EQ(size_of(load_scene_file(write_scene(finest)).objects.at(0).mesh).triangles,
+            kMaxSceneTriangles);
+  EXPECT_NE(load_error(finest + "[[object]]\nmesh = \"sphere\"\nsegments_around = 3\nrings = 2\n")
+                .find(":10: object[1].rings: the scene would have 1 048 588 triangles; at most "
+                      "1 048 576 across all objects (object[1] sphere: 12)"),
+            std::string::npos);
+  // Left at its defaults: the table's own line.
+  EXPECT_NE(load_error(finest + "[[object]]\nmesh = \"plane\"\n")
+                .find(":7: object[1].divisions: the scene would have 1 048 704 triangles"),
+            std::string::npos);
+  EXPECT_NE(load_error(finest + "[[object]]\nmesh = \"box\"\n").find(":8: object[1].mesh: "),
+            std::string::npos);
+  // One object's own fields never allow more than the scene's totals.
+  EXPECT_NE(load_error("[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"sphere\"\nrings = 513\n")
+                .find(":5: object[0].rings: expected an integer"),
+            std::string::npos);
 }
 
 TEST(SceneFile, MixedRealitySceneHasRealObjectsAndAPlate) {
