@@ -187,6 +187,14 @@ std::string KioskLoop::techniques_shown() const { return comma_list(techniques_s
 // error the exhibit keeps showing the old one.
 void KioskLoop::advance_scene_load() {
   if (!scene_load_) return;
+  if (queued_scene_ && !scene_load_->reading()) {
+    spdlog::info("reload: scene '{}' is superseded by '{}'", scene_load_->scene_name(),
+                 *queued_scene_);
+    const std::string next = *std::exchange(queued_scene_, std::nullopt);
+    scene_load_.reset();
+    request_scene(next);
+    return;
+  }
   try {
     if (!scene_load_->step()) return;
   } catch (const std::exception& error) {
@@ -229,18 +237,11 @@ void KioskLoop::reload() {
     if (!change.live) {
       spdlog::warn("reload: {} {} -> {} takes effect at the next start", change.field,
                    change.before, change.after);
-    } else if (change.field == "exhibit.scene") {
-      if (!scene_load_ || scene_load_->scene_name() != next.scene) {
-        spdlog::info("reload: loading scene '{}' beside '{}'", next.scene, current.scene);
-        scene_load_.emplace(next.scene, options_.scene_overrides, exhibit_.display->width_px(),
-                            exhibit_.display->height_px());
-        scene_load_started_ns_ = control::monotonic_ns();
-        frames_while_loading_ = 0;
-      }
-    } else {
+    } else if (change.field != "exhibit.scene") {
       spdlog::info("reload: {} {} -> {}", change.field, change.before, change.after);
     }
   }
+  request_scene(next.scene);
   if (!(next.attract == current.attract)) {
     current.attract = next.attract;
     attract_.set_settings(current.attract, control::monotonic_ns());
@@ -248,6 +249,32 @@ void KioskLoop::reload() {
   // Also when unchanged: a bench run since the last read (hatchlight-bench.service) is taken up.
   current.auto_technique = next.auto_technique;
   choose_auto_technique(*exhibit_.renderer, current.auto_technique);
+}
+
+void KioskLoop::request_scene(const std::string& name) {
+  if (scene_load_) {
+    if (name == scene_load_->scene_name()) {
+      queued_scene_.reset();
+    } else if (queued_scene_ != name) {
+      spdlog::info("reload: scene '{}' is still loading; once it is read, {}",
+                   scene_load_->scene_name(),
+                   name == options_.config.scene ? "it is dropped and '" + name + "' stays"
+                                                 : "'" + name + "' loads instead");
+      queued_scene_ = name;
+    }
+    return;
+  }
+  if (name == options_.config.scene) return;
+  spdlog::info("reload: loading scene '{}' beside '{}'", name, options_.config.scene);
+  try {
+    scene_load_.emplace(name, options_.scene_overrides, exhibit_.display->width_px(),
+                        exhibit_.display->height_px());
+  } catch (const std::exception& error) {  // no thread or eventfd to spare
+    spdlog::error("reload: {}; keeping scene '{}'", error.what(), options_.config.scene);
+    return;
+  }
+  scene_load_started_ns_ = control::monotonic_ns();
+  frames_while_loading_ = 0;
 }
 
 // A network update was validated and ordered by the room member; it is applied like a socket
@@ -318,14 +345,17 @@ int KioskLoop::run() {
     if (exhibit_.display->event_fd() >= 0) fds.push_back({exhibit_.display->event_fd(), POLLIN, 0});
     server_.append_poll_fds(fds);
     if (room_) room_->append_poll_fds(fds);
+    if (scene_load_) fds.push_back({scene_load_->ready_fd(), POLLIN, 0});
 #ifdef HATCHLIGHT_HAVE_MIXED
     follow_mode();
     if (plate_feed_) plate_feed_->append_poll_fds(fds);
 #endif
     // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
     // nothing drawn.
+    // A load whose worker still reads wakes the loop through its eventfd.
+    const bool load_step_due = scene_load_ && !scene_load_->reading();
     int timeout_ms =
-        (frame_due || !screenshots_.empty() || scene_load_) ? 0 : service_.poll_timeout_ms();
+        (frame_due || !screenshots_.empty() || load_step_due) ? 0 : service_.poll_timeout_ms();
     // Each of these may want the loop awake sooner (-1: no wish).
     auto wake_within = [&timeout_ms](int ms) {
       if (ms >= 0 && (timeout_ms < 0 || ms < timeout_ms)) timeout_ms = ms;

@@ -48,6 +48,12 @@ class KioskLoop final : public control::RequestHandler {
  private:
   void draw_frame();
   void reload();
+  // The one way to ask for another scene (SIGHUP's exhibit.scene; a `set scene=` key would call
+  // it too): it loads beside the shown one. While a load runs, the newest request waits for it
+  // to finish and then replaces it (the worker cannot be stopped mid-read, and never more than
+  // one runs: memory holds the shown scene and one new one); asking for the shown scene drops
+  // the running load when it is done.
+  void request_scene(const std::string& name);
   // One piece of a pending scene load; swaps the new scene in when it is complete.
   void advance_scene_load();
   void drift_light();
@@ -82,6 +88,7 @@ class KioskLoop final : public control::RequestHandler {
   // What each connected input daemon last said about its devices; gone with the connection.
   std::map<control::ClientId, std::vector<control::DevicePresence>> devices_;
   std::optional<SceneLoad> scene_load_;  // a reload's new scene, loading beside the old
+  std::optional<std::string> queued_scene_;  // asked for while scene_load_ ran: loaded after it
   uint64_t scene_load_started_ns_ = 0;
   int frames_while_loading_ = 0;  // drawn with the old scene during the load, for the log
   std::vector<std::string> techniques_shown_;
