@@ -44,7 +44,19 @@ std::vector<Texel> read_rgba(GLuint framebuffer, int width_px, int height_px, GL
 
 }  // namespace
 
+std::vector<npr::TonalArtMap> tonal_art_maps(const std::vector<npr::Style>& styles) {
+  std::vector<npr::TonalArtMap> maps;
+  for (const npr::Style& style : styles) {
+    maps.push_back(npr::generate_tonal_art_map(npr::tonal_art_map_params(style)));
+  }
+  return maps;
+}
+
 Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles)
+    : Renderer(std::move(scene), width_px, height_px, styles, tonal_art_maps(styles)) {}
+
+Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles,
+                   const std::vector<npr::TonalArtMap>& tonal_art_maps)
     : scene_(std::move(scene)),
       styles_(std::move(styles)),
       targets_(width_px, height_px),
@@ -63,9 +75,10 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
     throw std::invalid_argument("Renderer: more than " + std::to_string(scene::kMaxSceneObjects) +
                                 " objects (the G-buffer's object id is 8 bits)");
   }
-  for (const npr::Style& style : styles_) {
-    tonal_art_maps_.emplace_back(npr::generate_tonal_art_map(npr::tonal_art_map_params(style)));
+  if (tonal_art_maps.size() != styles_.size()) {
+    throw std::invalid_argument("Renderer: one tonal art map per style");
   }
+  for (const npr::TonalArtMap& map : tonal_art_maps) tonal_art_maps_.emplace_back(map);
 }
 
 bool Renderer::select_style(std::string_view name) {

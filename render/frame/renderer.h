@@ -37,11 +37,18 @@ struct PassesRun {
   double shading_ms = 0.0;
 };
 
+// Each style's tonal art map, in the styles' order.
+std::vector<npr::TonalArtMap> tonal_art_maps(const std::vector<npr::Style>& styles);
+
 class Renderer {
  public:
   // `styles`: at least one; the `style` control picks one by name. Each style's tonal art
   // map is made here, so switching styles never stalls a frame.
   Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles);
+  // The same with the maps already made (tonal_art_maps(styles), CPU only: a scene load makes
+  // them on its worker thread, so the frame loop only uploads them).
+  Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles,
+           const std::vector<npr::TonalArtMap>& tonal_art_maps);
 
   void invalidate(const StalePasses& stale) { stale_ |= stale; }
   void set_pass_timing(bool enabled) { pass_timing_ = enabled; }

@@ -87,7 +87,7 @@ class KioskLoop final : public control::RequestHandler {
   std::vector<PendingScreenshot> screenshots_;
   // What each connected input daemon last said about its devices; gone with the connection.
   std::map<control::ClientId, std::vector<control::DevicePresence>> devices_;
-  std::optional<SceneLoad> scene_load_;  // a reload's new scene, loading beside the old
+  std::optional<SceneLoad> scene_load_;      // a reload's new scene, loading beside the old
   std::optional<std::string> queued_scene_;  // asked for while scene_load_ ran: loaded after it
   uint64_t scene_load_started_ns_ = 0;
   int frames_while_loading_ = 0;  // drawn with the old scene during the load, for the log

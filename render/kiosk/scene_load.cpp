@@ -23,9 +23,10 @@ SceneLoad::SceneLoad(std::string scene_name, std::vector<std::string> overrides,
   }
   std::packaged_task<Read(const std::string&, const std::vector<std::string>&)> read_scene(
       [](const std::string& name, const std::vector<std::string>& set) {
-        Read result{scene::load_scene_file(scene::resolve_scene_path(name)), {}, {}};
+        Read result{scene::load_scene_file(scene::resolve_scene_path(name)), {}, {}, {}};
         result.controls = scene::initial_controls(result.scene, set);
         result.styles = npr::load_shipped_styles();
+        result.tonal_art_maps = frame::tonal_art_maps(result.styles);
         return result;
       });
   reading_ = read_scene.get_future();
@@ -40,7 +41,8 @@ SceneLoad::SceneLoad(std::string scene_name, std::vector<std::string> overrides,
 SceneLoad::~SceneLoad() = default;
 
 bool SceneLoad::reading() const {
-  return reading_.valid() && reading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+  return reading_.valid() &&
+         reading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
 }
 
 bool SceneLoad::step() {
@@ -53,7 +55,8 @@ bool SceneLoad::step() {
   }
   if (!renderer_) {
     renderer_ = std::make_unique<frame::Renderer>(std::move(read_->scene), width_px_, height_px_,
-                                                  std::move(read_->styles));
+                                                  std::move(read_->styles), read_->tonal_art_maps);
+    read_->tonal_art_maps.clear();
     return false;
   }
   return renderer_->warm_up_next_technique(read_->controls);

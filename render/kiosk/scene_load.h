@@ -3,11 +3,11 @@
 // scene keeps drawing and answering the knobs while the new one is read and made ready.
 //
 // Two halves. The CPU half (the scene file read and checked against the scene totals, its
-// meshes made, the controls and styles read) runs on a worker thread of its own, which says it
-// is done through an eventfd the kiosk loop polls beside its other descriptors. The GL half
-// stays on the loop's thread, which owns the context: step() does one piece per turn of the
-// loop (the renderer's uploads, then one technique's first run, whose shaders compile: the
-// longest piece, ~0.1-0.3 s on llvmpipe), so a reply waits at most one piece.
+// meshes made, the controls and styles read, the styles' tonal art maps drawn) runs on a worker
+// thread of its own, which says it is done through an eventfd the kiosk loop polls beside its other
+// descriptors. The GL half stays on the loop's thread, which owns the context: step() does one
+// piece per turn of the loop (the renderer's uploads, then one technique's first run, whose shaders
+// compile: the longest piece, ~0.1-0.3 s on llvmpipe), so a reply waits at most one piece.
 //
 // Destroying a load that is still reading waits for its worker (a scene within the totals is
 // read in seconds); the worker touches only what it owns and the eventfd, which outlive it.
@@ -55,6 +55,7 @@ class SceneLoad {
     scene::Scene scene;
     control::ControlState controls;
     std::vector<npr::Style> styles;
+    std::vector<npr::TonalArtMap> tonal_art_maps;  // one per style
   };
 
   std::string scene_name_;

@@ -26,9 +26,7 @@ glm::vec3 Mesh::bounds_max() const {
   return high;
 }
 
-MeshSize size_of(const Mesh& mesh) {
-  return {mesh.vertices.size(), mesh.indices.size() / 3};
-}
+MeshSize size_of(const Mesh& mesh) { return {mesh.vertices.size(), mesh.indices.size() / 3}; }
 
 Aabb transform_bounds(const Aabb& box, const glm::mat4& transform) {
   Aabb out = Aabb::empty();

@@ -203,7 +203,8 @@ Mesh make_triangle_mesh(std::span<const glm::vec3> vertices_m,
 MeshSize mesh_size(const BoxParams&) { return {6 * 4, 6 * 2}; }
 
 MeshSize mesh_size(const SphereParams& params) {
-  const std::uint64_t rings = std::uint64_t(params.rings), around = std::uint64_t(params.segments_around);
+  const std::uint64_t rings = std::uint64_t(params.rings),
+                      around = std::uint64_t(params.segments_around);
   return {(rings + 1) * (around + 1), rings * around * 2};
 }
 
@@ -220,7 +221,8 @@ MeshSize mesh_size(const TrefoilParams& params) {
 
 MeshSize mesh_size(const DiscParams& params) {
   // The centre and a ring of points per ring; a fan round the centre, two per quad outside.
-  const std::uint64_t rings = std::uint64_t(params.rings), around = std::uint64_t(params.segments_around);
+  const std::uint64_t rings = std::uint64_t(params.rings),
+                      around = std::uint64_t(params.segments_around);
   return {1 + rings * around, around + (rings - 1) * around * 2};
 }
 

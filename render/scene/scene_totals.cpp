@@ -32,8 +32,8 @@ std::optional<std::string> SceneTotals::add(std::string_view object, const MeshS
     return fmt::format(
         "the scene would have {} bytes of mesh data; at most {} ({} MiB) across all objects ({}: "
         "{})",
-        count_text(total.bytes()), count_text(kMaxSceneMeshBytes), kMaxSceneMeshBytes >> 20,
-        object, count_text(size.bytes()));
+        count_text(total.bytes()), count_text(kMaxSceneMeshBytes), kMaxSceneMeshBytes >> 20, object,
+        count_text(size.bytes()));
   }
   total_ = total;
   return std::nullopt;

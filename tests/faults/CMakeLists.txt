@@ -1,5 +1,6 @@
 # Fault injection: crashed and restarted neighbours, a technique that fails to build.
-foreach(fault daemon_restart renderer_restart config_reload shader_failure display_lost)
+foreach(fault daemon_restart renderer_restart config_reload shader_failure display_lost
+              heavy_scene_reload)
   add_test(NAME fault_${fault}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${fault}.sh $<TARGET_FILE:hatchlight>
                    $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})

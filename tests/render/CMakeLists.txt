@@ -21,6 +21,7 @@ hatchlight_add_render_test(test_planar_shadows planar_shadows_test.cpp analytic_
 hatchlight_add_render_test(test_soft_shadows soft_shadows_test.cpp)
 target_link_libraries(test_soft_shadows PRIVATE hl_reference)
 hatchlight_add_render_test(test_technique_fallback technique_fallback_test.cpp)
+hatchlight_add_render_test(test_scene_load scene_load_test.cpp)
 hatchlight_add_render_test(test_light_types light_types_test.cpp)
 target_link_libraries(test_light_types PRIVATE hl_reference)
 if(HATCHLIGHT_HAVE_MR)

@@ -11,13 +11,15 @@ namespace hatchlight::scene {
 namespace {
 
 TEST(MeshSize, EachShapesCountIsTheMeshItMakes) {
-  for (const SphereParams& params : {SphereParams{}, SphereParams{1.0f, 3, 2}, SphereParams{2.0f, 7, 5}}) {
+  for (const SphereParams& params :
+       {SphereParams{}, SphereParams{1.0f, 3, 2}, SphereParams{2.0f, 7, 5}}) {
     EXPECT_EQ(mesh_size(params), size_of(make_sphere(params)));
   }
   for (const DiscParams& params : {DiscParams{}, DiscParams{1.0f, 3, 1}, DiscParams{1.0f, 5, 4}}) {
     EXPECT_EQ(mesh_size(params), size_of(make_disc(params)));
   }
-  for (const PlaneParams& params : {PlaneParams{}, PlaneParams{1.0f, 2.0f, 1}, PlaneParams{1.0f, 1.0f, 7}}) {
+  for (const PlaneParams& params :
+       {PlaneParams{}, PlaneParams{1.0f, 2.0f, 1}, PlaneParams{1.0f, 1.0f, 7}}) {
     EXPECT_EQ(mesh_size(params), size_of(make_plane(params)));
   }
   TrefoilParams trefoil;
@@ -50,20 +52,25 @@ TEST(SceneTotals, AddsUpToEachCapAndRefusesPastIt) {
   EXPECT_EQ(totals.total().triangles, kMaxSceneTriangles);  // the refused object was not added
 
   SceneTotals vertices;
-  const std::optional<std::string> too_many = vertices.add("object[0] triangles", {kMaxSceneVertices + 3, 1});
+  const std::optional<std::string> too_many =
+      vertices.add("object[0] triangles", {kMaxSceneVertices + 3, 1});
   ASSERT_TRUE(too_many);
-  EXPECT_NE(too_many->find("1 048 579 vertices; at most 1 048 576"), std::string::npos) << *too_many;
+  EXPECT_NE(too_many->find("1 048 579 vertices; at most 1 048 576"), std::string::npos)
+      << *too_many;
 
   // Within both counts, over the bytes: vertex-heavy objects (3 vertices per triangle).
   SceneTotals bytes;
   std::optional<std::string> refused;
   int added = 0;
-  while (!(refused = bytes.add("object[" + std::to_string(added) + "] triangles", triangle_mesh_size(65536)))) ++added;
+  while (!(refused = bytes.add("object[" + std::to_string(added) + "] triangles",
+                               triangle_mesh_size(65536))))
+    ++added;
   EXPECT_LE(bytes.total().bytes(), kMaxSceneMeshBytes);
   EXPECT_LE(bytes.total().vertices, kMaxSceneVertices);
-  EXPECT_NE(refused->find("bytes of mesh data; at most 33 554 432 (32 MiB) across all objects (object[" +
-                          std::to_string(added) + "] triangles: 7 077 888)"),
-            std::string::npos)
+  EXPECT_NE(
+      refused->find("bytes of mesh data; at most 33 554 432 (32 MiB) across all objects (object[" +
+                    std::to_string(added) + "] triangles: 7 077 888)"),
+      std::string::npos)
       << *refused;
 }
 
