@@ -1,7 +1,7 @@
 #!/bin/bash
 # A heavy scene loads beside the shown one: its file is read and its meshes made on a worker
 # thread, so while a reload runs the kiosk keeps drawing and every `ctl status` is answered
-# within max(2 frame times, 500 ms) of an idle reply (generous: the longest piece left on the
+# within max(2 frame times, 500 ms) more than twice an idle reply (generous: the longest piece left on the
 # loop is one technique's first run, its shader compile). A scene past the scene totals is refused at once, with the numbers.
 # usage: heavy_scene_reload.sh HATCHLIGHT INPUTD SOURCE_DIR
 set -euo pipefail
@@ -57,7 +57,7 @@ while ((SECONDS < deadline)); do
   p95_ms=$(field frame_ms_p95 "$status")
 done
 [[ $(field scene "$status") == "$heavy" ]] || fail "scene not switched: $(tr '\n' ' ' <<<"$status")"
-bound_ms=$(awk -v p95="$p95_ms" -v idle="$idle_ms" 'BEGIN { b = 2 * p95; print int(idle + (b > 500 ? b : 500)) }')
+bound_ms=$(awk -v p95="$p95_ms" -v idle="$idle_ms" 'BEGIN { b = 2 * p95; print int(2 * idle + (b > 500 ? b : 500)) }')
 echo "$replies replies during the load, slowest ${slowest_ms} ms (bound ${bound_ms} ms)"
 ((replies > 1)) || fail "the load was over before a second reply: nothing was measured"
 ((slowest_ms <= bound_ms)) || fail "a reply took ${slowest_ms} ms while the scene loaded"

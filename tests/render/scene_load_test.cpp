@@ -47,15 +47,17 @@ TEST(SceneLoad, ReadsOnItsWorkerThenBuildsInSteps) {
 TEST(SceneLoad, SceneOverTheTotalsFailsWithTheNumbers) {
   app::Exhibit shown = open_test_exhibit("default", kWidth, kHeight);
   std::string text = "[camera]\neye_m = [0, 2, 5]\n";
-  for (int i = 0; i < 2; ++i) text += "[[object]]\nmesh = \"sphere\"\nsegments_around = 1024\nrings = 512\n";
+  for (int i = 0; i < 2; ++i)
+    text += "[[object]]\nmesh = \"sphere\"\nsegments_around = 1024\nrings = 512\n";
   app::SceneLoad load(write_scene("over", text), {}, kWidth, kHeight);
   wait_until_read(load);
   try {
     load.step();
     ADD_FAILURE() << "a scene over the totals loaded";
   } catch (const std::exception& error) {
-    EXPECT_NE(std::string(error.what()).find(":10: object[1].rings: the scene would have 2 097 152 "
-                                             "triangles; at most 1 048 576"),
+    EXPECT_NE(std::string(error.what())
+                  .find(":10: object[1].rings: the scene would have 2 097 152 "
+                        "triangles; at most 1 048 576"),
               std::string::npos)
         << error.what();
   }
@@ -63,7 +65,8 @@ TEST(SceneLoad, SceneOverTheTotalsFailsWithTheNumbers) {
 
 TEST(SceneLoad, DroppedWhileReadingJoinsItsWorker) {
   std::string text = "[camera]\neye_m = [0, 2, 5]\n";
-  for (int i = 0; i < 4; ++i) text += "[[object]]\nmesh = \"sphere\"\nsegments_around = 1024\nrings = 200\n";
+  for (int i = 0; i < 4; ++i)
+    text += "[[object]]\nmesh = \"sphere\"\nsegments_around = 1024\nrings = 200\n";
   const std::string path = write_scene("dropped", text);
   for (int i = 0; i < 3; ++i) app::SceneLoad(path, {}, kWidth, kHeight);  // no crash, no leak
 }
