@@ -4,7 +4,7 @@
 // scene too big for the kiosk is refused with the numbers instead of running out of memory.
 //
 // Sized for a Raspberry Pi 4 kiosk (2 GB, V3D GPU sharing that memory). Measured on llvmpipe:
-// the renderer holds about 225 B per triangle of a UV sphere with every technique warmed up
+// the kiosk holds about 225-260 B per triangle of a UV sphere with every technique warmed up
 // (the mesh on the CPU and the GPU, the volume technique's welded edges), 28 B of it mesh
 // data; during a reload the shown scene and the new one are held at once. The default
 // exhibit has 9 632 triangles.
@@ -17,7 +17,7 @@
 
 namespace hatchlight::scene {
 
-// 2^20: ~235 MB held per scene, twice that during a reload, within a 2 GB kiosk; and every
+// 2^20: ~260 MB held per scene, twice that during a reload, within a 2 GB kiosk; and every
 // pass of a frame (G-buffer, six cube faces of a point light's map) draws them all, which
 // keeps a moved light at a few frames a second on a Pi-class GPU. Past it the scene is refused.
 inline constexpr std::uint64_t kMaxSceneTriangles = std::uint64_t(1) << 20;
