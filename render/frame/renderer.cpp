@@ -4,12 +4,14 @@
 #include <bit>
 #include <stdexcept>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <spdlog/spdlog.h>
 
 #include "control/util/monotonic_clock.h"
 #include "control/technique_names.h"
 #include "gl/pipeline_state.h"
 #include "gl/program.h"
+#include "scene/procedural.h"
 #include "shadows/light_frustum_fit.h"
 #include "shadows/technique_registry.h"
 
@@ -42,8 +44,6 @@ std::vector<Texel> read_rgba(GLuint framebuffer, int width_px, int height_px, GL
   return texels;
 }
 
-}  // namespace
-
 std::vector<npr::TonalArtMap> tonal_art_maps(const std::vector<npr::Style>& styles) {
   std::vector<npr::TonalArtMap> maps;
   for (const npr::Style& style : styles) {
@@ -52,15 +52,45 @@ std::vector<npr::TonalArtMap> tonal_art_maps(const std::vector<npr::Style>& styl
   return maps;
 }
 
+// The warm-up's stand-in for a scene seen by `camera`: a coarse sphere (a caster) over a
+// square (a receiver) around its target, a tenth of the camera's distance across, so it is in
+// view and every technique's passes draw it.
+scene::Scene warm_up_stand_in(const scene::Camera& camera) {
+  const float size_m = 0.1f * std::max(glm::distance(camera.eye_m, camera.target_m), 1e-3f);
+  const glm::mat4 at_target = glm::translate(glm::mat4(1.0f), camera.target_m);
+  scene::Scene stand_in;
+  stand_in.camera = camera;
+  scene::SceneObject square;
+  square.mesh = scene::make_plane({.size_x_m = size_m, .size_z_m = size_m, .divisions = 1});
+  square.model = at_target;
+  square.casts_shadow = false;
+  scene::SceneObject sphere;
+  sphere.mesh = scene::make_sphere({.radius_m = 0.2f * size_m, .segments_around = 8, .rings = 4});
+  sphere.model = glm::translate(at_target, glm::vec3(0.0f, 0.4f * size_m, 0.0f));
+  sphere.receives_shadow = false;
+  stand_in.objects.push_back(std::move(square));
+  stand_in.objects.push_back(std::move(sphere));
+  return stand_in;
+}
+
+}  // namespace
+
+PreparedScene prepare_scene(const scene::Scene& scene, const std::vector<npr::Style>& styles) {
+  return {tonal_art_maps(styles), shadows::prepare_scene(scene)};
+}
+
 Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles)
-    : Renderer(std::move(scene), width_px, height_px, styles, tonal_art_maps(styles)) {}
+    : Renderer(std::move(scene), width_px, height_px, styles, {tonal_art_maps(styles), {}}) {}
 
 Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles,
-                   const std::vector<npr::TonalArtMap>& tonal_art_maps)
+                   PreparedScene prepared)
     : scene_(std::move(scene)),
+      technique_preparation_(std::move(prepared.techniques)),
       styles_(std::move(styles)),
       targets_(width_px, height_px),
       gpu_scene_(scene_),
+      warm_up_scene_(warm_up_stand_in(scene_.camera)),
+      warm_up_gpu_scene_(warm_up_scene_),
       hatching_pass_(scene_.projector),
       outline_pass_(width_px, height_px),
       glow_pass_(width_px, height_px, glowing_object_ids(scene_)),
@@ -75,10 +105,10 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
     throw std::invalid_argument("Renderer: more than " + std::to_string(scene::kMaxSceneObjects) +
                                 " objects (the G-buffer's object id is 8 bits)");
   }
-  if (tonal_art_maps.size() != styles_.size()) {
+  if (prepared.tonal_art_maps.size() != styles_.size()) {
     throw std::invalid_argument("Renderer: one tonal art map per style");
   }
-  for (const npr::TonalArtMap& map : tonal_art_maps) tonal_art_maps_.emplace_back(map);
+  for (const npr::TonalArtMap& map : prepared.tonal_art_maps) tonal_art_maps_.emplace_back(map);
 }
 
 bool Renderer::select_style(std::string_view name) {
@@ -106,6 +136,7 @@ shadows::ShadowTechnique& Renderer::technique_for(std::string_view requested) {
     mark_unavailable(name, "not in this build");
     return technique_for(name);
   }
+  if (technique_preparation_) technique->use_preparation(scene_, *technique_preparation_);
   return *techniques_.emplace(std::string(name), std::move(technique)).first->second;
 }
 
@@ -161,12 +192,25 @@ void Renderer::warm_up_techniques(const control::ControlState& controls) {
   }
 }
 
+view::FrameView Renderer::warm_up_view(const scene::LightControls& light) const {
+  view::FrameView view = frame_view(light);
+  view.scene = &warm_up_scene_;
+  view.gpu_scene = &warm_up_gpu_scene_;
+  view.caster_bounds = warm_up_scene_.bounds(true, false);
+  view.receiver_bounds = warm_up_scene_.bounds(false, true);
+  view.receiver_rect =
+      view::project_box_to_screen(view.receiver_bounds.min_m, view.receiver_bounds.max_m,
+                                  view.view_projection, view.width_px, view.height_px);
+  return view;
+}
+
+// The techniques read the G-buffer as it is (whatever was drawn last, or nothing yet): what
+// they write is redrawn by the next render().
 bool Renderer::warm_up_next_technique(const control::ControlState& controls) {
   const std::vector<std::string_view>& names = shadows::technique_names();
-  if (techniques_warmed_ == 0) render(controls);  // the G-buffer the techniques read
   if (techniques_warmed_ < names.size()) {
     const FrameSettings settings = resolve_frame_settings(controls);
-    render_visibility(frame_view(settings.light), settings.shadow, names[techniques_warmed_++]);
+    render_visibility(warm_up_view(settings.light), settings.shadow, names[techniques_warmed_++]);
   }
   stale_.visibility = true;
   stale_.shading = true;

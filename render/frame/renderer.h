@@ -22,6 +22,7 @@
 #include "npr/tam_textures.h"
 #include "npr/tonal_art_map.h"
 #include "scene/scene.h"
+#include "shadows/scene_preparation.h"
 #include "shadows/shadow_technique.h"
 
 namespace hatchlight::frame {
@@ -37,18 +38,23 @@ struct PassesRun {
   double shading_ms = 0.0;
 };
 
-// Each style's tonal art map, in the styles' order.
-std::vector<npr::TonalArtMap> tonal_art_maps(const std::vector<npr::Style>& styles);
+// What a Renderer needs that the CPU alone makes from its scene and styles: a scene load
+// makes it on its worker thread, so the frame loop only uploads.
+struct PreparedScene {
+  std::vector<npr::TonalArtMap> tonal_art_maps;  // one per style, in the styles' order
+  // Empty: each technique makes its part when it first draws the scene.
+  std::optional<shadows::ScenePreparation> techniques;
+};
+PreparedScene prepare_scene(const scene::Scene& scene, const std::vector<npr::Style>& styles);
 
 class Renderer {
  public:
   // `styles`: at least one; the `style` control picks one by name. Each style's tonal art
   // map is made here, so switching styles never stalls a frame.
   Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles);
-  // The same with the maps already made (tonal_art_maps(styles), CPU only: a scene load makes
-  // them on its worker thread, so the frame loop only uploads them).
+  // The same with what the CPU makes already made (prepare_scene(scene, styles)).
   Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles,
-           const std::vector<npr::TonalArtMap>& tonal_art_maps);
+           PreparedScene prepared);
 
   void invalidate(const StalePasses& stale) { stale_ |= stale; }
   void set_pass_timing(bool enabled) { pass_timing_ = enabled; }
@@ -56,11 +62,12 @@ class Renderer {
   // Runs the stale passes with the given controls; returns what ran (nothing when idle).
   PassesRun render(const control::ControlState& controls);
   // Creates every technique of the build and runs it once with these controls (programs
-  // compiled, maps allocated), so a visitor's first switch to one never stalls a frame.
-  // The next render() redoes the visibility with the requested technique.
+  // compiled, maps allocated), so a visitor's first switch to one never stalls a frame. It
+  // runs on a few stand-in triangles, not the scene: as short for a 2^20-triangle scene as for
+  // a cube (a scene load warms up one technique per turn of the frame loop). The next
+  // render() draws the scene's frame with the requested technique.
   void warm_up_techniques(const control::ControlState& controls);
-  // The same, one technique per call (the first call also draws the G-buffer); true once
-  // every technique has run.
+  // The same, one technique per call; true once every technique has run.
   bool warm_up_next_technique(const control::ControlState& controls);
 
   // What technique=auto draws: for a light without a size (light.radius = 0) and with one,
@@ -118,12 +125,20 @@ class Renderer {
   // mode=mixed: the plate over what is not a virtual object (said once while there is none).
   void draw_plate(const view::FrameView& view);
 
+  // The warm-up's view: the frame's, with the stand-in scene in it.
+  view::FrameView warm_up_view(const scene::LightControls& light) const;
+
   scene::Scene scene_;
+  std::optional<shadows::ScenePreparation> technique_preparation_;  // handed to each technique
   std::vector<npr::Style> styles_;
   std::vector<npr::TamTextures> tonal_art_maps_;  // one per style
   std::size_t style_index_ = 0;                   // the style the G-buffer and ink were drawn with
   RenderTargets targets_;
   view::GpuScene gpu_scene_;
+  // What the warm-up draws instead of the scene: a small sphere over a square, at the camera's
+  // target (in view, so every pass of a technique draws something).
+  scene::Scene warm_up_scene_;
+  view::GpuScene warm_up_gpu_scene_;
   GBufferPass gbuffer_pass_;
   npr::HatchingPass hatching_pass_;
   npr::OutlinePass outline_pass_;

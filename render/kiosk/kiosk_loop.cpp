@@ -202,10 +202,12 @@ void KioskLoop::advance_scene_load() {
     scene_load_.reset();
     return;
   }
-  spdlog::info("reload: exhibit.scene {} -> {} (loaded in {:.2f} s; {} frames drawn meanwhile)",
-               options_.config.scene, scene_load_->scene_name(),
-               double(control::monotonic_ns() - scene_load_started_ns_) / 1e9,
-               frames_while_loading_);
+  spdlog::info(
+      "reload: exhibit.scene {} -> {} (loaded in {:.2f} s; {} frames drawn meanwhile; longest "
+      "piece on the frame loop {:.0f} ms)",
+      options_.config.scene, scene_load_->scene_name(),
+      double(control::monotonic_ns() - scene_load_started_ns_) / 1e9, frames_while_loading_,
+      scene_load_->longest_step_ms());
   options_.config.scene = scene_load_->scene_name();
 #ifdef HATCHLIGHT_HAVE_MIXED
   plate_feed_.reset();  // it reads the old scene

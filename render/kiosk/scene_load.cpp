@@ -3,10 +3,12 @@
 #include <sys/eventfd.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
+#include "control/util/monotonic_clock.h"
 #include "npr/style_file.h"
 #include "scene/scene_controls.h"
 
@@ -26,7 +28,7 @@ SceneLoad::SceneLoad(std::string scene_name, std::vector<std::string> overrides,
         Read result{scene::load_scene_file(scene::resolve_scene_path(name)), {}, {}, {}};
         result.controls = scene::initial_controls(result.scene, set);
         result.styles = npr::load_shipped_styles();
-        result.tonal_art_maps = frame::tonal_art_maps(result.styles);
+        result.prepared = frame::prepare_scene(result.scene, result.styles);
         return result;
       });
   reading_ = read_scene.get_future();
@@ -46,6 +48,13 @@ bool SceneLoad::reading() const {
 }
 
 bool SceneLoad::step() {
+  const std::uint64_t start_ns = control::monotonic_ns();
+  const bool done = next_piece();
+  longest_step_ms_ = std::max(longest_step_ms_, double(control::monotonic_ns() - start_ns) / 1e6);
+  return done;
+}
+
+bool SceneLoad::next_piece() {
   if (!read_) {
     if (reading()) return false;
     std::uint64_t count = 0;
@@ -55,8 +64,8 @@ bool SceneLoad::step() {
   }
   if (!renderer_) {
     renderer_ = std::make_unique<frame::Renderer>(std::move(read_->scene), width_px_, height_px_,
-                                                  std::move(read_->styles), read_->tonal_art_maps);
-    read_->tonal_art_maps.clear();
+                                                  std::move(read_->styles),
+                                                  std::move(read_->prepared));
     return false;
   }
   return renderer_->warm_up_next_technique(read_->controls);

@@ -45,6 +45,8 @@ class SceneLoad {
   // error, with a message for the user); the caller keeps the old scene.
   bool step();
   const std::string& scene_name() const { return scene_name_; }
+  // The longest step() so far: what a reply waited for the load at most.
+  double longest_step_ms() const { return longest_step_ms_; }
   // After step() returned true.
   std::unique_ptr<frame::Renderer> take_renderer() { return std::move(renderer_); }
   control::ControlState take_controls() { return std::move(read_->controls); }
@@ -55,8 +57,10 @@ class SceneLoad {
     scene::Scene scene;
     control::ControlState controls;
     std::vector<npr::Style> styles;
-    std::vector<npr::TonalArtMap> tonal_art_maps;  // one per style
+    frame::PreparedScene prepared;
   };
+
+  bool next_piece();  // step()'s work
 
   std::string scene_name_;
   int width_px_;
@@ -65,6 +69,7 @@ class SceneLoad {
   std::future<Read> reading_;
   std::optional<Read> read_;  // taken from reading_ by the loop's thread
   std::unique_ptr<frame::Renderer> renderer_;
+  double longest_step_ms_ = 0.0;
   std::jthread worker_;  // last: joined first, while everything it uses still exists
 };
 

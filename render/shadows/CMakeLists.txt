@@ -12,7 +12,9 @@ add_library(hl_shadows STATIC
   edge_adjacency.cpp
   shadow_volume_geometry.cpp
   near_clip_volume.cpp
+  shadow_volume_casters.cpp
   shadow_volume_technique.cpp
+  scene_preparation.cpp
   planar_receivers.cpp
   planar_technique.cpp
   technique_registry.cpp

@@ -10,6 +10,8 @@
 
 namespace hatchlight::shadows {
 
+struct ScenePreparation;
+
 class ShadowTechnique {
  public:
   virtual ~ShadowTechnique() = default;
@@ -17,6 +19,9 @@ class ShadowTechnique {
   // Writes R = visibility (1 lit ... 0 shadowed), G = occluder distance / kOccluderRangeM,
   // A = 1 for every visible surface pixel of view.visibility_framebuffer, as `settings` ask.
   virtual void render_visibility(const view::FrameView& view, const ShadowSettings& settings) = 0;
+  // What was made for `scene` off the frame loop (scene_preparation.h), for a technique that
+  // would otherwise make its part when it first draws that scene. Both outlive the technique.
+  virtual void use_preparation(const scene::Scene& /*scene*/, const ScenePreparation& /*prepared*/) {}
 };
 
 }  // namespace hatchlight::shadows

@@ -7,9 +7,6 @@
 namespace hatchlight::shadows {
 namespace {
 
-// Welding tolerance as a fraction of a mesh's bounding-box diagonal: seam duplicates differ
-// by float rounding of sin/cos (about 1e-7 relative), real vertices by far more.
-constexpr float kWeldToleranceFraction = 1e-5f;
 // The infinite far plane's depth ends at 1 - ε/2: ε large enough that a point at infinity
 // stays in front of the cleared depth (1.0) in a 24-bit buffer.
 constexpr float kInfiniteFarEpsilon = 1e-6f;
@@ -47,23 +44,22 @@ ShadowVolumeTechnique::ShadowVolumeTechnique()
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
+void ShadowVolumeTechnique::use_preparation(const scene::Scene& scene,
+                                            const ScenePreparation& prepared) {
+  prepared_scene_ = &scene;
+  prepared_casters_ = &prepared.volume_casters;
+}
+
 void ShadowVolumeTechnique::ensure_casters(const scene::Scene& scene) {
   if (caster_scene_ == &scene) return;
-  casters_.clear();
-  for (size_t i = 0; i < scene.objects.size(); ++i) {
-    const scene::SceneObject& object = scene.objects[i];
-    if (!object.casts_shadow) continue;
-    std::vector<glm::vec3> positions;
-    positions.reserve(object.mesh.vertices.size());
-    for (const scene::Vertex& v : object.mesh.vertices) positions.push_back(v.position_m);
-    const float diagonal_m = glm::distance(object.mesh.bounds_min(), object.mesh.bounds_max());
-    EdgeAdjacency adjacency(positions, object.mesh.indices, kWeldToleranceFraction * diagonal_m);
-    const scene::Aabb world =
-        scene::transform_bounds({object.mesh.bounds_min(), object.mesh.bounds_max()}, object.model);
-    casters_.push_back(Caster{int(i), object.model, std::move(positions), &object.mesh.indices,
-                              std::move(adjacency), world.centre(), world.radius_m()});
+  if (&scene == prepared_scene_) {
+    casters_ = prepared_casters_;
+  } else {
+    own_casters_ = volume_casters(scene);
+    casters_ = &own_casters_;
   }
   caster_scene_ = &scene;
+  depth_valid_ = false;  // the pre-pass depth was another scene's
 }
 
 void ShadowVolumeTechnique::ensure_targets(const view::FrameView& view) {
@@ -138,13 +134,14 @@ void ShadowVolumeTechnique::render_visibility(const view::FrameView& view,
   const NearClipVolume near_clip(view.inverse_view_projection, light_world);
   volume_vertex_data_.clear();
   ranges_.clear();
-  for (const Caster& caster : casters_) {
+  for (const VolumeCaster& caster : *casters_) {
     const bool zfail = counting == VolumeCounting::ZFail ||
                        (counting == VolumeCounting::Auto &&
                         near_clip.may_intersect(caster.centre_m, caster.radius_m));
     const glm::vec4 light_model = glm::inverse(caster.model) * light_world;
     const GLint first = GLint(volume_vertex_data_.size());
-    append_shadow_volume({&caster.adjacency, &caster.positions, caster.indices}, light_model, zfail,
+    const std::vector<uint32_t>& indices = view.scene->objects[caster.object_index].mesh.indices;
+    append_shadow_volume({&caster.adjacency, &caster.positions, &indices}, light_model, zfail,
                          weights_, silhouette_, volume_vertex_data_);
     const GLsizei count = GLsizei(volume_vertex_data_.size()) - first;
     if (count > 0) ranges_.push_back({&caster, first, count, zfail});

@@ -24,8 +24,9 @@
 #include "gl/fullscreen_triangle.h"
 #include "gl/objects.h"
 #include "gl/program.h"
-#include "shadows/edge_adjacency.h"
+#include "shadows/scene_preparation.h"
 #include "shadows/shadow_technique.h"
+#include "shadows/shadow_volume_casters.h"
 #include "shadows/shadow_volume_geometry.h"
 
 namespace hatchlight::shadows {
@@ -35,22 +36,14 @@ class ShadowVolumeTechnique final : public ShadowTechnique {
   ShadowVolumeTechnique();
   std::string_view name() const override { return control::kVolumeTechnique; }
   void render_visibility(const view::FrameView& view, const ShadowSettings& settings) override;
+  void use_preparation(const scene::Scene& scene, const ScenePreparation& prepared) override;
 
  private:
-  struct Caster {
-    int object_index = 0;
-    glm::mat4 model{1.0f};
-    std::vector<glm::vec3> positions;      // the mesh's own, unwelded
-    const std::vector<uint32_t>* indices;  // the scene's mesh
-    EdgeAdjacency adjacency;
-    glm::vec3 centre_m{0.0f};  // world-space bounding sphere, for the z-pass/z-fail choice
-    float radius_m = 0.0f;
-  };
   void ensure_casters(const scene::Scene& scene);
   void ensure_targets(const view::FrameView& view);
   // A caster's run of the frame's volume vertices.
   struct VolumeRange {
-    const Caster* caster;
+    const VolumeCaster* caster;
     GLint first;
     GLsizei count;
     bool zfail;
@@ -69,7 +62,10 @@ class ShadowVolumeTechnique final : public ShadowTechnique {
   gl::Buffer volume_vertices_;
   gl::VertexArray volume_vertex_array_;
   const scene::Scene* caster_scene_ = nullptr;
-  std::vector<Caster> casters_;
+  const std::vector<VolumeCaster>* casters_ = nullptr;  // caster_scene_'s
+  std::vector<VolumeCaster> own_casters_;               // made here for a scene not prepared
+  const scene::Scene* prepared_scene_ = nullptr;
+  const std::vector<VolumeCaster>* prepared_casters_ = nullptr;
   // Scratch kept between frames (no allocation per light move).
   std::vector<int8_t> weights_;
   std::vector<SilhouetteEdge> silhouette_;
