@@ -63,9 +63,9 @@ bool SceneLoad::next_piece() {
     return false;
   }
   if (!renderer_) {
-    renderer_ = std::make_unique<frame::Renderer>(std::move(read_->scene), width_px_, height_px_,
-                                                  std::move(read_->styles),
-                                                  std::move(read_->prepared));
+    renderer_ =
+        std::make_unique<frame::Renderer>(std::move(read_->scene), width_px_, height_px_,
+                                          std::move(read_->styles), std::move(read_->prepared));
     return false;
   }
   return renderer_->warm_up_next_technique(read_->controls);

@@ -3,11 +3,14 @@
 // scene keeps drawing and answering the knobs while the new one is read and made ready.
 //
 // Two halves. The CPU half (the scene file read and checked against the scene totals, its
-// meshes made, the controls and styles read, the styles' tonal art maps drawn) runs on a worker
+// meshes made, the controls and styles read, the styles' tonal art maps drawn, the volume
+// technique's edge adjacency built: shadows::prepare_scene) runs on a worker
 // thread of its own, which says it is done through an eventfd the kiosk loop polls beside its other
 // descriptors. The GL half stays on the loop's thread, which owns the context: step() does one
-// piece per turn of the loop (the renderer's uploads, then one technique's first run, whose shaders
-// compile: the longest piece, ~0.1-0.3 s on llvmpipe), so a reply waits at most one piece.
+// piece per turn of the loop (the renderer's uploads and pass programs, then one technique's
+// first run on stand-in triangles, whose shaders compile: ~0.1 s on llvmpipe whatever the new
+// scene's size), so a reply waits at most one piece. The new scene is first drawn in full by
+// its own first frame, after the switch.
 //
 // Destroying a load that is still reading waits for its worker (a scene within the totals is
 // read in seconds); the worker touches only what it owns and the eventfd, which outlive it.

@@ -21,7 +21,8 @@ class ShadowTechnique {
   virtual void render_visibility(const view::FrameView& view, const ShadowSettings& settings) = 0;
   // What was made for `scene` off the frame loop (scene_preparation.h), for a technique that
   // would otherwise make its part when it first draws that scene. Both outlive the technique.
-  virtual void use_preparation(const scene::Scene& /*scene*/, const ScenePreparation& /*prepared*/) {}
+  virtual void use_preparation(const scene::Scene& /*scene*/,
+                               const ScenePreparation& /*prepared*/) {}
 };
 
 }  // namespace hatchlight::shadows

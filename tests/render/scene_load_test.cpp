@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <poll.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -42,6 +43,28 @@ TEST(SceneLoad, ReadsOnItsWorkerThenBuildsInSteps) {
   ASSERT_NE(renderer, nullptr);
   EXPECT_EQ(renderer->scene().name, "sphere_over_plane");
   EXPECT_EQ(load.take_controls().number("light.azimuth"), 20.0);
+}
+
+// The load's warm-up runs each technique on stand-in triangles, never on the new scene: its
+// first frame still draws the G-buffer, and the volume technique's casters made on the
+// worker give the very shadows of casters made on the loop (a renderer built in one piece).
+TEST(SceneLoad, FirstFrameAfterTheLoadDrawsTheSceneAsARendererBuiltInOnePiece) {
+  const std::vector<std::string> volume = {"technique=volume", "light.azimuth=30"};
+  app::Exhibit built = open_test_exhibit("analytic/sphere_over_plane", kWidth, kHeight, volume);
+  app::SceneLoad load("analytic/sphere_over_plane", volume, kWidth, kHeight);
+  wait_until_read(load);
+  while (!load.step()) {
+  }
+  std::unique_ptr<frame::Renderer> loaded = load.take_renderer();
+  const control::ControlState controls = load.take_controls();
+  const frame::PassesRun first = loaded->render(controls);
+  EXPECT_TRUE(first.gbuffer) << "the warm-up drew the new scene's G-buffer";
+  EXPECT_EQ(loaded->active_technique(), "volume");
+  built.renderer->render(built.controls);
+  const std::vector<float> expected = built.renderer->read_visibility();
+  const std::vector<float> visibility = loaded->read_visibility();
+  EXPECT_GT(std::count(expected.begin(), expected.end(), 0.0f), 100) << "no shadow to compare";
+  EXPECT_EQ(visibility, expected);
 }
 
 TEST(SceneLoad, SceneOverTheTotalsFailsWithTheNumbers) {
