@@ -2,7 +2,9 @@
 # A heavy scene loads beside the shown one: its file is read and its meshes made on a worker
 # thread, so while a reload runs the kiosk keeps drawing and every `ctl status` is answered
 # within max(2 frame times, 500 ms) more than twice an idle reply (generous: the longest piece left on the
-# loop is one technique's first run, its shader compile). A scene past the scene totals is refused at once, with the numbers.
+# loop is one technique's first run on stand-in triangles, its shader compile), and the load's own
+# longest piece on the loop, as logged, is within max(2 frame times, 500 ms). A scene past the scene
+# totals is refused at once, with the numbers.
 # usage: heavy_scene_reload.sh HATCHLIGHT INPUTD SOURCE_DIR
 set -euo pipefail
 hatchlight=$1 inputd=$2
@@ -66,6 +68,10 @@ switched=$(grep "reload: exhibit.scene default -> $heavy" "$work/renderer.log") 
 echo "$switched"
 meanwhile=$(sed -n 's/.*; \([0-9]*\) frames drawn meanwhile.*/\1/p' <<<"$switched")
 ((meanwhile > 0)) || fail "no frame was drawn while the new scene loaded"
+piece_ms=$(sed -n 's/.*longest piece on the frame loop \([0-9]*\) ms.*/\1/p' <<<"$switched")
+piece_bound_ms=$(awk -v p95="$p95_ms" 'BEGIN { b = 2 * p95; print int(b > 500 ? b : 500) }')
+[[ -n $piece_ms ]] || fail "the switch does not log its longest piece"
+((piece_ms <= piece_bound_ms)) || fail "a piece of the load held the loop ${piece_ms} ms"
 
 # Over the totals: two of the finest spheres. Refused while reading, before the second is made.
 over=$work/over.toml
