@@ -208,6 +208,14 @@ view::FrameView Renderer::warm_up_view(const scene::LightControls& light) const 
 // they write is redrawn by the next render().
 bool Renderer::warm_up_next_technique(const control::ControlState& controls) {
   const std::vector<std::string_view>& names = shadows::technique_names();
+  if (!technique_preparation_) {
+    // A renderer not given one (the kiosk's first scene) makes it here, before its first frame,
+    // so a first switch to the volume technique never builds edge adjacency in a frame.
+    technique_preparation_ = shadows::prepare_scene(scene_);
+    for (auto& [name, technique] : techniques_) {
+      technique->use_preparation(scene_, *technique_preparation_);
+    }
+  }
   if (techniques_warmed_ < names.size()) {
     const FrameSettings settings = resolve_frame_settings(controls);
     render_visibility(warm_up_view(settings.light), settings.shadow, names[techniques_warmed_++]);

@@ -64,7 +64,8 @@ class Renderer {
   // Creates every technique of the build and runs it once with these controls (programs
   // compiled, maps allocated), so a visitor's first switch to one never stalls a frame. It
   // runs on a few stand-in triangles, not the scene: as short for a 2^20-triangle scene as for
-  // a cube (a scene load warms up one technique per turn of the frame loop). The next
+  // a cube (a scene load warms up one technique per turn of the frame loop); a renderer built
+  // without a PreparedScene's techniques part makes it first, on this thread. The next
   // render() draws the scene's frame with the requested technique.
   void warm_up_techniques(const control::ControlState& controls);
   // The same, one technique per call; true once every technique has run.
