@@ -8,19 +8,18 @@ foreach(fault daemon_restart renderer_restart config_reload shader_failure displ
   set_tests_properties(fault_${fault} PROPERTIES LABELS "e2e;faults" TIMEOUT 120)
 endforeach()
 
-# NaN, Inf and out-of-range values sent raw to a running renderer (ctl would refuse them).
-add_executable(raw_control_lines raw_control_lines.cpp)
-add_test(NAME fault_control_rejects_bad_values
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/control_rejects_bad_values.sh
-                 $<TARGET_FILE:hatchlight> $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR}
-                 $<TARGET_FILE:raw_control_lines>)
-set_tests_properties(fault_control_rejects_bad_values PROPERTIES LABELS "e2e;faults" TIMEOUT 120)
+# hatchlight_fault_with_tool(FAULT TOOL TIMEOUT_S): tests/faults/FAULT.sh run with a helper
+# program of its own (tests/faults/TOOL.cpp) as its fourth argument.
+function(hatchlight_fault_with_tool fault tool timeout_s)
+  add_executable(${tool} ${tool}.cpp)
+  add_test(NAME fault_${fault}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${fault}.sh $<TARGET_FILE:hatchlight>
+                   $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:${tool}>)
+  set_tests_properties(fault_${fault} PROPERTIES LABELS "e2e;faults" TIMEOUT ${timeout_s})
+endfunction()
 
+# NaN, Inf and out-of-range values sent raw to a running renderer (ctl would refuse them).
+hatchlight_fault_with_tool(control_rejects_bad_values raw_control_lines 120)
 # Hostile load on the control socket: slow readers, non-readers and idle connections holding
 # every slot (issue 20). Memory within 1.5 x the idle kiosk's; nobody locked out.
-add_executable(control_load control_load.cpp)
-add_test(NAME fault_control_under_load
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/control_under_load.sh
-                 $<TARGET_FILE:hatchlight> $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR}
-                 $<TARGET_FILE:control_load>)
-set_tests_properties(fault_control_under_load PROPERTIES LABELS "e2e;faults" TIMEOUT 60)
+hatchlight_fault_with_tool(control_under_load control_load 60)

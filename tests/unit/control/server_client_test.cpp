@@ -98,6 +98,14 @@ std::vector<std::string> read_lines(int fd, std::size_t lines) {
   return result;
 }
 
+// One blocking call on a fresh connection, as `hatchlight ctl` makes it.
+Result<Response> call_once(const std::string& path, const Request& request,
+                           std::chrono::milliseconds timeout) {
+  ControlClient client(path);
+  EXPECT_TRUE(client.connect().ok());
+  return client.call(request, timeout);
+}
+
 class ServerClientTest : public testing::Test {
  protected:
   ServerOptions options() const { return {.socket_path = dir.file("run/control.sock")}; }
@@ -145,10 +153,9 @@ TEST_F(ServerClientTest, InvalidRequestIsAnsweredWithErrorAndStateKept) {
   ControlServer server(options());
   const std::string before = renderer.state.encode_all();
   auto reply = while_serving(server, renderer, [&] {
-    ControlClient client(server.path());
-    EXPECT_TRUE(client.connect().ok());
     // Range is checked by the server's parse, not trusted from the client.
-    return client.call(set_request(5, {{"light.azimuth", 10.0}, {"light.elevation", 120.0}}), 2s);
+    return call_once(server.path(),
+                     set_request(5, {{"light.azimuth", 10.0}, {"light.elevation", 120.0}}), 2s);
   });
   ASSERT_TRUE(reply.ok());
   EXPECT_EQ(reply.value().reply.kind, Reply::Kind::Error);
@@ -408,9 +415,7 @@ TEST_F(ServerClientTest, AFullServerGivesAPrivilegedClientTheLongestIdleSlot) {
   ASSERT_EQ(server.client_count(), 2u);
   // We are root: privileged, so the idlest unprivileged client makes room.
   Result<Response> reply = while_serving(server, renderer, [&] {
-    ControlClient client(server.path());
-    EXPECT_TRUE(client.connect().ok());
-    return client.call({.seq = 9, .command = Command::Status}, 2s);
+    return call_once(server.path(), {.seq = 9, .command = Command::Status}, 2s);
   });
   ASSERT_TRUE(reply.ok()) << reply.error().message;
   EXPECT_EQ(reply.value().reply, Reply::ok(9, {{"changes", "0"}}));
@@ -446,9 +451,7 @@ TEST_F(ServerClientTest, ARefusedClientReadsWhyInsteadOfAReset) {
   EXPECT_EQ(server.client_count(), 1u);
   // The client library hands the refusal over as the reply.
   Result<Response> reply = while_serving(server, renderer, [&] {
-    ControlClient client(server.path());
-    EXPECT_TRUE(client.connect().ok());
-    return client.call({.seq = 6, .command = Command::Status}, 2s);
+    return call_once(server.path(), {.seq = 6, .command = Command::Status}, 2s);
   });
   ASSERT_TRUE(reply.ok()) << reply.error().message;
   EXPECT_EQ(reply.value().reply, Reply::failure(0, {"clients", "too many clients (1)"}));
@@ -497,9 +500,7 @@ TEST_F(ServerClientTest, AWaitingCallSurfacesTheServersSeqZeroError) {
   ControlServer server(short_idle);
   // The screenshot is never answered: the idle timeout ends the wait, and the caller learns why.
   Result<Response> reply = while_serving(server, renderer, [&] {
-    ControlClient client(server.path());
-    EXPECT_TRUE(client.connect().ok());
-    return client.call({.seq = 3, .command = Command::Screenshot}, 3s);
+    return call_once(server.path(), {.seq = 3, .command = Command::Screenshot}, 3s);
   });
   ASSERT_TRUE(reply.ok()) << reply.error().message;
   EXPECT_EQ(reply.value().reply, Reply::failure(0, {"idle", "no request for 0.2 s"}));
