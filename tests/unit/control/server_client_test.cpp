@@ -299,62 +299,6 @@ void let_other_users_reach(const std::string& socket_path) {
   }
 }
 
-// SO_PEERCRED over a real socket: a forked child drops to uid 65534 (and the given primary
-// group), connects and reports the first line it reads. Needs root to change uid.
-std::string first_line_as_other_user(ControlServer& server, FakeRenderer& renderer, gid_t gid) {
-  let_other_users_reach(server.path());
-  int pipe_fds[2];
-  EXPECT_EQ(pipe(pipe_fds), 0);
-  const pid_t child = fork();
-  if (child == 0) {
-    close(pipe_fds[0]);
-    if (setgid(gid) != 0 || setuid(65534) != 0) _exit(2);
-    UniqueFd fd(socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0));
-    const sockaddr_un address = unix_address(server.path()).value();
-    if (connect(fd.get(), reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0)
-      _exit(3);
-    const std::string status = "hatchlight/1 5 0 status\n";
-    // A refused peer may find the socket closed already; what the server said is still there.
-    [[maybe_unused]] ssize_t sent = send(fd.get(), status.data(), status.size(), MSG_NOSIGNAL);
-    char buffer[512];
-    const ssize_t n = recv(fd.get(), buffer, sizeof buffer, 0);
-    if (n > 0 && write(pipe_fds[1], buffer, static_cast<std::size_t>(n)) != n) _exit(5);
-    _exit(0);
-  }
-  close(pipe_fds[1]);
-  const int exit_status = while_serving(server, renderer, [&] {
-    int status = 0;
-    waitpid(child, &status, 0);
-    return status;
-  });
-  EXPECT_TRUE(WIFEXITED(exit_status) && WEXITSTATUS(exit_status) == 0)
-      << "child status " << exit_status;
-  char buffer[512];
-  const ssize_t n = read(pipe_fds[0], buffer, sizeof buffer);
-  close(pipe_fds[0]);
-  const std::string text(buffer, n > 0 ? static_cast<std::size_t>(n) : 0);
-  return text.substr(0, text.find('\n'));
-}
-
-TEST_F(ServerClientTest, PeerOfAnotherUserIsRefused) {
-  if (geteuid() != 0) GTEST_SKIP() << "needs root to connect as another user";
-  ControlServer server(options());
-  chmod(server.path().c_str(), 0666);  // past the file mode: only SO_PEERCRED stands in the way
-  const std::string line = first_line_as_other_user(server, renderer, 65534);
-  EXPECT_EQ(line.rfind("error 0 peer uid 65534 ", 0), 0u) << line;
-  EXPECT_EQ(renderer.handled, 0);
-}
-
-TEST_F(ServerClientTest, PeerInTheAllowedGroupIsServed) {
-  if (geteuid() != 0) GTEST_SKIP() << "needs root to connect as another user";
-  ServerOptions with_group = options();
-  with_group.allowed_gid = 4242;
-  ControlServer server(with_group);
-  chmod(server.path().c_str(), 0666);
-  EXPECT_EQ(first_line_as_other_user(server, renderer, 4242), "ok 5 changes=0");
-  EXPECT_EQ(renderer.handled, 1);
-}
-
 // A forked child connected as uid 65534 (primary group `gid`): it asks for status, then copies
 // whatever the server sends to `output` until the server closes. Needs root.
 struct OtherUserClient {
@@ -374,7 +318,8 @@ OtherUserClient connect_as_other_user(const std::string& socket_path, gid_t gid)
     if (connect(fd.get(), reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0)
       _exit(3);
     const std::string status = "hatchlight/1 5 0 status\n";
-    if (send(fd.get(), status.data(), status.size(), MSG_NOSIGNAL) < 0) _exit(4);
+    // A refused peer may find the socket closed already; what the server said is still there.
+    [[maybe_unused]] ssize_t sent = send(fd.get(), status.data(), status.size(), MSG_NOSIGNAL);
     char buffer[512];
     for (ssize_t n; (n = recv(fd.get(), buffer, sizeof buffer, 0)) > 0;) {
       if (write(pipe_fds[1], buffer, static_cast<std::size_t>(n)) != n) _exit(5);
@@ -392,6 +337,39 @@ std::string read_available(int fd) {
   for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;)
     text.append(buffer, static_cast<std::size_t>(n));
   return text;
+}
+
+// SO_PEERCRED over a real socket: the first line the server sends a client of uid 65534
+// (primary group `gid`). Needs root.
+std::string first_line_as_other_user(ControlServer& server, FakeRenderer& renderer, gid_t gid) {
+  OtherUserClient client = connect_as_other_user(server.path(), gid);
+  std::string heard;
+  serve_until(server, renderer, [&] {
+    heard += read_available(client.output.get());
+    return heard.find('\n') != std::string::npos;
+  });
+  kill(client.pid, SIGKILL);
+  waitpid(client.pid, nullptr, 0);
+  return heard.substr(0, heard.find('\n'));
+}
+
+TEST_F(ServerClientTest, PeerOfAnotherUserIsRefused) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root to connect as another user";
+  ControlServer server(options());
+  chmod(server.path().c_str(), 0666);  // past the file mode: only SO_PEERCRED stands in the way
+  const std::string line = first_line_as_other_user(server, renderer, 65534);
+  EXPECT_EQ(line.rfind("error 0 peer uid 65534 ", 0), 0u) << line;
+  EXPECT_EQ(renderer.handled, 0);
+}
+
+TEST_F(ServerClientTest, PeerInTheAllowedGroupIsServed) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root to connect as another user";
+  ServerOptions with_group = options();
+  with_group.allowed_gid = 4242;
+  ControlServer server(with_group);
+  chmod(server.path().c_str(), 0666);
+  EXPECT_EQ(first_line_as_other_user(server, renderer, 4242), "ok 5 changes=0");
+  EXPECT_EQ(renderer.handled, 1);
 }
 
 TEST_F(ServerClientTest, AFullServerGivesAPrivilegedClientTheLongestIdleSlot) {
@@ -619,17 +597,23 @@ TEST_F(ServerClientTest, AClientThatStopsReadingFreesItsScreenshotSlot) {
   EXPECT_EQ(renderer.pending_screenshots.size(), 1u);  // the slot is free again
 }
 
+// `count` get requests of about 120 bytes of reply each, as one string to send.
+std::string many_gets(int count) {
+  std::string requests;
+  for (int seq = 1; seq <= count; ++seq) {
+    requests += "hatchlight/1 " + std::to_string(seq) +
+                " 0 get light.azimuth light.elevation light.distance pcf.taps style technique\n";
+  }
+  return requests;
+}
+
 TEST_F(ServerClientTest, AClientThatDoesNotReadIsDroppedAtItsCap) {
   ServerOptions capped = options();
   capped.max_client_output_bytes = 64u << 10;
   capped.rate_per_second = capped.rate_burst = 1e6;
   ControlServer server(capped);
   UniqueFd fd = raw_connect(server.path());
-  std::string requests;
-  for (int seq = 1; seq <= 4000; ++seq) {  // ~120 bytes of reply each, nothing read
-    requests += "hatchlight/1 " + std::to_string(seq) +
-                " 0 get light.azimuth light.elevation light.distance pcf.taps style technique\n";
-  }
+  const std::string requests = many_gets(4000);  // nothing read
   auto writer = std::async(std::launch::async,
                            [&] { send(fd.get(), requests.data(), requests.size(), MSG_NOSIGNAL); });
   serve_until(server, renderer, [&] { return !renderer.disconnected.empty(); });
@@ -653,11 +637,7 @@ TEST_F(ServerClientTest, AllClientsTogetherAreCappedAndTheLargestBacklogGoes) {
   UniqueFd large = raw_connect(server.path());
   serve_until(server, renderer, [&] { return server.client_count() == 2; });
   write_all(small.get(), "hatchlight/1 1 0 status\n");
-  std::string requests;
-  for (int seq = 1; seq <= 4000; ++seq) {
-    requests += "hatchlight/1 " + std::to_string(seq) +
-                " 0 get light.azimuth light.elevation light.distance pcf.taps style technique\n";
-  }
+  const std::string requests = many_gets(4000);
   auto writer = std::async(std::launch::async, [&] {
     send(large.get(), requests.data(), requests.size(), MSG_NOSIGNAL);
   });
