@@ -39,7 +39,7 @@ InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> 
       timeline_start_ns_(control::monotonic_ns()),
       backoff_(options_.reconnect_min),
       refusal_backoff_(options_.refusal_backoff_min),
-      pace_(control::RateLimiter::one_per(options_.request_interval, 0)) {
+      link_(control::RateLimiter::one_per(options_.request_interval, 0)) {
   if (timeline) {
     std::set<std::string> unmapped;
     for (const sim::TimelineEvent& event : timeline->events) {
@@ -58,8 +58,9 @@ InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> 
 
 bool InputDaemon::finished() const {
   const bool socket_done =
-      !options_.local_socket || (client_.connected() && last_sent_seq_ != 0 &&
-                                 last_acked_seq_ >= last_sent_seq_ && !pending_.pending());
+      !options_.local_socket ||
+      (client_.connected() && link_.last_sent_seq != 0 &&
+       link_.last_acked_seq >= link_.last_sent_seq && !link_.pending.pending());
   return player_ && !options_.loop && player_->finished() && socket_done &&
          (!room_ || room_->idle());
 }
@@ -119,10 +120,10 @@ int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds
   }
   // The next request (something pending, else the heartbeat), never before its turn. At the
   // in-flight cap there is no deadline: the replies wake us.
-  if (client_.connected() && in_flight_ < kMaxRequestsInFlight) {
-    std::uint64_t due = last_request_ns_ + to_ns(options_.heartbeat);
-    if (pending_.pending() || reported_devices_ != devices()) due = now_ns;
-    due = std::max(due, now_ns + pace_.wait_ns(now_ns));
+  if (client_.connected() && link_.in_flight < kMaxRequestsInFlight) {
+    std::uint64_t due = link_.last_request_ns + to_ns(options_.heartbeat);
+    if (link_.pending.pending() || link_.reported_devices != devices()) due = now_ns;
+    due = std::max(due, now_ns + link_.pace.wait_ns(now_ns));
     wait_ns = std::min(wait_ns, due - now_ns);
   }
   for (std::optional<std::int64_t> deadline :
@@ -149,24 +150,17 @@ void InputDaemon::try_connect(std::uint64_t now_ns) {
   spdlog::debug("inputd: connecting to {}", client_.path());
   warned_absent_ = false;
   backoff_ = options_.reconnect_min;
-  pending_.clear();
-  pace_ = control::RateLimiter::one_per(options_.request_interval, now_ns);
-  last_sent_seq_ = last_acked_seq_ = 0;
-  in_flight_ = 0;
-  last_request_ns_ = now_ns;
-  answered_ = false;
-  refusal_.reset();
-  devices_seq_ = 0;
-  reported_devices_.reset();
+  link_ = Connection(control::RateLimiter::one_per(options_.request_interval, now_ns));
+  link_.last_request_ns = now_ns;
   // The full state first; no input caused it, so it carries t_ns 0.
-  pending_.changed(mapping_.full_state(), 0);
+  link_.pending.changed(mapping_.full_state(), 0);
   send_due(now_ns);
 }
 
 void InputDaemon::lost_connection(const std::string& why, std::uint64_t now_ns) {
   client_.close();
-  pending_.clear();
-  if (refusal_ || !answered_) {
+  link_.pending.clear();
+  if (link_.refusal || !link_.answered) {
     refused(why, now_ns);
     return;
   }
@@ -177,9 +171,9 @@ void InputDaemon::lost_connection(const std::string& why, std::uint64_t now_ns) 
 void InputDaemon::refused(const std::string& why, std::uint64_t now_ns) {
   ++refusals_;
   const std::string reason =
-      refusal_ ? fmt::format("the renderer refused the connection ({}: {})", refusal_->field,
-                             refusal_->message)
-               : fmt::format("the renderer closed the connection before answering ({})", why);
+      link_.refusal ? fmt::format("the renderer refused the connection ({}: {})",
+                                  link_.refusal->field, link_.refusal->message)
+                    : fmt::format("the renderer closed the connection before answering ({})", why);
   const std::string line =
       fmt::format("inputd: {}; retrying in {}", reason, seconds(refusal_backoff_));
   if (reason != last_refusal_) {
@@ -200,21 +194,25 @@ std::vector<control::DevicePresence> InputDaemon::devices() const {
 }
 
 bool InputDaemon::may_send(std::uint64_t now_ns) const {
-  return client_.connected() && in_flight_ < kMaxRequestsInFlight && pace_.wait_ns(now_ns) == 0;
+  return client_.connected() && link_.in_flight < kMaxRequestsInFlight &&
+         link_.pace.wait_ns(now_ns) == 0;
 }
 
-bool InputDaemon::devices_due(std::uint64_t now_ns) const {
-  return reported_devices_ != devices() || now_ns >= last_request_ns_ + to_ns(options_.heartbeat);
+bool InputDaemon::devices_due(const std::vector<control::DevicePresence>& present,
+                              std::uint64_t now_ns) const {
+  return link_.reported_devices != present ||
+         now_ns >= link_.last_request_ns + to_ns(options_.heartbeat);
 }
 
 void InputDaemon::send_due(std::uint64_t now_ns) {
   if (!may_send(now_ns)) return;
-  const bool set_due = pending_.pending();
-  const bool report_due = devices_due(now_ns);
+  const bool set_due = link_.pending.pending();
+  std::vector<control::DevicePresence> present = devices();
+  const bool report_due = devices_due(present, now_ns);
   if (!set_due && !report_due) return;
-  pace_.allow(now_ns);
+  link_.pace.allow(now_ns);
   if (set_due) {
-    UpdateCoalescer::Set set = pending_.take(mapping_.full_state(), next_seq_);
+    UpdateCoalescer::Set set = link_.pending.take(mapping_.full_state(), next_seq_);
     if (!send({.t_ns = set.t_ns,
                .command = control::Command::Set,
                .assignments = std::move(set.assignments)},
@@ -223,10 +221,9 @@ void InputDaemon::send_due(std::uint64_t now_ns) {
     }
   }
   if (report_due) {
-    std::vector<control::DevicePresence> now = devices();
-    reported_devices_ = now;
-    devices_seq_ = next_seq_;
-    send({.command = control::Command::Devices, .devices = std::move(now)}, now_ns);
+    link_.reported_devices = present;
+    link_.devices_seq = next_seq_;
+    send({.command = control::Command::Devices, .devices = std::move(present)}, now_ns);
   }
 }
 
@@ -236,9 +233,9 @@ bool InputDaemon::send(control::Request request, std::uint64_t now_ns) {
     lost_connection(queued.error().message, now_ns);
     return false;
   }
-  last_sent_seq_ = request.seq;
-  last_request_ns_ = now_ns;
-  ++in_flight_;
+  link_.last_sent_seq = request.seq;
+  link_.last_request_ns = now_ns;
+  ++link_.in_flight;
   return true;
 }
 
@@ -250,22 +247,22 @@ void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
   }
   for (const control::Response& response : responses.value()) {
     const control::Reply& reply = response.reply;
-    if (in_flight_ > 0) --in_flight_;
+    if (link_.in_flight > 0) --link_.in_flight;
     const bool error = reply.kind == control::Reply::Kind::Error;
     // seq 0: about no request of ours; the renderer says why before it closes the connection.
-    if (error && reply.seq == 0) refusal_ = reply.error;
-    if (error && reply.seq == 0 && !answered_) continue;
-    if (!answered_) {
+    if (error && reply.seq == 0) link_.refusal = reply.error;
+    if (error && reply.seq == 0 && !link_.answered) continue;
+    if (!link_.answered) {
       spdlog::info("inputd: connected to {}", client_.path());
-      answered_ = true;
+      link_.answered = true;
       refusal_backoff_ = options_.refusal_backoff_min;
       last_refusal_.clear();
     }
     const bool rate = error && reply.error.field == "rate";
-    pending_.answered(reply.seq, rate);
+    link_.pending.answered(reply.seq, rate);
     if (rate) {
       ++rate_limited_;  // its keys are pending again; a refused devices report goes again too
-      if (reply.seq == devices_seq_) reported_devices_.reset();
+      if (reply.seq == link_.devices_seq) link_.reported_devices.reset();
       spdlog::debug("inputd: the renderer's rate limit refused message {}; sending it again",
                     reply.seq);
     } else if (error) {
@@ -273,7 +270,7 @@ void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
       spdlog::error("inputd: renderer rejected message {}: {}: {}", reply.seq, reply.error.field,
                     reply.error.message);
     }
-    last_acked_seq_ = std::max(last_acked_seq_, reply.seq);
+    link_.last_acked_seq = std::max(link_.last_acked_seq, reply.seq);
   }
   if (!client_.connected()) lost_connection("connection closed by the renderer", now_ns);
 }
@@ -306,8 +303,8 @@ void InputDaemon::deliver(std::vector<mapping::TimedInput> inputs, std::uint64_t
   std::int64_t oldest_ns = inputs.front().t_ns;
   for (const mapping::TimedInput& input : inputs) {
     // A set's time is its oldest input's, so measured latency is the worst case.
-    pending_.changed(mapping_.apply(input.event),
-                     static_cast<std::uint64_t>(std::max<std::int64_t>(input.t_ns, 1)));
+    link_.pending.changed(mapping_.apply(input.event),
+                          static_cast<std::uint64_t>(std::max<std::int64_t>(input.t_ns, 1)));
     oldest_ns = std::min(oldest_ns, input.t_ns);
   }
   if (room_) {

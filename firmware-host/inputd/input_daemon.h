@@ -91,7 +91,8 @@ class InputDaemon {
   // heartbeat is due.
   void send_due(std::uint64_t now_ns);
   bool may_send(std::uint64_t now_ns) const;
-  bool devices_due(std::uint64_t now_ns) const;
+  // The device list differs from what this connection last heard, or the heartbeat is due.
+  bool devices_due(const std::vector<control::DevicePresence>& present, std::uint64_t now_ns) const;
   // Assigns the request's seq; false when the connection failed (and is now closed).
   bool send(control::Request request, std::uint64_t now_ns);
   std::vector<control::DevicePresence> devices() const;
@@ -121,17 +122,21 @@ class InputDaemon {
   bool warned_absent_ = false;  // log the renderer's absence once, not every retry
   std::string last_refusal_;    // logged at warning once, until the reason changes
 
-  // This connection's.
-  UpdateCoalescer pending_;
-  control::RateLimiter pace_;
-  std::uint64_t last_sent_seq_ = 0;  // 0 until something was sent
-  std::uint64_t last_acked_seq_ = 0;
-  std::size_t in_flight_ = 0;  // requests not yet answered
-  std::uint64_t last_request_ns_ = 0;
-  bool answered_ = false;                  // the renderer replied: it took the connection
-  std::optional<control::Error> refusal_;  // its `error 0 …` line, if it sent one
-  std::uint64_t devices_seq_ = 0;          // the last devices report's
-  std::optional<std::vector<control::DevicePresence>> reported_devices_;
+  // What one connection knows: started afresh by every connect.
+  struct Connection {
+    explicit Connection(control::RateLimiter pace) : pace(pace) {}
+    UpdateCoalescer pending;
+    control::RateLimiter pace;
+    std::uint64_t last_sent_seq = 0;  // 0 until something was sent
+    std::uint64_t last_acked_seq = 0;
+    std::size_t in_flight = 0;  // requests not yet answered
+    std::uint64_t last_request_ns = 0;
+    bool answered = false;                  // the renderer replied: it took the connection
+    std::optional<control::Error> refusal;  // its `error 0 …` line, if it sent one
+    std::uint64_t devices_seq = 0;          // the last devices report's
+    std::optional<std::vector<control::DevicePresence>> reported_devices;
+  };
+  Connection link_;
   std::unique_ptr<RoomPublisher> room_;  // [mqtt] enabled
 };
 
