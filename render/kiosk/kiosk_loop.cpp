@@ -80,8 +80,8 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
           } else {
             stats_.add_ignored_input();  // stamped by a clock far off: applied, not timed
           }
+          if (room_) room_->local_change(changes.value());
         }
-        if (room_ && request.t_ns != 0) room_->local_change(changes.value());
       }
       return control::Reply::ok(request.seq);
     }
