@@ -29,7 +29,4 @@ if(HATCHLIGHT_HAVE_CAMERA)
 endif()
 
 add_executable(hatchlight-inputd main.cpp)
-# `hatchlight-inputd --version`.
-set_property(SOURCE main.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-             HATCHLIGHT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(hatchlight-inputd PRIVATE hl_inputd_core hl_gpio hl_hid hl_logging)
+target_link_libraries(hatchlight-inputd PRIVATE hl_inputd_core hl_gpio hl_hid hl_logging hl_build_version)

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "control/util/build_version.h"
 #include "control/util/logging.h"
 #include "gpio/replay_gpio_command.h"
 #include "hid/decode_hid_command.h"
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
   // decode-hid print their output there).
   hatchlight::util::start_logging("hatchlight-inputd", "[%Y-%m-%d %H:%M:%S.%e] [%n] [%l] %v");
   CLI::App app{"hatchlight-inputd: knobs, HID controllers and sim timelines into control messages"};
-  app.set_version_flag("--version", std::string("hatchlight-inputd ") + HATCHLIGHT_VERSION);
+  app.set_version_flag("--version", hatchlight::util::version_text("hatchlight-inputd"));
   app.require_subcommand(1);
   hatchlight::util::add_log_level_option(app);
   hatchlight::inputd::add_run_command(app);

@@ -1,9 +1,10 @@
 # The hatchlight executable's subcommands: run, render, reference, export, bench, ctl, mr-detect.
 
 # `hatchlight ctl` and `hatchlight ctl room`.
-add_library(hl_ctl STATIC ctl_command.cpp ctl_room_command.cpp)
+add_library(hl_ctl STATIC ctl_command.cpp ctl_room_command.cpp status_json.cpp)
 hatchlight_layer(hl_ctl)
-target_link_libraries(hl_ctl PUBLIC hl_transport hl_room hl_room_link hl_toml CLI11::CLI11)
+target_link_libraries(hl_ctl PUBLIC hl_transport hl_room hl_room_link hl_toml CLI11::CLI11
+                      PRIVATE nlohmann_json::nlohmann_json)
 
 # `hatchlight reference` and `hatchlight export`.
 add_library(hl_reference_command STATIC reference_command.cpp export_command.cpp)
@@ -12,11 +13,8 @@ target_link_libraries(hl_reference_command PUBLIC CLI11::CLI11 hl_scene_view_cli
                       hl_scene PRIVATE spdlog::spdlog)
 
 add_executable(hatchlight main.cpp render_command.cpp run_command.cpp bench_command.cpp)
-# `hatchlight --version`; only main.cpp sees it, so a new version recompiles one file.
-set_property(SOURCE main.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-             HATCHLIGHT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hatchlight PRIVATE hl_kiosk hl_ctl hl_reference_command hl_scene_view_cli
-                      hl_bench hl_logging CLI11::CLI11)
+                      hl_bench hl_logging hl_build_version CLI11::CLI11)
 # build/render/hatchlight, where deploy/demo.sh and the README's commands find it.
 set_target_properties(hatchlight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/render)
 if(HATCHLIGHT_HAVE_MR)

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "app/ctl_room_command.h"
+#include "app/status_json.h"
 #include "control/transport/client.h"
 #include "control/util/monotonic_clock.h"
 #include "control/protocol.h"
@@ -39,6 +40,7 @@ struct CtlOptions {
   std::vector<std::string> assignments;  // set
   std::vector<std::string> keys;         // get
   std::string screenshot_path;           // screenshot
+  bool json = false;                     // status --json
 };
 
 [[noreturn]] void fail(int code, const std::string& message) {
@@ -123,7 +125,12 @@ void run_get(const CtlOptions& options) {
 }
 
 void run_status(const CtlOptions& options) {
-  print_fields(exchange(options, Request{.command = Command::Status}).reply);
+  const Reply reply = exchange(options, Request{.command = Command::Status}).reply;
+  if (options.json) {
+    std::cout << status_json(reply.fields) << "\n";
+  } else {
+    print_fields(reply);
+  }
 }
 
 void run_screenshot(const CtlOptions& options) {
@@ -167,6 +174,7 @@ void add_ctl_command(CLI::App& app) {
   get->callback([options] { run_get(*options); });
 
   CLI::App* status = ctl->add_subcommand("status", "print the renderer's status");
+  status->add_flag("--json", options->json, "print it as one JSON object (numbers as numbers)");
   status->callback([options] { run_status(*options); });
 
   CLI::App* screenshot = ctl->add_subcommand("screenshot", "save the next frame as PNG");

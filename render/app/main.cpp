@@ -11,6 +11,7 @@
 #include "app/reference_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
+#include "control/util/build_version.h"
 #include "control/util/logging.h"
 #include "image/temporary_files.h"
 #ifdef HATCHLIGHT_HAVE_MR
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   // render --out, run --record, bench and the rest: no PATH.tmp-PID left by Ctrl-C or SIGTERM.
   hatchlight::image::remove_temporary_files_on_signal();
   CLI::App app("hatchlight: real-time pen-and-ink shadows for exhibits");
-  app.set_version_flag("--version", std::string("hatchlight ") + HATCHLIGHT_VERSION);
+  app.set_version_flag("--version", hatchlight::util::version_text("hatchlight"));
   app.require_subcommand(1);
   hatchlight::util::add_log_level_option(app);
   hatchlight::app::add_run_command(app);

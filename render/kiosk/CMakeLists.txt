@@ -14,7 +14,7 @@ add_library(hl_kiosk STATIC exhibit.cpp scene_load.cpp auto_technique.cpp kiosk_
 hatchlight_layer(hl_kiosk)
 target_link_libraries(hl_kiosk PUBLIC hl_kiosk_settings hl_frame hl_platform hl_style hl_bench
                       hl_transport hl_room hl_room_link hl_image hl_service_notifier
-                      Threads::Threads PRIVATE spdlog::spdlog)
+                      Threads::Threads PRIVATE hl_build_version spdlog::spdlog)
 # mode=mixed: plates from a video file, image sequence or camera (the camera's frame sources).
 if(HATCHLIGHT_HAVE_MR AND HATCHLIGHT_HAVE_CAMERA)
   target_sources(hl_kiosk PRIVATE plate_feed.cpp)

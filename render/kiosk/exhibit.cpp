@@ -10,12 +10,17 @@
 
 namespace hatchlight::app {
 
-std::string gl_device_name() {
+GlDevice current_gl_device() {
   const auto text = [](GLenum name) {
     const char* value = reinterpret_cast<const char*>(glGetString(name));
     return std::string(value != nullptr ? value : "?");
   };
-  return text(GL_RENDERER) + " | " + text(GL_VERSION);
+  return {.renderer = text(GL_RENDERER), .version = text(GL_VERSION)};
+}
+
+std::string gl_device_name() {
+  const GlDevice device = current_gl_device();
+  return device.renderer + " | " + device.version;
 }
 
 Exhibit open_exhibit(const ExhibitOptions& options) {

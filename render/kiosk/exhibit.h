@@ -25,7 +25,14 @@ struct Exhibit {
   std::unique_ptr<frame::Renderer> renderer;
 };
 
-// "GL_RENDERER | GL_VERSION" of the current context: which device a measurement is from.
+// GL_RENDERER and GL_VERSION of the current context: which device a frame or a measurement is
+// from.
+struct GlDevice {
+  std::string renderer;  // "llvmpipe (LLVM 15.0.6, 256 bits)", "V3D 4.2"
+  std::string version;   // "OpenGL ES 3.2 Mesa 22.3.6"
+};
+GlDevice current_gl_device();
+// "GL_RENDERER | GL_VERSION" of the current context.
 std::string gl_device_name();
 
 // Throws std::runtime_error (scene, control or platform errors) with a message for the user.

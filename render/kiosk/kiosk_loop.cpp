@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "kiosk/auto_technique.h"
+#include "control/util/build_version.h"
 #include "control/util/monotonic_clock.h"
 #include "frame/frame_settings.h"
 #include "scene/scene_controls.h"
@@ -58,7 +59,8 @@ KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
         return server_options;
       }()),
       attract_(options_.config.attract, control::monotonic_ns()),
-      started_ns_(control::monotonic_ns()) {
+      started_ns_(control::monotonic_ns()),
+      gl_device_(current_gl_device()) {
   if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
   if (options_.config.mqtt.enabled) room_.emplace(options_.config.mqtt);
   choose_auto_technique(*exhibit_.renderer, options_.config.auto_technique);
@@ -146,6 +148,9 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
                                                   : "off"},
       {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
       {"room", room_ ? room_->state() : "off"},
+      {"version", util::build_version()},
+      {"gl_renderer", gl_device_.renderer},
+      {"gl_version", gl_device_.version},
   };
 }
 

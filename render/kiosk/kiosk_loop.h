@@ -78,6 +78,7 @@ class KioskLoop final : public control::RequestHandler {
   util::ServiceNotifier service_;
   AttractMode attract_;
   uint64_t started_ns_;
+  GlDevice gl_device_;  // for status: which GPU and driver this kiosk draws with
   std::deque<uint64_t> recent_frame_end_ns_;  // the last second's frames, for fps
   std::vector<uint64_t> input_times_ns_;      // inputs applied since the last frame
   struct PendingScreenshot {

@@ -35,3 +35,8 @@ add_test(NAME e2e_journal_priorities
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/journal_priorities.sh $<TARGET_FILE:hatchlight>
                  $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e_journal_priorities PROPERTIES LABELS e2e TIMEOUT 60)
+# --version of both programs, and the status fields a fleet reads (lines and --json).
+add_test(NAME e2e_version_status
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/version_status.sh $<TARGET_FILE:hatchlight>
+                 $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+set_tests_properties(e2e_version_status PROPERTIES LABELS e2e TIMEOUT 60)

@@ -22,3 +22,19 @@ if(HATCHLIGHT_HAVE_SYSTEMD)
   target_compile_definitions(hl_service_notifier PRIVATE HATCHLIGHT_HAVE_SYSTEMD)
   target_link_libraries(hl_service_notifier PRIVATE PkgConfig::SYSTEMD)
 endif()
+
+# hl_build_version: what this build is (version, git description, features), for both programs'
+# --version, ctl status and the room's status. The header is rewritten at every build when the
+# checkout's description changes (cmake/WriteBuildVersion.cmake).
+set(build_version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/build_version_info.h)
+add_custom_target(hl_build_version_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${build_version_header} -P ${PROJECT_SOURCE_DIR}/cmake/WriteBuildVersion.cmake
+  BYPRODUCTS ${build_version_header}
+  COMMENT "Build description (git describe)")
+add_library(hl_build_version STATIC build_version.cpp)
+hatchlight_layer(hl_build_version)
+add_dependencies(hl_build_version hl_build_version_info)
+target_include_directories(hl_build_version PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+hatchlight_feature_list(build_features)
+target_compile_definitions(hl_build_version PRIVATE HATCHLIGHT_PROJECT_VERSION="${PROJECT_VERSION}"
+                           HATCHLIGHT_BUILD_FEATURES="${build_features}")

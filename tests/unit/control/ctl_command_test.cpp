@@ -80,6 +80,13 @@ TEST_F(CtlCommandTest, ErrorReplyExitsOne) {
   EXPECT_EQ(renderer.state.change_count(), 0u);
 }
 
+TEST_F(CtlCommandTest, StatusJsonIsOneObjectWithNumbersAsNumbers) {
+  ASSERT_EQ(run_ctl(&server, renderer, socket, {"set", "light.azimuth=35"}).exit_code, 0);
+  const CtlRun run = run_ctl(&server, renderer, socket, {"status", "--json"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out, "{\"changes\":1}\n");
+}
+
 TEST_F(CtlCommandTest, NoServerExitsTwo) {
   EXPECT_EQ(run_ctl(nullptr, renderer, dir.file("absent.sock"), {"status"}).exit_code, 2);
 }
