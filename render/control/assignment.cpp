@@ -2,20 +2,15 @@
 
 namespace hatchlight::control {
 
-namespace {
-// Tokens quoted back in errors are cut short so an error reply stays one short line.
-constexpr std::size_t kQuotedTokenMax = 64;
-}  // namespace
-
 Result<Assignment> parse_assignment(std::string_view token) {
   const std::size_t equals = token.find('=');
   if (equals == std::string_view::npos) {
-    return Error{std::string(token.substr(0, kQuotedTokenMax)), "expected key=value"};
+    return Error{std::string(token.substr(0, kQuotedTokenMaxBytes)), "expected key=value"};
   }
   const std::string_view key = token.substr(0, equals);
   const KeySpec* spec = find_key(key);
   if (!spec) {
-    return Error{std::string(key.substr(0, kQuotedTokenMax)), "unknown key"};
+    return Error{std::string(key.substr(0, kQuotedTokenMaxBytes)), "unknown key"};
   }
   Result<Value> value = parse_value(*spec, token.substr(equals + 1));
   if (!value) return value.error();

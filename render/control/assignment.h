@@ -1,5 +1,6 @@
 #pragma once
 // `key=value` pairs: the unit of every update, on the wire and on command lines (`--set K=V`).
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +15,9 @@ struct Assignment {
   Value value;
   bool operator==(const Assignment&) const = default;
 };
+
+// Tokens quoted back in errors are cut short so an error reply stays one short line.
+inline constexpr std::size_t kQuotedTokenMaxBytes = 64;
 
 // An ordered set of assignments, applied together (all or nothing).
 using Update = std::vector<Assignment>;

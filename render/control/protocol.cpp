@@ -9,8 +9,6 @@ namespace hatchlight::control {
 
 namespace {
 
-constexpr std::size_t kQuotedTokenMax = 64;
-
 bool printable(char c) { return c >= 0x20 && c <= 0x7e; }
 
 // Checks the properties every line shares: bounded length, printable ASCII only.
@@ -50,7 +48,7 @@ std::optional<std::uint64_t> parse_u64(std::string_view text) {
 }
 
 std::string quoted(std::string_view token) {
-  return "'" + std::string(token.substr(0, kQuotedTokenMax)) + "'";
+  return "'" + std::string(token.substr(0, kQuotedTokenMaxBytes)) + "'";
 }
 
 std::optional<Command> parse_command(std::string_view name) {
@@ -71,11 +69,11 @@ Result<DevicePresence> parse_device(std::string_view token) {
   const std::size_t equals = token.find('=');
   const std::string_view name = token.substr(0, equals);
   if (equals == std::string_view::npos || name.empty()) {
-    return Error{std::string(token.substr(0, kQuotedTokenMax)), "expected name=connected|absent"};
+    return Error{std::string(token.substr(0, kQuotedTokenMaxBytes)), "expected name=connected|absent"};
   }
   if (name.size() > kMaxDeviceNameBytes ||
       !std::all_of(name.begin(), name.end(), device_name_char)) {
-    return Error{std::string(name.substr(0, kQuotedTokenMax)),
+    return Error{std::string(name.substr(0, kQuotedTokenMaxBytes)),
                  "device names are up to 64 of A-Z a-z 0-9 . _ -"};
   }
   const std::string_view state = token.substr(equals + 1);
@@ -106,7 +104,7 @@ std::optional<Error> parse_arguments(Request& request, std::span<const std::stri
       if (args.empty()) return Error{"arguments", "get needs at least one key"};
       for (std::string_view key : args) {
         if (!find_key(key))
-          return Error{std::string(key.substr(0, kQuotedTokenMax)), "unknown key"};
+          return Error{std::string(key.substr(0, kQuotedTokenMaxBytes)), "unknown key"};
         for (const std::string& earlier : request.keys) {
           if (earlier == key) return Error{earlier, "key given twice"};
         }
@@ -257,7 +255,7 @@ Result<Reply> parse_reply(std::string_view line) {
     for (std::size_t i = 2; i < tokens.size(); ++i) {
       const std::size_t equals = tokens[i].find('=');
       if (equals == 0 || equals == std::string_view::npos) {
-        return Error{std::string(tokens[i].substr(0, kQuotedTokenMax)), "expected key=value"};
+        return Error{std::string(tokens[i].substr(0, kQuotedTokenMaxBytes)), "expected key=value"};
       }
       fields.push_back(
           {std::string(tokens[i].substr(0, equals)), std::string(tokens[i].substr(equals + 1))});
