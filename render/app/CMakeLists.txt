@@ -11,11 +11,16 @@ hatchlight_layer(hl_reference_command)
 target_link_libraries(hl_reference_command PUBLIC CLI11::CLI11 hl_scene_view_cli hl_reference hl_image
                       hl_scene PRIVATE spdlog::spdlog)
 
+# `--rotation` and `--mirror` of `render` and `run`.
+add_library(hl_display_options STATIC display_options.cpp)
+hatchlight_layer(hl_display_options)
+target_link_libraries(hl_display_options PUBLIC CLI11::CLI11 hl_display_logic PRIVATE spdlog::spdlog)
+
 add_executable(hatchlight main.cpp render_command.cpp run_command.cpp bench_command.cpp)
 # `hatchlight --version`; only main.cpp sees it, so a new version recompiles one file.
 set_property(SOURCE main.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              HATCHLIGHT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(hatchlight PRIVATE hl_kiosk hl_ctl hl_reference_command hl_scene_view_cli
+target_link_libraries(hatchlight PRIVATE hl_kiosk hl_display_options hl_ctl hl_reference_command hl_scene_view_cli
                       hl_bench hl_logging CLI11::CLI11)
 # build/render/hatchlight, where deploy/demo.sh and the README's commands find it.
 set_target_properties(hatchlight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/render)

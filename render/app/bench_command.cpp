@@ -127,7 +127,7 @@ int run_bench(const BenchOptions& options) {
   exhibit_options.scene = options.view.scene;
   exhibit_options.set = options.view.set;
   exhibit_options.platform = platform::parse_platform_kind(options.platform);
-  exhibit_options.size = {options.view.width_px, options.view.height_px};
+  exhibit_options.display.offscreen = {options.view.width_px, options.view.height_px};
   Exhibit exhibit = open_exhibit(exhibit_options);
 
   bench::BenchTable table;

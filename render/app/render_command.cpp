@@ -1,5 +1,7 @@
 #include "app/render_command.h"
 
+#include "app/display_options.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -37,6 +39,7 @@ struct RenderOptions {
   std::string sweep;  // KEY=FROM:TO, linearly over the frames
   bool pass_timing = false;
   AutoTechniqueSettings auto_technique;
+  DisplayTransformFlags transform;
 };
 
 int run_render(const RenderOptions& options) {
@@ -45,7 +48,9 @@ int run_render(const RenderOptions& options) {
   if (!options.sweep.empty()) sweep = parse_control_sweep(options.sweep);
   ExhibitOptions exhibit_options = options.exhibit;
   exhibit_options.platform = platform::parse_platform_kind(options.platform);
+  exhibit_options.display.transform = options.transform.over({});
   Exhibit exhibit = open_exhibit(exhibit_options);
+  platform::DisplayPlatform& display = *exhibit.display;
   frame::Renderer& renderer = *exhibit.renderer;
   const frame::FrameSettings opening = frame::resolve_frame_settings(exhibit.controls);
   if (opening.technique == control::kAutoTechnique) {
@@ -79,6 +84,7 @@ int run_render(const RenderOptions& options) {
       renderer.invalidate(frame::passes_invalidated_by(changes));
     }
     frame::PassesRun ran = renderer.render(exhibit.controls);
+    display.present(picture_of(renderer));  // offscreen: the turn, if any, and nothing else
     glFinish();
     if (options.pass_timing) {
       std::cerr << fmt::format(
@@ -88,9 +94,11 @@ int run_render(const RenderOptions& options) {
     stats.add_frame_ms(double(control::monotonic_ns() - start_ns) / 1e6);
     if (options.out_dir.empty()) continue;
     std::string stem = fmt::format("{}/{{}}-{:04d}", options.out_dir, i);
-    image::write_file_atomically(fmt::format(fmt::runtime(stem), "frame") + ".png",
-                                 image::encode_png_rgb(renderer.read_output_rgba(),
-                                                       renderer.width_px(), renderer.height_px()));
+    // The frame as the screen shows it; the --aux buffers are the picture's, not turned.
+    image::write_file_atomically(
+        fmt::format(fmt::runtime(stem), "frame") + ".png",
+        image::encode_png_rgb(display.read_shown_rgba(picture_of(renderer)), display.width_px(),
+                              display.height_px()));
     if (write_visibility) {
       image::write_file_atomically(
           fmt::format(fmt::runtime(stem), "visibility") + ".pfm",
@@ -116,10 +124,10 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--set", options->exhibit.set, "control K=V (repeatable)");
   command->add_option("--technique", options->exhibit.technique, "shadow technique");
-  command->add_option("--width", options->exhibit.size.width_px, "width in pixels")
+  command->add_option("--width", options->exhibit.display.offscreen.width_px, "width in pixels")
       ->check(CLI::Range(16, 8192))
       ->capture_default_str();
-  command->add_option("--height", options->exhibit.size.height_px, "height in pixels")
+  command->add_option("--height", options->exhibit.display.offscreen.height_px, "height in pixels")
       ->check(CLI::Range(16, 8192))
       ->capture_default_str();
   command->add_option("--frames", options->frames, "frames to render")
@@ -127,7 +135,8 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--aux", options->aux,
-                   "extra buffers per frame: visibility, tone (comma-separated)")
+                   "extra buffers per frame: visibility, tone (comma-separated; the picture's, "
+                   "not turned by --rotation or --mirror)")
       ->delimiter(',')
       ->check(CLI::IsMember({"visibility", "tone"}));
   command->add_option("--out", options->out_dir, "output folder (omit to only time frames)");
@@ -146,6 +155,7 @@ void add_render_command(CLI::App& app) {
   command->add_option("--platform", options->platform, "surfaceless or device")
       ->check(CLI::IsMember({"surfaceless", "device"}))
       ->capture_default_str();
+  add_display_transform_options(*command, options->transform);
   command->callback([options] {
     if (int code = run_render(*options); code != 0) throw CLI::RuntimeError(code);
   });

@@ -1,5 +1,7 @@
 #include "app/run_command.h"
 
+#include "app/display_options.h"
+
 #include <grp.h>
 
 #include <filesystem>
@@ -27,6 +29,7 @@ struct RunFlags {
   int width_px = 0;
   int height_px = 0;
   std::string record_dir;
+  DisplayTransformFlags transform;
 };
 
 // The settings file: --config, else the installed one if present, else none.
@@ -47,6 +50,7 @@ RendererConfig settings_from(const RunFlags& flags) {
   if (config.socket_path.empty()) config.socket_path = control::default_socket_path();
   if (flags.width_px > 0) config.width_px = flags.width_px;
   if (flags.height_px > 0) config.height_px = flags.height_px;
+  config.transform = flags.transform.over(config.transform);
   return config;
 }
 
@@ -80,13 +84,17 @@ void add_run_command(CLI::App& app) {
   command->add_option("--height", flags->height_px, "offscreen height (px)")
       ->check(CLI::Range(16, 8192));
   command->add_option("--record", flags->record_dir, "also write every frame drawn as PNG here");
+  add_display_transform_options(*command, flags->transform);
   command->callback([flags] {
     RendererConfig config = settings_from(*flags);
     ExhibitOptions exhibit;
     exhibit.scene = config.scene;
     exhibit.set = flags->set;
     exhibit.platform = platform::parse_platform_kind(config.platform);
-    exhibit.size = {config.width_px, config.height_px};
+    exhibit.display = {{config.width_px, config.height_px},
+                       config.connector,
+                       config.mode,
+                       config.transform};
     KioskOptions options;
     options.socket_path = config.socket_path;
     options.allowed_gid = group_id(config.group);

@@ -26,6 +26,7 @@ class RenderTargets {
   GLuint visibility_framebuffer() const { return visibility_fbo_.get(); }
   GLuint visibility_texture() const { return visibility_.get(); }
   GLuint output_framebuffer() const { return output_fbo_.get(); }
+  GLuint output_texture() const { return output_.get(); }
   // Copies the G-buffer's stencil into the visibility/output passes' stencil (once per
   // G-buffer pass).
   void copy_gbuffer_stencil() const;

@@ -11,6 +11,7 @@
 #include "control/technique_names.h"
 #include "gl/pipeline_state.h"
 #include "gl/program.h"
+#include "gl/read_pixels.h"
 #include "scene/procedural.h"
 #include "shadows/light_frustum_fit.h"
 #include "shadows/technique_registry.h"
@@ -25,23 +26,6 @@ std::vector<int> glowing_object_ids(const scene::Scene& scene) {
     if (scene.objects[i].glow) ids.push_back(int(i) + 1);
   }
   return ids;
-}
-
-// All four channels of `framebuffer`'s colour (rows bottom to top; RGBA is what GLES 3.0
-// guarantees to read, also of integer targets), once everything drawn has finished. The
-// finish is for llvmpipe, which makes a readback wait only for what the bound draw
-// framebuffer writes: a texture written through another one (the volume technique draws the
-// visibility through its own, with its own depth-stencil) could be read half-rasterized.
-// Measured: 4 of 21 runs of test_hard_cases under load read stale visibility, 0 of 21 with
-// the finish. A readback waits for the GPU anyway.
-template <typename Texel>
-std::vector<Texel> read_rgba(GLuint framebuffer, int width_px, int height_px, GLenum format,
-                             GLenum type) {
-  std::vector<Texel> texels(size_t(width_px) * size_t(height_px) * 4);
-  glFinish();
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
-  glReadPixels(0, 0, width_px, height_px, format, type, texels.data());
-  return texels;
 }
 
 std::vector<npr::TonalArtMap> tonal_art_maps(const std::vector<npr::Style>& styles) {
@@ -332,13 +316,13 @@ npr::HatchingInputs Renderer::hatching_inputs(const view::FrameView& view,
 }
 
 std::vector<uint8_t> Renderer::read_output_rgba() const {
-  return read_rgba<uint8_t>(targets_.output_framebuffer(), width_px(), height_px(), GL_RGBA,
+  return gl::read_rgba<uint8_t>(targets_.output_framebuffer(), width_px(), height_px(), GL_RGBA,
                             GL_UNSIGNED_BYTE);
 }
 
 std::vector<int> Renderer::read_object_ids() const {
   const size_t count = size_t(width_px()) * size_t(height_px());
-  const std::vector<GLuint> gbuffer = read_rgba<GLuint>(
+  const std::vector<GLuint> gbuffer = gl::read_rgba<GLuint>(
       targets_.gbuffer_framebuffer(), width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);
   std::vector<int> ids(count);
   // shaders/gbuffer_layout.glsl, w: the object id in bits 8-15, present in bit 17.
@@ -355,7 +339,7 @@ std::vector<float> Renderer::read_visibility() const {
   // Presence is the G-buffer's (techniques shade only receivers that can be in shadow and
   // leave the rest cleared to lit).
   const std::vector<int> ids = read_object_ids();
-  const std::vector<uint8_t> texels = read_rgba<uint8_t>(
+  const std::vector<uint8_t> texels = gl::read_rgba<uint8_t>(
       targets_.visibility_framebuffer(), width_px(), height_px(), GL_RGBA, GL_UNSIGNED_BYTE);
   std::vector<float> visibility(count);
   for (size_t i = 0; i < count; ++i) {
@@ -369,7 +353,7 @@ std::vector<float> Renderer::read_tone_target(const control::ControlState& contr
   const view::FrameView view = frame_view(resolve_frame_settings(controls).light);
   hatching_pass_.draw(hatching_inputs(view, targets_.tone_target_framebuffer()), style(),
                       npr::HatchingOutput::ToneTarget);
-  const std::vector<GLuint> bits = read_rgba<GLuint>(targets_.tone_target_framebuffer(), width_px(),
+  const std::vector<GLuint> bits = gl::read_rgba<GLuint>(targets_.tone_target_framebuffer(), width_px(),
                                                      height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);
   const std::vector<int> ids = read_object_ids();
   std::vector<float> tone(count);

@@ -83,6 +83,7 @@ class Renderer {
   int width_px() const { return targets_.width_px(); }
   int height_px() const { return targets_.height_px(); }
   GLuint output_framebuffer() const { return targets_.output_framebuffer(); }
+  GLuint output_texture() const { return targets_.output_texture(); }
   const scene::Scene& scene() const { return scene_; }
   // The style of the last frame drawn (the first style before any).
   const npr::Style& style() const { return styles_[style_index_]; }

@@ -6,7 +6,8 @@
 # Pure pieces: attract-mode drift, the settings file (parse, reload diff), render --sweep.
 add_library(hl_kiosk_settings STATIC attract_mode.cpp renderer_config.cpp control_sweep.cpp)
 hatchlight_layer(hl_kiosk_settings)
-target_link_libraries(hl_kiosk_settings PUBLIC hl_room hl_scene hl_transport PRIVATE hl_toml
+target_link_libraries(hl_kiosk_settings PUBLIC hl_room hl_scene hl_transport hl_display_logic
+                      PRIVATE hl_toml
                       spdlog::spdlog)
 
 add_library(hl_kiosk STATIC exhibit.cpp scene_load.cpp auto_technique.cpp kiosk_loop.cpp

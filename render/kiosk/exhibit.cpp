@@ -27,13 +27,20 @@ Exhibit open_exhibit(const ExhibitOptions& options) {
     scene::apply_tokens(exhibit.controls, {"technique=" + options.technique}, "--technique");
   }
 
-  exhibit.display = platform::open_platform(options.platform, options.size);
-  spdlog::info("{}: {}, {}x{}", exhibit.display->name(), gl_device_name(),
-               exhibit.display->width_px(), exhibit.display->height_px());
-  exhibit.renderer =
-      std::make_unique<frame::Renderer>(std::move(scene), exhibit.display->width_px(),
-                                        exhibit.display->height_px(), npr::load_shipped_styles());
+  exhibit.display = platform::open_platform(options.platform, options.display);
+  const platform::DisplayPlatform& display = *exhibit.display;
+  const platform::PixelSize picture = display.picture_size();
+  spdlog::info("{}: {}, {} {}, rotation {}, mirror {} (the picture {}x{})", display.name(),
+               gl_device_name(), display.connector_name(), display.mode_name(),
+               display.transform().rotation_deg, platform::mirror_name(display.transform().mirror),
+               picture.width_px, picture.height_px);
+  exhibit.renderer = std::make_unique<frame::Renderer>(
+      std::move(scene), picture.width_px, picture.height_px, npr::load_shipped_styles());
   return exhibit;
+}
+
+platform::Picture picture_of(const frame::Renderer& renderer) {
+  return {renderer.output_framebuffer(), renderer.output_texture()};
 }
 
 }  // namespace hatchlight::app

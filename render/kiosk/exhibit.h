@@ -16,7 +16,7 @@ struct ExhibitOptions {
   std::vector<std::string> set;  // K=V
   std::string technique;         // empty: keep the scene's / default
   platform::PlatformKind platform = platform::PlatformKind::Surfaceless;
-  platform::OffscreenSize size;
+  platform::DisplaySettings display;  // the offscreen size, kms connector and mode, the turn
 };
 
 struct Exhibit {
@@ -29,6 +29,10 @@ struct Exhibit {
 std::string gl_device_name();
 
 // Throws std::runtime_error (scene, control or platform errors) with a message for the user.
+// The renderer draws the display's picture size (a portrait picture for rotation 90 or 270).
 Exhibit open_exhibit(const ExhibitOptions& options);
+
+// The renderer's finished picture, as the display takes it.
+platform::Picture picture_of(const frame::Renderer& renderer);
 
 }  // namespace hatchlight::app

@@ -146,6 +146,10 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
                                                   : "off"},
       {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
       {"room", room_ ? room_->state() : "off"},
+      {"display_connector", exhibit_.display->connector_name()},
+      {"display_mode", exhibit_.display->mode_name()},
+      {"rotation", fmt::format("{}", exhibit_.display->transform().rotation_deg)},
+      {"mirror", std::string(platform::mirror_name(exhibit_.display->transform().mirror))},
   };
 }
 
@@ -153,7 +157,7 @@ void KioskLoop::draw_frame() {
   frame::Renderer& renderer = *exhibit_.renderer;
   uint64_t start_ns = control::monotonic_ns();
   renderer.render(exhibit_.controls);
-  exhibit_.display->present(renderer.output_framebuffer());
+  exhibit_.display->present(picture_of(renderer));
   glFinish();
   uint64_t end_ns = control::monotonic_ns();
   stats_.add_frame_ms(double(end_ns - start_ns) / 1e6);
@@ -176,16 +180,17 @@ void KioskLoop::draw_frame() {
   if (!options_.record_dir.empty()) {
     image::write_file_atomically(
         fmt::format("{}/frame-{:04d}.png", options_.record_dir, frames_recorded_++),
-        image::encode_png_rgb(renderer.read_output_rgba(), renderer.width_px(),
-                              renderer.height_px()));
+        image::encode_png_rgb(exhibit_.display->read_shown_rgba(picture_of(renderer)),
+                              exhibit_.display->width_px(), exhibit_.display->height_px()));
   }
 }
 
 void KioskLoop::answer_screenshots() {
   if (screenshots_.empty()) return;
-  frame::Renderer& renderer = *exhibit_.renderer;
+  const platform::DisplayPlatform& display = *exhibit_.display;
   std::vector<uint8_t> png =
-      image::encode_png_rgb(renderer.read_output_rgba(), renderer.width_px(), renderer.height_px());
+      image::encode_png_rgb(display.read_shown_rgba(picture_of(*exhibit_.renderer)),
+                            display.width_px(), display.height_px());
   for (const PendingScreenshot& shot : screenshots_) server_.send_png(shot.client, shot.seq, png);
   screenshots_.clear();
 }
@@ -282,8 +287,8 @@ void KioskLoop::request_scene(const std::string& name) {
   if (name == options_.config.scene) return;
   spdlog::info("reload: loading scene '{}' beside '{}'", name, options_.config.scene);
   try {
-    scene_load_.emplace(name, options_.scene_overrides, exhibit_.display->width_px(),
-                        exhibit_.display->height_px());
+    const platform::PixelSize picture = exhibit_.display->picture_size();
+    scene_load_.emplace(name, options_.scene_overrides, picture.width_px, picture.height_px);
   } catch (const std::exception& error) {  // no thread or eventfd to spare
     spdlog::error("reload: {}; keeping scene '{}'", error.what(), options_.config.scene);
     return;

@@ -3,6 +3,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "control/util/toml_reader.h"
+#include "platform/display_choice.h"
 
 namespace hatchlight::app {
 namespace {
@@ -11,6 +12,8 @@ using util::Range;
 using util::TomlReader;
 
 constexpr Range<int> kDisplaySidePx{16, 8192};
+// display.rotation: whole turns of 90 degrees within one revolution (then checked to be one).
+constexpr Range<int> kRotationDeg{0, 270};
 // [control] idle_timeout_s: above the input daemon's 10 s heartbeat with room to spare, and at
 // most an hour, past which a silent connection holding a slot is a lockout.
 constexpr Range<int> kIdleTimeoutS{15, 3600};
@@ -21,6 +24,24 @@ RendererConfig read_config(const TomlReader& root, const std::string& path) {
     display->text("platform", config.platform);
     display->integer("width_px", kDisplaySidePx, config.width_px);
     display->integer("height_px", kDisplaySidePx, config.height_px);
+    display->non_empty_text("connector", config.connector);
+    if (display->text("mode", config.mode) && !platform::parse_mode_request(config.mode)) {
+      display->fail(display->node("mode"), "mode",
+                    fmt::format("expected {}, got '{}'", platform::kModeSyntax, config.mode));
+    }
+    if (display->integer("rotation", kRotationDeg, config.transform.rotation_deg) &&
+        !platform::is_rotation(config.transform.rotation_deg)) {
+      display->fail(display->node("rotation"), "rotation",
+                    fmt::format("expected {}", platform::kRotationChoices));
+    }
+    if (std::string mirror; display->text("mirror", mirror)) {
+      const std::optional<platform::Mirror> parsed = platform::parse_mirror(mirror);
+      if (!parsed) {
+        display->fail(display->node("mirror"), "mirror",
+                      fmt::format("expected {}, got '{}'", platform::kMirrorChoices, mirror));
+      }
+      config.transform.mirror = *parsed;
+    }
     display->reject_unknown();
     if (config.platform != "auto" && config.platform != "kms" && config.platform != "surfaceless" &&
         config.platform != "device") {
@@ -79,6 +100,11 @@ std::vector<ConfigChange> config_changes(const RendererConfig& before,
   compare("display.platform", before.platform, after.platform, false);
   compare("display.width_px", before.width_px, after.width_px, false);
   compare("display.height_px", before.height_px, after.height_px, false);
+  compare("display.connector", before.connector, after.connector, false);
+  compare("display.mode", before.mode, after.mode, false);
+  compare("display.rotation", before.transform.rotation_deg, after.transform.rotation_deg, false);
+  compare("display.mirror", platform::mirror_name(before.transform.mirror),
+          platform::mirror_name(after.transform.mirror), false);
   compare("exhibit.scene", before.scene, after.scene, true);
   compare("control.socket", before.socket_path, after.socket_path, false);
   compare("control.group", before.group, after.group, false);

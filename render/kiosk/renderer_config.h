@@ -8,6 +8,7 @@
 #include "kiosk/auto_technique_settings.h"
 #include "control/room/mqtt_settings.h"
 #include "control/transport/server_limits.h"
+#include "platform/display_transform.h"
 
 namespace hatchlight::app {
 
@@ -18,8 +19,11 @@ class ConfigError : public std::runtime_error {
 
 struct RendererConfig {
   std::string platform = "auto";
-  int width_px = 1280;
+  int width_px = 1280;  // offscreen platforms; kms scans out the connector's mode
   int height_px = 720;
+  std::string connector;  // kms: "HDMI-A-1"; empty: the first connected
+  std::string mode;       // kms: "1920x1080@60" (syntax checked here); empty: the preferred
+  platform::DisplayTransform transform;  // rotation, mirror
   std::string scene = "default";
   std::string socket_path;               // empty: control::default_socket_path()
   std::string group;                     // empty: only root and our own user may connect

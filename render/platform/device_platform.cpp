@@ -40,8 +40,8 @@ EGLDisplay open_device_display() {
 
 }  // namespace
 
-std::unique_ptr<DisplayPlatform> open_device_platform(OffscreenSize size) {
-  return std::make_unique<OffscreenPlatform>("device", open_device_display(), size);
+std::unique_ptr<DisplayPlatform> open_device_platform(const DisplaySettings& settings) {
+  return std::make_unique<OffscreenPlatform>("device", open_device_display(), settings);
 }
 
 }  // namespace hatchlight::platform

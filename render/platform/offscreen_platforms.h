@@ -5,10 +5,10 @@
 
 namespace hatchlight::platform {
 
-std::unique_ptr<DisplayPlatform> open_surfaceless_platform(OffscreenSize size);
-std::unique_ptr<DisplayPlatform> open_device_platform(OffscreenSize size);
+std::unique_ptr<DisplayPlatform> open_surfaceless_platform(const DisplaySettings& settings);
+std::unique_ptr<DisplayPlatform> open_device_platform(const DisplaySettings& settings);
 // Present only when the build found GBM and libdrm.
-std::unique_ptr<DisplayPlatform> open_kms_platform();
+std::unique_ptr<DisplayPlatform> open_kms_platform(const DisplaySettings& settings);
 bool kms_display_connected();
 
 }  // namespace hatchlight::platform

@@ -8,14 +8,14 @@
 
 namespace hatchlight::platform {
 
-std::unique_ptr<DisplayPlatform> open_surfaceless_platform(OffscreenSize size) {
+std::unique_ptr<DisplayPlatform> open_surfaceless_platform(const DisplaySettings& settings) {
   if (!gl::has_extension(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS),
                          "EGL_MESA_platform_surfaceless")) {
     throw PlatformError("EGL client lacks EGL_MESA_platform_surfaceless");
   }
   return std::make_unique<OffscreenPlatform>(
       "surfaceless", get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY),
-      size);
+      settings);
 }
 
 }  // namespace hatchlight::platform

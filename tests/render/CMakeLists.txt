@@ -45,3 +45,5 @@ if(TARGET hl_tone_reproduction AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
   target_link_libraries(test_golden_look PRIVATE hl_tone_reproduction hatchlight::opencv_imgcodecs
                         hatchlight::opencv_core)
 endif()
+# Rotation and mirror (render --rotation, --mirror): pixel-exact against unturned renders.
+hatchlight_add_render_test(test_display_transform display_transform_test.cpp)

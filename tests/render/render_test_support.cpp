@@ -68,7 +68,7 @@ app::Exhibit open_test_exhibit(const std::string& scene, int width, int height,
   options.scene = scene;
   options.set = set;
   options.platform = platform::PlatformKind::Surfaceless;
-  options.size = {width, height};
+  options.display.offscreen = {width, height};
   return app::open_exhibit(options);
 }
 

@@ -2,3 +2,4 @@
 hatchlight_add_gtest(app_attract_mode_test SOURCES attract_mode_test.cpp LIBS hl_kiosk_settings)
 hatchlight_add_gtest(app_renderer_config_test SOURCES renderer_config_test.cpp LIBS hl_kiosk_settings)
 hatchlight_add_gtest(app_control_sweep_test SOURCES control_sweep_test.cpp LIBS hl_kiosk_settings)
+hatchlight_add_gtest(app_display_options_test SOURCES display_options_test.cpp LIBS hl_display_options)

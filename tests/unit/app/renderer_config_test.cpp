@@ -178,6 +178,53 @@ TEST_F(RendererConfigTest, IdleTimeoutIsReadCheckedAndLive) {
   }
 }
 
+TEST_F(RendererConfigTest, DisplayConnectorModeRotationAndMirror) {
+  const RendererConfig shipped =
+      load_renderer_config(HATCHLIGHT_SOURCE_DIR "/config/hatchlight.toml");
+  EXPECT_EQ(shipped.connector, "");
+  EXPECT_EQ(shipped.mode, "");
+  EXPECT_TRUE(shipped.transform.identity());
+  const RendererConfig config = load_renderer_config(
+      write("[display]\nconnector = \"HDMI-A-2\"\nmode = \"1920x1080@50\"\nrotation = 90\n"
+            "mirror = \"horizontal\"\n"));
+  EXPECT_EQ(config.connector, "HDMI-A-2");
+  EXPECT_EQ(config.mode, "1920x1080@50");
+  EXPECT_EQ(config.transform, (platform::DisplayTransform{90, platform::Mirror::Horizontal}));
+  // They take effect at the next start, like the rest of [display].
+  const std::vector<ConfigChange> changes = config_changes(RendererConfig{}, config);
+  ASSERT_EQ(changes.size(), 4u);
+  EXPECT_EQ(changes[0].field, "display.connector");
+  EXPECT_EQ(changes[2].field, "display.rotation");
+  EXPECT_EQ(changes[2].after, "90");
+  EXPECT_EQ(changes[3].field, "display.mirror");
+  EXPECT_EQ(changes[3].before, "none");
+  EXPECT_EQ(changes[3].after, "horizontal");
+  for (const ConfigChange& change : changes) EXPECT_FALSE(change.live) << change.field;
+}
+
+TEST_F(RendererConfigTest, BadDisplayFieldsNameFileLineAndField) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"rotation = 45", "display.rotation: expected 0, 90, 180 or 270"},
+      {"rotation = 360", "display.rotation: expected an integer in [0, 270]"},
+      {"rotation = \"90\"", "display.rotation: expected an integer in [0, 270]"},
+      {"mirror = \"sideways\"",
+       "display.mirror: expected none, horizontal or vertical, got 'sideways'"},
+      {"mode = \"1920x1080@\"",
+       "display.mode: expected WIDTHxHEIGHT or WIDTHxHEIGHT@HZ, e.g. \"1920x1080@60\" (an i "
+       "after the height: interlaced), got '1920x1080@'"},
+      {"connector = \"\"", "display.connector: "},
+  };
+  for (const auto& [line, message] : cases) {
+    const std::string path = write(std::string("[display]\nplatform = \"kms\"\n") + line + "\n");
+    try {
+      load_renderer_config(path);
+      ADD_FAILURE() << line << " was accepted";
+    } catch (const ConfigError& error) {
+      EXPECT_TRUE(std::string(error.what()).starts_with(path + ":3: " + message)) << error.what();
+    }
+  }
+}
+
 TEST(ConfigChanges, SceneAndAttractAreLiveDisplayIsNot) {
   RendererConfig before;
   RendererConfig after;
