@@ -1,6 +1,7 @@
 #include "platform/display_transform.h"
 
 #include <array>
+#include <bit>
 
 namespace hatchlight::platform {
 namespace {
@@ -111,20 +112,24 @@ std::optional<std::uint64_t> plane_rotation_value(const DisplayTransform& transf
   const PixelTurn wanted = picture_to_output(transform);
   constexpr std::array<std::uint64_t, 4> kRotateBits{kDrmRotate0, kDrmRotate90, kDrmRotate180,
                                                      kDrmRotate270};
-  // No reflection first: rotate-180 rather than rotate-0 | reflect-x | reflect-y.
-  for (int reflect = 0; reflect < 4; ++reflect) {
-    for (int quarter = 0; quarter < 4; ++quarter) {
+  // Of the spellings the plane lists, the one of fewest bits (rotate-180 rather than rotate-0 |
+  // reflect-x | reflect-y), on a tie the smaller turn (rotate-0 | reflect-y, not rotate-180 |
+  // reflect-x).
+  std::optional<std::uint64_t> best;
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    for (int reflect = 0; reflect < 4; ++reflect) {
       const bool reflect_x = (reflect & 1) != 0, reflect_y = (reflect & 2) != 0;
       const std::uint64_t value = kRotateBits[std::size_t(quarter)] |
                                   (reflect_x ? kDrmReflectX : 0) | (reflect_y ? kDrmReflectY : 0);
       if ((value & ~supported) != 0) continue;
+      if (best && std::popcount(*best) <= std::popcount(value)) continue;
       // DRM reflects first, then rotates.
       const PixelTurn reflection = times(reflect_x ? kSwapLeftRight : kIdentity,
                                          reflect_y ? kSwapTopBottom : kIdentity);
-      if (same(times(rotation(90 * quarter), reflection), wanted)) return value;
+      if (same(times(rotation(90 * quarter), reflection), wanted)) best = value;
     }
   }
-  return std::nullopt;
+  return best;
 }
 
 }  // namespace hatchlight::platform
