@@ -91,10 +91,8 @@ void add_run_command(CLI::App& app) {
     exhibit.scene = config.scene;
     exhibit.set = flags->set;
     exhibit.platform = platform::parse_platform_kind(config.platform);
-    exhibit.display = {{config.width_px, config.height_px},
-                       config.connector,
-                       config.mode,
-                       config.transform};
+    exhibit.display = {
+        {config.width_px, config.height_px}, config.connector, config.mode, config.transform};
     KioskOptions options;
     options.socket_path = config.socket_path;
     options.allowed_gid = group_id(config.group);

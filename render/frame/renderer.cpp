@@ -317,7 +317,7 @@ npr::HatchingInputs Renderer::hatching_inputs(const view::FrameView& view,
 
 std::vector<uint8_t> Renderer::read_output_rgba() const {
   return gl::read_rgba<uint8_t>(targets_.output_framebuffer(), width_px(), height_px(), GL_RGBA,
-                            GL_UNSIGNED_BYTE);
+                                GL_UNSIGNED_BYTE);
 }
 
 std::vector<int> Renderer::read_object_ids() const {
@@ -353,8 +353,9 @@ std::vector<float> Renderer::read_tone_target(const control::ControlState& contr
   const view::FrameView view = frame_view(resolve_frame_settings(controls).light);
   hatching_pass_.draw(hatching_inputs(view, targets_.tone_target_framebuffer()), style(),
                       npr::HatchingOutput::ToneTarget);
-  const std::vector<GLuint> bits = gl::read_rgba<GLuint>(targets_.tone_target_framebuffer(), width_px(),
-                                                     height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);
+  const std::vector<GLuint> bits =
+      gl::read_rgba<GLuint>(targets_.tone_target_framebuffer(), width_px(), height_px(),
+                            GL_RGBA_INTEGER, GL_UNSIGNED_INT);
   const std::vector<int> ids = read_object_ids();
   std::vector<float> tone(count);
   for (size_t i = 0; i < count; ++i) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <utility>
 
 #include <spdlog/fmt/fmt.h>
 
@@ -13,12 +14,13 @@ namespace {
 
 // The kernel's drm_connector_enum_list, indexed by DRM_MODE_CONNECTOR_* (drm_mode.h).
 constexpr std::array<std::string_view, 21> kConnectorTypeNames{
-    "Unknown", "VGA", "DVI-I",   "DVI-D",   "DVI-A", "Composite", "SVIDEO",
-    "LVDS",    "Component", "DIN", "DP", "HDMI-A", "HDMI-B", "TV",
-    "eDP",     "Virtual",   "DSI", "DPI", "Writeback", "SPI", "USB"};
+    "Unknown", "VGA",       "DVI-I", "DVI-D", "DVI-A",     "Composite", "SVIDEO",
+    "LVDS",    "Component", "DIN",   "DP",    "HDMI-A",    "HDMI-B",    "TV",
+    "eDP",     "Virtual",   "DSI",   "DPI",   "Writeback", "SPI",       "USB"};
 
 // The largest side a mode request may name: DRM's own modes stay below it (8K is 7680).
 constexpr int kMaxModeSidePx = 16384;
+// Above any panel's rate (the fastest are 500 Hz): a larger number is a typo, refused.
 constexpr int kMaxRefreshHz = 1000;
 
 // A whole number in [1, max] at the front of `text`, which is advanced past it.
@@ -135,9 +137,8 @@ DisplayChoice choose_display(const std::vector<ConnectorInfo>& connectors,
                              std::string_view connector, std::string_view mode) {
   std::optional<std::size_t> chosen;
   if (connector.empty()) {
-    const auto first = std::find_if(connectors.begin(), connectors.end(), [](const auto& c) {
-      return c.connected && !c.modes.empty();
-    });
+    const auto first = std::find_if(connectors.begin(), connectors.end(),
+                                    [](const auto& c) { return c.connected && !c.modes.empty(); });
     if (first == connectors.end()) {
       throw PlatformError(
           fmt::format("kms: no connected display (connectors: {})", list_connectors(connectors)));
@@ -147,15 +148,14 @@ DisplayChoice choose_display(const std::vector<ConnectorInfo>& connectors,
     const auto named = std::find_if(connectors.begin(), connectors.end(),
                                     [&](const auto& c) { return c.name == connector; });
     if (named == connectors.end()) {
-      throw PlatformError(fmt::format("display.connector: no connector {}; there are {}",
-                                      connector, list_connectors(connectors)));
+      throw PlatformError(fmt::format("display.connector: no connector {}; there are {}", connector,
+                                      list_connectors(connectors)));
     }
     if (!named->connected || named->modes.empty()) {
-      throw PlatformError(fmt::format("display.connector: {} is {}; the connectors are {}",
-                                      connector,
-                                      named->connected ? "connected but lists no mode"
-                                                       : "not connected (no display on it)",
-                                      list_connectors(connectors)));
+      throw PlatformError(fmt::format(
+          "display.connector: {} is {}; the connectors are {}", connector,
+          named->connected ? "connected but lists no mode" : "not connected (no display on it)",
+          list_connectors(connectors)));
     }
     chosen = std::size_t(named - connectors.begin());
   }

@@ -97,8 +97,8 @@ std::vector<std::uint8_t> turn_rgba(const std::vector<std::uint8_t>& picture, Pi
   for (int y = 0; y < output.height_px; ++y) {
     for (int x = 0; x < output.width_px; ++x) {
       const PixelPosition from = picture_pixel(turn, output, picture_px, x, y);
-      const std::size_t source = (std::size_t(from.y) * std::size_t(picture_px.width_px) +
-                                  std::size_t(from.x)) * 4;
+      const std::size_t source =
+          (std::size_t(from.y) * std::size_t(picture_px.width_px) + std::size_t(from.x)) * 4;
       const std::size_t target =
           (std::size_t(y) * std::size_t(output.width_px) + std::size_t(x)) * 4;
       for (std::size_t c = 0; c < 4; ++c) shown[target + c] = picture[source + c];
@@ -124,8 +124,8 @@ std::optional<std::uint64_t> plane_rotation_value(const DisplayTransform& transf
       if ((value & ~supported) != 0) continue;
       if (best && std::popcount(*best) <= std::popcount(value)) continue;
       // DRM reflects first, then rotates.
-      const PixelTurn reflection = times(reflect_x ? kSwapLeftRight : kIdentity,
-                                         reflect_y ? kSwapTopBottom : kIdentity);
+      const PixelTurn reflection =
+          times(reflect_x ? kSwapLeftRight : kIdentity, reflect_y ? kSwapTopBottom : kIdentity);
       if (same(times(rotation(90 * quarter), reflection), wanted)) best = value;
     }
   }

@@ -96,6 +96,7 @@ struct PlaneRotation {
   uint32_t plane_id = 0;
   uint32_t property_id = 0;
   uint64_t supported = 0;
+  uint64_t current = 0;
 };
 
 PlaneRotation primary_plane_rotation(int fd, const drmModeRes& resources, uint32_t crtc_id) {
@@ -113,7 +114,7 @@ PlaneRotation primary_plane_rotation(int fd, const drmModeRes& resources, uint32
     drmModeObjectProperties* properties =
         drmModeObjectGetProperties(fd, planes->planes[p], DRM_MODE_OBJECT_PLANE);
     bool primary = false;
-    PlaneRotation rotation{planes->planes[p], 0, 0};
+    PlaneRotation rotation{planes->planes[p], 0, 0, 0};
     for (uint32_t i = 0; properties != nullptr && i < properties->count_props; ++i) {
       drmModePropertyRes* property = drmModeGetProperty(fd, properties->props[i]);
       if (property == nullptr) continue;
@@ -122,6 +123,7 @@ PlaneRotation primary_plane_rotation(int fd, const drmModeRes& resources, uint32
       } else if (std::strcmp(property->name, "rotation") == 0 &&
                  drm_property_type_is(property, DRM_MODE_PROP_BITMASK)) {
         rotation.property_id = property->prop_id;
+        rotation.current = properties->prop_values[i];
         for (int e = 0; e < property->count_enums; ++e) {
           rotation.supported |= uint64_t(1) << property->enums[e].value;
         }
@@ -146,12 +148,13 @@ struct KmsOutput {
 };
 
 // Opens the chosen connector's card, finds its CRTC and sets the plane's rotation: the
-// transform's value when the plane lists it, else rotate-0 (a previous run may have left it
-// turned) and the last pass turns.
+// transform's value when the plane lists it (platform::plane_rotation_value), else rotate-0 (a
+// previous run may have left it turned) and the last pass turns.
 KmsOutput open_output(const ConnectorInfo& chosen, const ConnectorPlace& place, size_t mode,
                       const DisplayTransform& transform) {
-  KmsOutput out{-1, chosen.name, place.connector_id, 0, place.modes[mode],
-                platform::mode_name(chosen.modes[mode]), false};
+  KmsOutput out{-1,   chosen.name,       place.connector_id,
+                0,    place.modes[mode], platform::mode_name(chosen.modes[mode]),
+                false};
   out.fd = open(place.card.c_str(), O_RDWR | O_CLOEXEC);
   if (out.fd < 0) throw PlatformError("kms: " + place.card + ": " + std::strerror(errno));
   drmModeRes* resources = drmModeGetResources(out.fd);
@@ -169,18 +172,20 @@ KmsOutput open_output(const ConnectorInfo& chosen, const ConnectorPlace& place, 
   }
   const std::optional<uint64_t> value = plane_rotation_value(transform, plane.supported);
   if (plane.property_id != 0) {
-    out.plane_turns = value && drmModeObjectSetProperty(out.fd, plane.plane_id,
-                                                        DRM_MODE_OBJECT_PLANE, plane.property_id,
-                                                        *value) == 0;
-    if (value && !out.plane_turns) {
-      spdlog::warn("kms: the plane's rotation property refused {:#x} ({}); turning in the last "
-                   "pass",
-                   *value, std::strerror(errno));
+    const uint64_t wanted = value.value_or(kDrmRotate0);
+    bool set = wanted == plane.current;
+    if (!set) {
+      // The plane may still show the console's framebuffer, which a quarter turn would not fit:
+      // the CRTC goes off first, and the first present sets the mode again.
+      drmModeSetCrtc(out.fd, out.crtc_id, 0, 0, 0, nullptr, 0, nullptr);
+      set = drmModeObjectSetProperty(out.fd, plane.plane_id, DRM_MODE_OBJECT_PLANE,
+                                     plane.property_id, wanted) == 0;
+      if (!set) {
+        spdlog::warn("kms: the plane's rotation property refused {:#x} ({}){}", wanted,
+                     std::strerror(errno), value ? "; turning in the last pass" : "");
+      }
     }
-    if (!out.plane_turns) {
-      drmModeObjectSetProperty(out.fd, plane.plane_id, DRM_MODE_OBJECT_PLANE, plane.property_id,
-                               kDrmRotate0);
-    }
+    out.plane_turns = value.has_value() && set;
   }
   return out;
 }
@@ -191,9 +196,8 @@ class KmsPlatform final : public DisplayPlatform {
       : output_(std::move(output)),
         transform_(transform),
         // The plane scans a framebuffer of the picture's size; the last pass draws the mode's.
-        surface_size_(output_.plane_turns
-                          ? platform::picture_size(mode_size(), transform_)
-                          : mode_size()),
+        surface_size_(output_.plane_turns ? platform::picture_size(mode_size(), transform_)
+                                          : mode_size()),
         gbm_(gbm_create_device(output_.fd)),
         surface_(gbm_surface_create(gbm_, uint32_t(surface_size_.width_px),
                                     uint32_t(surface_size_.height_px), GBM_FORMAT_XRGB8888,
@@ -209,7 +213,7 @@ class KmsPlatform final : public DisplayPlatform {
     if (!output_.plane_turns && !transform_.identity()) pass_.emplace(transform_, mode_size());
     spdlog::info("kms: connector {}, mode {}, rotation {}, mirror {}{}", output_.connector_name,
                  output_.mode_name, transform_.rotation_deg, mirror_name(transform_.mirror),
-                 transform_.identity()   ? ""
+                 transform_.identity() ? ""
                  : output_.plane_turns ? " (by the plane's rotation property)"
                                        : " (in the last pass)");
   }
@@ -268,8 +272,8 @@ class KmsPlatform final : public DisplayPlatform {
   // The window's buffers are the driver's after a swap: the picture is read and turned here.
   std::vector<std::uint8_t> read_shown_rgba(const Picture& picture) const override {
     const PixelSize size = picture_size();
-    return turn_rgba(gl::read_rgba<std::uint8_t>(picture.framebuffer, size.width_px,
-                                                 size.height_px, GL_RGBA, GL_UNSIGNED_BYTE),
+    return turn_rgba(gl::read_rgba<std::uint8_t>(picture.framebuffer, size.width_px, size.height_px,
+                                                 GL_RGBA, GL_UNSIGNED_BYTE),
                      size, transform_);
   }
 
@@ -338,10 +342,10 @@ std::unique_ptr<DisplayPlatform> open_kms_platform(const DisplaySettings& settin
   std::vector<ConnectorPlace> places;
   list_connectors(connectors, places);
   const DisplayChoice choice = choose_display(connectors, settings.connector, settings.mode);
-  return std::make_unique<KmsPlatform>(open_output(connectors[choice.connector],
-                                                   places[choice.connector], choice.mode,
-                                                   settings.transform),
-                                       settings.transform);
+  return std::make_unique<KmsPlatform>(
+      open_output(connectors[choice.connector], places[choice.connector], choice.mode,
+                  settings.transform),
+      settings.transform);
 }
 
 }  // namespace hatchlight::platform

@@ -41,8 +41,7 @@ class OffscreenPlatform final : public DisplayPlatform {
   }
   std::vector<std::uint8_t> read_shown_rgba(const Picture& picture) const override {
     return gl::read_rgba<std::uint8_t>(shown_ ? shown_->framebuffer.get() : picture.framebuffer,
-                                       size_.width_px, size_.height_px, GL_RGBA,
-                                       GL_UNSIGNED_BYTE);
+                                       size_.width_px, size_.height_px, GL_RGBA, GL_UNSIGNED_BYTE);
   }
 
  private:

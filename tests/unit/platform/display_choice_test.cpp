@@ -69,9 +69,9 @@ TEST(ModeRequest, ParsesSizeRateAndInterlace) {
   ASSERT_TRUE(full);
   EXPECT_EQ(full->refresh_hz, 50);
   EXPECT_TRUE(full->interlaced);
-  for (const char* bad : {"", "1920", "1920x", "x1080", "1920x1080@", "1920x1080@60Hz", "0x1080",
-                          "-1x1080", "1920X1080", " 1920x1080", "1920x1080@0", "99999x1080",
-                          "1920x1080p@60"}) {
+  for (const char* bad :
+       {"", "1920", "1920x", "x1080", "1920x1080@", "1920x1080@60Hz", "0x1080", "-1x1080",
+        "1920X1080", " 1920x1080", "1920x1080@0", "99999x1080", "1920x1080p@60"}) {
     EXPECT_FALSE(parse_mode_request(bad)) << bad;
   }
 }

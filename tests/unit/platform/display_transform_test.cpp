@@ -32,8 +32,8 @@ TEST(DisplayTransform, TurnsCounterClockwiseThenMirrorsTheScanOut) {
   EXPECT_EQ(turned(0, Mirror::None), "abcdef");
   // 90 on the screen:  f c / e b / d a  (top row first): the right column on top.
   EXPECT_EQ(turned(90, Mirror::None), "daebfc");
-  EXPECT_EQ(turned(180, Mirror::None), "fedcba");  // c b a / f e d
-  EXPECT_EQ(turned(270, Mirror::None), "cfbead");  // a d / b e / c f
+  EXPECT_EQ(turned(180, Mirror::None), "fedcba");      // c b a / f e d
+  EXPECT_EQ(turned(270, Mirror::None), "cfbead");      // a d / b e / c f
   EXPECT_EQ(turned(0, Mirror::Horizontal), "cbafed");  // f e d / c b a
   EXPECT_EQ(turned(0, Mirror::Vertical), "defabc");    // a b c / d e f
   // Turned first, then left and right of the turned picture swapped: c f / b e / a d.
