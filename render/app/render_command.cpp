@@ -84,7 +84,8 @@ int run_render(const RenderOptions& options) {
       renderer.invalidate(frame::passes_invalidated_by(changes));
     }
     frame::PassesRun ran = renderer.render(exhibit.controls);
-    display.present(picture_of(renderer));  // offscreen: the turn, if any, and nothing else
+    // Offscreen, presenting is the turn (if any): only for a frame that drew something.
+    if (ran.gbuffer || ran.visibility || ran.shading) display.present(picture_of(renderer));
     glFinish();
     if (options.pass_timing) {
       std::cerr << fmt::format(
