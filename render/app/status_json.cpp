@@ -20,8 +20,8 @@ std::optional<nlohmann::ordered_json> as_number(const std::string& value) {
     return nlohmann::ordered_json(integer);
   }
   double real = 0;
-  if (auto [ptr, ec] = std::from_chars(begin, end, real); ec == std::errc() && ptr == end &&
-                                                          std::isfinite(real)) {
+  if (auto [ptr, ec] = std::from_chars(begin, end, real);
+      ec == std::errc() && ptr == end && std::isfinite(real)) {
     return nlohmann::ordered_json(real);
   }
   return std::nullopt;

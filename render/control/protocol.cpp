@@ -69,7 +69,8 @@ Result<DevicePresence> parse_device(std::string_view token) {
   const std::size_t equals = token.find('=');
   const std::string_view name = token.substr(0, equals);
   if (equals == std::string_view::npos || name.empty()) {
-    return Error{std::string(token.substr(0, kQuotedTokenMaxBytes)), "expected name=connected|absent"};
+    return Error{std::string(token.substr(0, kQuotedTokenMaxBytes)),
+                 "expected name=connected|absent"};
   }
   if (name.size() > kMaxDeviceNameBytes ||
       !std::all_of(name.begin(), name.end(), device_name_char)) {

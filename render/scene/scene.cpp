@@ -15,6 +15,11 @@ glm::mat4 Camera::projection(float aspect) const {
   return glm::perspective(glm::radians(fov_y_deg), aspect, near_m, far_m);
 }
 
+glm::vec4 homogeneous_position(const LightPose& light) {
+  return light.type == LightType::Directional ? glm::vec4(-light.direction, 0.0f)
+                                              : glm::vec4(light.position_m, 1.0f);
+}
+
 LightPose light_pose(const LightRig& rig, float azimuth_deg, float elevation_deg,
                      float distance_m) {
   float azimuth = glm::radians(azimuth_deg);

@@ -58,6 +58,10 @@ struct LightPose {
   float area_aspect = 1.0f;
 };
 
+// (position, 1) or (direction towards the light, 0), world space: the light as a point of
+// projective space, as shadow projection and volume extrusion use it.
+glm::vec4 homogeneous_position(const LightPose& light);
+
 // azimuth about +y from +z towards +x, elevation above the xz-plane.
 LightPose light_pose(const LightRig& rig, float azimuth_deg, float elevation_deg, float distance_m);
 

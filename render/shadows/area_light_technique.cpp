@@ -12,7 +12,6 @@ namespace {
 
 constexpr int kMaxSamples = 256;  // the control's range; two 8-bit channels count up to 510
 constexpr int kSamplesPerChannel = 255;
-const DepthBias kBias{.constant_m = 0.01f, .normal_offset_texels = 1.5f};
 
 // The point light this sample of the area light is; `light_point` in units of its radius.
 scene::LightPose sample_pose(const scene::LightPose& centre, float radius_m, float distance_m,
@@ -131,7 +130,7 @@ void AreaLightTechnique::render_visibility(const view::FrameView& view,
     glBindTexture(GL_TEXTURE_2D, depth_map_.texture());
     glBindSampler(0, compare_sampler_.get());
     p.set("u_shadow_compare", 0);
-    set_light_lookup_uniforms(p, pose, frustum, kBias);
+    set_light_lookup_uniforms(p, pose, frustum, DepthBias{});
     fullscreen_.draw();
     glBindSampler(0, 0);
     glDisable(GL_BLEND);

@@ -24,7 +24,6 @@ constexpr float kTangentStepM = 0.05f;
 // Map depth per map uv beyond which the receiver plane is not trusted (about 80° tilt at
 // exhibit scale): a grazing plane fit over a wide kernel does more harm than none.
 constexpr float kMaxDepthSlopePerUv = 4.0f;
-const DepthBias kBias{.constant_m = 0.01f, .normal_offset_texels = 1.5f};
 
 }  // namespace
 
@@ -69,7 +68,7 @@ void PcssTechnique::render_visibility(const view::FrameView& view, const ShadowS
   p.set("u_window_to_world",
         view::window_to_world(view.inverse_view_projection, view.width_px, view.height_px));
   bind_depth_lookup(p, depth_map_.texture(), compare_sampler_.get(), raw_sampler_.get());
-  set_light_lookup_uniforms(p, view.light, frustum_, kBias);
+  set_light_lookup_uniforms(p, view.light, frustum_, DepthBias{});
   p.set_array("u_taps", taps_.data(), std::max(blocker_taps, filter_taps));
 
   // The map's width: at unit depth (perspective) or everywhere (orthographic), in metres.

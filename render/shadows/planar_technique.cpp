@@ -11,12 +11,6 @@ constexpr float kPlanarToleranceFraction = 1e-5f;
 // G-buffer's bits are the low ones, frame_view.h); cleared before and after the pass.
 constexpr GLuint kShadowedStencilBit = 0x80u;
 
-// (position, 1) or (direction towards the light, 0), world space.
-glm::vec4 homogeneous_light(const scene::LightPose& light) {
-  return light.type == scene::LightType::Directional ? glm::vec4(-light.direction, 0.0f)
-                                                     : glm::vec4(light.position_m, 1.0f);
-}
-
 void clear_shadowed_bit() {
   glStencilMask(kShadowedStencilBit);
   glClearStencil(0);
@@ -74,7 +68,7 @@ void PlanarTechnique::render_visibility(const view::FrameView& view, const Shado
   glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
   glStencilMask(kShadowedStencilBit);
 
-  const glm::vec4 light = homogeneous_light(view.light);
+  const glm::vec4 light = scene::homogeneous_position(view.light);
   for (const Receiver& receiver_plane : receivers_) {
     const float light_height = glm::dot(receiver_plane.plane, light);
     if (!(light_height > 0.0f)) continue;  // light on or below the plane: w <= 0 throughout

@@ -21,12 +21,6 @@ glm::mat4 infinite_far_projection(glm::mat4 projection) {
   return projection;
 }
 
-// (position, 1) or (direction towards the light, 0), world space.
-glm::vec4 homogeneous_light(const scene::LightPose& light) {
-  return light.type == scene::LightType::Directional ? glm::vec4(-light.direction, 0.0f)
-                                                     : glm::vec4(light.position_m, 1.0f);
-}
-
 }  // namespace
 
 ShadowVolumeTechnique::ShadowVolumeTechnique()
@@ -130,7 +124,7 @@ void ShadowVolumeTechnique::render_visibility(const view::FrameView& view,
   // The volumes of every caster, counted in the stencil: z-pass while the caster is clear of
   // the near-plane clip volume (cheaper: no caps), z-fail with caps otherwise.
   const VolumeCounting counting = settings.volume.counting;
-  const glm::vec4 light_world = homogeneous_light(view.light);
+  const glm::vec4 light_world = scene::homogeneous_position(view.light);
   const NearClipVolume near_clip(view.inverse_view_projection, light_world);
   volume_vertex_data_.clear();
   ranges_.clear();
