@@ -30,6 +30,7 @@ hatchlight_optional_module(UDEV libudev "hotplug: libudev")
 hatchlight_optional_module(LIBCAMERA libcamera "camera backend: libcamera")
 hatchlight_optional_module(SYSTEMD libsystemd "systemd readiness and watchdog: libsystemd")
 hatchlight_optional_module(MOSQUITTO libmosquitto "room of kiosks over MQTT: libmosquitto")
+hatchlight_optional_module(LIBLO liblo "show control over OSC: liblo")
 
 # OpenCV for the camera (tracker, frame sources) and mixed-reality detection. Debian ships
 # CMake and pkg-config files for OpenCV only with libopencv-dev (every module); the

@@ -20,6 +20,8 @@ packages=(
   libsystemd-dev
   # a room of kiosks over MQTT: the client library, and the broker the tests start
   libmosquitto-dev mosquitto
+  # show control over OSC (UDP)
+  liblo-dev
   # packaging: the programs' man pages (help2man from --help; cmake/ManPages.cmake)
   help2man
   # tests and benchmarks

@@ -15,11 +15,15 @@ add_library(hl_inputd_core
   run_command.cpp)
 hatchlight_layer(hl_inputd_core)
 target_link_libraries(hl_inputd_core
-  PUBLIC hl_control hl_transport hl_room hl_room_link hl_mapping hl_sim hl_gpio hl_hid hl_evdev hl_hotplug CLI11::CLI11
+  PUBLIC hl_control hl_transport hl_room hl_room_link hl_mapping hl_sim hl_gpio hl_hid hl_evdev hl_hotplug hl_osc CLI11::CLI11
          spdlog::spdlog
   PRIVATE hl_toml hl_service_notifier)
 if(HATCHLIGHT_HAVE_GPIOD)
   target_sources(hl_inputd_core PRIVATE gpio_knob_source.cpp)
+endif()
+
+if(HATCHLIGHT_HAVE_LIBLO)
+  target_sources(hl_inputd_core PRIVATE osc_control.cpp)
 endif()
 
 if(HATCHLIGHT_HAVE_CAMERA)

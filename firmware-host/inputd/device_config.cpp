@@ -137,6 +137,7 @@ control::Result<DeviceConfig, SourceError> parse_device_config(std::string_view 
     read_section(sections, "gpio", config.gpio, read_gpio);
     read_section(sections, "hid", config.hid, read_hid);
     read_section(sections, "evdev", config.evdev, read_evdev);
+    config.osc = osc::read_osc_section(sections);
     return config;
   });
 }

@@ -12,6 +12,8 @@
 //   [evdev.NAME]  name = "Griffin PowerMate" and/or vid = 0x077d  pid = 0x0410
 //                 turn = "knob0" (REL_DIAL, REL_WHEEL or REL_X)  button = "button0" (any key)
 //                 grab = true
+//   [osc]         enabled = true  bind = "127.0.0.1"  port = 9000  allow = ["127.0.0.1"]
+//                 show control over OSC (osc/osc_settings.h); not a device list
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -22,6 +24,7 @@
 #include "gpio/gpiod_encoder_lines.h"
 #include "hid/report_descriptor.h"
 #include "mapping/source_error.h"
+#include "osc/osc_settings.h"
 
 namespace hatchlight::inputd {
 
@@ -62,6 +65,8 @@ struct DeviceConfig {
   std::vector<GpioKnobDevice> gpio = {};
   std::vector<HidControllerDevice> hid = {};
   std::vector<EvdevInputDevice> evdev = {};
+  osc::OscSettings osc = {};
+  // No device tables ([osc] is not one).
   bool empty() const { return gpio.empty() && hid.empty() && evdev.empty(); }
 };
 

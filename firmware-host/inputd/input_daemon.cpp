@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <set>
+#include <stdexcept>
 #include <span>
 #include <vector>
 
@@ -54,6 +55,13 @@ InputDaemon::InputDaemon(mapping::Mapping mapping, std::optional<sim::Timeline> 
     room_ = std::make_unique<RoomPublisher>(options_.room);
     room_->publish_state(mapping_.full_state(), 0);  // no input caused it: t_ns 0
   }
+#ifdef HATCHLIGHT_HAVE_LIBLO
+  if (options_.osc.enabled) {
+    auto osc = OscControl::open(options_.osc);
+    if (!osc) throw std::runtime_error(osc.error().field + ": " + osc.error().message);
+    osc_ = std::move(osc).value();
+  }
+#endif
 }
 
 bool InputDaemon::finished() const {
@@ -77,6 +85,10 @@ void InputDaemon::step(std::chrono::milliseconds max_wait) {
   if (live_) live_->append_poll_fds(fds);
   const std::size_t devices_end = fds.size();
   if (room_) room_->append_poll_fds(fds);
+#ifdef HATCHLIGHT_HAVE_LIBLO
+  const std::size_t osc_entry = fds.size();
+  if (osc_) osc_->append_poll_fd(fds);
+#endif
   int timeout_ms = poll_timeout_ms(now, max_wait);
   if (const int room_ms = room_ ? room_->poll_timeout_ms() : -1; room_ms >= 0)
     timeout_ms = std::min(timeout_ms, room_ms);
@@ -99,6 +111,21 @@ void InputDaemon::step(std::chrono::milliseconds max_wait) {
       for (pollfd& entry : fds) entry.revents = 0;
     room_->service(fds);
   }
+#ifdef HATCHLIGHT_HAVE_LIBLO
+  if (osc_ && ready > 0) {
+    // Made here, not kept: they point at this daemon, which may have moved since it was built.
+    osc_->service(fds[osc_entry], now,
+                  {.assign = [this](const control::Update& update,
+                                    std::uint64_t t_ns) { assign(update, t_ns); },
+                   .value = [this](const std::string& key) -> std::optional<control::Value> {
+                     for (const control::Assignment& current : mapping_.full_state()) {
+                       if (current.key == key) return current.value;
+                     }
+                     return std::nullopt;
+                   },
+                   .status = [this] { return status_fields(); }});
+  }
+#endif
   deliver(std::move(inputs), now);
   send_due(now);
 }
@@ -273,6 +300,22 @@ void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
     link_.last_acked_seq = std::max(link_.last_acked_seq, reply.seq);
   }
   if (!client_.connected()) lost_connection("connection closed by the renderer", now_ns);
+}
+
+void InputDaemon::assign(const control::Update& update, std::uint64_t t_ns) {
+  const control::Update changed = mapping_.assign(update);
+  if (changed.empty()) return;
+  link_.pending.changed(changed, t_ns);
+  if (room_) room_->publish_state(mapping_.full_state(), t_ns);
+}
+
+std::vector<std::string> InputDaemon::status_fields() const {
+  std::vector<std::string> fields{
+      fmt::format("renderer={}", client_.connected() && link_.answered ? "connected" : "absent")};
+  for (const control::DevicePresence& device : devices()) {
+    fields.push_back(fmt::format("{}={}", device.name, device.connected ? "present" : "absent"));
+  }
+  return fields;
 }
 
 std::vector<mapping::TimedInput> InputDaemon::due_timeline_inputs(std::uint64_t now_ns) {

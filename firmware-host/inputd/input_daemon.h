@@ -9,7 +9,9 @@
 // device comes or goes, or nothing else was sent for kHeartbeatInterval. While the renderer is
 // away it keeps mapping inputs (nothing is lost: the next full state carries them) and retries
 // with exponential backoff; a renderer that refuses the connection (`error 0 …`, then closed)
-// is retried with a longer one, its reason logged once.
+// is retried with a longer one, its reason logged once. With [osc] enabled it also serves show
+// control on a UDP port (inputd/osc_control.h): OSC sets go into the same mapped state and the
+// same coalesced sets as the devices', so the last writer wins per key.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -24,7 +26,11 @@
 #include "inputd/room_publisher.h"
 #include "inputd/update_coalescer.h"
 #include "mapping/mapping.h"
+#include "osc/osc_settings.h"
 #include "sim/timeline_player.h"
+#ifdef HATCHLIGHT_HAVE_LIBLO
+#include "inputd/osc_control.h"
+#endif
 
 namespace hatchlight::inputd {
 
@@ -59,6 +65,7 @@ struct DaemonOptions {
   std::chrono::milliseconds refusal_backoff_max = kRefusalBackoffMax;
   bool local_socket = true;  // false: no renderer on this machine (a room's control surface)
   control::room::MqttSettings room = {};  // [mqtt]: enabled, also publish to the room's broker
+  osc::OscSettings osc = {};              // [osc]: enabled, serve show control over OSC
 };
 
 class InputDaemon {
@@ -80,6 +87,10 @@ class InputDaemon {
   std::uint64_t rate_limited() const { return rate_limited_; }
   // Connections the renderer refused or closed before answering anything.
   std::uint64_t refusals() const { return refusals_; }
+#ifdef HATCHLIGHT_HAVE_LIBLO
+  // The OSC port ([osc] port, or the one the system chose for port 0); 0 without [osc].
+  int osc_port() const { return osc_ ? osc_->port() : 0; }
+#endif
 
  private:
   void try_connect(std::uint64_t now_ns);
@@ -100,6 +111,10 @@ class InputDaemon {
   // Maps `inputs` (and the long presses due by now); their keys become pending.
   void deliver(std::vector<mapping::TimedInput> inputs, std::uint64_t now_ns);
   void read_replies(short revents, std::uint64_t now_ns);
+  // Absolute values from show control: into the mapped state; the changed keys become pending.
+  void assign(const control::Update& update, std::uint64_t t_ns);
+  // What /hatchlight/status answers: renderer=connected|absent, then NAME=present|absent.
+  std::vector<std::string> status_fields() const;
   // Milliseconds until something is due (event, deadline, request or reconnect), at most
   // `max_wait`.
   int poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds max_wait) const;
@@ -138,6 +153,9 @@ class InputDaemon {
   };
   Connection link_;
   std::unique_ptr<RoomPublisher> room_;  // [mqtt] enabled
+#ifdef HATCHLIGHT_HAVE_LIBLO
+  std::unique_ptr<OscControl> osc_;  // [osc] enabled
+#endif
 };
 
 }  // namespace hatchlight::inputd

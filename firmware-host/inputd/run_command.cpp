@@ -71,6 +71,18 @@ void warn_if_camera_enabled(const std::string& config) {
 }
 #endif
 
+#ifndef HATCHLIGHT_HAVE_LIBLO
+// A build without liblo has no OSC: say so rather than ignore an enabled [osc] silently.
+void warn_if_osc_enabled(const DeviceConfig& devices, const std::string& config) {
+  if (devices.osc.enabled) {
+    spdlog::warn(
+        "inputd: {}: [osc] is enabled, but this build has no OSC support (liblo was not found "
+        "when it was built); ignoring it",
+        config);
+  }
+}
+#endif
+
 [[noreturn]] void fail(const std::string& message) {
   spdlog::error("{}", message);
   throw CLI::RuntimeError(1);
@@ -112,6 +124,9 @@ control::Result<DaemonSettings, std::string> read_settings(const std::string& co
   if (!room) return room.error();
   if (options.no_socket && !room.value().enabled)
     return "--no-socket needs [mqtt] enabled = true in " + config;
+#ifndef HATCHLIGHT_HAVE_LIBLO
+  warn_if_osc_enabled(devices.value(), config);
+#endif
 #ifdef HATCHLIGHT_HAVE_CAMERA
   auto camera = camera::load_camera_config(config);
   if (!camera) return camera.error().describe();
@@ -132,9 +147,10 @@ std::unique_ptr<LiveInputs> open_live_inputs(const DaemonSettings& settings,
 #else
   const bool camera_enabled = false;
 #endif
-  if (settings.devices.empty() && !camera_enabled) {
+  if (settings.devices.empty() && !camera_enabled && !settings.devices.osc.enabled) {
     spdlog::warn(
-        "inputd: {} configures no [gpio], [hid] or [evdev] devices and no enabled [camera]",
+        "inputd: {} configures no [gpio], [hid] or [evdev] devices and no enabled [camera] or "
+        "[osc]",
         config);
   }
   const auto now_ns = static_cast<std::int64_t>(control::monotonic_ns());
@@ -174,9 +190,11 @@ std::unique_ptr<InputDaemon> start_daemon(DaemonSettings settings, const std::st
                                          DaemonOptions{.socket_path = options.socket_path,
                                                        .loop = options.loop,
                                                        .local_socket = !options.no_socket,
-                                                       .room = std::move(settings.room)},
+                                                       .room = std::move(settings.room),
+                                                       .osc = settings.devices.osc},
                                          std::move(live));
-  } catch (const std::runtime_error& error) {  // e.g. [mqtt] in a build without libmosquitto
+  } catch (const std::runtime_error& error) {
+    // e.g. [mqtt] in a build without libmosquitto, or the [osc] port taken
     fail(error.what());
   }
 }

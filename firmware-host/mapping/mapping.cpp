@@ -288,6 +288,13 @@ std::optional<control::Value> next_value(const Binding& binding, const InputEven
   return std::nullopt;
 }
 
+// Vocabulary order, so the full state reads the same whatever order the file uses.
+void sort_by_vocabulary(control::Update& values) {
+  const auto rank = [](const control::Assignment& a) { return control::find_key(a.key); };
+  std::sort(values.begin(), values.end(),
+            [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+}
+
 }  // namespace
 
 control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
@@ -302,7 +309,7 @@ control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
       if (name.str() != "input" && name.str() != "mqtt" && !device) {
         sections.fail(&node, name.str(),
                       "unknown section (expected [input.NAME], [gpio.NAME], [hid.NAME] or "
-                      "[evdev.NAME] tables, [camera] or [mqtt])");
+                      "[evdev.NAME] tables, [camera], [osc] or [mqtt])");
       }
     }
     Mapping mapping;
@@ -318,10 +325,7 @@ control::Result<Mapping, SourceError> Mapping::parse(std::string_view toml_text,
       }
       mapping.bindings_.push_back(std::move(binding));
     }
-    // Vocabulary order, so the full state reads the same whatever order the file uses.
-    const auto rank = [](const control::Assignment& a) { return control::find_key(a.key); };
-    std::sort(mapping.values_.begin(), mapping.values_.end(),
-              [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+    sort_by_vocabulary(mapping.values_);
     return mapping;
   });
 }
@@ -357,6 +361,25 @@ void Mapping::carry_over(const control::Update& previous) {
     }
     current.value = std::move(carried);
   }
+}
+
+control::Update Mapping::assign(const control::Update& update) {
+  control::Update changed;
+  for (const control::Assignment& assignment : update) {
+    auto current = std::find_if(values_.begin(), values_.end(), [&](const control::Assignment& a) {
+      return a.key == assignment.key;
+    });
+    if (current == values_.end()) {
+      values_.push_back(assignment);
+      sort_by_vocabulary(values_);
+    } else if (current->value == assignment.value) {
+      continue;
+    } else {
+      current->value = assignment.value;
+    }
+    changed.push_back(assignment);
+  }
+  return changed;
 }
 
 control::Update Mapping::apply(const InputEvent& event) {

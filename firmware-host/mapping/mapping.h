@@ -41,7 +41,7 @@ struct Binding {
 
 // Top-level tables of inputd.toml that describe devices, not bindings (read by the daemon's
 // device config); the mapping accepts and skips them.
-inline constexpr std::string_view kDeviceSections[] = {"gpio", "hid", "evdev", "camera"};
+inline constexpr std::string_view kDeviceSections[] = {"gpio", "hid", "evdev", "camera", "osc"};
 
 class Mapping {
  public:
@@ -55,6 +55,11 @@ class Mapping {
   control::Update apply(const InputEvent& event);
   // Every driven key with its current value: what a (re)connect sends first.
   control::Update full_state() const;
+  // Absolute values from outside the bindings (show control over OSC), already checked against
+  // the vocabulary: each key takes its value, a key no binding drives joins the state, and a
+  // binding goes on from there (the last writer wins per key, whichever input it was). Returns
+  // the assignments that changed a value.
+  control::Update assign(const control::Update& update);
 
   // Takes the values of `previous` (an earlier mapping's full_state) for the keys both drive,
   // held to this mapping's ranges: a re-read config keeps the knobs where they were.
