@@ -121,9 +121,12 @@ Result<OscCommand> set_pairs(const OscMessage& message) {
   return OscCommand{std::move(set)};
 }
 
-// "/hatchlight/light/azimuth" -> "light.azimuth"; empty when the address is not under the prefix.
+// "/hatchlight/light/azimuth" -> "light.azimuth"; empty when the address is not under the prefix
+// or spells the key with a '.' (one address per key).
 std::string key_of_address(std::string_view address) {
-  if (!address.starts_with(kAddressPrefix)) return {};
+  if (!address.starts_with(kAddressPrefix) || address.find('.') != std::string_view::npos) {
+    return {};
+  }
   std::string key(address.substr(kAddressPrefix.size()));
   for (char& c : key) {
     if (c == '/') c = '.';

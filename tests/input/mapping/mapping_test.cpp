@@ -354,5 +354,19 @@ TEST(ShippedConfig, LoadsAndDrivesTheDemoInputs) {
   EXPECT_EQ(mapping.value().apply(press("button0")), (Update{{"technique", std::string("map")}}));
 }
 
+TEST(Mapping, AssignedValuesJoinTheStateAndTheKnobsGoOnFromThem) {
+  Mapping mapping = parse_ok(
+      "[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 5.0\n");
+  // Show control set the knob's key and one no binding drives: both are the state now.
+  EXPECT_EQ(mapping.assign({{"glow.enabled", true}, {"light.azimuth", 90.0}}),
+            (Update{{"glow.enabled", true}, {"light.azimuth", 90.0}}));
+  EXPECT_EQ(mapping.full_state(),
+            (Update{{"light.azimuth", 90.0}, {"glow.enabled", true}}));  // vocabulary order
+  // The last writer wins: the knob steps from the assigned value, not its own last one.
+  EXPECT_EQ(mapping.apply(turn("knob0", 1)), (Update{{"light.azimuth", 95.0}}));
+  // An assignment that changes nothing is not reported.
+  EXPECT_EQ(mapping.assign({{"light.azimuth", 95.0}, {"glow.enabled", true}}), Update{});
+}
+
 }  // namespace
 }  // namespace hatchlight::mapping
