@@ -13,7 +13,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(protocol scene hid_descriptor hid_recording gpio_trace timeline mapping room_payload)
+[ ${#targets[@]} -gt 0 ] || targets=(protocol scene hid_descriptor hid_recording gpio_trace timeline mapping room_payload
+  osc_message)
 
 "$root/deploy/bootstrap.sh"
 fuzzer_lib=$(ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a 2>/dev/null | head -n1 || true)

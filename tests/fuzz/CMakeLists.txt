@@ -10,6 +10,9 @@ set(hatchlight_fuzz_targets
 if(HATCHLIGHT_HAVE_CAMERA)
   list(APPEND hatchlight_fuzz_targets camera_config:hl_camera camera_frame:hl_camera)
 endif()
+if(HATCHLIGHT_HAVE_LIBLO)
+  list(APPEND hatchlight_fuzz_targets osc_message:hl_osc)
+endif()
 
 foreach(entry IN LISTS hatchlight_fuzz_targets)
   string(REPLACE ":" ";" parts ${entry})
