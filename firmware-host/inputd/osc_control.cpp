@@ -43,8 +43,7 @@ void OscControl::service(const pollfd& entry, std::uint64_t now_ns, const OscDae
 
 void OscControl::handle(const osc::Datagram& datagram, std::uint64_t now_ns,
                         const OscDaemonHooks& hooks) {
-  const osc::OscSenderPolicy::Decision decision =
-      policy_.admit(datagram.sender_address, now_ns);
+  const osc::OscSenderPolicy::Decision decision = policy_.admit(datagram.sender_address, now_ns);
   using Verdict = osc::OscSenderPolicy::Verdict;
   if (decision.verdict == Verdict::NotAllowed) {
     if (decision.first_of_run) {
@@ -75,30 +74,31 @@ void OscControl::handle(const osc::Datagram& datagram, std::uint64_t now_ns,
     refuse(datagram, address, command.error());
     return;
   }
-  std::visit(
-      Overloaded{
-          [&](const osc::SetCommand& set) { hooks.assign(set.update, now_ns); },
-          [&](const osc::GetCommand& get) {
-            const std::string key(get.spec->key);
-            const std::optional<control::Value> value = hooks.value(key);
-            if (!value) {  // a fair question with no answer here: not a refusal
-              send_error(datagram, address,
-                         {key, "not set by this daemon's inputs or OSC yet; the renderer's "
-                               "value: hatchlight ctl get " +
-                                   key});
-              return;
-            }
-            socket_.send_to(datagram,
-                            osc::encode_datagram({std::string(osc::kValueAddress),
+  std::visit(Overloaded{
+                 [&](const osc::SetCommand& set) { hooks.assign(set.update, now_ns); },
+                 [&](const osc::GetCommand& get) {
+                   const std::string key(get.spec->key);
+                   const std::optional<control::Value> value = hooks.value(key);
+                   if (!value) {  // a fair question with no answer here: not a refusal
+                     send_error(datagram, address,
+                                {key,
+                                 "not set by this daemon's inputs or OSC yet; the renderer's "
+                                 "value: hatchlight ctl get " +
+                                     key});
+                     return;
+                   }
+                   socket_.send_to(datagram, osc::encode_datagram(
+                                                 {std::string(osc::kValueAddress),
                                                   {key, osc::to_argument(*get.spec, *value)}}));
-          },
-          [&](const osc::StatusCommand&) {
-            osc::OscMessage reply{std::string(osc::kStatusAddress)};
-            for (std::string& field : hooks.status()) reply.arguments.push_back(std::move(field));
-            socket_.send_to(datagram, osc::encode_datagram(reply));
-          },
-      },
-      command.value());
+                 },
+                 [&](const osc::StatusCommand&) {
+                   osc::OscMessage reply{std::string(osc::kStatusAddress)};
+                   for (std::string& field : hooks.status())
+                     reply.arguments.push_back(std::move(field));
+                   socket_.send_to(datagram, osc::encode_datagram(reply));
+                 },
+             },
+             command.value());
 }
 
 void OscControl::refuse(const osc::Datagram& to, const std::string& address,

@@ -57,8 +57,7 @@ class OscControl {
   // Logs and counts a refused message, and tells its sender.
   void refuse(const osc::Datagram& to, const std::string& address, const control::Error& error);
   // /hatchlight/error ADDRESS FIELD MESSAGE to the sender.
-  void send_error(const osc::Datagram& to, const std::string& address,
-                  const control::Error& error);
+  void send_error(const osc::Datagram& to, const std::string& address, const control::Error& error);
 
   osc::OscSocket socket_;
   osc::OscSenderPolicy policy_;

@@ -107,8 +107,8 @@ Result<const KeySpec*> key_argument(const OscArgument& argument, std::size_t ind
 Result<OscCommand> set_pairs(const OscMessage& message) {
   const std::vector<OscArgument>& arguments = message.arguments;
   if (arguments.empty() || arguments.size() % 2 != 0) {
-    return Error{"arguments", fmt::format("expected KEY VALUE pairs, got {} argument(s)",
-                                          arguments.size())};
+    return Error{"arguments",
+                 fmt::format("expected KEY VALUE pairs, got {} argument(s)", arguments.size())};
   }
   SetCommand set;
   for (std::size_t i = 0; i < arguments.size(); i += 2) {
@@ -158,8 +158,8 @@ Result<OscCommand> interpret(const OscMessage& message) {
                              kSetAddress, kGetAddress, kStatusAddress, kAddressPrefix)};
   }
   if (message.arguments.size() != 1) {
-    return Error{key, fmt::format("expected one value, got {} argument(s)",
-                                  message.arguments.size())};
+    return Error{key,
+                 fmt::format("expected one value, got {} argument(s)", message.arguments.size())};
   }
   Result<control::Assignment> pair = assignment(*spec, message.arguments[0]);
   if (!pair) return pair.error();
@@ -205,8 +205,8 @@ std::string printable(std::string_view text) {
 std::string describe_rejection(std::string_view sender, std::string_view address,
                                const Error& error) {
   return fmt::format("osc: {} {}: {}: {}", sender,
-                     address.empty() ? "(no address)" : printable(address),
-                     printable(error.field), printable(error.message));
+                     address.empty() ? "(no address)" : printable(address), printable(error.field),
+                     printable(error.message));
 }
 
 }  // namespace hatchlight::osc

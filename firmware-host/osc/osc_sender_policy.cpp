@@ -6,8 +6,7 @@ namespace hatchlight::osc {
 
 OscSenderPolicy::OscSenderPolicy(std::vector<std::string> allowed) : allowed_(std::move(allowed)) {}
 
-OscSenderPolicy::Decision OscSenderPolicy::admit(const std::string& address,
-                                                 std::uint64_t now_ns) {
+OscSenderPolicy::Decision OscSenderPolicy::admit(const std::string& address, std::uint64_t now_ns) {
   if (std::find(allowed_.begin(), allowed_.end(), address) == allowed_.end()) {
     const bool known = std::find(logged_strangers_.begin(), logged_strangers_.end(), address) !=
                        logged_strangers_.end();

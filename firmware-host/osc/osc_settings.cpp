@@ -57,8 +57,7 @@ OscSettings read_osc_section(const TomlReader& root) {
     const toml::array* list = allow->as_array();
     if (!list) fields.fail(allow, "allow", "expected a list of addresses, e.g. [\"127.0.0.1\"]");
     if (list->size() > kMaxAllowedSenders) {
-      fields.fail(allow, "allow",
-                  "more than " + std::to_string(kMaxAllowedSenders) + " senders");
+      fields.fail(allow, "allow", "more than " + std::to_string(kMaxAllowedSenders) + " senders");
     }
     settings.allow.clear();
     for (std::size_t i = 0; i < list->size(); ++i) {

@@ -75,10 +75,10 @@ std::optional<Datagram> OscSocket::receive(std::size_t max_bytes) {
   datagram.bytes.resize(std::min(datagram.length, max_bytes));
   datagram.sender_address = numeric_address(datagram.from);
   const int sender_port = port_of(datagram.from);
-  datagram.sender = datagram.from.ss_family == AF_INET6 &&
-                            datagram.sender_address.find(':') != std::string::npos
-                        ? fmt::format("[{}]:{}", datagram.sender_address, sender_port)
-                        : fmt::format("{}:{}", datagram.sender_address, sender_port);
+  datagram.sender =
+      datagram.from.ss_family == AF_INET6 && datagram.sender_address.find(':') != std::string::npos
+          ? fmt::format("[{}]:{}", datagram.sender_address, sender_port)
+          : fmt::format("{}:{}", datagram.sender_address, sender_port);
   return datagram;
 }
 

@@ -17,8 +17,8 @@ namespace hatchlight::osc {
 struct Datagram {
   sockaddr_storage from = {};
   socklen_t from_length = 0;
-  std::string sender_address;  // numeric, as OscSettings::allow holds them
-  std::string sender;          // "127.0.0.1:57120", "[::1]:57120": for messages
+  std::string sender_address;       // numeric, as OscSettings::allow holds them
+  std::string sender;               // "127.0.0.1:57120", "[::1]:57120": for messages
   std::vector<std::uint8_t> bytes;  // at most receive()'s max_bytes of it
   std::size_t length = 0;           // the whole datagram's: more than bytes.size() when cut
 };

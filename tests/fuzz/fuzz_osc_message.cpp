@@ -22,8 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   control::Result<osc::OscCommand> command = osc::interpret(message.value());
   if (!command) {
-    for (const char c : osc::describe_rejection("127.0.0.1:1", message.value().address,
-                                                command.error())) {
+    for (const char c :
+         osc::describe_rejection("127.0.0.1:1", message.value().address, command.error())) {
       if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) {
         std::abort();
       }

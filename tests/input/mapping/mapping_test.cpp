@@ -355,8 +355,8 @@ TEST(ShippedConfig, LoadsAndDrivesTheDemoInputs) {
 }
 
 TEST(Mapping, AssignedValuesJoinTheStateAndTheKnobsGoOnFromThem) {
-  Mapping mapping = parse_ok(
-      "[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 5.0\n");
+  Mapping mapping =
+      parse_ok("[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\nstep = 5.0\n");
   // Show control set the knob's key and one no binding drives: both are the state now.
   EXPECT_EQ(mapping.assign({{"glow.enabled", true}, {"light.azimuth", 90.0}}),
             (Update{{"glow.enabled", true}, {"light.azimuth", 90.0}}));

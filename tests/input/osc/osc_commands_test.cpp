@@ -53,8 +53,7 @@ TEST(OscCommands, SetTakesKeyValuePairsAllOrNone) {
 TEST(OscCommands, FloatKeysTakeAnyNumber) {
   for (const OscArgument& value : {OscArgument{std::int32_t{12}}, OscArgument{std::int64_t{12}},
                                    OscArgument{12.0f}, OscArgument{12.0}}) {
-    EXPECT_EQ(set_of({"/hatchlight/light/elevation", {value}}),
-              (Update{{"light.elevation", 12.0}}))
+    EXPECT_EQ(set_of({"/hatchlight/light/elevation", {value}}), (Update{{"light.elevation", 12.0}}))
         << type_tag(value);
   }
   EXPECT_EQ(error_of({"/hatchlight/light/elevation", {std::string("12")}}).message,
@@ -95,9 +94,9 @@ TEST(OscCommands, OutOfRangeAndNonFiniteAreRefusedInTheSocketsWords) {
   const control::Error range = error_of({"/hatchlight/light/azimuth", {360.0f}});
   EXPECT_EQ(range.field, "light.azimuth");
   EXPECT_EQ(range.message, "out of range [0, 360): 360");
-  EXPECT_EQ(error_of({"/hatchlight/light/azimuth", {std::numeric_limits<double>::quiet_NaN()}})
-                .message,
-            "must be a finite number");
+  EXPECT_EQ(
+      error_of({"/hatchlight/light/azimuth", {std::numeric_limits<double>::quiet_NaN()}}).message,
+      "must be a finite number");
 }
 
 TEST(OscCommands, UnknownAddressesAndKeysAreNamed) {

@@ -27,10 +27,9 @@ TEST(OscDatagram, DecodesEveryTypeAValueComesFrom) {
   lo_message_add_false(message);
   control::Result<OscMessage> decoded = decode_datagram(wire("/hatchlight/set", message));
   ASSERT_TRUE(decoded.ok()) << decoded.error().message;
-  EXPECT_EQ(decoded.value(),
-            (OscMessage{"/hatchlight/set",
-                        {std::int32_t{-7}, std::int64_t{1LL << 40}, 1.5f, 2.25,
-                         std::string("map"), true, false}}));
+  EXPECT_EQ(decoded.value(), (OscMessage{"/hatchlight/set",
+                                         {std::int32_t{-7}, std::int64_t{1LL << 40}, 1.5f, 2.25,
+                                          std::string("map"), true, false}}));
 }
 
 TEST(OscDatagram, EncodeDecodeRoundTrip) {
@@ -42,8 +41,7 @@ TEST(OscDatagram, EncodeDecodeRoundTrip) {
 
 TEST(OscDatagram, RefusesWhatIsNoMessageOrCarriesNoValue) {
   const std::string garbage = "not osc at all";
-  EXPECT_EQ(decode_datagram({reinterpret_cast<const std::uint8_t*>(garbage.data()),
-                             garbage.size()})
+  EXPECT_EQ(decode_datagram({reinterpret_cast<const std::uint8_t*>(garbage.data()), garbage.size()})
                 .error()
                 .field,
             "datagram");
