@@ -76,8 +76,9 @@ void warn_if_camera_enabled(const std::string& config) {
 void warn_if_osc_enabled(const DeviceConfig& devices, const std::string& config) {
   if (devices.osc.enabled) {
     spdlog::warn(
-        "inputd: {}: [osc] is enabled, but this build has no OSC support (liblo was not found "
-        "when it was built); ignoring it",
+        "inputd: {}: [osc] is enabled, but this build has no OSC support (liblo-dev was missing "
+        "when it was configured); ignoring it: set [osc] enabled = false or rebuild with "
+        "liblo-dev installed",
         config);
   }
 }

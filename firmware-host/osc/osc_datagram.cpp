@@ -1,5 +1,6 @@
 #include "osc/osc_datagram.h"
 
+#include <cstddef>
 #include <cstring>
 #include <memory>
 #include <string_view>
@@ -18,19 +19,29 @@ struct MessageFree {
 };
 using MessagePtr = std::unique_ptr<std::remove_pointer_t<lo_message>, MessageFree>;
 
-control::Result<OscArgument> argument(char type, const lo_arg& value, std::size_t index) {
+// liblo's argv points 4-byte aligned into its copy of the message (OSC pads to 4), while lo_arg
+// holds 8-byte members: reading one through an lo_arg is a misaligned access (UBSan says so on
+// any message with an odd number of words before it). So each value is copied out as bytes.
+template <class T>
+T read_value(const std::byte* at) {
+  T value;
+  std::memcpy(&value, at, sizeof value);
+  return value;
+}
+
+control::Result<OscArgument> argument(char type, const std::byte* value, std::size_t index) {
   switch (type) {
     case LO_INT32:
-      return OscArgument{std::int32_t{value.i}};
+      return OscArgument{read_value<std::int32_t>(value)};
     case LO_INT64:
-      return OscArgument{std::int64_t{value.h}};
+      return OscArgument{read_value<std::int64_t>(value)};
     case LO_FLOAT:
-      return OscArgument{value.f};
+      return OscArgument{read_value<float>(value)};
     case LO_DOUBLE:
-      return OscArgument{value.d};
+      return OscArgument{read_value<double>(value)};
     case LO_STRING:
     case LO_SYMBOL:
-      return OscArgument{std::string(&value.s)};
+      return OscArgument{std::string(reinterpret_cast<const char*>(value))};
     case LO_TRUE:
       return OscArgument{true};
     case LO_FALSE:
@@ -70,7 +81,8 @@ control::Result<OscMessage> decode_datagram(std::span<const std::uint8_t> bytes)
   const int count = lo_message_get_argc(message.get());
   for (int i = 0; i < count; ++i) {
     const auto index = static_cast<std::size_t>(i);
-    control::Result<OscArgument> next = argument(types[i], *values[i], index);
+    control::Result<OscArgument> next =
+        argument(types[i], reinterpret_cast<const std::byte*>(values[i]), index);
     if (!next) return next.error();
     decoded.arguments.push_back(std::move(next).value());
   }

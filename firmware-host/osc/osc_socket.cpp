@@ -52,7 +52,14 @@ control::Result<OscSocket> OscSocket::open(const std::string& address, int port)
     return control::Error{"bind", "'" + address + "' is not a numeric IPv4 or IPv6 address"};
   }
   control::UniqueFd fd(socket(bound.ss_family, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
-  if (!fd.valid()) return control::Error{"bind", fmt::format("socket: {}", std::strerror(errno))};
+  if (!fd.valid()) {
+    // The shipped hatchlight-inputd.service allows no IP sockets until a drop-in says so.
+    const std::string hint = errno == EAFNOSUPPORT
+                                 ? " (under systemd: add AF_INET AF_INET6 to the unit's "
+                                   "RestrictAddressFamilies=, see deploy/README.md)"
+                                 : "";
+    return control::Error{"bind", fmt::format("socket: {}{}", std::strerror(errno), hint)};
+  }
   if (bind(fd.get(), reinterpret_cast<const sockaddr*>(&bound), length) != 0) {
     return control::Error{"port", fmt::format("cannot listen on {} port {}: {}", address, port,
                                               std::strerror(errno))};

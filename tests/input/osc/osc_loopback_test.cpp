@@ -6,6 +6,7 @@
 #include <lo/lo.h>
 
 #include <chrono>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -64,9 +65,11 @@ class Controller {
   static int collect(const char* path, const char* types, lo_arg** argv, int argc, lo_message,
                      void* self) {
     Reply reply{path, types, {}};
+    // Read as bytes: liblo's argv is 4-byte aligned, lo_arg needs 8 (see osc_datagram.cpp).
     for (int i = 0; i < argc; ++i) {
-      if (types[i] == 's') reply.strings.emplace_back(&argv[i]->s);
-      if (types[i] == 'f') reply.number = argv[i]->f;
+      const auto* at = reinterpret_cast<const char*>(argv[i]);
+      if (types[i] == 's') reply.strings.emplace_back(at);
+      if (types[i] == 'f') std::memcpy(&reply.number, at, sizeof reply.number);
     }
     static_cast<Controller*>(self)->replies.push_back(std::move(reply));
     return 0;
@@ -152,6 +155,14 @@ TEST_F(OscLoopbackTest, GetAndStatusAreAnsweredToTheSender) {
   EXPECT_EQ(controller_.replies[1].strings[1], "pcf.taps");
   EXPECT_EQ(controller_.replies[2].address, "/hatchlight/status");
   EXPECT_EQ(controller_.replies[2].strings, std::vector<std::string>{"renderer=connected"});
+}
+
+TEST_F(OscLoopbackTest, ATakenPortIsNamed) {
+  auto second = OscControl::open({.enabled = true, .port = daemon_.osc_port()});
+  ASSERT_FALSE(second.ok());
+  EXPECT_EQ(second.error().field, "osc.port");
+  EXPECT_NE(second.error().message.find("Address already in use"), std::string::npos)
+      << second.error().message;
 }
 
 }  // namespace
