@@ -312,6 +312,9 @@ void InputDaemon::assign(const control::Update& update, std::uint64_t t_ns) {
 std::vector<std::string> InputDaemon::status_fields() const {
   std::vector<std::string> fields{
       fmt::format("renderer={}", client_.connected() && link_.answered ? "connected" : "absent")};
+#ifdef HATCHLIGHT_HAVE_LIBLO
+  if (osc_) fields.push_back(fmt::format("osc_rejected={}", osc_->rejected()));
+#endif
   for (const control::DevicePresence& device : devices()) {
     fields.push_back(fmt::format("{}={}", device.name, device.connected ? "present" : "absent"));
   }

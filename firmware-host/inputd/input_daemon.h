@@ -113,7 +113,8 @@ class InputDaemon {
   void read_replies(short revents, std::uint64_t now_ns);
   // Absolute values from show control: into the mapped state; the changed keys become pending.
   void assign(const control::Update& update, std::uint64_t t_ns);
-  // What /hatchlight/status answers: renderer=connected|absent, then NAME=present|absent.
+  // What /hatchlight/status answers: renderer=connected|absent, osc_rejected=N (messages
+  // refused), then NAME=present|absent for each device.
   std::vector<std::string> status_fields() const;
   // Milliseconds until something is due (event, deadline, request or reconnect), at most
   // `max_wait`.

@@ -28,7 +28,6 @@ struct OscSettings {
   std::string bind = "127.0.0.1";
   int port = 9000;
   std::vector<std::string> allow = {"127.0.0.1"};  // as inet_ntop writes them
-  bool operator==(const OscSettings&) const = default;
 };
 
 // `root` is the whole file's reader; an absent [osc] gives the defaults.

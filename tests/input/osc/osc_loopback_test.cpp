@@ -137,6 +137,10 @@ TEST_F(OscLoopbackTest, AMessageMovesTheLightAndABadOneChangesNothing) {
   EXPECT_EQ(controller_.replies[0].strings,
             (std::vector<std::string>{"/hatchlight/light/azimuth", "light.azimuth",
                                       "out of range [0, 360): 400"}));
+  controller_.send("/hatchlight/status", "");
+  run_until([&] { return controller_.replies.size() == 2; });
+  EXPECT_EQ(controller_.replies[1].strings,
+            (std::vector<std::string>{"renderer=connected", "osc_rejected=1"}));
 }
 
 TEST_F(OscLoopbackTest, GetAndStatusAreAnsweredToTheSender) {
@@ -154,7 +158,8 @@ TEST_F(OscLoopbackTest, GetAndStatusAreAnsweredToTheSender) {
   ASSERT_EQ(controller_.replies[1].strings.size(), 3u);
   EXPECT_EQ(controller_.replies[1].strings[1], "pcf.taps");
   EXPECT_EQ(controller_.replies[2].address, "/hatchlight/status");
-  EXPECT_EQ(controller_.replies[2].strings, std::vector<std::string>{"renderer=connected"});
+  EXPECT_EQ(controller_.replies[2].strings,
+            (std::vector<std::string>{"renderer=connected", "osc_rejected=0"}));
 }
 
 TEST_F(OscLoopbackTest, ATakenPortIsNamed) {
