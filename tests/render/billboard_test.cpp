@@ -11,8 +11,6 @@
 namespace hatchlight::testing {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
 constexpr int kTreeId = 1, kFigureId = 2, kFloorId = 3;  // scene order + 1
 
 // A tree (axis) and a figure (screen) on a floor, lit from the side; `sprite` for both.

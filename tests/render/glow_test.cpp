@@ -10,8 +10,6 @@
 namespace hatchlight::testing {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
 constexpr int kSphereId = 1;
 
 std::string glow_scene(bool glows) {

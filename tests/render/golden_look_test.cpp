@@ -15,8 +15,6 @@
 namespace hatchlight::testing {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
 constexpr double kSigmaPx = 2.0;
 
 // The golden as tone in `style`'s ink and paper, rows bottom to top like GL read-backs.

@@ -8,6 +8,10 @@
 
 namespace hatchlight::testing {
 
+// The look tests' frame: small enough for llvmpipe, large enough for strokes and outlines.
+constexpr int kWidth = 320;
+constexpr int kHeight = 180;
+
 struct InkedFrame {
   std::vector<uint8_t> rgba;
   std::vector<float> tone;        // rendered, 0 ink ... 1 paper (npr::tone_of_rgba)

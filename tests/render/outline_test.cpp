@@ -8,9 +8,6 @@
 namespace hatchlight::testing {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
-
 // Pixels where `with` differs from `without` (the outline's own).
 Mask difference(const InkedFrame& with, const InkedFrame& without, int width, int height) {
   Mask mask{width, height, std::vector<unsigned char>(size_t(width) * size_t(height), 0)};

@@ -7,8 +7,6 @@
 namespace hatchlight::testing {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
 constexpr int kBins = 5;
 constexpr size_t kMinBinPixels = 150;
 

@@ -15,9 +15,6 @@
 namespace hatchlight::testing {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
-
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
   std::stringstream text;

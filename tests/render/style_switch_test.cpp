@@ -10,9 +10,6 @@
 namespace hatchlight::testing {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
-
 // Dominant orientation (radians, mod pi) of tone gradients on the disc in front of the knot
 // (the bottom quarter of the frame): the structure tensor's principal direction,
 // perpendicular to the strokes. (Over the knot strokes run every way.)

@@ -11,8 +11,6 @@
 namespace hatchlight::testing {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
 constexpr int kFrames = 6;
 constexpr double kAzimuthStepDeg = 0.5;  // a visitor turning the knob slowly
 constexpr float kInkedTone = 0.5f;
