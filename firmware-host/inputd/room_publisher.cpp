@@ -1,7 +1,6 @@
 #include "inputd/room_publisher.h"
 
 #include <algorithm>
-#include <random>
 
 #include <spdlog/spdlog.h>
 
@@ -21,17 +20,12 @@ room::LinkSettings link_settings(const room::MqttSettings& settings) {
                                  "hatchlight-inputd-" + settings.exhibit + "-" + settings.name);
 }
 
-std::uint64_t random_session() {
-  std::random_device device;
-  return (static_cast<std::uint64_t>(device()) << 32) ^ device();
-}
-
 }  // namespace
 
 RoomPublisher::RoomPublisher(const room::MqttSettings& settings)
     : topic_(room::control_topic(settings.prefix, settings.exhibit)),
       origin_(settings.name),
-      session_(random_session()),
+      session_(room::random_session()),
       pace_(control::RateLimiter::one_per(kMinRoomPublishInterval, control::monotonic_ns())),
       link_(link_settings(settings)) {
   spdlog::info("inputd: publishing the controls of exhibit '{}' to {} as origin '{}'",

@@ -106,15 +106,10 @@ void print_fields(const Reply& reply) {
 }
 
 void run_set(const CtlOptions& options) {
-  Request request{.command = Command::Set};
-  for (const std::string& token : options.assignments) {
-    control::Result<control::Assignment> assignment = control::parse_assignment(token);
-    if (!assignment) {
-      fail(kExitErrorReply, assignment.error().field + ": " + assignment.error().message);
-    }
-    request.assignments.push_back(std::move(assignment).value());
-  }
-  print_fields(exchange(options, std::move(request)).reply);
+  const std::vector<std::string_view> pairs(options.assignments.begin(), options.assignments.end());
+  control::Result<Request> request = control::parse_set_arguments(pairs);
+  if (!request) fail(kExitErrorReply, request.error().field + ": " + request.error().message);
+  print_fields(exchange(options, std::move(request).value()).reply);
 }
 
 void run_get(const CtlOptions& options) {
@@ -158,7 +153,8 @@ void add_ctl_command(CLI::App& app) {
       ->check(CLI::Range(1, 600000));
   ctl->require_subcommand(1);
 
-  CLI::App* set = ctl->add_subcommand("set", "set control values, e.g. light.azimuth=35");
+  CLI::App* set = ctl->add_subcommand(
+      "set", "set control values, e.g. light.azimuth=35; scene=NAME|PATH shows another scene");
   set->add_option("assignments", options->assignments, "KEY=VALUE pairs")->required();
   set->callback([options] { run_set(*options); });
 

@@ -3,7 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <functional>
 #include <iomanip>
+#include <memory>
 #include <iostream>
 #include <map>
 #include <string>
@@ -13,6 +16,7 @@
 
 #include "control/util/monotonic_clock.h"
 #include "control/room/mosquitto_link.h"
+#include "control/protocol.h"
 #include "control/room/mqtt_settings.h"
 #include "control/room/room_payload.h"
 #include "control/room/room_topics.h"
@@ -25,7 +29,10 @@ namespace {
 namespace room = control::room;
 
 constexpr int kExitNoKiosks = 1;
+constexpr int kExitBadRequest = 1;  // a set the kiosks would refuse: nothing is published
 constexpr int kExitNoBroker = 2;
+// How long `room set` waits for the broker to acknowledge its message once connected.
+constexpr std::uint64_t kPublishAckTimeoutMs = 5000;
 constexpr std::uint64_t kNsPerMs = 1'000'000;
 // The columns printed, in order; the rest of a kiosk's status is left out.
 const std::vector<std::string> kColumns = {"fps",   "frame_ms_p95", "technique", "latency_ms_p99",
@@ -39,6 +46,8 @@ struct RoomOptions {
   std::string username;
   std::string password_file;
   std::string exhibit;
+  std::vector<std::string> kiosks;  // --kiosk: list only these
+  std::vector<std::string> pairs;   // room set: K=V ... [EXHIBIT]
   int connect_timeout_ms = 5000;
   int wait_ms = 1000;  // after connecting, how long retained statuses may take to arrive
 };
@@ -94,6 +103,24 @@ room::MqttSettings settings_from(const RoomOptions& options) {
   return settings;
 }
 
+// Polls `link` until `done()` or `deadline_ns`, handing each message that arrives to
+// `on_message`; false at the deadline.
+bool pump_until(
+    room::MosquittoLink& link, std::uint64_t deadline_ns, const std::function<bool()>& done,
+    const std::function<void(room::InboundMessage&)>& on_message = [](room::InboundMessage&) {}) {
+  for (;;) {
+    if (done()) return true;
+    const std::uint64_t now = control::monotonic_ns();
+    if (now >= deadline_ns) return false;
+    std::vector<pollfd> fds;
+    link.append_poll_fds(fds);
+    const int left_ms = static_cast<int>((deadline_ns - now) / kNsPerMs) + 1;
+    const int link_ms = link.poll_timeout_ms();
+    poll(fds.data(), fds.size(), link_ms < 0 ? left_ms : std::min(link_ms, left_ms));
+    for (room::InboundMessage& message : link.service(fds)) on_message(message);
+  }
+}
+
 void print_room(const std::map<std::string, room::InboundMessage>& statuses,
                 const std::string& topic) {
   if (statuses.empty()) fail(kExitNoKiosks, "no kiosk has reported on " + topic);
@@ -128,50 +155,116 @@ void print_room(const std::map<std::string, room::InboundMessage>& statuses,
   }
 }
 
+// A link to the broker as `ctl room`, connected; exits when there is no broker.
+std::unique_ptr<room::MosquittoLink> connect(const RoomOptions& options,
+                                             const room::MqttSettings& settings,
+                                             room::LinkSettings link_settings) {
+  // The link's connect/retry lines are for services' journals; ctl prints its own errors.
+  spdlog::set_level(spdlog::level::err);
+  std::unique_ptr<room::MosquittoLink> link;
+  try {
+    link = std::make_unique<room::MosquittoLink>(std::move(link_settings));
+  } catch (const std::runtime_error& error) {
+    fail(kExitNoBroker, error.what());
+  }
+  const std::uint64_t deadline =
+      control::monotonic_ns() + std::uint64_t(options.connect_timeout_ms) * kNsPerMs;
+  if (!pump_until(*link, deadline, [&] { return link->connected(); })) {
+    fail(kExitNoBroker, "no answer from the broker " + settings.host + ":" +
+                            std::to_string(settings.port) + " within " +
+                            std::to_string(options.connect_timeout_ms) + " ms");
+  }
+  return link;
+}
+
 void run_room(const RoomOptions& options) {
   const room::MqttSettings settings = settings_from(options);
+  for (const std::string& kiosk : options.kiosks) {
+    if (std::optional<control::Error> error = room::check_name("--kiosk", kiosk)) {
+      fail(kExitNoBroker, error->field + ": " + error->message);
+    }
+  }
   const std::string filter = room::status_filter(settings.prefix, settings.exhibit);
   room::LinkSettings link_settings =
       room::link_settings_for(settings, "hatchlight-ctl-room-" + std::to_string(getpid()));
   link_settings.subscriptions = {filter};
   link_settings.max_payload_bytes = room::kMaxStatusPayloadBytes;
-  // The link's connect/retry lines are for services' journals; ctl prints its own errors.
-  spdlog::set_level(spdlog::level::err);
-  std::optional<room::MosquittoLink> link;
-  try {
-    link.emplace(std::move(link_settings));
-  } catch (const std::runtime_error& error) {
-    fail(kExitNoBroker, error.what());
-  }
+  std::unique_ptr<room::MosquittoLink> link = connect(options, settings, std::move(link_settings));
   std::map<std::string, room::InboundMessage> statuses;
-  const std::uint64_t start = control::monotonic_ns();
-  const std::uint64_t connect_deadline =
-      start + std::uint64_t(options.connect_timeout_ms) * kNsPerMs;
-  std::uint64_t done_at = 0;  // set once connected
-  for (;;) {
-    const std::uint64_t now = control::monotonic_ns();
-    if (done_at == 0 && link->connected())
-      done_at = now + std::uint64_t(options.wait_ms) * kNsPerMs;
-    if (done_at != 0 && now >= done_at) break;
-    if (done_at == 0 && now >= connect_deadline) {
-      fail(kExitNoBroker, "no answer from the broker " + settings.host + ":" +
-                              std::to_string(settings.port) + " within " +
-                              std::to_string(options.connect_timeout_ms) + " ms");
-    }
-    std::vector<pollfd> fds;
-    link->append_poll_fds(fds);
-    int timeout_ms = link->poll_timeout_ms();
-    const std::uint64_t until = done_at != 0 ? done_at : connect_deadline;
-    const int left_ms = static_cast<int>((until - std::min(until, now)) / kNsPerMs) + 1;
-    timeout_ms = timeout_ms < 0 ? left_ms : std::min(timeout_ms, left_ms);
-    poll(fds.data(), fds.size(), timeout_ms);
-    for (room::InboundMessage& message : link->service(fds)) {
-      std::optional<std::string> kiosk =
-          room::kiosk_of_status_topic(settings.prefix, settings.exhibit, message.topic);
-      if (kiosk && !message.payload.empty()) statuses[*kiosk] = std::move(message);
-    }
-  }
+  const auto wanted = [&options](const std::string& kiosk) {
+    return options.kiosks.empty() ||
+           std::find(options.kiosks.begin(), options.kiosks.end(), kiosk) != options.kiosks.end();
+  };
+  const std::uint64_t done_at =
+      control::monotonic_ns() + std::uint64_t(options.wait_ms) * kNsPerMs;
+  pump_until(
+      *link, done_at, [] { return false; },
+      [&](room::InboundMessage& message) {
+        std::optional<std::string> kiosk =
+            room::kiosk_of_status_topic(settings.prefix, settings.exhibit, message.topic);
+        if (kiosk && wanted(*kiosk) && !message.payload.empty()) {
+          statuses[*kiosk] = std::move(message);
+        }
+      });
   print_room(statuses, filter);
+  std::string missing;
+  for (const std::string& kiosk : options.kiosks) {
+    if (!statuses.contains(kiosk)) missing += (missing.empty() ? "'" : ", '") + kiosk + "'";
+  }
+  if (!missing.empty()) fail(kExitNoKiosks, "no status from " + missing + " on " + filter);
+}
+
+// The sender's name in the room: "ctl-" and this machine's name, as a topic-level name.
+std::string ctl_origin() {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  std::string origin = std::string("ctl-") + host;
+  for (char& c : origin) {
+    const bool name_char = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' ||
+                           c == '-';
+    if (!name_char) c = '_';
+  }
+  origin.resize(std::min(origin.size(), room::kMaxNameBytes));
+  return origin;
+}
+
+// `room set K=V ... [EXHIBIT]`: one control message, as the input daemon would publish it, to
+// the kiosks connected now (not retained: the daemon's retained full state stays what a kiosk
+// that starts later gets).
+void run_room_set(RoomOptions options) {
+  std::vector<std::string> pairs = options.pairs;
+  if (!pairs.empty() && pairs.back().find('=') == std::string::npos) {
+    options.exhibit = pairs.back();
+    pairs.pop_back();
+  }
+  if (!options.kiosks.empty()) {
+    fail(kExitBadRequest,
+         "--kiosk: a set goes to the whole exhibit (every kiosk of it follows one control topic)");
+  }
+  const std::vector<std::string_view> views(pairs.begin(), pairs.end());
+  control::Result<control::Request> request = control::parse_set_arguments(views);
+  if (!request) fail(kExitBadRequest, request.error().field + ": " + request.error().message);
+  room::ControlMessage message{ctl_origin(), room::random_session(), std::move(request).value()};
+  message.request.seq = 1;
+  message.request.t_ns = control::monotonic_ns();
+  const std::string payload = room::encode_control_payload(message);
+  // What a kiosk would refuse (a path for scene=, an over-long payload) is refused here,
+  // with the kiosk's field and words, before anything is published.
+  if (control::Result<room::ControlMessage> parsed = room::parse_control_payload(payload); !parsed) {
+    fail(kExitBadRequest, parsed.error().field + ": " + parsed.error().message);
+  }
+  const room::MqttSettings settings = settings_from(options);
+  const std::string topic = room::control_topic(settings.prefix, settings.exhibit);
+  std::unique_ptr<room::MosquittoLink> link = connect(
+      options, settings,
+      room::link_settings_for(settings, "hatchlight-ctl-room-" + std::to_string(getpid())));
+  link->publish_live(topic, payload);
+  if (!pump_until(*link, control::monotonic_ns() + kPublishAckTimeoutMs * kNsPerMs,
+                  [&] { return link->idle(); })) {
+    fail(kExitNoBroker, "the broker did not acknowledge the message within " +
+                            std::to_string(kPublishAckTimeoutMs) + " ms");
+  }
+  std::cout << "published to " << topic << ": " << payload << "\n";
 }
 
 }  // namespace
@@ -194,8 +287,20 @@ void add_ctl_room_command(CLI::App& ctl) {
       ->add_option("--wait-ms", options->wait_ms, "how long to collect statuses after connecting")
       ->capture_default_str()
       ->check(CLI::Range(1, 60000));
+  room_command->add_option("--kiosk", options->kiosks,
+                           "list only this kiosk (repeat for more); exit 1 if one has not reported");
   room_command->add_option("exhibit", options->exhibit, "the exhibit (default: the config's)");
-  room_command->callback([options] { run_room(*options); });
+  CLI::App* set = room_command->add_subcommand(
+      "set", "publish K=V ... (and scene=NAME) to every kiosk of the exhibit, as the daemon does");
+  set->add_option("pairs", options->pairs, "KEY=VALUE ... [EXHIBIT]")->required();
+  set->fallthrough();  // --broker, --config ... after `set` too
+  room_command->callback([options, set] {
+    if (set->parsed()) {
+      run_room_set(*options);
+    } else {
+      run_room(*options);
+    }
+  });
 }
 
 }  // namespace hatchlight::app

@@ -5,6 +5,8 @@
 #include <optional>
 #include <system_error>
 
+#include "control/scene_reference.h"
+
 namespace hatchlight::control {
 
 namespace {
@@ -61,6 +63,12 @@ std::optional<Command> parse_command(std::string_view name) {
   return std::nullopt;
 }
 
+// "scene=": a set's scene pair, the one pair that is not a vocabulary key.
+const std::string& scene_prefix() {
+  static const std::string prefix = std::string(kSceneField) + "=";
+  return prefix;
+}
+
 bool device_name_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
          c == '_' || c == '-';
@@ -92,6 +100,13 @@ std::optional<Error> parse_arguments(Request& request, std::span<const std::stri
     case Command::Set:
       if (args.empty()) return Error{"arguments", "set needs at least one key=value"};
       for (std::string_view token : args) {
+        if (token.starts_with(scene_prefix())) {
+          if (request.scene) return Error{std::string(kSceneField), "key given twice"};
+          const std::string_view reference = token.substr(scene_prefix().size());
+          if (std::optional<Error> error = check_scene_reference(reference)) return error;
+          request.scene = std::string(reference);
+          continue;
+        }
         Result<Assignment> assignment = parse_assignment(token);
         if (!assignment) return assignment.error();
         for (const Assignment& earlier : request.assignments) {
@@ -201,6 +216,7 @@ std::string encode_request(const Request& request) {
   std::string line = std::string(kProtocolVersion) + " " + std::to_string(request.seq) + " " +
                      std::to_string(request.t_ns) + " " +
                      std::string(command_name(request.command));
+  if (request.command == Command::Set && request.scene) line += " " + scene_prefix() + *request.scene;
   if (request.command == Command::Set && !request.assignments.empty()) {
     line += " " + encode_update(request.assignments);
   }
@@ -213,6 +229,12 @@ std::string encode_request(const Request& request) {
     }
   }
   return line;
+}
+
+Result<Request> parse_set_arguments(std::span<const std::string_view> pairs) {
+  Request request{.command = Command::Set};
+  if (std::optional<Error> error = parse_arguments(request, pairs)) return *error;
+  return request;
 }
 
 Reply Reply::ok(std::uint64_t seq, std::vector<ReplyField> fields) {

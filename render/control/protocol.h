@@ -3,7 +3,7 @@
 // Parsing and encoding are pure (string in, struct or Error out) and inverse to each other:
 // parse_request(encode_request(r)) == r for every valid r, and likewise for replies.
 //
-//   request:  hatchlight/1 <seq> <t_ns> set k=v [k=v ...]
+//   request:  hatchlight/1 <seq> <t_ns> set [scene=NAME|PATH] k=v [k=v ...]
 //             hatchlight/1 <seq> <t_ns> get k [k ...]
 //             hatchlight/1 <seq> <t_ns> status
 //             hatchlight/1 <seq> <t_ns> screenshot
@@ -12,12 +12,17 @@
 //             error <seq> <field> <message>
 //             png <seq> <nbytes>        followed by exactly nbytes of PNG data
 //
+// set scene=NAME|PATH: shows another scene (control/scene_reference.h); it loads beside the
+// shown one, and the reply comes once it is shown (`ok <seq> scene=NAME`) or failed to load
+// (`error <seq> scene <why>`, the shown scene stays). The set's other pairs apply at once.
 // devices: the sender's configured input devices and whether each is open now, the whole list
 // each time (it replaces what that connection said before); `ctl status` shows them.
 // seq: uint64 chosen by the client, echoed in the reply. t_ns: CLOCK_MONOTONIC nanoseconds of
 // the input that caused the request (0 when none), so latency can be measured end to end.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,6 +54,7 @@ struct Request {
   std::uint64_t t_ns = 0;
   Command command = Command::Status;
   Update assignments = {};                   // Set: validated against the vocabulary, no key twice
+  std::optional<std::string> scene = {};     // Set: scene=NAME|PATH, checked as a reference
   std::vector<std::string> keys = {};        // Get: vocabulary keys
   std::vector<DevicePresence> devices = {};  // Devices: no name twice
   bool operator==(const Request&) const = default;
@@ -67,6 +73,10 @@ struct RequestError {
 Result<Request, RequestError> parse_request(std::string_view line);
 // Without the trailing '\n'.
 std::string encode_request(const Request& request);
+
+// The pairs of a set as a Set request (seq and t_ns 0): the same checks as parse_request, for
+// command lines (`hatchlight ctl set`, `ctl room set`).
+Result<Request> parse_set_arguments(std::span<const std::string_view> pairs);
 
 struct ReplyField {
   std::string key;

@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "kiosk/auto_technique.h"
+#include "control/scene_reference.h"
 #include "control/util/monotonic_clock.h"
 #include "frame/frame_settings.h"
 #include "scene/scene_controls.h"
@@ -58,7 +59,8 @@ KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
         return server_options;
       }()),
       attract_(options_.config.attract, control::monotonic_ns()),
-      started_ns_(control::monotonic_ns()) {
+      started_ns_(control::monotonic_ns()),
+      shown_scene_(options_.config.scene) {
   if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
   if (options_.config.mqtt.enabled) room_.emplace(options_.config.mqtt);
   choose_auto_technique(*exhibit_.renderer, options_.config.auto_technique);
@@ -71,19 +73,26 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
       control::Result<control::ChangeSet> changes = exhibit_.controls.apply(request.assignments);
       if (!changes) return control::Reply::failure(request.seq, changes.error());
       exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
-      if (!changes.value().empty()) {
+      if (!changes.value().empty() || request.scene) {
         if (attract_.drifting()) spdlog::info("attract mode: input, the light stops drifting");
         attract_.on_input(control::monotonic_ns());
-        if (request.t_ns != 0) {
-          if (frame::input_time_counts(request.t_ns, control::monotonic_ns())) {
-            input_times_ns_.push_back(request.t_ns);
-          } else {
-            stats_.add_ignored_input();  // stamped by a clock far off: applied, not timed
-          }
-          if (room_) room_->local_change(changes.value());
-        }
       }
-      return control::Reply::ok(request.seq);
+      if (!changes.value().empty() && request.t_ns != 0) {
+        if (frame::input_time_counts(request.t_ns, control::monotonic_ns())) {
+          input_times_ns_.push_back(request.t_ns);
+        } else {
+          stats_.add_ignored_input();  // stamped by a clock far off: applied, not timed
+        }
+        if (room_) room_->local_change(changes.value());
+      }
+      if (!request.scene) return control::Reply::ok(request.seq);
+      scene_set_at_run_time_ = true;
+      if (!scene_load_ && *request.scene == shown_scene_) {
+        return control::Reply::ok(request.seq, {{"scene", shown_scene_}});
+      }
+      request_scene(*request.scene,
+                    {SceneSource::Socket, {{client, request.seq}}, request.assignments});
+      return std::nullopt;  // answered once the scene is shown or failed to load
     }
     case control::Command::Get:
       return control::Reply::ok(request.seq,
@@ -103,6 +112,9 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
 void KioskLoop::on_disconnect(control::ClientId client) {
   std::erase_if(screenshots_, [client](const PendingScreenshot& s) { return s.client == client; });
   devices_.erase(client);
+  for (SceneRequest* request : {&scene_load_request_, &queued_scene_request_}) {
+    std::erase_if(request->askers, [client](const SceneAsker& a) { return a.client == client; });
+  }
 }
 
 std::string KioskLoop::unavailable_field() const {
@@ -139,7 +151,7 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"clients_output_bytes", fmt::format("{}", server_.output_bytes())},
       {"devices", devices_field()},
       {"platform", std::string(exhibit_.display->name())},
-      {"scene", options_.config.scene},
+      {"scene", shown_scene_},
       {"scene_loading", scene_load_ ? scene_load_->scene_name() : "none"},
       {"attract", attract_.drifting()             ? "drifting"
                   : attract_.settings().enabled() ? "waiting"
@@ -200,33 +212,57 @@ void KioskLoop::advance_scene_load() {
     spdlog::info("reload: scene '{}' is superseded by '{}'", scene_load_->scene_name(),
                  *queued_scene_);
     const std::string next = *std::exchange(queued_scene_, std::nullopt);
+    answer_scene(scene_load_request_, "superseded by '" + next + "' before it was shown");
     scene_load_.reset();
-    request_scene(next);
+    request_scene(next, std::exchange(queued_scene_request_, {}));
     return;
   }
+  const bool reload = scene_load_request_.source == SceneSource::Reload;
   try {
     if (!scene_load_->step()) return;
   } catch (const std::exception& error) {
-    spdlog::error("reload: {}; keeping scene '{}'", error.what(), options_.config.scene);
+    spdlog::error("{}: {}; keeping scene '{}'", reload ? "reload" : "scene", error.what(),
+                  shown_scene_);
+    answer_scene(scene_load_request_,
+                 std::string(error.what()) + "; keeping scene '" + shown_scene_ + "'");
     scene_load_.reset();
     return;
   }
   spdlog::info(
-      "reload: exhibit.scene {} -> {} (loaded in {:.2f} s; {} frames drawn meanwhile; longest "
-      "piece on the frame loop {:.0f} ms)",
-      options_.config.scene, scene_load_->scene_name(),
+      "{} {} -> {} (loaded in {:.2f} s; {} frames drawn meanwhile; longest piece on the frame "
+      "loop {:.0f} ms)",
+      reload ? "reload: exhibit.scene" : "scene:", shown_scene_, scene_load_->scene_name(),
       double(control::monotonic_ns() - scene_load_started_ns_) / 1e9, frames_while_loading_,
       scene_load_->longest_step_ms());
-  options_.config.scene = scene_load_->scene_name();
+  shown_scene_ = scene_load_->scene_name();
 #ifdef HATCHLIGHT_HAVE_MIXED
   plate_feed_.reset();  // it reads the old scene
   plate_feed_failed_ = false;
 #endif
   exhibit_.renderer = scene_load_->take_renderer();
   exhibit_.controls = scene_load_->take_controls();
+  // Checked when the set was parsed; over the new scene's own [controls], as a set would be.
+  (void)exhibit_.controls.apply(scene_load_request_.carried);
   choose_auto_technique(*exhibit_.renderer, options_.config.auto_technique);
   scene_load_.reset();
   input_times_ns_.clear();
+  answer_scene(scene_load_request_, std::nullopt);
+}
+
+void KioskLoop::answer_scene(SceneRequest& request, const std::optional<std::string>& why_not) {
+  for (const SceneAsker& asker : request.askers) {
+    server_.send_reply(asker.client,
+                       why_not ? control::Reply::failure(
+                                     asker.seq, {std::string(control::kSceneField), *why_not})
+                               : control::Reply::ok(asker.seq, {{"scene", shown_scene_}}));
+  }
+  request = {};
+}
+
+void KioskLoop::join_scene_request(SceneRequest& into, SceneRequest request) {
+  into.source = request.source;
+  into.askers.insert(into.askers.end(), request.askers.begin(), request.askers.end());
+  into.carried.insert(into.carried.end(), request.carried.begin(), request.carried.end());
 }
 
 void KioskLoop::reload() {
@@ -252,7 +288,15 @@ void KioskLoop::reload() {
       spdlog::info("reload: {} {} -> {}", change.field, change.before, change.after);
     }
   }
-  request_scene(next.scene);
+  // A scene set at run time stays unless the file now names another one.
+  if (next.scene != current.scene || !scene_set_at_run_time_) {
+    scene_set_at_run_time_ = false;
+    request_scene(next.scene, {});
+  } else if (next.scene != shown_scene_) {
+    spdlog::info("reload: exhibit.scene unchanged; keeping scene '{}' (set at run time)",
+                 shown_scene_);
+  }
+  current.scene = next.scene;
   if (next.idle_timeout_s != current.idle_timeout_s) {
     current.idle_timeout_s = next.idle_timeout_s;
     server_.set_idle_timeout(std::chrono::seconds(current.idle_timeout_s));
@@ -266,28 +310,43 @@ void KioskLoop::reload() {
   choose_auto_technique(*exhibit_.renderer, current.auto_technique);
 }
 
-void KioskLoop::request_scene(const std::string& name) {
+void KioskLoop::request_scene(const std::string& name, SceneRequest request) {
   if (scene_load_) {
     if (name == scene_load_->scene_name()) {
+      if (queued_scene_) {
+        answer_scene(queued_scene_request_, "superseded by '" + name + "' before it was shown");
+      }
       queued_scene_.reset();
+      join_scene_request(scene_load_request_, std::move(request));
     } else if (queued_scene_ != name) {
       spdlog::info("reload: scene '{}' is still loading; once it is read, {}",
                    scene_load_->scene_name(),
-                   name == options_.config.scene ? "it is dropped and '" + name + "' stays"
-                                                 : "'" + name + "' loads instead");
+                   name == shown_scene_ ? "it is dropped and '" + name + "' stays"
+                                        : "'" + name + "' loads instead");
+      if (queued_scene_) {
+        answer_scene(queued_scene_request_, "superseded by '" + name + "' before it was shown");
+      }
       queued_scene_ = name;
+      queued_scene_request_ = std::move(request);
+    } else {
+      join_scene_request(queued_scene_request_, std::move(request));
     }
     return;
   }
-  if (name == options_.config.scene) return;
-  spdlog::info("reload: loading scene '{}' beside '{}'", name, options_.config.scene);
+  if (name == shown_scene_) {
+    answer_scene(request, std::nullopt);
+    return;
+  }
+  spdlog::info("reload: loading scene '{}' beside '{}'", name, shown_scene_);
   try {
     scene_load_.emplace(name, options_.scene_overrides, exhibit_.display->width_px(),
                         exhibit_.display->height_px());
   } catch (const std::exception& error) {  // no thread or eventfd to spare
-    spdlog::error("reload: {}; keeping scene '{}'", error.what(), options_.config.scene);
+    spdlog::error("reload: {}; keeping scene '{}'", error.what(), shown_scene_);
+    answer_scene(request, std::string(error.what()) + "; keeping scene '" + shown_scene_ + "'");
     return;
   }
+  scene_load_request_ = std::move(request);
   scene_load_started_ns_ = control::monotonic_ns();
   frames_while_loading_ = 0;
 }
@@ -295,21 +354,36 @@ void KioskLoop::request_scene(const std::string& name) {
 // A network update was validated and ordered by the room member; it is applied like a socket
 // `set`. Its t_ns is the sender's clock (another machine), so latency counts from arrival.
 void KioskLoop::service_room(const std::vector<pollfd>& fds) {
-  for (const control::Update& update : room_->service(fds)) {
-    control::Result<control::ChangeSet> changes = exhibit_.controls.apply(update);
+  for (control::Request& update : room_->service(fds)) {
+    control::Result<control::ChangeSet> changes = exhibit_.controls.apply(update.assignments);
     if (!changes) {
       spdlog::error("mqtt: update rejected: {}: {}; state unchanged", changes.error().field,
                     changes.error().message);
       continue;
     }
     exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
-    if (changes.value().empty()) continue;
+    if (changes.value().empty() && !update.scene) continue;
     if (attract_.drifting()) spdlog::info("attract mode: input, the light stops drifting");
     attract_.on_input(control::monotonic_ns());
-    input_times_ns_.push_back(control::monotonic_ns());
+    if (!changes.value().empty()) input_times_ns_.push_back(control::monotonic_ns());
+    if (update.scene) {
+      scene_set_at_run_time_ = true;
+      request_scene(*update.scene, {SceneSource::Room, {}, std::move(update.assignments)});
+    }
   }
   const uint64_t now = control::monotonic_ns();
   if (room_->status_due(now)) room_->publish_status(status_fields(), now);
+}
+
+// Attract mode: nobody touched a control for a while, so the scenes of [attract] scenes take
+// turns.
+void KioskLoop::rotate_scene() {
+  const std::optional<std::string> next = attract_.scene_due(control::monotonic_ns(), shown_scene_);
+  if (!next) return;
+  spdlog::info("attract mode: idle, scene '{}' after {} min of '{}'", *next,
+               attract_.settings().dwell_minutes, shown_scene_);
+  scene_set_at_run_time_ = true;
+  request_scene(*next, {SceneSource::Attract, {}, {}});
 }
 
 // Attract mode: nobody touched a control for a while, so the light drifts round.
@@ -414,6 +488,7 @@ int KioskLoop::run() {
                            std::int64_t(control::monotonic_ns()));
 #endif
     drift_light();
+    rotate_scene();
     service_.ping_if_due();
     if (exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame()) draw_frame();
     if (!exhibit_.renderer->has_stale_passes()) answer_screenshots();

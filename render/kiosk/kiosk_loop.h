@@ -48,14 +48,34 @@ class KioskLoop final : public control::RequestHandler {
  private:
   void draw_frame();
   void reload();
-  // The one way to ask for another scene (SIGHUP's exhibit.scene; a `set scene=` key would call
-  // it too): it loads beside the shown one. While a load runs, the newest request waits for it
-  // to finish and then replaces it (the worker cannot be stopped mid-read, and never more than
-  // one runs: memory holds the shown scene and one new one); asking for the shown scene drops
-  // the running load when it is done.
-  void request_scene(const std::string& name);
+  // A client waiting for the answer to its `set scene=`: the reply comes once that scene is
+  // shown, failed to load, or was superseded by a newer request.
+  struct SceneAsker {
+    control::ClientId client;
+    uint64_t seq;
+  };
+  enum class SceneSource { Reload, Socket, Room, Attract };  // who asked, for the log
+  struct SceneRequest {
+    SceneSource source = SceneSource::Reload;
+    std::vector<SceneAsker> askers;
+    // The pairs of the `set` that asked for the scene: applied at once to the shown scene, and
+    // again over the new one's own [controls] when it is swapped in.
+    control::Update carried;
+  };
+  // The one way to ask for another scene (SIGHUP's exhibit.scene, `set scene=` on the socket or
+  // the room, the attract rotation): it loads beside the shown one. While a load runs, the
+  // newest request waits for it to finish and then replaces it (the worker cannot be stopped
+  // mid-read, and never more than one runs: memory holds the shown scene and one new one);
+  // asking for the shown scene drops the running load when it is done. `askers` are answered
+  // when this request ends.
+  void request_scene(const std::string& name, SceneRequest request);
   // One piece of a pending scene load; swaps the new scene in when it is complete.
   void advance_scene_load();
+  // Answers the request's askers: ok with the scene shown, or why not (field `scene`).
+  void answer_scene(SceneRequest& request, const std::optional<std::string>& why_not);
+  // Merges `request` into `into` (both ask for the same scene).
+  static void join_scene_request(SceneRequest& into, SceneRequest request);
+  void rotate_scene();  // attract mode: the next scene of [attract] scenes when its turn came
   void drift_light();
   void answer_screenshots();
   std::vector<control::ReplyField> status_fields() const;
@@ -87,8 +107,14 @@ class KioskLoop final : public control::RequestHandler {
   std::vector<PendingScreenshot> screenshots_;
   // What each connected input daemon last said about its devices; gone with the connection.
   std::map<control::ClientId, std::vector<control::DevicePresence>> devices_;
+  std::string shown_scene_;                  // name or path of the scene on screen
+  // The shown scene came from `set scene=` or the rotation, not from exhibit.scene: a reload
+  // that leaves exhibit.scene as it was keeps it.
+  bool scene_set_at_run_time_ = false;
   std::optional<SceneLoad> scene_load_;      // a reload's new scene, loading beside the old
+  SceneRequest scene_load_request_;
   std::optional<std::string> queued_scene_;  // asked for while scene_load_ ran: loaded after it
+  SceneRequest queued_scene_request_;
   uint64_t scene_load_started_ns_ = 0;
   int frames_while_loading_ = 0;  // drawn with the old scene during the load, for the log
   std::vector<std::string> techniques_shown_;

@@ -2,7 +2,9 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include "control/scene_reference.h"
 #include "control/util/toml_reader.h"
+#include "scene/scene.h"
 
 namespace hatchlight::app {
 namespace {
@@ -14,6 +16,39 @@ constexpr Range<int> kDisplaySidePx{16, 8192};
 // [control] idle_timeout_s: above the input daemon's 10 s heartbeat with room to spare, and at
 // most an hour, past which a silent connection holding a slot is a lockout.
 constexpr Range<int> kIdleTimeoutS{15, 3600};
+// [attract] dwell_minutes: a scene change is a load (seconds for a heavy scene), so at least a
+// minute between two; at most a day, past which the rotation would never be seen.
+constexpr Range<double> kDwellMinutes{1.0, 24.0 * 60.0};
+// [attract] scenes: more would not be seen in a day at the shortest dwell anyway.
+constexpr std::size_t kMaxAttractScenes = 64;
+
+// [attract] scenes = ["a", "b"]: names (each must be found now) or paths.
+std::vector<std::string> read_attract_scenes(const TomlReader& attract) {
+  std::vector<std::string> scenes;
+  const toml::node* node = attract.node("scenes");
+  if (node == nullptr) return scenes;
+  const toml::array* array = node->as_array();
+  if (array == nullptr) attract.fail(node, "scenes", "expected an array of scene names");
+  if (array->size() > kMaxAttractScenes) {
+    attract.fail(node, "scenes", fmt::format("{} scenes; at most {}", array->size(), kMaxAttractScenes));
+  }
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& item = *array->get(i);
+    const std::string field = fmt::format("scenes[{}]", i);
+    const std::optional<std::string_view> name = item.value<std::string_view>();
+    if (!name) attract.fail(&item, field, "expected a scene name or path");
+    if (std::optional<control::Error> error = control::check_scene_reference(*name)) {
+      attract.fail(&item, field, error->message);
+    }
+    try {
+      (void)scene::resolve_scene_path(std::string(*name));
+    } catch (const std::exception& error) {
+      attract.fail(&item, field, error.what());
+    }
+    scenes.emplace_back(*name);
+  }
+  return scenes;
+}
 
 RendererConfig read_config(const TomlReader& root, const std::string& path) {
   RendererConfig config;
@@ -42,6 +77,8 @@ RendererConfig read_config(const TomlReader& root, const std::string& path) {
     attract->number("idle_minutes", Range<double>{0.0, 24.0 * 60.0}, config.attract.idle_minutes);
     attract->number("azimuth_deg_per_s", Range<double>{-90.0, 90.0},
                     config.attract.azimuth_deg_per_s);
+    config.attract.scenes = read_attract_scenes(*attract);
+    attract->number("dwell_minutes", kDwellMinutes, config.attract.dwell_minutes);
     attract->reject_unknown();
   }
   if (const std::optional<TomlReader> auto_technique = root.section("auto")) {
@@ -86,6 +123,10 @@ std::vector<ConfigChange> config_changes(const RendererConfig& before,
   compare("attract.idle_minutes", before.attract.idle_minutes, after.attract.idle_minutes, true);
   compare("attract.azimuth_deg_per_s", before.attract.azimuth_deg_per_s,
           after.attract.azimuth_deg_per_s, true);
+  compare("attract.scenes", fmt::format("[{}]", fmt::join(before.attract.scenes, ", ")),
+          fmt::format("[{}]", fmt::join(after.attract.scenes, ", ")), true);
+  compare("attract.dwell_minutes", before.attract.dwell_minutes, after.attract.dwell_minutes,
+          true);
   compare("auto.cache_dir", before.auto_technique.cache_dir, after.auto_technique.cache_dir, true);
   compare("auto.frame_budget_ms", before.auto_technique.frame_budget_ms,
           after.auto_technique.frame_budget_ms, true);

@@ -55,8 +55,8 @@ int RoomMember::poll_timeout_ms(std::uint64_t now_ns) const {
   return link_ms < 0 ? status_ms : std::min(link_ms, status_ms);
 }
 
-std::vector<control::Update> RoomMember::service(const std::vector<pollfd>& fds) {
-  std::vector<control::Update> updates;
+std::vector<control::Request> RoomMember::service(const std::vector<pollfd>& fds) {
+  std::vector<control::Request> updates;
   for (room::InboundMessage& message : link_.service(fds)) {
     if (message.topic != control_topic_)
       continue;  // not subscribed; ignore what a broker sends anyway
@@ -72,7 +72,7 @@ std::vector<control::Update> RoomMember::service(const std::vector<pollfd>& fds)
                     parsed.error().field, parsed.error().message);
       continue;
     }
-    const room::ControlMessage& control = parsed.value();
+    room::ControlMessage& control = parsed.value();
     const room::UpdateStamp stamp{control.origin, control.session, control.request.seq};
     room::OrderDecision decision =
         order_.accept(stamp, message.retained, control.request.assignments);
@@ -94,7 +94,8 @@ std::vector<control::Update> RoomMember::service(const std::vector<pollfd>& fds)
         spdlog::debug("mqtt: applied origin={} seq={} retained={} keys={} at_ns={}", stamp.origin,
                       stamp.seq, message.retained ? 1 : 0, join_keys(decision.to_apply),
                       control::monotonic_ns());
-        updates.push_back(std::move(decision.to_apply));
+        control.request.assignments = std::move(decision.to_apply);
+        updates.push_back(std::move(control.request));
         break;
     }
   }

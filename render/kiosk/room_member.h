@@ -27,8 +27,9 @@ class RoomMember {
   void append_poll_fds(std::vector<pollfd>& fds) { link_.append_poll_fds(fds); }
   // Until the link's next duty or the next status publish.
   int poll_timeout_ms(std::uint64_t now_ns) const;
-  // The updates to apply now, each already validated and ordered.
-  std::vector<control::Update> service(const std::vector<pollfd>& fds);
+  // The sets to apply now, each already validated and ordered: the assignments that survived the
+  // ordering rule, and the scene asked for (a name), which follows the message's verdict.
+  std::vector<control::Request> service(const std::vector<pollfd>& fds);
   // A local input (socket `set` with t_ns != 0) changed these keys.
   void local_change(const control::ChangeSet& changes) { order_.local_change(changes.keys()); }
 

@@ -7,6 +7,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "control/scene_reference.h"
+
 namespace hatchlight::scene {
 
 glm::mat4 Camera::view() const { return glm::lookAt(eye_m, target_m, up); }
@@ -81,12 +83,8 @@ std::string config_search_text() {
 }
 
 std::string resolve_scene_path(const std::string& name_or_path) {
-  // A path ends in .toml or starts with / or .; a name may name a subfolder
-  // ("analytic/sphere_over_plane").
-  if (name_or_path.ends_with(".toml") || name_or_path.starts_with('/') ||
-      name_or_path.starts_with('.')) {
-    return name_or_path;
-  }
+  // A name may name a subfolder ("analytic/sphere_over_plane").
+  if (control::is_scene_path(name_or_path)) return name_or_path;
   if (std::optional<std::string> found = find_config_file("scenes/" + name_or_path + ".toml")) {
     return *found;
   }

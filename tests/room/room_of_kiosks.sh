@@ -9,7 +9,9 @@
 #   3. a local change on one kiosk survives the broker handing out its retained (older) copy again;
 #   4. a kiosk killed is marked offline by its last will; restarted, it shows the retained state;
 #   5. garbage, oversized, out-of-range and wrong-command payloads are rejected and logged with
-#      the field, every kiosk keeps its state; `ctl room` lists the kiosks throughout.
+#      the field, every kiosk keeps its state; `ctl room` lists the kiosks throughout;
+#   6. `ctl room set` (a technician's laptop) changes the scene and controls of every kiosk;
+#      what a kiosk would refuse is refused before publishing; `ctl room --kiosk` filters.
 # usage: room_of_kiosks.sh HATCHLIGHT INPUTD PUBLISH_RAW SOURCE_DIR
 set -euo pipefail
 hatchlight=$1 inputd=$2 publish_raw=$3 source_dir=$4
@@ -125,7 +127,7 @@ echo "1. all kiosks: $expected"
 applied_seqs() { sed -n 's/.*mqtt: applied origin=dial seq=\([0-9]*\) retained=0 .*/\1/p' "$work/$1.log" | sort -n | tr '\n' ' '; }
 seqs_k1=$(applied_seqs k1)
 [[ -n $seqs_k1 ]] || fail "k1 logged no applied updates"
-for kiosk in k2 k3; do
+for kiosk in "${kiosks[@]}"; do
   [[ $(applied_seqs "$kiosk") == "$seqs_k1" ]] || fail "$kiosk applied other updates than k1: $(applied_seqs "$kiosk") vs $seqs_k1"
 done
 last_seq=$(tr ' ' '\n' <<<"$seqs_k1" | sed '/^$/d' | tail -n 1)
@@ -235,6 +237,39 @@ done
 all_report_rejections() { room | awk -v n="$count" 'NR > 1 && $2 == "online" && $9 == n { ok++ } END { exit ok == 3 ? 0 : 1 }'; }
 wait_until 20 "ctl room does not show rejected=$count for every kiosk" all_report_rejections
 room
+
+# ---- 6. a technician's `ctl room set` from a laptop ------------------------------------------
+room_set() { "$hatchlight" ctl room --broker "127.0.0.1:$port" --prefix "$prefix" set "$@"; }
+from_ctl() { grep -c "mqtt: applied origin=ctl-" "$work/$1.log" || true; }
+# Refused before anything is published: a bad value, a path for scene=, --kiosk with set.
+for bad in "light.elevation=500:light.elevation: out of range" "scene=/etc/x.toml:scene: '/etc/x.toml' is a path" \
+           "no.such.key=1:no.such.key: unknown key"; do
+  pair=${bad%%:*} words=${bad#*:}
+  if room_set "$pair" "$exhibit" 2>"$work/room_set.err"; then fail "ctl room set $pair was published"; fi
+  grep -q "^hatchlight ctl room: $words" "$work/room_set.err" || fail "ctl room set $pair: $(cat "$work/room_set.err")"
+done
+"$hatchlight" ctl room --broker "127.0.0.1:$port" --prefix "$prefix" --kiosk k1 set technique=map "$exhibit" \
+  2>/dev/null && fail "ctl room set with --kiosk was accepted"
+room_set scene=look_gallery technique=volume light.azimuth=77 "$exhibit" >"$work/room_set.out" \
+  || fail "ctl room set failed"
+grep -q "^published to $control_topic: origin=ctl-.* set scene=look_gallery technique=volume light.azimuth=77$" \
+  "$work/room_set.out" || fail "ctl room set said: $(cat "$work/room_set.out")"
+shows_set() {
+  [[ $(ctl "$1" get technique light.azimuth | tr '\n' ' ') == "technique=volume light.azimuth=77 " &&
+     $(ctl "$1" status | sed -n 's/^scene=//p') == look_gallery ]]
+}
+for kiosk in "${kiosks[@]}"; do wait_until 30 "$kiosk does not show the technician's set" shows_set "$kiosk"; done
+for kiosk in "${kiosks[@]}"; do
+  [[ $(from_ctl "$kiosk") == 1 ]] || fail "$kiosk applied $(from_ctl "$kiosk") messages from ctl (the refused ones were published?)"
+done
+echo "6. ctl room set: all kiosks show scene look_gallery, technique volume, azimuth 77; bad values refused unpublished"
+"$hatchlight" ctl room --broker "127.0.0.1:$port" --prefix "$prefix" --wait-ms 500 --kiosk k2 "$exhibit" \
+  >"$work/room_k2.txt" || fail "ctl room --kiosk k2 failed"
+[[ $(grep -c online "$work/room_k2.txt") == 1 ]] && grep -q "^k2  *online .* look_gallery " "$work/room_k2.txt" \
+  || fail "ctl room --kiosk k2 listed: $(cat "$work/room_k2.txt")"
+"$hatchlight" ctl room --broker "127.0.0.1:$port" --prefix "$prefix" --wait-ms 500 --kiosk k9 "$exhibit" \
+  >/dev/null 2>"$work/room_k9.err" && fail "ctl room --kiosk k9 (no such kiosk) exited 0"
+grep -q "no status from 'k9'" "$work/room_k9.err" || fail "ctl room --kiosk k9: $(cat "$work/room_k9.err")"
 
 # A clean stop says offline at once (not only through the will).
 kill -TERM "${kiosk_pid[k1]}"; wait "${kiosk_pid[k1]}" 2>/dev/null || true

@@ -46,6 +46,7 @@ struct MosquittoLink::Impl {
     std::optional<std::string> waiting;
     std::optional<std::string> last;  // last payload handed to the broker
     std::optional<int> in_flight_mid;
+    bool retained = true;  // the broker keeps the last payload for later subscribers
   };
 
   LinkSettings settings;
@@ -104,7 +105,7 @@ struct MosquittoLink::Impl {
   void send(const std::string& topic, TopicOut& out, std::string payload) {
     int mid = 0;
     const int rc = mosquitto_publish(mosq, &mid, topic.c_str(), static_cast<int>(payload.size()),
-                                     payload.data(), kQosAtLeastOnce, true);
+                                     payload.data(), kQosAtLeastOnce, out.retained);
     if (rc != MOSQ_ERR_SUCCESS) {
       out.waiting = std::move(payload);
       return;
@@ -297,8 +298,17 @@ int MosquittoLink::poll_timeout_ms() const {
 }
 
 void MosquittoLink::publish_retained(const std::string& topic, std::string payload) {
+  publish(topic, std::move(payload), true);
+}
+
+void MosquittoLink::publish_live(const std::string& topic, std::string payload) {
+  publish(topic, std::move(payload), false);
+}
+
+void MosquittoLink::publish(const std::string& topic, std::string payload, bool retained) {
   Impl& impl = *impl_;
   Impl::TopicOut& out = impl.topics[topic];
+  out.retained = retained;
   if (impl.state != Impl::State::Connected || out.in_flight_mid) {
     out.waiting = std::move(payload);
     return;

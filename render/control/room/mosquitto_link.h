@@ -86,6 +86,9 @@ class MosquittoLink {
   // the topic's waiting payload. The last payload of each topic is sent again on reconnect
   // (the broker may have lost its retained copy).
   void publish_retained(const std::string& topic, std::string payload);
+  // QoS 1, not retained: only the subscribers connected now get it (a command, not a state
+  // for later subscribers); otherwise as publish_retained.
+  void publish_live(const std::string& topic, std::string payload);
   // Nothing waiting or in flight: every publish acknowledged.
   bool idle() const;
   bool connected() const;
@@ -101,6 +104,8 @@ class MosquittoLink {
   struct Impl;
 
  private:
+  void publish(const std::string& topic, std::string payload, bool retained);
+
   std::unique_ptr<Impl> impl_;
 };
 

@@ -17,6 +17,8 @@ void MosquittoLink::append_poll_fds(std::vector<pollfd>&) {}
 std::vector<InboundMessage> MosquittoLink::service(const std::vector<pollfd>&) { return {}; }
 int MosquittoLink::poll_timeout_ms() const { return -1; }
 void MosquittoLink::publish_retained(const std::string&, std::string) {}
+void MosquittoLink::publish_live(const std::string&, std::string) {}
+void MosquittoLink::publish(const std::string&, std::string, bool) {}
 bool MosquittoLink::idle() const { return true; }
 bool MosquittoLink::connected() const { return false; }
 const char* MosquittoLink::state_name() const { return "absent"; }

@@ -3,8 +3,10 @@
 #include <charconv>
 #include <cstdio>
 #include <optional>
+#include <random>
 
 #include "control/room/room_topics.h"
+#include "control/scene_reference.h"
 
 namespace hatchlight::control::room {
 
@@ -39,6 +41,11 @@ std::optional<std::string_view> take_field(std::string_view& text, std::string_v
 
 }  // namespace
 
+std::uint64_t random_session() {
+  std::random_device device;
+  return (static_cast<std::uint64_t>(device()) << 32) ^ device();
+}
+
 std::string encode_control_payload(const ControlMessage& message) {
   char session[kSessionHexDigits + 1];
   std::snprintf(session, sizeof session, "%016llx",
@@ -66,6 +73,9 @@ Result<ControlMessage> parse_control_payload(std::string_view payload) {
   if (!request) return request.error().error;
   if (request.value().command != Command::Set) {
     return Error{"command", "the control topic carries set requests only"};
+  }
+  if (request.value().scene) {
+    if (std::optional<Error> error = check_scene_name(*request.value().scene)) return *error;
   }
   message.request = std::move(request).value();
   return message;

@@ -11,6 +11,11 @@
 // here with the same field and message. seq increases within one session; t_ns is the sender's
 // CLOCK_MONOTONIC (meaningful on the sender's machine only).
 //
+// A set may carry `scene=NAME` as on the socket, but a name only, never a path: anyone allowed
+// to publish on the broker is another machine, and a path would let it make every kiosk open a
+// file of its choosing; a name stays under the config/scenes/ the installation ships. (The
+// socket's peers are local users the peer policy trusts, so they may give a path.)
+//
 // Status (topic <prefix>/<exhibit>/status/<kiosk>, retained): one line of key=value tokens,
 // `state=online` or `state=offline` first, e.g. "state=online fps=30 technique=pcf ...".
 #include <cstddef>
@@ -34,6 +39,9 @@ struct ControlMessage {
   Request request;            // a Set request
   bool operator==(const ControlMessage&) const = default;
 };
+
+// A new random session for a sender's run (its seq starts again at 1).
+std::uint64_t random_session();
 
 std::string encode_control_payload(const ControlMessage& message);
 // Errors name the field: payload, origin, session, or the request's own field (version, seq,

@@ -96,5 +96,73 @@ TEST(AttractMode, TurningItOnCountsIdleTimeFromTheLastInput) {
   EXPECT_TRUE(attract.azimuth_at(10 * kMinute, 0.0).has_value());
 }
 
+// Idle after 5 min, then each scene for 2 min; the clock is the test's.
+AttractSettings rotating(std::vector<std::string> scenes, double deg_per_s = 3.0) {
+  AttractSettings settings{5.0, deg_per_s};
+  settings.scenes = std::move(scenes);
+  settings.dwell_minutes = 2.0;
+  return settings;
+}
+
+TEST(AttractScenes, TheShownSceneDwellsOnceIdleThenEachTakesItsTurn) {
+  AttractMode attract(rotating({"a", "b", "c"}), 0);
+  EXPECT_FALSE(attract.scene_due(7 * kMinute - 1, "a").has_value());  // idle 5 + dwell 2
+  EXPECT_EQ(attract.scene_due(7 * kMinute, "a"), std::optional<std::string>("b"));
+  EXPECT_FALSE(attract.scene_due(7 * kMinute + kSecond, "a").has_value());  // handed out once
+  EXPECT_FALSE(attract.scene_due(9 * kMinute - 1, "b").has_value());
+  EXPECT_EQ(attract.scene_due(9 * kMinute, "b"), std::optional<std::string>("c"));
+  EXPECT_EQ(attract.scene_due(11 * kMinute, "c"), std::optional<std::string>("a"));  // wraps
+}
+
+TEST(AttractScenes, AShownSceneOutsideTheListGoesToTheFirst) {
+  AttractMode attract(rotating({"a", "b"}), 0);
+  EXPECT_EQ(attract.scene_due(7 * kMinute, "default"), std::optional<std::string>("a"));
+}
+
+TEST(AttractScenes, ASceneThatFailedToLoadIsFollowedByTheNextAtItsTurn) {
+  AttractMode attract(rotating({"a", "broken", "c"}), 0);
+  EXPECT_EQ(attract.scene_due(7 * kMinute, "a"), std::optional<std::string>("broken"));
+  // "broken" did not load: "a" is still shown; its next turn comes a dwell later.
+  EXPECT_FALSE(attract.scene_due(8 * kMinute, "a").has_value());
+  EXPECT_EQ(attract.scene_due(9 * kMinute, "a"), std::optional<std::string>("broken"));
+}
+
+TEST(AttractScenes, InputStopsTheRotationAndTheShownSceneStays) {
+  AttractMode attract(rotating({"a", "b"}), 0);
+  ASSERT_TRUE(attract.scene_due(7 * kMinute, "a").has_value());
+  attract.on_input(8 * kMinute);
+  EXPECT_FALSE(attract.scene_due(14 * kMinute, "b").has_value());  // idle again at 13, dwell 2
+  EXPECT_EQ(attract.scene_due(15 * kMinute, "b"), std::optional<std::string>("a"));
+}
+
+TEST(AttractScenes, TimeoutWakesTheLoopForTheNextTurn) {
+  AttractMode attract(rotating({"a", "b"}, 0.0), 0);  // no drift: only the rotation wakes it
+  EXPECT_EQ(attract.timeout_ms(0), 7 * 60 * 1000);
+  EXPECT_EQ(attract.timeout_ms(7 * kMinute - 1), 1);
+  attract.scene_due(7 * kMinute, "a");
+  EXPECT_EQ(attract.timeout_ms(7 * kMinute), 2 * 60 * 1000);
+}
+
+TEST(AttractScenes, OffWithoutScenesOrIdleTimeAndNothingForOneShownScene) {
+  AttractMode none(rotating({}), 0);
+  EXPECT_FALSE(none.scene_due(60 * kMinute, "a").has_value());
+  AttractSettings off = rotating({"a", "b"});
+  off.idle_minutes = 0.0;
+  AttractMode never(off, 0);
+  EXPECT_FALSE(never.scene_due(60 * kMinute, "a").has_value());
+  EXPECT_EQ(never.timeout_ms(0), -1);
+  AttractMode single(rotating({"a"}), 0);
+  EXPECT_FALSE(single.scene_due(60 * kMinute, "a").has_value());
+}
+
+TEST(AttractScenes, NewSettingsGiveTheShownSceneAWholeDwell) {
+  AttractMode attract(rotating({"a", "b"}), 0);
+  AttractSettings longer = rotating({"a", "b"});
+  longer.dwell_minutes = 10.0;
+  attract.set_settings(longer, 6 * kMinute);
+  EXPECT_FALSE(attract.scene_due(16 * kMinute - 1, "a").has_value());
+  EXPECT_EQ(attract.scene_due(16 * kMinute, "a"), std::optional<std::string>("b"));
+}
+
 }  // namespace
 }  // namespace hatchlight::app

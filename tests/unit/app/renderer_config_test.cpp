@@ -92,6 +92,48 @@ TEST_F(RendererConfigTest, UnknownAttractFieldIsAnError) {
   }
 }
 
+TEST_F(RendererConfigTest, AttractScenesAndDwellAreRead) {
+  RendererConfig config = load_renderer_config(write(
+      "[attract]\nidle_minutes = 5\nscenes = [\"default\", \"look_gallery\", \"/srv/a.toml\"]\n"
+      "dwell_minutes = 3\n"));
+  EXPECT_EQ(config.attract.scenes,
+            (std::vector<std::string>{"default", "look_gallery", "/srv/a.toml"}));
+  EXPECT_DOUBLE_EQ(config.attract.dwell_minutes, 3.0);
+  EXPECT_TRUE(config.attract.rotates());
+  EXPECT_FALSE(load_renderer_config(write("[attract]\nidle_minutes = 5\n")).attract.rotates());
+}
+
+TEST_F(RendererConfigTest, BadAttractScenesNameFileLineAndField) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"scenes = [\"default\",\n  \"no_such_scene\"]\n",
+       ":3: attract.scenes[1]: scene 'no_such_scene': no scenes/no_such_scene.toml in "},
+      {"scenes = [\"default\", 3]\n", ":2: attract.scenes[1]: expected a scene name or path"},
+      {"scenes = \"default\"\n", ":2: attract.scenes: expected an array of scene names"},
+      {"scenes = [\"a/../b\"]\n", ":2: attract.scenes[0]: 'a/../b': a scene name is levels"},
+      {"dwell_minutes = 0.5\n", ":2: attract.dwell_minutes: expected a number in [1, 1440]"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string path = write("[attract]\n" + text);
+    try {
+      load_renderer_config(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ConfigError& error) {
+      EXPECT_EQ(std::string(error.what()).rfind(path + expected, 0), 0u) << error.what();
+    }
+  }
+}
+
+TEST_F(RendererConfigTest, AttractScenesChangeLive) {
+  RendererConfig before;
+  RendererConfig after;
+  after.attract.scenes = {"a", "b"};
+  const std::vector<ConfigChange> changes = config_changes(before, after);
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0].field, "attract.scenes");
+  EXPECT_EQ(changes[0].after, "[a, b]");
+  EXPECT_TRUE(changes[0].live);
+}
+
 TEST_F(RendererConfigTest, MqttIsOffByDefaultAndInTheShippedConfig) {
   EXPECT_FALSE(load_renderer_config(write("[exhibit]\nscene = \"default\"\n")).mqtt.enabled);
   EXPECT_FALSE(load_renderer_config(HATCHLIGHT_SOURCE_DIR "/config/hatchlight.toml").mqtt.enabled);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "control/protocol.h"
+#include "control/scene_reference.h"
 
 namespace hatchlight::control {
 namespace {
@@ -76,7 +77,15 @@ INSTANTIATE_TEST_SUITE_P(
         Rejected{"hatchlight/1 1 0 devices =connected", "=connected"},
         Rejected{"hatchlight/1 1 0 devices hid.dial=present", "hid.dial"},
         Rejected{"hatchlight/1 1 0 devices hid/dial=absent", "hid/dial"},
-        Rejected{"hatchlight/1 1 0 devices a=absent a=connected", "a"}));
+        Rejected{"hatchlight/1 1 0 devices a=absent a=connected", "a"},
+        Rejected{"hatchlight/1 1 0 set scene=", "scene"},
+        Rejected{"hatchlight/1 1 0 set scene=a scene=b", "scene"},
+        Rejected{"hatchlight/1 1 0 set scene=hard//x", "scene"},
+        Rejected{"hatchlight/1 1 0 set scene=hard/../../x", "scene"},
+        Rejected{"hatchlight/1 1 0 set scene=a$b", "scene"},
+        Rejected{"hatchlight/1 1 0 set scene=" + std::string(1025, 'a'), "scene"},
+        // A bad pair refuses the scene with it: all or nothing.
+        Rejected{"hatchlight/1 1 0 set scene=default light.azimuth=400", "light.azimuth"}));
 
 TEST(RequestRejected, ErrorCarriesSeqOnceItWasRead) {
   EXPECT_EQ(parse_request("hatchlight/1 42 0 set light.azimuth=400").error().seq, 42u);
@@ -116,6 +125,10 @@ TEST(RequestAccepted, Table) {
            "hatchlight/1 1 0 set glow.enabled=1 outline.enabled=true outline.width_px=8",
            "hatchlight/1 1 0 set mode=mixed style=copper technique=auto",
            "hatchlight/1 1 0 devices",
+           "hatchlight/1 1 0 set scene=default",
+           "hatchlight/1 1 0 set scene=hard/thin_caster light.azimuth=10",
+           "hatchlight/1 1 0 set scene=/srv/exhibit/scenes/hall.toml",
+           "hatchlight/1 1 0 set scene=./local.toml",
            "hatchlight/1 1 0 devices gpio.knob0=connected hid.dial-2=absent sim_timeline=connected",
        }) {
     Result<Request, RequestError> parsed = parse_request(line);
@@ -137,6 +150,12 @@ TEST(RequestRoundTrip, ParseOfEncodeIsIdentity) {
                        {"glow.enabled", true},
                        {"technique", std::string("map")}}},
       {.seq = 5, .t_ns = 0, .command = Command::Devices},
+      {.seq = 7, .t_ns = 3, .command = Command::Set, .scene = "analytic/sphere_over_plane"},
+      {.seq = 8,
+       .t_ns = 3,
+       .command = Command::Set,
+       .assignments = {{"technique", std::string("pcss")}},
+       .scene = "/srv/hall.toml"},
       {.seq = 6,
        .t_ns = 0,
        .command = Command::Devices,
@@ -149,6 +168,41 @@ TEST(RequestRoundTrip, ParseOfEncodeIsIdentity) {
     EXPECT_EQ(parsed.value(), request) << line;
     EXPECT_EQ(encode_request(parsed.value()), line);
   }
+}
+
+TEST(RequestAccepted, SceneTravelsBesideTheAssignments) {
+  Result<Request, RequestError> parsed =
+      parse_request("hatchlight/1 3 0 set light.azimuth=10 scene=look_gallery");
+  ASSERT_TRUE(parsed.ok()) << parsed.error().error.message;
+  EXPECT_EQ(parsed.value().scene, std::optional<std::string>("look_gallery"));
+  EXPECT_EQ(parsed.value().assignments, (Update{{"light.azimuth", 10.0}}));
+}
+
+TEST(SetArguments, CheckLikeTheSocketWithTheSameField) {
+  const std::vector<std::string_view> good = {"scene=default", "pcf.taps=4"};
+  Result<Request> request = parse_set_arguments(good);
+  ASSERT_TRUE(request.ok()) << request.error().message;
+  EXPECT_EQ(request.value().command, Command::Set);
+  EXPECT_EQ(request.value().scene, std::optional<std::string>("default"));
+  const std::vector<std::string_view> bad = {"scene=default", "pcf.taps=400"};
+  EXPECT_EQ(parse_set_arguments(bad).error().field, "pcf.taps");
+  EXPECT_EQ(parse_set_arguments({}).error().field, "arguments");
+}
+
+TEST(SceneReference, NamesStayUnderTheScenesFolderPathsAreSaidToBePaths) {
+  EXPECT_FALSE(check_scene_name("hard/thin_caster").has_value());
+  EXPECT_FALSE(check_scene_name("v1.2-hall_a").has_value());
+  for (std::string_view path : {"/etc/x.toml", "./x", "x.toml", "../x"}) {
+    ASSERT_TRUE(check_scene_name(path).has_value()) << path;
+    EXPECT_EQ(check_scene_name(path)->field, "scene");
+    EXPECT_NE(check_scene_name(path)->message.find("is a path"), std::string::npos);
+    EXPECT_FALSE(check_scene_reference(path).has_value()) << path;  // the socket takes paths
+  }
+  for (std::string_view name : {"a/", "/", "a/./b", "a/../b", "a b", "hall?"}) {
+    EXPECT_TRUE(check_scene_name(name).has_value()) << name;
+  }
+  EXPECT_TRUE(is_scene_path("/srv/a"));
+  EXPECT_FALSE(is_scene_path("analytic/a"));
 }
 
 TEST(RequestRoundTrip, EveryDefaultValueSurvives) {

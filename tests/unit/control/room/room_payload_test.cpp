@@ -69,6 +69,28 @@ TEST(ControlPayload, RejectsOtherCommandsBadHeadersGarbageAndOversizedPayloads) 
   EXPECT_EQ(field_of(oversized), "payload");
 }
 
+TEST(ControlPayload, CarriesASceneNameButNeverAPath) {
+  ControlMessage message = azimuth_message();
+  message.request.scene = "hard/thin_caster";
+  const std::string payload = encode_control_payload(message);
+  EXPECT_NE(payload.find(" set scene=hard/thin_caster light.azimuth=35"), std::string::npos);
+  Result<ControlMessage> parsed = parse_control_payload(payload);
+  ASSERT_TRUE(parsed) << parsed.error().field << ": " << parsed.error().message;
+  EXPECT_EQ(parsed.value(), message);
+  for (const char* path : {"/etc/hatchlight/x.toml", "./x", "x.toml", "../config/x"}) {
+    message.request.scene = path;
+    Result<ControlMessage> refused = parse_control_payload(encode_control_payload(message));
+    ASSERT_FALSE(refused) << path;
+    EXPECT_EQ(refused.error().field, "scene");
+    // The socket takes the same request: a path is refused for the room only.
+    EXPECT_TRUE(parse_request(encode_request(message.request))) << path;
+  }
+}
+
+TEST(ControlPayload, SessionsDiffer) {
+  EXPECT_NE(random_session(), random_session());  // 2^-64 to fail by chance
+}
+
 TEST(StatusPayload, RoundTripsAndSanitisesTokens) {
   KioskStatus status{true, {{"fps", "30"}, {"technique", "pcf"}, {"scene", "my scene"}}};
   const std::string payload = encode_status_payload(status);
