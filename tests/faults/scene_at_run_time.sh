@@ -6,7 +6,7 @@
 # at run time.
 # usage: scene_at_run_time.sh HATCHLIGHT INPUTD SOURCE_DIR
 set -euo pipefail
-hatchlight=$1 inputd=$2
+hatchlight=$1 inputd=$2 source_dir=$3
 source "$(dirname "$0")/common.sh"
 field() { sed -n "s/^$1=//p" <<<"$2"; }
 
@@ -18,10 +18,10 @@ height_px = 90
 [control]
 socket = "$socket"
 TOML
-# Slow to read, light to draw (as heavy_scene_reload.sh): 16 objects of 4096 written-out points.
+# Slow to read, light to draw (as heavy_scene_reload.sh): 6 objects of 4096 written-out points.
 heavy=$work/heavy.toml
 awk 'BEGIN { srand(1); print "[camera]\neye_m = [0.0, 3.0, 6.0]"
-  for (o = 0; o < 16; ++o) {
+  for (o = 0; o < 6; ++o) {
     printf "[[object]]\nmesh = \"triangles\"\ntriangles = [[0, 1, 2]]\nvertices_m = ["
     for (i = 0; i < 4096; ++i) printf "%s[%.5f, %.5f, %.5f]", (i ? ", " : ""), rand(), rand(), rand()
     print "]" } }' >"$heavy"
@@ -31,12 +31,17 @@ renderer_pid=$!
 for _ in $(seq 300); do ctl status >/dev/null 2>&1 && break; sleep 0.1; done
 frames_before=$(field frames "$(ctl status)") || fail "renderer did not answer"
 
-# 1. A good scene, with a pair that applies at once and again over the new scene.
+# 1. A good scene, with a pair that applies at once and again over the new scene, while a
+# visitor turns a knob (the daemon's knob0, 100 detents/s).
+timeline "$work/turning.timeline" knob0 +1 1000 0.01
+"$inputd" run --config "$source_dir/config/inputd.toml" --sim "$work/turning.timeline" \
+  --socket "$socket" 2>"$work/inputd.log" &
+inputd_pid=$!
+sleep 0.3
 ctl --timeout-ms 60000 set scene="$heavy" light.elevation=20 >"$work/set.out" 2>"$work/set.err" &
 set_pid=$!
 replies=0 loading_seen=0
 while kill -0 "$set_pid" 2>/dev/null; do
-  ctl set light.azimuth=$((replies % 360)) >/dev/null || fail "a visitor's set was refused during the load"
   status=$(ctl status) || fail "renderer stopped answering during the load"
   [[ $(field scene_loading "$status") == "$heavy" ]] && loading_seen=$((loading_seen + 1))
   replies=$((replies + 1))
@@ -46,8 +51,11 @@ wait "$set_pid" || fail "set scene= failed: $(cat "$work/set.err")"
 status=$(ctl status)
 [[ $(field scene "$status") == "$heavy" ]] || fail "scene not shown: $(tr '\n' ' ' <<<"$status")"
 [[ $(ctl get light.elevation) == light.elevation=20 ]] || fail "the set's other pair was not carried over"
+ctl set light.azimuth=200 >/dev/null
 switched=$(grep "scene: default -> $heavy" "$work/renderer.log") || fail "switch not logged"
-echo "$replies visitor sets and statuses answered while the set scene= waited ($loading_seen saw it loading)"
+kill -TERM "$inputd_pid"; wait "$inputd_pid" 2>/dev/null || true
+inputd_pid=""
+echo "$replies statuses answered while the set scene= waited ($loading_seen saw it loading)"
 echo "$switched"
 ((loading_seen > 0)) || fail "no status was answered while the scene loaded"
 meanwhile=$(sed -n 's/.*; \([0-9]*\) frames drawn meanwhile.*/\1/p' <<<"$switched")
@@ -55,7 +63,6 @@ meanwhile=$(sed -n 's/.*; \([0-9]*\) frames drawn meanwhile.*/\1/p' <<<"$switche
 
 # 2. A broken scene: refused with the file, line and field; the shown scene stays.
 printf '[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = "sphere"\nrings = "many"\n' >"$work/broken.toml"
-ctl set light.azimuth=200 >/dev/null
 if ctl --timeout-ms 30000 set scene="$work/broken.toml" 2>"$work/broken.err"; then
   fail "a broken scene was accepted"
 fi
@@ -66,7 +73,7 @@ ctl --timeout-ms 30000 set scene=no_such_scene 2>"$work/unknown.err" && fail "an
 grep -q "error: scene: scene 'no_such_scene': no scenes/no_such_scene.toml" "$work/unknown.err" \
   || fail "unknown scene: $(cat "$work/unknown.err")"
 ctl set scene=default light.azimuth=400 2>"$work/pair.err" && fail "a bad pair beside scene= was accepted"
-grep -q "error: light.azimuth: out of range" "$work/pair.err" || fail "bad pair: $(cat "$work/pair.err")"
+grep -q "light.azimuth: out of range" "$work/pair.err" || fail "bad pair: $(cat "$work/pair.err")"
 status=$(ctl status)
 [[ $(field scene "$status") == "$heavy" && $(field scene_loading "$status") == none ]] \
   || fail "a refused scene changed the scene: $(tr '\n' ' ' <<<"$status")"

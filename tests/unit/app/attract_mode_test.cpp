@@ -8,16 +8,23 @@ namespace {
 constexpr uint64_t kSecond = 1000000000ull;
 constexpr uint64_t kMinute = 60 * kSecond;
 
-AttractSettings five_minutes_at(double deg_per_s) { return {5.0, deg_per_s}; }
+AttractSettings drift(double idle_minutes, double deg_per_s) {
+  AttractSettings settings;
+  settings.idle_minutes = idle_minutes;
+  settings.azimuth_deg_per_s = deg_per_s;
+  return settings;
+}
+
+AttractSettings five_minutes_at(double deg_per_s) { return drift(5.0, deg_per_s); }
 
 TEST(AttractMode, OffWhenIdleMinutesIsZero) {
-  AttractMode attract({0.0, 3.0}, 0);
+  AttractMode attract(drift(0.0, 3.0), 0);
   EXPECT_FALSE(attract.azimuth_at(60 * kMinute, 10.0).has_value());
   EXPECT_EQ(attract.timeout_ms(0), -1);
 }
 
 TEST(AttractMode, OffWhenSpeedIsZero) {
-  AttractMode attract({5.0, 0.0}, 0);
+  AttractMode attract(drift(5.0, 0.0), 0);
   EXPECT_FALSE(attract.azimuth_at(60 * kMinute, 10.0).has_value());
   EXPECT_EQ(attract.timeout_ms(0), -1);
 }
@@ -83,14 +90,14 @@ TEST(AttractMode, NewSpeedKeepsTheLightWhereItIs) {
 TEST(AttractMode, TurningItOffStopsTheDrift) {
   AttractMode attract(five_minutes_at(3.0), 0);
   attract.azimuth_at(5 * kMinute, 0.0);
-  attract.set_settings({0.0, 3.0}, 6 * kMinute);
+  attract.set_settings(drift(0.0, 3.0), 6 * kMinute);
   EXPECT_FALSE(attract.drifting());
   EXPECT_FALSE(attract.azimuth_at(60 * kMinute, 0.0).has_value());
   EXPECT_EQ(attract.timeout_ms(60 * kMinute), -1);
 }
 
 TEST(AttractMode, TurningItOnCountsIdleTimeFromTheLastInput) {
-  AttractMode attract({0.0, 3.0}, 0);
+  AttractMode attract(drift(0.0, 3.0), 0);
   attract.on_input(kMinute);
   attract.set_settings(five_minutes_at(3.0), 10 * kMinute);
   EXPECT_TRUE(attract.azimuth_at(10 * kMinute, 0.0).has_value());
@@ -98,7 +105,7 @@ TEST(AttractMode, TurningItOnCountsIdleTimeFromTheLastInput) {
 
 // Idle after 5 min, then each scene for 2 min; the clock is the test's.
 AttractSettings rotating(std::vector<std::string> scenes, double deg_per_s = 3.0) {
-  AttractSettings settings{5.0, deg_per_s};
+  AttractSettings settings = drift(5.0, deg_per_s);
   settings.scenes = std::move(scenes);
   settings.dwell_minutes = 2.0;
   return settings;
