@@ -287,8 +287,10 @@ void add_ctl_room_command(CLI::App& ctl) {
       ->add_option("--wait-ms", options->wait_ms, "how long to collect statuses after connecting")
       ->capture_default_str()
       ->check(CLI::Range(1, 60000));
-  room_command->add_option("--kiosk", options->kiosks,
-                           "list only this kiosk (repeat for more); exit 1 if one has not reported");
+  room_command
+      ->add_option("--kiosk", options->kiosks,
+                   "list only this kiosk (repeat for more); exit 1 if one has not reported")
+      ->allow_extra_args(false);  // one name per --kiosk: the exhibit stays positional
   room_command->add_option("exhibit", options->exhibit, "the exhibit (default: the config's)");
   CLI::App* set = room_command->add_subcommand(
       "set", "publish K=V ... (and scene=NAME) to every kiosk of the exhibit, as the daemon does");

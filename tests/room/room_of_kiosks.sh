@@ -249,7 +249,9 @@ for bad in "light.elevation=500:light.elevation: out of range" "scene=/etc/x.tom
   grep -q "^hatchlight ctl room: $words" "$work/room_set.err" || fail "ctl room set $pair: $(cat "$work/room_set.err")"
 done
 "$hatchlight" ctl room --broker "127.0.0.1:$port" --prefix "$prefix" --kiosk k1 set technique=map "$exhibit" \
-  2>/dev/null && fail "ctl room set with --kiosk was accepted"
+  2>"$work/room_set.err" && fail "ctl room set with --kiosk was accepted"
+grep -q "^hatchlight ctl room: --kiosk: a set goes to the whole exhibit" "$work/room_set.err" \
+  || fail "ctl room set --kiosk: $(cat "$work/room_set.err")"
 room_set scene=look_gallery technique=volume light.azimuth=77 "$exhibit" >"$work/room_set.out" \
   || fail "ctl room set failed"
 grep -q "^published to $control_topic: origin=ctl-.* set scene=look_gallery technique=volume light.azimuth=77$" \
