@@ -121,9 +121,7 @@ bool pump_until(
   }
 }
 
-void print_room(const std::map<std::string, room::InboundMessage>& statuses,
-                const std::string& topic) {
-  if (statuses.empty()) fail(kExitNoKiosks, "no kiosk has reported on " + topic);
+void print_room(const std::map<std::string, room::InboundMessage>& statuses) {
   std::vector<std::vector<std::string>> rows = {{"kiosk", "state"}};
   rows[0].insert(rows[0].end(), kColumns.begin(), kColumns.end());
   for (const auto& [kiosk, message] : statuses) {
@@ -195,8 +193,7 @@ void run_room(const RoomOptions& options) {
     return options.kiosks.empty() ||
            std::find(options.kiosks.begin(), options.kiosks.end(), kiosk) != options.kiosks.end();
   };
-  const std::uint64_t done_at =
-      control::monotonic_ns() + std::uint64_t(options.wait_ms) * kNsPerMs;
+  const std::uint64_t done_at = control::monotonic_ns() + std::uint64_t(options.wait_ms) * kNsPerMs;
   pump_until(
       *link, done_at, [] { return false; },
       [&](room::InboundMessage& message) {
@@ -206,12 +203,13 @@ void run_room(const RoomOptions& options) {
           statuses[*kiosk] = std::move(message);
         }
       });
-  print_room(statuses, filter);
-  std::string missing;
+  std::string missing;  // of the kiosks asked for by --kiosk
   for (const std::string& kiosk : options.kiosks) {
     if (!statuses.contains(kiosk)) missing += (missing.empty() ? "'" : ", '") + kiosk + "'";
   }
+  if (!statuses.empty()) print_room(statuses);
   if (!missing.empty()) fail(kExitNoKiosks, "no status from " + missing + " on " + filter);
+  if (statuses.empty()) fail(kExitNoKiosks, "no kiosk has reported on " + filter);
 }
 
 // The sender's name in the room: "ctl-" and this machine's name, as a topic-level name.
@@ -220,8 +218,8 @@ std::string ctl_origin() {
   if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
   std::string origin = std::string("ctl-") + host;
   for (char& c : origin) {
-    const bool name_char = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' ||
-                           c == '-';
+    const bool name_char =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
     if (!name_char) c = '_';
   }
   origin.resize(std::min(origin.size(), room::kMaxNameBytes));
@@ -250,14 +248,15 @@ void run_room_set(RoomOptions options) {
   const std::string payload = room::encode_control_payload(message);
   // What a kiosk would refuse (a path for scene=, an over-long payload) is refused here,
   // with the kiosk's field and words, before anything is published.
-  if (control::Result<room::ControlMessage> parsed = room::parse_control_payload(payload); !parsed) {
+  if (control::Result<room::ControlMessage> parsed = room::parse_control_payload(payload);
+      !parsed) {
     fail(kExitBadRequest, parsed.error().field + ": " + parsed.error().message);
   }
   const room::MqttSettings settings = settings_from(options);
   const std::string topic = room::control_topic(settings.prefix, settings.exhibit);
-  std::unique_ptr<room::MosquittoLink> link = connect(
-      options, settings,
-      room::link_settings_for(settings, "hatchlight-ctl-room-" + std::to_string(getpid())));
+  std::unique_ptr<room::MosquittoLink> link =
+      connect(options, settings,
+              room::link_settings_for(settings, "hatchlight-ctl-room-" + std::to_string(getpid())));
   link->publish_live(topic, payload);
   if (!pump_until(*link, control::monotonic_ns() + kPublishAckTimeoutMs * kNsPerMs,
                   [&] { return link->idle(); })) {

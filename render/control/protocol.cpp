@@ -216,7 +216,8 @@ std::string encode_request(const Request& request) {
   std::string line = std::string(kProtocolVersion) + " " + std::to_string(request.seq) + " " +
                      std::to_string(request.t_ns) + " " +
                      std::string(command_name(request.command));
-  if (request.command == Command::Set && request.scene) line += " " + scene_prefix() + *request.scene;
+  if (request.command == Command::Set && request.scene)
+    line += " " + scene_prefix() + *request.scene;
   if (request.command == Command::Set && !request.assignments.empty()) {
     line += " " + encode_update(request.assignments);
   }

@@ -12,7 +12,9 @@ bool name_char(char c) {
          c == '_' || c == '-';
 }
 
-Error scene_error(std::string message) { return Error{std::string(kSceneField), std::move(message)}; }
+Error scene_error(std::string message) {
+  return Error{std::string(kSceneField), std::move(message)};
+}
 
 std::optional<Error> check_length(std::string_view reference) {
   if (reference.empty()) return scene_error("expected a scene name or path, got nothing");

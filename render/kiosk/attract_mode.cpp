@@ -60,7 +60,8 @@ std::optional<std::string> AttractMode::scene_due(uint64_t now_ns, const std::st
   next_scene_ns_ = now_ns + minutes_ns(settings_.dwell_minutes);
   const std::vector<std::string>& scenes = settings_.scenes;
   auto at = std::find(scenes.begin(), scenes.end(), shown);
-  const std::string& next = at == scenes.end() || at + 1 == scenes.end() ? scenes.front() : *(at + 1);
+  const std::string& next =
+      at == scenes.end() || at + 1 == scenes.end() ? scenes.front() : *(at + 1);
   if (next == shown) return std::nullopt;  // one scene in the list, and it is shown
   return next;
 }

@@ -12,8 +12,8 @@
 namespace hatchlight::app {
 
 struct AttractSettings {
-  double idle_minutes = 0.0;       // 0: off
-  double azimuth_deg_per_s = 3.0;  // negative: clockwise seen from above
+  double idle_minutes = 0.0;        // 0: off
+  double azimuth_deg_per_s = 3.0;   // negative: clockwise seen from above
   std::vector<std::string> scenes;  // names or paths shown in turn while idle; empty: no rotation
   double dwell_minutes = 5.0;       // how long each of `scenes` is shown before the next
   // The light drifts while idle.

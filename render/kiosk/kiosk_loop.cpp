@@ -87,12 +87,8 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
       }
       if (!request.scene) return control::Reply::ok(request.seq);
       scene_set_at_run_time_ = true;
-      if (!scene_load_ && *request.scene == shown_scene_) {
-        return control::Reply::ok(request.seq, {{"scene", shown_scene_}});
-      }
-      request_scene(*request.scene,
-                    {SceneSource::Socket, {{client, request.seq}}, request.assignments});
-      return std::nullopt;  // answered once the scene is shown or failed to load
+      request_scene(*request.scene, {"control", {{client, request.seq}}, request.assignments});
+      return std::nullopt;  // answered once the scene is shown (at once if it is) or failed
     }
     case control::Command::Get:
       return control::Reply::ok(request.seq,
@@ -217,23 +213,22 @@ void KioskLoop::advance_scene_load() {
     request_scene(next, std::exchange(queued_scene_request_, {}));
     return;
   }
-  const bool reload = scene_load_request_.source == SceneSource::Reload;
+  const std::string_view asked_by = scene_load_request_.asked_by;
   try {
     if (!scene_load_->step()) return;
   } catch (const std::exception& error) {
-    spdlog::error("{}: {}; keeping scene '{}'", reload ? "reload" : "scene", error.what(),
-                  shown_scene_);
+    spdlog::error("{}: {}; keeping scene '{}'", asked_by, error.what(), shown_scene_);
     answer_scene(scene_load_request_,
                  std::string(error.what()) + "; keeping scene '" + shown_scene_ + "'");
     scene_load_.reset();
     return;
   }
   spdlog::info(
-      "{} {} -> {} (loaded in {:.2f} s; {} frames drawn meanwhile; longest piece on the frame "
-      "loop {:.0f} ms)",
-      reload ? "reload: exhibit.scene" : "scene:", shown_scene_, scene_load_->scene_name(),
-      double(control::monotonic_ns() - scene_load_started_ns_) / 1e9, frames_while_loading_,
-      scene_load_->longest_step_ms());
+      "{}: {} {} -> {} (loaded in {:.2f} s; {} frames drawn meanwhile; longest piece on the "
+      "frame loop {:.0f} ms)",
+      asked_by, asked_by == "reload" ? "exhibit.scene" : "scene", shown_scene_,
+      scene_load_->scene_name(), double(control::monotonic_ns() - scene_load_started_ns_) / 1e9,
+      frames_while_loading_, scene_load_->longest_step_ms());
   shown_scene_ = scene_load_->scene_name();
 #ifdef HATCHLIGHT_HAVE_MIXED
   plate_feed_.reset();  // it reads the old scene
@@ -251,16 +246,16 @@ void KioskLoop::advance_scene_load() {
 
 void KioskLoop::answer_scene(SceneRequest& request, const std::optional<std::string>& why_not) {
   for (const SceneAsker& asker : request.askers) {
-    server_.send_reply(asker.client,
-                       why_not ? control::Reply::failure(
-                                     asker.seq, {std::string(control::kSceneField), *why_not})
-                               : control::Reply::ok(asker.seq, {{"scene", shown_scene_}}));
+    server_.send_reply(
+        asker.client,
+        why_not ? control::Reply::failure(asker.seq, {std::string(control::kSceneField), *why_not})
+                : control::Reply::ok(asker.seq, {{"scene", shown_scene_}}));
   }
   request = {};
 }
 
 void KioskLoop::join_scene_request(SceneRequest& into, SceneRequest request) {
-  into.source = request.source;
+  into.asked_by = request.asked_by;
   into.askers.insert(into.askers.end(), request.askers.begin(), request.askers.end());
   into.carried.insert(into.carried.end(), request.carried.begin(), request.carried.end());
 }
@@ -319,7 +314,7 @@ void KioskLoop::request_scene(const std::string& name, SceneRequest request) {
       queued_scene_.reset();
       join_scene_request(scene_load_request_, std::move(request));
     } else if (queued_scene_ != name) {
-      spdlog::info("reload: scene '{}' is still loading; once it is read, {}",
+      spdlog::info("{}: scene '{}' is still loading; once it is read, {}", request.asked_by,
                    scene_load_->scene_name(),
                    name == shown_scene_ ? "it is dropped and '" + name + "' stays"
                                         : "'" + name + "' loads instead");
@@ -337,12 +332,12 @@ void KioskLoop::request_scene(const std::string& name, SceneRequest request) {
     answer_scene(request, std::nullopt);
     return;
   }
-  spdlog::info("reload: loading scene '{}' beside '{}'", name, shown_scene_);
+  spdlog::info("{}: loading scene '{}' beside '{}'", request.asked_by, name, shown_scene_);
   try {
     scene_load_.emplace(name, options_.scene_overrides, exhibit_.display->width_px(),
                         exhibit_.display->height_px());
   } catch (const std::exception& error) {  // no thread or eventfd to spare
-    spdlog::error("reload: {}; keeping scene '{}'", error.what(), shown_scene_);
+    spdlog::error("{}: {}; keeping scene '{}'", request.asked_by, error.what(), shown_scene_);
     answer_scene(request, std::string(error.what()) + "; keeping scene '" + shown_scene_ + "'");
     return;
   }
@@ -368,7 +363,7 @@ void KioskLoop::service_room(const std::vector<pollfd>& fds) {
     if (!changes.value().empty()) input_times_ns_.push_back(control::monotonic_ns());
     if (update.scene) {
       scene_set_at_run_time_ = true;
-      request_scene(*update.scene, {SceneSource::Room, {}, std::move(update.assignments)});
+      request_scene(*update.scene, {"mqtt", {}, std::move(update.assignments)});
     }
   }
   const uint64_t now = control::monotonic_ns();
@@ -383,7 +378,7 @@ void KioskLoop::rotate_scene() {
   spdlog::info("attract mode: idle, scene '{}' after {} min of '{}'", *next,
                attract_.settings().dwell_minutes, shown_scene_);
   scene_set_at_run_time_ = true;
-  request_scene(*next, {SceneSource::Attract, {}, {}});
+  request_scene(*next, {"attract mode", {}, {}});
 }
 
 // Attract mode: nobody touched a control for a while, so the light drifts round.

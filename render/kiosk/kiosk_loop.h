@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "kiosk/attract_mode.h"
@@ -54,9 +55,10 @@ class KioskLoop final : public control::RequestHandler {
     control::ClientId client;
     uint64_t seq;
   };
-  enum class SceneSource { Reload, Socket, Room, Attract };  // who asked, for the log
   struct SceneRequest {
-    SceneSource source = SceneSource::Reload;
+    // Who asked, as the log says it: "reload" (SIGHUP's exhibit.scene), "control" (the
+    // socket), "mqtt" (the room), "attract mode".
+    std::string_view asked_by = "reload";
     std::vector<SceneAsker> askers;
     // The pairs of the `set` that asked for the scene: applied at once to the shown scene, and
     // again over the new one's own [controls] when it is swapped in.
@@ -107,11 +109,11 @@ class KioskLoop final : public control::RequestHandler {
   std::vector<PendingScreenshot> screenshots_;
   // What each connected input daemon last said about its devices; gone with the connection.
   std::map<control::ClientId, std::vector<control::DevicePresence>> devices_;
-  std::string shown_scene_;                  // name or path of the scene on screen
+  std::string shown_scene_;  // name or path of the scene on screen
   // The shown scene came from `set scene=` or the rotation, not from exhibit.scene: a reload
   // that leaves exhibit.scene as it was keeps it.
   bool scene_set_at_run_time_ = false;
-  std::optional<SceneLoad> scene_load_;      // a reload's new scene, loading beside the old
+  std::optional<SceneLoad> scene_load_;  // a new scene, loading beside the shown one
   SceneRequest scene_load_request_;
   std::optional<std::string> queued_scene_;  // asked for while scene_load_ ran: loaded after it
   SceneRequest queued_scene_request_;

@@ -30,7 +30,8 @@ std::vector<std::string> read_attract_scenes(const TomlReader& attract) {
   const toml::array* array = node->as_array();
   if (array == nullptr) attract.fail(node, "scenes", "expected an array of scene names");
   if (array->size() > kMaxAttractScenes) {
-    attract.fail(node, "scenes", fmt::format("{} scenes; at most {}", array->size(), kMaxAttractScenes));
+    attract.fail(node, "scenes",
+                 fmt::format("{} scenes; at most {}", array->size(), kMaxAttractScenes));
   }
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::node& item = *array->get(i);
@@ -125,8 +126,7 @@ std::vector<ConfigChange> config_changes(const RendererConfig& before,
           after.attract.azimuth_deg_per_s, true);
   compare("attract.scenes", fmt::format("[{}]", fmt::join(before.attract.scenes, ", ")),
           fmt::format("[{}]", fmt::join(after.attract.scenes, ", ")), true);
-  compare("attract.dwell_minutes", before.attract.dwell_minutes, after.attract.dwell_minutes,
-          true);
+  compare("attract.dwell_minutes", before.attract.dwell_minutes, after.attract.dwell_minutes, true);
   compare("auto.cache_dir", before.auto_technique.cache_dir, after.auto_technique.cache_dir, true);
   compare("auto.frame_budget_ms", before.auto_technique.frame_budget_ms,
           after.auto_technique.frame_budget_ms, true);

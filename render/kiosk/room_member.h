@@ -28,7 +28,7 @@ class RoomMember {
   // Until the link's next duty or the next status publish.
   int poll_timeout_ms(std::uint64_t now_ns) const;
   // The sets to apply now, each already validated and ordered: the assignments that survived the
-  // ordering rule, and the scene asked for (a name), which follows the message's verdict.
+  // ordering rule, and the scene asked for (a name; dropped with a stale or kept-local message).
   std::vector<control::Request> service(const std::vector<pollfd>& fds);
   // A local input (socket `set` with t_ns != 0) changed these keys.
   void local_change(const control::ChangeSet& changes) { order_.local_change(changes.keys()); }
