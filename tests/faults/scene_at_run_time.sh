@@ -51,10 +51,10 @@ wait "$set_pid" || fail "set scene= failed: $(cat "$work/set.err")"
 status=$(ctl status)
 [[ $(field scene "$status") == "$heavy" ]] || fail "scene not shown: $(tr '\n' ' ' <<<"$status")"
 [[ $(ctl get light.elevation) == light.elevation=20 ]] || fail "the set's other pair was not carried over"
-ctl set light.azimuth=200 >/dev/null
-switched=$(grep "control: scene default -> $heavy" "$work/renderer.log") || fail "switch not logged"
 kill -TERM "$inputd_pid" 2>/dev/null || true; wait "$inputd_pid" 2>/dev/null || true
 inputd_pid=""
+ctl set light.azimuth=200 >/dev/null
+switched=$(grep "control: scene default -> $heavy" "$work/renderer.log") || fail "switch not logged"
 echo "$replies statuses answered while the set scene= waited ($loading_seen saw it loading)"
 echo "$switched"
 # The loop draws only what a request changed: frames drawn during the load are the knob's sets,
