@@ -9,6 +9,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# Unity builds: each target's sources compiled up to 8 to a file, about half the CPU time of one
+# by one (hl_scene: 27.5 s one by one, 12.8 s as unity files; hl_control 14.0 s and 7.4 s;
+# measured one after the other), and CI builds everything twice. So a name at file scope must be
+# unique within its target, which keeps copies apart too: the build names any clash.
+# -DCMAKE_UNITY_BUILD=OFF builds file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 # gold links the ~130 programs and test executables in half of ld.bfd's time (test_look: 2.5 s
 # with bfd, 1.0 s with gold, measured one after the other), which CI pays twice.
 include(CheckLinkerFlag)
