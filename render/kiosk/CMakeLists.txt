@@ -3,8 +3,10 @@
 # technique=auto and the mixed-reality plate feed. The subcommands in
 # app/ drive it.
 
-# Pure pieces: attract-mode drift, the settings file (parse, reload diff), render --sweep.
-add_library(hl_kiosk_settings STATIC attract_mode.cpp renderer_config.cpp control_sweep.cpp)
+# Pure pieces: attract-mode drift, the settings file (parse, reload diff), render --sweep,
+# opening hours and the power they give.
+add_library(hl_kiosk_settings STATIC attract_mode.cpp renderer_config.cpp control_sweep.cpp
+                                     opening_hours.cpp power_schedule.cpp)
 hatchlight_layer(hl_kiosk_settings)
 target_link_libraries(hl_kiosk_settings PUBLIC hl_room hl_scene hl_transport PRIVATE hl_toml
                       spdlog::spdlog)

@@ -1,5 +1,9 @@
 #include "kiosk/renderer_config.h"
 
+#include <algorithm>
+#include <array>
+#include <tuple>
+
 #include <spdlog/fmt/fmt.h>
 
 #include "control/util/toml_reader.h"
@@ -14,6 +18,90 @@ constexpr Range<int> kDisplaySidePx{16, 8192};
 // [control] idle_timeout_s: above the input daemon's 10 s heartbeat with room to spare, and at
 // most an hour, past which a silent connection holding a slot is a lockout.
 constexpr Range<int> kIdleTimeoutS{15, 3600};
+// [schedule]: a day with more spans than this, or more closure dates, is refused at that line.
+// Twelve openings a day and about three years of closures are more than any exhibit lists; the
+// caps keep a runaway list from making each look at the schedule slow.
+constexpr std::size_t kMaxSpansPerDay = 12;
+constexpr std::size_t kMaxClosedDates = 1000;
+
+constexpr std::array<const char*, 7> kWeekdayFields{"monday", "tuesday",  "wednesday", "thursday",
+                                                    "friday", "saturday", "sunday"};
+
+// A list field's array (a single value is refused: a day's hours are always a list).
+const toml::array& list_field(const TomlReader& fields, const toml::node& node,
+                              std::string_view field, std::size_t max_items,
+                              const std::string& example) {
+  const toml::array* items = node.as_array();
+  if (items == nullptr) fields.fail(&node, field, "expected a list, e.g. " + example);
+  if (items->size() > max_items) {
+    fields.fail(&node, field, fmt::format("more than {} entries", max_items));
+  }
+  return *items;
+}
+
+std::vector<OpeningSpan> read_day(const TomlReader& fields, std::string_view field) {
+  std::vector<OpeningSpan> spans;
+  const toml::node* node = fields.node(field);
+  for (const toml::node& entry :
+       list_field(fields, *node, field, kMaxSpansPerDay, "[\"10:00-18:00\"], or [] for closed")) {
+    const std::optional<std::string> text = entry.value_exact<std::string>();
+    const std::optional<OpeningSpan> span = text ? parse_opening_span(*text) : std::nullopt;
+    if (!span) {
+      fields.fail(&entry, field,
+                  (text ? "'" + *text + "': " : std::string()) +
+                      "expected \"HH:MM-HH:MM\" from 00:00 to 24:00, open and close different "
+                      "(a close before the open is the next day)");
+    }
+    spans.push_back(*span);
+  }
+  return spans;
+}
+
+std::vector<std::chrono::year_month_day> read_closures(const TomlReader& fields) {
+  std::vector<std::chrono::year_month_day> dates;
+  const toml::node* node = fields.node("closed");
+  if (node == nullptr) return dates;
+  for (const toml::node& entry :
+       list_field(fields, *node, "closed", kMaxClosedDates, "[\"2026-12-25\"]")) {
+    std::optional<std::chrono::year_month_day> date;
+    std::string shown;
+    if (const toml::value<toml::date>* toml_date = entry.as_date()) {
+      const toml::date& d = toml_date->get();
+      date = std::chrono::year_month_day{std::chrono::year{d.year}, std::chrono::month{d.month},
+                                         std::chrono::day{d.day}};
+    } else if (const std::optional<std::string> text = entry.value_exact<std::string>()) {
+      date = parse_local_date(*text);
+      shown = "'" + *text + "': ";
+    }
+    if (!date) fields.fail(&entry, "closed", shown + "expected a date YYYY-MM-DD");
+    dates.push_back(*date);
+  }
+  return dates;
+}
+
+// [schedule]: weekdays (Monday to Friday) and weekend set several days at once; a day named on
+// its own wins over them.
+OpeningHours read_schedule(const TomlReader& fields) {
+  OpeningHours hours;
+  for (const auto& [field, first, last] :
+       {std::tuple{"weekdays", 0, 4}, std::tuple{"weekend", 5, 6}}) {
+    if (fields.node(field) == nullptr) continue;
+    const std::vector<OpeningSpan> spans = read_day(fields, field);
+    for (int day = first; day <= last; ++day) hours.week[day] = spans;
+  }
+  for (std::size_t day = 0; day < kWeekdayFields.size(); ++day) {
+    if (fields.node(kWeekdayFields[day]) != nullptr) {
+      hours.week[day] = read_day(fields, kWeekdayFields[day]);
+    }
+  }
+  hours.closed = read_closures(fields);
+  fields.reject_unknown();
+  if (std::all_of(hours.week.begin(), hours.week.end(), [](const auto& d) { return d.empty(); })) {
+    fields.fail(nullptr, "",
+                "no opening hours on any day; without [schedule] the exhibit is always open");
+  }
+  return hours;
+}
 
 RendererConfig read_config(const TomlReader& root, const std::string& path) {
   RendererConfig config;
@@ -49,6 +137,9 @@ RendererConfig read_config(const TomlReader& root, const std::string& path) {
     auto_technique->number("frame_budget_ms", Range<double>{1.0, 10000.0},
                            config.auto_technique.frame_budget_ms);
     auto_technique->reject_unknown();
+  }
+  if (const std::optional<TomlReader> schedule = root.section("schedule")) {
+    config.schedule = read_schedule(*schedule);
   }
   root.node("mqtt");  // read_mqtt_section() checks its own fields
   root.reject_unknown();
@@ -89,6 +180,10 @@ std::vector<ConfigChange> config_changes(const RendererConfig& before,
   compare("auto.cache_dir", before.auto_technique.cache_dir, after.auto_technique.cache_dir, true);
   compare("auto.frame_budget_ms", before.auto_technique.frame_budget_ms,
           after.auto_technique.frame_budget_ms, true);
+  if (before.schedule != after.schedule) {
+    changes.push_back({"schedule", before.schedule ? "(before)" : "(none)",
+                       after.schedule ? "(changed)" : "(none)", true});
+  }
   if (!before.mqtt.same_connection(after.mqtt))
     changes.push_back({"mqtt", "(before)", "(changed)", false});
   return changes;

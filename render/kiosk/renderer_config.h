@@ -1,11 +1,13 @@
 #pragma once
 // The kiosk's settings file (config/hatchlight.toml). Errors name file, line and field.
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "kiosk/attract_mode.h"
 #include "kiosk/auto_technique_settings.h"
+#include "kiosk/opening_hours.h"
 #include "control/room/mqtt_settings.h"
 #include "control/transport/server_limits.h"
 
@@ -28,6 +30,8 @@ struct RendererConfig {
   control::room::MqttSettings mqtt;      // [mqtt]; off unless enabled (a room of kiosks)
   // [control] idle_timeout_s: a connection with no complete request this long is closed.
   int idle_timeout_s = int(control::kDefaultIdleTimeout.count());
+  // [schedule]: when the exhibit is open (the display on); none: always open.
+  std::optional<OpeningHours> schedule;
 };
 
 RendererConfig load_renderer_config(const std::string& path);
@@ -38,7 +42,7 @@ struct ConfigChange {
   std::string field;  // "exhibit.scene"
   std::string before;
   std::string after;
-  bool live = false;  // exhibit.scene, attract.*, auto.*, control.idle_timeout_s
+  bool live = false;  // exhibit.scene, attract.*, auto.*, control.idle_timeout_s, schedule
 };
 std::vector<ConfigChange> config_changes(const RendererConfig& before, const RendererConfig& after);
 
