@@ -53,6 +53,7 @@ void CameraInput::append_poll_fds(std::vector<pollfd>& fds) const {
 std::vector<mapping::TimedInput> CameraInput::service(std::span<const pollfd> ready,
                                                       std::int64_t now_ns) {
   std::vector<mapping::TimedInput> out;
+  if (quiet_) return out;
   if (!source_) {
     if (now_ns >= next_open_ns_) try_open(now_ns);
     return out;
@@ -118,9 +119,22 @@ void CameraInput::bad_frame(const std::string& why) {
 }
 
 std::optional<std::int64_t> CameraInput::next_deadline_ns() const {
+  if (quiet_) return std::nullopt;
   if (!source_) return next_open_ns_;
   if (!watchdog_.live()) return lost_since_ns_ + kReopenAfterLossNs;
   return watchdog_.deadline_ns();
+}
+
+void CameraInput::set_quiet(bool quiet, std::int64_t now_ns) {
+  if (quiet == quiet_) return;
+  quiet_ = quiet;
+  if (quiet) {
+    if (source_) spdlog::info("inputd: {}: closing {} while the display is off", kDeviceName,
+                              source_->description());
+    source_.reset();
+  } else {
+    try_open(now_ns);
+  }
 }
 
 std::vector<control::DevicePresence> CameraInput::devices() const {

@@ -6,6 +6,7 @@
 // absent; the light stays where the last good frame put it; when frames return it follows
 // again. A source that cannot be opened (or that ended) is tried again every few seconds; one
 // that has delivered nothing for 5 s is closed and opened afresh (a camera plugged back in).
+// While the renderer's display is off the camera is closed (listed absent), opened on waking.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -32,6 +33,7 @@ class CameraInput : public LiveInputs {
                                            std::int64_t now_ns) override;
   std::optional<std::int64_t> next_deadline_ns() const override;
   std::vector<control::DevicePresence> devices() const override;
+  void set_quiet(bool quiet, std::int64_t now_ns) override;
 
   static constexpr const char* kDeviceName = "camera.flashlight";
 
@@ -51,6 +53,7 @@ class CameraInput : public LiveInputs {
   bool warned_unopened_ = false;          // "cannot open" said once until it opens
   bool watch_from_next_service_ = false;  // just opened: the timeout starts at the next service
   camera::BadFrameRun bad_frames_;
+  bool quiet_ = false;  // the display is off: the camera is closed, not retried
 };
 
 }  // namespace hatchlight::inputd

@@ -105,7 +105,7 @@ void InputDaemon::step(std::chrono::milliseconds max_wait) {
 
 int InputDaemon::poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds max_wait) const {
   std::uint64_t wait_ns = to_ns(max_wait);
-  if (player_) {
+  if (player_ && !quiet_) {
     if (std::optional<std::chrono::nanoseconds> next = player_->next_at()) {
       const std::uint64_t due = timeline_start_ns_ + to_ns(*next);
       wait_ns = std::min(wait_ns, due > now_ns ? due - now_ns : 0);
@@ -247,6 +247,8 @@ void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
   }
   for (const control::Response& response : responses.value()) {
     const control::Reply& reply = response.reply;
+    if (reply.kind == control::Reply::Kind::Ok) follow_renderer_power(reply.fields, now_ns);
+    if (reply.kind == control::Reply::Kind::Ok && reply.seq == 0) continue;  // a notice
     if (link_.in_flight > 0) --link_.in_flight;
     const bool error = reply.kind == control::Reply::Kind::Error;
     // seq 0: about no request of ours; the renderer says why before it closes the connection.
@@ -275,8 +277,25 @@ void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
   if (!client_.connected()) lost_connection("connection closed by the renderer", now_ns);
 }
 
+void InputDaemon::follow_renderer_power(const std::vector<control::ReplyField>& fields,
+                                        std::uint64_t now_ns) {
+  for (const control::ReplyField& field : fields) {
+    if (field.key != "power" || (field.value == "off") == quiet_) continue;
+    quiet_ = !quiet_;
+    if (quiet_) {
+      quiet_since_ns_ = now_ns;
+      spdlog::info("inputd: the renderer's display is off: inputs are dropped{}",
+                   player_ ? ", the timeline waits" : "");
+    } else {
+      timeline_start_ns_ += now_ns - quiet_since_ns_;  // it goes on where it stopped
+      spdlog::info("inputd: the renderer's display is on: inputs count again");
+    }
+    if (live_) live_->set_quiet(quiet_, static_cast<std::int64_t>(now_ns));
+  }
+}
+
 std::vector<mapping::TimedInput> InputDaemon::due_timeline_inputs(std::uint64_t now_ns) {
-  if (!player_) return {};
+  if (!player_ || quiet_) return {};
   if (player_->finished() && options_.loop) {
     const std::uint64_t restart =
         timeline_start_ns_ + to_ns(player_->duration()) + to_ns(options_.loop_pause);

@@ -9,7 +9,10 @@
 // device comes or goes, or nothing else was sent for kHeartbeatInterval. While the renderer is
 // away it keeps mapping inputs (nothing is lost: the next full state carries them) and retries
 // with exponential backoff; a renderer that refuses the connection (`error 0 …`, then closed)
-// is retried with a longer one, its reason logged once.
+// is retried with a longer one, its reason logged once. While the renderer's display is off
+// (its reply to `devices` says `power=off`, and so does its notice `ok 0 power=…` at each
+// change) the daemon is quiet: the timeline waits where it is, the camera is closed, and what
+// knobs and buttons give is dropped (a visitor turning a knob in closed hours changes nothing).
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -100,6 +103,8 @@ class InputDaemon {
   // Maps `inputs` (and the long presses due by now); their keys become pending.
   void deliver(std::vector<mapping::TimedInput> inputs, std::uint64_t now_ns);
   void read_replies(short revents, std::uint64_t now_ns);
+  // A reply's `power=on|off`, if it has one: quiet while off.
+  void follow_renderer_power(const std::vector<control::ReplyField>& fields, std::uint64_t now_ns);
   // Milliseconds until something is due (event, deadline, request or reconnect), at most
   // `max_wait`.
   int poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds max_wait) const;
@@ -121,6 +126,8 @@ class InputDaemon {
   std::chrono::milliseconds refusal_backoff_;
   bool warned_absent_ = false;  // log the renderer's absence once, not every retry
   std::string last_refusal_;    // logged at warning once, until the reason changes
+  bool quiet_ = false;          // the renderer's display is off
+  std::uint64_t quiet_since_ns_ = 0;
 
   // What one connection knows: started afresh by every connect.
   struct Connection {

@@ -47,4 +47,8 @@ std::vector<control::DevicePresence> LiveInputGroup::devices() const {
   return all;
 }
 
+void LiveInputGroup::set_quiet(bool quiet, std::int64_t now_ns) {
+  for (const auto& member : members_) member->set_quiet(quiet, now_ns);
+}
+
 }  // namespace hatchlight::inputd

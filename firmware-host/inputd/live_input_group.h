@@ -17,6 +17,7 @@ class LiveInputGroup : public LiveInputs {
                                            std::int64_t now_ns) override;
   std::optional<std::int64_t> next_deadline_ns() const override;
   std::vector<control::DevicePresence> devices() const override;
+  void set_quiet(bool quiet, std::int64_t now_ns) override;
 
  private:
   std::vector<std::unique_ptr<LiveInputs>> members_;

@@ -26,6 +26,10 @@ class LiveInputs {
   virtual std::optional<std::int64_t> next_deadline_ns() const = 0;
   // Every configured device and whether it is open now, in configuration order.
   virtual std::vector<control::DevicePresence> devices() const = 0;
+  // The renderer's display is off (closed hours) or on again. A device whose reading costs
+  // (the camera) rests meanwhile; the others keep being read, and the daemon drops what they
+  // give.
+  virtual void set_quiet(bool /*quiet*/, std::int64_t /*now_ns*/) {}
 };
 
 }  // namespace hatchlight::inputd

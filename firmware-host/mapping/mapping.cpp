@@ -83,6 +83,12 @@ const KeySpec& key_spec(const TomlReader& fields) {
     fields.fail(nullptr, "key", "missing: which control key this input drives");
   const KeySpec* spec = control::find_key(name);
   if (!spec) fields.fail(fields.node("key"), "key", "unknown control key '" + name + "'");
+  // The daemon is quiet while the display is off, so an input could never switch it on again,
+  // and its full state at every reconnect would undo the schedule.
+  if (spec->key == "power") {
+    fields.fail(fields.node("key"), "key",
+                "'power' is the renderer's own ([schedule], `hatchlight ctl set power=`)");
+  }
   return *spec;
 }
 

@@ -11,9 +11,12 @@
 //   reply:    ok <seq> [k=v ...]
 //             error <seq> <field> <message>
 //             png <seq> <nbytes>        followed by exactly nbytes of PNG data
+//   notice:   ok 0 power=on|off         unasked, to the clients that sent `devices`
 //
 // devices: the sender's configured input devices and whether each is open now, the whole list
-// each time (it replaces what that connection said before); `ctl status` shows them.
+// each time (it replaces what that connection said before); `ctl status` shows them. Its reply
+// carries `power=on|off`, the renderer's display (off in closed hours), and a change of it is
+// sent at once as the notice above, so an input daemon knows when to stay quiet.
 // seq: uint64 chosen by the client, echoed in the reply. t_ns: CLOCK_MONOTONIC nanoseconds of
 // the input that caused the request (0 when none), so latency can be measured end to end.
 #include <cstddef>

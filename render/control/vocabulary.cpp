@@ -73,6 +73,8 @@ std::vector<KeySpec> build_vocabulary() {
       bool_key("glow.enabled", false, "glow round the scene's objects marked glow = true"),
       enum_key("mode", {"normal", "mixed"}, "normal",
                "normal scene, or mixed reality over the camera plate"),
+      enum_key("power", {"on", "off"}, "on",
+               "the display; [schedule] switches it, a set holds until the next scheduled change"),
   };
 }
 

@@ -12,7 +12,10 @@ StalePasses& StalePasses::operator|=(const StalePasses& other) {
 StalePasses passes_invalidated_by(const control::ChangeSet& changes) {
   StalePasses stale;
   for (std::string_view key : changes.keys()) {
-    if (key == "mode" || key == "style") {
+    if (key == "power") {
+      // Nothing is drawn while it is off; the kiosk loop redraws when the display wakes.
+      continue;
+    } else if (key == "mode" || key == "style") {
       // A style's hatch angles and density are in the G-buffer.
       stale |= StalePasses::all();
     } else if (key.starts_with("light.") || key == "technique" || key.starts_with("shadow.") ||

@@ -1,6 +1,7 @@
 #include "kiosk/kiosk_loop.h"
 
 #include <signal.h>
+#include <time.h>
 #include <sys/signalfd.h>
 #include <unistd.h>
 
@@ -19,6 +20,9 @@
 
 namespace hatchlight::app {
 namespace {
+
+// A screenshot asked for while the display is off, or before a frame could be drawn for it.
+constexpr const char* kDisplayOffMessage = "the display is off (closed); ctl set power=on to look";
 
 // "a,b,c" for a status field or the summary line; "none" for nothing.
 std::string comma_list(const std::vector<std::string>& items) {
@@ -58,7 +62,8 @@ KioskLoop::KioskLoop(Exhibit exhibit, KioskOptions options)
         return server_options;
       }()),
       attract_(options_.config.attract, control::monotonic_ns()),
-      started_ns_(control::monotonic_ns()) {
+      started_ns_(control::monotonic_ns()),
+      power_schedule_(options_.config.schedule) {
   if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
   if (options_.config.mqtt.enabled) room_.emplace(options_.config.mqtt);
   choose_auto_technique(*exhibit_.renderer, options_.config.auto_technique);
@@ -71,6 +76,12 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
       control::Result<control::ChangeSet> changes = exhibit_.controls.apply(request.assignments);
       if (!changes) return control::Reply::failure(request.seq, changes.error());
       exhibit_.renderer->invalidate(frame::passes_invalidated_by(changes.value()));
+      if (changes.value().contains("power")) {
+        power_schedule_.set_override(
+            exhibit_.controls.text("power") == "on",
+            std::chrono::floor<std::chrono::seconds>(options_.wall_clock()));
+        follow_power();
+      }
       if (!changes.value().empty()) {
         if (attract_.drifting()) spdlog::info("attract mode: input, the light stops drifting");
         attract_.on_input(control::monotonic_ns());
@@ -91,11 +102,15 @@ std::optional<control::Reply> KioskLoop::handle(control::ClientId client,
     case control::Command::Status:
       return control::Reply::ok(request.seq, status_fields());
     case control::Command::Screenshot:
+      if (!display_on_) {
+        return control::Reply::failure(request.seq, {"power", kDisplayOffMessage});
+      }
       screenshots_.push_back({client, request.seq});
       return std::nullopt;  // answered with the next frame shown
     case control::Command::Devices:
       devices_[client] = request.devices;
-      return control::Reply::ok(request.seq);
+      // The daemon's heartbeat: it learns here whether to stay quiet (also told at each change).
+      return control::Reply::ok(request.seq, {{"power", display_on_ ? "on" : "off"}});
   }
   return control::Reply::failure(request.seq, {"command", "unhandled command"});
 }
@@ -146,7 +161,36 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
                                                   : "off"},
       {"uptime_s", fmt::format("{:.1f}", double(now - started_ns_) / 1e9)},
       {"room", room_ ? room_->state() : "off"},
+      {"power", power_.on ? "on" : "off"},
+      {"power_source", std::string(power_source_name(power_.source))},
+      {"power_next_change", power_.next_change ? format_local_time(*power_.next_change) : "none"},
   };
+}
+
+void KioskLoop::follow_power() {
+  tzset();  // a new system time zone counts from now (localtime_r alone does not re-read it)
+  power_ = power_schedule_.at(std::chrono::floor<std::chrono::seconds>(options_.wall_clock()));
+  const std::string state = power_.on ? "on" : "off";
+  if (exhibit_.controls.text("power") != state) (void)exhibit_.controls.apply({{"power", state}});
+  if (power_.on == display_on_ || !exhibit_.display->ready_for_frame()) return;
+  display_on_ = power_.on;
+  spdlog::info("power: {} ({}; next change {})", state, power_source_name(power_.source),
+               power_.next_change ? format_local_time(*power_.next_change) : "none");
+  exhibit_.display->set_power(power_.on);
+  attract_.on_input(control::monotonic_ns());
+  if (power_.on) exhibit_.renderer->invalidate({.shading = true});
+  if (!power_.on) {
+    for (const PendingScreenshot& shot : screenshots_) {
+      server_.send_reply(shot.client, control::Reply::failure(shot.seq, {"power", kDisplayOffMessage}));
+    }
+    screenshots_.clear();
+#ifdef HATCHLIGHT_HAVE_MIXED
+    plate_feed_.reset();  // the camera or video rests; reopened on waking
+#endif
+  }
+  for (const auto& [client, devices] : devices_) {
+    server_.send_reply(client, control::Reply::ok(0, {{"power", state}}));
+  }
 }
 
 void KioskLoop::draw_frame() {
@@ -257,6 +301,11 @@ void KioskLoop::reload() {
     current.idle_timeout_s = next.idle_timeout_s;
     server_.set_idle_timeout(std::chrono::seconds(current.idle_timeout_s));
   }
+  if (next.schedule != current.schedule) {
+    current.schedule = next.schedule;
+    power_schedule_.set_hours(current.schedule,
+                              std::chrono::floor<std::chrono::seconds>(options_.wall_clock()));
+  }
   if (!(next.attract == current.attract)) {
     current.attract = next.attract;
     attract_.set_settings(current.attract, control::monotonic_ns());
@@ -295,7 +344,12 @@ void KioskLoop::request_scene(const std::string& name) {
 // A network update was validated and ordered by the room member; it is applied like a socket
 // `set`. Its t_ns is the sender's clock (another machine), so latency counts from arrival.
 void KioskLoop::service_room(const std::vector<pollfd>& fds) {
-  for (const control::Update& update : room_->service(fds)) {
+  for (control::Update& update : room_->service(fds)) {
+    // Each kiosk keeps its own hours: a retained `power=off` would outlast its evening.
+    if (std::erase_if(update, [](const control::Assignment& a) { return a.key == "power"; }) &&
+        !std::exchange(said_room_power_, true)) {
+      spdlog::warn("mqtt: power from the room is ignored; each kiosk follows its own [schedule]");
+    }
     control::Result<control::ChangeSet> changes = exhibit_.controls.apply(update);
     if (!changes) {
       spdlog::error("mqtt: update rejected: {}: {}; state unchanged", changes.error().field,
@@ -353,8 +407,10 @@ int KioskLoop::run() {
   service_.ready();
   std::vector<pollfd> fds;
   for (;;) {
-    const bool frame_due =
-        exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame();
+    follow_power();
+    // Closed: nothing is drawn, drifted or fed; the loop wakes for requests and the next change.
+    const bool frame_due = display_on_ && exhibit_.renderer->has_stale_passes() &&
+                           exhibit_.display->ready_for_frame();
     fds.clear();
     fds.push_back({signal_fd, POLLIN, 0});
     if (exhibit_.display->event_fd() >= 0) fds.push_back({exhibit_.display->event_fd(), POLLIN, 0});
@@ -362,7 +418,7 @@ int KioskLoop::run() {
     if (room_) room_->append_poll_fds(fds);
     if (scene_load_) fds.push_back({scene_load_->ready_fd(), POLLIN, 0});
 #ifdef HATCHLIGHT_HAVE_MIXED
-    follow_mode();
+    if (display_on_) follow_mode();
     if (plate_feed_) plate_feed_->append_poll_fds(fds);
 #endif
     // Idle: sleep until a request, a signal or the watchdog's next ping. Nothing changed =
@@ -376,7 +432,8 @@ int KioskLoop::run() {
       if (ms >= 0 && (timeout_ms < 0 || ms < timeout_ms)) timeout_ms = ms;
     };
     const uint64_t now_ns = control::monotonic_ns();
-    wake_within(attract_.timeout_ms(now_ns));
+    if (display_on_) wake_within(attract_.timeout_ms(now_ns));
+    wake_within(power_timeout_ms(power_, options_.wall_clock()));
     wake_within(server_.poll_timeout_ms(now_ns));
     if (room_) wake_within(room_->poll_timeout_ms(now_ns));
 #ifdef HATCHLIGHT_HAVE_MIXED
@@ -413,9 +470,12 @@ int KioskLoop::run() {
       plate_feed_->service(fds, exhibit_.controls, *exhibit_.renderer,
                            std::int64_t(control::monotonic_ns()));
 #endif
-    drift_light();
+    if (display_on_) drift_light();
     service_.ping_if_due();
-    if (exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame()) draw_frame();
+    if (display_on_ && exhibit_.renderer->has_stale_passes() &&
+        exhibit_.display->ready_for_frame()) {
+      draw_frame();
+    }
     if (!exhibit_.renderer->has_stale_passes()) answer_screenshots();
     advance_scene_load();
   }

@@ -2,6 +2,7 @@
 // The kiosk's event loop: control requests in, frames out, poll() in between. It never
 // draws a frame nobody asked for, and it keeps the last good control state whatever
 // clients send or however often they come and go.
+#include <chrono>
 #include <deque>
 #include <functional>
 #include <map>
@@ -14,6 +15,7 @@
 #include "kiosk/plate_feed.h"
 #endif
 #include "kiosk/exhibit.h"
+#include "kiosk/power_schedule.h"
 #include "kiosk/renderer_config.h"
 #include "kiosk/room_member.h"
 #include "kiosk/scene_load.h"
@@ -31,6 +33,10 @@ struct KioskOptions {
   // SIGHUP re-reads the settings with this (throws ConfigError); empty: no settings file.
   std::function<RendererConfig()> reload_config;
   std::vector<std::string> scene_overrides;  // --set K=V, applied over a reloaded scene too
+  // The wall clock the opening hours are read on; tests give their own.
+  std::function<std::chrono::system_clock::time_point()> wall_clock = [] {
+    return std::chrono::system_clock::now();
+  };
 };
 
 class KioskLoop final : public control::RequestHandler {
@@ -57,6 +63,10 @@ class KioskLoop final : public control::RequestHandler {
   // One piece of a pending scene load; swaps the new scene in when it is complete.
   void advance_scene_load();
   void drift_light();
+  // The power the schedule or an override gives now: the control state's `power` follows it,
+  // and when it changed (and no page flip is in flight) the display is switched, attract mode
+  // waits afresh, the input daemons are told (`ok 0 power=…`) and, waking, the frame redrawn.
+  void follow_power();
   void answer_screenshots();
   std::vector<control::ReplyField> status_fields() const;
   std::string devices_field() const;      // "gpio.knob0:connected,hid.dial:absent", or "none"
@@ -94,6 +104,10 @@ class KioskLoop final : public control::RequestHandler {
   std::vector<std::string> techniques_shown_;
   int frames_recorded_ = 0;
   std::optional<RoomMember> room_;  // [mqtt] enabled: this kiosk follows the room's control
+  PowerSchedule power_schedule_;
+  Power power_;               // as of the last follow_power()
+  bool display_on_ = true;    // what the display was last switched to
+  bool said_room_power_ = false;  // the room's `power` is ignored: said once
 };
 
 }  // namespace hatchlight::app

@@ -38,6 +38,10 @@ class DisplayPlatform {
   virtual void handle_events() {}
   // False while a page flip is still in flight: one flip at a time.
   virtual bool ready_for_frame() const { return true; }
+  // Closed hours: the screen off (kms: DPMS, or one black frame where the connector has no
+  // DPMS property), or on again (the caller then presents the current frame). Call it only
+  // when ready_for_frame(). Offscreen platforms have no screen to switch.
+  virtual void set_power(bool /*on*/) {}
 };
 
 // Opens the platform and makes a GLES 3 context current on this thread.

@@ -1,7 +1,8 @@
 // The kiosk screen: DRM/KMS + GBM, no X or Wayland. Read top to bottom: open the card,
 // pick the connected connector and its preferred mode, find a CRTC, create the GBM
 // surface and an EGL window on it, then present = swap, lock the front buffer, flip.
-// One page flip in flight at a time; vsync comes from the flip itself.
+// One page flip in flight at a time; vsync comes from the flip itself. Closed hours switch
+// the screen off through the connector's DPMS property, or show one black frame without it.
 #include <fcntl.h>
 #include <gbm.h>
 #include <unistd.h>
@@ -77,6 +78,20 @@ bool find_connected_output(KmsOutput& out) {
   return found;
 }
 
+// The connector's "DPMS" property, or 0 when the driver has none.
+uint32_t find_dpms_property(int fd, uint32_t connector_id) {
+  drmModeObjectProperties* properties =
+      drmModeObjectGetProperties(fd, connector_id, DRM_MODE_OBJECT_CONNECTOR);
+  uint32_t id = 0;
+  for (uint32_t i = 0; properties != nullptr && i < properties->count_props && id == 0; ++i) {
+    drmModePropertyRes* property = drmModeGetProperty(fd, properties->props[i]);
+    if (property != nullptr && std::strcmp(property->name, "DPMS") == 0) id = property->prop_id;
+    drmModeFreeProperty(property);
+  }
+  drmModeFreeObjectProperties(properties);
+  return id;
+}
+
 class KmsPlatform final : public DisplayPlatform {
  public:
   explicit KmsPlatform(KmsOutput output)
@@ -93,6 +108,7 @@ class KmsPlatform final : public DisplayPlatform {
     if (egl_surface_ == EGL_NO_SURFACE) throw PlatformError("eglCreateWindowSurface failed");
     egl_.make_current(egl_surface_);
     eglSwapInterval(egl_.display(), 1);
+    dpms_property_ = find_dpms_property(output_.fd, output_.connector_id);
     spdlog::info("kms: {}x{}@{} on connector {}", output_.mode.hdisplay, output_.mode.vdisplay,
                  output_.mode.vrefresh, output_.connector_id);
   }
@@ -117,6 +133,42 @@ class KmsPlatform final : public DisplayPlatform {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, 0, width_px(), height_px(), 0, 0, width_px(), height_px(),
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    show_back_buffer();
+  }
+
+  void set_power(bool on) override {
+    if (dpms_property_ != 0) {
+      if (drmModeConnectorSetProperty(output_.fd, output_.connector_id, dpms_property_,
+                                      on ? DRM_MODE_DPMS_ON : DRM_MODE_DPMS_OFF) == 0) {
+        return;
+      }
+      spdlog::warn("kms: DPMS {} on connector {} failed: {}", on ? "on" : "off",
+                   output_.connector_id, std::strerror(errno));
+    }
+    if (on) return;  // the kiosk loop's next frame shows the current state
+    // No DPMS: the screen stays lit, but black.
+    GLfloat clear[4];
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glClearColor(clear[0], clear[1], clear[2], clear[3]);
+    show_back_buffer();
+  }
+
+  void handle_events() override {
+    drmEventContext context{};
+    context.version = 2;
+    context.page_flip_handler = [](int, unsigned, unsigned, unsigned, void* self) {
+      static_cast<KmsPlatform*>(self)->flip_done();
+    };
+    drmHandleEvent(output_.fd, &context);
+  }
+
+ private:
+  // Swaps the EGL window's back buffer onto the screen: the first time by a mode set, then by
+  // page flips (ready_for_frame() must be true).
+  void show_back_buffer() {
     check_presented(name(), eglSwapBuffers(egl_.display(), egl_surface_) == EGL_TRUE);
     gbm_bo* bo = gbm_surface_lock_front_buffer(surface_);
     uint32_t fb_id = framebuffer_for(bo);
@@ -136,16 +188,6 @@ class KmsPlatform final : public DisplayPlatform {
     pending_bo_ = bo;
   }
 
-  void handle_events() override {
-    drmEventContext context{};
-    context.version = 2;
-    context.page_flip_handler = [](int, unsigned, unsigned, unsigned, void* self) {
-      static_cast<KmsPlatform*>(self)->flip_done();
-    };
-    drmHandleEvent(output_.fd, &context);
-  }
-
- private:
   void flip_done() {
     if (shown_bo_ != nullptr) gbm_surface_release_buffer(surface_, shown_bo_);
     shown_bo_ = pending_bo_;
@@ -177,6 +219,7 @@ class KmsPlatform final : public DisplayPlatform {
   gbm_bo* shown_bo_ = nullptr;
   gbm_bo* pending_bo_ = nullptr;
   bool mode_set_ = false;
+  uint32_t dpms_property_ = 0;  // 0: none; off is a black frame
 };
 
 }  // namespace

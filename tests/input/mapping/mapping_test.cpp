@@ -227,6 +227,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"[input.knob0]\nkey = \"light.height\"\naction = \"step\"\n", 2,
                   "input.knob0.key"},
         BadConfig{"[input.knob0]\nkey = 7\n", 2, "input.knob0.key"},
+        BadConfig{"[input.button]\n\nkey = \"power\"\naction = \"cycle\"\n", 3,
+                  "input.button.key"},  // the renderer's own: its schedule, ctl set power=
         BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"spin\"\n", 3,
                   "input.knob0.action"},
         BadConfig{"[input.knob0]\nkey = \"light.azimuth\"\naction = \"step\"\n", 1,

@@ -199,5 +199,59 @@ TEST(ConfigChanges, SceneAndAttractAreLiveDisplayIsNot) {
   EXPECT_TRUE(changes[2].live);
 }
 
+TEST_F(RendererConfigTest, ScheduleIsReadWithShorthandsAndClosures) {
+  EXPECT_EQ(load_renderer_config(write("[exhibit]\nscene = \"default\"\n")).schedule,
+            std::nullopt);  // no [schedule]: always open
+  const RendererConfig config = load_renderer_config(
+      write("[schedule]\nweekdays = [\"10:00-18:00\"]\nfriday = [\"10:00-12:00\", "
+            "\"14:00-22:00\"]\nweekend = [\"22:00-02:00\"]\nsunday = []\n"
+            "closed = [\"2026-12-25\", 2027-01-01]\n"));
+  ASSERT_TRUE(config.schedule.has_value());
+  const OpeningHours& hours = *config.schedule;
+  EXPECT_EQ(hours.week[0], (std::vector<OpeningSpan>{{600, 1080}}));               // Monday
+  EXPECT_EQ(hours.week[4], (std::vector<OpeningSpan>{{600, 720}, {840, 1320}}));   // Friday
+  EXPECT_EQ(hours.week[5], (std::vector<OpeningSpan>{{1320, 120}}));               // Saturday
+  EXPECT_TRUE(hours.week[6].empty());                                              // Sunday
+  using namespace std::chrono_literals;
+  EXPECT_EQ(hours.closed, (std::vector<std::chrono::year_month_day>{2026y / 12 / 25, 2027y / 1 / 1}));
+  // A changed schedule applies at once on reload.
+  const std::vector<ConfigChange> changes = config_changes(RendererConfig{}, config);
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0].field, "schedule");
+  EXPECT_TRUE(changes[0].live);
+}
+
+TEST_F(RendererConfigTest, BadScheduleLinesNameFileLineAndField) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"[schedule]\nmonday = [\"10:00-18:00\",\n  \"25:00-26:00\"]\n",
+       ":3: schedule.monday: '25:00-26:00': expected \"HH:MM-HH:MM\" from 00:00 to 24:00, open "
+       "and close different (a close before the open is the next day)"},
+      {"[schedule]\ntuesday = \"10:00-18:00\"\n",
+       ":2: schedule.tuesday: expected a list, e.g. [\"10:00-18:00\"], or [] for closed"},
+      {"[schedule]\nweekdays = [10]\n",
+       ":2: schedule.weekdays: expected \"HH:MM-HH:MM\" from 00:00 to 24:00, open and close "
+       "different (a close before the open is the next day)"},
+      {"[schedule]\nmonday = [\"10:00-18:00\"]\nclosed = [\"2026-02-30\"]\n",
+       ":3: schedule.closed: '2026-02-30': expected a date YYYY-MM-DD"},
+      {"[schedule]\nmonday = [\"10:00-18:00\"]\nmondays = []\n",
+       ":3: schedule.mondays: unknown field"},
+      {"[display]\nplatform = \"auto\"\n[schedule]\nsunday = []\n",
+       ":3: schedule: no opening hours on any day; without [schedule] the exhibit is always open"},
+      {"[schedule]\nmonday = [\"01:00-02:00\", \"02:00-03:00\", \"03:00-04:00\", "
+       "\"04:00-05:00\", \"05:00-06:00\", \"06:00-07:00\", \"07:00-08:00\", \"08:00-09:00\", "
+       "\"09:00-10:00\", \"10:00-11:00\", \"11:00-12:00\", \"12:00-13:00\", \"13:00-14:00\"]\n",
+       ":2: schedule.monday: more than 12 entries"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string path = write(text);
+    try {
+      load_renderer_config(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ConfigError& error) {
+      EXPECT_EQ(std::string(error.what()), path + expected);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hatchlight::app
