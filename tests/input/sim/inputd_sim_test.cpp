@@ -53,10 +53,12 @@ std::string test_timeline() {
 
 class RecordingRenderer : public control::RequestHandler {
  public:
-  std::optional<control::Reply> handle(control::ClientId,
+  std::optional<control::Reply> handle(control::ClientId from,
                                        const control::Request& request) override {
     if (request.command == control::Command::Devices) {
       device_reports.push_back(request.devices);
+      client = from;
+      if (power) return control::Reply::ok(request.seq, {{"power", *power}});
       return control::Reply::ok(request.seq);
     }
     EXPECT_EQ(request.command, control::Command::Set);
@@ -67,6 +69,8 @@ class RecordingRenderer : public control::RequestHandler {
   std::vector<control::Request> received;
   std::vector<std::vector<control::DevicePresence>> device_reports;
   control::ControlState state;
+  std::optional<std::string> power;  // answered to `devices` when set, as the kiosk does
+  control::ClientId client = {};     // the one that sent `devices`
 };
 
 // Devices with no fds whose presence the test sets, as hotplug would.
@@ -79,6 +83,8 @@ class FakeDevices : public LiveInputs {
   }
   std::optional<std::int64_t> next_deadline_ns() const override { return std::nullopt; }
   std::vector<control::DevicePresence> devices() const override { return *presence_; }
+  void set_quiet(bool quiet, std::int64_t) override { quiet_calls.push_back(quiet); }
+  std::vector<bool> quiet_calls;
 
  private:
   std::vector<control::DevicePresence>* presence_;
@@ -302,6 +308,42 @@ TEST_F(InputDaemonTest, SendsItsDevicesReportAsAHeartbeatWhenSilent) {
   EXPECT_LE(heartbeats, 11u);  // never more often than the interval
   EXPECT_EQ(renderer.received.size(), sets) << "a heartbeat carries no set";
   EXPECT_EQ(renderer.device_reports.back(), renderer.device_reports.front());
+}
+
+// The renderer's display is off (closed hours): the daemon sends nothing the timeline or its
+// devices give, and the timeline waits; told `ok 0 power=on`, it goes on where it stopped and
+// ends in the timeline's whole final state.
+TEST_F(InputDaemonTest, StaysQuietWhileTheDisplayIsOffAndGoesOnWhereItStopped) {
+  ControlServer server({.socket_path = socket});
+  RecordingRenderer renderer;
+  renderer.power = "off";
+  std::vector<control::DevicePresence> presence{{"gpio.knob0", true}};
+  auto devices = std::make_unique<FakeDevices>(&presence);
+  FakeDevices* fake = devices.get();
+  // test_timeline() 0.2 s later, so the renderer's first answer comes before its first event.
+  std::string timeline;
+  for (int i = 0; i < 16; ++i) {
+    timeline += std::to_string(0.2 + i * 0.02) + " knob0 +1\n";
+    if (i == 7) timeline += "0.350 button0 press\n";
+  }
+  InputDaemon daemon = make_daemon(options(), timeline, std::move(devices));
+  run_until(daemon, &server, renderer, [&] { return !fake->quiet_calls.empty(); });
+  const auto start = std::chrono::steady_clock::now();
+  run_until(daemon, &server, renderer,
+            [&] { return std::chrono::steady_clock::now() - start >= 500ms; });
+  // The full state only: the timeline (0.2 to 0.5 s) did not play while the display was off.
+  ASSERT_EQ(renderer.received.size(), 1u);
+  EXPECT_TRUE(is_full_state(renderer.received[0]));
+  EXPECT_FALSE(daemon.finished());
+  EXPECT_EQ(fake->quiet_calls, std::vector<bool>{true});
+
+  renderer.power = "on";
+  server.send_reply(renderer.client, control::Reply::ok(0, {{"power", "on"}}));
+  run_until(daemon, &server, renderer, [&] { return daemon.finished(); });
+  EXPECT_EQ(fake->quiet_calls, (std::vector<bool>{true, false}));
+  EXPECT_EQ(renderer.state.number("light.azimuth"), 160.0);  // all 16 detents, none lost
+  EXPECT_EQ(renderer.state.text("technique"), "map");
+  EXPECT_EQ(daemon.rejected(), 0u);
 }
 
 // A listener that refuses every connection the way the renderer does when its slots are full:
