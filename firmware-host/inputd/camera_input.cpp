@@ -129,8 +129,9 @@ void CameraInput::set_quiet(bool quiet, std::int64_t now_ns) {
   if (quiet == quiet_) return;
   quiet_ = quiet;
   if (quiet) {
-    if (source_) spdlog::info("inputd: {}: closing {} while the display is off", kDeviceName,
-                              source_->description());
+    if (source_)
+      spdlog::info("inputd: {}: closing {} while the display is off", kDeviceName,
+                   source_->description());
     source_.reset();
   } else {
     try_open(now_ns);

@@ -181,7 +181,8 @@ void KioskLoop::follow_power() {
   if (power_.on) exhibit_.renderer->invalidate({.shading = true});
   if (!power_.on) {
     for (const PendingScreenshot& shot : screenshots_) {
-      server_.send_reply(shot.client, control::Reply::failure(shot.seq, {"power", kDisplayOffMessage}));
+      server_.send_reply(shot.client,
+                         control::Reply::failure(shot.seq, {"power", kDisplayOffMessage}));
     }
     screenshots_.clear();
 #ifdef HATCHLIGHT_HAVE_MIXED
@@ -409,8 +410,8 @@ int KioskLoop::run() {
   for (;;) {
     follow_power();
     // Closed: nothing is drawn, drifted or fed; the loop wakes for requests and the next change.
-    const bool frame_due = display_on_ && exhibit_.renderer->has_stale_passes() &&
-                           exhibit_.display->ready_for_frame();
+    const bool frame_due =
+        display_on_ && exhibit_.renderer->has_stale_passes() && exhibit_.display->ready_for_frame();
     fds.clear();
     fds.push_back({signal_fd, POLLIN, 0});
     if (exhibit_.display->event_fd() >= 0) fds.push_back({exhibit_.display->event_fd(), POLLIN, 0});

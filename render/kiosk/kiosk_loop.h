@@ -105,8 +105,8 @@ class KioskLoop final : public control::RequestHandler {
   int frames_recorded_ = 0;
   std::optional<RoomMember> room_;  // [mqtt] enabled: this kiosk follows the room's control
   PowerSchedule power_schedule_;
-  Power power_;               // as of the last follow_power()
-  bool display_on_ = true;    // what the display was last switched to
+  Power power_;                   // as of the last follow_power()
+  bool display_on_ = true;        // what the display was last switched to
   bool said_room_power_ = false;  // the room's `power` is ignored: said once
 };
 

@@ -30,8 +30,8 @@ class OpeningHoursTest : public ::testing::Test {
     setenv("TZ", zone, 1);
     tzset();
   }
-  std::optional<std::string> saved_ = getenv("TZ") ? std::optional<std::string>(getenv("TZ"))
-                                                   : std::nullopt;
+  std::optional<std::string> saved_ =
+      getenv("TZ") ? std::optional<std::string>(getenv("TZ")) : std::nullopt;
 };
 
 // An instant written in UTC, so the expectations do not depend on the code under test.
@@ -100,7 +100,7 @@ TEST_F(OpeningHoursTest, SpringForwardSkipsAnHourOfASpan) {
   // 29 March 2026: at 02:00 CET (01:00 UTC) the clocks go to 03:00 CEST.
   const OpeningState night =
       opening_state(week_of(kSunday, {{90, 210}}), utc(2026y / 3 / 29, 0h + 45min));
-  EXPECT_TRUE(night.open);                                    // 01:45 CET
+  EXPECT_TRUE(night.open);                                        // 01:45 CET
   EXPECT_EQ(night.next_change, utc(2026y / 3 / 29, 1h + 30min));  // 03:30 CEST: one hour open
   // Opening at a skipped time: at the skip.
   const OpeningState before =

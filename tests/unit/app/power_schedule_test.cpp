@@ -26,8 +26,8 @@ class PowerScheduleTest : public ::testing::Test {
     }
     tzset();
   }
-  std::optional<std::string> saved_ = getenv("TZ") ? std::optional<std::string>(getenv("TZ"))
-                                                   : std::nullopt;
+  std::optional<std::string> saved_ =
+      getenv("TZ") ? std::optional<std::string>(getenv("TZ")) : std::nullopt;
 };
 
 // Monday 5 January 2026 at `time_of_day`, or `days_later`.

@@ -208,12 +208,13 @@ TEST_F(RendererConfigTest, ScheduleIsReadWithShorthandsAndClosures) {
             "closed = [\"2026-12-25\", 2027-01-01]\n"));
   ASSERT_TRUE(config.schedule.has_value());
   const OpeningHours& hours = *config.schedule;
-  EXPECT_EQ(hours.week[0], (std::vector<OpeningSpan>{{600, 1080}}));               // Monday
-  EXPECT_EQ(hours.week[4], (std::vector<OpeningSpan>{{600, 720}, {840, 1320}}));   // Friday
-  EXPECT_EQ(hours.week[5], (std::vector<OpeningSpan>{{1320, 120}}));               // Saturday
-  EXPECT_TRUE(hours.week[6].empty());                                              // Sunday
+  EXPECT_EQ(hours.week[0], (std::vector<OpeningSpan>{{600, 1080}}));              // Monday
+  EXPECT_EQ(hours.week[4], (std::vector<OpeningSpan>{{600, 720}, {840, 1320}}));  // Friday
+  EXPECT_EQ(hours.week[5], (std::vector<OpeningSpan>{{1320, 120}}));              // Saturday
+  EXPECT_TRUE(hours.week[6].empty());                                             // Sunday
   using namespace std::chrono_literals;
-  EXPECT_EQ(hours.closed, (std::vector<std::chrono::year_month_day>{2026y / 12 / 25, 2027y / 1 / 1}));
+  EXPECT_EQ(hours.closed,
+            (std::vector<std::chrono::year_month_day>{2026y / 12 / 25, 2027y / 1 / 1}));
   // A changed schedule applies at once on reload.
   const std::vector<ConfigChange> changes = config_changes(RendererConfig{}, config);
   ASSERT_EQ(changes.size(), 1u);
