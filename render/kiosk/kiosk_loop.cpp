@@ -1,7 +1,6 @@
 #include "kiosk/kiosk_loop.h"
 
 #include <signal.h>
-#include <time.h>
 #include <sys/signalfd.h>
 #include <unistd.h>
 
@@ -168,7 +167,6 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
 }
 
 void KioskLoop::follow_power() {
-  tzset();  // a new system time zone counts from now (localtime_r alone does not re-read it)
   power_ = power_schedule_.at(std::chrono::floor<std::chrono::seconds>(options_.wall_clock()));
   const std::string state = power_.on ? "on" : "off";
   if (exhibit_.controls.text("power") != state) (void)exhibit_.controls.apply({{"power", state}});

@@ -1,8 +1,8 @@
 #pragma once
 // Opening hours ([schedule] in hatchlight.toml): per weekday, spans of local wall-clock time
 // when the exhibit is open, and dated closures. Pure logic on time points (the caller's clock,
-// so tests inject one); local time is the system's zone (TZ or /etc/localtime, read by
-// localtime_r; GCC 12's <chrono> has no time zones).
+// so tests inject one); local time is the system's zone (TZ or /etc/localtime, through
+// localtime_r: GCC 12's <chrono> has no time zones).
 //
 // What the times mean:
 //  * A span "22:00-02:00" (close not after open) runs past midnight: from 22:00 on its weekday

@@ -15,8 +15,9 @@ enum class PowerSource { Always, Schedule, Override };
 std::string_view power_source_name(PowerSource source);  // "always", "schedule", "override"
 
 // The schedule is looked at afresh at least this often even when its next change is far off:
-// a clock that NTP sets after boot (a kiosk board without a real-time clock starts in 1970) or
-// a new time zone is followed within a minute; each look costs a few hundred localtime_r calls.
+// a clock that NTP sets after boot (a kiosk board without a real-time clock starts in 1970) is
+// followed within a minute; each look costs a few hundred localtime_r calls. (The time zone is
+// read once, at the first look: glibc does not re-read it; a new zone needs a restart.)
 inline constexpr std::chrono::seconds kScheduleRecheckS{60};
 
 struct Power {

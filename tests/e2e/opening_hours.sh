@@ -10,10 +10,6 @@ hatchlight=$1 inputd=$2
 source "$(dirname "$0")/../faults/common.sh"
 field() { sed -n "s/^$1=//p" <<<"$2"; }
 
-opens_in_s=6  # the renderer starts in about a second on llvmpipe at 160x90
-# A POSIX zone whose local time is 24 h - opens_in_s now: "HLT-HH:MM:SS" is HH:MM:SS east of UTC.
-offset_s=$(( (86400 - opens_in_s - $(date +%s) % 86400 + 86400) % 86400 ))
-zone=$(printf 'HLT-%02d:%02d:%02d' $((offset_s / 3600)) $((offset_s % 3600 / 60)) $((offset_s % 60)))
 cat >"$work/hatchlight.toml" <<TOML
 [display]
 platform = "surfaceless"
@@ -25,13 +21,30 @@ socket = "$socket"
 weekdays = ["00:00-12:00"]
 weekend = ["00:00-12:00"]
 TOML
-TZ=$zone "$hatchlight" run --config "$work/hatchlight.toml" >"$work/renderer.out" \
-  2>"$work/renderer.log" &
-renderer_pid=$!
-for _ in $(seq 300); do ctl status >/dev/null 2>&1 && break; sleep 0.1; done
+# start_closed OPENS_IN_S: a renderer whose local midnight is OPENS_IN_S away; true when it
+# answered with at least 2 s of closed time left for the checks below.
+start_closed() {
+  local started=$(date +%s)
+  # A POSIX zone whose local time is 24 h - OPENS_IN_S now: "HLT-HH:MM:SS" is that far east.
+  local offset_s=$(( (86400 - $1 - started % 86400 + 86400) % 86400 ))
+  local zone
+  zone=$(printf 'HLT-%02d:%02d:%02d' $((offset_s / 3600)) $((offset_s % 3600 / 60)) $((offset_s % 60)))
+  TZ=$zone "$hatchlight" run --config "$work/hatchlight.toml" >"$work/renderer.out" \
+    2>"$work/renderer.log" &
+  renderer_pid=$!
+  for _ in $(seq 300); do ctl status >/dev/null 2>&1 && break; sleep 0.1; done
+  opens_at=$((started + $1))
+  (( $(date +%s) + 2 < opens_at ))
+}
+# A loaded machine starts slowly: then again, with midnight further off.
+for opens_in_s in 5 10 20 40; do
+  start_closed "$opens_in_s" && break
+  kill -TERM "$renderer_pid"; wait "$renderer_pid" || true; renderer_pid=""
+done
+[[ -n $renderer_pid ]] || fail "the renderer never started within 40 s"
 status=$(ctl status) || fail "renderer did not answer"
 [[ $(field power "$status") == off ]] \
-  || fail "not closed before midnight (a start slower than ${opens_in_s} s?): $(tr '\n' ' ' <<<"$status")"
+  || fail "not closed before midnight: $(tr '\n' ' ' <<<"$status")"
 [[ $(field power_source "$status") == schedule ]] || fail "power_source: $status"
 [[ $(field power_next_change "$status") == *T00:00:00+* ]] || fail "next change: $status"
 frames=$(field frames "$status")
@@ -42,9 +55,8 @@ sleep 0.3
 [[ $(field frames "$(ctl status)") == "$frames" ]] || fail "a frame was drawn while closed"
 [[ $(ctl get power) == power=off ]] || fail "get power: $(ctl get power)"
 
-deadline=$((SECONDS + opens_in_s + 10))
 until [[ $(field power "$(ctl status)") == on ]]; do
-  (( SECONDS < deadline )) || fail "the display did not wake at midnight"
+  (( $(date +%s) < opens_at + 10 )) || fail "the display did not wake at midnight"
   sleep 0.1
 done
 ctl screenshot "$work/open.png" >/dev/null || fail "no screenshot after waking"
