@@ -61,6 +61,11 @@ TEST(PassInvalidation, NoChangeNoPass) {
   EXPECT_FALSE(frame::passes_invalidated_by(changes.value()).any());
 }
 
+// The display switched off draws nothing; waking, the kiosk loop asks for its own redraw.
+TEST(PassInvalidation, PowerRedoesNoPass) {
+  EXPECT_FALSE(stale_after("power=off").any());
+}
+
 TEST(FrameStats, NearestRankPercentiles) {
   std::vector<double> values;
   for (int i = 1; i <= 100; ++i) values.push_back(double(101 - i));
