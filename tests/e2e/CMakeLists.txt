@@ -39,4 +39,4 @@ set_tests_properties(e2e_journal_priorities PROPERTIES LABELS e2e TIMEOUT 60)
 add_test(NAME e2e_opening_hours
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/opening_hours.sh $<TARGET_FILE:hatchlight>
                  $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
-set_tests_properties(e2e_opening_hours PROPERTIES LABELS e2e TIMEOUT 60)
+set_tests_properties(e2e_opening_hours PROPERTIES LABELS e2e TIMEOUT 180)

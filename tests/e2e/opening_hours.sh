@@ -22,7 +22,7 @@ weekdays = ["00:00-12:00"]
 weekend = ["00:00-12:00"]
 TOML
 # start_closed OPENS_IN_S: a renderer whose local midnight is OPENS_IN_S away; true when it
-# answered with at least 2 s of closed time left for the checks below.
+# answered with at least 4 s of closed time left for the checks below (five ctl calls).
 start_closed() {
   local started=$(date +%s)
   # A POSIX zone whose local time is 24 h - OPENS_IN_S now: "HLT-HH:MM:SS" is that far east.
@@ -34,14 +34,14 @@ start_closed() {
   renderer_pid=$!
   for _ in $(seq 300); do ctl status >/dev/null 2>&1 && break; sleep 0.1; done
   opens_at=$((started + $1))
-  (( $(date +%s) + 2 < opens_at ))
+  (( $(date +%s) + 4 < opens_at ))
 }
 # A loaded machine starts slowly: then again, with midnight further off.
-for opens_in_s in 5 10 20 40; do
+for opens_in_s in 8 15 30 60; do
   start_closed "$opens_in_s" && break
   kill -TERM "$renderer_pid"; wait "$renderer_pid" || true; renderer_pid=""
 done
-[[ -n $renderer_pid ]] || fail "the renderer never started within 40 s"
+[[ -n $renderer_pid ]] || fail "the renderer never answered within 56 s"
 status=$(ctl status) || fail "renderer did not answer"
 [[ $(field power "$status") == off ]] \
   || fail "not closed before midnight: $(tr '\n' ' ' <<<"$status")"
@@ -51,8 +51,10 @@ frames=$(field frames "$status")
 ctl set light.azimuth=90 >/dev/null
 ctl screenshot "$work/closed.png" 2>"$work/screenshot.err" && fail "a screenshot while closed"
 grep -q "power" "$work/screenshot.err" || fail "screenshot refusal: $(cat "$work/screenshot.err")"
-sleep 0.3
-[[ $(field frames "$(ctl status)") == "$frames" ]] || fail "a frame was drawn while closed"
+sleep 0.2
+status=$(ctl status)
+[[ $(field power "$status") == off ]] || fail "midnight came before the checks of closed time"
+[[ $(field frames "$status") == "$frames" ]] || fail "a frame was drawn while closed"
 [[ $(ctl get power) == power=off ]] || fail "get power: $(ctl get power)"
 
 until [[ $(field power "$(ctl status)") == on ]]; do

@@ -62,9 +62,7 @@ TEST(PassInvalidation, NoChangeNoPass) {
 }
 
 // The display switched off draws nothing; waking, the kiosk loop asks for its own redraw.
-TEST(PassInvalidation, PowerRedoesNoPass) {
-  EXPECT_FALSE(stale_after("power=off").any());
-}
+TEST(PassInvalidation, PowerRedoesNoPass) { EXPECT_FALSE(stale_after("power=off").any()); }
 
 TEST(FrameStats, NearestRankPercentiles) {
   std::vector<double> values;
