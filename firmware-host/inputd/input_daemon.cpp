@@ -160,6 +160,8 @@ void InputDaemon::try_connect(std::uint64_t now_ns) {
 void InputDaemon::lost_connection(const std::string& why, std::uint64_t now_ns) {
   client_.close();
   link_.pending.clear();
+  // Quiet only on the renderer's word: the next one (perhaps older, without power) says anew.
+  follow_renderer_power({{"power", "on"}}, now_ns);
   if (link_.refusal || !link_.answered) {
     refused(why, now_ns);
     return;
