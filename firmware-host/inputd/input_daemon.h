@@ -11,7 +11,11 @@
 // with exponential backoff; a renderer that refuses the connection (`error 0 …`, then closed)
 // is retried with a longer one, its reason logged once. With [osc] enabled it also serves show
 // control on a UDP port (inputd/osc_control.h): OSC sets go into the same mapped state and the
-// same coalesced sets as the devices', so the last writer wins per key.
+// same coalesced sets as the devices', so the last writer wins per key. While the renderer's
+// display is off (its reply to `devices` says `power=off`, and so does its notice `ok 0 power=…`
+// at each change) the daemon is quiet: the timeline waits where it is, the camera is closed, and
+// what knobs and buttons give is dropped (a visitor turning a knob in closed hours changes
+// nothing).
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -116,6 +120,8 @@ class InputDaemon {
   // What /hatchlight/status answers: renderer=connected|absent, osc_rejected=N (messages
   // refused), then NAME=present|absent for each device.
   std::vector<std::string> status_fields() const;
+  // A reply's `power=on|off`, if it has one: quiet while off.
+  void follow_renderer_power(const std::vector<control::ReplyField>& fields, std::uint64_t now_ns);
   // Milliseconds until something is due (event, deadline, request or reconnect), at most
   // `max_wait`.
   int poll_timeout_ms(std::uint64_t now_ns, std::chrono::milliseconds max_wait) const;
@@ -137,6 +143,8 @@ class InputDaemon {
   std::chrono::milliseconds refusal_backoff_;
   bool warned_absent_ = false;  // log the renderer's absence once, not every retry
   std::string last_refusal_;    // logged at warning once, until the reason changes
+  bool quiet_ = false;          // the renderer's display is off
+  std::uint64_t quiet_since_ns_ = 0;
 
   // What one connection knows: started afresh by every connect.
   struct Connection {

@@ -3,7 +3,9 @@
 // find a CRTC and its primary plane, let the plane turn the picture when its `rotation`
 // property lists the value (else the last pass turns it, platform/display_transform_pass.h),
 // create the GBM surface and an EGL window on it, then present = draw, swap, lock the front
-// buffer, flip. One page flip in flight at a time; vsync comes from the flip itself.
+// buffer, flip. One page flip in flight at a time; vsync comes from the flip itself. Closed
+// hours switch the screen off through the connector's DPMS property, or show one black frame
+// without it.
 #include <fcntl.h>
 #include <gbm.h>
 #include <unistd.h>
@@ -190,6 +192,20 @@ KmsOutput open_output(const ConnectorInfo& chosen, const ConnectorPlace& place, 
   return out;
 }
 
+// The connector's "DPMS" property, or 0 when the driver has none.
+uint32_t find_dpms_property(int fd, uint32_t connector_id) {
+  drmModeObjectProperties* properties =
+      drmModeObjectGetProperties(fd, connector_id, DRM_MODE_OBJECT_CONNECTOR);
+  uint32_t id = 0;
+  for (uint32_t i = 0; properties != nullptr && i < properties->count_props && id == 0; ++i) {
+    drmModePropertyRes* property = drmModeGetProperty(fd, properties->props[i]);
+    if (property != nullptr && std::strcmp(property->name, "DPMS") == 0) id = property->prop_id;
+    drmModeFreeProperty(property);
+  }
+  drmModeFreeObjectProperties(properties);
+  return id;
+}
+
 class KmsPlatform final : public DisplayPlatform {
  public:
   KmsPlatform(KmsOutput output, const DisplayTransform& transform)
@@ -211,6 +227,7 @@ class KmsPlatform final : public DisplayPlatform {
     egl_.make_current(egl_surface_);
     eglSwapInterval(egl_.display(), 1);
     if (!output_.plane_turns && !transform_.identity()) pass_.emplace(transform_, mode_size());
+    dpms_property_ = find_dpms_property(output_.fd, output_.connector_id);
     spdlog::info("kms: connector {}, mode {}, rotation {}, mirror {}{}", output_.connector_name,
                  output_.mode_name, transform_.rotation_deg, mirror_name(transform_.mirror),
                  transform_.identity() ? ""
@@ -250,23 +267,27 @@ class KmsPlatform final : public DisplayPlatform {
                         surface_size_.width_px, surface_size_.height_px, GL_COLOR_BUFFER_BIT,
                         GL_NEAREST);
     }
-    check_presented(name(), eglSwapBuffers(egl_.display(), egl_surface_) == EGL_TRUE);
-    gbm_bo* bo = gbm_surface_lock_front_buffer(surface_);
-    uint32_t fb_id = framebuffer_for(bo);
-    if (!mode_set_) {
-      if (drmModeSetCrtc(output_.fd, output_.crtc_id, fb_id, 0, 0, &output_.connector_id, 1,
-                         &output_.mode) != 0) {
-        throw PlatformError(std::string("drmModeSetCrtc failed: ") + std::strerror(errno));
+    show_back_buffer();
+  }
+
+  void set_power(bool on) override {
+    if (dpms_property_ != 0) {
+      if (drmModeConnectorSetProperty(output_.fd, output_.connector_id, dpms_property_,
+                                      on ? DRM_MODE_DPMS_ON : DRM_MODE_DPMS_OFF) == 0) {
+        return;
       }
-      mode_set_ = true;
-      shown_bo_ = bo;
-      return;
+      spdlog::warn("kms: DPMS {} on connector {} failed: {}", on ? "on" : "off",
+                   output_.connector_name, std::strerror(errno));
     }
-    if (drmModePageFlip(output_.fd, output_.crtc_id, fb_id, DRM_MODE_PAGE_FLIP_EVENT, this) != 0) {
-      // The display went away (unplugged) or the mode was lost: let systemd restart us.
-      throw DisplayLost(std::string("drmModePageFlip failed: ") + std::strerror(errno));
-    }
-    pending_bo_ = bo;
+    if (on) return;  // the kiosk loop's next frame shows the current state
+    // No DPMS: the screen stays lit, but black.
+    GLfloat clear[4];
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glClearColor(clear[0], clear[1], clear[2], clear[3]);
+    show_back_buffer();
   }
 
   // The window's buffers are the driver's after a swap: the picture is read and turned here.
@@ -287,6 +308,28 @@ class KmsPlatform final : public DisplayPlatform {
   }
 
  private:
+  // Swaps the EGL window's back buffer onto the screen: the first time by a mode set, then by
+  // page flips (ready_for_frame() must be true).
+  void show_back_buffer() {
+    check_presented(name(), eglSwapBuffers(egl_.display(), egl_surface_) == EGL_TRUE);
+    gbm_bo* bo = gbm_surface_lock_front_buffer(surface_);
+    uint32_t fb_id = framebuffer_for(bo);
+    if (!mode_set_) {
+      if (drmModeSetCrtc(output_.fd, output_.crtc_id, fb_id, 0, 0, &output_.connector_id, 1,
+                         &output_.mode) != 0) {
+        throw PlatformError(std::string("drmModeSetCrtc failed: ") + std::strerror(errno));
+      }
+      mode_set_ = true;
+      shown_bo_ = bo;
+      return;
+    }
+    if (drmModePageFlip(output_.fd, output_.crtc_id, fb_id, DRM_MODE_PAGE_FLIP_EVENT, this) != 0) {
+      // The display went away (unplugged) or the mode was lost: let systemd restart us.
+      throw DisplayLost(std::string("drmModePageFlip failed: ") + std::strerror(errno));
+    }
+    pending_bo_ = bo;
+  }
+
   PixelSize mode_size() const { return {output_.mode.hdisplay, output_.mode.vdisplay}; }
 
   void flip_done() {
@@ -323,6 +366,7 @@ class KmsPlatform final : public DisplayPlatform {
   gbm_bo* shown_bo_ = nullptr;
   gbm_bo* pending_bo_ = nullptr;
   bool mode_set_ = false;
+  uint32_t dpms_property_ = 0;  // 0: none; off is a black frame
 };
 
 }  // namespace
