@@ -90,7 +90,7 @@ endfunction()
 function(hatchlight_feature_list out)
   set(features "")
   foreach(pair "kms;GBM;DRM" "gpio;GPIOD" "hid;HIDAPI" "hotplug;UDEV" "camera;CAMERA"
-               "libcamera;LIBCAMERA" "mixed-reality;MR" "mqtt;MOSQUITTO" "systemd;SYSTEMD")
+               "libcamera;LIBCAMERA" "mixed-reality;MR" "mqtt;MOSQUITTO" "osc;LIBLO" "systemd;SYSTEMD")
     list(POP_FRONT pair name)
     set(have ON)
     foreach(var IN LISTS pair)

@@ -78,7 +78,8 @@ room::MqttSettings settings_from(const RoomOptions& options) {
       try {
         settings.port = std::stoi(options.broker.substr(colon + 1));
       } catch (const std::exception&) {
-        fail_room(kExitNoBroker, "--broker: expected HOST or HOST:PORT, got '" + options.broker + "'");
+        fail_room(kExitNoBroker,
+                  "--broker: expected HOST or HOST:PORT, got '" + options.broker + "'");
       }
     }
   }
@@ -169,8 +170,8 @@ std::unique_ptr<room::MosquittoLink> connect(const RoomOptions& options,
       control::monotonic_ns() + std::uint64_t(options.connect_timeout_ms) * kNsPerMs;
   if (!pump_until(*link, deadline, [&] { return link->connected(); })) {
     fail_room(kExitNoBroker, "no answer from the broker " + settings.host + ":" +
-                            std::to_string(settings.port) + " within " +
-                            std::to_string(options.connect_timeout_ms) + " ms");
+                                 std::to_string(settings.port) + " within " +
+                                 std::to_string(options.connect_timeout_ms) + " ms");
   }
   return link;
 }
@@ -236,8 +237,9 @@ void run_room_set(RoomOptions options) {
     pairs.pop_back();
   }
   if (!options.kiosks.empty()) {
-    fail_room(kExitBadRequest,
-         "--kiosk: a set goes to the whole exhibit (every kiosk of it follows one control topic)");
+    fail_room(
+        kExitBadRequest,
+        "--kiosk: a set goes to the whole exhibit (every kiosk of it follows one control topic)");
   }
   const std::vector<std::string_view> views(pairs.begin(), pairs.end());
   control::Result<control::Request> request = control::parse_set_arguments(views);
@@ -261,7 +263,7 @@ void run_room_set(RoomOptions options) {
   if (!pump_until(*link, control::monotonic_ns() + kPublishAckTimeoutMs * kNsPerMs,
                   [&] { return link->idle(); })) {
     fail_room(kExitNoBroker, "the broker did not acknowledge the message within " +
-                            std::to_string(kPublishAckTimeoutMs) + " ms");
+                                 std::to_string(kPublishAckTimeoutMs) + " ms");
   }
   std::cout << "published to " << topic << ": " << payload << "\n";
 }

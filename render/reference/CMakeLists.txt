@@ -16,6 +16,9 @@ target_link_libraries(hl_reference PUBLIC hl_scene hl_control glm::glm Threads::
 # Exact shared-edge tests need a*b+c rounded twice: no fused multiply-add (aarch64 GCC fuses
 # by default, which lets rays leak through shared edges).
 target_compile_options(hl_reference PRIVATE -ffp-contract=off)
+# Compiled on its own: its class's private BuildItem holds a file-local Box, which GCC
+# (-Wsubobject-linkage) refuses to accept from a file that a unity file includes.
+set_source_files_properties(bvh.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # The --scene/--set/--width/--height options `reference`, `export` and `bench` share.
 add_library(hl_scene_view_cli STATIC scene_view_cli.cpp)

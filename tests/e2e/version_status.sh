@@ -6,14 +6,7 @@
 # usage: version_status.sh HATCHLIGHT INPUTD SOURCE_DIR PROJECT_VERSION
 set -euo pipefail
 hatchlight=$1 inputd=$2 source_dir=$3 project_version=$4
-work=$(mktemp -d)
-renderer_pid=""
-cleanup() {
-  [[ -n $renderer_pid ]] && kill "$renderer_pid" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../faults/common.sh"
 
 renderer_version=$("$hatchlight" --version)
 inputd_version=$("$inputd" --version)
@@ -36,14 +29,8 @@ if git -C "$source_dir" rev-parse --git-dir >/dev/null 2>&1; then
     || fail "expected git's description '$described' in '$first_line'"
 fi
 
-socket=$work/control.sock
-"$hatchlight" run --platform surfaceless --width 160 --height 90 --socket "$socket" \
-  >/dev/null 2>"$work/renderer.log" &
-renderer_pid=$!
-for _ in $(seq 100); do [[ -S $socket ]] && break; sleep 0.1; done
-[[ -S $socket ]] || { cat "$work/renderer.log" >&2; fail "renderer did not open $socket"; }
-
-status=$("$hatchlight" ctl --socket "$socket" status)
+start_renderer renderer
+status=$(ctl status)
 field() { sed -n "s/^$1=//p" <<<"$status"; }
 version=$(field version)
 [[ $version == "$project_version"* ]] || fail "status version=$version, expected $project_version..."
@@ -51,7 +38,7 @@ version=$(field version)
 [[ $(field gl_version) == *"OpenGL_ES"* ]] || fail "status gl_version=$(field gl_version)"
 [[ -n $(field uptime_s) ]] || fail "status has no uptime_s"
 
-"$hatchlight" ctl --socket "$socket" status --json >"$work/status.json"
+ctl status --json >"$work/status.json"
 python3 - "$work/status.json" "$version" <<'PY' || fail "ctl status --json: $(cat "$work/status.json")"
 import json, sys
 status = json.load(open(sys.argv[1]))

@@ -1,9 +1,8 @@
 #include "kiosk/opening_hours.h"
 
-#include <stdlib.h>
-#include <time.h>
-
 #include <gtest/gtest.h>
+
+#include "time_zone_test_support.h"
 
 namespace hatchlight::app {
 namespace {
@@ -15,23 +14,9 @@ using namespace std::chrono_literals;
 // of March 02:00 to the last Sunday of October 03:00. In 2026: 29 March and 25 October.
 constexpr const char* kBerlin = "CET-1CEST,M3.5.0,M10.5.0/3";
 
-class OpeningHoursTest : public ::testing::Test {
+class OpeningHoursTest : public TimeZoneTest {
  protected:
   void SetUp() override { use_zone(kBerlin); }
-  void TearDown() override {
-    if (saved_) {
-      setenv("TZ", saved_->c_str(), 1);
-    } else {
-      unsetenv("TZ");
-    }
-    tzset();
-  }
-  static void use_zone(const char* zone) {
-    setenv("TZ", zone, 1);
-    tzset();
-  }
-  std::optional<std::string> saved_ =
-      getenv("TZ") ? std::optional<std::string>(getenv("TZ")) : std::nullopt;
 };
 
 // An instant written in UTC, so the expectations do not depend on the code under test.

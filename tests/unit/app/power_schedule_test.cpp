@@ -1,9 +1,8 @@
 #include "kiosk/power_schedule.h"
 
-#include <stdlib.h>
-#include <time.h>
-
 #include <gtest/gtest.h>
+
+#include "time_zone_test_support.h"
 
 namespace hatchlight::app {
 namespace {
@@ -12,22 +11,9 @@ using namespace std::chrono;
 using namespace std::chrono_literals;
 
 // The tests give the schedule their own time points: the injected clock.
-class PowerScheduleTest : public ::testing::Test {
+class PowerScheduleTest : public TimeZoneTest {
  protected:
-  void SetUp() override {
-    setenv("TZ", "UTC0", 1);  // local time = UTC, so the times below read as written
-    tzset();
-  }
-  void TearDown() override {
-    if (saved_) {
-      setenv("TZ", saved_->c_str(), 1);
-    } else {
-      unsetenv("TZ");
-    }
-    tzset();
-  }
-  std::optional<std::string> saved_ =
-      getenv("TZ") ? std::optional<std::string>(getenv("TZ")) : std::nullopt;
+  void SetUp() override { use_zone("UTC0"); }  // local time = UTC: the times below read as written
 };
 
 // Monday 5 January 2026 at `time_of_day`, or `days_later`.
