@@ -21,12 +21,15 @@ features=$(sed -n 's/^features: //p' <<<"$renderer_version")
 [[ -n $features ]] || fail "hatchlight --version names no features line"
 [[ $(sed -n 's/^features: //p' <<<"$inputd_version") == "$features" ]] \
   || fail "the two programs list different features"
-# Built from a checkout: the description is git's (without -dirty: the tree may change after
-# the build).
+# Built from a checkout: the description is git's, naming a commit of this repository (maybe an
+# older one than HEAD: the tree may have moved on since the build).
 if git -C "$source_dir" rev-parse --git-dir >/dev/null 2>&1; then
-  described=$(git -C "$source_dir" describe --tags --always)
-  [[ $first_line == "hatchlight $project_version (git $described"* ]] \
-    || fail "expected git's description '$described' in '$first_line'"
+  described=$(sed -n 's/^hatchlight [^ ]* (git \(.*\))$/\1/p' <<<"$first_line")
+  [[ -n $described ]] || fail "built from a checkout, but no git description in '$first_line'"
+  commit=${described%-dirty}
+  [[ $commit == *-g* ]] && commit=${commit##*-g}  # TAG-N-gHASH
+  git -C "$source_dir" cat-file -e "$commit^{commit}" 2>/dev/null \
+    || fail "'$described' names no commit of $source_dir"
 fi
 
 start_renderer renderer
