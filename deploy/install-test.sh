@@ -160,10 +160,15 @@ enabled() {
 enabled "install"
 check "udev rules installed" test -f "$chroot_dir/lib/udev/rules.d/70-hatchlight.rules"
 project_version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$build/CMakeCache.txt")
-check "hatchlight --version says hatchlight $project_version" \
-  test "$(in_root /usr/bin/hatchlight --version)" = "hatchlight $project_version"
-check "hatchlight-inputd --version says hatchlight-inputd $project_version" \
-  test "$(in_root /usr/bin/hatchlight-inputd --version)" = "hatchlight-inputd $project_version"
+# The installed programs are the build's: the same version, git description and features.
+for program in render/hatchlight firmware-host/inputd/hatchlight-inputd; do
+  name=${program##*/}
+  installed=$(in_root /usr/bin/"$name" --version)
+  check "$name --version starts '$name $project_version'" \
+    test "${installed#"$name $project_version"}" != "$installed"
+  check "$name --version is the build's (${installed//$'\n'/; })" \
+    test "$installed" = "$("$build/$program" --version)"
+done
 
 for page in man1/hatchlight.1 man5/hatchlight.toml.5 man8/hatchlight-inputd.8 man5/inputd.toml.5; do
   file="$chroot_dir/usr/share/man/$page.gz"
