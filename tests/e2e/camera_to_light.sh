@@ -37,15 +37,26 @@ wait_for() {
   done
 }
 
+# Waits until light() differs from $1, at most until $2 s; prints the new light.
+wait_for_light_other_than() {
+  local now
+  until now=$(light); [[ $now != "$1" ]]; do
+    awk -v t="$2" -v s="$start" -v n="$(date +%s.%N)" 'BEGIN { exit !(n - s < t) }' || return 1
+    sleep 0.1
+  done
+  echo "$now"
+}
+
 "$inputd" run --config "$source_dir/tests/e2e/camera.toml" --socket "$socket" 2>"$work/inputd.log" &
 inputd_pid=$!
 
-# Following: two samples a second apart differ, and stay in the camera's view (pose yaw 180,
-# pitch 35, ~65° wide: azimuth within 180 ± 40, elevation clamped to [5, 85]).
+# Following: the light moves (polled: the flashlight leaves the view now and then), and stays
+# in the camera's view (pose yaw 180, pitch 35, ~65° wide: azimuth within 180 ± 40, elevation
+# clamped to [5, 85]).
 wait_for connected 5 || fail "camera not listed connected within 5 s: $(devices)"
-sleep 0.5; a=$(light); sleep 1; b=$(light)
+a=$(light)
+b=$(wait_for_light_other_than "$a" 6) || fail "light did not move before the frames stopped: $a"
 echo "following ($(since) s): $a → $b"
-[[ $a != "$b" ]] || fail "light did not move in 1 s: $a"
 read -r az el < <(sed 's/light.azimuth=//; s/light.elevation=//' <<<"$b")
 awk -v a="$az" -v e="$el" 'BEGIN { exit !(a > 140 && a < 220 && e >= 5 && e <= 85) }' \
   || fail "light $b is outside the camera's view"
@@ -62,12 +73,16 @@ echo "lost ($(since) s): $lost_a → $lost_b, devices=$still"
 losses=$(grep -c 'no frame for 500 ms' "$work/inputd.log" || true)
 (( losses == 1 )) || fail "loss reported $losses times, expected once"
 
-# Recovered: frames return at 16 s and the light follows again.
+# Recovered: frames return at 16 s and the light follows again. The synthetic flashlight
+# leaves the view now and then (the tracker then keeps the light), so the light is polled until
+# it leaves where it was lost and then moves once more, for at most 8 s.
 wait_for connected 26 || fail "camera not listed connected again within 26 s: $(devices)"
-sleep 0.5; back_a=$(light); sleep 1; back_b=$(light)
-echo "recovered ($(since) s): $back_a → $back_b"
-[[ $back_a != "$back_b" && $back_a != "$lost_b" ]] \
-  || fail "light did not follow after recovery: lost at $lost_b, then $back_a, then $back_b"
+deadline=$(awk -v s="$start" -v n="$(date +%s.%N)" 'BEGIN { printf "%.1f", n - s + 8 }')
+back_a=$(wait_for_light_other_than "$lost_b" "$deadline") \
+  || fail "light did not follow after recovery: still at $lost_b"
+back_b=$(wait_for_light_other_than "$back_a" "$deadline") \
+  || fail "light followed once after recovery, then stopped at $back_a"
+echo "recovered ($(since) s): $lost_b → $back_a → $back_b"
 (( $(grep -c 'frames again from' "$work/inputd.log") == 1 )) || fail "recovery not reported exactly once"
 
 kill -TERM "$inputd_pid"; wait "$inputd_pid" || fail "inputd exited non-zero on SIGTERM"; inputd_pid=""

@@ -8,21 +8,11 @@
 set -euo pipefail
 hatchlight=$1 inputd=$2
 source "$(dirname "$0")/../faults/common.sh"
-field() { sed -n "s/^$1=//p" <<<"$2"; }
 
-cat >"$work/hatchlight.toml" <<TOML
-[display]
-platform = "surfaceless"
-width_px = 160
-height_px = 90
-[control]
-socket = "$socket"
-[schedule]
-weekdays = ["00:00-12:00"]
-weekend = ["00:00-12:00"]
-TOML
+kiosk_settings '[schedule]\nweekdays = ["00:00-12:00"]\nweekend = ["00:00-12:00"]\n'
 # start_closed OPENS_IN_S: a renderer whose local midnight is OPENS_IN_S away; true when it
-# answered with at least 4 s of closed time left for the checks below (five ctl calls).
+# answered with at least 10 s of closed time left for the checks below (six ctl calls, each up
+# to a second or more on a loaded machine).
 start_closed() {
   local started=$(date +%s)
   # A POSIX zone whose local time is 24 h - OPENS_IN_S now: "HLT-HH:MM:SS" is that far east.
@@ -34,19 +24,20 @@ start_closed() {
   renderer_pid=$!
   for _ in $(seq 300); do ctl status >/dev/null 2>&1 && break; sleep 0.1; done
   opens_at=$((started + $1))
-  (( $(date +%s) + 4 < opens_at ))
+  (( $(date +%s) + 10 < opens_at ))
 }
 # A loaded machine starts slowly: then again, with midnight further off.
-for opens_in_s in 8 15 30 60; do
+for opens_in_s in 16 30 60; do
   start_closed "$opens_in_s" && break
   kill -TERM "$renderer_pid"; wait "$renderer_pid" || true; renderer_pid=""
 done
-[[ -n $renderer_pid ]] || fail "the renderer never answered within 56 s"
+[[ -n $renderer_pid ]] || fail "the renderer never answered within 50 s"
 status=$(ctl status) || fail "renderer did not answer"
 [[ $(field power "$status") == off ]] \
   || fail "not closed before midnight: $(tr '\n' ' ' <<<"$status")"
 [[ $(field power_source "$status") == schedule ]] || fail "power_source: $status"
 [[ $(field power_next_change "$status") == *T00:00:00+* ]] || fail "next change: $status"
+[[ $(ctl get power) == power=off ]] || fail "get power: $(ctl get power)"
 frames=$(field frames "$status")
 ctl set light.azimuth=90 >/dev/null
 ctl screenshot "$work/closed.png" 2>"$work/screenshot.err" && fail "a screenshot while closed"
@@ -55,7 +46,6 @@ sleep 0.2
 status=$(ctl status)
 [[ $(field power "$status") == off ]] || fail "midnight came before the checks of closed time"
 [[ $(field frames "$status") == "$frames" ]] || fail "a frame was drawn while closed"
-[[ $(ctl get power) == power=off ]] || fail "get power: $(ctl get power)"
 
 until [[ $(field power "$(ctl status)") == on ]]; do
   (( $(date +%s) < opens_at + 10 )) || fail "the display did not wake at midnight"

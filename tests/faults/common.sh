@@ -29,3 +29,14 @@ timeline() {
   awk -v input="$2" -v event="$3" -v n="$4" -v dt="$5" \
     'BEGIN { for (i = 0; i < n; ++i) printf "%.3f %s %s\n", i * dt, input, event }' >"$1"
 }
+# field KEY TEXT: the value of KEY= in TEXT (a `ctl status` reply).
+field() { sed -n "s/^$1=//p" <<<"$2"; }
+# kiosk_settings [TOML]: $work/hatchlight.toml, atomically replaced: a 160×90 surfaceless screen
+# on $socket, then TOML (more tables, e.g. "[exhibit]\nscene = ...", as printf reads it).
+kiosk_settings() {
+  printf '[display]\nplatform = "surfaceless"\nwidth_px = 160\nheight_px = 90\n' \
+    >"$work/hatchlight.toml.new"
+  printf '[control]\nsocket = "%s"\n' "$socket" >>"$work/hatchlight.toml.new"
+  printf "${1:-}" >>"$work/hatchlight.toml.new"
+  mv "$work/hatchlight.toml.new" "$work/hatchlight.toml"
+}

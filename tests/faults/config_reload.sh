@@ -8,20 +8,7 @@ set -euo pipefail
 hatchlight=$1 inputd=$2 source_dir=$3
 source "$(dirname "$0")/common.sh"
 
-settings() {  # settings SCENE: the kiosk's settings file, atomically replaced
-  cat >"$work/hatchlight.toml.new" <<TOML
-[display]
-platform = "surfaceless"
-width_px = 160
-height_px = 90
-[exhibit]
-scene = "$1"
-[control]
-socket = "$socket"
-TOML
-  mv "$work/hatchlight.toml.new" "$work/hatchlight.toml"
-}
-field() { sed -n "s/^$1=//p" <<<"$2"; }
+settings() { kiosk_settings "[exhibit]\nscene = \"$1\"\n"; }  # settings SCENE
 
 settings default
 "$hatchlight" run --config "$work/hatchlight.toml" >"$work/renderer.out" 2>"$work/renderer.log" &

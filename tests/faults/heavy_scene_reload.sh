@@ -10,13 +10,7 @@ set -euo pipefail
 hatchlight=$1 inputd=$2
 source "$(dirname "$0")/common.sh"
 
-settings() {  # settings SCENE: the kiosk's settings file, atomically replaced
-  printf '[display]\nplatform = "surfaceless"\nwidth_px = 160\nheight_px = 90\n[exhibit]\n' \
-    >"$work/hatchlight.toml.new"
-  printf 'scene = "%s"\n[control]\nsocket = "%s"\n' "$1" "$socket" >>"$work/hatchlight.toml.new"
-  mv "$work/hatchlight.toml.new" "$work/hatchlight.toml"
-}
-field() { sed -n "s/^$1=//p" <<<"$2"; }
+settings() { kiosk_settings "[exhibit]\nscene = \"$1\"\n"; }  # settings SCENE
 now_ms() { echo $(($(date +%s%N) / 1000000)); }
 
 # Heavy to read, light to draw: 48 objects of 4096 written-out points (~4 MB of TOML; one

@@ -8,16 +8,8 @@
 set -euo pipefail
 hatchlight=$1 inputd=$2 source_dir=$3
 source "$(dirname "$0")/common.sh"
-field() { sed -n "s/^$1=//p" <<<"$2"; }
 
-cat >"$work/hatchlight.toml" <<TOML
-[display]
-platform = "surfaceless"
-width_px = 160
-height_px = 90
-[control]
-socket = "$socket"
-TOML
+kiosk_settings
 # Slow to read, light to draw (as heavy_scene_reload.sh): 6 objects of 4096 written-out points.
 heavy=$work/heavy.toml
 awk 'BEGIN { srand(1); print "[camera]\neye_m = [0.0, 3.0, 6.0]"
