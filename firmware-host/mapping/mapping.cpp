@@ -192,9 +192,9 @@ control::Value read_cycle(const TomlReader& fields, Binding& binding) {
     if (!names || names->empty())
       fields.fail(values, "values", "expected a non-empty list of names");
     for (const toml::node& entry : *names) {
+      // An open key's names (the styles) are the renderer's to check: it refuses one it lacks.
       const std::optional<std::string> name = entry.value<std::string>();
-      if (!name ||
-          std::find(spec.choices.begin(), spec.choices.end(), *name) == spec.choices.end()) {
+      if (!name || control::check_value(spec, control::Value(*name))) {
         fields.fail(&entry, "values", "expected one of " + control::describe_range(spec));
       }
       if (std::find(binding.cycle.begin(), binding.cycle.end(), *name) != binding.cycle.end()) {

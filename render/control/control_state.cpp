@@ -1,5 +1,6 @@
 #include "control/control_state.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hatchlight::control {
@@ -31,6 +32,7 @@ Result<ChangeSet> ControlState::apply(const Update& update) {
     if (!spec) return Error{assignment.key, "unknown key"};
     if (std::optional<Error> error = check_value(*spec, assignment.value)) return *error;
     const std::size_t index = static_cast<std::size_t>(spec - vocabulary().data());
+    if (std::optional<Error> error = check_limited_choice(index, assignment.value)) return *error;
     for (std::size_t seen : indices) {
       if (seen == index) return Error{assignment.key, "key given twice"};
     }
@@ -45,6 +47,35 @@ Result<ChangeSet> ControlState::apply(const Update& update) {
   }
   if (!changes.empty()) ++change_count_;
   return changes;
+}
+
+void ControlState::limit_choices(std::string_view key, std::vector<std::string> names) {
+  const std::size_t index = index_of(key);
+  if (!vocabulary()[index].open_choices || names.empty()) {
+    throw std::logic_error("limit_choices: '" + std::string(key) +
+                           "' is not an open enum key, or no names were given");
+  }
+  std::erase_if(limited_choices_, [&](const auto& limit) { return limit.first == index; });
+  const std::string& current = std::get<std::string>(values_[index]);
+  if (std::find(names.begin(), names.end(), current) == names.end()) {
+    values_[index] = names.front();
+    ++change_count_;
+  }
+  limited_choices_.emplace_back(index, std::move(names));
+}
+
+std::optional<Error> ControlState::check_limited_choice(std::size_t index,
+                                                        const Value& value) const {
+  for (const auto& [limited, names] : limited_choices_) {
+    if (limited != index) continue;
+    const std::string& name = std::get<std::string>(value);
+    if (std::find(names.begin(), names.end(), name) != names.end()) return std::nullopt;
+    std::string listed;
+    for (const std::string& allowed : names) listed += (listed.empty() ? "" : "|") + allowed;
+    return Error{std::string(vocabulary()[index].key),
+                 "unknown value '" + name + "', expected " + listed};
+  }
+  return std::nullopt;
 }
 
 std::size_t ControlState::index_of(std::string_view key) const {

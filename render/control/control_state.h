@@ -3,9 +3,11 @@
 // defaults and only ever changes through apply(), which is all-or-nothing, so the renderer
 // always holds a complete, valid state (the last good one) whatever a client sends.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "control/assignment.h"
@@ -53,13 +55,21 @@ class ControlState {
   // "k=v k=v ..." for every key, in vocabulary order: a full-state message body.
   std::string encode_all() const;
 
+  // Holds an open Enum key (KeySpec::open_choices) to `names` (not empty): the styles this
+  // renderer loaded. apply() refuses any other name from then on; a value not among them
+  // moves to the first. Copies of the state keep the limit.
+  void limit_choices(std::string_view key, std::vector<std::string> names);
+
   // Incremented by every apply() that changed at least one value.
   std::uint64_t change_count() const { return change_count_; }
 
  private:
   std::size_t index_of(std::string_view key) const;
+  std::optional<Error> check_limited_choice(std::size_t index, const Value& value) const;
 
   std::vector<Value> values_;  // parallel to vocabulary()
+  // Per open Enum key limited by limit_choices: its vocabulary index and the names allowed.
+  std::vector<std::pair<std::size_t, std::vector<std::string>>> limited_choices_;
   std::uint64_t change_count_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "control/vocabulary.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -67,7 +68,12 @@ std::vector<KeySpec> build_vocabulary() {
       int_key("pcss.filter_samples", "", 1, 64, 16, "pcss filter taps per pixel"),
       int_key("area.samples", "", 1, 256, 16,
               "area: point samples on the disc light (one shadow map each)"),
-      enum_key("style", {"ink", "copper"}, "ink", "pen style: paper and ink palette"),
+      [] {
+        KeySpec style = enum_key("style", {"ink", "copper"}, "ink",
+                                 "pen style: paper and ink palette (a table of styles.toml)");
+        style.open_choices = true;
+        return style;
+      }(),
       bool_key("outline.enabled", true, "draw depth and normal edge outlines"),
       float_key("outline.width_px", "px", 0.0, 8.0, 1.5, "outline stroke width"),
       bool_key("glow.enabled", false, "glow round the scene's objects marked glow = true"),
@@ -121,6 +127,15 @@ std::string_view type_name(ValueType type) {
   return "?";
 }
 
+bool is_choice_name(std::string_view name) {
+  constexpr std::size_t kMaxChoiceNameBytes = 32;
+  if (name.empty() || name.size() > kMaxChoiceNameBytes) return false;
+  if (name.front() < 'a' || name.front() > 'z') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
 std::string describe_range(const KeySpec& spec) {
   switch (spec.type) {
     case ValueType::Float:
@@ -135,7 +150,7 @@ std::string describe_range(const KeySpec& spec) {
         if (!names.empty()) names += '|';
         names += choice;
       }
-      return names;
+      return spec.open_choices ? names + "|..." : names;
     }
   }
   return {};
@@ -174,6 +189,13 @@ std::optional<Error> check_value(const KeySpec& spec, const Value& value) {
       if (!v) return wrong_type();
       for (std::string_view choice : spec.choices) {
         if (choice == *v) return std::nullopt;
+      }
+      if (spec.open_choices) {
+        if (is_choice_name(*v)) return std::nullopt;
+        return error_for(spec, "'" + *v +
+                                   "' is not a name (1 to 32 of a-z, 0-9, _ and -, starting "
+                                   "with a letter), expected " +
+                                   describe_range(spec));
       }
       return error_for(spec, "unknown value '" + *v + "', expected " + describe_range(spec));
     }

@@ -28,6 +28,10 @@ struct KeySpec {
   bool max_exclusive = false;
   bool wraps = false;  // a mapping normalises values into [min, max) instead of clamping
   std::vector<std::string_view> choices = {};  // Enum: the allowed names, in cycling order
+  // Enum: `choices` are the shipped names only; any choice name (is_choice_name) is accepted
+  // here, and the renderer holds the key to the names it loaded (ControlState::limit_choices):
+  // the styles are data (styles.toml), so the contract cannot list them.
+  bool open_choices = false;
   Value default_value = {};
   std::string_view help = {};
 };
@@ -39,6 +43,9 @@ const std::vector<KeySpec>& vocabulary();
 const KeySpec* find_key(std::string_view key);
 
 std::string_view type_name(ValueType type);
+
+// A name an open Enum key may take: 1 to 32 of a-z, 0-9, '_' and '-', starting with a letter.
+bool is_choice_name(std::string_view name);
 
 // Parses the textual form of a value for `spec` (type, range, finiteness checked).
 // Errors name spec.key as the field.

@@ -23,10 +23,17 @@ std::string gl_device_name() {
   return device.renderer + " | " + device.version;
 }
 
+control::ControlState styled_controls(const std::vector<npr::Style>& styles) {
+  control::ControlState controls;
+  controls.limit_choices("style", npr::style_names(styles));
+  return controls;
+}
+
 Exhibit open_exhibit(const ExhibitOptions& options) {
   Exhibit exhibit;
   scene::Scene scene = scene::load_scene_file(scene::resolve_scene_path(options.scene));
-  exhibit.controls = scene::initial_controls(scene, options.set);
+  std::vector<npr::Style> styles = npr::load_shipped_styles();
+  exhibit.controls = scene::initial_controls(scene, options.set, styled_controls(styles));
   // After --set, so that --technique wins; its errors name the option the user typed.
   if (!options.technique.empty()) {
     scene::apply_tokens(exhibit.controls, {"technique=" + options.technique}, "--technique");
@@ -39,8 +46,8 @@ Exhibit open_exhibit(const ExhibitOptions& options) {
                gl_device_name(), display.connector_name(), display.mode_name(),
                display.transform().rotation_deg, platform::mirror_name(display.transform().mirror),
                picture.width_px, picture.height_px);
-  exhibit.renderer = std::make_unique<frame::Renderer>(
-      std::move(scene), picture.width_px, picture.height_px, npr::load_shipped_styles());
+  exhibit.renderer = std::make_unique<frame::Renderer>(std::move(scene), picture.width_px,
+                                                       picture.height_px, std::move(styles));
   return exhibit;
 }
 

@@ -39,6 +39,9 @@ std::string gl_device_name();
 // The renderer draws the display's picture size (a portrait picture for rotation 90 or 270).
 Exhibit open_exhibit(const ExhibitOptions& options);
 
+// The default controls with `style` held to these styles' names (styles.toml's tables).
+control::ControlState styled_controls(const std::vector<npr::Style>& styles);
+
 // The renderer's finished picture, as the display takes it.
 platform::Picture picture_of(const frame::Renderer& renderer);
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "control/util/monotonic_clock.h"
+#include "kiosk/exhibit.h"
 #include "npr/style_file.h"
 #include "scene/scene_controls.h"
 
@@ -26,8 +27,9 @@ SceneLoad::SceneLoad(std::string scene_name, std::vector<std::string> overrides,
   std::packaged_task<Read(const std::string&, const std::vector<std::string>&)> read_scene(
       [](const std::string& name, const std::vector<std::string>& set) {
         Read result{scene::load_scene_file(scene::resolve_scene_path(name)), {}, {}, {}};
-        result.controls = scene::initial_controls(result.scene, set);
         result.styles = npr::load_shipped_styles();
+        result.controls =
+            scene::initial_controls(result.scene, set, styled_controls(result.styles));
         result.prepared = frame::prepare_scene(result.scene, result.styles);
         return result;
       });

@@ -1,6 +1,7 @@
 #include "npr/style_file.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "control/util/toml_reader.h"
 #include "control/vocabulary.h"
@@ -38,25 +39,29 @@ Style read_style(const TomlReader& fields, const std::string& name) {
   return style;
 }
 
-// Every table of the file is a style, named as a value of the style control.
+// Every table of the file is a style, its name a value the style control then takes; in the
+// file's order (toml++ keeps a table's keys sorted), so the first table is the default.
 std::vector<Style> read_styles(const TomlReader& top) {
-  const control::KeySpec& spec = *control::find_key("style");
+  std::vector<std::pair<const toml::key*, const toml::node*>> tables;
+  for (const auto& [key, node] : top.table()) tables.emplace_back(&key, &node);
+  std::sort(tables.begin(), tables.end(), [](const auto& a, const auto& b) {
+    return a.second->source().begin.line < b.second->source().begin.line;
+  });
   std::vector<Style> styles;
-  for (const auto& [key, node] : top.table()) {
-    const std::string name(key.str());
-    if (std::find(spec.choices.begin(), spec.choices.end(), name) == spec.choices.end()) {
+  for (const auto& [key, node_pointer] : tables) {
+    const toml::node& node = *node_pointer;
+    const std::string name(key->str());
+    if (!control::is_choice_name(name)) {
       top.fail(&node, name,
-               "not a value of the style control (" + control::describe_range(spec) + ")");
+               "a style's name is 1 to 32 of a-z, 0-9, _ and -, starting with a letter");
     }
     if (!node.is_table()) top.fail(&node, name, "expected a table [" + name + "]");
+    if (styles.size() == kMaxStyles) {
+      top.fail(&node, name, "more than " + std::to_string(kMaxStyles) + " styles");
+    }
     styles.push_back(read_style(*top.section(name), name));
   }
-  for (std::string_view choice : spec.choices) {
-    if (std::none_of(styles.begin(), styles.end(),
-                     [&](const Style& s) { return s.name == choice; })) {
-      top.fail(nullptr, std::string(choice), "missing table [" + std::string(choice) + "]");
-    }
-  }
+  if (styles.empty()) top.fail(nullptr, "style", "no style: the file needs at least one table");
   return styles;
 }
 
@@ -76,6 +81,12 @@ std::vector<Style> load_shipped_styles() {
     throw StyleError("styles.toml: not in " + scene::config_search_text());
   }
   return load_style_file(*path);
+}
+
+std::vector<std::string> style_names(const std::vector<Style>& styles) {
+  std::vector<std::string> names;
+  for (const Style& style : styles) names.push_back(style.name);
+  return names;
 }
 
 const Style& find_style(const std::vector<Style>& styles, const std::string& name) {

@@ -1,7 +1,9 @@
 #pragma once
-// Styles as data: config/styles.toml holds one table per style, named as the `style`
-// control's values (render/control/vocabulary.cpp), every one of them and no other.
-// Unknown, mistyped or out-of-range fields are StyleError "FILE:LINE: STYLE.FIELD: message".
+// Styles as data: config/styles.toml holds one table per style, 1 to kMaxStyles of them, each
+// named as the `style` control then takes it (control::is_choice_name). The control's values
+// are the file's tables (ControlState::limit_choices with style_names). Unknown, mistyped or
+// out-of-range fields are StyleError "FILE:LINE: STYLE.FIELD: message".
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -9,6 +11,9 @@
 #include "npr/style.h"
 
 namespace hatchlight::npr {
+
+// Each style holds a tonal art map (a few hundred KiB of texture) for its whole life.
+inline constexpr std::size_t kMaxStyles = 16;
 
 class StyleError : public std::runtime_error {
  public:
@@ -20,6 +25,10 @@ std::vector<Style> load_style_file(const std::string& path);
 // config/styles.toml found as scenes are (scene::find_config_file); throws StyleError when
 // none is.
 std::vector<Style> load_shipped_styles();
+
+// The styles' names, in the file's order: what the `style` control may take (the first is its
+// value when the vocabulary's default, ink, is not among them).
+std::vector<std::string> style_names(const std::vector<Style>& styles);
 
 // The style named `name`; throws std::out_of_range when there is none.
 const Style& find_style(const std::vector<Style>& styles, const std::string& name);

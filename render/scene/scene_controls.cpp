@@ -1,6 +1,7 @@
 #include "scene/scene_controls.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace hatchlight::scene {
 
@@ -31,8 +32,9 @@ LightControls resolve_light_controls(const control::ControlState& state) {
 }
 
 control::ControlState initial_controls(const Scene& scene,
-                                       const std::vector<std::string>& set_tokens) {
-  control::ControlState state;
+                                       const std::vector<std::string>& set_tokens,
+                                       control::ControlState base) {
+  control::ControlState state = std::move(base);
   control::Result<control::ChangeSet> from_scene = state.apply(scene.initial_controls);
   if (!from_scene) {
     throw SceneError(scene.source_path + ": controls." + from_scene.error().field + ": " +

@@ -15,9 +15,12 @@ namespace hatchlight::scene {
 control::ChangeSet apply_tokens(control::ControlState& state,
                                 const std::vector<std::string>& tokens, const std::string& origin);
 
-// Throws SceneError or std::runtime_error naming the file, key or token.
+// From `base` (the defaults, or a state already held to the styles loaded:
+// ControlState::limit_choices). Throws SceneError or std::runtime_error naming the file, key
+// or token.
 control::ControlState initial_controls(const Scene& scene,
-                                       const std::vector<std::string>& set_tokens);
+                                       const std::vector<std::string>& set_tokens,
+                                       control::ControlState base = {});
 
 // The light.* controls of `state`, typed. The frame's resolver (frame/frame_settings.h) and
 // the reference, which is pure CPU, both read the light through this.

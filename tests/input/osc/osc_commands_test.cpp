@@ -84,9 +84,13 @@ TEST(OscCommands, BoolKeysTakeTrueFalseOrZeroOne) {
 TEST(OscCommands, EnumKeysTakeAChoiceOfTheVocabulary) {
   EXPECT_EQ(set_of({"/hatchlight/style", {std::string("copper")}}),
             (Update{{"style", std::string("copper")}}));
-  const control::Error error = error_of({"/hatchlight/style", {std::string("crayon")}});
-  EXPECT_EQ(error.field, "style");
-  EXPECT_EQ(error.message, "unknown value 'crayon', expected ink|copper");
+  const control::Error error = error_of({"/hatchlight/mode", {std::string("crayon")}});
+  EXPECT_EQ(error.field, "mode");
+  EXPECT_EQ(error.message, "unknown value 'crayon', expected normal|mixed");
+  // The styles are the renderer's data: a name is passed on, a non-name refused here.
+  EXPECT_EQ(set_of({"/hatchlight/style", {std::string("crayon")}}),
+            (Update{{"style", std::string("crayon")}}));
+  EXPECT_EQ(error_of({"/hatchlight/style", {std::string("Crayon!")}}).field, "style");
   EXPECT_EQ(error_of({"/hatchlight/style", {1}}).field, "style");
 }
 

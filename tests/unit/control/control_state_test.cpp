@@ -100,5 +100,35 @@ TEST(ControlState, GettersRefuseWrongTypeAndUnknownKey) {
             (std::vector<ReplyField>{{"style", "ink"}, {"light.elevation", "55"}}));
 }
 
+// The styles are data: the contract takes any style name; a renderer holds the key to the
+// styles it loaded, so a name it lacks is refused there with the names it has.
+TEST(ControlState, AStyleNameIsHeldToTheStylesLoaded) {
+  const KeySpec& style = *find_key("style");
+  EXPECT_EQ(check_value(style, Value(std::string("charcoal"))), std::nullopt);
+  EXPECT_NE(check_value(style, Value(std::string("Charcoal"))), std::nullopt);
+  EXPECT_NE(check_value(style, Value(std::string(""))), std::nullopt);
+  EXPECT_NE(check_value(style, Value(std::string(33, 'a'))), std::nullopt);
+  EXPECT_NE(check_value(*find_key("mode"), Value(std::string("charcoal"))), std::nullopt);
+
+  ControlState state;
+  state.limit_choices("style", {"ink", "charcoal"});
+  EXPECT_EQ(state.text("style"), "ink");
+  ASSERT_TRUE(state.apply({{"style", std::string("charcoal")}}).ok());
+  EXPECT_EQ(state.text("style"), "charcoal");
+  Result<ChangeSet> refused = state.apply({{"style", std::string("copper")}});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().field, "style");
+  EXPECT_EQ(refused.error().message, "unknown value 'copper', expected ink|charcoal");
+  EXPECT_EQ(state.text("style"), "charcoal");
+
+  ControlState copy = state;  // copies keep the limit
+  EXPECT_FALSE(copy.apply({{"style", std::string("copper")}}).ok());
+
+  ControlState without_ink;  // a file without [ink]: its first style is the value
+  without_ink.limit_choices("style", {"zinc", "charcoal"});
+  EXPECT_EQ(without_ink.text("style"), "zinc");
+  EXPECT_THROW(without_ink.limit_choices("mode", {"normal"}), std::logic_error);
+}
+
 }  // namespace
 }  // namespace hatchlight::control

@@ -66,7 +66,7 @@ INSTANTIATE_TEST_SUITE_P(
         Rejected{"hatchlight/1 1 0 set pcf.taps=65", "pcf.taps"},
         Rejected{"hatchlight/1 1 0 set technique=PCF", "technique"},
         Rejected{"hatchlight/1 1 0 set technique=raytrace", "technique"},
-        Rejected{"hatchlight/1 1 0 set style=pencil", "style"},
+        Rejected{"hatchlight/1 1 0 set style=Pencil", "style"},
         Rejected{"hatchlight/1 1 0 set mode=vr", "mode"},
         Rejected{"hatchlight/1 1 0 set outline.enabled=yes", "outline.enabled"},
         Rejected{"hatchlight/1 1 0 set outline.width_px=-1", "outline.width_px"},

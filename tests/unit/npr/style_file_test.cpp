@@ -52,6 +52,19 @@ TEST(StyleFile, ShippedStylesAreInkAndCopperAndDiffer) {
   EXPECT_THROW(find_style(styles, "pencil"), std::out_of_range);
 }
 
+// Styles are data: a museum adds its own tables, as many as kMaxStyles, in the file's order.
+TEST(StyleFile, AnyNumberOfStylesInTheFilesOrder) {
+  const std::string path = write_styles("[zinc]\n[charcoal]\nhatch_density = 2\n[ink]\n");
+  const std::vector<Style> styles = load_style_file(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(style_names(styles), (std::vector<std::string>{"zinc", "charcoal", "ink"}));
+  EXPECT_EQ(find_style(styles, "charcoal").hatch_density, 2.0f);
+
+  std::string too_many;
+  for (std::size_t i = 0; i <= kMaxStyles; ++i) too_many += "[s" + std::to_string(i) + "]\n";
+  EXPECT_NE(load_error(too_many).find(": more than 16 styles"), std::string::npos);
+}
+
 TEST(StyleFile, FieldsAreRead) {
   const std::string path = write_styles(
       "[ink]\nshadow_hatch_angle_deg = -30\nink_srgb = [0.5, 0.25, 0]\nstroke_width_texels = 1.5\n"
@@ -73,8 +86,8 @@ TEST(StyleFile, ErrorsNameLineAndField) {
     std::string expected;  // after "PATH"
   };
   const Case cases[] = {
-      {kBoth + "[pencil]\n", ":3: pencil: not a value of the style control (ink|copper)"},
-      {"[ink]\n", ": copper: missing table [copper]"},
+      {"[Pencil]\n", ":1: Pencil: a style's name is 1 to 32 of a-z"},
+      {"", ": style: no style: the file needs at least one table"},
       {"ink = 3\n[copper]\n", ":1: ink: expected a table [ink]"},
       {"[ink]\nhatch_angle = 3\n[copper]\n", ":2: ink.hatch_angle: unknown field"},
       {"[ink]\n[copper]\nstroke_width_texels = 9\n", ":3: copper.stroke_width_texels: must be"},
