@@ -18,9 +18,12 @@ precision highp usampler2D;
 #if PROJECTOR
 #include "projector.glsl"
 #endif
+#if ENVIRONMENT
+#include "environment.glsl"
+#endif
+#include "tam_ink.glsl"
 
 uniform highp sampler2D u_visibility;
-uniform mediump sampler2DArray u_tam;  // layer 0: tones 0,1,2,3; layer 1: tones 3,4,5, paper
 #if DIRECTIONAL_LIGHT
 uniform vec3 u_to_light;               // unit, towards the light
 #else
@@ -36,28 +39,12 @@ uniform float u_inverse_darkest_ink;
 uniform float u_shadow_ink_near;
 uniform float u_shadow_ink_far;
 uniform float u_occluder_scale;        // visibility G -> fraction of the falloff distance
-uniform mediump sampler2D u_ink_ramp;
 
 #if TONE_TARGET
 layout(location = 0) out highp uint o_tone;
 #else
 layout(location = 0) out vec4 o_colour;
 #endif
-
-// The tonal art map's blend at tone t (tonal_art_map.h: hat weights on the knots 0..6,
-// knot 6 = paper). The two knots around t are in one layer; no branch (llvmpipe would run
-// both sides), one fetch.
-float tam_ink(vec2 uv, float lod, float t) {
-  float s = clamp(t, 0.0, 1.0) * 6.0;
-  float layer = s >= 3.0 ? 1.0 : 0.0;
-  vec4 weights = max(1.0 - abs(s - 3.0 * layer - vec4(0.0, 1.0, 2.0, 3.0)), 0.0);
-  return dot(textureLod(u_tam, vec3(uv, layer), lod), weights);
-}
-
-// Ink coverage -> sRGB-encoded colour, from a 256-entry ramp made on the CPU.
-vec4 inked_colour(float ink) {
-  return textureLod(u_ink_ramp, vec2(ink * (255.0 / 256.0) + 0.5 / 256.0, 0.5), 0.0);
-}
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -75,6 +62,10 @@ void main() {
   float tone = u_ambient_tone + (1.0 - u_ambient_tone) * lambert;
 #if PROJECTOR
   tone = min(tone + projected_light(surface_position_m(pixel), normal), 1.0);
+#endif
+#if ENVIRONMENT
+  // Up to paper; exactly nothing where the probe gives nothing (intensity 0, a black probe).
+  tone += min(environment_light(normal), max(1.0 - tone, 0.0));
 #endif
 
   float base_ink = tam_ink(unpackUnorm2x16(texel.x), lod, tone);

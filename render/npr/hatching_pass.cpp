@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -48,14 +49,14 @@ gl::Texture make_ink_ramp(const Style& style, std::array<uint8_t, 4>& paper_rgba
   return texture;
 }
 
-gl::Program hatching_program(bool directional, bool tone_target, bool projector) {
+gl::Program hatching_program(bool directional, bool tone_target, bool projector, bool environment) {
   auto define = [](const char* name, bool on) {
     return std::string("#define ") + name + (on ? " 1\n" : " 0\n");
   };
-  return gl::Program::from_files("fullscreen.vert", "hatching.frag",
-                                 define("DIRECTIONAL_LIGHT", directional) +
-                                     define("TONE_TARGET", tone_target) +
-                                     define("PROJECTOR", projector));
+  return gl::Program::from_files(
+      "fullscreen.vert", "hatching.frag",
+      define("DIRECTIONAL_LIGHT", directional) + define("TONE_TARGET", tone_target) +
+          define("PROJECTOR", projector) + define("ENVIRONMENT", environment));
 }
 
 gl::Texture make_gobo_texture(const std::string& gobo) {
@@ -73,11 +74,17 @@ gl::Texture make_gobo_texture(const std::string& gobo) {
 
 }  // namespace
 
-HatchingPass::HatchingPass(const std::optional<scene::Projector>& projector)
-    : programs_{hatching_program(false, false, projector.has_value()),
-                hatching_program(true, false, projector.has_value())},
+HatchingPass::HatchingPass(const std::optional<scene::Projector>& projector,
+                           const std::optional<scene::Environment>& environment)
+    : programs_{hatching_program(false, false, projector.has_value(), environment.has_value()),
+                hatching_program(true, false, projector.has_value(), environment.has_value())},
       projector_(projector) {
   if (projector_) gobo_ = make_gobo_texture(projector_->gobo);
+  if (environment) {
+    environment_sh_ = environment->radiance_sh;
+    environment_scale_ = environment->intensity / std::numbers::pi_v<float>;
+    if (!environment->irradiance_only) backdrop_.emplace(*environment);
+  }
 }
 
 void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, HatchingOutput output) {
@@ -101,6 +108,12 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
     glClearColor(float(paper_rgba_[0]) / 255.0f, float(paper_rgba_[1]) / 255.0f,
                  float(paper_rgba_[2]) / 255.0f, float(paper_rgba_[3]) / 255.0f);
     glClear(GL_COLOR_BUFFER_BIT);
+    if (backdrop_) {
+      backdrop_->draw(view::window_to_world(inputs.gbuffer.inverse_view_projection,
+                                            inputs.gbuffer.width_px, inputs.gbuffer.height_px),
+                      inputs.tam->array_texture(), ink_ramp_.get(),
+                      tonal_art_map_params(style).size_texels);
+    }
   }
   if (inputs.surface_rect.empty()) return;
   glEnable(GL_SCISSOR_TEST);
@@ -115,7 +128,10 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
   gl::Program* variant = &programs_[directional ? 1 : 0];
   if (tone_target) {
     variant = &tone_programs_[directional ? 1 : 0];
-    if (variant->get() == 0) *variant = hatching_program(directional, true, projector_.has_value());
+    if (variant->get() == 0) {
+      *variant =
+          hatching_program(directional, true, projector_.has_value(), environment_sh_.has_value());
+    }
   }
   const gl::Program& p = *variant;
   p.use();
@@ -152,6 +168,13 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
     p.set("u_projector_view_projection", projector_->view_projection());
     p.set("u_projector_position_m", projector_->position_m);
     p.set("u_projector_intensity", projector_->intensity);
+  }
+  if (environment_sh_) {
+    for (size_t i = 0; i < environment_sh_->size(); ++i) {
+      const std::string name = "u_environment_sh[" + std::to_string(i) + "]";
+      p.set(name.c_str(), (*environment_sh_)[i]);
+    }
+    p.set("u_environment_scale", environment_scale_);
   }
   fullscreen_.draw();
   glDisable(GL_STENCIL_TEST);

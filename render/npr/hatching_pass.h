@@ -10,6 +10,7 @@
 #include "view/screen_bounds.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/program.h"
+#include "npr/environment_backdrop.h"
 #include "npr/style.h"
 #include "npr/tam_textures.h"
 #include "scene/scene.h"
@@ -31,9 +32,11 @@ enum class HatchingOutput { Ink, ToneTarget };
 
 class HatchingPass {
  public:
-  // With a projector the shader adds its slide's light (shaders/projector.glsl); without,
-  // that code is not compiled in.
-  explicit HatchingPass(const std::optional<scene::Projector>& projector);
+  // With a projector the shader adds its slide's light (shaders/projector.glsl), with an
+  // environment its probe's irradiance (shaders/environment.glsl; irradiance_only = false: the
+  // probe is the backdrop too); without, that code is not compiled in.
+  explicit HatchingPass(const std::optional<scene::Projector>& projector,
+                        const std::optional<scene::Environment>& environment = std::nullopt);
   void draw(const HatchingInputs& inputs, const Style& style,
             HatchingOutput output = HatchingOutput::Ink);
 
@@ -45,7 +48,10 @@ class HatchingPass {
   gl::Program tone_programs_[2];  // the same for HatchingOutput::ToneTarget, built when first asked
   gl::FullscreenTriangle fullscreen_;
   std::optional<scene::Projector> projector_;
-  gl::Texture gobo_;  // the projector's slide
+  gl::Texture gobo_;                                     // the projector's slide
+  std::optional<scene::ShCoefficients> environment_sh_;  // with an [environment]
+  float environment_scale_ = 0.0f;                       // its intensity / π
+  std::optional<EnvironmentBackdrop> backdrop_;          // irradiance_only = false
 };
 
 }  // namespace hatchlight::npr

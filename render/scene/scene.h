@@ -10,6 +10,7 @@
 #include "control/assignment.h"
 #include "scene/light_shape.h"
 #include "scene/billboard.h"
+#include "scene/environment.h"
 #include "scene/mesh.h"
 #include "scene/projector.h"
 
@@ -113,9 +114,10 @@ struct Scene {
   Camera camera;
   LightRig light;
   std::vector<SceneObject> objects;
-  std::optional<Projector> projector;  // [projector]: a slide projector, if the scene has one
-  control::Update initial_controls;    // from the file's [controls] table, validated
-  std::optional<PlateSource> plate;    // the [mixed] table: what mode=mixed composites over
+  std::optional<Projector> projector;      // [projector]: a slide projector, if the scene has one
+  control::Update initial_controls;        // from the file's [controls] table, validated
+  std::optional<PlateSource> plate;        // the [mixed] table: what mode=mixed composites over
+  std::optional<Environment> environment;  // [environment]: light from a probe, if any
 
   Aabb bounds(bool casters, bool receivers) const;  // world space, objects matching either flag
 };

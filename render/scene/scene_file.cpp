@@ -8,6 +8,7 @@
 
 #include "control/util/toml_reader.h"
 #include "control/vocabulary.h"
+#include "scene/environment_probe.h"
 #include "scene/gobo.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
@@ -339,6 +340,9 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
   }
   if (const std::optional<TomlReader> mixed = top.section("mixed"))
     scene.plate = read_plate(*mixed, path);
+  // Read last (below): the probe, the one costly field, is decoded only for a scene that is
+  // otherwise good.
+  const std::optional<TomlReader> environment = top.section("environment");
   const toml::node* object_node = top.node("object");
   const toml::array* objects = object_node ? object_node->as_array() : nullptr;
   if (objects == nullptr || objects->empty()) {
@@ -358,6 +362,7 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
     scene.objects.push_back(read_object(fields, i, scene.camera, totals));
   }
   top.reject_unknown();
+  if (environment) scene.environment = read_environment(*environment, path);
   return scene;
 }
 

@@ -47,3 +47,9 @@ if(TARGET hl_tone_reproduction AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
 endif()
 # Rotation and mirror (render --rotation, --mirror): pixel-exact against unturned renders.
 hatchlight_add_render_test(test_display_transform display_transform_test.cpp)
+# The environment probes of the shipped scenes (config/probes/), made by the project.
+if(HATCHLIGHT_HAVE_OPENCV_CORE AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
+  add_executable(make_probes make_probes.cpp)
+  target_link_libraries(make_probes PRIVATE hl_image glm::glm hatchlight::opencv_imgcodecs
+                        hatchlight::opencv_core)
+endif()

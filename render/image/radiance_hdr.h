@@ -1,0 +1,34 @@
+#pragma once
+// Radiance RGBE (.hdr) files into linear RGB. The header is read here (a few text lines), so a
+// file's size is known and checked before any pixel is decoded; the pixels are decoded by
+// OpenCV's imgcodecs, which is optional in the build (radiance_decode_opencv.cpp, else
+// radiance_decode_absent.cpp).
+#include <cstdint>
+#include <span>
+
+#include "image/linear_image.h"
+
+namespace hatchlight::image {
+
+struct RadianceSize {
+  int width = 0;
+  int height = 0;
+};
+
+// The "#?RADIANCE" (or "#?RGBE") header's resolution line, "-Y HEIGHT +X WIDTH" (the
+// standard orientation; others are refused). Throws ImageDecodeError.
+RadianceSize read_radiance_size(std::span<const uint8_t> bytes);
+
+// Whether this build decodes .hdr pixels (OpenCV imgcodecs was found).
+bool decodes_radiance_hdr();
+
+// Checks the header's size against the caps, then decodes. Throws ImageDecodeError, also when
+// this build reads no .hdr.
+LinearRgbImage decode_radiance_hdr(std::span<const uint8_t> bytes, int max_side_px,
+                                   long long max_texels);
+
+// The size check decode_radiance_hdr makes first (shared by both builds).
+RadianceSize checked_radiance_size(std::span<const uint8_t> bytes, int max_side_px,
+                                   long long max_texels);
+
+}  // namespace hatchlight::image

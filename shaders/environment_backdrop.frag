@@ -1,0 +1,26 @@
+#version 300 es
+// The environment probe as the backdrop (scene [environment] irradiance_only = false): where
+// no surface is (stencil), the probe's tone in the view direction, hatched in screen space
+// with the tonal art map's light layer. One fetch of a small equirectangular tone map made at
+// load (scene/environment.h), one of the map, one of the ink ramp.
+precision highp float;
+
+#include "tam_ink.glsl"
+
+// Window coordinates (x, y, depth, 1) to world (frame::window_to_world).
+uniform highp mat4 u_window_to_world;
+uniform mediump sampler2D u_backdrop_tone;  // equirect: u azimuth from +z to +x, v from +y
+uniform float u_inverse_tam_texels;         // one map texel a pixel at level 0
+
+layout(location = 0) out vec4 o_colour;
+
+const float kPi = 3.14159265;
+
+void main() {
+  highp vec4 near = u_window_to_world * vec4(gl_FragCoord.xy, 0.0, 1.0);
+  highp vec4 far = u_window_to_world * vec4(gl_FragCoord.xy, 1.0, 1.0);
+  highp vec3 view = normalize(far.xyz / far.w - near.xyz / near.w);
+  vec2 uv = vec2(fract(atan(view.x, view.z) / (2.0 * kPi)), acos(clamp(view.y, -1.0, 1.0)) / kPi);
+  float tone = textureLod(u_backdrop_tone, uv, 0.0).r;
+  o_colour = inked_colour(tam_ink(gl_FragCoord.xy * u_inverse_tam_texels, 0.0, tone));
+}
