@@ -8,13 +8,12 @@ namespace hatchlight::image {
 
 bool decodes_radiance_hdr() { return true; }
 
-LinearRgbImage decode_radiance_hdr(std::span<const uint8_t> bytes, int max_side_px,
-                                   long long max_texels) {
+LinearRgbImage decode_radiance_hdr(const std::string& path, std::span<const uint8_t> bytes,
+                                   int max_side_px, long long max_texels) {
   const RadianceSize size = checked_radiance_size(bytes, max_side_px, max_texels);
-  const cv::Mat encoded(1, int(bytes.size()), CV_8U, const_cast<uint8_t*>(bytes.data()));
   cv::Mat bgr;
   try {
-    bgr = cv::imdecode(encoded, cv::IMREAD_ANYDEPTH | cv::IMREAD_COLOR);
+    bgr = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_COLOR);
   } catch (const cv::Exception&) {
     bgr = cv::Mat();
   }

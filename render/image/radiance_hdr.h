@@ -5,6 +5,7 @@
 // radiance_decode_absent.cpp).
 #include <cstdint>
 #include <span>
+#include <string>
 
 #include "image/linear_image.h"
 
@@ -22,10 +23,12 @@ RadianceSize read_radiance_size(std::span<const uint8_t> bytes);
 // Whether this build decodes .hdr pixels (OpenCV imgcodecs was found).
 bool decodes_radiance_hdr();
 
-// Checks the header's size against the caps, then decodes. Throws ImageDecodeError, also when
-// this build reads no .hdr.
-LinearRgbImage decode_radiance_hdr(std::span<const uint8_t> bytes, int max_side_px,
-                                   long long max_texels);
+// Checks the header in `bytes` (the file at `path`, as read) against the caps, then decodes
+// the file. OpenCV reads `path` itself: its .hdr decoder takes no memory buffer (imdecode would
+// copy the bytes to a temporary file first). Throws ImageDecodeError, also when this build
+// reads no .hdr.
+LinearRgbImage decode_radiance_hdr(const std::string& path, std::span<const uint8_t> bytes,
+                                   int max_side_px, long long max_texels);
 
 // The size check decode_radiance_hdr makes first (shared by both builds).
 RadianceSize checked_radiance_size(std::span<const uint8_t> bytes, int max_side_px,

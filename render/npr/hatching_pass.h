@@ -48,10 +48,13 @@ class HatchingPass {
   gl::Program tone_programs_[2];  // the same for HatchingOutput::ToneTarget, built when first asked
   gl::FullscreenTriangle fullscreen_;
   std::optional<scene::Projector> projector_;
-  gl::Texture gobo_;                                     // the projector's slide
-  std::optional<scene::ShCoefficients> environment_sh_;  // with an [environment]
-  float environment_scale_ = 0.0f;                       // its intensity / π
-  std::optional<EnvironmentBackdrop> backdrop_;          // irradiance_only = false
+  gl::Texture gobo_;  // the projector's slide
+
+  // With an [environment]: its SH coefficients, intensity / π, and (irradiance_only = false)
+  // the backdrop.
+  std::optional<scene::ShCoefficients> environment_sh_;
+  float environment_scale_ = 0.0f;
+  std::optional<EnvironmentBackdrop> backdrop_;
 };
 
 }  // namespace hatchlight::npr

@@ -55,7 +55,7 @@ image::LinearRgbImage read_probe_image(const std::string& path) {
   const std::span<const uint8_t> data(reinterpret_cast<const uint8_t*>(bytes.value().data()),
                                       bytes.value().size());
   try {
-    return hdr ? image::decode_radiance_hdr(data, kMaxProbeSidePx, kMaxProbeTexels)
+    return hdr ? image::decode_radiance_hdr(path, data, kMaxProbeSidePx, kMaxProbeTexels)
                : image::decode_png_linear(data, kMaxProbeSidePx, kMaxProbeTexels);
   } catch (const image::ImageDecodeError& error) {
     throw ProbeFileError{error.what()};

@@ -114,10 +114,11 @@ struct Scene {
   Camera camera;
   LightRig light;
   std::vector<SceneObject> objects;
-  std::optional<Projector> projector;      // [projector]: a slide projector, if the scene has one
-  control::Update initial_controls;        // from the file's [controls] table, validated
-  std::optional<PlateSource> plate;        // the [mixed] table: what mode=mixed composites over
-  std::optional<Environment> environment;  // [environment]: light from a probe, if any
+  std::optional<Projector> projector;  // [projector]: a slide projector, if the scene has one
+  control::Update initial_controls;    // from the file's [controls] table, validated
+  std::optional<PlateSource> plate;    // the [mixed] table: what mode=mixed composites over
+  // [environment]: light from a probe, if the scene has one
+  std::optional<Environment> environment;
 
   Aabb bounds(bool casters, bool receivers) const;  // world space, objects matching either flag
 };

@@ -5,3 +5,5 @@ hatchlight_add_gtest(test_frame_logic SOURCES frame_logic_test.cpp LIBS hl_frame
 hatchlight_add_gtest(test_projector SOURCES projector_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_billboard SOURCES billboard_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_spherical_harmonics SOURCES spherical_harmonics_test.cpp LIBS hl_scene)
+hatchlight_add_gtest(test_environment_probe SOURCES environment_probe_test.cpp
+                     LIBS hl_scene hl_image PNG::PNG)
