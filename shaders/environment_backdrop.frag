@@ -1,6 +1,7 @@
 #version 300 es
 // The environment probe as the backdrop (scene [environment] irradiance_only = false): where
-// no surface is (stencil), the probe's tone in the view direction, hatched in screen space
+// no surface is (stencil), the probe's tone in the view direction (above the style's ambient
+// tone, as a surface's), hatched in screen space
 // with the tonal art map's light layer. One fetch of a small equirectangular tone map made at
 // load (scene/environment.h), one of the map, one of the ink ramp.
 precision highp float;
@@ -11,6 +12,7 @@ precision highp float;
 uniform highp mat4 u_window_to_world;
 uniform mediump sampler2D u_backdrop_tone;  // equirect: u azimuth from +z to +x, v from +y
 uniform float u_inverse_tam_texels;         // one map texel a pixel at level 0
+uniform float u_ambient_tone;               // the style's, as the surfaces' floor
 
 layout(location = 0) out vec4 o_colour;
 
@@ -21,6 +23,7 @@ void main() {
   highp vec4 far = u_window_to_world * vec4(gl_FragCoord.xy, 1.0, 1.0);
   highp vec3 view = normalize(far.xyz / far.w - near.xyz / near.w);
   vec2 uv = vec2(fract(atan(view.x, view.z) / (2.0 * kPi)), acos(clamp(view.y, -1.0, 1.0)) / kPi);
-  float tone = textureLod(u_backdrop_tone, uv, 0.0).r;
+  // Shaded as a surface the probe lights fully: never darker than the style's ambient.
+  float tone = u_ambient_tone + (1.0 - u_ambient_tone) * textureLod(u_backdrop_tone, uv, 0.0).r;
   o_colour = inked_colour(tam_ink(gl_FragCoord.xy * u_inverse_tam_texels, 0.0, tone));
 }

@@ -24,7 +24,7 @@ EnvironmentBackdrop::EnvironmentBackdrop(const scene::Environment& environment)
 }
 
 void EnvironmentBackdrop::draw(const glm::mat4& window_to_world, GLuint tam_array, GLuint ink_ramp,
-                               int tam_size_texels) const {
+                               int tam_size_texels, float ambient_tone) const {
   glDisable(GL_SCISSOR_TEST);
   glEnable(GL_STENCIL_TEST);
   glStencilMask(0u);
@@ -42,6 +42,7 @@ void EnvironmentBackdrop::draw(const glm::mat4& window_to_world, GLuint tam_arra
   program_.set("u_backdrop_tone", 7);
   program_.set("u_window_to_world", window_to_world);
   program_.set("u_inverse_tam_texels", 1.0f / float(tam_size_texels));
+  program_.set("u_ambient_tone", ambient_tone);
   fullscreen_.draw();
   glDisable(GL_STENCIL_TEST);
 }

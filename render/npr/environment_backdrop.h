@@ -15,7 +15,7 @@ class EnvironmentBackdrop {
   // Into the bound framebuffer (its stencil: the G-buffer's), stencil and scissor set here and
   // left off. `tam_array` and `ink_ramp` as the hatching uses them.
   void draw(const glm::mat4& window_to_world, GLuint tam_array, GLuint ink_ramp,
-            int tam_size_texels) const;
+            int tam_size_texels, float ambient_tone) const;
 
  private:
   gl::Program program_;

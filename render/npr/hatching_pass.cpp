@@ -112,7 +112,7 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
       backdrop_->draw(view::window_to_world(inputs.gbuffer.inverse_view_projection,
                                             inputs.gbuffer.width_px, inputs.gbuffer.height_px),
                       inputs.tam->array_texture(), ink_ramp_.get(),
-                      tonal_art_map_params(style).size_texels);
+                      tonal_art_map_params(style).size_texels, style.ambient_tone);
     }
   }
   if (inputs.surface_rect.empty()) return;

@@ -53,3 +53,4 @@ if(HATCHLIGHT_HAVE_OPENCV_CORE AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
   target_link_libraries(make_probes PRIVATE hl_image glm::glm hatchlight::opencv_imgcodecs
                         hatchlight::opencv_core)
 endif()
+hatchlight_add_render_test(test_environment_render look_test_support.cpp environment_test.cpp)

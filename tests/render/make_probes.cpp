@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
       const glm::vec2 angles = texel_angles_deg(x, y);
       const size_t i = size_t(y) * kWidth + size_t(x);
       // Warm walls, a darker floor below the horizon, a white window on +x (azimuth 90°).
-      window[i] = angles.y < 90.0f ? glm::vec3(0.06f, 0.055f, 0.05f) : glm::vec3(0.03f);
+      window[i] = angles.y < 90.0f ? glm::vec3(0.12f, 0.11f, 0.10f) : glm::vec3(0.05f);
       if (std::abs(angles.x - 90.0f) < 30.0f && angles.y > 50.0f && angles.y < 95.0f)
         window[i] = glm::vec3(1.0f);
     }

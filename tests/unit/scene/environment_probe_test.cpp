@@ -66,8 +66,8 @@ class EnvironmentProbe : public ::testing::Test {
   // A scene with [environment] `table` (its probe at line 6).
   Scene load(const std::string& table) const {
     const std::string scene = path("scene.toml");
-    write("scene.toml", "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"disc\"\n[environment]\n" +
-                            table);
+    write("scene.toml",
+          "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"disc\"\n[environment]\n" + table);
     return load_scene_file(scene);
   }
 
@@ -116,8 +116,7 @@ TEST_F(EnvironmentProbe, SixteenBitPngIsDecodedToo) {
   image.height = 2;
   image.format = PNG_FORMAT_RGB | PNG_FORMAT_FLAG_LINEAR;
   std::vector<png_uint_16> texels(4 * 2 * 3, 32768);
-  ASSERT_NE(png_image_write_to_file(&image, path("deep.png").c_str(), 0, texels.data(), 0,
-                                    nullptr),
+  ASSERT_NE(png_image_write_to_file(&image, path("deep.png").c_str(), 0, texels.data(), 0, nullptr),
             0);
   const Scene scene = load("probe = \"deep.png\"\n");
   ASSERT_TRUE(scene.environment);
