@@ -24,6 +24,8 @@ set(hatchlight_maintainer "Hatchlight <kiosk@hatchlight.invalid>")
 install(TARGETS hatchlight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT renderer)
 install(FILES config/hatchlight.toml DESTINATION /etc/hatchlight COMPONENT renderer)
 install(DIRECTORY config/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/hatchlight COMPONENT renderer)
+# The environment probes the scenes name (../probes/ from scenes/).
+install(DIRECTORY config/probes DESTINATION ${CMAKE_INSTALL_DATADIR}/hatchlight COMPONENT renderer)
 install(FILES config/styles.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/hatchlight COMPONENT renderer)
 install(FILES deploy/systemd/hatchlight.service deploy/systemd/hatchlight-bench.service
         DESTINATION lib/systemd/system COMPONENT renderer)

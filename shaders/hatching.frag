@@ -9,6 +9,8 @@
 // TONE_TARGET 1: instead of ink, the tone asked for (1 - the total target coverage, 0 black
 // ... 1 paper) as float bits in an R32UI target: `render --aux tone`, what the ink is measured
 // against.
+// ENVIRONMENT 1 (scenes with an [environment]): the probe's irradiance adds to the tone
+// (environment.glsl); 0: that code is not compiled in, and the frame is as before.
 precision highp float;
 precision highp int;
 precision highp usampler2D;

@@ -94,6 +94,7 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
       style.paper_srgb != ramp_style_.paper_srgb) {
     ink_ramp_ = make_ink_ramp(style, paper_rgba_);
     ramp_style_ = style;
+    if (backdrop_) backdrop_->invalidate();
   }
   glBindFramebuffer(GL_FRAMEBUFFER, inputs.target_framebuffer);
   glViewport(0, 0, inputs.gbuffer.width_px, inputs.gbuffer.height_px);
@@ -109,10 +110,12 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
                  float(paper_rgba_[2]) / 255.0f, float(paper_rgba_[3]) / 255.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     if (backdrop_) {
-      backdrop_->draw(view::window_to_world(inputs.gbuffer.inverse_view_projection,
-                                            inputs.gbuffer.width_px, inputs.gbuffer.height_px),
-                      inputs.tam->array_texture(), ink_ramp_.get(),
-                      tonal_art_map_params(style).size_texels, style.ambient_tone);
+      backdrop_->draw({inputs.target_framebuffer, inputs.gbuffer.width_px, inputs.gbuffer.height_px,
+                       view::window_to_world(inputs.gbuffer.inverse_view_projection,
+                                             inputs.gbuffer.width_px, inputs.gbuffer.height_px),
+                       inputs.tam->array_texture(), tonal_art_map_params(style).size_texels,
+                       style.ambient_tone},
+                      ink_ramp_.get());
     }
   }
   if (inputs.surface_rect.empty()) return;

@@ -46,7 +46,8 @@ fov_y_deg = 35.0
 "outline.enabled" = false
 "technique" = "map"
 
-)" + environment + R"(
+)" + environment +
+         R"(
 [[object]]
 name = "sphere"
 mesh = "sphere"
@@ -135,8 +136,8 @@ TEST(Environment, HardCaseSingleBrightTexelIsFiniteAndLightsItsSide) {
     lighter += t > plain.tone_target[i] + 1e-3f;
     darker += t < plain.tone_target[i] - 1e-6f;
   }
-  std::printf("single bright texel: %zu px lighter than without it, %zu darker, %zu bad\n",
-              lighter, darker, bad);
+  std::printf("single bright texel: %zu px lighter than without it, %zu darker, %zu bad\n", lighter,
+              darker, bad);
   EXPECT_EQ(bad, 0u) << "NaN or out of [0, 1]";
   EXPECT_EQ(darker, 0u) << "the ringing below zero must be clamped, not subtract light";
   EXPECT_GT(lighter, 2000u);
