@@ -10,6 +10,7 @@
 #include "control/assignment.h"
 #include "scene/light_shape.h"
 #include "scene/billboard.h"
+#include "scene/environment.h"
 #include "scene/mesh.h"
 #include "scene/projector.h"
 
@@ -116,6 +117,8 @@ struct Scene {
   std::optional<Projector> projector;  // [projector]: a slide projector, if the scene has one
   control::Update initial_controls;    // from the file's [controls] table, validated
   std::optional<PlateSource> plate;    // the [mixed] table: what mode=mixed composites over
+  // [environment]: light from a probe, if the scene has one
+  std::optional<Environment> environment;
 
   Aabb bounds(bool casters, bool receivers) const;  // world space, objects matching either flag
 };
