@@ -20,6 +20,9 @@ uniform float u_tam_size_texels;
 uniform float u_tam_max_lod;
 uniform uint u_object_id;
 uniform bool u_receives_shadow;
+// A mirror's reflection draws nothing behind the mirror (view/frame_view.h); (0, 0, 0, 1) keeps
+// everything.
+uniform highp vec4 u_clip_plane;
 
 layout(location = 0) out highp uvec4 o_gbuffer;
 
@@ -30,6 +33,7 @@ float isotropic_lod(vec2 uv) {
 
 void main() {
   if (u_sprite != 0 && !sprite_covers(v_hatch_uv)) discard;
+  if (dot(u_clip_plane, vec4(v_world_position, 1.0)) < 0.0) discard;
   vec3 normal = normalize(v_world_normal);
   if (!gl_FrontFacing) normal = -normal;
   vec2 light_uv = u_light_hatch_rotation * (v_hatch_uv * u_hatch_density);

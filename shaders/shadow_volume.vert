@@ -10,4 +10,16 @@ uniform highp mat4 u_view_projection;
 
 invariant gl_Position;
 
-void main() { gl_Position = u_view_projection * (u_model * a_position); }
+#ifdef CLIP_PLANE
+// The depth pre-pass of a mirror's reflection: the signed distance to the clip plane
+// (view/frame_view.h), so nothing behind the mirror stores depth.
+uniform highp vec4 u_clip_plane;
+out highp float v_clip_distance;
+#endif
+
+void main() {
+  gl_Position = u_view_projection * (u_model * a_position);
+#ifdef CLIP_PLANE
+  v_clip_distance = dot(u_clip_plane, u_model * a_position);
+#endif
+}

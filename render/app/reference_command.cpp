@@ -7,6 +7,8 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "image/image_files.h"
+#include "reference/reflection_image.h"
+#include "scene/mirror_planes.h"
 #include "reference/scene_view_cli.h"
 #include "reference/visibility_image.h"
 
@@ -36,6 +38,14 @@ int run_reference(const ReferenceOptions& options) {
   const std::string path = options.out_dir + "/visibility.pfm";
   image::write_file_atomically(
       path, image::encode_pfm(visibility, view.camera.width_px, view.camera.height_px));
+  // One mirror bounce: the visibility seen in the scene's mirrors, as `render --aux reflection`.
+  if (!scene::mirror_planes(view.scene, view.scene.camera.eye_m).empty()) {
+    image::write_file_atomically(
+        options.out_dir + "/reflection.pfm",
+        image::encode_pfm(
+            reference::reflection_visibility(view.scene, view.camera, view.light, sampling),
+            view.camera.width_px, view.camera.height_px));
+  }
   const std::string samples =
       sampling.mode == reference::LightMode::Area
           ? fmt::format(" {}x{} samples, radius {} m", sampling.strata_per_axis,

@@ -34,7 +34,7 @@ struct RenderOptions {
   ExhibitOptions exhibit;
   std::string platform = "surfaceless";
   int frames = 1;
-  std::vector<std::string> aux;  // visibility, tone
+  std::vector<std::string> aux;  // visibility, tone, reflection
   std::string out_dir;
   std::string sweep;  // KEY=FROM:TO, linearly over the frames
   bool pass_timing = false;
@@ -61,6 +61,7 @@ int run_render(const RenderOptions& options) {
   };
   const bool write_visibility = wants("visibility");
   const bool write_tone = wants("tone");
+  const bool write_reflection = wants("reflection");
   if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
 
   renderer.set_pass_timing(options.pass_timing);
@@ -110,6 +111,12 @@ int run_render(const RenderOptions& options) {
                                    image::encode_pfm(renderer.read_tone_target(exhibit.controls),
                                                      renderer.width_px(), renderer.height_px()));
     }
+    if (write_reflection) {
+      image::write_file_atomically(
+          fmt::format(fmt::runtime(stem), "reflection") + ".pfm",
+          image::encode_pfm(renderer.read_reflection_visibility(exhibit.controls),
+                            renderer.width_px(), renderer.height_px()));
+    }
   }
   std::cout << stats.summary(std::string(renderer.active_technique()), frame::peak_rss_kb())
             << std::endl;
@@ -136,10 +143,10 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--aux", options->aux,
-                   "extra buffers per frame: visibility, tone (comma-separated; the picture's, "
-                   "not turned by --rotation or --mirror)")
+                   "extra buffers per frame: visibility, tone, reflection (the visibility seen in "
+                   "mirrors; comma-separated; the picture's, not turned by --rotation or --mirror)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"visibility", "tone"}));
+      ->check(CLI::IsMember({"visibility", "tone", "reflection"}));
   command->add_option("--out", options->out_dir, "output folder (omit to only time frames)");
   command->add_option("--sweep", options->sweep, "KEY=FROM:TO: move a control over the frames");
   command->add_flag("--pass-timing", options->pass_timing,

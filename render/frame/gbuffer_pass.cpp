@@ -41,6 +41,7 @@ void GBufferPass::draw(const view::GpuScene& scene, GLuint framebuffer, int widt
   p.set("u_hatch_density", settings.hatch_density);
   p.set("u_tam_size_texels", float(settings.tam_size_texels));
   p.set("u_tam_max_lod", float(settings.tam_level_count - 1));
+  p.set("u_clip_plane", settings.clip_plane);
   scene.draw(view::DrawSet::All, [&](const view::DrawnObject& object) {
     p.set("u_model", object.model);
     p.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(object.model)));

@@ -14,6 +14,7 @@ struct GBufferSettings {
   float hatch_density = 1.0f;  // scales the meshes' hatch coordinates
   int tam_size_texels = 256;
   int tam_level_count = 9;
+  glm::vec4 clip_plane{0.0f, 0.0f, 0.0f, 1.0f};  // view::FrameView::clip_plane
 };
 
 class GBufferPass {

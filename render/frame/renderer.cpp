@@ -93,6 +93,9 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
     throw std::invalid_argument("Renderer: one tonal art map per style");
   }
   for (const npr::TonalArtMap& map : prepared.tonal_art_maps) tonal_art_maps_.emplace_back(map);
+  if (std::vector<scene::MirrorPlane> planes = camera_mirror_planes(scene_); !planes.empty()) {
+    reflections_.emplace(scene_, std::move(planes), width_px, height_px);
+  }
 }
 
 bool Renderer::select_style(std::string_view name) {
@@ -258,6 +261,7 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     gbuffer_pass_.draw(gpu_scene_, targets_.gbuffer_framebuffer(), view.width_px, view.height_px,
                        settings);
     targets_.copy_gbuffer_stencil();
+    if (reflections_) reflections_->draw_gbuffers(gbuffer_pass_, gpu_scene_, settings, view);
     outline_pass_.invalidate_edges();
     glow_pass_.invalidate();
     ran.gbuffer = true;
@@ -266,15 +270,25 @@ PassesRun Renderer::render(const control::ControlState& controls) {
   if (stale_.visibility || stale_.gbuffer) {
     active_technique_ = std::string(
         render_visibility(view, frame_settings.shadow, frame_settings.technique).name());
+    if (reflections_) {
+      reflections_->render_visibility(view, [&](const view::FrameView& reflection) {
+        render_visibility(reflection, frame_settings.shadow, frame_settings.technique);
+      });
+    }
     ran.visibility = true;
     ran.visibility_ms = lap_ms();
   }
   const npr::HatchingInputs ink = hatching_inputs(view, targets_.output_framebuffer());
   hatching_pass_.draw(ink, style());
+  const npr::OutlineSettings outline{
+      frame_settings.ink.outline_width_px * style().outline_width_scale, scene_.camera.near_m,
+      scene_.camera.far_m, style().ink_srgb};
   if (frame_settings.ink.outline_enabled) {
-    outline_pass_.draw(view.gbuffer, ink.target_framebuffer, ink.surface_rect,
-                       {frame_settings.ink.outline_width_px * style().outline_width_scale,
-                        scene_.camera.near_m, scene_.camera.far_m, style().ink_srgb});
+    outline_pass_.draw(view.gbuffer, ink.target_framebuffer, ink.surface_rect, outline);
+  }
+  if (reflections_) {
+    reflections_->draw_ink(hatching_pass_, ink, view, style(),
+                           frame_settings.ink.outline_enabled ? &outline : nullptr);
   }
   // The plate after the outlines (no ink lines drawn round the approximate real geometry) and
   // before the glow (a halo shines over the photo too).
@@ -362,6 +376,12 @@ std::vector<float> Renderer::read_tone_target(const control::ControlState& contr
     tone[i] = ids[i] != 0 ? std::bit_cast<float>(bits[i * 4]) : -1.0f;
   }
   return tone;
+}
+
+std::vector<float> Renderer::read_reflection_visibility(const control::ControlState& controls) {
+  if (!reflections_) return std::vector<float>(size_t(width_px()) * size_t(height_px()), -1.0f);
+  return reflections_->read_visibility(frame_view(resolve_frame_settings(controls).light),
+                                       targets_.tone_target_framebuffer());
 }
 
 }  // namespace hatchlight::frame

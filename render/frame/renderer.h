@@ -14,6 +14,7 @@
 #include "frame/pass_invalidation.h"
 #include "scene/plate.h"
 #include "frame/plate_composite_pass.h"
+#include "frame/reflection_view.h"
 #include "frame/render_targets.h"
 #include "npr/hatching_pass.h"
 #include "npr/glow_pass.h"
@@ -110,6 +111,10 @@ class Renderer {
   // top; -1 where no surface is. Drawn on request from the current G-buffer and visibility
   // (call after render()), so it costs nothing in frames that do not ask.
   std::vector<float> read_tone_target(const control::ControlState& controls);
+  // The visibility of the surface seen in a mirror per pixel (frame/reflection_view.h), rows
+  // bottom to top; -1 off the mirrors, where a mirror shows nothing, and in a scene without.
+  std::vector<float> read_reflection_visibility(const control::ControlState& controls);
+  std::size_t mirror_plane_count() const { return reflections_ ? reflections_->plane_count() : 0; }
 
  private:
   shadows::ShadowTechnique& technique_for(std::string_view requested);
@@ -155,6 +160,7 @@ class Renderer {
   scene::Aabb receiver_bounds_;
   scene::Aabb surface_bounds_;
   StalePasses stale_ = StalePasses::all();
+  std::optional<ReflectionViews> reflections_;     // only in a scene with mirrors
   std::optional<PlateCompositePass> plate_pass_;  // made with the first plate
   bool said_no_plate_ = false;                    // mode=mixed before any plate came: said once
   std::size_t techniques_warmed_ = 0;

@@ -8,6 +8,7 @@ add_library(hl_reference STATIC
   light_visibility.cpp
   parallel_tiles.cpp
   visibility_image.cpp
+  reflection_image.cpp
   scene_view.cpp
   scene_export.cpp)
 hatchlight_layer(hl_reference)

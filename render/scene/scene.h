@@ -11,6 +11,7 @@
 #include "scene/light_shape.h"
 #include "scene/billboard.h"
 #include "scene/mesh.h"
+#include "scene/mirror_face.h"
 #include "scene/projector.h"
 
 namespace hatchlight::scene {
@@ -90,6 +91,10 @@ struct SceneObject {
   bool glow = false;          // haloed when the glow.enabled control is on
   Sprite sprite = Sprite::None;  // a billboard's shape (alpha-tested), else None
   glm::vec2 sprite_hatch_per_uv{1.0f};
+  // A mirror (`reflect` > 0; planes, discs, boxes): the share of the scene mirrored in its faces
+  // that its ink shows (scene/mirror_planes.h), and those faces in the object's own space.
+  float reflect = 0.0f;
+  std::vector<MirrorFace> mirror_faces;
 };
 
 // Mixed reality's camera plate: where its frames come from.

@@ -9,6 +9,7 @@
 #include "control/util/toml_reader.h"
 #include "control/vocabulary.h"
 #include "scene/gobo.h"
+#include "scene/mirror_planes.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
 #include "scene/scene_totals.h"
@@ -32,6 +33,7 @@ constexpr Range<float> kAspect{0.1f, 10.0f};  // width / height of an area light
 constexpr Range<float> kBillboardSideM{1e-4f, 1e4f};
 constexpr Range<float> kPlaneSideM{1e-6f, 1e7f};
 constexpr Range<int> kPlateSidePx{16, 4096};
+constexpr Range<float> kReflect{0.0f, 1.0f};  // a mirror's share of the reflection in its ink
 
 // A look-at frame (camera, projector) needs an up that is not along its aim.
 void require_up_off_aim(const TomlReader& fields, const glm::vec3& aim, const glm::vec3& up,
@@ -209,6 +211,13 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
   object.material = object.name;
   fields.text("material", object.material);
   fields.boolean("glow", object.glow);
+  if (mesh == "plane" || mesh == "disc" || mesh == "box") {
+    fields.number("reflect", kReflect, object.reflect);
+  } else if (const toml::node* reflect = fields.node("reflect")) {
+    fields.fail(reflect, "reflect",
+                "only a plane, disc or box can be a mirror (this object is a \"" + mesh + "\")");
+  }
+  const bool mirror = object.reflect > 0.0f;
   const std::string counted = "object[" + std::to_string(index) + "] " + mesh;
   if (mesh == "trefoil") {
     TrefoilParams params;
@@ -227,6 +236,7 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
     count_mesh(fields, totals, "rings", counted, mesh_size(params));
     object.mesh = make_disc(params);
+    if (mirror) object.mirror_faces = disc_mirror_faces(params.radius_m);
   } else if (mesh == "sphere") {
     SphereParams params;
     fields.number("radius_m", kRadiusM, params.radius_m);
@@ -244,6 +254,7 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
     count_mesh(fields, totals, "divisions", counted, mesh_size(params));
     object.mesh = make_plane(params);
+    if (mirror) object.mirror_faces = plane_mirror_faces(params.size_x_m, params.size_z_m);
   } else if (mesh == "box") {
     BoxParams params;
     fields.vec3("size_m", kCoordinateLimitM, params.size_m);
@@ -253,6 +264,7 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
     count_mesh(fields, totals, "mesh", counted, mesh_size(params));
     object.mesh = make_box(params);
+    if (mirror) object.mirror_faces = box_mirror_faces(params.size_m);
   } else if (mesh == "triangles") {
     // Written out: for the shapes no procedure makes (open and non-manifold sheets,
     // zero-area and repeated triangles: the hard cases).
@@ -351,11 +363,22 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
                  "; the G-buffer's object id is 8 bits)");
   }
   SceneTotals totals;
+  size_t mirror_plane_count = 0;
   for (size_t i = 0; i < objects->size(); ++i) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");
     const TomlReader fields(path, "object[" + std::to_string(i) + "]", *table, util::kSceneWording);
     scene.objects.push_back(read_object(fields, i, scene.camera, totals));
+    // The camera is the scene's: the planes it sees the front of are known here.
+    mirror_plane_count +=
+        object_mirror_planes(scene.objects.back(), i, scene.camera.eye_m).size();
+    if (mirror_plane_count > kMaxMirrorPlanes) {
+      fields.fail(fields.node("reflect"), "reflect",
+                  "at most " + std::to_string(kMaxMirrorPlanes) +
+                      " mirror planes facing the camera in a scene (a box shows up to 3; this "
+                      "object brings the count to " +
+                      std::to_string(mirror_plane_count) + ")");
+    }
   }
   top.reject_unknown();
   return scene;

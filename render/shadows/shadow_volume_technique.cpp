@@ -107,15 +107,26 @@ void ShadowVolumeTechnique::render_visibility(const view::FrameView& view,
   glClearStencil(0);
   volume_program_.use();
   volume_program_.set("u_view_projection", view_projection);
-  if (!depth_valid_ || view_projection != depth_view_projection_) {
+  if (!depth_valid_ || view_projection != depth_view_projection_ ||
+      view.clip_plane != depth_clip_plane_) {
     // Camera depth in the infinite-far projection (the G-buffer's is finite-far).
     glDepthMask(GL_TRUE);
     glClearDepthf(1.0f);
     glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    if (view::clips(view) && !clipped_depth_program_) {
+      clipped_depth_program_ = gl::Program::from_files(
+          "shadow_volume.vert", "shadow_volume_empty.frag", "#define CLIP_PLANE 1\n");
+    }
+    const gl::Program& depth = view::clips(view) ? *clipped_depth_program_ : volume_program_;
+    depth.use();
+    depth.set("u_view_projection", view_projection);
+    if (view::clips(view)) depth.set("u_clip_plane", view.clip_plane);
     view.gpu_scene->draw(view::DrawSet::All, [&](const view::DrawnObject& object) {
-      volume_program_.set("u_model", object.model);
+      depth.set("u_model", object.model);
     });
+    volume_program_.use();
     depth_view_projection_ = view_projection;
+    depth_clip_plane_ = view.clip_plane;
     depth_valid_ = true;
   } else {
     glClear(GL_STENCIL_BUFFER_BIT);

@@ -16,6 +16,7 @@
 // shadow hatch does not thin away from the occluder as it does under map, pcf and planar.
 // Open meshes (including a tube whose seam does not close) are counted as two-sided
 // per-triangle prisms: correct, at up to twice the side fill of a closed mesh.
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -51,6 +52,10 @@ class ShadowVolumeTechnique final : public ShadowTechnique {
 
   gl::Program volume_program_;
   gl::Program visibility_program_;
+  // A view with a clip plane (a mirror's reflection): the pre-pass stores no depth behind it.
+  // Made for the first such view.
+  std::optional<gl::Program> clipped_depth_program_;
+  glm::vec4 depth_clip_plane_{0.0f};
   gl::FullscreenTriangle fullscreen_;
   gl::Renderbuffer depth_stencil_;
   gl::Framebuffer framebuffer_;

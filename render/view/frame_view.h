@@ -57,6 +57,13 @@ struct FrameView {
   // The receivers' bounds on screen: no pixel outside it can be in shadow (a technique may
   // narrow it further to the volume where its shadows can be).
   ScreenRect receiver_rect;
+  // World points p with dot(clip_plane, (p, 1)) < 0 are not drawn by the passes that draw scene
+  // geometry from the camera (a mirror's reflection: nothing behind the mirror may show). The
+  // default clips nothing. A view whose view matrix mirrors (determinant < 0) is drawn with
+  // glFrontFace(GL_CW) set by the renderer, so front faces stay the outward ones.
+  glm::vec4 clip_plane{0.0f, 0.0f, 0.0f, 1.0f};
 };
+
+inline bool clips(const FrameView& view) { return view.clip_plane != glm::vec4(0, 0, 0, 1); }
 
 }  // namespace hatchlight::view

@@ -29,6 +29,7 @@ if(HATCHLIGHT_HAVE_MR)
   target_link_libraries(test_mixed_reality PRIVATE hl_mr_plate hl_reference hatchlight::opencv_imgcodecs)
 endif()
 hatchlight_add_render_test(test_hard_cases hard_cases_test.cpp)
+hatchlight_add_render_test(test_reflection reflection_test.cpp)
 target_link_libraries(test_hard_cases PRIVATE hl_reference hl_bench)
 # The pen-and-ink look (issue 3): styles, outlines, temporal coherence, penumbrae; 320x180.
 hatchlight_add_render_test(test_look look_test_support.cpp style_switch_test.cpp outline_test.cpp

@@ -18,6 +18,7 @@
 
 #include "bench/visibility_error.h"
 #include "gl/gl.h"
+#include "reference/reflection_image.h"
 #include "reference/scene_view.h"
 #include "reference/visibility_image.h"
 #include "render_test_support.h"
@@ -55,10 +56,12 @@ std::vector<float> flat_image(const std::vector<float>& exact, float value) {
   return flat;
 }
 
-class HardCases : public ::testing::TestWithParam<HardCase> {};
+// Per technique, the most % of mirror pixels whose reflected visibility is off by > 0.5 from
+// the reference's one bounce (`render --aux reflection` against `reference`'s reflection.pfm).
+using ReflectionBounds = std::map<std::string, double>;
 
-TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) {
-  const HardCase& c = GetParam();
+// Every technique of `c` against the reference; with `reflection`, the mirrors' too.
+void check_every_technique(const HardCase& c, const ReflectionBounds* reflection) {
   app::Exhibit exhibit = open_test_exhibit(scene_path(c.scene), kWidth, kHeight);
   const bool soft = exhibit.controls.number("light.radius") > 0.0;
   const reference::SceneView view = reference::open_scene_view(
@@ -68,6 +71,11 @@ TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) {
       {.mode = soft ? reference::LightMode::Area : reference::LightMode::Hard,
        .strata_per_axis = kReferenceStrataPerAxis});
   for (float v : exact) ASSERT_TRUE(std::isfinite(v)) << "the reference itself";
+  const std::vector<float> exact_reflection =
+      reflection == nullptr ? std::vector<float>{}
+                            : reference::reflection_visibility(
+                                  view.scene, view.camera, view.light,
+                                  {.mode = reference::LightMode::Hard, .strata_per_axis = 1});
 
   const double all_lit = headline(bench::compare_visibility(flat_image(exact, 1.0f), exact), soft);
   const double all_dark = headline(bench::compare_visibility(flat_image(exact, 0.0f), exact), soft);
@@ -98,8 +106,32 @@ TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) {
     std::printf("%s, %s: %s %.4g (bound %.4g), p95 |error| %.3f\n", c.scene, technique.c_str(),
                 soft ? "mean |error|" : "% px off", measured, bound, error.p95_abs_error);
     EXPECT_LE(measured, bound) << c.scene << ", " << technique;
+    if (reflection == nullptr) continue;
+    const std::vector<float> reflected =
+        exhibit.renderer->read_reflection_visibility(exhibit.controls);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << technique;
+    const bench::VisibilityError reflected_error =
+        bench::compare_visibility(reflected, exact_reflection);
+    EXPECT_EQ(reflected_error.non_finite_px, 0u) << technique;
+    size_t shown = 0, exactly_shown = 0;
+    for (size_t i = 0; i < reflected.size(); ++i) {
+      shown += reflected[i] >= 0.0f;
+      exactly_shown += exact_reflection[i] >= 0.0f;
+    }
+    // Where a mirror shows something: the same pixels to within its outline (edge pixels).
+    EXPECT_NEAR(double(shown), double(exactly_shown), 0.03 * double(exactly_shown) + 2.0)
+        << technique;
+    const double reflected_off = 100.0 * reflected_error.mismatch_fraction;
+    std::printf("%s, %s: reflection %% px off %.4g over %zu px (bound %.4g)\n", c.scene,
+                technique.c_str(), reflected_off, reflected_error.compared_px,
+                reflection->at(technique));
+    EXPECT_LE(reflected_off, reflection->at(technique)) << c.scene << ", " << technique;
   }
 }
+
+class HardCases : public ::testing::TestWithParam<HardCase> {};
+
+TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) { check_every_technique(GetParam(), nullptr); }
 
 // Bounds: what each technique measured here (320x180, llvmpipe) with headroom for drivers
 // and tessellation, rounded up; where a technique is far from exact, why.
@@ -149,6 +181,36 @@ const HardCase kCases[] = {
 INSTANTIATE_TEST_SUITE_P(Scenes, HardCases, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<HardCase>& info) {
                            return std::string(info.param.scene);
+                         });
+
+// Mirrors (issue 19): the picture's visibility as above, and the reflection's against the
+// reference's one bounce, for every technique.
+struct MirrorCase {
+  HardCase picture;
+  ReflectionBounds reflection;
+};
+
+class MirrorHardCases : public ::testing::TestWithParam<MirrorCase> {};
+
+TEST_P(MirrorHardCases, EveryTechniqueFiniteAndWithinItsBoundInTheMirrorToo) {
+  check_every_technique(GetParam().picture, &GetParam().reflection);
+}
+
+ReflectionBounds every_technique(double bound) {
+  ReflectionBounds bounds;
+  for (const char* t : {"planar", "volume", "map", "pcf", "pcss", "area"}) bounds[t] = bound;
+  return bounds;
+}
+
+const MirrorCase kMirrorCases[] = {
+    {{"mirror_grazing", every_technique(1.0)}, every_technique(1.0)},
+    {{"mirror_camera_in_plane", every_technique(1.0)}, every_technique(0.0)},
+    {{"mirror_piercing", every_technique(1.0)}, every_technique(1.0)},
+};
+
+INSTANTIATE_TEST_SUITE_P(Scenes, MirrorHardCases, ::testing::ValuesIn(kMirrorCases),
+                         [](const ::testing::TestParamInfo<MirrorCase>& info) {
+                           return std::string(info.param.picture.scene);
                          });
 
 }  // namespace

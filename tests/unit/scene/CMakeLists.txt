@@ -1,4 +1,5 @@
 hatchlight_add_gtest(test_scene_file SOURCES scene_file_test.cpp LIBS hl_scene)
+hatchlight_add_gtest(test_mirror_planes SOURCES mirror_planes_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_scene_totals SOURCES scene_totals_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_light_frustum_fit SOURCES light_frustum_fit_test.cpp LIBS hl_frame)
 hatchlight_add_gtest(test_frame_logic SOURCES frame_logic_test.cpp LIBS hl_frame)

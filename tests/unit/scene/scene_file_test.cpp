@@ -147,6 +147,37 @@ TEST(SceneFile, ErrorsNameLineAndField) {
 }
 
 // The G-buffer's 8-bit object id holds 255 objects; the 256th is refused at its own table.
+TEST(SceneFile, MirrorsAreReadOnPlanesDiscsAndBoxes) {
+  const std::string floor = "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmesh = \"plane\"\n";
+  Scene scene = load_scene_file(write_scene(floor + "reflect = 0.75\n"));
+  EXPECT_FLOAT_EQ(scene.objects.at(0).reflect, 0.75f);
+  EXPECT_EQ(scene.objects.at(0).mirror_faces.size(), 1u);
+  EXPECT_EQ(load_scene_file(write_scene(floor)).objects.at(0).reflect, 0.0f);
+  const std::string box = "[[object]]\nmesh = \"box\"\nreflect = 1\n";
+  EXPECT_EQ(load_scene_file(write_scene(kMinimal + "reflect = 0.5\n" + box))
+                .objects.at(1)
+                .mirror_faces.size(),
+            6u);
+
+  EXPECT_EQ(load_error(floor + "reflect = 1.5\n"), ":5: object[0].reflect: must be a number in [0, 1]");
+  EXPECT_EQ(load_error(floor + "reflect = -0.1\n"),
+            ":5: object[0].reflect: must be a number in [0, 1]");
+  EXPECT_EQ(load_error(kMinimal + "[[object]]\nmesh = \"sphere\"\nreflect = 0.5\n"),
+            ":7: object[1].reflect: only a plane, disc or box can be a mirror (this object is a "
+            "\"sphere\")");
+  // A box seen from a corner shows 3 faces: two such boxes are 6 planes, over the limit of 4.
+  const std::string corner_box =
+      "[[object]]\nmesh = \"box\"\nreflect = 1\ntranslate_m = [0, 0, 0]\n";
+  const std::string seen_from_corner = "[camera]\neye_m = [5, 5, 5]\n";
+  EXPECT_EQ(load_error(seen_from_corner + corner_box + corner_box)
+                .rfind(":9: object[1].reflect: at most 4 mirror planes facing the camera", 0),
+            0u);
+  // Faces the camera sees the back of do not count.
+  EXPECT_NO_THROW(load_scene_file(write_scene(
+      seen_from_corner + corner_box + "[[object]]\nmesh = \"plane\"\nreflect = 1\n" +
+      "[[object]]\nmesh = \"plane\"\nreflect = 1\ntranslate_m = [0, 9, 0]\n")));
+}
+
 TEST(SceneFile, HoldsAtMostAsManyObjectsAsTheGBufferHasIds) {
   std::string text = "[camera]\neye_m = [0, 2, 5]\n";  // 2 lines, then 3 per object
   auto add_objects = [&](std::size_t count) {
