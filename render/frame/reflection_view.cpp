@@ -10,10 +10,9 @@ namespace {
 
 view::ScreenRect face_on_screen(const scene::MirrorPlane& plane, const glm::mat4& view_projection,
                                 int width_px, int height_px) {
-  const std::array<glm::vec3, 8> corners = {plane.corners_m[0], plane.corners_m[1],
-                                            plane.corners_m[2], plane.corners_m[3],
-                                            plane.corners_m[0], plane.corners_m[1],
-                                            plane.corners_m[2], plane.corners_m[3]};
+  const std::array<glm::vec3, 8> corners = {
+      plane.corners_m[0], plane.corners_m[1], plane.corners_m[2], plane.corners_m[3],
+      plane.corners_m[0], plane.corners_m[1], plane.corners_m[2], plane.corners_m[3]};
   return view::project_to_screen(corners, view_projection, width_px, height_px);
 }
 
@@ -128,9 +127,8 @@ void ReflectionViews::draw_ink(npr::HatchingPass& hatching, const npr::HatchingI
     }
   });
   for (const std::unique_ptr<Plane>& plane : planes_) {
-    MirrorCompositeInputs inputs = composite_inputs(*plane, camera_view,
-                                                    plane->targets.output_texture(),
-                                                    camera_ink.target_framebuffer);
+    MirrorCompositeInputs inputs = composite_inputs(
+        *plane, camera_view, plane->targets.output_texture(), camera_ink.target_framebuffer);
     inputs.paper_srgb = style.paper_srgb;
     composite_.draw(inputs, MirrorCompositeOutput::Ink);
   }

@@ -160,7 +160,7 @@ class Renderer {
   scene::Aabb receiver_bounds_;
   scene::Aabb surface_bounds_;
   StalePasses stale_ = StalePasses::all();
-  std::optional<ReflectionViews> reflections_;     // only in a scene with mirrors
+  std::optional<ReflectionViews> reflections_;    // only in a scene with mirrors
   std::optional<PlateCompositePass> plate_pass_;  // made with the first plate
   bool said_no_plate_ = false;                    // mode=mixed before any plate came: said once
   std::size_t techniques_warmed_ = 0;

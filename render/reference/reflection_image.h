@@ -13,9 +13,11 @@ namespace hatchlight::reference {
 // `hits`: visible_surfaces(scene, camera). Uses every core.
 std::vector<float> reflection_visibility(const scene::Scene& scene, const CameraView& camera,
                                          std::span<const SurfaceHit> hits,
-                                         const ReferenceLight& light, const LightSampling& sampling);
+                                         const ReferenceLight& light,
+                                         const LightSampling& sampling);
 // The same from the camera alone.
 std::vector<float> reflection_visibility(const scene::Scene& scene, const CameraView& camera,
-                                         const ReferenceLight& light, const LightSampling& sampling);
+                                         const ReferenceLight& light,
+                                         const LightSampling& sampling);
 
 }  // namespace hatchlight::reference

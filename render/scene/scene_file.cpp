@@ -370,8 +370,7 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
     const TomlReader fields(path, "object[" + std::to_string(i) + "]", *table, util::kSceneWording);
     scene.objects.push_back(read_object(fields, i, scene.camera, totals));
     // The camera is the scene's: the planes it sees the front of are known here.
-    mirror_plane_count +=
-        object_mirror_planes(scene.objects.back(), i, scene.camera.eye_m).size();
+    mirror_plane_count += object_mirror_planes(scene.objects.back(), i, scene.camera.eye_m).size();
     if (mirror_plane_count > kMaxMirrorPlanes) {
       fields.fail(fields.node("reflect"), "reflect",
                   "at most " + std::to_string(kMaxMirrorPlanes) +

@@ -140,7 +140,10 @@ void ShadowVolumeTechnique::render_visibility(const view::FrameView& view,
   volume_vertex_data_.clear();
   ranges_.clear();
   for (const VolumeCaster& caster : *casters_) {
-    const bool zfail = counting == VolumeCounting::ZFail ||
+    // A clip plane (a mirror's reflection) removes casters' surfaces from the pre-pass, so a
+    // ray from the eye can leave a volume through a caster that is not there: z-pass counts
+    // only what lies in front, z-fail what lies behind the visible point, which is exact.
+    const bool zfail = counting == VolumeCounting::ZFail || view::clips(view) ||
                        (counting == VolumeCounting::Auto &&
                         near_clip.may_intersect(caster.centre_m, caster.radius_m));
     const glm::vec4 light_model = glm::inverse(caster.model) * light_world;

@@ -76,6 +76,23 @@ void check_every_technique(const HardCase& c, const ReflectionBounds* reflection
                             : reference::reflection_visibility(
                                   view.scene, view.camera, view.light,
                                   {.mode = reference::LightMode::Hard, .strata_per_axis = 1});
+  if (reflection != nullptr) {
+    const double lit = headline(
+        bench::compare_visibility(flat_image(exact_reflection, 1.0f), exact_reflection), false);
+    const double dark = headline(
+        bench::compare_visibility(flat_image(exact_reflection, 0.0f), exact_reflection), false);
+    std::printf("%s: in the mirror, an all-lit image scores %.4g, an all-dark one %.4g\n", c.scene,
+                lit, dark);
+    for (const auto& [technique, bound] : *reflection) {
+      if (technique == "planar") continue;  // no planar receiver in a mirror (kMirrorCases)
+      if (lit > 1.0) {
+        EXPECT_LT(bound, kLoosest * lit) << technique << ": passes an all-lit mirror";
+      }
+      if (dark > 1.0) {
+        EXPECT_LT(bound, kLoosest * dark) << technique << ": passes an all-dark one";
+      }
+    }
+  }
 
   const double all_lit = headline(bench::compare_visibility(flat_image(exact, 1.0f), exact), soft);
   const double all_dark = headline(bench::compare_visibility(flat_image(exact, 0.0f), exact), soft);
@@ -131,7 +148,9 @@ void check_every_technique(const HardCase& c, const ReflectionBounds* reflection
 
 class HardCases : public ::testing::TestWithParam<HardCase> {};
 
-TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) { check_every_technique(GetParam(), nullptr); }
+TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) {
+  check_every_technique(GetParam(), nullptr);
+}
 
 // Bounds: what each technique measured here (320x180, llvmpipe) with headroom for drivers
 // and tessellation, rounded up; where a technique is far from exact, why.
@@ -186,31 +205,55 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HardCases, ::testing::ValuesIn(kCases),
 // Mirrors (issue 19): the picture's visibility as above, and the reflection's against the
 // reference's one bounce, for every technique.
 struct MirrorCase {
-  HardCase picture;
+  const char* scene;
+  std::map<std::string, double> bound;  // HardCase::bound
   ReflectionBounds reflection;
 };
 
 class MirrorHardCases : public ::testing::TestWithParam<MirrorCase> {};
 
 TEST_P(MirrorHardCases, EveryTechniqueFiniteAndWithinItsBoundInTheMirrorToo) {
-  check_every_technique(GetParam().picture, &GetParam().reflection);
+  const MirrorCase& c = GetParam();
+  check_every_technique(HardCase{c.scene, c.bound}, &c.reflection);
 }
 
-ReflectionBounds every_technique(double bound) {
-  ReflectionBounds bounds;
-  for (const char* t : {"planar", "volume", "map", "pcf", "pcss", "area"}) bounds[t] = bound;
-  return bounds;
+// Bounds as above. In the mirror the map techniques are as far off as they are from the
+// mirrored camera itself (measured: the same scene seen from the mirrored eye without the mirror
+// scores 5.6 % for map): the reflection sees the casters' undersides, where the map's terminator
+// falls. Planar shadows only planar receivers, and a mirror floor reflects none: it scores what
+// an all-lit mirror does, and is held to that.
+std::vector<MirrorCase> mirror_cases() {
+  return {
+      {"mirror_grazing",
+       {{"planar", 2.0}, {"volume", 0.1}, {"map", 0.6}, {"pcf", 0.6}, {"pcss", 0.6}, {"area", 0.6}},
+       {{"planar", 25.0},
+        {"volume", 0.2},
+        {"map", 7.0},
+        {"pcf", 7.0},
+        {"pcss", 7.0},
+        {"area", 7.0}}},
+      {"mirror_camera_in_plane",
+       {{"planar", 2.4}, {"volume", 0.1}, {"map", 0.6}, {"pcf", 0.6}, {"pcss", 0.6}, {"area", 0.6}},
+       {{"planar", 0.0},
+        {"volume", 0.0},
+        {"map", 0.0},
+        {"pcf", 0.0},
+        {"pcss", 0.0},
+        {"area", 0.0}}},
+      {"mirror_piercing",
+       {{"planar", 0.6}, {"volume", 0.1}, {"map", 0.5}, {"pcf", 0.5}, {"pcss", 0.5}, {"area", 0.5}},
+       {{"planar", 12.0},
+        {"volume", 0.5},
+        {"map", 6.0},
+        {"pcf", 6.0},
+        {"pcss", 6.0},
+        {"area", 6.0}}},
+  };
 }
 
-const MirrorCase kMirrorCases[] = {
-    {{"mirror_grazing", every_technique(1.0)}, every_technique(1.0)},
-    {{"mirror_camera_in_plane", every_technique(1.0)}, every_technique(0.0)},
-    {{"mirror_piercing", every_technique(1.0)}, every_technique(1.0)},
-};
-
-INSTANTIATE_TEST_SUITE_P(Scenes, MirrorHardCases, ::testing::ValuesIn(kMirrorCases),
+INSTANTIATE_TEST_SUITE_P(Scenes, MirrorHardCases, ::testing::ValuesIn(mirror_cases()),
                          [](const ::testing::TestParamInfo<MirrorCase>& info) {
-                           return std::string(info.param.picture.scene);
+                           return std::string(info.param.scene);
                          });
 
 }  // namespace

@@ -25,9 +25,10 @@ constexpr int kHeight = 180;
 
 std::string write_mirror_scene(const std::string& name, const std::string& objects,
                                const std::string& eye = "[0.0, 3.0, 6.0]") {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("hatchlight_mirror_" + name + "_" + std::to_string(getpid()) + ".toml"))
-                               .string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() /
+       ("hatchlight_mirror_" + name + "_" + std::to_string(getpid()) + ".toml"))
+          .string();
   std::ofstream(path) << "[camera]\neye_m = " << eye
                       << "\ntarget_m = [0.0, 0.4, 0.0]\nfov_y_deg = 45.0\n"
                          "[controls]\n\"light.azimuth\" = 40.0\n\"light.elevation\" = 50.0\n"
@@ -127,13 +128,16 @@ TEST(Reflection, ASphereOverAMirrorFloorShowsWhereItsMirrorImageProjects) {
   // The reflection darkens the mirror where it shows and touches no other pixel. (Read before
   // the next exhibit opens: its context becomes the current one.)
   const std::vector<uint8_t> with = renderer.read_output_rgba();
-  const std::vector<uint8_t> without = rendered_rgba(write_mirror_scene("ball_plain", kBall + floor_with("")));
+  const std::vector<uint8_t> without =
+      rendered_rgba(write_mirror_scene("ball_plain", kBall + floor_with("")));
   long darker = 0, changed_elsewhere = 0;
   for (size_t i = 0; i < shown.size(); ++i) {
     for (size_t c = 0; c < 3; ++c) {
       const int difference = int(without[i * 4 + c]) - int(with[i * 4 + c]);
-      if (shown[i]) darker += difference;
-      else changed_elsewhere += difference != 0;
+      if (shown[i])
+        darker += difference;
+      else
+        changed_elsewhere += difference != 0;
     }
   }
   EXPECT_GT(darker, long(bounds_of(shown).count) * 3 * 8) << "the reflection's ink is missing";

@@ -47,14 +47,15 @@ TEST(MirrorPlanes, AFloorIsSeenFromAboveOnly) {
   EXPECT_NEAR(above[0].corners_m[2].z, 1.0f, 1e-6f);
   EXPECT_TRUE(object_mirror_planes(floor, 3, {0, -1, 5}).empty()) << "below";
   EXPECT_TRUE(object_mirror_planes(floor, 3, {0, 0.5f, 5}).empty()) << "in the plane";
-  EXPECT_TRUE(object_mirror_planes(mirror(plane_mirror_faces(4, 2), glm::mat4(1.0f), 0.0f), 0,
-                                   {0, 3, 5})
-                  .empty())
+  EXPECT_TRUE(
+      object_mirror_planes(mirror(plane_mirror_faces(4, 2), glm::mat4(1.0f), 0.0f), 0, {0, 3, 5})
+          .empty())
       << "reflect = 0 is no mirror";
 }
 
 TEST(MirrorPlanes, ABoxShowsTheFacesTowardsTheEye) {
-  const SceneObject box = mirror(box_mirror_faces({1, 2, 3}), glm::scale(glm::mat4(1.0f), {2, 2, 2}));
+  const SceneObject box =
+      mirror(box_mirror_faces({1, 2, 3}), glm::scale(glm::mat4(1.0f), {2, 2, 2}));
   EXPECT_EQ(object_mirror_planes(box, 0, {0, 0, 10}).size(), 1u);
   EXPECT_EQ(object_mirror_planes(box, 0, {10, 0, 10}).size(), 2u);
   const std::vector<MirrorPlane> corner = object_mirror_planes(box, 0, {10, 10, 10});

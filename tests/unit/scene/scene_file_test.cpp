@@ -159,7 +159,8 @@ TEST(SceneFile, MirrorsAreReadOnPlanesDiscsAndBoxes) {
                 .mirror_faces.size(),
             6u);
 
-  EXPECT_EQ(load_error(floor + "reflect = 1.5\n"), ":5: object[0].reflect: must be a number in [0, 1]");
+  EXPECT_EQ(load_error(floor + "reflect = 1.5\n"),
+            ":5: object[0].reflect: must be a number in [0, 1]");
   EXPECT_EQ(load_error(floor + "reflect = -0.1\n"),
             ":5: object[0].reflect: must be a number in [0, 1]");
   EXPECT_EQ(load_error(kMinimal + "[[object]]\nmesh = \"sphere\"\nreflect = 0.5\n"),
@@ -173,9 +174,9 @@ TEST(SceneFile, MirrorsAreReadOnPlanesDiscsAndBoxes) {
                 .rfind(":9: object[1].reflect: at most 4 mirror planes facing the camera", 0),
             0u);
   // Faces the camera sees the back of do not count.
-  EXPECT_NO_THROW(load_scene_file(write_scene(
-      seen_from_corner + corner_box + "[[object]]\nmesh = \"plane\"\nreflect = 1\n" +
-      "[[object]]\nmesh = \"plane\"\nreflect = 1\ntranslate_m = [0, 9, 0]\n")));
+  EXPECT_NO_THROW(load_scene_file(
+      write_scene(seen_from_corner + corner_box + "[[object]]\nmesh = \"plane\"\nreflect = 1\n" +
+                  "[[object]]\nmesh = \"plane\"\nreflect = 1\ntranslate_m = [0, 9, 0]\n")));
 }
 
 TEST(SceneFile, HoldsAtMostAsManyObjectsAsTheGBufferHasIds) {
