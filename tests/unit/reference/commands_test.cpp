@@ -171,5 +171,30 @@ TEST(ReferenceCommand, ZeroRadiusAreaEqualsHard) {
             image::read_pfm(area + "/visibility.pfm").values);
 }
 
+TEST(ReferenceCommand, AMirrorSceneAlsoWritesWhatItsMirrorsShow) {
+  const std::string mirror = fresh_dir("reference_mirror"), plain = fresh_dir("reference_plain");
+  run_command({"reference", "--scene",
+               std::string(HATCHLIGHT_SOURCE_DIR) + "/config/scenes/hard/mirror_piercing.toml",
+               "--width", "160", "--height", "90", "--out", mirror});
+  const image::PfmImage visibility = image::read_pfm(mirror + "/visibility.pfm");
+  const image::PfmImage reflection = image::read_pfm(mirror + "/reflection.pfm");
+  ASSERT_EQ(reflection.width, 160);
+  ASSERT_EQ(reflection.height, 90);
+  int shown = 0, lit = 0;
+  for (size_t i = 0; i < reflection.values.size(); ++i) {
+    const float v = reflection.values[i];
+    ASSERT_TRUE(v == -1.0f || (v >= 0.0f && v <= 1.0f)) << v;
+    if (v == -1.0f) continue;
+    EXPECT_NE(visibility.values[i], -1.0f) << "a reflection off every surface";
+    ++shown;
+    lit += v == 1.0f;
+  }
+  EXPECT_GT(shown, 50);   // the ball and the post in the disc
+  EXPECT_GT(lit, 0);      // the sides towards the light
+  EXPECT_LT(lit, shown);  // and their undersides in their own shadow
+  run_command({"reference", "--width", "160", "--height", "90", "--out", plain});
+  EXPECT_FALSE(std::filesystem::exists(plain + "/reflection.pfm")) << "a scene without mirrors";
+}
+
 }  // namespace
 }  // namespace hatchlight::app
