@@ -24,6 +24,14 @@ view::ScreenRect within(const scene::Aabb& box, const view::FrameView& view,
                          mirror_rect);
 }
 
+// The box holding both (an empty box adds nothing).
+scene::Aabb grown(scene::Aabb box, const scene::Aabb& other) {
+  if (glm::any(glm::greaterThan(other.min_m, other.max_m))) return box;
+  box.expand(other.min_m);
+  box.expand(other.max_m);
+  return box;
+}
+
 }  // namespace
 
 std::vector<scene::MirrorPlane> camera_mirror_planes(const scene::Scene& scene) {
@@ -47,16 +55,24 @@ ReflectionViews::ReflectionViews(const scene::Scene& scene, std::vector<scene::M
   clip_offset_m_ = kMirrorClipOffsetPerSceneScale * (std::isfinite(scale_m) ? scale_m : 1.0f);
   const glm::mat4 view_projection =
       scene.camera.projection(float(width_px) / float(height_px)) * scene.camera.view();
+  reflected_receivers_ = scene::Aabb::empty();
   for (const scene::MirrorPlane& plane : planes) {
     planes_.push_back(std::make_unique<Plane>(plane, width_px, height_px));
     planes_.back()->rect = face_on_screen(plane, view_projection, width_px, height_px);
+    const glm::mat4 reflected = view_projection * scene::reflection_matrix(plane.plane);
+    reflected_receivers_ =
+        grown(reflected_receivers_, shadows::receivers_in_view(receiver_bounds_, reflected));
   }
+}
+
+scene::Aabb ReflectionViews::receivers_with_reflected(const scene::Aabb& camera_receivers) const {
+  return grown(camera_receivers, reflected_receivers_);
 }
 
 view::FrameView ReflectionViews::view(std::size_t i, const view::FrameView& camera_view) const {
   const Plane& plane = *planes_[i];
   view::FrameView view = reflected_view(camera_view, plane.plane, clip_offset_m_);
-  view.receiver_bounds = shadows::receivers_in_view(receiver_bounds_, view.view_projection);
+  // The camera's receivers, grown by the mirrors' (the renderer's receivers_with_reflected).
   view.gbuffer = {plane.targets.depth_texture(), plane.targets.gbuffer_texture(),
                   view.inverse_view_projection, view.width_px, view.height_px};
   view.visibility_framebuffer = plane.targets.visibility_framebuffer();

@@ -54,6 +54,10 @@ class ReflectionViews {
   // where a mirror shows nothing. `bits_framebuffer`: an R32UI target of the frame's size.
   std::vector<float> read_visibility(const view::FrameView& camera_view, GLuint bits_framebuffer);
 
+  // `camera_receivers` grown by the receivers each mirror sees: the bounds the camera's view and
+  // every reflection fit the light to, so all draw the same light depth map.
+  scene::Aabb receivers_with_reflected(const scene::Aabb& camera_receivers) const;
+
   std::size_t plane_count() const { return planes_.size(); }
   const scene::MirrorPlane& plane(std::size_t i) const { return planes_[i]->plane; }
   // The reflection of plane i as its passes see it.
@@ -74,7 +78,8 @@ class ReflectionViews {
   MirrorCompositeInputs composite_inputs(const Plane& plane, const view::FrameView& camera_view,
                                          GLuint reflected_texture, GLuint target) const;
 
-  scene::Aabb receiver_bounds_;
+  scene::Aabb receiver_bounds_;      // the scene's receivers
+  scene::Aabb reflected_receivers_;  // their parts the mirrors see
   scene::Aabb surface_bounds_;
   float clip_offset_m_;
   std::vector<std::unique_ptr<Plane>> planes_;

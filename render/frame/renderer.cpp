@@ -95,6 +95,7 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
   for (const npr::TonalArtMap& map : prepared.tonal_art_maps) tonal_art_maps_.emplace_back(map);
   if (std::vector<scene::MirrorPlane> planes = camera_mirror_planes(scene_); !planes.empty()) {
     reflections_.emplace(scene_, std::move(planes), width_px, height_px);
+    receiver_bounds_ = reflections_->receivers_with_reflected(receiver_bounds_);
   }
 }
 

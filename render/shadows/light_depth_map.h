@@ -15,7 +15,9 @@ class LightDepthMap {
  public:
   LightDepthMap();
   // Fits nothing: renders every caster of `view` through `frustum` into a square depth map
-  // of `size_texels` (re-allocated only when the size changes).
+  // of `size_texels` (re-allocated only when the size changes). The map is kept while the
+  // scene, the frustum and the size are those it was drawn with (meshes do not move): a
+  // mirror's reflection, fitted to the same bounds, reuses the camera's.
   void render(const view::FrameView& view, const LightFrustum& frustum, int size_texels);
   GLuint texture() const { return depth_texture_.get(); }
   int size_texels() const { return size_texels_; }
@@ -27,6 +29,8 @@ class LightDepthMap {
   gl::Texture depth_texture_;
   gl::Framebuffer depth_framebuffer_;
   int size_texels_ = 0;
+  const view::GpuScene* drawn_scene_ = nullptr;  // what the map holds
+  glm::mat4 drawn_view_projection_{0.0f};
 };
 
 // Draws every caster of `view` into the bound framebuffer's depth (cleared first) through
