@@ -30,6 +30,7 @@ if(HATCHLIGHT_HAVE_MR)
 endif()
 hatchlight_add_render_test(test_hard_cases hard_cases_test.cpp)
 hatchlight_add_render_test(test_reflection reflection_test.cpp)
+target_link_libraries(test_reflection PRIVATE hl_reference)
 target_link_libraries(test_hard_cases PRIVATE hl_reference hl_bench)
 # The pen-and-ink look (issue 3): styles, outlines, temporal coherence, penumbrae; 320x180.
 hatchlight_add_render_test(test_look look_test_support.cpp style_switch_test.cpp outline_test.cpp

@@ -13,6 +13,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl/gl.h"
+#include "reference/reflection_image.h"
+#include "reference/scene_view.h"
 #include "render_test_support.h"
 #include "scene/mirror_planes.h"
 #include "scene/procedural.h"
@@ -182,6 +184,36 @@ TEST(Reflection, AnObjectPiercingTheMirrorShowsOnlyItsPartAbove) {
   expect_same_place(
       bounds_of(shown_in_mirror(renderer.read_reflection_visibility(mirror.controls))),
       bounds_of(predicted(above_part, mirrored_above, renderer, 2)));
+}
+
+TEST(Reflection, AMirrorBoxReflectsInEachFaceTheCameraSees) {
+  // Seen from a corner: three faces, each a plane; the ball shows in the two facing it.
+  const std::string path = write_mirror_scene(
+      "box",
+      "[[object]]\nname = \"ball\"\nmesh = \"sphere\"\nradius_m = 0.5\n"
+      "translate_m = [1.4, 0.5, 1.4]\n[[object]]\nname = \"box\"\nmesh = \"box\"\n"
+      "size_m = [1.2, 1.2, 1.2]\ntranslate_m = [0.0, 0.6, 0.0]\nreflect = 1.0\n" +
+          floor_with(""),
+      "[4.0, 3.0, 5.0]");
+  app::Exhibit mirror = open_test_exhibit(path, kWidth, kHeight);
+  ASSERT_EQ(mirror.renderer->mirror_plane_count(), 3u);
+  mirror.renderer->render(mirror.controls);
+  const std::vector<float> reflection =
+      mirror.renderer->read_reflection_visibility(mirror.controls);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  const reference::SceneView view = reference::open_scene_view(
+      {.scene = path, .set = {}, .width_px = kWidth, .height_px = kHeight});
+  const std::vector<float> exact =
+      reference::reflection_visibility(view.scene, view.camera, view.light, {});
+  size_t shown = 0, exactly_shown = 0, differ = 0;
+  for (size_t i = 0; i < exact.size(); ++i) {
+    shown += reflection[i] >= 0.0f;
+    exactly_shown += exact[i] >= 0.0f;
+    differ += (reflection[i] >= 0.0f) != (exact[i] >= 0.0f);
+  }
+  ASSERT_GT(exactly_shown, 100u);  // the ball, the floor
+  EXPECT_NEAR(double(shown), double(exactly_shown), 0.03 * double(exactly_shown));
+  EXPECT_LT(double(differ), 0.06 * double(exactly_shown)) << "edge pixels only";
 }
 
 TEST(Reflection, ReflectZeroIsNoMirror) {
