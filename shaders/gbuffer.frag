@@ -23,6 +23,11 @@ uniform bool u_receives_shadow;
 // A mirror's reflection draws nothing behind the mirror (view/frame_view.h); (0, 0, 0, 1) keeps
 // everything.
 uniform highp vec4 u_clip_plane;
+// ... and only where the camera sees the mirror (the camera's G-buffer shows object
+// u_mask_object_id there), so every later pass of the reflection shades those pixels alone;
+// 0 draws everywhere.
+uniform highp uint u_mask_object_id;
+uniform highp usampler2D u_mask_gbuffer;
 
 layout(location = 0) out highp uvec4 o_gbuffer;
 
@@ -32,6 +37,11 @@ float isotropic_lod(vec2 uv) {
 }
 
 void main() {
+  if (u_mask_object_id != 0u &&
+      gbuffer_object_id(texelFetch(u_mask_gbuffer, ivec2(gl_FragCoord.xy), 0).w) !=
+          u_mask_object_id) {
+    discard;
+  }
   if (u_sprite != 0 && !sprite_covers(v_hatch_uv)) discard;
   if (dot(u_clip_plane, vec4(v_world_position, 1.0)) < 0.0) discard;
   vec3 normal = normalize(v_world_normal);

@@ -42,6 +42,13 @@ void GBufferPass::draw(const view::GpuScene& scene, GLuint framebuffer, int widt
   p.set("u_tam_size_texels", float(settings.tam_size_texels));
   p.set("u_tam_max_lod", float(settings.tam_level_count - 1));
   p.set("u_clip_plane", settings.clip_plane);
+  p.set("u_mask_object_id", settings.mask_object_id);
+  if (settings.mask_object_id != 0) {
+    glActiveTexture(GL_TEXTURE1);  // unit 0: the sprites' (view::set_sprite_uniforms)
+    glBindTexture(GL_TEXTURE_2D, settings.mask_gbuffer);
+    p.set("u_mask_gbuffer", 1);
+    glActiveTexture(GL_TEXTURE0);
+  }
   scene.draw(view::DrawSet::All, [&](const view::DrawnObject& object) {
     p.set("u_model", object.model);
     p.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(object.model)));

@@ -15,6 +15,10 @@ struct GBufferSettings {
   int tam_size_texels = 256;
   int tam_level_count = 9;
   glm::vec4 clip_plane{0.0f, 0.0f, 0.0f, 1.0f};  // view::FrameView::clip_plane
+  // A reflection: drawn only on the pixels where `mask_gbuffer` (the camera's G-buffer) shows
+  // object `mask_object_id` (index + 1: its mirror); 0 draws everywhere.
+  GLuint mask_gbuffer = 0;
+  GLuint mask_object_id = 0;
 };
 
 class GBufferPass {

@@ -97,6 +97,8 @@ void ReflectionViews::draw_gbuffers(GBufferPass& pass, const view::GpuScene& sce
   for_each_plane(camera_view, [&](Plane& plane, const view::FrameView& view) {
     settings.view_projection = view.view_projection;
     settings.clip_plane = view.clip_plane;
+    settings.mask_gbuffer = camera_view.gbuffer.gbuffer_texture;
+    settings.mask_object_id = GLuint(plane.plane.object_index + 1);
     // Outside the mirror's rectangle the buffers keep what they held: nothing reads there.
     glEnable(GL_SCISSOR_TEST);
     glScissor(plane.rect.x0, plane.rect.y0, plane.rect.width(), plane.rect.height());
