@@ -31,6 +31,7 @@ hatchlight_optional_module(LIBCAMERA libcamera "camera backend: libcamera")
 hatchlight_optional_module(SYSTEMD libsystemd "systemd readiness and watchdog: libsystemd")
 hatchlight_optional_module(MOSQUITTO libmosquitto "room of kiosks over MQTT: libmosquitto")
 hatchlight_optional_module(LIBLO liblo "show control over OSC: liblo")
+hatchlight_optional_module(ASSIMP assimp "model files in scenes (glTF, OBJ, PLY, STL): assimp")
 
 # OpenCV for the camera (tracker, frame sources) and mixed-reality detection. Debian ships
 # CMake and pkg-config files for OpenCV only with libopencv-dev (every module); the
@@ -90,7 +91,8 @@ endfunction()
 function(hatchlight_feature_list out)
   set(features "")
   foreach(pair "kms;GBM;DRM" "gpio;GPIOD" "hid;HIDAPI" "hotplug;UDEV" "camera;CAMERA"
-               "libcamera;LIBCAMERA" "mixed-reality;MR" "mqtt;MOSQUITTO" "osc;LIBLO" "systemd;SYSTEMD")
+               "libcamera;LIBCAMERA" "mixed-reality;MR" "mqtt;MOSQUITTO" "osc;LIBLO" "models;ASSIMP"
+               "systemd;SYSTEMD")
     list(POP_FRONT pair name)
     set(have ON)
     foreach(var IN LISTS pair)

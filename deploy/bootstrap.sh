@@ -22,6 +22,8 @@ packages=(
   libmosquitto-dev mosquitto
   # show control over OSC (UDP)
   liblo-dev
+  # model files in scenes (glTF 2.0, OBJ, PLY, STL): import through assimp
+  libassimp-dev
   # packaging: the programs' man pages (help2man from --help; cmake/ManPages.cmake)
   help2man
   # tests and benchmarks

@@ -1,7 +1,19 @@
-# Scene description: meshes, procedural shapes, lights, the projector, scene files. No GL.
+# Scene description: meshes, procedural shapes, lights, the projector, scene files, model files
+# (imported, repaired and cached). No GL.
 add_library(hl_scene STATIC mesh.cpp procedural.cpp scene.cpp scene_file.cpp scene_controls.cpp
-                            projector.cpp gobo.cpp billboard.cpp scene_totals.cpp)
+                            projector.cpp gobo.cpp billboard.cpp scene_totals.cpp content_hash.cpp
+                            mesh_topology.cpp mesh_repair.cpp mesh_normals.cpp
+                            model_hatch_coordinates.cpp model_cache.cpp model_loading.cpp
+                            model_object.cpp)
+# The import library stays in its backend file; without it a model is refused with the reason.
+if(HATCHLIGHT_HAVE_ASSIMP)
+  target_sources(hl_scene PRIVATE model_import_assimp.cpp)
+  target_link_libraries(hl_scene PRIVATE PkgConfig::ASSIMP)
+else()
+  target_sources(hl_scene PRIVATE model_import_none.cpp)
+endif()
 hatchlight_layer(hl_scene)
-target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE hl_toml spdlog::spdlog)
+# image: the cache's atomic writes (image_files.h).
+target_link_libraries(hl_scene PUBLIC glm::glm hl_control PRIVATE hl_toml hl_image spdlog::spdlog)
 target_compile_definitions(hl_scene PRIVATE
   HATCHLIGHT_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

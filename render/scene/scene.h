@@ -11,6 +11,7 @@
 #include "scene/light_shape.h"
 #include "scene/billboard.h"
 #include "scene/mesh.h"
+#include "scene/model_summary.h"
 #include "scene/projector.h"
 
 namespace hatchlight::scene {
@@ -90,6 +91,9 @@ struct SceneObject {
   bool glow = false;          // haloed when the glow.enabled control is on
   Sprite sprite = Sprite::None;  // a billboard's shape (alpha-tested), else None
   glm::vec2 sprite_hatch_per_uv{1.0f};
+  // A model's (model_object.h): closed, manifold, holes; unknown for generated shapes.
+  MeshTopology topology;
+  std::optional<ModelSummary> imported;  // from a model file: its path and what was repaired
 };
 
 // Mixed reality's camera plate: where its frames come from.

@@ -9,6 +9,7 @@
 #include "control/util/toml_reader.h"
 #include "control/vocabulary.h"
 #include "scene/gobo.h"
+#include "scene/model_object.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
 #include "scene/scene_totals.h"
@@ -193,7 +194,7 @@ void count_mesh(const TomlReader& fields, SceneTotals& totals, std::string_view 
 }
 
 SceneObject read_object(const TomlReader& fields, size_t index, const Camera& camera,
-                        SceneTotals& totals) {
+                        SceneTotals& totals, const std::string& path) {
   SceneObject object;
   object.name = "object" + std::to_string(index);
   fields.text("name", object.name);
@@ -210,7 +211,11 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
   fields.text("material", object.material);
   fields.boolean("glow", object.glow);
   const std::string counted = "object[" + std::to_string(index) + "] " + mesh;
-  if (mesh == "trefoil") {
+  if (fields.table().contains("model")) {
+    if (!mesh.empty()) fields.fail(fields.node("mesh"), "mesh", "an object has a mesh or a model");
+    read_model_object(fields, path, counted + "model", translate, scale, totals, object);
+    return object;
+  } else if (mesh == "trefoil") {
     TrefoilParams params;
     fields.number("tube_radius_m", Range<float>{1e-4f, 1e4f}, params.tube_radius_m);
     fields.integer("segments_along", Range<int>{8, kMaxSegmentsAcross}, params.segments_along);
@@ -290,7 +295,7 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
   } else {
     fields.fail(fields.node("mesh"), "mesh",
                 "expected \"trefoil\", \"disc\", \"sphere\", \"plane\", \"box\", \"triangles\" or "
-                "\"billboard\"");
+                "\"billboard\" (or model = \"PATH\")");
   }
   fields.reject_unknown();
   object.model = glm::scale(glm::translate(glm::mat4(1.0f), translate), glm::vec3(scale));
@@ -355,7 +360,7 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");
     const TomlReader fields(path, "object[" + std::to_string(i) + "]", *table, util::kSceneWording);
-    scene.objects.push_back(read_object(fields, i, scene.camera, totals));
+    scene.objects.push_back(read_object(fields, i, scene.camera, totals, path));
   }
   top.reject_unknown();
   return scene;

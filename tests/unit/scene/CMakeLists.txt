@@ -4,3 +4,5 @@ hatchlight_add_gtest(test_light_frustum_fit SOURCES light_frustum_fit_test.cpp L
 hatchlight_add_gtest(test_frame_logic SOURCES frame_logic_test.cpp LIBS hl_frame)
 hatchlight_add_gtest(test_projector SOURCES projector_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_billboard SOURCES billboard_test.cpp LIBS hl_scene)
+hatchlight_add_gtest(test_model_import SOURCES model_import_test.cpp LIBS hl_scene)
+hatchlight_add_gtest(test_mesh_repair SOURCES mesh_repair_test.cpp LIBS hl_scene)
