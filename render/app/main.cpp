@@ -8,6 +8,7 @@
 #include "app/bench_command.h"
 #include "app/ctl_command.h"
 #include "app/export_command.h"
+#include "app/prepare_command.h"
 #include "app/reference_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   hatchlight::app::add_reference_command(app);
   hatchlight::app::add_export_command(app);
   hatchlight::app::add_bench_command(app);
+  hatchlight::app::add_prepare_command(app);
 #ifdef HATCHLIGHT_HAVE_MR
   hatchlight::mr::add_mr_detect_command(app);
 #endif

@@ -30,9 +30,9 @@ struct Merged {
 
 std::string mesh_name(const ImportedModel& model, std::size_t m) {
   const std::string& name = model.meshes[m].name;
-  return model.meshes.size() == 1 && name.empty()
-             ? std::string("mesh")
-             : name.empty() ? fmt::format("mesh {}", m) : fmt::format("mesh {} \"{}\"", m, name);
+  return model.meshes.size() == 1 && name.empty() ? std::string("mesh")
+         : name.empty()                           ? fmt::format("mesh {}", m)
+                                                  : fmt::format("mesh {} \"{}\"", m, name);
 }
 
 // The meshes as one list, each checked; vertices with the same position and normal (the file's
@@ -63,9 +63,9 @@ control::Result<Merged, std::string> merge_checked(const ImportedModel& model) {
                              mesh_name(model, m), v);
         }
         if (std::abs(p[axis]) > kMaxModelCoordinate) {
-          return fmt::format("{}: vertex {} is {:g} from the origin; at most {:g} in the file's units",
-                             mesh_name(model, m), v, double(std::abs(p[axis])),
-                             double(kMaxModelCoordinate));
+          return fmt::format(
+              "{}: vertex {} is {:g} from the origin; at most {:g} in the file's units",
+              mesh_name(model, m), v, double(std::abs(p[axis])), double(kMaxModelCoordinate));
         }
       }
       ExactKey key{{p.x + 0.0f, p.y + 0.0f, p.z + 0.0f, 0.0f, 0.0f, 0.0f}};  // +0: -0 is 0
@@ -76,8 +76,8 @@ control::Result<Merged, std::string> merge_checked(const ImportedModel& model) {
     }
     for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
       if (mesh.indices[i] >= mesh.positions.size()) {
-        return fmt::format("{}: index {} of triangle {} is past its {} vertices", mesh_name(model, m),
-                           mesh.indices[i], i / 3, mesh.positions.size());
+        return fmt::format("{}: index {} of triangle {} is past its {} vertices",
+                           mesh_name(model, m), mesh.indices[i], i / 3, mesh.positions.size());
       }
       merged.indices.push_back(local[mesh.indices[i]]);
     }
@@ -105,7 +105,8 @@ std::vector<std::uint32_t> weld(const std::vector<glm::vec3>& positions, double 
   grid.reserve(positions.size());
   for (std::size_t v = 0; v < positions.size(); ++v) {
     const glm::dvec3 p(positions[v]);
-    const glm::dvec3 low = glm::floor((p - tolerance) / cell), high = glm::floor((p + tolerance) / cell);
+    const glm::dvec3 low = glm::floor((p - tolerance) / cell),
+                     high = glm::floor((p + tolerance) / cell);
     std::int64_t found = -1;
     for (double x = low.x; x <= high.x && found < 0; ++x) {
       for (double y = low.y; y <= high.y && found < 0; ++y) {
@@ -134,9 +135,11 @@ std::vector<std::uint32_t> weld(const std::vector<glm::vec3>& positions, double 
   return remap;
 }
 
-bool degenerate(const std::vector<glm::vec3>& p, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+bool degenerate(const std::vector<glm::vec3>& p, std::uint32_t a, std::uint32_t b,
+                std::uint32_t c) {
   if (a == b || b == c || c == a) return true;
-  const glm::dvec3 ab = glm::dvec3(p[b]) - glm::dvec3(p[a]), ac = glm::dvec3(p[c]) - glm::dvec3(p[a]),
+  const glm::dvec3 ab = glm::dvec3(p[b]) - glm::dvec3(p[a]),
+                   ac = glm::dvec3(p[c]) - glm::dvec3(p[a]),
                    bc = glm::dvec3(p[c]) - glm::dvec3(p[b]);
   const double longest2 = std::max({glm::dot(ab, ab), glm::dot(ac, ac), glm::dot(bc, bc)});
   return glm::length(glm::cross(ab, ac)) <= kDegenerateAreaFraction * longest2;
@@ -163,7 +166,8 @@ std::uint64_t orient(const std::vector<glm::vec3>& positions, std::vector<std::u
   for (std::size_t e = 0; e < edges.count(); ++e) {
     const TriangleEdges::Use* use = &edges.uses[edges.offsets[e]];
     if (edges.use_count(e) != 2) {
-      for (std::uint32_t u = 0; u < edges.use_count(e); ++u) open_piece_edge[use[u].triangle] = true;
+      for (std::uint32_t u = 0; u < edges.use_count(e); ++u)
+        open_piece_edge[use[u].triangle] = true;
       continue;
     }
     const bool same_way = use[0].forward == use[1].forward;
@@ -258,7 +262,8 @@ control::Result<RepairedMesh, std::string> repair_mesh(const ImportedModel& mode
     kept.insert(kept.end(), {a, b, c});
   }
   if (kept.empty()) {
-    return fmt::format("nothing to draw: all {} triangles are degenerate", report.imported_triangles);
+    return fmt::format("nothing to draw: all {} triangles are degenerate",
+                       report.imported_triangles);
   }
   std::sort(sorted.begin(), sorted.end());
   std::vector<bool> repeat(kept.size() / 3, false);

@@ -20,7 +20,7 @@ namespace hatchlight::scene {
 struct RepairReport {
   std::uint64_t imported_vertices = 0;  // distinct (position, normal) pairs in the file
   std::uint64_t imported_triangles = 0;
-  std::uint64_t welded_vertices = 0;  // merged into another at (nearly) the same position
+  std::uint64_t welded_vertices = 0;       // merged into another at (nearly) the same position
   std::uint64_t degenerate_triangles = 0;  // dropped: two corners one vertex, or no area
   std::uint64_t repeated_triangles = 0;    // dropped: the same three vertices again
   std::uint64_t flipped_triangles = 0;     // turned to agree with their neighbours / outward

@@ -9,9 +9,9 @@ namespace hatchlight::scene {
 
 struct MeshTopology {
   bool known = false;  // measured (a model's); generated shapes are closed or open by design
-  std::uint64_t components = 0;  // pieces joined by edges of two triangles
-  std::uint64_t boundary_edges = 0;  // of one triangle
-  std::uint64_t holes = 0;           // boundary loops (loops sharing a vertex count once)
+  std::uint64_t components = 0;          // pieces joined by edges of two triangles
+  std::uint64_t boundary_edges = 0;      // of one triangle
+  std::uint64_t holes = 0;               // boundary loops (loops sharing a vertex count once)
   std::uint64_t non_manifold_edges = 0;  // of three or more triangles
   std::uint64_t non_orientable_components = 0;  // no winding agrees along every edge (Möbius)
 

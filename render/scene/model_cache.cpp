@@ -57,21 +57,21 @@ class Reader {
 };
 
 void put_report(Writer& out, const RepairReport& r) {
-  for (std::uint64_t value : {r.imported_vertices, r.imported_triangles, r.welded_vertices,
-                              r.degenerate_triangles, r.repeated_triangles, r.flipped_triangles,
-                              r.topology.components, r.topology.boundary_edges, r.topology.holes,
-                              r.topology.non_manifold_edges, r.topology.non_orientable_components}) {
+  for (std::uint64_t value :
+       {r.imported_vertices, r.imported_triangles, r.welded_vertices, r.degenerate_triangles,
+        r.repeated_triangles, r.flipped_triangles, r.topology.components, r.topology.boundary_edges,
+        r.topology.holes, r.topology.non_manifold_edges, r.topology.non_orientable_components}) {
     out.put(value);
   }
 }
 
 bool get_report(Reader& in, RepairReport& r) {
   r.topology.known = true;
-  for (std::uint64_t* value : {&r.imported_vertices, &r.imported_triangles, &r.welded_vertices,
-                               &r.degenerate_triangles, &r.repeated_triangles, &r.flipped_triangles,
-                               &r.topology.components, &r.topology.boundary_edges, &r.topology.holes,
-                               &r.topology.non_manifold_edges,
-                               &r.topology.non_orientable_components}) {
+  for (std::uint64_t* value :
+       {&r.imported_vertices, &r.imported_triangles, &r.welded_vertices, &r.degenerate_triangles,
+        &r.repeated_triangles, &r.flipped_triangles, &r.topology.components,
+        &r.topology.boundary_edges, &r.topology.holes, &r.topology.non_manifold_edges,
+        &r.topology.non_orientable_components}) {
     if (!in.get(*value)) return false;
   }
   return true;
@@ -81,7 +81,8 @@ bool get_report(Reader& in, RepairReport& r) {
 
 std::string model_cache_path(const std::string& cache_dir, std::uint64_t model_hash) {
   char hex[17];
-  return (std::filesystem::path(cache_dir) / "models" / (std::string(hash_hex(model_hash, hex)) + ".mesh"))
+  return (std::filesystem::path(cache_dir) / "models" /
+          (std::string(hash_hex(model_hash, hex)) + ".mesh"))
       .string();
 }
 
@@ -162,7 +163,8 @@ control::Result<CachedModel, std::string> decode_cached_model(std::string_view b
     return std::string("truncated");
   }
   // The counts must account for every byte left, before anything is allocated from them.
-  if (vertex_count > in.left() / sizeof(Vertex) || index_count > in.left() / sizeof(std::uint32_t) ||
+  if (vertex_count > in.left() / sizeof(Vertex) ||
+      index_count > in.left() / sizeof(std::uint32_t) ||
       vertex_count * sizeof(Vertex) + index_count * sizeof(std::uint32_t) != in.left() ||
       index_count % 3 != 0 || index_count == 0) {
     return std::string("counts do not match its size");

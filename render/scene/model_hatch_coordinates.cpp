@@ -26,8 +26,8 @@ void assign_box_hatch_coordinates(Mesh& mesh, float strokes_per_m) {
       const std::uint32_t original = mesh.indices[k];
       std::uint32_t& copy = copies[original][drop];
       if (copy == ~0u) {
-        const bool first_use = copies[original][0] == ~0u && copies[original][1] == ~0u &&
-                               copies[original][2] == ~0u;
+        const bool first_use =
+            copies[original][0] == ~0u && copies[original][1] == ~0u && copies[original][2] == ~0u;
         copy = original;
         if (!first_use) {  // the original already serves another plane: a copy for this one
           copy = std::uint32_t(mesh.vertices.size());

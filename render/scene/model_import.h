@@ -15,9 +15,9 @@
 namespace hatchlight::scene {
 
 struct ImportedMesh {
-  std::string name;                // the file's name for it, may be empty
-  std::vector<glm::vec3> positions;  // in the file's units and axes
-  std::vector<glm::vec3> normals;    // empty, or one per position (the file's)
+  std::string name;                    // the file's name for it, may be empty
+  std::vector<glm::vec3> positions;    // in the file's units and axes
+  std::vector<glm::vec3> normals;      // empty, or one per position (the file's)
   std::vector<std::uint32_t> indices;  // triangles; not yet checked against positions
 };
 

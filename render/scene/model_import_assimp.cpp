@@ -7,6 +7,8 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <sstream>
+#include <string_view>
 #include <utility>
 
 #include <assimp/IOStream.hpp>
@@ -83,7 +85,10 @@ class CappedFileSystem : public Assimp::IOSystem {
     }
     auto bytes = util::read_input_file(path, budget_bytes_, "a model and the files it refers to");
     if (!bytes) {
-      if (refusal_.empty()) refusal_ = bytes.error().message;
+      // The model itself is named by the caller; a file it refers to is named here.
+      if (refusal_.empty()) {
+        refusal_ = opened_.empty() ? bytes.error().message : bytes.error().describe();
+      }
       return nullptr;
     }
     budget_bytes_ -= bytes.value().size();
@@ -105,8 +110,10 @@ class CappedFileSystem : public Assimp::IOSystem {
   std::vector<ImportedSource> sources(const std::string& model_path) const {
     std::vector<ImportedSource> sources;
     for (const Opened& opened : opened_) {
-      if (opened.source.path == model_path) sources.insert(sources.begin(), opened.source);
-      else sources.push_back(opened.source);
+      if (opened.source.path == model_path)
+        sources.insert(sources.begin(), opened.source);
+      else
+        sources.push_back(opened.source);
     }
     return sources;
   }
@@ -126,6 +133,61 @@ class CappedFileSystem : public Assimp::IOSystem {
 bool ply_has_triangle_strips(std::string_view bytes) {
   const std::string_view header = bytes.substr(0, bytes.find("end_header"));
   return header.find("element tristrips") != std::string_view::npos;
+}
+
+// assimp's PLY reader allocates what the header claims before it reads the body, so a 1 kB file
+// claiming 10^8 vertices would take gigabytes. The least each element can take is checked
+// against the bytes after the header first: a binary element its scalars' sizes and each list's
+// count, an ASCII one two characters ("0 ") a property. Only the header's counts are read here;
+// the parsing is assimp's.
+std::string ply_claims_past_its_size(std::string_view bytes) {
+  const std::size_t end = bytes.find("end_header");
+  if (end == std::string_view::npos || end > (std::size_t(1) << 20)) return {};
+  const std::size_t body_start = bytes.find('\n', end);
+  const std::uint64_t body =
+      body_start == std::string_view::npos ? 0 : bytes.size() - body_start - 1;
+  bool binary = false;
+  std::uint64_t least = 0, count = 0, per_element = 0;
+  std::string element;
+  auto close_element = [&] {
+    least += count > 0 && per_element > ~std::uint64_t(0) / count ? ~std::uint64_t(0)
+                                                                  : count * per_element;
+  };
+  auto type_bytes = [&](const std::string& type) -> std::uint64_t {
+    if (!binary) return 2;
+    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+    if (type == "double" || type == "float64") return 8;
+    return 4;
+  };
+  std::istringstream header{std::string(bytes.substr(0, end))};
+  for (std::string line; std::getline(header, line);) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "format") {
+      std::string format;
+      words >> format;
+      binary = format != "ascii";
+    } else if (keyword == "element") {
+      close_element();
+      words >> element >> count;
+      per_element = 0;
+    } else if (keyword == "property") {
+      std::string type, count_type;
+      words >> type;
+      if (type == "list") {
+        words >> count_type;
+        per_element += type_bytes(count_type);
+      } else {
+        per_element += type_bytes(type);
+      }
+    }
+  }
+  close_element();
+  if (least <= body) return {};
+  return fmt::format("the PLY header claims at least {} bytes of elements, but {} follow it",
+                     count_text(least), count_text(body));
 }
 
 bool mirrors(const aiMatrix4x4& m) { return m.Determinant() < 0.0f; }
@@ -225,10 +287,17 @@ control::Result<ImportedModel, std::string> import_model_file(const std::string&
       extension != ".stl") {
     return std::string("unknown kind of model (expected .gltf, .glb, .obj, .ply or .stl)");
   }
+  if (extension == ".ply") {
+    // Sniffed from the start of the file only: the cap on the whole is read_input_file's.
+    auto bytes = util::read_input_file(path, limits.max_file_bytes, "a model");
+    if (!bytes) return bytes.error().message;
+    if (std::string claim = ply_claims_past_its_size(bytes.value()); !claim.empty()) return claim;
+  }
   Assimp::Importer importer;
   auto* files = new CappedFileSystem(limits.max_file_bytes);
   importer.SetIOHandler(files);  // the importer owns it from here
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
@@ -236,6 +305,10 @@ control::Result<ImportedModel, std::string> import_model_file(const std::string&
     // A refused file (missing, too big, a device) explains more than the parser's complaint.
     if (!files->refusal().empty()) return files->refusal();
     std::string why = importer.GetErrorString();
+    // What is left once points and lines are removed (AI_CONFIG_PP_SBP_REMOVE).
+    if (why.find("No meshes remaining") != std::string::npos) {
+      return std::string("nothing to draw: the file has no triangles (points or lines only)");
+    }
     if (why.empty()) why = "cannot be read";
     return "not a readable model: " + why;
   }

@@ -84,8 +84,8 @@ control::Result<PreparedModel, std::string> load_prepared_model(const std::strin
   prepared.model.sources = std::move(imported.value().sources);
   imported = ImportedModel();
   prepared.model.repair = repaired.value().report;
-  prepared.model.mesh = smooth_normals(repaired.value().positions, repaired.value().indices,
-                                       kDefaultCreaseAngleDeg);
+  prepared.model.mesh =
+      smooth_normals(repaired.value().positions, repaired.value().indices, kDefaultCreaseAngleDeg);
   if (prepared.model.sources.empty() || prepared.model.sources.front().content_hash != model_hash) {
     // The file changed between the two reads: do not cache what may be a mix.
     prepared.model.sources.insert(prepared.model.sources.begin(), {path, 0, ~model_hash});

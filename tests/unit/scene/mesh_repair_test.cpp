@@ -109,13 +109,15 @@ TEST(MeshRepairRealMeshes, FandiskKeepsItsCreases) {
 
 TEST(MeshRepair, OppositeWindingAcrossASharedEdgeIsMadeConsistent) {
   // Two triangles of a square sharing the edge 1-2; the second runs it the same way as the first.
-  const RepairedMesh square = repaired_or_fail(one_mesh(
-      {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {0, 1, 2, /* wrong: */ 1, 2, 3}));
+  const RepairedMesh square = repaired_or_fail(
+      one_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {0, 1, 2, /* wrong: */ 1, 2, 3}));
   EXPECT_EQ(square.report.flipped_triangles, 1u);
-  const glm::vec3 n0 = glm::cross(square.positions[square.indices[1]] - square.positions[square.indices[0]],
-                                  square.positions[square.indices[2]] - square.positions[square.indices[0]]);
-  const glm::vec3 n1 = glm::cross(square.positions[square.indices[4]] - square.positions[square.indices[3]],
-                                  square.positions[square.indices[5]] - square.positions[square.indices[3]]);
+  const glm::vec3 n0 =
+      glm::cross(square.positions[square.indices[1]] - square.positions[square.indices[0]],
+                 square.positions[square.indices[2]] - square.positions[square.indices[0]]);
+  const glm::vec3 n1 =
+      glm::cross(square.positions[square.indices[4]] - square.positions[square.indices[3]],
+                 square.positions[square.indices[5]] - square.positions[square.indices[3]]);
   EXPECT_GT(glm::dot(n0, n1), 0.0f);
   EXPECT_EQ(square.report.topology.boundary_edges, 4u);
   EXPECT_EQ(square.report.topology.holes, 1u);

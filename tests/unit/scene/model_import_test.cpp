@@ -72,7 +72,8 @@ TEST(ModelImport, StlAsciiAndBinary) {
     EXPECT_EQ(triangle_count(model), sphere.indices.size() / 3);
     auto repaired = repair_mesh(model);
     ASSERT_TRUE(repaired.ok()) << repaired.error();
-    EXPECT_TRUE(repaired.value().report.topology.closed()) << describe_repair(repaired.value().report);
+    EXPECT_TRUE(repaired.value().report.topology.closed())
+        << describe_repair(repaired.value().report);
   }
 }
 
@@ -88,7 +89,8 @@ TEST(ModelImport, PlyAsciiBinaryAndTriangleStrips) {
     EXPECT_EQ(triangle_count(model), sphere.indices.size() / 3);
     auto repaired = repair_mesh(model);
     ASSERT_TRUE(repaired.ok()) << repaired.error();
-    EXPECT_TRUE(repaired.value().report.topology.closed()) << describe_repair(repaired.value().report);
+    EXPECT_TRUE(repaired.value().report.topology.closed())
+        << describe_repair(repaired.value().report);
   }
 }
 

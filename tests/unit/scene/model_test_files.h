@@ -35,7 +35,8 @@ inline TestTriangles uv_sphere(int rings, int around, float radius = 1.0f) {
   }
   for (int r = 0; r < rings; ++r) {
     for (int a = 0; a < around; ++a) {
-      const std::uint32_t i = std::uint32_t(r * (around + 1) + a), j = i + std::uint32_t(around) + 1;
+      const std::uint32_t i = std::uint32_t(r * (around + 1) + a),
+                          j = i + std::uint32_t(around) + 1;
       if (r != 0) out.indices.insert(out.indices.end(), {i, j, i + 1});
       if (r != rings - 1) out.indices.insert(out.indices.end(), {i + 1, j, j + 1});
     }
@@ -157,15 +158,16 @@ inline void write_ply(const std::string& path, const TestTriangles& mesh, bool b
 
 // ../shared/data/meshes/NAME, or "" (and the test skips) when it is not there.
 inline std::string shared_mesh(const std::string& name) {
-  const std::filesystem::path path = std::filesystem::path(HATCHLIGHT_SHARED_DATA_DIR) / "meshes" / name;
+  const std::filesystem::path path =
+      std::filesystem::path(HATCHLIGHT_SHARED_DATA_DIR) / "meshes" / name;
   return std::filesystem::exists(path) ? path.string() : std::string();
 }
 
 #define HATCHLIGHT_SHARED_MESH_OR_SKIP(variable, name)                                        \
-  const std::string variable = ::hatchlight::test::shared_mesh(name);                       \
-  if (variable.empty()) {                                                                    \
+  const std::string variable = ::hatchlight::test::shared_mesh(name);                         \
+  if (variable.empty()) {                                                                     \
     GTEST_SKIP() << "no " << name << " in " HATCHLIGHT_SHARED_DATA_DIR "/meshes (the shared " \
-                 << "test meshes are not on this machine)";                                  \
+                 << "test meshes are not on this machine)";                                   \
   }
 
 }  // namespace hatchlight::test
