@@ -33,11 +33,10 @@ int run_prepare(const PrepareOptions& options) {
     if (!object.imported) continue;
     ++models;
     const scene::ModelSummary& model = *object.imported;
-    std::cout << fmt::format("object[{}] {}: {}: {}; {} triangles; {} in {:.0f} ms\n", i,
-                             object.name, model.path, scene::describe_repair(model.repair),
-                             scene::count_text(object.mesh.indices.size() / 3),
-                             model.from_cache ? "already cached, read" : "prepared and cached",
-                             model.prepare_s * 1e3);
+    std::cout << fmt::format(
+        "object[{}] {}: {}: {}; {} triangles; {} in {:.0f} ms\n", i, object.name, model.path,
+        scene::describe_repair(model.repair), scene::count_text(object.mesh.indices.size() / 3),
+        model.from_cache ? "already cached, read" : "prepared and cached", model.prepare_s * 1e3);
   }
   std::cout << fmt::format("{} model{} of {} prepared; cache: {}/models\n", models,
                            models == 1 ? "" : "s", loaded.source_path, cache_dir);

@@ -47,3 +47,6 @@ if(TARGET hl_tone_reproduction AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
 endif()
 # Rotation and mirror (render --rotation, --mirror): pixel-exact against unturned renders.
 hatchlight_add_render_test(test_display_transform display_transform_test.cpp)
+# Model files (issue 14): the shared real meshes drawn by the default technique, 320x180.
+hatchlight_add_render_test(test_model_render model_render_test.cpp)
+target_link_libraries(test_model_render PRIVATE hl_reference)

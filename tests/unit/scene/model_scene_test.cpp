@@ -25,8 +25,8 @@ class ModelScene : public ::testing::Test {
   // A scene of one object with these fields (line 5 holds `model`).
   std::string scene(const std::string& model, const std::string& fields = "") {
     const std::string path = folder_.file("scene.toml");
-    test::write_text(path, "[camera]\neye_m = [0, 1, 5]\n\n[[object]]\nmodel = \"" + model + "\"\n" +
-                               fields);
+    test::write_text(
+        path, "[camera]\neye_m = [0, 1, 5]\n\n[[object]]\nmodel = \"" + model + "\"\n" + fields);
     return path;
   }
   // The error loading `model` gives, which must start with the scene's file, line and field.
@@ -37,7 +37,8 @@ class ModelScene : public ::testing::Test {
     } catch (const SceneError& error) {
       const std::string prefix = path + ":5: object[0].model: " + model + ": ";
       EXPECT_EQ(std::string(error.what()).rfind(prefix, 0), 0u) << error.what();
-      return std::string(error.what()).substr(std::min(prefix.size(), std::string(error.what()).size()));
+      return std::string(error.what())
+          .substr(std::min(prefix.size(), std::string(error.what()).size()));
     }
     ADD_FAILURE() << model << " was not refused";
     return {};
@@ -61,9 +62,10 @@ TEST_F(ModelScene, FitSizeUnitsUpAxisAndFloor) {
   const glm::vec3 cm_extent = world_bounds(centimetres).max_m - world_bounds(centimetres).min_m;
   EXPECT_NEAR(cm_extent.z, 0.08f, 1e-4f);
 
-  const Scene resting = load_scene_file(
-      scene("rod.stl", "units = \"mm\"\nrest_on_floor = true\ntranslate_m = [1, 0.5, 0]\n"
-                       "rotate_deg = [90, 0, 0]\ncasts_shadow = false\nglow = true\n"));
+  const Scene resting =
+      load_scene_file(scene("rod.stl",
+                            "units = \"mm\"\nrest_on_floor = true\ntranslate_m = [1, 0.5, 0]\n"
+                            "rotate_deg = [90, 0, 0]\ncasts_shadow = false\nglow = true\n"));
   EXPECT_NEAR(world_bounds(resting).min_m.y, 0.5f, 1e-5f);
   EXPECT_NEAR(world_bounds(resting).max_m.y - world_bounds(resting).min_m.y, 0.008f, 1e-5f);
   const SceneObject& object = resting.objects.at(0);
@@ -106,17 +108,20 @@ TEST_F(ModelScene, MissingTruncatedAndCorruptFiles) {
   test::write_ply(folder_.file("claims_ascii.ply"), ball, false, test::PlyFaces::Faces, 100000000);
   EXPECT_NE(error_for("claims_ascii.ply").find("claims at least"), std::string::npos);
   // A glTF whose buffer is a device: refused by kind, and named.
-  test::write_text(folder_.file("device.gltf"),
-                   R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"zero"}],)"
-                   R"("bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,)"
-                   R"("componentType":5126,"count":3,"type":"VEC3","max":[1,1,1],"min":[0,0,0]}],)"
-                   R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],)"
-                   R"("scenes":[{"nodes":[0]}]})");
+  test::write_text(
+      folder_.file("device.gltf"),
+      R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"zero"}],)"
+      R"("bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,)"
+      R"("componentType":5126,"count":3,"type":"VEC3","max":[1,1,1],"min":[0,0,0]}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],)"
+      R"("scenes":[{"nodes":[0]}]})");
   std::filesystem::create_symlink("/dev/zero", folder_.file("zero"));
   EXPECT_NE(error_for("device.gltf").find("zero"), std::string::npos);
-  test::write_text(folder_.file("garbage.glb"), "glTF\x02\0\0\0\xff\xff\xff\xff" + std::string(40, 'x'));
+  test::write_text(folder_.file("garbage.glb"),
+                   "glTF\x02\0\0\0\xff\xff\xff\xff" + std::string(40, 'x'));
   EXPECT_FALSE(error_for("garbage.glb").empty());
-  test::write_text(folder_.file("garbage.gltf"), "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [");
+  test::write_text(folder_.file("garbage.gltf"),
+                   "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [");
   EXPECT_FALSE(error_for("garbage.gltf").empty());
   test::write_text(folder_.file("empty.obj"), "");
   EXPECT_FALSE(error_for("empty.obj").empty());
