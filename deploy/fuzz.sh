@@ -13,7 +13,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(protocol scene hid_descriptor hid_recording gpio_trace timeline mapping room_payload
+[ ${#targets[@]} -gt 0 ] || targets=(protocol scene model hid_descriptor hid_recording gpio_trace timeline mapping room_payload
   osc_message)
 
 "$root/deploy/bootstrap.sh"

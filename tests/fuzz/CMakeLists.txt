@@ -6,7 +6,7 @@ option(HATCHLIGHT_FUZZ "Build libFuzzer targets (clang, -fsanitize=fuzzer)" OFF)
 
 set(hatchlight_fuzz_targets
     protocol:hl_control scene:hl_scene hid_descriptor:hl_hid hid_recording:hl_hid
-    gpio_trace:hl_gpio timeline:hl_sim mapping:hl_mapping room_payload:hl_room)
+    gpio_trace:hl_gpio timeline:hl_sim mapping:hl_mapping room_payload:hl_room model:hl_scene)
 if(HATCHLIGHT_HAVE_CAMERA)
   list(APPEND hatchlight_fuzz_targets camera_config:hl_camera camera_frame:hl_camera)
 endif()
