@@ -5,6 +5,14 @@ if(HATCHLIGHT_HAVE_BENCHMARK AND HATCHLIGHT_HAVE_CAMERA AND HATCHLIGHT_HAVE_MR)
   target_compile_definitions(camera_mr_bench PRIVATE HATCHLIGHT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
 
+# Model import and preparation per 10^5 triangles (issue 14).
+if(HATCHLIGHT_HAVE_BENCHMARK)
+  add_executable(model_preparation_bench model_preparation_bench.cpp)
+  target_link_libraries(model_preparation_bench PRIVATE hl_scene benchmark::benchmark GTest::gtest)
+  target_compile_definitions(model_preparation_bench PRIVATE
+                             HATCHLIGHT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()
+
 # `hatchlight bench` at 96x54 (outputs well-formed and consistent) and technique=auto choosing
 # from the table it measured. A test, not a benchmark: it asserts no timings.
 # One ctest for the whole executable: the bench runs once, in SetUpTestSuite.

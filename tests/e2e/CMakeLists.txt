@@ -45,3 +45,8 @@ add_test(NAME e2e_opening_hours
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/opening_hours.sh $<TARGET_FILE:hatchlight>
                  $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e_opening_hours PROPERTIES LABELS e2e TIMEOUT 180)
+# hatchlight prepare (issue 14): models imported, repaired, cached and read back; bad model files
+# refused with the scene's line by prepare and render.
+add_test(NAME e2e_prepare_models
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/prepare_models.sh $<TARGET_FILE:hatchlight>)
+set_tests_properties(e2e_prepare_models PROPERTIES LABELS e2e TIMEOUT 60)

@@ -25,8 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       extension != "glb") {
     return 0;
   }
-  const std::string path = "/tmp/hatchlight-fuzz-model-" + std::to_string(getpid()) + "." +
-                           std::string(extension);
+  const std::string path =
+      "/tmp/hatchlight-fuzz-model-" + std::to_string(getpid()) + "." + std::string(extension);
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(input.data() + newline + 1, std::streamsize(size - newline - 1));
@@ -40,8 +40,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!model.ok()) return 0;
   auto repaired = hatchlight::scene::repair_mesh(model.value());
   if (!repaired.ok()) return 0;
-  hatchlight::scene::Mesh mesh = hatchlight::scene::smooth_normals(
-      repaired.value().positions, repaired.value().indices, hatchlight::scene::kDefaultCreaseAngleDeg);
+  hatchlight::scene::Mesh mesh =
+      hatchlight::scene::smooth_normals(repaired.value().positions, repaired.value().indices,
+                                        hatchlight::scene::kDefaultCreaseAngleDeg);
   hatchlight::scene::assign_box_hatch_coordinates(mesh, 2.0f);
   for (std::uint32_t index : mesh.indices) {
     if (index >= mesh.vertices.size()) std::abort();

@@ -71,8 +71,9 @@ void expect_drawn_and_shadowed(const std::string& scene) {
     differ += (rendered[p] < 0.5f) != (exact[p] < 0.5f);
   }
   const double mismatch = compared > 0 ? double(differ) / double(compared) : 1.0;
-  std::printf("model covers %zu px; floor %zu px, %zu shadowed in the reference, %.3f %% mismatched\n",
-              model_px, compared, shadowed, 100.0 * mismatch);
+  std::printf(
+      "model covers %zu px; floor %zu px, %zu shadowed in the reference, %.3f %% mismatched\n",
+      model_px, compared, shadowed, 100.0 * mismatch);
   EXPECT_GT(model_px, std::size_t(kModelWidth * kModelHeight / 20));
   EXPECT_GT(shadowed, 500u) << "the model's shadow is on the floor in view";
   EXPECT_LT(mismatch, 0.02);
@@ -87,7 +88,8 @@ TEST_F(ModelRender, SpotIsDrawnAndShadows) {
 TEST_F(ModelRender, OpenTeapotIsDrawnAndShadows) {
   const std::string teapot =
       std::string(HATCHLIGHT_SOURCE_DIR) + "/../shared/data/meshes/teapot.obj";
-  if (!std::filesystem::exists(teapot)) GTEST_SKIP() << "no " << teapot << " (the shared test meshes)";
+  if (!std::filesystem::exists(teapot))
+    GTEST_SKIP() << "no " << teapot << " (the shared test meshes)";
   expect_drawn_and_shadowed(scene_for(teapot));
 }
 

@@ -16,7 +16,8 @@ using test::TempFolder;
 
 CachedModel small_model() {
   CachedModel model;
-  model.mesh.vertices = {{{0, 0, 0}, {0, 0, 1}, {0, 0}}, {{1, 0, 0}, {0, 0, 1}, {0, 0}},
+  model.mesh.vertices = {{{0, 0, 0}, {0, 0, 1}, {0, 0}},
+                         {{1, 0, 0}, {0, 0, 1}, {0, 0}},
                          {{0, 1, 0}, {0, 0, 1}, {0, 0}}};
   model.mesh.indices = {0, 1, 2};
   model.repair.imported_triangles = 1;
@@ -78,14 +79,16 @@ TEST(ModelCache, AnythingAmissIsRefused) {
 // A glTF with its buffer in a separate file, as exporters write it: one triangle.
 void write_gltf_triangle(const TempFolder& folder, float x) {
   std::string bin;
-  for (glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(x, 0, 0), glm::vec3(0, 1, 0)}) test::put(bin, p);
+  for (glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(x, 0, 0), glm::vec3(0, 1, 0)})
+    test::put(bin, p);
   test::write_text(folder.file("tri.bin"), bin);
-  test::write_text(folder.file("tri.gltf"),
-                   R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"tri.bin"}],)"
-                   R"("bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,)"
-                   R"("componentType":5126,"count":3,"type":"VEC3","max":[1,1,0],"min":[0,0,0]}],)"
-                   R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],)"
-                   R"("scenes":[{"nodes":[0]}]})");
+  test::write_text(
+      folder.file("tri.gltf"),
+      R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"tri.bin"}],)"
+      R"("bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,)"
+      R"("componentType":5126,"count":3,"type":"VEC3","max":[1,1,0],"min":[0,0,0]}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],)"
+      R"("scenes":[{"nodes":[0]}]})");
 }
 
 TEST(ModelCache, LoadsFromTheCacheAndRebuildsWhatDoesNotMatch) {
@@ -104,7 +107,8 @@ TEST(ModelCache, LoadsFromTheCacheAndRebuildsWhatDoesNotMatch) {
   EXPECT_EQ(second.value().model.mesh.indices, first.value().model.mesh.indices);
 
   // A corrupt cache file is ignored, the model prepared again and the cache written anew.
-  const std::string cache_file = model_cache_path(options.cache_dir, first.value().model.sources[0].content_hash);
+  const std::string cache_file =
+      model_cache_path(options.cache_dir, first.value().model.sources[0].content_hash);
   ASSERT_TRUE(std::filesystem::exists(cache_file));
   test::write_text(cache_file, "HLMODEL\nnot really");
   auto rebuilt = load_prepared_model(path, options);

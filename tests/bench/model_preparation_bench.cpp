@@ -1,0 +1,91 @@
+// Model import and preparation (issue 14): time per model and per 10^5 triangles, for the shared
+// real meshes and a generated 1.6M-triangle sphere as binary STL and PLY (what scanners deliver).
+// Each stage separately: import (assimp), repair (weld, drop, orient, topology), normals, hatch
+// coordinates. Not a test: run build/tests/bench/model_preparation_bench by hand.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "../unit/scene/model_test_files.h"
+#include "scene/mesh_normals.h"
+#include "scene/mesh_repair.h"
+#include "scene/model_hatch_coordinates.h"
+#include "scene/model_import.h"
+
+namespace hatchlight::scene {
+namespace {
+
+const std::string& dense_sphere(const char* extension) {
+  static test::TempFolder folder;
+  static std::string stl, ply;
+  std::string& path = std::string(extension) == "stl" ? stl : ply;
+  if (path.empty()) {
+    static const test::TestTriangles sphere = test::uv_sphere(800, 1000);  // 1 598 000 triangles
+    path = folder.file(std::string("sphere.") + extension);
+    if (path.ends_with(".stl")) test::write_binary_stl(path, sphere);
+    else test::write_ply(path, sphere, true);
+  }
+  return path;
+}
+
+enum class Stage { Import, Repair, Normals, All };
+
+void prepare(benchmark::State& state, const std::string& path, Stage stage) {
+  if (path.empty()) {
+    state.SkipWithError("model not found (../shared/data/meshes absent?)");
+    return;
+  }
+  std::size_t triangles = 0;
+  for (auto _ : state) {
+    auto model = import_model_file(path, ModelLimits{});
+    if (!model.ok()) {
+      state.SkipWithError(model.error().c_str());
+      return;
+    }
+    if (stage == Stage::Import) continue;
+    auto repaired = repair_mesh(model.value());
+    if (!repaired.ok()) {
+      state.SkipWithError(repaired.error().c_str());
+      return;
+    }
+    triangles = repaired.value().indices.size() / 3;
+    if (stage == Stage::Repair) continue;
+    Mesh mesh = smooth_normals(repaired.value().positions, repaired.value().indices,
+                               kDefaultCreaseAngleDeg);
+    if (stage == Stage::Normals) continue;
+    assign_box_hatch_coordinates(mesh, kDefaultStrokesPerM);
+    benchmark::DoNotOptimize(mesh.vertices.data());
+  }
+  state.counters["triangles"] = double(triangles);
+  state.counters["per_1e5_triangles_ms"] = benchmark::Counter(
+      triangles > 0 ? double(state.iterations()) * 1e3 * 1e5 / double(triangles) : 0.0,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void register_all() {
+  for (const char* name : {"spot.obj", "fandisk.obj", "teapot.obj"}) {
+    const std::string path = test::shared_mesh(name);
+    benchmark::RegisterBenchmark((std::string("all/") + name).c_str(),
+                                 [path](benchmark::State& s) { prepare(s, path, Stage::All); })
+        ->Unit(benchmark::kMillisecond);
+  }
+  for (const char* extension : {"stl", "ply"}) {
+    for (auto [stage, label] : {std::pair{Stage::Import, "import"}, std::pair{Stage::Repair, "+repair"},
+                                std::pair{Stage::Normals, "+normals"}, std::pair{Stage::All, "all"}}) {
+      const std::string name = std::string(label) + "/sphere_1.6M." + extension;
+      benchmark::RegisterBenchmark(name.c_str(), [extension, stage = stage](benchmark::State& s) {
+        prepare(s, dense_sphere(extension), stage);
+      })->Unit(benchmark::kMillisecond)->Iterations(1);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hatchlight::scene
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  hatchlight::scene::register_all();
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}
