@@ -29,6 +29,8 @@ namespace {
 // A node tree deeper than this, or with more mesh instances, is refused: real files have tens.
 constexpr int kMaxNodeDepth = 256;
 constexpr std::uint64_t kMaxMeshInstances = std::uint64_t(1) << 16;
+// Real headers are a few hundred bytes (a comment per scanner setting at most).
+constexpr std::size_t kMaxPlyHeaderBytes = std::size_t(1) << 16;
 
 class BytesStream : public Assimp::IOStream {
  public:
@@ -99,13 +101,6 @@ class CappedFileSystem : public Assimp::IOSystem {
   void Close(Assimp::IOStream* stream) override { delete stream; }
 
   const std::string& refusal() const { return refusal_; }
-  // The bytes of a file it opened, or empty.
-  std::string_view bytes_of(const std::string& path) const {
-    for (const Opened& opened : opened_) {
-      if (opened.source.path == path) return *opened.bytes;
-    }
-    return {};
-  }
   // The model file first.
   std::vector<ImportedSource> sources(const std::string& model_path) const {
     std::vector<ImportedSource> sources;
@@ -141,8 +136,12 @@ bool ply_has_triangle_strips(std::string_view bytes) {
 // count, an ASCII one two characters ("0 ") a property. Only the header's counts are read here;
 // the parsing is assimp's.
 std::string ply_claims_past_its_size(std::string_view bytes) {
+  // assimp 5.2 reads past the end of a header that never ends (found by fuzz_model).
   const std::size_t end = bytes.find("end_header");
-  if (end == std::string_view::npos || end > (std::size_t(1) << 20)) return {};
+  if (end == std::string_view::npos) return "the PLY header has no end_header line";
+  if (end > kMaxPlyHeaderBytes) {
+    return fmt::format("the PLY header is longer than {} bytes", count_text(kMaxPlyHeaderBytes));
+  }
   const std::size_t body_start = bytes.find('\n', end);
   const std::uint64_t body =
       body_start == std::string_view::npos ? 0 : bytes.size() - body_start - 1;
@@ -292,6 +291,12 @@ control::Result<ImportedModel, std::string> import_model_file(const std::string&
     auto bytes = util::read_input_file(path, limits.max_file_bytes, "a model");
     if (!bytes) return bytes.error().message;
     if (std::string claim = ply_claims_past_its_size(bytes.value()); !claim.empty()) return claim;
+    // Refused before assimp reads them: its strip reader also leaks a face per strip.
+    if (ply_has_triangle_strips(bytes.value())) {
+      return std::string(
+          "PLY triangle strips (element tristrips) are not read correctly by this build's import "
+          "library (assimp 5.2 keeps one triangle of each strip); save the model with faces");
+    }
   }
   Assimp::Importer importer;
   auto* files = new CappedFileSystem(limits.max_file_bytes);
@@ -311,11 +316,6 @@ control::Result<ImportedModel, std::string> import_model_file(const std::string&
     }
     if (why.empty()) why = "cannot be read";
     return "not a readable model: " + why;
-  }
-  if (extension == ".ply" && ply_has_triangle_strips(files->bytes_of(path))) {
-    return std::string(
-        "PLY triangle strips (element tristrips) are not read correctly by this build's import "
-        "library (assimp 5.2 keeps one triangle of each strip); save the model with faces");
   }
   ImportedModel model;
   if (scene->mRootNode != nullptr) {

@@ -22,8 +22,10 @@ const std::string& dense_sphere(const char* extension) {
   if (path.empty()) {
     static const test::TestTriangles sphere = test::uv_sphere(800, 1000);  // 1 598 000 triangles
     path = folder.file(std::string("sphere.") + extension);
-    if (path.ends_with(".stl")) test::write_binary_stl(path, sphere);
-    else test::write_ply(path, sphere, true);
+    if (path.ends_with(".stl"))
+      test::write_binary_stl(path, sphere);
+    else
+      test::write_ply(path, sphere, true);
   }
   return path;
 }
@@ -65,17 +67,21 @@ void prepare(benchmark::State& state, const std::string& path, Stage stage) {
 void register_all() {
   for (const char* name : {"spot.obj", "fandisk.obj", "teapot.obj"}) {
     const std::string path = test::shared_mesh(name);
-    benchmark::RegisterBenchmark((std::string("all/") + name).c_str(),
-                                 [path](benchmark::State& s) { prepare(s, path, Stage::All); })
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string("all/") + name).c_str(), [path](benchmark::State& s) {
+      prepare(s, path, Stage::All);
+    })->Unit(benchmark::kMillisecond);
   }
   for (const char* extension : {"stl", "ply"}) {
-    for (auto [stage, label] : {std::pair{Stage::Import, "import"}, std::pair{Stage::Repair, "+repair"},
-                                std::pair{Stage::Normals, "+normals"}, std::pair{Stage::All, "all"}}) {
+    for (auto [stage, label] :
+         {std::pair{Stage::Import, "import"}, std::pair{Stage::Repair, "+repair"},
+          std::pair{Stage::Normals, "+normals"}, std::pair{Stage::All, "all"}}) {
       const std::string name = std::string(label) + "/sphere_1.6M." + extension;
-      benchmark::RegisterBenchmark(name.c_str(), [extension, stage = stage](benchmark::State& s) {
-        prepare(s, dense_sphere(extension), stage);
-      })->Unit(benchmark::kMillisecond)->Iterations(1);
+      benchmark::RegisterBenchmark(name.c_str(),
+                                   [extension, stage = stage](benchmark::State& s) {
+                                     prepare(s, dense_sphere(extension), stage);
+                                   })
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1);
     }
   }
 }

@@ -117,6 +117,10 @@ TEST_F(ModelScene, MissingTruncatedAndCorruptFiles) {
       R"("scenes":[{"nodes":[0]}]})");
   std::filesystem::create_symlink("/dev/zero", folder_.file("zero"));
   EXPECT_NE(error_for("device.gltf").find("zero"), std::string::npos);
+  // A header cut off before end_header (assimp 5.2 read past such a header: fuzz_model).
+  test::write_text(folder_.file("cut.ply"),
+                   "ply\nformat binary_little_endian 1.0\nelement vertex 3\nprope");
+  EXPECT_NE(error_for("cut.ply").find("no end_header"), std::string::npos);
   test::write_text(folder_.file("garbage.glb"),
                    "glTF\x02\0\0\0\xff\xff\xff\xff" + std::string(40, 'x'));
   EXPECT_FALSE(error_for("garbage.glb").empty());
