@@ -86,6 +86,27 @@ TEST(SceneLoad, SceneOverTheTotalsFailsWithTheNumbers) {
   }
 }
 
+// A bad model file fails the load the same way (the kiosk then keeps the scene it shows).
+TEST(SceneLoad, BadModelFileFailsWithItsLine) {
+  const std::string model = (std::filesystem::temp_directory_path() /
+                             ("hatchlight_load_" + std::to_string(getpid()) + "_bad.obj"))
+                                .string();
+  std::ofstream(model) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n";
+  app::SceneLoad load(
+      write_scene("model", "[camera]\neye_m = [0, 2, 5]\n[[object]]\nmodel = \"" + model + "\"\n"),
+      {}, kWidth, kHeight);
+  wait_until_read(load);
+  try {
+    load.step();
+    ADD_FAILURE() << "a scene with a bad model loaded";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find(":4: object[0].model: " + model + ": "),
+              std::string::npos)
+        << error.what();
+  }
+  std::filesystem::remove(model);
+}
+
 TEST(SceneLoad, DroppedWhileReadingJoinsItsWorker) {
   std::string text = "[camera]\neye_m = [0, 2, 5]\n";
   for (int i = 0; i < 4; ++i)

@@ -133,6 +133,25 @@ TEST_F(ModelScene, MissingTruncatedAndCorruptFiles) {
   EXPECT_NE(error_for("model.txt").find("expected .gltf"), std::string::npos);
 }
 
+// The totals apply to a model once its triangles are known: a full scene refuses one more.
+TEST_F(ModelScene, SceneTotalsApplyAfterTheImport) {
+  test::write_binary_stl(folder_.file("ball.stl"), test::uv_sphere(4, 6));
+  const std::string path = folder_.file("full.toml");
+  test::write_text(path,
+                   "[camera]\neye_m = [0, 1, 5]\n\n[[object]]\nmesh = \"sphere\"\n"
+                   "segments_around = 1024\nrings = 512\n\n[[object]]\nmodel = \"ball.stl\"\n");
+  try {
+    load_scene_file(path);
+    ADD_FAILURE() << "a scene over the totals loaded";
+  } catch (const SceneError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find(":10: object[1].model: ball.stl: the scene would have 1 048 6"),
+              std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("triangles; at most 1 048 576"), std::string::npos);
+  }
+}
+
 TEST_F(ModelScene, HostileValues) {
   test::write_text(folder_.file("index.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n");
   EXPECT_FALSE(error_for("index.obj").empty());
