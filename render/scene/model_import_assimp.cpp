@@ -133,8 +133,8 @@ bool ply_has_triangle_strips(std::string_view bytes) {
 // assimp's PLY reader allocates what the header claims before it reads the body, so a 1 kB file
 // claiming 10^8 vertices would take gigabytes. The least each element can take is checked
 // against the bytes after the header first: a binary element its scalars' sizes and each list's
-// count, an ASCII one two characters ("0 ") a property. Only the header's counts are read here;
-// the parsing is assimp's.
+// count, an ASCII one two characters ("0 ") a property, any element at least one byte. Only the
+// header's counts are read here; the parsing is assimp's.
 std::string ply_claims_past_its_size(std::string_view bytes) {
   // assimp 5.2 reads past the end of a header that never ends (found by fuzz_model).
   const std::size_t end = bytes.find("end_header");
@@ -148,9 +148,11 @@ std::string ply_claims_past_its_size(std::string_view bytes) {
   bool binary = false;
   std::uint64_t least = 0, count = 0, per_element = 0;
   std::string element;
+  // An element of no property still costs assimp a step each: at least a byte (fuzz_model found
+  // 4 000 000 000 of them in a 300-byte file, which kept it busy for minutes).
   auto close_element = [&] {
-    least += count > 0 && per_element > ~std::uint64_t(0) / count ? ~std::uint64_t(0)
-                                                                  : count * per_element;
+    const std::uint64_t each = std::max<std::uint64_t>(per_element, 1);
+    least += count > 0 && each > ~std::uint64_t(0) / count ? ~std::uint64_t(0) : count * each;
   };
   auto type_bytes = [&](const std::string& type) -> std::uint64_t {
     if (!binary) return 2;

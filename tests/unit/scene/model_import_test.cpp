@@ -60,13 +60,10 @@ TEST(ModelImport, GltfWithExternalBufferAndGlb) {
   EXPECT_TRUE(repaired.value().report.topology.closed());
 }
 
-TEST(ModelImport, StlAsciiAndBinary) {
-  if (!model_import_available()) GTEST_SKIP() << "built without assimp";
-  TempFolder folder;
-  const test::TestTriangles sphere = test::uv_sphere(6, 8);
-  test::write_ascii_stl(folder.file("ascii.stl"), sphere);
-  test::write_binary_stl(folder.file("binary.stl"), sphere);
-  for (const char* name : {"ascii.stl", "binary.stl"}) {
+// Each file holds `sphere`: every triangle read, and closed once welded.
+void expect_sphere_files(const TempFolder& folder, const test::TestTriangles& sphere,
+                         std::initializer_list<const char*> names) {
+  for (const char* name : names) {
     SCOPED_TRACE(name);
     const ImportedModel model = import_or_fail(folder.file(name));
     EXPECT_EQ(triangle_count(model), sphere.indices.size() / 3);
@@ -77,21 +74,22 @@ TEST(ModelImport, StlAsciiAndBinary) {
   }
 }
 
-TEST(ModelImport, PlyAsciiBinaryAndTriangleStrips) {
+TEST(ModelImport, StlAsciiAndBinary) {
+  if (!model_import_available()) GTEST_SKIP() << "built without assimp";
+  TempFolder folder;
+  const test::TestTriangles sphere = test::uv_sphere(6, 8);
+  test::write_ascii_stl(folder.file("ascii.stl"), sphere);
+  test::write_binary_stl(folder.file("binary.stl"), sphere);
+  expect_sphere_files(folder, sphere, {"ascii.stl", "binary.stl"});
+}
+
+TEST(ModelImport, PlyAsciiAndBinary) {
   if (!model_import_available()) GTEST_SKIP() << "built without assimp";
   TempFolder folder;
   const test::TestTriangles sphere = test::uv_sphere(6, 8);
   test::write_ply(folder.file("ascii.ply"), sphere, false);
   test::write_ply(folder.file("binary.ply"), sphere, true);
-  for (const char* name : {"ascii.ply", "binary.ply"}) {
-    SCOPED_TRACE(name);
-    const ImportedModel model = import_or_fail(folder.file(name));
-    EXPECT_EQ(triangle_count(model), sphere.indices.size() / 3);
-    auto repaired = repair_mesh(model);
-    ASSERT_TRUE(repaired.ok()) << repaired.error();
-    EXPECT_TRUE(repaired.value().report.topology.closed())
-        << describe_repair(repaired.value().report);
-  }
+  expect_sphere_files(folder, sphere, {"ascii.ply", "binary.ply"});
 }
 
 // assimp 5.2 reads a `tristrips` element as one triangle: refused with the reason, not drawn as a
