@@ -44,7 +44,11 @@ void prepare(benchmark::State& state, const std::string& path, Stage stage) {
       state.SkipWithError(model.error().c_str());
       return;
     }
-    if (stage == Stage::Import) continue;
+    if (stage == Stage::Import) {
+      triangles = 0;
+      for (const ImportedMesh& mesh : model.value().meshes) triangles += mesh.indices.size() / 3;
+      continue;
+    }
     auto repaired = repair_mesh(model.value());
     if (!repaired.ok()) {
       state.SkipWithError(repaired.error().c_str());
@@ -59,9 +63,10 @@ void prepare(benchmark::State& state, const std::string& path, Stage stage) {
     benchmark::DoNotOptimize(mesh.vertices.data());
   }
   state.counters["triangles"] = double(triangles);
-  state.counters["per_1e5_triangles_ms"] = benchmark::Counter(
-      triangles > 0 ? double(state.iterations()) * 1e3 * 1e5 / double(triangles) : 0.0,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Seconds per 10^5 triangles kept (shown as ms or us by the library).
+  state.counters["per_1e5_triangles"] =
+      benchmark::Counter(double(triangles) / 1e5, benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
 }
 
 void register_all() {
