@@ -19,7 +19,7 @@ constexpr std::size_t kMaxCachedPathBytes = 4096;
 constexpr std::uint32_t kMaxCachedSources = 1024;
 static_assert(sizeof(Vertex) == 32 && std::is_trivially_copyable_v<Vertex>);
 
-class Writer {
+class CacheWriter {
  public:
   template <class T>
   void put(const T& value) {
@@ -36,9 +36,9 @@ class Writer {
   std::string bytes_;
 };
 
-class Reader {
+class CacheReader {
  public:
-  explicit Reader(std::string_view bytes) : bytes_(bytes) {}
+  explicit CacheReader(std::string_view bytes) : bytes_(bytes) {}
   template <class T>
   bool get(T& value) {
     return get_bytes(&value, sizeof(T));
@@ -56,7 +56,7 @@ class Reader {
   std::size_t position_ = 0;
 };
 
-void put_report(Writer& out, const RepairReport& r) {
+void put_report(CacheWriter& out, const RepairReport& r) {
   for (std::uint64_t value :
        {r.imported_vertices, r.imported_triangles, r.welded_vertices, r.degenerate_triangles,
         r.repeated_triangles, r.flipped_triangles, r.topology.components, r.topology.boundary_edges,
@@ -65,7 +65,7 @@ void put_report(Writer& out, const RepairReport& r) {
   }
 }
 
-bool get_report(Reader& in, RepairReport& r) {
+bool get_report(CacheReader& in, RepairReport& r) {
   r.topology.known = true;
   for (std::uint64_t* value :
        {&r.imported_vertices, &r.imported_triangles, &r.welded_vertices, &r.degenerate_triangles,
@@ -104,7 +104,7 @@ std::string model_cache_dir() {
 }
 
 std::string encode_cached_model(const CachedModel& model) {
-  Writer out;
+  CacheWriter out;
   out.put_bytes(kCacheMagic, sizeof(kCacheMagic));
   out.put(kCacheFormatVersion);
   out.put(std::uint32_t(model.sources.size()));
@@ -130,7 +130,7 @@ control::Result<CachedModel, std::string> decode_cached_model(std::string_view b
   std::memcpy(&checksum, bytes.data() + bytes.size() - sizeof(checksum), sizeof(checksum));
   const std::string_view body = bytes.substr(0, bytes.size() - sizeof(checksum));
   if (content_hash(body) != checksum) return std::string("checksum does not match");
-  Reader in(body);
+  CacheReader in(body);
   char magic[sizeof(kCacheMagic)];
   std::uint32_t version = 0, source_count = 0;
   if (!in.get_bytes(magic, sizeof(magic)) || std::memcmp(magic, kCacheMagic, sizeof(magic)) != 0) {

@@ -222,9 +222,11 @@ class NodeWalker {
  private:
   std::string add_mesh(const aiMesh& mesh, const aiMatrix4x4& transform,
                        std::vector<ImportedMesh>& out) {
-    if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) return {};
-    std::uint64_t mesh_triangles = 0;
-    for (unsigned f = 0; f < mesh.mNumFaces; ++f) mesh_triangles += mesh.mFaces[f].mNumIndices == 3;
+    std::uint64_t mesh_triangles = 0;  // a polygon of n corners is n - 2 (points, lines: none)
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      mesh_triangles += std::max(mesh.mFaces[f].mNumIndices, 2u) - 2;
+    }
+    if (mesh_triangles == 0) return {};
     triangles_ += mesh_triangles;
     const bool has_normals = mesh.mNormals != nullptr;
     bytes_ += std::uint64_t(mesh.mNumVertices) * sizeof(glm::vec3) * (has_normals ? 2 : 1) +
@@ -257,12 +259,16 @@ class NodeWalker {
     }
     const bool flip = mirrors(transform);  // a mirrored instance turns its triangles inside out
     imported.indices.reserve(mesh_triangles * 3);
+    // Polygons as fans from their first corner. assimp's own triangulation (ear clipping, right
+    // for concave polygons too) is not used: Debian builds it with ai_assert on, and fuzz_model
+    // found a PLY on which it aborts the process. Exhibit files' polygons are quads (OBJ).
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      imported.indices.push_back(face.mIndices[0]);
-      imported.indices.push_back(face.mIndices[flip ? 2 : 1]);
-      imported.indices.push_back(face.mIndices[flip ? 1 : 2]);
+      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {
+        imported.indices.push_back(face.mIndices[0]);
+        imported.indices.push_back(face.mIndices[flip ? k + 1 : k]);
+        imported.indices.push_back(face.mIndices[flip ? k : k + 1]);
+      }
     }
     out.push_back(std::move(imported));
     return {};
@@ -303,19 +309,13 @@ control::Result<ImportedModel, std::string> import_model_file(const std::string&
   Assimp::Importer importer;
   auto* files = new CappedFileSystem(limits.max_file_bytes);
   importer.SetIOHandler(files);  // the importer owns it from here
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  // Only the validation (indices in range, counts consistent); it reports, it does not assert.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     // A refused file (missing, too big, a device) explains more than the parser's complaint.
     if (!files->refusal().empty()) return files->refusal();
     std::string why = importer.GetErrorString();
-    // What is left once points and lines are removed (AI_CONFIG_PP_SBP_REMOVE).
-    if (why.find("No meshes remaining") != std::string::npos) {
-      return std::string("nothing to draw: the file has no triangles (points or lines only)");
-    }
     if (why.empty()) why = "cannot be read";
     return "not a readable model: " + why;
   }
