@@ -10,7 +10,11 @@
 #include "control/vocabulary.h"
 #include "scene/environment_probe.h"
 #include "scene/gobo.h"
+<<<<<<< HEAD
 #include "scene/mirror_planes.h"
+=======
+#include "scene/model_object.h"
+>>>>>>> models
 #include "scene/procedural.h"
 #include "scene/scene.h"
 #include "scene/scene_totals.h"
@@ -196,7 +200,7 @@ void count_mesh(const TomlReader& fields, SceneTotals& totals, std::string_view 
 }
 
 SceneObject read_object(const TomlReader& fields, size_t index, const Camera& camera,
-                        SceneTotals& totals) {
+                        SceneTotals& totals, const std::string& path) {
   SceneObject object;
   object.name = "object" + std::to_string(index);
   fields.text("name", object.name);
@@ -220,7 +224,11 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
   }
   const bool mirror = object.reflect > 0.0f;
   const std::string counted = "object[" + std::to_string(index) + "] " + mesh;
-  if (mesh == "trefoil") {
+  if (fields.table().contains("model")) {
+    if (!mesh.empty()) fields.fail(fields.node("mesh"), "mesh", "an object has a mesh or a model");
+    read_model_object(fields, path, counted + "model", translate, scale, totals, object);
+    return object;
+  } else if (mesh == "trefoil") {
     TrefoilParams params;
     fields.number("tube_radius_m", Range<float>{1e-4f, 1e4f}, params.tube_radius_m);
     fields.integer("segments_along", Range<int>{8, kMaxSegmentsAcross}, params.segments_along);
@@ -303,7 +311,7 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
   } else {
     fields.fail(fields.node("mesh"), "mesh",
                 "expected \"trefoil\", \"disc\", \"sphere\", \"plane\", \"box\", \"triangles\" or "
-                "\"billboard\"");
+                "\"billboard\" (or model = \"PATH\")");
   }
   fields.reject_unknown();
   object.model = glm::scale(glm::translate(glm::mat4(1.0f), translate), glm::vec3(scale));
@@ -372,6 +380,7 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");
     const TomlReader fields(path, "object[" + std::to_string(i) + "]", *table, util::kSceneWording);
+<<<<<<< HEAD
     scene.objects.push_back(read_object(fields, i, scene.camera, totals));
     // The camera is the scene's: the planes it sees the front of are known here.
     mirror_plane_count += object_mirror_planes(scene.objects.back(), i, scene.camera.eye_m).size();
@@ -382,6 +391,9 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
                       "object brings the count to " +
                       std::to_string(mirror_plane_count) + ")");
     }
+=======
+    scene.objects.push_back(read_object(fields, i, scene.camera, totals, path));
+>>>>>>> models
   }
   top.reject_unknown();
   if (environment) scene.environment = read_environment(*environment, path);

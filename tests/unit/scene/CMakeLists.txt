@@ -8,3 +8,7 @@ hatchlight_add_gtest(test_billboard SOURCES billboard_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_spherical_harmonics SOURCES spherical_harmonics_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_environment_probe SOURCES environment_probe_test.cpp
                      LIBS hl_scene hl_image PNG::PNG)
+hatchlight_add_gtest(test_model_import SOURCES model_import_test.cpp LIBS hl_scene)
+hatchlight_add_gtest(test_mesh_repair SOURCES mesh_repair_test.cpp LIBS hl_scene)
+hatchlight_add_gtest(test_model_scene SOURCES model_scene_test.cpp LIBS hl_scene)
+hatchlight_add_gtest(test_model_cache SOURCES model_cache_test.cpp LIBS hl_scene)
