@@ -16,20 +16,6 @@
 namespace hatchlight::testing {
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// The scene file's text without its [environment] table (the tables after it kept).
-std::string without_environment(const std::string& text) {
-  const size_t start = text.find("\n[environment]\n");
-  const size_t end = text.find("\n[", start + 1);
-  return text.substr(0, start + 1) + (end == std::string::npos ? "" : text.substr(end + 1));
-}
-
 // A sphere seen from +z (screen right is +x), lit from straight in front and above, so the
 // scene light alone shades its two halves alike; the room probe's window is on +x.
 std::string sphere_scene(const std::string& environment) {
@@ -119,7 +105,7 @@ TEST(Environment, IntensityZeroIsExactlyNoEnvironment) {
 TEST(Environment, HardCaseBlackProbeIsExactlyNoEnvironment) {
   const std::string path = scene::resolve_scene_path("hard/environment_black");
   const Frame black = render(path);
-  const Frame plain = render(write_temp_scene(without_environment(read_text(path))));
+  const Frame plain = render(write_temp_scene(without_table(read_text_file(path), "environment")));
   EXPECT_EQ(black.tone_target, plain.tone_target);
   EXPECT_EQ(black.ink.rgba, plain.ink.rgba);
 }
@@ -128,7 +114,7 @@ TEST(Environment, HardCaseSingleBrightTexelIsFiniteAndLightsItsSide) {
   if (!image::decodes_radiance_hdr()) GTEST_SKIP() << "this build reads no .hdr";
   const std::string path = scene::resolve_scene_path("hard/environment_sun");
   const Frame sun = render(path);
-  const Frame plain = render(write_temp_scene(without_environment(read_text(path))));
+  const Frame plain = render(write_temp_scene(without_table(read_text_file(path), "environment")));
   size_t bad = 0, lighter = 0, darker = 0;
   for (size_t i = 0; i < sun.tone_target.size(); ++i) {
     const float t = sun.tone_target[i];

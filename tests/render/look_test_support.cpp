@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 #include "npr/ink_tone.h"
@@ -38,6 +39,20 @@ std::string write_temp_scene(const std::string& text) {
           .string();
   std::ofstream(path) << text;
   return path;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string without_table(const std::string& text, const std::string& name) {
+  const std::size_t start = text.find("\n[" + name + "]\n");
+  if (start == std::string::npos) return text;
+  const std::size_t end = text.find("\n[", start + 1);
+  return text.substr(0, start + 1) + (end == std::string::npos ? "" : text.substr(end + 1));
 }
 
 }  // namespace hatchlight::testing

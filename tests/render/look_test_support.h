@@ -31,4 +31,11 @@ bool gl_clean();
 // Writes `text` to a fresh .toml in the temp folder; returns its path.
 std::string write_temp_scene(const std::string& text);
 
+// The whole text of a file (a scene to vary).
+std::string read_text_file(const std::string& path);
+
+// A scene file's text without its table `name` ("projector" drops [projector]), the tables
+// after it kept: the same scene without one effect.
+std::string without_table(const std::string& text, const std::string& name);
+
 }  // namespace hatchlight::testing

@@ -15,20 +15,6 @@
 namespace hatchlight::testing {
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// The scene file's text without its [projector] table (the tables after it kept).
-std::string without_projector(const std::string& text) {
-  const size_t start = text.find("[projector]");
-  const size_t end = text.find("\n[", start + 1);
-  return text.substr(0, start) + text.substr(end + 1);
-}
-
 // Where the camera ray through pixel (x, y)'s centre meets the floor y = 0, or none above the
 // horizon; `sphere_radius_m` > 0: none where the ray meets that sphere first.
 std::optional<glm::vec3> floor_point(const scene::Scene& scene, int x, int y,
@@ -82,7 +68,7 @@ casts_shadow = false
   with.renderer->render(with.controls);
   const std::vector<float> lit = with.renderer->read_tone_target(with.controls);
   app::Exhibit without =
-      open_test_exhibit(write_temp_scene(without_projector(scene_text)), kWidth, kHeight);
+      open_test_exhibit(write_temp_scene(without_table(scene_text, "projector")), kWidth, kHeight);
   without.renderer->render(without.controls);
   const std::vector<float> plain = without.renderer->read_tone_target(without.controls);
   ASSERT_TRUE(gl_clean());
@@ -143,8 +129,8 @@ TEST(Projector, HardCaseBehindTheReceiverProjectsNothingBackwards) {
   app::Exhibit with = open_test_exhibit(path, kWidth, kHeight);
   const InkedFrame frame = read_frame(with);
   const std::vector<float> lit = with.renderer->read_tone_target(with.controls);
-  app::Exhibit without =
-      open_test_exhibit(write_temp_scene(without_projector(read_text(path))), kWidth, kHeight);
+  app::Exhibit without = open_test_exhibit(
+      write_temp_scene(without_table(read_text_file(path), "projector")), kWidth, kHeight);
   without.renderer->render(without.controls);
   const std::vector<float> plain = without.renderer->read_tone_target(without.controls);
   ASSERT_TRUE(gl_clean()) << "GL errors";
