@@ -32,6 +32,15 @@ hatchlight_optional_module(SYSTEMD libsystemd "systemd readiness and watchdog: l
 hatchlight_optional_module(MOSQUITTO libmosquitto "room of kiosks over MQTT: libmosquitto")
 hatchlight_optional_module(LIBLO liblo "show control over OSC: liblo")
 hatchlight_optional_module(ASSIMP assimp "model files in scenes (glTF, OBJ, PLY, STL): assimp")
+# Debian's libmeshoptimizer-dev ships a CMake package, no pkg-config file.
+find_package(meshoptimizer 0.18 QUIET CONFIG)
+if(meshoptimizer_FOUND)
+  set(HATCHLIGHT_HAVE_MESHOPTIMIZER ON)
+else()
+  set(HATCHLIGHT_HAVE_MESHOPTIMIZER OFF)
+  list(APPEND HATCHLIGHT_LEFT_OUT
+       "models simplified to their screen size: meshoptimizer (Debian libmeshoptimizer-dev)")
+endif()
 
 # OpenCV for the camera (tracker, frame sources) and mixed-reality detection. Debian ships
 # CMake and pkg-config files for OpenCV only with libopencv-dev (every module); the
@@ -92,6 +101,7 @@ function(hatchlight_feature_list out)
   set(features "")
   foreach(pair "kms;GBM;DRM" "gpio;GPIOD" "hid;HIDAPI" "hotplug;UDEV" "camera;CAMERA"
                "libcamera;LIBCAMERA" "mixed-reality;MR" "mqtt;MOSQUITTO" "osc;LIBLO" "models;ASSIMP"
+               "simplify;MESHOPTIMIZER"
                "systemd;SYSTEMD")
     list(POP_FRONT pair name)
     set(have ON)

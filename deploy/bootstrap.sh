@@ -24,6 +24,8 @@ packages=(
   liblo-dev
   # model files in scenes (glTF 2.0, OBJ, PLY, STL): import through assimp
   libassimp-dev
+  # imported models simplified to the pixels they cover, vertex order for the GPU caches
+  libmeshoptimizer-dev
   # packaging: the programs' man pages (help2man from --help; cmake/ManPages.cmake)
   help2man
   # tests and benchmarks

@@ -16,7 +16,7 @@ target_libs=(
   libegl-dev libgles-dev libgbm-dev libdrm-dev libpng-dev
   libspdlog-dev libfmt-dev libtomlplusplus-dev
   libgpiod-dev libhidapi-dev libudev-dev libsystemd-dev libmosquitto-dev liblo-dev
-  libassimp-dev
+  libassimp-dev libmeshoptimizer-dev
   libgtest-dev libbenchmark-dev
 )
 host_tools=(crossbuild-essential-arm64 qemu-user-static cmake pkg-config

@@ -20,6 +20,7 @@
 #include "frame/frame_settings.h"
 #include "frame/frame_stats.h"
 #include "image/image_files.h"
+#include "scene/model_detail.h"
 #include "scene/scene_controls.h"
 
 namespace hatchlight::app {
@@ -119,7 +120,7 @@ int run_render(const RenderOptions& options) {
     }
   }
   std::cout << stats.summary(std::string(renderer.active_technique()), frame::peak_rss_kb())
-            << std::endl;
+            << " triangles=" << scene::triangles_field(renderer.scene()) << std::endl;
   return 0;
 }
 

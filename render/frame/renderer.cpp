@@ -12,6 +12,7 @@
 #include "gl/pipeline_state.h"
 #include "gl/program.h"
 #include "gl/read_pixels.h"
+#include "scene/model_detail.h"
 #include "scene/procedural.h"
 #include "shadows/light_frustum_fit.h"
 #include "shadows/technique_registry.h"
@@ -57,6 +58,19 @@ scene::Scene warm_up_stand_in(const scene::Camera& camera) {
   return stand_in;
 }
 
+// The scene with its models fitted to this render size (scene/model_detail.h), unless its load
+// did that already; the techniques' part made from the unfitted meshes is then made again.
+scene::Scene fitted_to_view(scene::Scene scene, int width_px, int height_px,
+                            PreparedScene& prepared) {
+  if (scene.detail_px == glm::ivec2(width_px, height_px)) return scene;
+  if (std::any_of(scene.objects.begin(), scene.objects.end(),
+                  [](const scene::SceneObject& object) { return object.imported.has_value(); })) {
+    prepared.techniques.reset();
+  }
+  scene::fit_models_to_view(scene, width_px, height_px);
+  return scene;
+}
+
 }  // namespace
 
 PreparedScene prepare_scene(const scene::Scene& scene, const std::vector<npr::Style>& styles) {
@@ -68,7 +82,7 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
 
 Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<npr::Style> styles,
                    PreparedScene prepared)
-    : scene_(std::move(scene)),
+    : scene_(fitted_to_view(std::move(scene), width_px, height_px, prepared)),
       technique_preparation_(std::move(prepared.techniques)),
       styles_(std::move(styles)),
       targets_(width_px, height_px),

@@ -17,6 +17,7 @@
 #include "frame/frame_settings.h"
 #include "scene/scene_controls.h"
 #include "image/image_files.h"
+#include "scene/model_detail.h"
 #include "scene/scene.h"
 
 namespace hatchlight::app {
@@ -164,6 +165,7 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"devices", devices_field()},
       {"platform", std::string(exhibit_.display->name())},
       {"scene", shown_scene_},
+      {"triangles", scene::triangles_field(exhibit_.renderer->scene())},  // drawn/loaded
       {"scene_loading", scene_load_ ? scene_load_->scene_name() : "none"},
       {"attract", attract_.drifting()             ? "drifting"
                   : attract_.settings().enabled() ? "waiting"

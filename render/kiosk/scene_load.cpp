@@ -11,6 +11,7 @@
 #include "control/util/monotonic_clock.h"
 #include "kiosk/exhibit.h"
 #include "npr/style_file.h"
+#include "scene/model_detail.h"
 #include "scene/scene_controls.h"
 
 namespace hatchlight::app {
@@ -25,8 +26,11 @@ SceneLoad::SceneLoad(std::string scene_name, std::vector<std::string> overrides,
     throw std::runtime_error(std::string("scene load: eventfd: ") + std::strerror(errno));
   }
   std::packaged_task<Read(const std::string&, const std::vector<std::string>&)> read_scene(
-      [](const std::string& name, const std::vector<std::string>& set) {
+      [width_px, height_px](const std::string& name, const std::vector<std::string>& set) {
         Read result{scene::load_scene_file(scene::resolve_scene_path(name)), {}, {}, {}};
+        // Models simplified to the screen's size here, off the frame loop, before the
+        // techniques' preparation reads their caster meshes.
+        scene::fit_models_to_view(result.scene, width_px, height_px);
         result.styles = npr::load_shipped_styles();
         result.controls =
             scene::initial_controls(result.scene, set, styled_controls(result.styles));

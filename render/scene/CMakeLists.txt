@@ -5,13 +5,20 @@ add_library(hl_scene STATIC mesh.cpp procedural.cpp scene.cpp scene_file.cpp sce
                             content_hash.cpp
                             mesh_topology.cpp mesh_repair.cpp mesh_normals.cpp
                             model_hatch_coordinates.cpp model_cache.cpp model_loading.cpp
-                            model_object.cpp)
+                            model_object.cpp detail_budget.cpp model_detail.cpp)
 # The import library stays in its backend file; without it a model is refused with the reason.
 if(HATCHLIGHT_HAVE_ASSIMP)
   target_sources(hl_scene PRIVATE model_import_assimp.cpp)
   target_link_libraries(hl_scene PRIVATE PkgConfig::ASSIMP)
 else()
   target_sources(hl_scene PRIVATE model_import_none.cpp)
+endif()
+# meshoptimizer stays in its backend file; without it imported models are drawn as loaded.
+if(HATCHLIGHT_HAVE_MESHOPTIMIZER)
+  target_sources(hl_scene PRIVATE mesh_simplify_meshopt.cpp)
+  target_link_libraries(hl_scene PRIVATE meshoptimizer::meshoptimizer)
+else()
+  target_sources(hl_scene PRIVATE mesh_simplify_none.cpp)
 endif()
 hatchlight_layer(hl_scene)
 # image: the model cache's atomic writes (image_files.h), the probes' PNG and .hdr decoding.

@@ -7,6 +7,7 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include "scene/mesh_simplify.h"
 #include "scene/model_hatch_coordinates.h"
 
 namespace hatchlight::scene {
@@ -94,7 +95,12 @@ void read_model_object(const util::TomlReader& fields, const std::string& scene_
   if (!prepared) fail(prepared.error());
   const CachedModel& model = prepared.value().model;
   PlacedModel placed = place_model(model.mesh, placement, scale);
-  if (std::optional<std::string> over = totals.add(counted, size_of(placed.mesh))) fail(*over);
+  // A model is fitted to the view later (model_detail.h), where the caps apply to what is drawn.
+  const std::optional<std::string> over =
+      mesh_simplification_available()
+          ? totals.add_loaded_model(counted, placed.mesh.indices.size() / 3)
+          : totals.add(counted, size_of(placed.mesh));
+  if (over) fail(*over);
   const std::string name = path.filename().string();
   spdlog::info("model {}: {}; {} triangles, {} in {:.0f} ms", name, describe_repair(model.repair),
                count_text(placed.mesh.indices.size() / 3),

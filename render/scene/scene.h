@@ -1,5 +1,7 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -100,6 +102,11 @@ struct SceneObject {
   // A model's (model_object.h): closed, manifold, holes; unknown for generated shapes.
   MeshTopology topology;
   std::optional<ModelSummary> imported;  // from a model file: its path and what was repaired
+  // A model fitted to the view (model_detail.h): `mesh` is then the drawn, simplified one,
+  // `caster_mesh` the coarser one its shadow is cast from (null: `mesh` casts), and
+  // `loaded_triangles` the file's count (0: `mesh` is as loaded).
+  std::shared_ptr<const Mesh> caster_mesh;
+  std::uint64_t loaded_triangles = 0;
 };
 
 // Mixed reality's camera plate: where its frames come from.
@@ -128,6 +135,9 @@ struct Scene {
   std::optional<PlateSource> plate;    // the [mixed] table: what mode=mixed composites over
   // [environment]: light from a probe, if the scene has one
   std::optional<Environment> environment;
+
+  // The render size its models were fitted to (model_detail.h); none: drawn as loaded.
+  std::optional<glm::ivec2> detail_px;
 
   Aabb bounds(bool casters, bool receivers) const;  // world space, objects matching either flag
 };

@@ -39,4 +39,17 @@ std::optional<std::string> SceneTotals::add(std::string_view object, const MeshS
   return std::nullopt;
 }
 
+std::optional<std::string> SceneTotals::add_loaded_model(std::string_view object,
+                                                         std::uint64_t triangles) {
+  if (loaded_model_triangles_ + triangles > kMaxSceneLoadedModelTriangles) {
+    return fmt::format(
+        "the scene's model files would have {} triangles; at most {} before they are simplified "
+        "({}: {})",
+        count_text(loaded_model_triangles_ + triangles), count_text(kMaxSceneLoadedModelTriangles),
+        object, count_text(triangles));
+  }
+  loaded_model_triangles_ += triangles;
+  return std::nullopt;
+}
+
 }  // namespace hatchlight::scene

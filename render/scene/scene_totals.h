@@ -29,6 +29,11 @@ inline constexpr std::uint64_t kMaxSceneVertices = std::uint64_t(1) << 20;
 // counts allow together (44 MiB). Past it the scene is refused.
 inline constexpr std::uint64_t kMaxSceneMeshBytes = std::uint64_t(32) << 20;
 
+// 2^22 (the import's own cap on one file): what model files bring before they are fitted to the
+// view (model_detail.h), which is held until then; the caps above apply to what is drawn.
+// Without a simplifier (meshoptimizer) models count as drawn, against the caps above.
+inline constexpr std::uint64_t kMaxSceneLoadedModelTriangles = std::uint64_t(1) << 22;
+
 // "1 048 576": a count for a message, exact (near a cap, rounded figures would read equal).
 std::string count_text(std::uint64_t count);
 
@@ -39,10 +44,13 @@ class SceneTotals {
   // "the scene would have 1 572 864 triangles; at most 1 048 576 across all objects (object[3]
   // sphere: 1 048 576)".
   std::optional<std::string> add(std::string_view object, const MeshSize& size);
+  // A model file's mesh, to be fitted to the view: against kMaxSceneLoadedModelTriangles.
+  std::optional<std::string> add_loaded_model(std::string_view object, std::uint64_t triangles);
   const MeshSize& total() const { return total_; }
 
  private:
   MeshSize total_;
+  std::uint64_t loaded_model_triangles_ = 0;
 };
 
 }  // namespace hatchlight::scene

@@ -14,15 +14,17 @@ std::vector<VolumeCaster> volume_casters(const scene::Scene& scene) {
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const scene::SceneObject& object = scene.objects[i];
     if (!object.casts_shadow) continue;
+    // An imported model casts from its coarser caster mesh (scene/model_detail.h).
+    const scene::Mesh& mesh = object.caster_mesh ? *object.caster_mesh : object.mesh;
     std::vector<glm::vec3> positions;
-    positions.reserve(object.mesh.vertices.size());
-    for (const scene::Vertex& v : object.mesh.vertices) positions.push_back(v.position_m);
-    const float diagonal_m = glm::distance(object.mesh.bounds_min(), object.mesh.bounds_max());
-    EdgeAdjacency adjacency(positions, object.mesh.indices, kWeldToleranceFraction * diagonal_m);
+    positions.reserve(mesh.vertices.size());
+    for (const scene::Vertex& v : mesh.vertices) positions.push_back(v.position_m);
+    const float diagonal_m = glm::distance(mesh.bounds_min(), mesh.bounds_max());
+    EdgeAdjacency adjacency(positions, mesh.indices, kWeldToleranceFraction * diagonal_m);
     const scene::Aabb world =
-        scene::transform_bounds({object.mesh.bounds_min(), object.mesh.bounds_max()}, object.model);
-    casters.push_back(VolumeCaster{int(i), object.model, std::move(positions), std::move(adjacency),
-                                   world.centre(), world.radius_m()});
+        scene::transform_bounds({mesh.bounds_min(), mesh.bounds_max()}, object.model);
+    casters.push_back(VolumeCaster{int(i), object.model, std::move(positions), mesh.indices,
+                                   std::move(adjacency), world.centre(), world.radius_m()});
   }
   return casters;
 }

@@ -2,6 +2,7 @@
 // What the volume technique keeps of each shadow caster, made once per scene from its meshes.
 // CPU only (no GL): the edge adjacency of a 2^20-triangle mesh takes seconds, so a scene load
 // makes it on its worker thread (scene_preparation.h) and the frame loop never waits for it.
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -12,9 +13,12 @@
 namespace hatchlight::shadows {
 
 struct VolumeCaster {
-  int object_index = 0;  // in the scene; its mesh's indices are the volume's caps
+  int object_index = 0;  // in the scene
   glm::mat4 model{1.0f};
-  std::vector<glm::vec3> positions;  // the mesh's own, unwelded
+  // The casting mesh's (an imported model's caster mesh, else its mesh), unwelded; its
+  // triangles are the volume's caps.
+  std::vector<glm::vec3> positions;
+  std::vector<uint32_t> indices;
   EdgeAdjacency adjacency;
   glm::vec3 centre_m{0.0f};  // world-space bounding sphere, for the z-pass/z-fail choice
   float radius_m = 0.0f;

@@ -148,8 +148,7 @@ void ShadowVolumeTechnique::render_visibility(const view::FrameView& view,
                         near_clip.may_intersect(caster.centre_m, caster.radius_m));
     const glm::vec4 light_model = glm::inverse(caster.model) * light_world;
     const GLint first = GLint(volume_vertex_data_.size());
-    const std::vector<uint32_t>& indices = view.scene->objects[caster.object_index].mesh.indices;
-    append_shadow_volume({&caster.adjacency, &caster.positions, &indices}, light_model, zfail,
+    append_shadow_volume({&caster.adjacency, &caster.positions, &caster.indices}, light_model, zfail,
                          weights_, silhouette_, volume_vertex_data_);
     const GLsizei count = GLsizei(volume_vertex_data_.size()) - first;
     if (count > 0) ranges_.push_back({&caster, first, count, zfail});

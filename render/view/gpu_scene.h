@@ -1,5 +1,6 @@
 #pragma once
 // The scene's meshes on the GPU: one vertex array per object, uploaded once at load.
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -44,20 +45,28 @@ class GpuScene {
         continue;
       }
       bind_object(mesh.object);
-      glBindVertexArray(mesh.vertex_array.get());
-      glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+      // Shadow casters draw a model's coarser caster mesh where it has one.
+      const MeshBuffers& buffers =
+          set == DrawSet::Casters && mesh.caster ? *mesh.caster : mesh.drawn;
+      glBindVertexArray(buffers.vertex_array.get());
+      glDrawElements(GL_TRIANGLES, buffers.index_count, GL_UNSIGNED_INT, nullptr);
     }
     glBindVertexArray(0);
   }
 
-  size_t triangle_count() const;
+  size_t triangle_count() const;  // drawn (the G-buffer's)
 
  private:
-  struct GpuMesh {
+  struct MeshBuffers {
     gl::VertexArray vertex_array;
     gl::Buffer vertices;
     gl::Buffer indices;
     GLsizei index_count = 0;
+  };
+  static MeshBuffers upload(const scene::Mesh& mesh);
+  struct GpuMesh {
+    MeshBuffers drawn;
+    std::optional<MeshBuffers> caster;  // an imported model's (scene::SceneObject::caster_mesh)
     DrawnObject object;
   };
   std::vector<GpuMesh> meshes_;

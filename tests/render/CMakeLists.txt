@@ -59,3 +59,6 @@ hatchlight_add_render_test(test_environment_render look_test_support.cpp environ
 # Model files (issue 14): the shared real meshes drawn by the default technique, 320x180.
 hatchlight_add_render_test(test_model_render model_render_test.cpp)
 target_link_libraries(test_model_render PRIVATE hl_reference)
+# A 1.6-million-triangle scan simplified to fit the totals, shadowing through its caster mesh.
+hatchlight_add_render_test(test_model_detail_render model_detail_render_test.cpp)
+target_link_libraries(test_model_detail_render PRIVATE hl_reference)

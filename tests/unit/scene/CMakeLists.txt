@@ -12,3 +12,4 @@ hatchlight_add_gtest(test_model_import SOURCES model_import_test.cpp LIBS hl_sce
 hatchlight_add_gtest(test_mesh_repair SOURCES mesh_repair_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_model_scene SOURCES model_scene_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_model_cache SOURCES model_cache_test.cpp LIBS hl_scene)
+hatchlight_add_gtest(test_model_detail SOURCES model_detail_test.cpp LIBS hl_scene)

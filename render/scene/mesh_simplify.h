@@ -1,0 +1,35 @@
+#pragma once
+// Fewer triangles for an imported model, and its triangles in the order the GPU's caches like:
+// the one interface to meshoptimizer (in mesh_simplify_meshopt.cpp only). Without it
+// (mesh_simplify_none.cpp) meshes are kept as they are.
+#include <cstdint>
+
+#include "scene/mesh.h"
+
+namespace hatchlight::scene {
+
+bool mesh_simplification_available();
+
+struct SimplifiedMesh {
+  Mesh mesh;
+  // The simplifier's estimate of its deviation (the mesh's units), scaled to what it measured at
+  // most; <= the bound asked for.
+  double error = 0.0;
+};
+
+// Collapses edges until `target_triangles` or until the surface would leave `max_error` (the
+// mesh's units) of the input's, whichever comes first. Open borders are locked, so a scan's
+// holes stay where they are; crease seams (vertices split by normal) stay sharp. Unused
+// vertices are dropped.
+SimplifiedMesh simplify_mesh(const Mesh& mesh, std::uint64_t target_triangles, double max_error);
+
+// A shadow caster: positions only, welded (normals are area-weighted from the welded faces, so
+// creases do not split it), simplified as above, then moved `inset` along minus its normals so
+// it lies inside the drawn surface and never shadows a lit face of it.
+SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles, double max_error,
+                               double inset);
+
+// Vertex cache, then overdraw (within 5% of the cache's best), then vertex fetch order.
+void optimize_vertex_order(Mesh& mesh);
+
+}  // namespace hatchlight::scene
