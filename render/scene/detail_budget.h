@@ -18,9 +18,10 @@ inline constexpr std::uint64_t kMinDrawnTriangles = 64;
 // the same pixels as the full-resolution model's.
 inline constexpr double kDrawnErrorPx = 0.5;
 // The shadow caster (light depth pass, volumes' silhouettes) stays within one pixel of the file's
-// surface, and is pulled inwards by that bound so it never pokes out of the drawn surface (no
-// self-shadowing of lit faces): a shadow edge moves by at most 2 px, times the shadow's
-// magnification (receiver's distance from the light over the caster's).
+// surface: a shadow edge moves by at most 1 px times the shadow's magnification (receiver's
+// distance from the light over the caster's). The render tests hold a shadow to 2 % of its
+// receiver's pixels on the other side of 0.5 from the exact reference; a 1.6-million-triangle
+// scan's caster measures 0.05 % there (tests/render/model_detail_render_test.cpp).
 inline constexpr double kCasterErrorPx = 1.0;
 // The caster has at most this share of the drawn triangles.
 inline constexpr double kCasterTriangleShare = 0.25;

@@ -23,11 +23,11 @@ struct SimplifiedMesh {
 // vertices are dropped.
 SimplifiedMesh simplify_mesh(const Mesh& mesh, std::uint64_t target_triangles, double max_error);
 
-// A shadow caster: positions only, welded (normals are area-weighted from the welded faces, so
-// creases do not split it), simplified as above, then moved `inset` along minus its normals so
-// it lies inside the drawn surface and never shadows a lit face of it.
-SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles, double max_error,
-                               double inset);
+// A shadow caster: positions only, welded (so a crease's split vertices do not open it and it
+// simplifies across them), simplified as above; normals area-weighted from its faces. It is
+// not pulled inwards: an inset measured worse (a lit band along the terminator) than the
+// deviation itself (tests/render/model_detail_render_test.cpp).
+SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles, double max_error);
 
 // Vertex cache, then overdraw (within 5% of the cache's best), then vertex fetch order.
 void optimize_vertex_order(Mesh& mesh);

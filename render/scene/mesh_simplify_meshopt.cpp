@@ -36,8 +36,8 @@ SimplifiedMesh simplified(const Mesh& mesh, std::uint64_t target_triangles, doub
     out.mesh.indices = mesh.indices;
     return out;
   }
-  const float scale = meshopt_simplifyScale(positions_of(mesh), mesh.vertices.size(),
-                                            sizeof(Vertex));
+  const float scale =
+      meshopt_simplifyScale(positions_of(mesh), mesh.vertices.size(), sizeof(Vertex));
   const float relative_error =
       scale > 0.0f ? float(kSimplifierErrorShare * max_error / scale) : 0.0f;
   out.mesh.indices.resize(mesh.indices.size());
@@ -60,8 +60,7 @@ SimplifiedMesh simplify_mesh(const Mesh& mesh, std::uint64_t target_triangles, d
   return simplified(mesh, target_triangles, max_error);
 }
 
-SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles, double max_error,
-                               double inset) {
+SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles, double max_error) {
   // Welded by position alone: a crease's split vertices become one, so the caster is closed
   // where the model is and simplifies across its seams.
   Mesh welded;
@@ -73,9 +72,9 @@ SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles,
                       glm::vec2(0.0f)};
     }
     std::vector<unsigned int> remap(positions.size());
-    const size_t unique = meshopt_generateVertexRemap(remap.data(), mesh.indices.data(),
-                                                      mesh.indices.size(), positions.data(),
-                                                      positions.size(), sizeof(Vertex));
+    const size_t unique =
+        meshopt_generateVertexRemap(remap.data(), mesh.indices.data(), mesh.indices.size(),
+                                    positions.data(), positions.size(), sizeof(Vertex));
     welded.vertices.resize(unique);
     welded.indices.resize(mesh.indices.size());
     meshopt_remapVertexBuffer(welded.vertices.data(), positions.data(), positions.size(),
@@ -95,7 +94,6 @@ SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles,
   for (Vertex& vertex : vertices) {
     const float length = glm::length(vertex.normal);
     vertex.normal = length > 0.0f ? vertex.normal / length : glm::vec3(0.0f);
-    vertex.position_m -= float(inset) * vertex.normal;
   }
   return out;
 }

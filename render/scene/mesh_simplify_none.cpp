@@ -6,9 +6,7 @@ bool mesh_simplification_available() { return false; }
 
 SimplifiedMesh simplify_mesh(const Mesh& mesh, std::uint64_t, double) { return {mesh, 0.0}; }
 
-SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t, double, double) {
-  return {mesh, 0.0};
-}
+SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t, double) { return {mesh, 0.0}; }
 
 void optimize_vertex_order(Mesh&) {}
 

@@ -20,21 +20,25 @@ double largest_scale(const glm::mat4& model) {
 
 void fit_object(SceneObject& object, const Camera& camera, int width_px, int height_px) {
   const auto start = std::chrono::steady_clock::now();
-  const Aabb world = transform_bounds({object.mesh.bounds_min(), object.mesh.bounds_max()},
-                                      object.model);
+  const Aabb world =
+      transform_bounds({object.mesh.bounds_min(), object.mesh.bounds_max()}, object.model);
   const DetailTarget target =
       detail_target(screen_coverage(world, camera, width_px, height_px), camera, height_px);
   const double per_unit = largest_scale(object.model);
   const double to_mesh = per_unit > 0.0 ? 1.0 / per_unit : 0.0;
   const std::uint64_t loaded = object.mesh.indices.size() / 3;
-  SimplifiedMesh drawn = simplify_mesh(object.mesh, target.drawn_triangles,
-                                       target.drawn_error_m * to_mesh);
+  SimplifiedMesh drawn =
+      simplify_mesh(object.mesh, target.drawn_triangles, target.drawn_error_m * to_mesh);
   optimize_vertex_order(drawn.mesh);
   // The caster is made from the drawn mesh: what is left of its bound after the drawn one's
   // error keeps it within caster_error_m of the file's surface.
   const double caster_error = std::max(0.0, target.caster_error_m * to_mesh - drawn.error);
-  SimplifiedMesh caster = simplify_caster(drawn.mesh, target.caster_triangles, caster_error,
-                                          target.caster_error_m * to_mesh);
+  // Coarser than what is drawn, also where the file is already below the drawn budget.
+  const std::uint64_t caster_triangles = std::max(
+      kMinDrawnTriangles,
+      std::min(target.caster_triangles,
+               std::uint64_t(double(drawn.mesh.indices.size() / 3) * kCasterTriangleShare)));
+  SimplifiedMesh caster = simplify_caster(drawn.mesh, caster_triangles, caster_error);
   optimize_vertex_order(caster.mesh);
   spdlog::info(
       "model {}: {} of {} triangles drawn (budget {}, within {:.2g} m), {} in its shadow caster; "

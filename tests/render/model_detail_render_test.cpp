@@ -19,7 +19,9 @@
 #include "reference/scene_view.h"
 #include "reference/visibility_image.h"
 #include "render_test_support.h"
+#include "frame/pass_invalidation.h"
 #include "scene/model_detail.h"
+#include "scene/scene_controls.h"
 #include "scene/scene_totals.h"
 
 namespace hatchlight::testing {
@@ -27,7 +29,7 @@ namespace {
 
 constexpr int kScanWidth = 320;
 constexpr int kScanHeight = 180;
-constexpr int kScanFloorId = 1, kScanModelId = 2;  // object i has id i + 1
+constexpr int kScanFloorId = 1, kScanModelId = 2;    // object i has id i + 1
 constexpr int kScanRings = 801, kScanAround = 1000;  // 2 · 1000 · 800 = 1 600 000 triangles
 
 template <class T>
@@ -88,7 +90,7 @@ class DenseScan : public ::testing::Test {
            "[[object]]\nname = \"floor\"\nmesh = \"plane\"\nsize_x_m = 4.0\nsize_z_m = 4.0\n"
            "casts_shadow = false\n\n"
            "[[object]]\nname = \"scan\"\nmodel = \"scan.ply\"\nfit_size_m = 1.0\n"
-           "rest_on_floor = true\nreceives_shadow = false\n";
+           "rest_on_floor = true\n";
   }
   static void TearDownTestSuite() {
     ::unsetenv("HATCHLIGHT_CACHE_DIR");
@@ -103,22 +105,32 @@ class DenseScan : public ::testing::Test {
 };
 
 // Share of floor pixels whose side of 0.5 differs from the reference's.
-double floor_mismatch(app::Exhibit& exhibit, const std::vector<float>& exact,
-                      std::size_t& shadowed) {
+struct Mismatch {
+  double floor = 1.0;  // the scan's shadow on the floor
+  double scan = 1.0;   // its shadow on itself, where the caster's deviation shows most
+};
+Mismatch mismatch_against(app::Exhibit& exhibit, const std::vector<float>& exact,
+                          std::size_t& shadowed) {
   exhibit.renderer->render(exhibit.controls);
   const std::vector<int> ids = exhibit.renderer->read_object_ids();
   const std::vector<float> rendered = exhibit.renderer->read_visibility();
-  std::size_t compared = 0, differ = 0, model_px = 0;
+  std::size_t compared[3] = {}, differ[3] = {};
   shadowed = 0;
   for (std::size_t p = 0; p < exact.size(); ++p) {
-    model_px += ids[p] == kScanModelId;
-    if (ids[p] != kScanFloorId || exact[p] < 0.0f || rendered[p] < 0.0f) continue;
-    ++compared;
-    shadowed += exact[p] < 0.5f;
-    differ += (rendered[p] < 0.5f) != (exact[p] < 0.5f);
+    const int id = ids[p];
+    if ((id != kScanFloorId && id != kScanModelId) || exact[p] < 0.0f || rendered[p] < 0.0f) {
+      continue;
+    }
+    ++compared[id];
+    shadowed += id == kScanFloorId && exact[p] < 0.5f;
+    differ[id] += (rendered[p] < 0.5f) != (exact[p] < 0.5f);
   }
-  EXPECT_GT(model_px, std::size_t(kScanWidth * kScanHeight / 20)) << "the scan is drawn";
-  return compared > 0 ? double(differ) / double(compared) : 1.0;
+  EXPECT_GT(compared[kScanModelId], std::size_t(kScanWidth * kScanHeight / 20))
+      << "the scan is drawn";
+  auto share = [&](int id) {
+    return compared[id] > 0 ? double(differ[id]) / double(compared[id]) : 1.0;
+  };
+  return {share(kScanFloorId), share(kScanModelId)};
 }
 
 TEST_F(DenseScan, IsSimplifiedToFitAndShadowsThroughItsCaster) {
@@ -128,22 +140,31 @@ TEST_F(DenseScan, IsSimplifiedToFitAndShadowsThroughItsCaster) {
       << "the reference keeps the full resolution";
   const std::vector<float> exact =
       reference::render_visibility(view.scene, view.camera, view.light, {});
+  app::Exhibit exhibit = open_test_exhibit(scene(), kScanWidth, kScanHeight, {"technique=pcf"});
+  const scene::Scene& drawn = exhibit.renderer->scene();
+  const scene::SceneTriangles triangles = scene::scene_triangles(drawn);
+  EXPECT_GE(triangles.loaded, 1'500'000u);
+  EXPECT_LE(triangles.drawn, scene::kMaxSceneTriangles);
+  ASSERT_TRUE(drawn.objects[1].caster_mesh) << "the scan casts from its caster mesh";
+  const std::size_t caster_triangles = drawn.objects[1].caster_mesh->indices.size() / 3;
+  EXPECT_LT(caster_triangles, drawn.objects[1].mesh.indices.size() / 3);
   for (const char* technique : {"technique=pcf", "technique=volume"}) {
-    app::Exhibit exhibit = open_test_exhibit(scene(), kScanWidth, kScanHeight, {technique});
-    const scene::Scene& drawn = exhibit.renderer->scene();
-    const scene::SceneTriangles triangles = scene::scene_triangles(drawn);
-    EXPECT_GE(triangles.loaded, 1'500'000u);
-    EXPECT_LE(triangles.drawn, scene::kMaxSceneTriangles);
-    ASSERT_TRUE(drawn.objects[1].caster_mesh) << "the scan casts from its caster mesh";
-    const std::size_t caster_triangles = drawn.objects[1].caster_mesh->indices.size() / 3;
-    EXPECT_LT(caster_triangles, drawn.objects[1].mesh.indices.size() / 3);
+    const control::ChangeSet changes = scene::apply_tokens(exhibit.controls, {technique}, "test");
+    exhibit.renderer->invalidate(frame::passes_invalidated_by(changes));
     std::size_t shadowed = 0;
-    const double mismatch = floor_mismatch(exhibit, exact, shadowed);
-    std::printf("%s: triangles=%s, caster %zu; %zu floor px shadowed, %.3f %% mismatched\n",
-                technique, scene::triangles_field(drawn).c_str(), caster_triangles, shadowed,
-                100.0 * mismatch);
+    const Mismatch mismatch = mismatch_against(exhibit, exact, shadowed);
+    std::printf(
+        "%s: triangles=%s, caster %zu; %zu floor px shadowed; mismatched: floor %.3f %%, scan "
+        "%.3f %%\n",
+        technique, scene::triangles_field(drawn).c_str(), caster_triangles, shadowed,
+        100.0 * mismatch.floor, 100.0 * mismatch.scan);
+    EXPECT_EQ(exhibit.renderer->active_technique(), std::string(technique).substr(10));
     EXPECT_GT(shadowed, 500u) << "the scan's shadow is on the floor in view";
-    EXPECT_LT(mismatch, 0.02);
+    EXPECT_LT(mismatch.floor, 0.02);
+    // The scan's shadow on itself differs most near the terminator, by the technique's own
+    // bias: 4.5 % (pcf) and 1.6 % (volume) with the drawn mesh casting; the caster adds 0.1 and
+    // 0.8 points (measured on llvmpipe).
+    EXPECT_LT(mismatch.scan, 0.06);
   }
 }
 

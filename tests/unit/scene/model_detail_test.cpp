@@ -120,8 +120,7 @@ double max_deviation(const Mesh& original, const Mesh& simplified, size_t sample
 
 // Edges used by one triangle only, as position pairs.
 size_t border_edges(const Mesh& mesh) {
-  std::map<std::pair<glm::vec3, glm::vec3>, int,
-           decltype([](const auto& x, const auto& y) {
+  std::map<std::pair<glm::vec3, glm::vec3>, int, decltype([](const auto& x, const auto& y) {
              auto key = [](const glm::vec3& v) { return std::tuple(v.x, v.y, v.z); };
              return std::tuple(key(x.first), key(x.second)) <
                     std::tuple(key(y.first), key(y.second));
@@ -137,7 +136,8 @@ size_t border_edges(const Mesh& mesh) {
                      mesh.vertices[mesh.indices[t + (k + 1) % 3]].position_m)];
     }
   }
-  return size_t(std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
+  return size_t(
+      std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
 }
 
 class Simplification : public ::testing::Test {
@@ -178,14 +178,15 @@ TEST_F(Simplification, OpenMeshKeepsItsBorder) {
   EXPECT_GT(border_edges(bowl), 0u);
 }
 
-TEST_F(Simplification, CasterIsCoarserWeldedAndInside) {
+TEST_F(Simplification, CasterIsCoarserAndWelded) {
   const Mesh dense = mesh_of(closed_sphere(150, 200));
-  SimplifiedMesh caster = simplify_caster(dense, 800, 0.1, 0.01);
+  SimplifiedMesh caster = simplify_caster(dense, 800, 0.1);
   EXPECT_LE(caster.mesh.indices.size() / 3, 800u);
   EXPECT_EQ(border_edges(caster.mesh), 0u) << "welded: closed like the sphere";
-  for (const Vertex& v : caster.mesh.vertices) {  // the sphere's own, pulled in by the inset
-    EXPECT_LE(glm::length(v.position_m), 1.0f - 0.009f);
-    EXPECT_GE(glm::length(v.position_m), 1.0f - 0.011f);
+  EXPECT_LE(max_deviation(dense, caster.mesh), 0.1);
+  for (const Vertex& v : caster.mesh.vertices) {  // the sphere's own vertices, outward normals
+    EXPECT_NEAR(glm::length(v.position_m), 1.0f, 1e-5f);
+    EXPECT_GT(glm::dot(v.normal, v.position_m), 0.9f);
   }
 }
 

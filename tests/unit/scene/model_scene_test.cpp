@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "model_test_files.h"
+#include "scene/mesh_simplify.h"
+#include "scene/model_detail.h"
 #include "scene/model_import.h"
 #include "scene/scene.h"
 
@@ -133,21 +135,27 @@ TEST_F(ModelScene, MissingTruncatedAndCorruptFiles) {
   EXPECT_NE(error_for("model.txt").find("expected .gltf"), std::string::npos);
 }
 
-// The totals apply to a model once its triangles are known: a full scene refuses one more.
-TEST_F(ModelScene, SceneTotalsApplyAfterTheImport) {
+// The totals apply to what is drawn: a model once it is fitted to the view (model_detail.h);
+// without a simplifier, once its triangles are known. A full scene refuses one more.
+TEST_F(ModelScene, SceneTotalsApplyToWhatIsDrawn) {
   test::write_binary_stl(folder_.file("ball.stl"), test::uv_sphere(4, 6));
   const std::string path = folder_.file("full.toml");
   test::write_text(path,
                    "[camera]\neye_m = [0, 1, 5]\n\n[[object]]\nmesh = \"sphere\"\n"
                    "segments_around = 1024\nrings = 512\n\n[[object]]\nmodel = \"ball.stl\"\n");
   try {
-    load_scene_file(path);
+    if (mesh_simplification_available()) {
+      Scene scene = load_scene_file(path);
+      fit_models_to_view(scene, 320, 180);
+    } else {
+      load_scene_file(path);
+    }
     ADD_FAILURE() << "a scene over the totals loaded";
   } catch (const SceneError& error) {
-    EXPECT_NE(std::string(error.what())
-                  .find(":10: object[1].model: ball.stl: the scene would have 1 048 6"),
-              std::string::npos)
-        << error.what();
+    const std::string where = mesh_simplification_available()
+                                  ? "full.toml: drawn at 320x180, the scene would have 1 048 6"
+                                  : ":10: object[1].model: ball.stl: the scene would have 1 048 6";
+    EXPECT_NE(std::string(error.what()).find(where), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("triangles; at most 1 048 576"), std::string::npos);
   }
 }
