@@ -42,6 +42,8 @@ wait "$set_pid" || fail "set scene= failed: $(cat "$work/set.err")"
 [[ $(cat "$work/set.out") == "scene=$heavy" ]] || fail "set scene= answered '$(cat "$work/set.out")'"
 status=$(ctl status)
 [[ $(field scene "$status") == "$heavy" ]] || fail "scene not shown: $(tr '\n' ' ' <<<"$status")"
+# Drawn/loaded: six one-triangle objects, no model to simplify.
+[[ $(field triangles "$status") == 6/6 ]] || fail "status triangles=$(field triangles "$status")"
 [[ $(ctl get light.elevation) == light.elevation=20 ]] || fail "the set's other pair was not carried over"
 kill -TERM "$inputd_pid" 2>/dev/null || true; wait "$inputd_pid" 2>/dev/null || true
 inputd_pid=""

@@ -15,6 +15,7 @@
 #include "model_test_files.h"
 #include "scene/detail_budget.h"
 #include "scene/mesh_simplify.h"
+#include "scene/model_detail.h"
 #include "scene/model_loading.h"
 
 namespace hatchlight::scene {
@@ -64,6 +65,17 @@ test::TestTriangles closed_sphere(int rings, int around) {
     }
   }
   return sphere;
+}
+
+Mesh mesh_of(const test::TestTriangles& triangles);
+
+TEST(DetailBudget, TrianglesFieldIsDrawnOverLoaded) {
+  Scene scene;
+  scene.objects.resize(2);
+  scene.objects[0].mesh.indices.resize(3 * 12);   // a shape: drawn as loaded
+  scene.objects[1].mesh.indices.resize(3 * 100);  // a model fitted from 5000
+  scene.objects[1].loaded_triangles = 5000;
+  EXPECT_EQ(triangles_field(scene), "112/5012");
 }
 
 Mesh mesh_of(const test::TestTriangles& triangles) {

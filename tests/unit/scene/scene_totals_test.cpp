@@ -74,6 +74,19 @@ TEST(SceneTotals, AddsUpToEachCapAndRefusesPastIt) {
       << *refused;
 }
 
+TEST(SceneTotals, ModelFilesAreCappedBeforeTheyAreFitted) {
+  SceneTotals totals;
+  EXPECT_FALSE(totals.add_loaded_model("object[0] scan", kMaxSceneLoadedModelTriangles - 10));
+  EXPECT_EQ(totals.total().triangles, 0u) << "the drawn totals are counted once fitted";
+  const std::optional<std::string> refused = totals.add_loaded_model("object[1] scan", 11);
+  ASSERT_TRUE(refused);
+  EXPECT_NE(refused->find("model files would have 4 194 305 triangles; at most 4 194 304 before "
+                          "they are simplified (object[1] scan: 11)"),
+            std::string::npos)
+      << *refused;
+  EXPECT_FALSE(totals.add_loaded_model("object[1] scan", 10));
+}
+
 TEST(SceneTotals, CountsReadExactly) {
   EXPECT_EQ(count_text(0), "0");
   EXPECT_EQ(count_text(999), "999");
