@@ -59,3 +59,13 @@ hatchlight_add_render_test(test_environment_render look_test_support.cpp environ
 # Model files (issue 14): the shared real meshes drawn by the default technique, 320x180.
 hatchlight_add_render_test(test_model_render model_render_test.cpp)
 target_link_libraries(test_model_render PRIVATE hl_reference)
+# A 1.6-million-triangle scan simplified to fit the totals, shadowing through its caster mesh.
+# About 12 s (writing, importing and ray casting 1.6 M triangles): labelled slow, so it runs once,
+# in the ordinary build (not under the sanitizers, no _gles30 twin: no GLES 3.1 path is in it).
+add_executable(test_model_detail_render model_detail_render_test.cpp)
+target_link_libraries(test_model_detail_render PRIVATE hl_render_test_support hl_reference
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_model_detail_render PRIVATE
+                           HATCHLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME test_model_detail_render COMMAND test_model_detail_render)
+set_tests_properties(test_model_detail_render PROPERTIES LABELS "render;slow")
