@@ -12,11 +12,8 @@
 #include "scene/billboard.h"
 #include "scene/environment.h"
 #include "scene/mesh.h"
-<<<<<<< HEAD
 #include "scene/mirror_face.h"
-=======
 #include "scene/model_summary.h"
->>>>>>> models
 #include "scene/projector.h"
 
 namespace hatchlight::scene {
@@ -96,16 +93,13 @@ struct SceneObject {
   bool glow = false;          // haloed when the glow.enabled control is on
   Sprite sprite = Sprite::None;  // a billboard's shape (alpha-tested), else None
   glm::vec2 sprite_hatch_per_uv{1.0f};
-<<<<<<< HEAD
   // A mirror (`reflect` > 0; planes, discs, boxes): the share of the scene mirrored in its faces
   // that its ink shows (scene/mirror_planes.h), and those faces in the object's own space.
   float reflect = 0.0f;
   std::vector<MirrorFace> mirror_faces;
-=======
   // A model's (model_object.h): closed, manifold, holes; unknown for generated shapes.
   MeshTopology topology;
   std::optional<ModelSummary> imported;  // from a model file: its path and what was repaired
->>>>>>> models
 };
 
 // Mixed reality's camera plate: where its frames come from.

@@ -10,11 +10,8 @@
 #include "control/vocabulary.h"
 #include "scene/environment_probe.h"
 #include "scene/gobo.h"
-<<<<<<< HEAD
 #include "scene/mirror_planes.h"
-=======
 #include "scene/model_object.h"
->>>>>>> models
 #include "scene/procedural.h"
 #include "scene/scene.h"
 #include "scene/scene_totals.h"
@@ -380,8 +377,7 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
     const toml::table* table = objects->get(i)->as_table();
     if (table == nullptr) top.fail(objects->get(i), "object", "expected a table");
     const TomlReader fields(path, "object[" + std::to_string(i) + "]", *table, util::kSceneWording);
-<<<<<<< HEAD
-    scene.objects.push_back(read_object(fields, i, scene.camera, totals));
+    scene.objects.push_back(read_object(fields, i, scene.camera, totals, path));
     // The camera is the scene's: the planes it sees the front of are known here.
     mirror_plane_count += object_mirror_planes(scene.objects.back(), i, scene.camera.eye_m).size();
     if (mirror_plane_count > kMaxMirrorPlanes) {
@@ -391,9 +387,6 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
                       "object brings the count to " +
                       std::to_string(mirror_plane_count) + ")");
     }
-=======
-    scene.objects.push_back(read_object(fields, i, scene.camera, totals, path));
->>>>>>> models
   }
   top.reject_unknown();
   if (environment) scene.environment = read_environment(*environment, path);

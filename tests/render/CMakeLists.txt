@@ -49,7 +49,6 @@ if(TARGET hl_tone_reproduction AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
 endif()
 # Rotation and mirror (render --rotation, --mirror): pixel-exact against unturned renders.
 hatchlight_add_render_test(test_display_transform display_transform_test.cpp)
-<<<<<<< HEAD
 # The environment probes of the shipped scenes (config/probes/), made by the project.
 if(HATCHLIGHT_HAVE_OPENCV_CORE AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
   add_executable(make_probes make_probes.cpp)
@@ -57,8 +56,6 @@ if(HATCHLIGHT_HAVE_OPENCV_CORE AND HATCHLIGHT_HAVE_OPENCV_IMGCODECS)
                         hatchlight::opencv_core)
 endif()
 hatchlight_add_render_test(test_environment_render look_test_support.cpp environment_test.cpp)
-=======
 # Model files (issue 14): the shared real meshes drawn by the default technique, 320x180.
 hatchlight_add_render_test(test_model_render model_render_test.cpp)
 target_link_libraries(test_model_render PRIVATE hl_reference)
->>>>>>> models
