@@ -19,7 +19,7 @@ hatchlight_layer(hl_display_options)
 target_link_libraries(hl_display_options PUBLIC CLI11::CLI11 hl_display_logic PRIVATE spdlog::spdlog)
 
 add_executable(hatchlight main.cpp render_command.cpp run_command.cpp bench_command.cpp
-                          prepare_command.cpp)
+                          prepare_command.cpp import_model_command.cpp)
 target_link_libraries(hatchlight PRIVATE hl_kiosk hl_display_options hl_ctl hl_reference_command
                       hl_scene_view_cli hl_bench hl_logging hl_build_version CLI11::CLI11)
 # build/render/hatchlight, where deploy/demo.sh and the README's commands find it.

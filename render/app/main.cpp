@@ -8,6 +8,7 @@
 #include "app/bench_command.h"
 #include "app/ctl_command.h"
 #include "app/export_command.h"
+#include "app/import_model_command.h"
 #include "app/prepare_command.h"
 #include "app/reference_command.h"
 #include "app/render_command.h"
@@ -15,6 +16,7 @@
 #include "control/util/build_version.h"
 #include "control/util/logging.h"
 #include "image/temporary_files.h"
+#include "scene/model_import_child.h"
 #ifdef HATCHLIGHT_HAVE_MR
 #include "mr/mr_detect_command.h"
 #endif
@@ -24,6 +26,10 @@ int main(int argc, char** argv) {
   hatchlight::util::start_logging("hatchlight", "%^%l%$ %v");
   // render --out, run --record, bench and the rest: no PATH.tmp-PID left by Ctrl-C or SIGTERM.
   hatchlight::image::remove_temporary_files_on_signal();
+  // Every model file is imported in a child process (scene/model_import_child.h): a file that
+  // crashes or hangs the import library ends the child, not the kiosk.
+  hatchlight::scene::set_model_import_isolation(
+      hatchlight::scene::isolation_for("/proc/self/exe", hatchlight::scene::ModelLimits{}));
   CLI::App app("hatchlight: real-time pen-and-ink shadows for exhibits");
   app.set_version_flag("--version", hatchlight::util::version_text("hatchlight"));
   app.require_subcommand(1);
@@ -35,6 +41,7 @@ int main(int argc, char** argv) {
   hatchlight::app::add_export_command(app);
   hatchlight::app::add_bench_command(app);
   hatchlight::app::add_prepare_command(app);
+  hatchlight::app::add_import_model_command(app);
 #ifdef HATCHLIGHT_HAVE_MR
   hatchlight::mr::add_mr_detect_command(app);
 #endif

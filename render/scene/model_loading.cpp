@@ -23,26 +23,11 @@ std::optional<CachedModel> read_cache(const std::string& cache_file, std::uint64
                                       const ModelLimits& limits) {
   std::error_code error;
   if (!std::filesystem::exists(cache_file, error)) return std::nullopt;
-  auto bytes = util::read_input_file(cache_file, kMaxCacheFileBytes, "a model cache file");
-  if (!bytes) {
-    spdlog::warn("ignoring the model cache: {}", bytes.error().describe());
-    return std::nullopt;
-  }
-  auto cached = decode_cached_model(bytes.value(), model_hash);
+  auto cached = read_prepared_model_file(cache_file, model_hash, limits);
   if (!cached) {
     spdlog::warn("ignoring model cache file {}: {}; preparing the model again", cache_file,
                  cached.error());
     return std::nullopt;
-  }
-  // The files it refers to (a glTF's buffers) must be as they were too.
-  for (std::size_t i = 1; i < cached.value().sources.size(); ++i) {
-    const ImportedSource& source = cached.value().sources[i];
-    auto source_bytes = util::read_input_file(source.path, limits.max_file_bytes, "a model part");
-    if (!source_bytes || content_hash(source_bytes.value()) != source.content_hash) {
-      spdlog::info("model cache file {}: {} has changed; preparing the model again", cache_file,
-                   source.path);
-      return std::nullopt;
-    }
   }
   return std::move(cached).value();
 }
@@ -58,6 +43,39 @@ void write_cache(const std::string& cache_file, const CachedModel& model) {
 }
 
 }  // namespace
+
+control::Result<CachedModel, std::string> read_prepared_model_file(const std::string& file,
+                                                                   std::uint64_t model_hash,
+                                                                   const ModelLimits& limits) {
+  auto bytes = util::read_input_file(file, kMaxCacheFileBytes, "a model cache file");
+  if (!bytes) return bytes.error().describe();
+  auto cached = decode_cached_model(bytes.value(), model_hash);
+  if (!cached) return cached.error();
+  // The files it refers to (a glTF's buffers) must be as they were too.
+  for (std::size_t i = 1; i < cached.value().sources.size(); ++i) {
+    const ImportedSource& source = cached.value().sources[i];
+    auto source_bytes = util::read_input_file(source.path, limits.max_file_bytes, "a model part");
+    if (!source_bytes || content_hash(source_bytes.value()) != source.content_hash) {
+      return source.path + " has changed";
+    }
+  }
+  return cached;
+}
+
+control::Result<CachedModel, std::string> prepare_model_in_process(const std::string& path,
+                                                                   const ModelLimits& limits) {
+  auto imported = import_model_file(path, limits);
+  if (!imported) return imported.error();
+  auto repaired = repair_mesh(imported.value());
+  if (!repaired) return repaired.error();
+  CachedModel model;
+  model.sources = std::move(imported.value().sources);
+  imported = ImportedModel();
+  model.repair = repaired.value().report;
+  model.mesh =
+      smooth_normals(repaired.value().positions, repaired.value().indices, kDefaultCreaseAngleDeg);
+  return model;
+}
 
 control::Result<PreparedModel, std::string> load_prepared_model(const std::string& path,
                                                                 const ModelLoadOptions& options) {
@@ -76,16 +94,16 @@ control::Result<PreparedModel, std::string> load_prepared_model(const std::strin
       return PreparedModel{std::move(*cached), true, seconds()};
     }
   }
-  auto imported = import_model_file(path, options.limits);
-  if (!imported) return imported.error();
-  auto repaired = repair_mesh(imported.value());
-  if (!repaired) return repaired.error();
+  if (options.isolation) {
+    auto isolated =
+        prepare_model_isolated(path, cache_file, model_hash, options.limits, *options.isolation);
+    if (!isolated) return isolated.error();
+    return PreparedModel{std::move(isolated).value(), false, seconds()};
+  }
+  auto model = prepare_model_in_process(path, options.limits);
+  if (!model) return model.error();
   PreparedModel prepared;
-  prepared.model.sources = std::move(imported.value().sources);
-  imported = ImportedModel();
-  prepared.model.repair = repaired.value().report;
-  prepared.model.mesh =
-      smooth_normals(repaired.value().positions, repaired.value().indices, kDefaultCreaseAngleDeg);
+  prepared.model = std::move(model).value();
   if (prepared.model.sources.empty() || prepared.model.sources.front().content_hash != model_hash) {
     // The file changed between the two reads: do not cache what may be a mix.
     prepared.model.sources.insert(prepared.model.sources.begin(), {path, 0, ~model_hash});

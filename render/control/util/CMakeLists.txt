@@ -1,7 +1,9 @@
 # hl_util: small pieces every layer may use: Result, file descriptors, the monotonic clock, and
 # SourceError, the error of every config and data file (file, line, field, message), and
 # read_input_file, the one way those files are opened (kind and size checked).
-add_library(hl_util unique_fd.cpp monotonic_clock.cpp source_error.cpp input_file.cpp)
+# child_process: untrusted work (a model's import) in a child process under limits.
+add_library(hl_util unique_fd.cpp monotonic_clock.cpp source_error.cpp input_file.cpp
+            child_process.cpp)
 hatchlight_layer(hl_util)
 
 # hl_toml: the one TOML reader of both programs (scene, style and settings files; inputd.toml).

@@ -10,3 +10,10 @@ hatchlight_add_gtest(control_room_test
 hatchlight_add_gtest(control_toml_reader_test SOURCES toml_reader_test.cpp LIBS hl_toml)
 hatchlight_add_gtest(control_input_file_test SOURCES input_file_test.cpp LIBS hl_util)
 hatchlight_add_gtest(control_logging_test SOURCES logging_test.cpp LIBS hl_logging)
+# A child that misbehaves on request, for the isolated model import's tests.
+add_executable(child_process_helper child_process_helper.cpp)
+target_link_libraries(child_process_helper PRIVATE hl_util)
+hatchlight_add_gtest(control_child_process_test SOURCES child_process_test.cpp LIBS hl_util)
+target_compile_definitions(control_child_process_test PRIVATE
+  CHILD_PROCESS_HELPER="$<TARGET_FILE:child_process_helper>")
+add_dependencies(control_child_process_test child_process_helper)

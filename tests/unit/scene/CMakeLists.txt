@@ -12,3 +12,10 @@ hatchlight_add_gtest(test_model_import SOURCES model_import_test.cpp LIBS hl_sce
 hatchlight_add_gtest(test_mesh_repair SOURCES mesh_repair_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_model_scene SOURCES model_scene_test.cpp LIBS hl_scene)
 hatchlight_add_gtest(test_model_cache SOURCES model_cache_test.cpp LIBS hl_scene)
+# The isolated import: the real `hatchlight import-model`, and a child that misbehaves.
+hatchlight_add_gtest(test_model_import_isolation SOURCES model_import_isolation_test.cpp
+                     LIBS hl_scene hl_util)
+target_compile_definitions(test_model_import_isolation PRIVATE
+  HATCHLIGHT_BINARY="$<TARGET_FILE:hatchlight>"
+  CHILD_PROCESS_HELPER="$<TARGET_FILE:child_process_helper>")
+add_dependencies(test_model_import_isolation hatchlight child_process_helper)
