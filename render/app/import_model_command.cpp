@@ -33,8 +33,8 @@ void add_import_model_command(CLI::App& app) {
   command->callback([options] {
     spdlog::set_level(spdlog::level::warn);  // the parent reads the error line from stderr
     const std::uint64_t hash = std::stoull(options->hash_hex, nullptr, 16);
-    if (int code = scene::run_model_import_child(options->file, options->out, hash,
-                                                 options->limits);
+    if (int code =
+            scene::run_model_import_child(options->file, options->out, hash, options->limits);
         code != 0) {
       throw CLI::RuntimeError(code);
     }

@@ -14,6 +14,7 @@
 #include "app/render_command.h"
 #include "app/run_command.h"
 #include "control/util/build_version.h"
+#include "control/util/child_process.h"
 #include "control/util/logging.h"
 #include "image/temporary_files.h"
 #include "scene/model_import_child.h"
@@ -22,6 +23,8 @@
 #endif
 
 int main(int argc, char** argv) {
+  // `import-model`, spawned by a parent hatchlight: its limits before its first allocation.
+  hatchlight::util::apply_child_limits_from_environment();
   // Logs go to stderr (the journal, under systemd); stdout carries results only.
   hatchlight::util::start_logging("hatchlight", "%^%l%$ %v");
   // render --out, run --record, bench and the rest: no PATH.tmp-PID left by Ctrl-C or SIGTERM.

@@ -54,8 +54,8 @@ class PrivateFolder {
 ModelImportIsolation isolation_for(const std::string& executable, const ModelLimits& limits) {
   ModelImportIsolation isolation;
   isolation.executable = executable;
-  isolation.limits.address_space_bytes =
-      std::max<std::uint64_t>(std::uint64_t(2) << 30, 3 * (limits.max_file_bytes + limits.max_bytes));
+  isolation.limits.address_space_bytes = std::max<std::uint64_t>(
+      std::uint64_t(2) << 30, 3 * (limits.max_file_bytes + limits.max_bytes));
   return isolation;
 }
 

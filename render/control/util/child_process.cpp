@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "control/util/unique_fd.h"
@@ -71,18 +72,33 @@ struct SpawnSetup {
   }
 };
 
-void apply_limits(pid_t pid, const ChildLimits& limits) {
-  // The child is this project's own program: it reaches the untrusted file only after its
-  // arguments are parsed, long after these land.
-  if (limits.address_space_bytes > 0 && !kSanitizerBuild) {
-    const rlimit address_space{limits.address_space_bytes, limits.address_space_bytes};
+constexpr const char* kLimitsVariable = "HATCHLIGHT_CHILD_LIMITS";
+
+// pid 0: this process.
+void apply_limits(pid_t pid, std::uint64_t address_space_bytes, std::uint32_t cpu_s) {
+  if (address_space_bytes > 0 && !kSanitizerBuild) {
+    const rlimit address_space{address_space_bytes, address_space_bytes};
     ::prlimit(pid, RLIMIT_AS, &address_space, nullptr);
   }
-  if (limits.cpu_s > 0) {
+  if (cpu_s > 0) {
     // SIGXCPU at the soft limit, SIGKILL a second later should it be caught.
-    const rlimit cpu{limits.cpu_s, limits.cpu_s + 1};
+    const rlimit cpu{cpu_s, rlim_t(cpu_s) + 1};
     ::prlimit(pid, RLIMIT_CPU, &cpu, nullptr);
   }
+  const rlimit no_core{0, 0};  // a crash is expected here: no core dump to write or collect
+  ::prlimit(pid, RLIMIT_CORE, &no_core, nullptr);
+}
+
+// The parent's environment, with the limits for the child to set on itself.
+std::vector<std::string> child_environment(const ChildLimits& limits) {
+  std::vector<std::string> variables;
+  const std::string prefix = std::string(kLimitsVariable) + "=";
+  for (char** variable = environ; *variable != nullptr; ++variable) {
+    if (std::strncmp(*variable, prefix.c_str(), prefix.size()) != 0) variables.push_back(*variable);
+  }
+  variables.push_back(prefix + std::to_string(limits.address_space_bytes) + "," +
+                      std::to_string(limits.cpu_s));
+  return variables;
 }
 
 void keep_stderr(int fd, std::string& kept, std::size_t max_bytes) {
@@ -113,20 +129,23 @@ ChildOutcome run_child_process(const std::vector<std::string>& argv, const Child
     return outcome;
   }
   control::UniqueFd stderr_read(pipe_fds[0]), stderr_write(pipe_fds[1]);
-  std::vector<char*> args;
+  std::vector<char*> args, env;
   for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
   args.push_back(nullptr);
+  const std::vector<std::string> variables = child_environment(limits);
+  for (const std::string& variable : variables) env.push_back(const_cast<char*>(variable.c_str()));
+  env.push_back(nullptr);
   pid_t pid = -1;
   {
     SpawnSetup setup(stderr_write.get(), stderr_read.get());
     const int error =
-        ::posix_spawn(&pid, args[0], &setup.actions, &setup.attributes, args.data(), environ);
+        ::posix_spawn(&pid, args[0], &setup.actions, &setup.attributes, args.data(), env.data());
     if (error != 0) {
       outcome.start_error = errno_text("posix_spawn", error);
       return outcome;
     }
   }
-  apply_limits(pid, limits);
+  apply_limits(pid, limits.address_space_bytes, limits.cpu_s);
   stderr_write.reset();  // EOF on the pipe once the child is gone
   ::fcntl(stderr_read.get(), F_SETFL, O_NONBLOCK);
   control::UniqueFd child(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)));
@@ -166,6 +185,17 @@ ChildOutcome run_child_process(const std::vector<std::string>& argv, const Child
     outcome.exit_code = WEXITSTATUS(status);
   }
   return outcome;
+}
+
+void apply_child_limits_from_environment() {
+  const char* text = std::getenv(kLimitsVariable);
+  if (text == nullptr) return;
+  unsigned long long address_space_bytes = 0;
+  unsigned cpu_s = 0;
+  if (std::sscanf(text, "%llu,%u", &address_space_bytes, &cpu_s) == 2) {
+    apply_limits(0, address_space_bytes, cpu_s);
+  }
+  ::unsetenv(kLimitsVariable);  // not for the child's own children
 }
 
 std::string describe_child_failure(const ChildOutcome& outcome, const ChildLimits& limits,

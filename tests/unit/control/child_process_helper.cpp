@@ -16,6 +16,7 @@
 #include "control/util/child_process.h"
 
 int main(int argc, char** argv) {
+  hatchlight::util::apply_child_limits_from_environment();
   const char* mode_text = std::getenv("HATCHLIGHT_TEST_CHILD");
   const std::string mode = mode_text ? mode_text : "ok";
   if (mode == "crash") std::raise(SIGSEGV);

@@ -87,9 +87,9 @@ TEST(ModelImportIsolation, TheChildWritesTheCacheThatTheNextLoadReads) {
 // import's pre-checks with the same words in the child as in-process; never a crash.
 TEST(ModelImportIsolation, TheFuzzSeedsThatBrokeAssimpAreNamedErrors) {
   if (!model_import_available()) GTEST_SKIP() << "built without assimp";
-  for (const char* seed : {"crash-ply-header-without-end.ply",
-                           "timeout-ply-elements-without-properties.ply",
-                           "abort-ply-triangulate-assert.ply"}) {
+  for (const char* seed :
+       {"crash-ply-header-without-end.ply", "timeout-ply-elements-without-properties.ply",
+        "abort-ply-triangulate-assert.ply"}) {
     SCOPED_TRACE(seed);
     auto here = load_prepared_model(kSeeds + seed, in_process());
     auto there = load_prepared_model(kSeeds + seed, isolated(HATCHLIGHT_BINARY));
@@ -157,7 +157,8 @@ TEST(ModelImportIsolation, ASceneNamesTheCrashAtItsModelField) {
   }
   set_model_import_isolation(std::nullopt);
   ::unsetenv("HATCHLIGHT_CACHE_DIR");
-  EXPECT_EQ(message, scene_path + ":5: object[0].model: sphere.ply: the importer crashed (signal 11)");
+  EXPECT_EQ(message,
+            scene_path + ":5: object[0].model: sphere.ply: the importer crashed (signal 11)");
 }
 
 }  // namespace
