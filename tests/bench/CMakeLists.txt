@@ -10,7 +10,9 @@ if(HATCHLIGHT_HAVE_BENCHMARK)
   add_executable(model_preparation_bench model_preparation_bench.cpp)
   target_link_libraries(model_preparation_bench PRIVATE hl_scene benchmark::benchmark GTest::gtest)
   target_compile_definitions(model_preparation_bench PRIVATE
-                             HATCHLIGHT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+                             HATCHLIGHT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                             HATCHLIGHT_BINARY="$<TARGET_FILE:hatchlight>")
+  add_dependencies(model_preparation_bench hatchlight)
 endif()
 
 # `hatchlight bench` at 96x54 (outputs well-formed and consistent) and technique=auto choosing

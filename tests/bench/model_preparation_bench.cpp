@@ -11,6 +11,7 @@
 #include "scene/mesh_repair.h"
 #include "scene/model_hatch_coordinates.h"
 #include "scene/model_import.h"
+#include "scene/model_loading.h"
 
 namespace hatchlight::scene {
 namespace {
@@ -69,7 +70,34 @@ void prepare(benchmark::State& state, const std::string& path, Stage stage) {
                                                       benchmark::Counter::kInvert);
 }
 
+// The whole load with the cache off, in this process or in `hatchlight import-model` (spawn,
+// the child's start, the import, its result written and read back): the isolation's cost.
+void load(benchmark::State& state, const std::string& path, bool isolated) {
+  if (path.empty()) {
+    state.SkipWithError("model not found (../shared/data/meshes absent?)");
+    return;
+  }
+  ModelLoadOptions options;
+  options.cache_dir.clear();
+  options.isolation.reset();
+  if (isolated) options.isolation = isolation_for(HATCHLIGHT_BINARY, options.limits);
+  for (auto _ : state) {
+    auto loaded = load_prepared_model(path, options);
+    if (!loaded.ok()) {
+      state.SkipWithError(loaded.error().c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(loaded.value().model.mesh.vertices.data());
+  }
+}
+
 void register_all() {
+  for (bool isolated : {false, true}) {
+    const std::string path = test::shared_mesh("spot.obj");
+    benchmark::RegisterBenchmark(isolated ? "load/isolated/spot.obj" : "load/in_process/spot.obj",
+                                 [path, isolated](benchmark::State& s) { load(s, path, isolated); })
+        ->Unit(benchmark::kMillisecond);
+  }
   for (const char* name : {"spot.obj", "fandisk.obj", "teapot.obj"}) {
     const std::string path = test::shared_mesh(name);
     benchmark::RegisterBenchmark((std::string("all/") + name).c_str(), [path](benchmark::State& s) {
