@@ -15,12 +15,15 @@
 
 namespace hatchlight::image {
 
-std::vector<uint8_t> encode_png_rgb(std::span<const uint8_t> rgba_bottom_up, int width,
-                                    int height) {
+namespace {
+
+// channels: 3 (RGB) or 4 (RGBA) of each RGBA8 texel.
+std::vector<uint8_t> encode_png(std::span<const uint8_t> rgba_bottom_up, int width, int height,
+                                int channels) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   std::vector<uint8_t> out;
-  std::vector<uint8_t> row(size_t(width) * 3);
+  std::vector<uint8_t> row(size_t(width) * size_t(channels));
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     throw std::runtime_error("PNG encoding failed");
@@ -32,20 +35,35 @@ std::vector<uint8_t> encode_png_rgb(std::span<const uint8_t> rgba_bottom_up, int
         buffer->insert(buffer->end(), data, data + length);
       },
       nullptr);
-  png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8,
+               channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 1);
   png_set_filter(png, 0, PNG_FILTER_SUB);
   png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
   for (int y = height - 1; y >= 0; --y) {
     const uint8_t* source = rgba_bottom_up.data() + size_t(y) * size_t(width) * 4;
-    for (int x = 0; x < width; ++x) std::memcpy(&row[size_t(x) * 3], source + size_t(x) * 4, 3);
+    for (int x = 0; x < width; ++x) {
+      std::memcpy(&row[size_t(x) * size_t(channels)], source + size_t(x) * 4, size_t(channels));
+    }
     png_write_row(png, row.data());
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return out;
+}
+
+}  // namespace
+
+std::vector<uint8_t> encode_png_rgb(std::span<const uint8_t> rgba_bottom_up, int width,
+                                    int height) {
+  return encode_png(rgba_bottom_up, width, height, 3);
+}
+
+std::vector<uint8_t> encode_png_rgba(std::span<const uint8_t> rgba_bottom_up, int width,
+                                     int height) {
+  return encode_png(rgba_bottom_up, width, height, 4);
 }
 
 std::vector<uint8_t> encode_pfm(std::span<const float> values_bottom_up, int width, int height) {

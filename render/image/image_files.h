@@ -11,6 +11,9 @@ namespace hatchlight::image {
 // RGBA8 pixels with rows bottom to top (as glReadPixels gives them) → PNG bytes (RGB,
 // rows top to bottom). Fast compression: frames are written every frame.
 std::vector<uint8_t> encode_png_rgb(std::span<const uint8_t> rgba_bottom_up, int width, int height);
+// The same with its alpha kept (RGBA PNG): sprites' cut-outs.
+std::vector<uint8_t> encode_png_rgba(std::span<const uint8_t> rgba_bottom_up, int width,
+                                     int height);
 
 // Greyscale PFM ("Pf"), little-endian, scale -1.0, rows bottom to top (docs/architecture.md,
 // "Formats").

@@ -77,7 +77,9 @@ std::string limits_text(int max_side_px, long long max_texels) {
 
 // Every libpng call under one setjmp, with all state in `rows` (nothing here to clobber).
 // False when libpng failed (rows.error) or the size was refused (rows.over_limit).
-bool read_rows(PngReadStructs& structs, int max_side_px, long long max_texels, PngRows& rows) {
+// keep_alpha: RGBA (opaque where the file has no alpha), else RGB.
+bool read_rows(PngReadStructs& structs, int max_side_px, long long max_texels, bool keep_alpha,
+               PngRows& rows) {
   if (setjmp(png_jmpbuf(structs.png)) != 0) return false;
   // libpng refuses a larger header itself, before allocating rows.
   png_set_user_limits(structs.png, png_uint_32(max_side_px), png_uint_32(max_side_px));
@@ -96,7 +98,11 @@ bool read_rows(PngReadStructs& structs, int max_side_px, long long max_texels, P
                 std::abs(file_gamma - 1.0) < 0.01;
   png_set_expand(structs.png);  // palette, grey under 8 bits, tRNS: to 8-bit (or 16) channels
   png_set_gray_to_rgb(structs.png);
-  png_set_strip_alpha(structs.png);
+  if (keep_alpha) {
+    png_set_add_alpha(structs.png, 0xffff, PNG_FILLER_AFTER);  // no-op where there is one
+  } else {
+    png_set_strip_alpha(structs.png);
+  }
   png_set_swap(structs.png);  // 16-bit samples in this machine's (little-endian) order
   png_read_update_info(structs.png, structs.info);
   rows.sixteen = png_get_bit_depth(structs.png, structs.info) == 16;
@@ -109,10 +115,9 @@ bool read_rows(PngReadStructs& structs, int max_side_px, long long max_texels, P
   return true;
 }
 
-}  // namespace
-
-LinearRgbImage decode_png_linear(std::span<const uint8_t> bytes, int max_side_px,
-                                 long long max_texels) {
+// The rows, or ImageDecodeError naming what is wrong.
+PngRows decode_rows(std::span<const uint8_t> bytes, int max_side_px, long long max_texels,
+                    bool keep_alpha) {
   if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) {
     throw ImageDecodeError("not a PNG file (no PNG signature)");
   }
@@ -123,7 +128,7 @@ LinearRgbImage decode_png_linear(std::span<const uint8_t> bytes, int max_side_px
   structs.info = png_create_info_struct(structs.png);
   MemoryReader reader{bytes};
   png_set_read_fn(structs.png, &reader, read_from_memory);
-  if (!read_rows(structs, max_side_px, max_texels, rows)) {
+  if (!read_rows(structs, max_side_px, max_texels, keep_alpha, rows)) {
     if (!rows.over_limit.empty()) throw ImageDecodeError(rows.over_limit);
     if (rows.warning.find("exceeds user limit") != std::string::npos) {
       throw ImageDecodeError(stated_size(bytes) + "; " + limits_text(max_side_px, max_texels));
@@ -131,6 +136,26 @@ LinearRgbImage decode_png_linear(std::span<const uint8_t> bytes, int max_side_px
     throw ImageDecodeError(rows.header_read ? "corrupt or truncated PNG data (" + rows.error + ")"
                                             : "not a readable PNG file (" + rows.error + ")");
   }
+  return rows;
+}
+
+}  // namespace
+
+AlphaImage decode_png_alpha(std::span<const uint8_t> bytes, int max_side_px, long long max_texels) {
+  const PngRows rows = decode_rows(bytes, max_side_px, max_texels, true);
+  AlphaImage out{int(rows.width), int(rows.height),
+                 std::vector<uint8_t>(size_t(rows.width) * rows.height)};
+  const size_t sample_bytes = rows.sixteen ? 2 : 1;
+  for (size_t i = 0; i < out.alpha.size(); ++i) {
+    // The most significant byte of a 16-bit sample: little-endian after png_set_swap.
+    out.alpha[i] = rows.bytes[(i * 4 + 3) * sample_bytes + (sample_bytes - 1)];
+  }
+  return out;
+}
+
+LinearRgbImage decode_png_linear(std::span<const uint8_t> bytes, int max_side_px,
+                                 long long max_texels) {
+  const PngRows rows = decode_rows(bytes, max_side_px, max_texels, false);
   LinearRgbImage out{int(rows.width), int(rows.height),
                      std::vector<float>(size_t(rows.width) * rows.height * 3)};
   // One table per possible sample value: 256 or 65536 entries, cheaper than pow per texel.

@@ -59,14 +59,19 @@ gl::Program hatching_program(bool directional, bool tone_target, bool projector,
           define("PROJECTOR", projector) + define("ENVIRONMENT", environment));
 }
 
-gl::Texture make_gobo_texture(const std::string& gobo) {
-  const std::vector<uint8_t> texels = scene::gobo_image(gobo);
-  gl::Texture texture =
-      gl::clamped_texture(GL_R8, scene::kGoboSizeTexels, scene::kGoboSizeTexels, GL_LINEAR);
+// The built-in slide by its name, or the scene's PNG (its luminance).
+gl::Texture make_gobo_texture(const scene::Projector& projector) {
+  scene::Picture slide;
+  if (projector.gobo_picture) {
+    slide = *projector.gobo_picture;
+  } else {
+    slide = {scene::kGoboSizeTexels, scene::kGoboSizeTexels, scene::gobo_image(projector.gobo)};
+  }
+  gl::Texture texture = gl::clamped_texture(GL_R8, slide.width_px, slide.height_px, GL_LINEAR);
   glBindTexture(GL_TEXTURE_2D, texture.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, scene::kGoboSizeTexels, scene::kGoboSizeTexels, GL_RED,
-                  GL_UNSIGNED_BYTE, texels.data());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, slide.width_px, slide.height_px, GL_RED, GL_UNSIGNED_BYTE,
+                  slide.texels.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glBindTexture(GL_TEXTURE_2D, 0);
   return texture;
@@ -79,7 +84,7 @@ HatchingPass::HatchingPass(const std::optional<scene::Projector>& projector,
     : programs_{hatching_program(false, false, projector.has_value(), environment.has_value()),
                 hatching_program(true, false, projector.has_value(), environment.has_value())},
       projector_(projector) {
-  if (projector_) gobo_ = make_gobo_texture(projector_->gobo);
+  if (projector_) gobo_ = make_gobo_texture(*projector_);
   if (environment) {
     environment_sh_ = environment->radiance_sh;
     environment_scale_ = environment->intensity / std::numbers::pi_v<float>;

@@ -6,6 +6,7 @@ add_library(hl_reference STATIC
   world_triangles.cpp
   area_sampling.cpp
   light_visibility.cpp
+  sprite_cutouts.cpp
   parallel_tiles.cpp
   visibility_image.cpp
   reflection_image.cpp

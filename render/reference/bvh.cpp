@@ -185,7 +185,7 @@ void Bvh::build(std::vector<BuildItem>& items) {
 }
 
 template <bool kStopAtFirst>
-Hit Bvh::traverse(const Ray& ray) const {
+Hit Bvh::traverse(const Ray& ray, const AcceptHit* accept) const {
   Hit best;
   if (triangles_.empty()) return best;
   const RayShear shear(ray);
@@ -204,6 +204,7 @@ Hit Bvh::traverse(const Ray& ray) const {
       for (uint32_t i = node.first; i < node.first + node.count; ++i) {
         std::optional<Hit> hit = shear.intersect(triangles_[i]);
         if (!hit || hit->t >= t_max) continue;
+        if (accept != nullptr && !(*accept)(original_index_[i], hit->barycentric)) continue;
         best = *hit;
         best.triangle = original_index_[i];
         if constexpr (kStopAtFirst) return best;
@@ -229,8 +230,16 @@ Hit Bvh::traverse(const Ray& ray) const {
   return best;
 }
 
-Hit Bvh::closest_hit(const Ray& ray) const { return traverse<false>(ray); }
+Hit Bvh::closest_hit(const Ray& ray) const { return traverse<false>(ray, nullptr); }
 
-bool Bvh::any_hit(const Ray& ray) const { return bool(traverse<true>(ray)); }
+bool Bvh::any_hit(const Ray& ray) const { return bool(traverse<true>(ray, nullptr)); }
+
+Hit Bvh::closest_hit(const Ray& ray, const AcceptHit& accept) const {
+  return traverse<false>(ray, &accept);
+}
+
+bool Bvh::any_hit(const Ray& ray, const AcceptHit& accept) const {
+  return bool(traverse<true>(ray, &accept));
+}
 
 }  // namespace hatchlight::reference

@@ -2,6 +2,7 @@
 // A bounding volume hierarchy over triangles: binned SAH, built once, stored as a flat node
 // array (a node's two children are adjacent), traversed with a fixed-size stack.
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -17,6 +18,11 @@ class Bvh {
   Hit closest_hit(const Ray& ray) const;
   // Whether anything is hit in (t_min, t_max): stops at the first triangle found.
   bool any_hit(const Ray& ray) const;
+  // The same, counting only the hits `accept(triangle, barycentric)` takes (a sprite's opaque
+  // texels, sprite_cutouts.h); the others are passed through.
+  using AcceptHit = std::function<bool(uint32_t triangle, const glm::vec3& barycentric)>;
+  Hit closest_hit(const Ray& ray, const AcceptHit& accept) const;
+  bool any_hit(const Ray& ray, const AcceptHit& accept) const;
 
   std::size_t triangle_count() const { return triangles_.size(); }
   std::size_t node_count() const { return nodes_.size(); }
@@ -32,7 +38,7 @@ class Bvh {
 
   void build(std::vector<BuildItem>& items);
   template <bool kStopAtFirst>
-  Hit traverse(const Ray& ray) const;
+  Hit traverse(const Ray& ray, const AcceptHit* accept) const;
 
   std::vector<Node> nodes_;
   std::vector<Triangle> triangles_;       // in leaf order

@@ -1,6 +1,7 @@
 #include "reference/light_visibility.h"
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "reference/area_sampling.h"
@@ -16,8 +17,9 @@ glm::vec3 towards_light(const glm::vec3& point_m, const ReferenceLight& light) {
 
 }  // namespace
 
-LightVisibility::LightVisibility(std::span<const Triangle> casters, float ray_offset_m)
-    : casters_(casters), ray_offset_m_(ray_offset_m) {}
+LightVisibility::LightVisibility(std::span<const Triangle> casters, float ray_offset_m,
+                                 SpriteCutOuts cut_outs)
+    : casters_(casters), ray_offset_m_(ray_offset_m), cut_outs_(std::move(cut_outs)) {}
 
 bool LightVisibility::blocked(const glm::vec3& origin_m, const glm::vec3& sample_offset_m,
                               const ReferenceLight& light) const {
@@ -32,7 +34,10 @@ bool LightVisibility::blocked(const glm::vec3& origin_m, const glm::vec3& sample
     ray.direction = light.pose.position_m + sample_offset_m - origin_m;
     ray.t_max = 1.0f;
   }
-  return casters_.any_hit(ray);
+  if (cut_outs_.empty()) return casters_.any_hit(ray);
+  return casters_.any_hit(ray, [this](uint32_t triangle, const glm::vec3& barycentric) {
+    return cut_outs_.opaque(triangle, barycentric);
+  });
 }
 
 float LightVisibility::visibility(const glm::vec3& point_m, const glm::vec3& geometric_normal,

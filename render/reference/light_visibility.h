@@ -6,6 +6,7 @@
 #include <span>
 
 #include "reference/bvh.h"
+#include "reference/sprite_cutouts.h"
 #include "scene/scene.h"
 
 namespace hatchlight::reference {
@@ -30,7 +31,9 @@ class LightVisibility {
  public:
   // `ray_offset_m`: how far shadow rays start off the surface, along its geometric normal
   // towards the light, so a surface does not shadow itself through rounding.
-  LightVisibility(std::span<const Triangle> casters, float ray_offset_m);
+  // `cut_outs`: the casters' picture sprites, passed through where transparent.
+  LightVisibility(std::span<const Triangle> casters, float ray_offset_m,
+                  SpriteCutOuts cut_outs = {});
 
   // 1 lit … 0 shadowed. `seed` fixes the area samples' jitter (one seed per pixel).
   float visibility(const glm::vec3& point_m, const glm::vec3& geometric_normal,
@@ -42,6 +45,7 @@ class LightVisibility {
 
   Bvh casters_;
   float ray_offset_m_;
+  SpriteCutOuts cut_outs_;
 };
 
 }  // namespace hatchlight::reference

@@ -51,13 +51,18 @@ float shadow_ray_offset_m(const scene::Scene& scene) {
 std::vector<SurfaceHit> visible_surfaces(const scene::Scene& scene, const CameraView& camera) {
   const WorldTriangles visible = collect_world_triangles(scene, [](const auto&) { return true; });
   const Bvh surfaces(visible.triangles);
+  const SpriteCutOuts cut_outs(scene, visible);
+  const Bvh::AcceptHit opaque = [&](uint32_t triangle, const glm::vec3& barycentric) {
+    return cut_outs.opaque(triangle, barycentric);
+  };
   const glm::dmat4 unprojection = inverse_view_projection(camera);
   std::vector<SurfaceHit> hits(size_t(camera.width_px) * size_t(camera.height_px));
   for_each_tile(camera.width_px, camera.height_px, kTilePx, [&](const TileRect& tile) {
     for (int j = tile.y_begin; j < tile.y_end; ++j) {
       for (int i = tile.x_begin; i < tile.x_end; ++i) {
         const Ray ray = pixel_ray(unprojection, camera, i, j);
-        const Hit hit = surfaces.closest_hit(ray);
+        const Hit hit =
+            cut_outs.empty() ? surfaces.closest_hit(ray) : surfaces.closest_hit(ray, opaque);
         if (!hit) continue;
         const Triangle& surface = visible.triangles[hit.triangle];
         SurfaceHit& out = hits[size_t(j) * size_t(camera.width_px) + size_t(i)];
@@ -74,7 +79,8 @@ std::vector<SurfaceHit> visible_surfaces(const scene::Scene& scene, const Camera
 LightVisibility scene_casters(const scene::Scene& scene) {
   const WorldTriangles casters =
       collect_world_triangles(scene, [](const scene::SceneObject& o) { return o.casts_shadow; });
-  return LightVisibility(casters.triangles, shadow_ray_offset_m(scene));
+  return LightVisibility(casters.triangles, shadow_ray_offset_m(scene),
+                         SpriteCutOuts(scene, casters));
 }
 
 std::vector<float> surface_visibility(const scene::Scene& scene, const LightVisibility& shadows,

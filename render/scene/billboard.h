@@ -19,8 +19,9 @@ struct Camera;
 // (cylindrical: trees, figures stay upright).
 enum class BillboardFacing { Screen, Axis };
 
-// Sprite shapes, alpha 1 inside (sprite_alpha.glsl); Card is opaque (no alpha test).
-enum class Sprite { None = 0, Tree = 1, Figure = 2, Card = 3 };
+// Sprite shapes, alpha 1 inside (sprite_alpha.glsl); Card is opaque (no alpha test); Picture:
+// a PNG's alpha (`sprite = "PATH.png"`, picture_file.h).
+enum class Sprite { None = 0, Tree = 1, Figure = 2, Card = 3, Picture = 4 };
 
 struct BillboardParams {
   BillboardFacing facing = BillboardFacing::Axis;

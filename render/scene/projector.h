@@ -3,10 +3,13 @@
 // lightening what faces it inside its frustum. Projective texture coordinates are taken only
 // in front of it (clip w > 0): dividing by a negative w would mirror the slide onto whatever
 // lies behind the projector. It casts no shadow of its own (the scene's light does).
+#include <memory>
 #include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
+
+#include "scene/picture_file.h"
 
 namespace hatchlight::scene {
 
@@ -16,8 +19,9 @@ struct Projector {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fov_y_deg = 30.0f;
   float aspect = 1.0f;          // slide width / height
-  std::string gobo = "window";  // scene/gobo.h names the slides
-  float intensity = 0.6f;       // tone added where the slide is clear and the surface faces it
+  std::string gobo = "window";  // scene/gobo.h names the slides, or a PNG file's path ...
+  std::shared_ptr<const Picture> gobo_picture;  // ... whose luminance is then the slide
+  float intensity = 0.6f;  // tone added where the slide is clear and the surface faces it
 
   glm::mat4 view_projection() const;
 };

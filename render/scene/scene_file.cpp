@@ -11,6 +11,7 @@
 #include "scene/environment_probe.h"
 #include "scene/gobo.h"
 #include "scene/mirror_planes.h"
+#include "scene/picture_file.h"
 #include "scene/model_object.h"
 #include "scene/procedural.h"
 #include "scene/scene.h"
@@ -98,7 +99,20 @@ LightRig read_light(const TomlReader& fields) {
   return rig;
 }
 
-Projector read_projector(const TomlReader& fields) {
+// `sprite` or `gobo` naming a PNG file: the picture, relative to the scene file; a file that
+// cannot be read fails at the field, and nothing of it is kept.
+std::shared_ptr<const Picture> read_picture_field(
+    const TomlReader& fields, const char* field, const std::string& written,
+    const std::string& scene_path,
+    control::Result<std::shared_ptr<const Picture>, std::string> (*read)(const std::string&)) {
+  std::filesystem::path path(written);
+  if (path.is_relative()) path = std::filesystem::path(scene_path).parent_path() / path;
+  auto picture = read(path.string());
+  if (!picture) fields.fail(fields.node(field), field, written + ": " + picture.error());
+  return std::move(picture).value();
+}
+
+Projector read_projector(const TomlReader& fields, const std::string& scene_path) {
   Projector projector;
   fields.vec3("position_m", kCoordinateLimitM, projector.position_m);
   fields.vec3("target_m", kCoordinateLimitM, projector.target_m);
@@ -108,8 +122,11 @@ Projector read_projector(const TomlReader& fields) {
   fields.text("gobo", projector.gobo);
   fields.number("intensity", Range<float>{0.0f, 1.0f}, projector.intensity);
   fields.reject_unknown();
-  if (!is_gobo_name(projector.gobo)) {
-    fields.fail(fields.node("gobo"), "gobo", "expected \"window\" or \"stripes\"");
+  if (names_picture_file(projector.gobo)) {
+    projector.gobo_picture =
+        read_picture_field(fields, "gobo", projector.gobo, scene_path, read_gobo_luminance);
+  } else if (!is_gobo_name(projector.gobo)) {
+    fields.fail(fields.node("gobo"), "gobo", "expected \"window\", \"stripes\" or \"PATH.png\"");
   }
   const glm::vec3 aim = projector.target_m - projector.position_m;
   if (glm::length(aim) <= 0.0f)
@@ -299,8 +316,12 @@ SceneObject read_object(const TomlReader& fields, size_t index, const Camera& ca
     fields.number("strokes_per_m", kStrokesPerM, params.strokes_per_m);
     std::string sprite = "tree";
     fields.text("sprite", sprite);
-    if (!parse_sprite(sprite, object.sprite)) {
-      fields.fail(fields.node("sprite"), "sprite", "expected \"tree\", \"figure\" or \"card\"");
+    if (names_picture_file(sprite)) {
+      object.sprite = Sprite::Picture;
+      object.sprite_picture = read_picture_field(fields, "sprite", sprite, path, read_sprite_alpha);
+    } else if (!parse_sprite(sprite, object.sprite)) {
+      fields.fail(fields.node("sprite"), "sprite",
+                  "expected \"tree\", \"figure\", \"card\" or \"PATH.png\"");
     }
     object.sprite_hatch_per_uv = sprite_hatch_per_uv(params);
     count_mesh(fields, totals, "mesh", counted, kBillboardMeshSize);
@@ -350,7 +371,7 @@ Scene read_scene(const TomlReader& top, const std::string& path) {
   if (const std::optional<TomlReader> light = top.section("light"))
     scene.light = read_light(*light);
   if (const std::optional<TomlReader> projector = top.section("projector")) {
-    scene.projector = read_projector(*projector);
+    scene.projector = read_projector(*projector, path);
   }
   if (const std::optional<TomlReader> controls = top.section("controls")) {
     scene.initial_controls = read_controls(*controls);

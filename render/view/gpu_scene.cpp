@@ -1,8 +1,26 @@
 #include "view/gpu_scene.h"
 
+#include "gl/texture_parameters.h"
+
 #include <cstddef>
 
 namespace hatchlight::view {
+namespace {
+
+// NEAREST: the alpha test cuts at texel edges, exactly where the reference does
+// (scene::picture_covers).
+gl::Texture make_sprite_texture(const scene::Picture& picture) {
+  gl::Texture texture = gl::clamped_texture(GL_R8, picture.width_px, picture.height_px, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, texture.get());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, picture.width_px, picture.height_px, GL_RED,
+                  GL_UNSIGNED_BYTE, picture.texels.data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return texture;
+}
+
+}  // namespace
 
 GpuScene::GpuScene(const scene::Scene& scene) {
   for (const scene::SceneObject& object : scene.objects) {
@@ -13,6 +31,10 @@ GpuScene::GpuScene(const scene::Scene& scene) {
     mesh.index_count = GLsizei(object.mesh.indices.size());
     mesh.object = {object.model,        object.casts_shadow, object.receives_shadow,
                    int(meshes_.size()), object.sprite,       object.sprite_hatch_per_uv};
+    if (object.sprite == scene::Sprite::Picture && object.sprite_picture) {
+      mesh.sprite_texture = make_sprite_texture(*object.sprite_picture);
+      mesh.object.sprite_texture = mesh.sprite_texture.get();
+    }
     glBindVertexArray(mesh.vertex_array.get());
     glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.get());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(object.mesh.vertices.size() * sizeof(scene::Vertex)),
@@ -36,6 +58,11 @@ GpuScene::GpuScene(const scene::Scene& scene) {
 void set_sprite_uniforms(const gl::Program& program, const DrawnObject& object) {
   program.set("u_sprite", int(object.sprite));
   program.set("u_sprite_hatch_per_uv", object.sprite_hatch_per_uv);
+  if (object.sprite_texture != 0) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, object.sprite_texture);
+    program.set("u_sprite_picture", 0);
+  }
 }
 
 size_t GpuScene::triangle_count() const {

@@ -25,9 +25,11 @@ struct DrawnObject {
   int index = 0;                               // position in the scene's object list
   scene::Sprite sprite = scene::Sprite::None;  // alpha-tested billboard shape (sprite_alpha.glsl)
   glm::vec2 sprite_hatch_per_uv{1.0f};
+  GLuint sprite_texture = 0;  // Sprite::Picture: its alpha (R8, NEAREST), on texture unit 0
 };
 
-// Sets sprite_alpha.glsl's uniforms for `object` (passes that draw scene geometry).
+// Sets sprite_alpha.glsl's uniforms for `object` (passes that draw scene geometry) and binds a
+// picture sprite's texture to unit 0, which those passes leave to it.
 void set_sprite_uniforms(const gl::Program& program, const DrawnObject& object);
 
 class GpuScene {
@@ -58,6 +60,7 @@ class GpuScene {
     gl::Buffer vertices;
     gl::Buffer indices;
     GLsizei index_count = 0;
+    gl::Texture sprite_texture;
     DrawnObject object;
   };
   std::vector<GpuMesh> meshes_;

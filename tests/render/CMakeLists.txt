@@ -59,3 +59,6 @@ hatchlight_add_render_test(test_environment_render look_test_support.cpp environ
 # Model files (issue 14): the shared real meshes drawn by the default technique, 320x180.
 hatchlight_add_render_test(test_model_render model_render_test.cpp)
 target_link_libraries(test_model_render PRIVATE hl_reference)
+# Pictures from PNG files (issue 14): a ring sprite's shadow against the reference, a checker gobo.
+hatchlight_add_render_test(test_picture_file_render look_test_support.cpp picture_file_test.cpp)
+target_link_libraries(test_picture_file_render PRIVATE hl_reference hl_image)

@@ -19,3 +19,4 @@ target_compile_definitions(test_model_import_isolation PRIVATE
   HATCHLIGHT_BINARY="$<TARGET_FILE:hatchlight>"
   CHILD_PROCESS_HELPER="$<TARGET_FILE:child_process_helper>")
 add_dependencies(test_model_import_isolation hatchlight child_process_helper)
+hatchlight_add_gtest(test_picture_file SOURCES picture_file_test.cpp LIBS hl_scene hl_image)

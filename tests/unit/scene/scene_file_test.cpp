@@ -133,7 +133,7 @@ TEST(SceneFile, ErrorsNameLineAndField) {
       {"[camera]\neye_m = [0, 5, 0]\ntarget_m = [0, 0, 0]\n[[object]]\nmesh = \"disc\"\n",
        "camera.up: must not be parallel to the view direction"},
       {kMinimal + "[projector]\ngobo = \"moon\"\n",
-       ":6: projector.gobo: expected \"window\" or \"stripes\""},
+       ":6: projector.gobo: expected \"window\", \"stripes\" or \"PATH.png\""},
       {kMinimal + "[projector]\nfov_y_deg = 170\n", ":6: projector.fov_y_deg: must be"},
       {kMinimal + "[projector]\nlens = 1\n", ":6: projector.lens: unknown field"},
       {kMinimal + "[projector]\nposition_m = [0, 5, 0]\ntarget_m = [0, 0, 0]\n",
