@@ -9,6 +9,8 @@
 #include <mutex>
 #include <new>
 
+#include <spdlog/spdlog.h>
+
 #include "image/image_files.h"
 #include "scene/content_hash.h"
 #include "scene/model_loading.h"
@@ -107,6 +109,14 @@ control::Result<CachedModel, std::string> prepare_model_isolated(
   const util::ChildOutcome outcome = util::run_child_process(
       model_import_child_argv(isolation.executable, model_path, out_file, model_hash, limits),
       isolation.limits);
+  if (!outcome.limits_set) {
+    static std::once_flag warned;
+    std::call_once(warned, [] {
+      spdlog::warn(
+          "model import: the importer's memory and CPU limits could not be set (prlimit refused, "
+          "e.g. by SystemCallFilter=~@resources); its wall-clock limit still applies");
+    });
+  }
   if (outcome.end != util::ChildOutcome::End::Exited || outcome.exit_code != 0) {
     if (outcome.end == util::ChildOutcome::End::Exited && outcome.exit_code == 1) {
       if (std::optional<std::string> message = child_error_message(outcome.stderr_text)) {

@@ -20,9 +20,8 @@ std::span<const std::uint8_t> as_bytes(const std::string& text) {
 
 bool names_picture_file(std::string_view written) {
   std::string lower(written.size() >= 4 ? written.substr(written.size() - 4) : written);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) {
-    return char(std::tolower(c));
-  });
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return lower == ".png";
 }
 
@@ -76,7 +75,8 @@ control::Result<std::shared_ptr<const Picture>, std::string> read_gobo_luminance
 
 bool picture_covers(const Picture& picture, const glm::vec2& uv) {
   // NEAREST with CLAMP_TO_EDGE: texel floor(uv * size), clamped.
-  const int x = std::clamp(int(std::floor(uv.x * float(picture.width_px))), 0, picture.width_px - 1);
+  const int x =
+      std::clamp(int(std::floor(uv.x * float(picture.width_px))), 0, picture.width_px - 1);
   const int y =
       std::clamp(int(std::floor(uv.y * float(picture.height_px))), 0, picture.height_px - 1);
   return picture.texels[std::size_t(y) * std::size_t(picture.width_px) + std::size_t(x)] >= 128;

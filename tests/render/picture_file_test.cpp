@@ -74,7 +74,8 @@ facing = "axis"
 width_m = 1.8
 height_m = 1.8
 translate_m = [0.0, 0.3, 0.0]
-sprite = ")" + sprite +
+sprite = ")" +
+         sprite +
          R"("
 receives_shadow = false
 
@@ -151,10 +152,12 @@ fov_y_deg = 45.0
 [controls]
 "light.elevation" = 30.0
 "outline.enabled" = false
-)") + (with_projector ? "\n[projector]\nposition_m = [0.0, 4.0, 0.0]\ntarget_m = [0.0, 0.0, 0.0]\n"
-                         "up = [0.0, 0.0, -1.0]\nfov_y_deg = 50.0\nintensity = 0.6\ngobo = \"" +
-                             checker + "\"\n"
-                       : std::string()) +
+)") +
+           (with_projector
+                ? "\n[projector]\nposition_m = [0.0, 4.0, 0.0]\ntarget_m = [0.0, 0.0, 0.0]\n"
+                  "up = [0.0, 0.0, -1.0]\nfov_y_deg = 50.0\nintensity = 0.6\ngobo = \"" +
+                      checker + "\"\n"
+                : std::string()) +
            R"(
 [[object]]
 name = "floor"

@@ -74,19 +74,21 @@ struct SpawnSetup {
 
 constexpr const char* kLimitsVariable = "HATCHLIGHT_CHILD_LIMITS";
 
-// pid 0: this process.
-void apply_limits(pid_t pid, std::uint64_t address_space_bytes, std::uint32_t cpu_s) {
+// pid 0: this process. False when a limit could not be set.
+bool apply_limits(pid_t pid, std::uint64_t address_space_bytes, std::uint32_t cpu_s) {
+  bool set = true;
   if (address_space_bytes > 0 && !kSanitizerBuild) {
     const rlimit address_space{address_space_bytes, address_space_bytes};
-    ::prlimit(pid, RLIMIT_AS, &address_space, nullptr);
+    set = ::prlimit(pid, RLIMIT_AS, &address_space, nullptr) == 0 && set;
   }
   if (cpu_s > 0) {
     // SIGXCPU at the soft limit, SIGKILL a second later should it be caught.
     const rlimit cpu{cpu_s, rlim_t(cpu_s) + 1};
-    ::prlimit(pid, RLIMIT_CPU, &cpu, nullptr);
+    set = ::prlimit(pid, RLIMIT_CPU, &cpu, nullptr) == 0 && set;
   }
   const rlimit no_core{0, 0};  // a crash is expected here: no core dump to write or collect
   ::prlimit(pid, RLIMIT_CORE, &no_core, nullptr);
+  return set;
 }
 
 // The parent's environment, with the limits for the child to set on itself.
@@ -145,7 +147,7 @@ ChildOutcome run_child_process(const std::vector<std::string>& argv, const Child
       return outcome;
     }
   }
-  apply_limits(pid, limits.address_space_bytes, limits.cpu_s);
+  outcome.limits_set = apply_limits(pid, limits.address_space_bytes, limits.cpu_s);
   stderr_write.reset();  // EOF on the pipe once the child is gone
   ::fcntl(stderr_read.get(), F_SETFL, O_NONBLOCK);
   control::UniqueFd child(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)));
@@ -173,6 +175,12 @@ ChildOutcome run_child_process(const std::vector<std::string>& argv, const Child
     }
     const pid_t done = ::waitpid(pid, &status, WNOHANG);
     if (done == pid) reaped = true;
+    if (done < 0 && errno == ECHILD) {
+      // SIGCHLD set to SIG_IGN somewhere in the process: the child was reaped unseen.
+      outcome.start_error = "its exit status was lost (SIGCHLD is ignored in this process)";
+      outcome.wall_s = elapsed_s();
+      return outcome;
+    }
   }
   if (!reaped) ::waitpid(pid, &status, 0);
   keep_stderr(stderr_read.get(), outcome.stderr_text, limits.max_stderr_bytes);

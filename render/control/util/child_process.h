@@ -33,6 +33,9 @@ struct ChildOutcome {
   std::string stderr_text;  // at most max_stderr_bytes
   std::string start_error;  // End::NotStarted: why
   double wall_s = 0.0;
+  // False when prlimit was refused (a seccomp filter denying @resources, as the kiosk's unit
+  // does): then only the wall-clock limit holds, unless the child set its own.
+  bool limits_set = true;
 };
 
 // argv[0] is the executable's path. Blocks until the child ends or is killed. The limits are
