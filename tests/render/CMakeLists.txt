@@ -69,3 +69,6 @@ target_compile_definitions(test_model_detail_render PRIVATE
                            HATCHLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME test_model_detail_render COMMAND test_model_detail_render)
 set_tests_properties(test_model_detail_render PROPERTIES LABELS "render;slow")
+# Pictures from PNG files (issue 14): a ring sprite's shadow against the reference, a checker gobo.
+hatchlight_add_render_test(test_picture_file_render look_test_support.cpp picture_file_test.cpp)
+target_link_libraries(test_picture_file_render PRIVATE hl_reference hl_image)
