@@ -93,8 +93,9 @@ struct SceneObject {
   bool real = false;
   std::string material = {};  // real objects of one material share ρ; default: the object's name
   bool glow = false;          // haloed when the glow.enabled control is on
-  Sprite sprite = Sprite::None;                   // a billboard's shape (alpha-tested), else None
-  std::shared_ptr<const Picture> sprite_picture = {};  // Sprite::Picture: its alpha (picture_file.h)
+  Sprite sprite = Sprite::None;  // a billboard's shape (alpha-tested), else None
+  std::shared_ptr<const Picture> sprite_picture =
+      {};  // Sprite::Picture: its alpha (picture_file.h)
   glm::vec2 sprite_hatch_per_uv{1.0f};
   // A mirror (`reflect` > 0; planes, discs, boxes): the share of the scene mirrored in its faces
   // that its ink shows (scene/mirror_planes.h), and those faces in the object's own space.
