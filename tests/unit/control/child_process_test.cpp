@@ -9,6 +9,8 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 
+#include "child_crash_signal.h"
+
 namespace hatchlight::util {
 namespace {
 
@@ -29,9 +31,9 @@ ChildLimits quick_limits() {
 TEST(ChildProcess, ACrashIsNamedWithItsSignal) {
   const ChildOutcome outcome = run_helper("crash", quick_limits());
   ASSERT_EQ(outcome.end, ChildOutcome::End::Signalled);
-  EXPECT_EQ(outcome.signal, SIGSEGV);
+  EXPECT_EQ(outcome.signal, testing::kChildCrashSignal);
   EXPECT_EQ(describe_child_failure(outcome, quick_limits(), "the importer"),
-            "the importer crashed (signal 11)");
+            testing::importer_crash_message());
 }
 
 TEST(ChildProcess, AHangIsKilledAtTheWallClockLimit) {

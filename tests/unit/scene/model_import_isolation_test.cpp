@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../control/child_crash_signal.h"
 #include "model_test_files.h"
 #include "scene/model_loading.h"
 #include "scene/scene.h"
@@ -106,7 +107,7 @@ TEST(ModelImportIsolation, ACrashingImporterIsANamedError) {
   const HelperMode crash("crash");
   auto loaded = load_prepared_model(path, isolated(CHILD_PROCESS_HELPER));
   ASSERT_FALSE(loaded);
-  EXPECT_EQ(loaded.error(), "the importer crashed (signal 11)");
+  EXPECT_EQ(loaded.error(), testing::importer_crash_message());
 }
 
 TEST(ModelImportIsolation, AHangingImporterIsKilled) {
@@ -158,7 +159,7 @@ TEST(ModelImportIsolation, ASceneNamesTheCrashAtItsModelField) {
   set_model_import_isolation(std::nullopt);
   ::unsetenv("HATCHLIGHT_CACHE_DIR");
   EXPECT_EQ(message,
-            scene_path + ":5: object[0].model: sphere.ply: the importer crashed (signal 11)");
+            scene_path + ":5: object[0].model: sphere.ply: " + testing::importer_crash_message());
 }
 
 }  // namespace
