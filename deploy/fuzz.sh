@@ -7,14 +7,18 @@
 # Fuzz dependencies are kept out of deploy/bootstrap.sh: clang is installed here when missing.
 # With HATCHLIGHT_FUZZ_RUNS=N each target instead runs exactly N inputs from a fixed seed:
 # deterministic, for CI (a time limit would make CI's verdict depend on the machine's speed).
+# `model` runs only when named: it fuzzes Debian's assimp 5.2 in-process, which crashes, hangs or
+# leaks within a few hundred inputs (the kiosk imports in a child process for that reason:
+# render/scene/model_import_child.h). What it finds in our own pre-checks goes into
+# tests/fuzz/model/, replayed by fuzz_corpus_model; run it by hand: deploy/fuzz.sh 600 model.
 # usage: deploy/fuzz.sh [SECONDS] [TARGET ...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(protocol scene model hid_descriptor hid_recording gpio_trace timeline mapping room_payload
-  osc_message)
+[ ${#targets[@]} -gt 0 ] || targets=(protocol scene hid_descriptor hid_recording gpio_trace timeline
+  mapping room_payload osc_message)
 
 "$root/deploy/bootstrap.sh"
 fuzzer_lib=$(ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a 2>/dev/null | head -n1 || true)
