@@ -8,6 +8,7 @@
 #include "control/util/input_file.h"
 #include "image/linear_image.h"
 #include "image/png_decode.h"
+#include "scene/radiance_probe.h"
 
 namespace hatchlight::scene {
 namespace {
@@ -62,7 +63,7 @@ control::Result<std::shared_ptr<const Picture>, std::string> read_gobo_luminance
       for (int x = 0; x < image.width; ++x) {
         const float* rgb =
             &image.rgb[(std::size_t(image.height - 1 - y) * std::size_t(image.width) + x) * 3];
-        const float luminance = 0.2126f * rgb[0] + 0.7152f * rgb[1] + 0.0722f * rgb[2];
+        const float luminance = radiance_luminance(glm::vec3(rgb[0], rgb[1], rgb[2]));
         picture->texels[std::size_t(y) * std::size_t(image.width) + std::size_t(x)] =
             std::uint8_t(std::lround(std::clamp(luminance, 0.0f, 1.0f) * 255.0f));
       }

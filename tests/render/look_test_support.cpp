@@ -2,9 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <unistd.h>
 
+#include "image/image_files.h"
 #include "npr/ink_tone.h"
 #include "scene/scene_controls.h"
 
@@ -42,10 +42,7 @@ std::string write_temp_scene(const std::string& text) {
 }
 
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return image::read_whole_file(path).value_or("");
 }
 
 std::string without_table(const std::string& text, const std::string& name) {
