@@ -81,17 +81,33 @@ if(benchmark_FOUND)
   set(HATCHLIGHT_HAVE_BENCHMARK ON)
 else()
   set(HATCHLIGHT_HAVE_BENCHMARK OFF)
-  list(APPEND HATCHLIGHT_LEFT_OUT "camera/mr benchmarks: Google Benchmark (libbenchmark-dev)")
+  # Not a kiosk feature: only benchmarks link it, so HATCHLIGHT_REQUIRE_ALL_FEATURES ignores it.
+  set(HATCHLIGHT_BENCHMARKS_LEFT_OUT "camera/mr benchmarks: Google Benchmark (libbenchmark-dev)")
 endif()
 
+# A package for a kiosk must not lose a backend because a -dev package was missing on the
+# build machine (the backends switch off silently when their library is absent): the cross
+# and package builds set this, and configure stops naming what is missing.
+option(HATCHLIGHT_REQUIRE_ALL_FEATURES
+       "Stop at configure when an optional kiosk backend's library is missing" OFF)
+
 function(hatchlight_print_feature_summary)
-  if(HATCHLIGHT_LEFT_OUT)
+  hatchlight_feature_list(features)
+  message(STATUS "Hatchlight: features on: ${features}")
+  set(left_out ${HATCHLIGHT_LEFT_OUT} ${HATCHLIGHT_BENCHMARKS_LEFT_OUT})
+  if(left_out)
     message(STATUS "Hatchlight: left out (not found):")
-    foreach(item IN LISTS HATCHLIGHT_LEFT_OUT)
+    foreach(item IN LISTS left_out)
       message(STATUS "  - ${item}")
     endforeach()
   else()
     message(STATUS "Hatchlight: every optional backend found")
+  endif()
+  if(HATCHLIGHT_REQUIRE_ALL_FEATURES AND HATCHLIGHT_LEFT_OUT)
+    list(JOIN HATCHLIGHT_LEFT_OUT "; " missing)
+    message(FATAL_ERROR "HATCHLIGHT_REQUIRE_ALL_FEATURES is on, and these kiosk features would "
+                        "be left out: ${missing}. Install their -dev packages "
+                        "(deploy/bootstrap.sh lists them) or configure without the option.")
   endif()
 endfunction()
 

@@ -17,6 +17,8 @@ target_libs=(
   libspdlog-dev libfmt-dev libtomlplusplus-dev
   libgpiod-dev libhidapi-dev libudev-dev libsystemd-dev libmosquitto-dev liblo-dev
   libassimp-dev libmeshoptimizer-dev
+  libcamera-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libopencv-videoio-dev
   libgtest-dev libbenchmark-dev
 )
 host_tools=(crossbuild-essential-arm64 qemu-user-static cmake pkg-config

@@ -13,7 +13,8 @@ build=$(cd "$1" && pwd)
 out=$2
 version=${3:-}
 
-cmake -DCMAKE_SKIP_INSTALL_ALL_DEPENDENCY=ON "$build" >/dev/null
+# A package never silently lacks a backend: configure stops if one's library is missing.
+cmake -DCMAKE_SKIP_INSTALL_ALL_DEPENDENCY=ON -DHATCHLIGHT_REQUIRE_ALL_FEATURES=ON "$build" >/dev/null
 cmake --build "$build" --target hatchlight hatchlight-inputd hatchlight-man -j"${JOBS:-2}" >/dev/null
 mkdir -p "$out"
 rm -f "$out"/hatchlight-*.deb

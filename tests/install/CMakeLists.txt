@@ -33,3 +33,9 @@ set_tests_properties(install_bash_completion PROPERTIES LABELS install)
 add_test(NAME install_man_pages
          COMMAND ${PROJECT_SOURCE_DIR}/tests/install/man_pages_test.sh ${PROJECT_BINARY_DIR}/man)
 set_tests_properties(install_man_pages PROPERTIES LABELS install)
+
+# A package build refuses to drop a kiosk backend silently (HATCHLIGHT_REQUIRE_ALL_FEATURES).
+add_test(NAME install_require_all_features
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/require_all_features_test.sh
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_require_all_features PROPERTIES LABELS install TIMEOUT 300)
