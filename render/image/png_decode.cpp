@@ -1,5 +1,7 @@
 #include "image/png_decode.h"
 
+#include "image/colour_space.h"
+
 #include <png.h>
 
 #include <cmath>
@@ -10,11 +12,6 @@
 
 namespace hatchlight::image {
 namespace {
-
-// The exact sRGB decoding (IEC 61966-2-1), not libpng's 2.2 power law.
-float srgb_to_linear(float encoded) {
-  return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
-}
 
 struct MemoryReader {
   std::span<const uint8_t> bytes;

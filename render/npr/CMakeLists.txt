@@ -4,7 +4,7 @@
 add_library(hl_tam STATIC tonal_art_map.cpp stroke_placement.cpp style.cpp ink_tone.cpp
                           gaussian_kernel.cpp)
 hatchlight_layer(hl_tam)
-target_link_libraries(hl_tam PUBLIC glm::glm)
+target_link_libraries(hl_tam PUBLIC glm::glm PRIVATE hl_image)
 
 # Measuring the ink against the tone it was asked for (tests, the tone report). OpenCV blur.
 if(HATCHLIGHT_HAVE_OPENCV_CORE AND HATCHLIGHT_HAVE_OPENCV_IMGPROC)

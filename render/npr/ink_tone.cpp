@@ -1,12 +1,13 @@
 #include "npr/ink_tone.h"
 
+#include "image/colour_space.h"
 #include "npr/style.h"
 
 namespace hatchlight::npr {
 namespace {
 
 float luminance(const glm::vec3& linear) {
-  return 0.2126f * linear.r + 0.7152f * linear.g + 0.0722f * linear.b;
+  return image::rec709_luminance(linear.r, linear.g, linear.b);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "npr/style.h"
 
-#include <cmath>
+#include "image/colour_space.h"
 
 namespace hatchlight::npr {
 
@@ -12,19 +12,13 @@ TonalArtMapParams tonal_art_map_params(const Style& style) {
 
 glm::vec3 srgb_to_linear(const glm::vec3& srgb) {
   glm::vec3 out;
-  for (int i = 0; i < 3; ++i) {
-    float c = srgb[i];
-    out[i] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-  }
+  for (int i = 0; i < 3; ++i) out[i] = image::srgb_to_linear(srgb[i]);
   return out;
 }
 
 glm::vec3 linear_to_srgb(const glm::vec3& linear) {
   glm::vec3 out;
-  for (int i = 0; i < 3; ++i) {
-    float c = glm::clamp(linear[i], 0.0f, 1.0f);
-    out[i] = c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-  }
+  for (int i = 0; i < 3; ++i) out[i] = image::linear_to_srgb(linear[i]);
   return out;
 }
 

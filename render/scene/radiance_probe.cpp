@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "image/colour_space.h"
+
 namespace hatchlight::scene {
 namespace {
 
@@ -121,7 +123,7 @@ const char* const kCubeFaceNames[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
 }  // namespace
 
 float radiance_luminance(const glm::vec3& rgb) {
-  return 0.2126f * rgb.r + 0.7152f * rgb.g + 0.0722f * rgb.b;
+  return image::rec709_luminance(rgb.r, rgb.g, rgb.b);
 }
 
 std::string find_bad_radiance(const RadianceProbe& probe) {

@@ -15,16 +15,13 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "image/colour_space.h"
 #include "image/image_files.h"
 
 namespace {
 
 constexpr int kWidth = 64;
 constexpr int kHeight = 32;
-
-float linear_to_srgb(float linear) {
-  return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
-}
 
 // Linear RGB per texel (rows top to bottom) → an 8-bit sRGB PNG through the project's writer.
 void write_png(const std::string& path, const std::vector<glm::vec3>& linear) {
@@ -34,7 +31,7 @@ void write_png(const std::string& path, const std::vector<glm::vec3>& linear) {
       const glm::vec3& texel = linear[size_t(y) * kWidth + size_t(x)];
       uint8_t* out = &rgba[(size_t(kHeight - 1 - y) * kWidth + size_t(x)) * 4];  // bottom up
       for (int c = 0; c < 3; ++c) {
-        out[c] = uint8_t(std::lround(255.0f * linear_to_srgb(std::clamp(texel[c], 0.0f, 1.0f))));
+        out[c] = uint8_t(std::lround(255.0f * hatchlight::image::linear_to_srgb(texel[c])));
       }
     }
   }
