@@ -1,8 +1,9 @@
 #!/bin/bash
 # hatchlight prepare: every model of a scene imported, repaired and cached, then read from the
 # cache; a bad model file is SCENE:LINE: object[i].model: PATH: message with a non-zero exit,
-# from `prepare` and from `render`. The model is an ASCII STL written here (the repository holds
-# no model files). No GL needed except for the one `render`.
+# from `prepare` and from `render`, NaN and all-degenerate models among them. The models
+# are written here (the repository holds no model files). No frame is drawn: every `render` here is
+# refused.
 # usage: prepare_models.sh HATCHLIGHT
 set -euo pipefail
 hatchlight=$1
@@ -51,5 +52,21 @@ for command in "prepare --scene $work/bad.toml --cache-dir $work/cache" \
                "render --scene $work/bad.toml --frames 1 --width 32 --height 18 --out $work/out"; do
   if "$hatchlight" $command 2>"$work/err"; then fail "$command succeeded on a bad model"; fi
   grep -q "$work/bad.toml:6: object\[0\].model: bad.obj: " "$work/err" || fail "$command: $(cat "$work/err")"
+done
+# Hostile numbers and nothing to draw, through the real child process (`render` imports in
+# `hatchlight import-model`; the unit tests import in-process): its words reach the scene's error.
+printf 'v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$work/nan.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\nf 3 2 1\nf 1 1 2\n' >"$work/flat.obj"  # all degenerate
+# (Huge positions take the same check as NaN: model_scene_test.cpp.)
+for case in "nan.obj:a position that is not a finite number" \
+            "flat.obj:nothing to draw: all 3 triangles are degenerate"; do
+  model=${case%%:*} words=${case#*:}
+  sed "s/tetra.stl/$model/" "$work/scene.toml" >"$work/hostile.toml"
+  if "$hatchlight" render --scene "$work/hostile.toml" --frames 1 --width 32 --height 18 \
+       --out "$work/out" 2>"$work/err"; then
+    fail "render succeeded on $model"
+  fi
+  grep -q "$work/hostile.toml:6: object\[0\].model: $model: .*$words" "$work/err" \
+    || fail "$model: $(cat "$work/err")"
 done
 echo "prepare_models: passed"

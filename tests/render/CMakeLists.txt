@@ -28,7 +28,12 @@ if(HATCHLIGHT_HAVE_MR)
   hatchlight_add_render_test(test_mixed_reality mixed_reality_test.cpp)
   target_link_libraries(test_mixed_reality PRIVATE hl_mr_plate hl_reference hatchlight::opencv_imgcodecs)
 endif()
-hatchlight_add_render_test(test_hard_cases hard_cases_test.cpp)
+hatchlight_add_render_test(test_hard_cases hard_cases_test.cpp hard_model_files.cpp)
+# The model hard cases write their scan (and a copy of its scene) into this build folder and
+# read the teapot from ../shared/data.
+target_compile_definitions(test_hard_cases PRIVATE
+                           HATCHLIGHT_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                           HATCHLIGHT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 hatchlight_add_render_test(test_reflection reflection_test.cpp)
 target_link_libraries(test_reflection PRIVATE hl_reference)
 target_link_libraries(test_hard_cases PRIVATE hl_reference hl_bench)

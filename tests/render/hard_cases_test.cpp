@@ -12,15 +12,20 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "bench/visibility_error.h"
+#include "control/vocabulary.h"
 #include "gl/gl.h"
 #include "reference/reflection_image.h"
 #include "reference/scene_view.h"
 #include "reference/visibility_image.h"
+#include "../unit/scene/model_test_files.h"
+#include "hard_model_files.h"
 #include "render_test_support.h"
 #include "scene/scene_controls.h"
 
@@ -37,12 +42,26 @@ struct HardCase {
   const char* scene;
   // Per technique: the most % of compared pixels off by > 0.5 when the scene's light is a
   // point (light.radius = 0), the most mean absolute error against the area reference when it
-  // has a size.
+  // has a size. A technique may be followed by controls for that run alone: "volume
+  // volume.mode=zfail".
   std::map<std::string, double> bound;
 };
 
 std::string scene_path(const char* name) {
   return std::string(HATCHLIGHT_SOURCE_DIR) + "/config/scenes/hard/" + name + ".toml";
+}
+
+// "volume volume.mode=zfail" → {"volume", {"volume.mode=zfail"}}.
+std::pair<std::string, std::vector<std::string>> technique_and_controls(const std::string& key) {
+  std::vector<std::string> words;
+  for (size_t start = 0; start < key.size();) {
+    const size_t end = std::min(key.find(' ', start), key.size());
+    if (end > start) words.push_back(key.substr(start, end - start));
+    start = end + 1;
+  }
+  const std::string technique = words.front();
+  words.erase(words.begin());
+  return {technique, words};
 }
 
 double headline(const bench::VisibilityError& e, bool soft) {
@@ -60,12 +79,17 @@ std::vector<float> flat_image(const std::vector<float>& exact, float value) {
 // the reference's one bounce (`render --aux reflection` against `reference`'s reflection.pfm).
 using ReflectionBounds = std::map<std::string, double>;
 
-// Every technique of `c` against the reference; with `reflection`, the mirrors' too.
-void check_every_technique(const HardCase& c, const ReflectionBounds* reflection) {
-  app::Exhibit exhibit = open_test_exhibit(scene_path(c.scene), kWidth, kHeight);
+// Every technique of `c` (the scene at `path`) against the reference; with `reflection`, the
+// mirrors' too.
+void check_every_technique(const HardCase& c, const std::string& path,
+                           const ReflectionBounds* reflection) {
+  app::Exhibit exhibit = open_test_exhibit(path, kWidth, kHeight);
   const bool soft = exhibit.controls.number("light.radius") > 0.0;
+  // Controls a technique's run sets (HardCase::bound) go back to the scene's for the next.
+  const control::ControlState scene_controls = exhibit.controls;
+  std::vector<std::string> restore;
   const reference::SceneView view = reference::open_scene_view(
-      {.scene = scene_path(c.scene), .set = {}, .width_px = kWidth, .height_px = kHeight});
+      {.scene = path, .set = {}, .width_px = kWidth, .height_px = kHeight});
   const std::vector<float> exact = reference::render_visibility(
       view.scene, view.camera, view.light,
       {.mode = soft ? reference::LightMode::Area : reference::LightMode::Hard,
@@ -99,30 +123,44 @@ void check_every_technique(const HardCase& c, const ReflectionBounds* reflection
   std::printf("%s: an all-lit image scores %.4g, an all-dark one %.4g\n", c.scene, all_lit,
               all_dark);
 
-  for (const auto& [technique, bound] : c.bound) {
+  for (const auto& [key, bound] : c.bound) {
+    const auto [technique, controls] = technique_and_controls(key);
     EXPECT_LT(bound, kLoosest * all_dark)
         << technique << ": a bound this loose passes an all-dark image";
     if (all_lit > (soft ? 0.01 : 1.0)) {  // the case has shadows worth losing
       EXPECT_LT(bound, kLoosest * all_lit)
           << technique << ": a bound this loose passes an all-lit image";
     }
-    control::ChangeSet changes =
-        scene::apply_tokens(exhibit.controls, {"technique=" + technique}, "test");
+    // Each key once: this run's controls over the last run's restored to the scene's.
+    std::map<std::string, std::string> assignments;
+    for (const std::string& token : restore) {
+      assignments[token.substr(0, token.find('='))] = token.substr(token.find('=') + 1);
+    }
+    restore.clear();
+    for (const std::string& token : controls) {
+      const std::string name = token.substr(0, token.find('='));
+      assignments[name] = token.substr(token.find('=') + 1);
+      restore.push_back(name + "=" + control::format_value(scene_controls.value(name)));
+    }
+    assignments["technique"] = technique;
+    std::vector<std::string> tokens;
+    for (const auto& [name, value] : assignments) tokens.push_back(name + "=" + value);
+    control::ChangeSet changes = scene::apply_tokens(exhibit.controls, tokens, "test");
     exhibit.renderer->invalidate(frame::passes_invalidated_by(changes));
     exhibit.renderer->render(exhibit.controls);
     const std::vector<float> visibility = exhibit.renderer->read_visibility();
-    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << technique;
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << key;
     EXPECT_EQ(exhibit.renderer->active_technique(), technique) << "fell back";
     size_t out_of_range = 0;
     for (float v : visibility) out_of_range += !(v == -1.0f || (v >= 0.0f && v <= 1.0f));
-    EXPECT_EQ(out_of_range, 0u) << technique;
+    EXPECT_EQ(out_of_range, 0u) << key;
     const bench::VisibilityError error = bench::compare_visibility(visibility, exact);
-    EXPECT_EQ(error.non_finite_px, 0u) << technique;
-    EXPECT_GT(error.compared_px, size_t(kWidth * kHeight / 8)) << technique;
+    EXPECT_EQ(error.non_finite_px, 0u) << key;
+    EXPECT_GT(error.compared_px, size_t(kWidth * kHeight / 8)) << key;
     const double measured = headline(error, soft);
-    std::printf("%s, %s: %s %.4g (bound %.4g), p95 |error| %.3f\n", c.scene, technique.c_str(),
+    std::printf("%s, %s: %s %.4g (bound %.4g), p95 |error| %.3f\n", c.scene, key.c_str(),
                 soft ? "mean |error|" : "% px off", measured, bound, error.p95_abs_error);
-    EXPECT_LE(measured, bound) << c.scene << ", " << technique;
+    EXPECT_LE(measured, bound) << c.scene << ", " << key;
     if (reflection == nullptr) continue;
     const std::vector<float> reflected =
         exhibit.renderer->read_reflection_visibility(exhibit.controls);
@@ -149,7 +187,7 @@ void check_every_technique(const HardCase& c, const ReflectionBounds* reflection
 class HardCases : public ::testing::TestWithParam<HardCase> {};
 
 TEST_P(HardCases, EveryTechniqueFiniteAndWithinItsBound) {
-  check_every_technique(GetParam(), nullptr);
+  check_every_technique(GetParam(), scene_path(GetParam().scene), nullptr);
 }
 
 // Bounds: what each technique measured here (320x180, llvmpipe) with headroom for drivers
@@ -214,7 +252,7 @@ class MirrorHardCases : public ::testing::TestWithParam<MirrorCase> {};
 
 TEST_P(MirrorHardCases, EveryTechniqueFiniteAndWithinItsBoundInTheMirrorToo) {
   const MirrorCase& c = GetParam();
-  check_every_technique(HardCase{c.scene, c.bound}, &c.reflection);
+  check_every_technique(HardCase{c.scene, c.bound}, scene_path(c.scene), &c.reflection);
 }
 
 // Bounds as above. In the mirror the map techniques are as far off as they are from the
@@ -253,6 +291,77 @@ std::vector<MirrorCase> mirror_cases() {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, MirrorHardCases, ::testing::ValuesIn(mirror_cases()),
                          [](const ::testing::TestParamInfo<MirrorCase>& info) {
+                           return std::string(info.param.scene);
+                         });
+
+// Model files (issue 14), tests/render/hard_models/: not in config/scenes/hard, which ships,
+// since each needs a file the package does not hold: the scan is written into the build tree
+// here (its scene copied beside it), the teapot is read from ../shared, skipped when absent.
+// The kiosk draws and casts from the models fitted to the view (model_detail.h); the reference
+// casts against every triangle of the file.
+struct ModelCase {
+  const char* scene;
+  std::map<std::string, double> bound;  // HardCase::bound
+};
+
+const std::string kModelScenes = std::string(HATCHLIGHT_SOURCE_DIR) + "/tests/render/hard_models/";
+const std::string kBuiltModelScenes = std::string(HATCHLIGHT_BINARY_DIR) + "/hard_models/";
+
+class ModelHardCases : public ::testing::TestWithParam<ModelCase> {
+ protected:
+  void SetUp() override { ::setenv("HATCHLIGHT_CACHE_DIR", "off", 1); }
+  void TearDown() override { ::unsetenv("HATCHLIGHT_CACHE_DIR"); }
+};
+
+TEST_P(ModelHardCases, EveryTechniqueFiniteAndWithinItsBound) {
+  const ModelCase& c = GetParam();
+  const std::string name = c.scene;
+  std::string path = kModelScenes + name + ".toml";
+  if (name == "scan_mm") {
+    std::filesystem::create_directories(kBuiltModelScenes);
+    write_bumpy_scan_stl(kBuiltModelScenes + "scan_mm.stl");
+    std::filesystem::copy_file(path, kBuiltModelScenes + "scan_mm.toml",
+                               std::filesystem::copy_options::overwrite_existing);
+    path = kBuiltModelScenes + "scan_mm.toml";
+  } else {
+    HATCHLIGHT_SHARED_MESH_OR_SKIP(teapot, "teapot.obj");  // where the scene's path leads
+  }
+  check_every_technique(HardCase{c.scene, c.bound}, path, nullptr);
+}
+
+// Bounds as above. The maps and planar as on the shapes: the map's terminator on the bumps,
+// planar's missing self-shadows. z-pass counts only the caster's silhouette, so the coarser
+// caster mesh moves the shadow's edge by at most a pixel. z-fail also draws the caster's lit
+// faces as its near cap, and where the drawn (finer) surface dips inside the coarser caster it
+// shadows itself in patches on its lit side: 1.43 % on the scan here, 0.11 % with the drawn
+// mesh casting (measured by making the volumes use it) — a defect of volumes over a caster mesh
+// that auto meets only when the near plane reaches into a model's shadow, held here so it can
+// only get better.
+const ModelCase kModelCases[] = {
+    // Measured: planar 3.31, maps 0.86–0.91, volume (auto = z-pass) 0.12, z-fail 1.43.
+    {"scan_mm",
+     {{"planar", 4.5},
+      {"volume", 0.3},
+      {"volume volume.mode=zpass", 0.3},
+      {"volume volume.mode=zfail", 2.0},
+      {"map", 1.3},
+      {"pcf", 1.3},
+      {"pcss", 1.3},
+      {"area", 1.3}}},
+    // Measured: planar 1.09, maps 0.48–0.50, volume (auto = z-pass) 0.19, z-fail 0.26.
+    {"teapot_open",
+     {{"planar", 1.6},
+      {"volume", 0.4},
+      {"volume volume.mode=zpass", 0.4},
+      {"volume volume.mode=zfail", 0.5},
+      {"map", 0.8},
+      {"pcf", 0.8},
+      {"pcss", 0.8},
+      {"area", 0.8}}},
+};
+
+INSTANTIATE_TEST_SUITE_P(Models, ModelHardCases, ::testing::ValuesIn(kModelCases),
+                         [](const ::testing::TestParamInfo<ModelCase>& info) {
                            return std::string(info.param.scene);
                          });
 
