@@ -1,7 +1,8 @@
 # Fault injection: crashed and restarted neighbours, a technique that fails to build, a burst
-# of input far faster than the renderer's rate limit, a heavy scene reloaded.
+# of input far faster than the renderer's rate limit, a heavy scene reloaded, a model scene
+# reloaded.
 foreach(fault daemon_restart renderer_restart config_reload shader_failure display_lost
-              burst_final_state heavy_scene_reload scene_at_run_time)
+              burst_final_state heavy_scene_reload scene_at_run_time model_scene_reload)
   add_test(NAME fault_${fault}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${fault}.sh $<TARGET_FILE:hatchlight>
                    $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
