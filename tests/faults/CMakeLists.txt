@@ -8,6 +8,8 @@ foreach(fault daemon_restart renderer_restart config_reload shader_failure displ
                    $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
   set_tests_properties(fault_${fault} PROPERTIES LABELS "e2e;faults" TIMEOUT 120)
 endforeach()
+# A 418 600-triangle import: about 12 s here, more under ASan.
+set_tests_properties(fault_model_scene_reload PROPERTIES TIMEOUT 240)
 
 # hatchlight_fault_with_tool(FAULT TOOL TIMEOUT_S): tests/faults/FAULT.sh run with a helper
 # program of its own (tests/faults/TOOL.cpp) as its fourth argument.

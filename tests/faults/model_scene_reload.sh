@@ -5,9 +5,9 @@
 # (`ctl status`: the scene, triangles=DRAWN/LOADED with both > 0). Frames come from attract
 # mode's drift (a light step every 33 ms, no client needed), each recorded (`run --record`) so
 # that the gaps between them are measured from the files' times: the largest gap while the
-# model loaded must stay under 1 s (generous: CI is a loaded 2-core machine; a frame here is a
-# few ms) and under a third of the load's own time, which must be long enough (≥ 1.5 s) for
-# that to mean something. A reload to a broken model file keeps the model scene and logs
+# model loaded must stay under 1 s (generous: CI is a loaded 2-core machine and a frame here is
+# a few ms; 4 frame times where frames are slower, under a sanitizer) and under a third of the
+# load's own time, which must be long enough (≥ 1.5 s) for that to mean something. A reload to a broken model file keeps the model scene and logs
 # SCENE:LINE: object[i].model: PATH: message.
 # usage: model_scene_reload.sh HATCHLIGHT INPUTD SOURCE_DIR
 set -euo pipefail
@@ -60,9 +60,12 @@ sleep 0.5  # some frames of the default exhibit first
 settings "$work/scan.toml"
 asked_ns=$(now_ns)
 kill -HUP "$renderer_pid"
-deadline=$((SECONDS + 120))
+deadline=$((SECONDS + 150))  # generous: under ASan on a loaded machine the import is slow
+p95_ms=0
 while ((SECONDS < deadline)); do
   status=$(ctl status) || fail "renderer stopped answering during the load"
+  p95=$(field frame_ms_p95 "$status")
+  [[ -n $p95 ]] && p95_ms=$(awk -v a="$p95_ms" -v b="$p95" 'BEGIN { print (b > a ? b : a) }')
   [[ $(field scene_loading "$status") == none && $(field scene "$status") == "$work/scan.toml" ]] \
     && break
   sleep 0.1
@@ -91,9 +94,12 @@ gaps=$(find "$work/frames" -name 'frame-*.png' -printf '%T@\n' | sort -n |
       if (t * 1e6 > to) exit }
     END { printf "%d %d\n", gap, n }')
 read -r gap_ms frames_during <<<"$gaps"
-echo "load ${load_ms} ms: ${frames_during} frames recorded, largest gap between frames ${gap_ms} ms"
+# Under 1 s, or 4 frames where frames are slower than 250 ms (a sanitizer build).
+bound_ms=$(awk -v p95="$p95_ms" 'BEGIN { b = 4 * p95; print int(b > 1000 ? b : 1000) }')
+echo "load ${load_ms} ms: ${frames_during} frames recorded, largest gap between frames" \
+  "${gap_ms} ms (bound ${bound_ms} ms; frame p95 up to ${p95_ms} ms)"
 ((frames_during > 10)) || fail "only $frames_during frames were drawn while the model loaded"
-((gap_ms < 1000)) || fail "the frame loop stalled ${gap_ms} ms while the model loaded"
+((gap_ms < bound_ms)) || fail "the frame loop stalled ${gap_ms} ms while the model loaded"
 ((gap_ms * 3 < load_ms)) || fail "a ${gap_ms} ms stall in a ${load_ms} ms load"
 
 # A broken model file: refused with the scene's line and field and the model's path; the model
