@@ -7,15 +7,16 @@
 # that the gaps between them are measured from the files' times: the largest gap while the
 # model loaded must stay under 1 s (generous: CI is a loaded 2-core machine and a frame here is
 # a few ms; 4 frame times where frames are slower, under a sanitizer) and under a third of the
-# load's own time, which must be long enough (≥ 1.5 s) for that to mean something. A reload to a broken model file keeps the model scene and logs
-# SCENE:LINE: object[i].model: PATH: message.
+# load's own time, which must be long enough (≥ 1.5 s) for that to mean something. A reload
+# to a broken model file keeps the model scene and logs SCENE:LINE: object[i].model: PATH: …
 # usage: model_scene_reload.sh HATCHLIGHT INPUTD SOURCE_DIR
 set -euo pipefail
 hatchlight=$1 inputd=$2
 source "$(dirname "$0")/common.sh"
 
 settings() {  # settings SCENE
-  kiosk_settings "[exhibit]\nscene = \"$1\"\n[attract]\nidle_minutes = 0.001\nazimuth_deg_per_s = 20.0\n"
+  kiosk_settings \
+    "[exhibit]\nscene = \"$1\"\n[attract]\nidle_minutes = 0.001\nazimuth_deg_per_s = 20.0\n"
 }
 now_ns() { date +%s%N; }
 
@@ -27,7 +28,8 @@ rings, around = 300, 700
 def point(ring, a):
     theta, phi = math.pi * ring / rings, 2 * math.pi * (a % around) / around
     r = 1.0 + 0.06 * math.sin(7 * theta) * math.cos(6 * phi)
-    return (r * math.sin(theta) * math.cos(phi), r * math.cos(theta), -r * math.sin(theta) * math.sin(phi))
+    return (r * math.sin(theta) * math.cos(phi), r * math.cos(theta),
+            -r * math.sin(theta) * math.sin(phi))
 grid = [[point(ring, a) for a in range(around + 1)] for ring in range(rings + 1)]
 facet = struct.Struct("<12fH")
 out = []
@@ -71,7 +73,8 @@ while ((SECONDS < deadline)); do
   sleep 0.1
 done
 shown_ns=$(now_ns)
-[[ $(field scene "$status") == "$work/scan.toml" ]] || fail "scene not switched: $(tr '\n' ' ' <<<"$status")"
+[[ $(field scene "$status") == "$work/scan.toml" ]] \
+  || fail "scene not switched: $(tr '\n' ' ' <<<"$status")"
 triangles=$(field triangles "$status")
 echo "shown: triangles=$triangles"
 [[ $triangles =~ ^([0-9]+)/([0-9]+)$ ]] || fail "status triangles=$triangles"
@@ -80,7 +83,8 @@ switched=$(grep "reload: exhibit.scene default -> $work/scan.toml" "$work/render
   || fail "switch not logged"
 echo "$switched"
 grep "model scan.stl" "$work/renderer.log" || true
-load_ms=$(sed -n 's/.*(loaded in \([0-9.]*\) s;.*/\1/p' <<<"$switched" | awk '{ print int($1 * 1000) }')
+load_ms=$(sed -n 's/.*(loaded in \([0-9.]*\) s;.*/\1/p' <<<"$switched" |
+  awk '{ print int($1 * 1000) }')
 ((load_ms >= 1500)) || fail "the model loaded in ${load_ms} ms: too quick to measure a stall"
 
 # The gaps between frames from the last one before the reload to the first one after the swap.
@@ -104,7 +108,8 @@ echo "load ${load_ms} ms: ${frames_during} frames recorded, largest gap between 
 
 # A broken model file: refused with the scene's line and field and the model's path; the model
 # scene stays.
-printf '%-80s\x10\x27\x00\x00' 'binary STL cut off' >"$work/broken.stl"  # claims 10 000 facets; none follow
+# An 80-byte header claiming 10 000 facets, and none of them.
+printf '%-80s\x10\x27\x00\x00' 'binary STL cut off' >"$work/broken.stl"
 model_scene "$work/broken.toml" broken.stl
 settings "$work/broken.toml"
 kill -HUP "$renderer_pid"

@@ -7,7 +7,8 @@
 # median of its rounds' medians printed as a Markdown table.
 # The scenes read ../shared/data/meshes beside the checkout: the meshes are not in the
 # repository, so this works only there.
-# usage: docs/look/models/render.sh [HATCHLIGHT] [ROUNDS]   (from anywhere; default build/render/hatchlight)
+# usage: docs/look/models/render.sh [HATCHLIGHT] [ROUNDS]
+#   (from anywhere; HATCHLIGHT defaults to build/render/hatchlight of this checkout)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
@@ -24,7 +25,8 @@ for name in "${models[@]}"; do
   "$hatchlight" render --scene "$here/$name.toml" --width 640 --height 360 --out "$work/$name" \
     >"$work/$name.out" 2>"$work/$name.log" || { cat "$work/$name.log" >&2; exit 1; }
   mv "$work/$name/frame-0000.png" "$here/$name.png"
-  echo "$name.png: $(cat "$work/$name.out"); $(grep -o "model [^ ]*: .*" "$work/$name.log" | head -1)"
+  prepared=$(grep -o "model [^ ]*: .*" "$work/$name.log" | head -1)
+  echo "$name.png: $(cat "$work/$name.out"); $prepared"
 done
 
 # field KEY LINE: the value of KEY= in a summary line.
@@ -40,9 +42,11 @@ for ((round = 1; round <= rounds; ++round)); do
 $(field triangles "$line")" >>"$work/times"
   done
 done
-echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg); $(grep -c ^processor /proc/cpuinfo) cores"
+echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg);" \
+  "$(grep -c ^processor /proc/cpuinfo) cores"
 echo
-echo "| scene | median ms (rounds) | median | × default | p95 ms | peak RSS | triangles drawn/loaded |"
+echo "| scene | median ms (rounds) | median | × default | p95 ms | peak RSS |" \
+  "triangles drawn/loaded |"
 echo "|---|---|---:|---:|---:|---:|---|"
 awk '
   { order[$1] = order[$1] ? order[$1] : ++n; name[order[$1]] = $1
@@ -52,10 +56,12 @@ awk '
     tri[$1] = $5 }
   function median(s,   k, i, j, t, v) {
     k = count[s]; for (i = 1; i <= k; ++i) v[i] = all[s, i]
-    for (i = 2; i <= k; ++i) for (j = i; j > 1 && v[j - 1] > v[j]; --j) { t = v[j]; v[j] = v[j - 1]; v[j - 1] = t }
+    for (i = 2; i <= k; ++i)
+      for (j = i; j > 1 && v[j - 1] > v[j]; --j) { t = v[j]; v[j] = v[j - 1]; v[j - 1] = t }
     return k % 2 ? v[(k + 1) / 2] : (v[k / 2] + v[k / 2 + 1]) / 2 }
   END {
     base = median("default")
     for (i = 1; i <= n; ++i) { s = name[i]; m = median(s)
-      printf "| %s | %s | %.1f | %.2f | %.1f | %d MB | %s |\n", s, ms[s], m, m / base, p95[s], rss[s], tri[s] } }
+      printf "| %s | %s | %.1f | %.2f | %.1f | %d MB | %s |\n",
+        s, ms[s], m, m / base, p95[s], rss[s], tri[s] } }
 ' "$work/times"
