@@ -9,6 +9,7 @@
 // bound is also checked to be below 3/4 of what an all-lit or all-dark image scores, so a
 // technique that lost its shadows, or drew nothing but shadow, fails.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -320,9 +321,12 @@ TEST_P(ModelHardCases, EveryTechniqueFiniteAndWithinItsBound) {
   if (name == "scan_mm") {
     std::filesystem::create_directories(kBuiltModelScenes);
     write_bumpy_scan_stl(kBuiltModelScenes + "scan_mm.stl");
-    std::filesystem::copy_file(path, kBuiltModelScenes + "scan_mm.toml",
-                               std::filesystem::copy_options::overwrite_existing);
-    path = kBuiltModelScenes + "scan_mm.toml";
+    // Copied, then renamed: the _gles30 twin may be reading it meanwhile.
+    const std::string copy = kBuiltModelScenes + "scan_mm.toml";
+    const std::string temporary = copy + ".tmp-" + std::to_string(::getpid());
+    std::filesystem::copy_file(path, temporary, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::rename(temporary, copy);
+    path = copy;
   } else {
     HATCHLIGHT_SHARED_MESH_OR_SKIP(teapot, "teapot.obj");  // where the scene's path leads
   }

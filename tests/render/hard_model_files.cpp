@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+
+#include <unistd.h>
 
 #include "../unit/scene/model_test_files.h"
 
@@ -50,7 +53,10 @@ void write_bumpy_scan_stl(const std::string& path) {
       }
     }
   }
-  test::write_binary_stl(path, scan);
+  // Written whole, then renamed: the _gles30 twin may be reading the same file meanwhile.
+  const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+  test::write_binary_stl(temporary, scan);
+  std::filesystem::rename(temporary, path);
 }
 
 }  // namespace hatchlight::testing
