@@ -1,12 +1,15 @@
 # Fault injection: crashed and restarted neighbours, a technique that fails to build, a burst
-# of input far faster than the renderer's rate limit, a heavy scene reloaded.
+# of input far faster than the renderer's rate limit, a heavy scene reloaded, a model scene
+# reloaded.
 foreach(fault daemon_restart renderer_restart config_reload shader_failure display_lost
-              burst_final_state heavy_scene_reload scene_at_run_time)
+              burst_final_state heavy_scene_reload scene_at_run_time model_scene_reload)
   add_test(NAME fault_${fault}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${fault}.sh $<TARGET_FILE:hatchlight>
                    $<TARGET_FILE:hatchlight-inputd> ${PROJECT_SOURCE_DIR})
   set_tests_properties(fault_${fault} PROPERTIES LABELS "e2e;faults" TIMEOUT 120)
 endforeach()
+# A 418 600-triangle import: about 12 s here, more under ASan.
+set_tests_properties(fault_model_scene_reload PROPERTIES TIMEOUT 240)
 
 # hatchlight_fault_with_tool(FAULT TOOL TIMEOUT_S): tests/faults/FAULT.sh run with a helper
 # program of its own (tests/faults/TOOL.cpp) as its fourth argument.
