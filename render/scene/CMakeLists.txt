@@ -3,7 +3,7 @@
 add_library(hl_scene STATIC mesh.cpp procedural.cpp scene.cpp scene_file.cpp scene_controls.cpp
                             projector.cpp gobo.cpp billboard.cpp scene_totals.cpp mirror_planes.cpp
                             content_hash.cpp
-                            mesh_topology.cpp mesh_repair.cpp mesh_normals.cpp
+                            mesh_topology.cpp mesh_repair.cpp mesh_normals.cpp mesh_curvature.cpp
                             model_hatch_coordinates.cpp model_cache.cpp model_loading.cpp
                             model_object.cpp detail_budget.cpp model_detail.cpp
                             model_import_child.cpp picture_file.cpp)

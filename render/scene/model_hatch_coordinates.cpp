@@ -1,44 +1,214 @@
 #include "scene/model_hatch_coordinates.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "scene/mesh_curvature.h"
 
 namespace hatchlight::scene {
 namespace {
 
-// 0, 1, 2: the axis dropped (x, y, z), the one the face normal is most along.
-int dominant_axis(const glm::vec3& normal) {
-  const glm::vec3 n = glm::abs(normal);
-  return n.x >= n.y && n.x >= n.z ? 0 : (n.y >= n.z ? 1 : 2);
+constexpr std::int32_t kNoChart = -1;
+
+glm::vec2 perpendicular(const glm::vec2& v) { return {-v.y, v.x}; }
+
+struct Face {
+  glm::vec3 normal{0.0f};             // unit, or 0 for a degenerate triangle
+  glm::vec3 field{1.0f, 0.0f, 0.0f};  // unit, in the face's plane
+};
+
+// The face's normal and its field: the line its corners' field directions average to.
+Face face_of(const Mesh& mesh, std::size_t t, const std::vector<glm::vec3>& field) {
+  Face face;
+  const glm::vec3 &a = mesh.vertices[mesh.indices[3 * t]].position_m,
+                  &b = mesh.vertices[mesh.indices[3 * t + 1]].position_m,
+                  &c = mesh.vertices[mesh.indices[3 * t + 2]].position_m;
+  const glm::vec3 cross = glm::cross(b - a, c - a);
+  const float area2 = glm::length(cross), edge = glm::length(b - a);
+  if (area2 <= 0.0f || edge <= 0.0f) return face;
+  face.normal = cross / area2;
+  const glm::vec3 u = (b - a) / edge, v = glm::cross(face.normal, u);
+  glm::vec2 line(0.0f);
+  for (int k = 0; k < 3; ++k) {
+    const glm::vec3& d = field[mesh.indices[3 * t + k]];
+    const glm::vec2 in_plane(glm::dot(d, u), glm::dot(d, v));
+    const float length_sq = glm::dot(in_plane, in_plane);
+    if (length_sq <= 1e-12f) continue;
+    line += glm::vec2(in_plane.x * in_plane.x - in_plane.y * in_plane.y,
+                      2.0f * in_plane.x * in_plane.y) /
+            length_sq;
+  }
+  const float half = glm::dot(line, line) > 0.0f ? 0.5f * std::atan2(line.y, line.x) : 0.0f;
+  face.field = std::cos(half) * u + std::sin(half) * v;
+  return face;
 }
+
+// One chart grown at a time; per-vertex state is stamped with the chart that wrote it.
+class ChartGrower {
+ public:
+  ChartGrower(Mesh& mesh, const std::vector<glm::vec3>& field)
+      : mesh_(mesh),
+        neighbours_(triangle_neighbours(mesh)),
+        chart_of_(mesh.indices.size() / 3, kNoChart),
+        stamp_(mesh.vertices.size(), kNoChart),
+        place_(mesh.vertices.size()),
+        copy_(mesh.vertices.size()),
+        used_(mesh.vertices.size(), false),
+        cos_max_turn_(std::cos(glm::radians(kMaxFieldTurnDeg))) {
+    faces_.reserve(chart_of_.size());
+    for (std::size_t t = 0; t < chart_of_.size(); ++t) faces_.push_back(face_of(mesh, t, field));
+  }
+
+  HatchChartReport grow_all(float strokes_per_m) {
+    HatchChartReport report;
+    report.triangles = chart_of_.size();
+    for (std::size_t seed = 0; seed < chart_of_.size(); ++seed) {
+      if (chart_of_[seed] != kNoChart) continue;
+      grow(std::int32_t(report.charts++), seed);
+      assign(strokes_per_m);
+    }
+    for (std::size_t t = 0; t < chart_of_.size(); ++t) {
+      const glm::vec3& a = mesh_.vertices[mesh_.indices[3 * t]].position_m;
+      report.surface_m2 +=
+          0.5 *
+          double(glm::length(glm::cross(mesh_.vertices[mesh_.indices[3 * t + 1]].position_m - a,
+                                        mesh_.vertices[mesh_.indices[3 * t + 2]].position_m - a)));
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t other = neighbours_[t][k];
+        if (other < 0 || chart_of_[std::size_t(other)] == chart_of_[t]) continue;
+        const glm::vec3& from = mesh_.vertices[mesh_.indices[3 * t + k]].position_m;
+        const glm::vec3& to = mesh_.vertices[mesh_.indices[3 * t + (k + 1) % 3]].position_m;
+        report.seam_length_m += 0.5 * double(glm::length(to - from));  // seen from both sides
+      }
+    }
+    return report;
+  }
+
+ private:
+  std::uint32_t corner(std::size_t t, int k) const { return mesh_.indices[3 * t + std::size_t(k)]; }
+
+  void place(std::uint32_t vertex, const glm::vec2& at) {
+    stamp_[vertex] = chart_;
+    place_[vertex] = at;
+    vertices_.push_back(vertex);
+  }
+
+  void grow(std::int32_t chart, std::size_t seed) {
+    chart_ = chart;
+    triangles_.clear();
+    vertices_.clear();
+    const Face& face = faces_[seed];
+    // u along the seed's field, v completing a frame whose normal is the face's: the chart keeps
+    // the triangles' winding.
+    const glm::vec3 u = face.field;
+    const glm::vec3 v =
+        glm::length(face.normal) > 0.0f ? glm::cross(face.normal, u) : glm::vec3(0.0f, 1.0f, 0.0f);
+    const glm::vec3 origin = mesh_.vertices[corner(seed, 0)].position_m;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 p = mesh_.vertices[corner(seed, k)].position_m - origin;
+      place(corner(seed, k), {glm::dot(p, u), glm::dot(p, v)});
+    }
+    chart_of_[seed] = chart;
+    triangles_.push_back(seed);
+    for (std::size_t next = 0; next < triangles_.size(); ++next) {
+      const std::size_t t = triangles_[next];
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t other = neighbours_[t][k];
+        if (other < 0 || chart_of_[std::size_t(other)] != kNoChart) continue;
+        if (try_unfold(std::size_t(other), corner(t, k), corner(t, (k + 1) % 3))) {
+          chart_of_[std::size_t(other)] = chart;
+          triangles_.push_back(std::size_t(other));
+        }
+      }
+    }
+  }
+
+  // Triangle t across the chart's edge a -> b (t runs it b -> a): placed, or false.
+  bool try_unfold(std::size_t t, std::uint32_t a, std::uint32_t b) {
+    std::uint32_t c = corner(t, 0);
+    for (int k = 0; k < 3; ++k) {
+      if (corner(t, k) != a && corner(t, k) != b) c = corner(t, k);
+    }
+    const glm::vec3 &pa = mesh_.vertices[a].position_m, &pb = mesh_.vertices[b].position_m,
+                    &pc = mesh_.vertices[c].position_m;
+    const glm::vec2 A = place_[a], B = place_[b];
+    const float edge_3d = glm::length(pa - pb), edge_2d = glm::length(A - B);
+    if (edge_3d <= 0.0f || edge_2d <= 0.0f) return false;
+    // t is (b, a, c) counter-clockwise: c lies left of b -> a, in 3D and in the chart.
+    const glm::vec3 e3 = (pa - pb) / edge_3d;
+    const float along = glm::dot(pc - pb, e3);
+    const glm::vec3 off_edge = pc - pb - along * e3;
+    const float across = glm::length(off_edge);
+    const glm::vec2 e2 = (A - B) / edge_2d, side2 = perpendicular(e2);
+    const glm::vec2 C = B + along * e2 + across * side2;
+    const float shortest = std::min({edge_3d, glm::length(pc - pa), glm::length(pc - pb)});
+    if (stamp_[c] == chart_ && glm::length(place_[c] - C) > kVertexMismatchShare * shortest) {
+      return false;
+    }
+    // The field of t in the chart: its components along the edge and off it, unfolded.
+    const Face& face = faces_[t];
+    const glm::vec3 side3 = across > 0.0f ? off_edge / across : glm::vec3(0.0f);
+    const glm::vec2 field = glm::dot(face.field, e3) * e2 + glm::dot(face.field, side3) * side2;
+    const float length = glm::length(field);
+    if (length <= 0.0f || std::abs(field.x) < cos_max_turn_ * length) return false;
+    if (stamp_[c] != chart_) place(c, C);
+    return true;
+  }
+
+  // The chart's vertices get their coordinates: the first chart to use a vertex takes it, a
+  // later one a copy.
+  void assign(float strokes_per_m) {
+    for (std::uint32_t vertex : vertices_) {
+      std::uint32_t index = vertex;
+      if (used_[vertex]) {
+        index = std::uint32_t(mesh_.vertices.size());
+        mesh_.vertices.push_back(mesh_.vertices[vertex]);
+      }
+      used_[vertex] = true;
+      copy_[vertex] = index;
+      mesh_.vertices[index].hatch_uv = place_[vertex] * strokes_per_m;
+    }
+    for (std::size_t t : triangles_) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        mesh_.indices[3 * t + k] = copy_[mesh_.indices[3 * t + k]];
+      }
+    }
+  }
+
+  Mesh& mesh_;
+  std::vector<std::array<std::int32_t, 3>> neighbours_;
+  std::vector<Face> faces_;
+  std::vector<std::int32_t> chart_of_;
+  std::vector<std::int32_t> stamp_;  // the chart that placed the vertex
+  std::vector<glm::vec2> place_;     // metres in that chart's plane
+  std::vector<std::uint32_t> copy_;  // the vertex's index in the chart being assigned
+  std::vector<bool> used_;
+  float cos_max_turn_;
+  std::int32_t chart_ = kNoChart;
+  std::vector<std::size_t> triangles_;
+  std::vector<std::uint32_t> vertices_;
+};
 
 }  // namespace
 
-void assign_box_hatch_coordinates(Mesh& mesh, float strokes_per_m) {
-  // The copy of each vertex for each dropped axis, made when first needed.
-  std::vector<std::array<std::uint32_t, 3>> copies(mesh.vertices.size(), {~0u, ~0u, ~0u});
-  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const glm::vec3 &a = mesh.vertices[mesh.indices[t]].position_m,
-                    &b = mesh.vertices[mesh.indices[t + 1]].position_m,
-                    &c = mesh.vertices[mesh.indices[t + 2]].position_m;
-    const int drop = dominant_axis(glm::cross(b - a, c - a));
-    const int u = drop == 0 ? 1 : 0, v = drop == 2 ? 1 : 2;
-    for (std::size_t k = t; k < t + 3; ++k) {
-      const std::uint32_t original = mesh.indices[k];
-      std::uint32_t& copy = copies[original][drop];
-      if (copy == ~0u) {
-        const bool first_use =
-            copies[original][0] == ~0u && copies[original][1] == ~0u && copies[original][2] == ~0u;
-        copy = original;
-        if (!first_use) {  // the original already serves another plane: a copy for this one
-          copy = std::uint32_t(mesh.vertices.size());
-          mesh.vertices.push_back(mesh.vertices[original]);
-        }
-        const glm::vec3& p = mesh.vertices[copy].position_m;
-        mesh.vertices[copy].hatch_uv = glm::vec2(p[u], p[v]) * strokes_per_m;
-      }
-      mesh.indices[k] = copy;
-    }
-  }
+HatchChartReport assign_hatch_coordinates(Mesh& mesh, float strokes_per_m, const glm::vec3& up) {
+  HatchFieldOptions options;
+  options.up = up;
+  const std::vector<glm::vec3> field =
+      hatch_direction_field(mesh, estimate_principal_curvatures(mesh), options);
+  ChartGrower grower(mesh, field);
+  return grower.grow_all(strokes_per_m);
+}
+
+glm::vec3 hatch_u_direction(const Vertex& a, const Vertex& b, const Vertex& c) {
+  const glm::vec3 e1 = b.position_m - a.position_m, e2 = c.position_m - a.position_m;
+  const glm::vec2 d1 = b.hatch_uv - a.hatch_uv, d2 = c.hatch_uv - a.hatch_uv;
+  const float det = d1.x * d2.y - d1.y * d2.x;
+  if (det == 0.0f) return glm::vec3(0.0f);
+  return (e1 * d2.y - e2 * d1.y) / det;
 }
 
 }  // namespace hatchlight::scene

@@ -1,16 +1,41 @@
 #pragma once
 // Hatch coordinates for a model, which has none of its own (generated shapes carry analytic
-// ones, procedural.h). For now a box projection in world units: each triangle takes the two axes
-// of the plane its normal points least along (as inline triangles do), and a vertex whose
-// triangles chose different planes is split, so each triangle's strokes are straight and evenly
-// spaced and the seams lie where the plane changes. A curvature-following direction field is
-// later work: it replaces this file alone.
+// ones, procedural.h), made so the tonal art map's strokes (along +u) follow the surface's form:
+// a direction field from the principal curvatures (mesh_curvature.h), then charts grown as in
+// "lapped textures" (Praun et al. 2000, without the blending). From a seed triangle, a chart
+// takes its neighbours breadth first, each unfolded across the shared edge into the chart's
+// plane (isometric: the triangle's own lengths), the chart's u axis along the seed's field. A
+// triangle stays out where the field, unfolded, turns more than kMaxFieldTurnDeg from u, where a
+// vertex the chart already placed would land elsewhere (beyond a small share of the edge), or
+// across a crease (split vertices) or border. So within a chart strokes are continuous, evenly
+// spaced in world units and along the form; a chart's border is a seam, its vertices split.
+// Coordinates are metres x strokes_per_m, as a box projection's were (no stretching).
+#include <cstddef>
+
+#include <glm/glm.hpp>
+
 #include "scene/mesh.h"
 
 namespace hatchlight::scene {
 
-// Sets every vertex's hatch_uv to its position (metres, the mesh's own space) × strokes_per_m on
-// its triangle's plane, splitting vertices as above.
-void assign_box_hatch_coordinates(Mesh& mesh, float strokes_per_m);
+inline constexpr float kMaxFieldTurnDeg = 12.0f;
+// A vertex reached again within this share of its triangle's shortest edge keeps its place.
+inline constexpr float kVertexMismatchShare = 0.05f;
+
+struct HatchChartReport {
+  std::size_t charts = 0;
+  std::size_t triangles = 0;
+  double seam_length_m = 0.0;  // edges between two charts (creases and borders not counted)
+  double surface_m2 = 0.0;
+};
+
+// Sets every vertex's hatch_uv (the mesh's own space; `up`: the object's up axis, the field's
+// fallback where the surface is flat or umbilic), splitting vertices on chart borders.
+HatchChartReport assign_hatch_coordinates(Mesh& mesh, float strokes_per_m,
+                                          const glm::vec3& up = {0.0f, 1.0f, 0.0f});
+
+// The way a triangle's strokes run: d position / d u at constant v (metres per stroke unit),
+// from its hatch coordinates; 0 where they are degenerate.
+glm::vec3 hatch_u_direction(const Vertex& a, const Vertex& b, const Vertex& c);
 
 }  // namespace hatchlight::scene

@@ -48,7 +48,7 @@ PlacedModel place_model(const Mesh& prepared, const ModelPlacement& placement, f
     }
     vertex.position_m *= metres_per_unit;
   }
-  assign_box_hatch_coordinates(placed.mesh, placement.strokes_per_m);
+  assign_hatch_coordinates(placed.mesh, placement.strokes_per_m);  // y is up now
   const glm::vec3 r = glm::radians(placement.rotate_deg);
   placed.rotation = glm::rotate(glm::mat4(1.0f), r.z, {0, 0, 1}) *
                     glm::rotate(glm::mat4(1.0f), r.y, {0, 1, 0}) *

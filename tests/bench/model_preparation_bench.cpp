@@ -60,7 +60,7 @@ void prepare(benchmark::State& state, const std::string& path, Stage stage) {
     Mesh mesh = smooth_normals(repaired.value().positions, repaired.value().indices,
                                kDefaultCreaseAngleDeg);
     if (stage == Stage::Normals) continue;
-    assign_box_hatch_coordinates(mesh, kDefaultStrokesPerM);
+    assign_hatch_coordinates(mesh, kDefaultStrokesPerM);
     benchmark::DoNotOptimize(mesh.vertices.data());
   }
   state.counters["triangles"] = double(triangles);

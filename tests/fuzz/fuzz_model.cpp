@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   hatchlight::scene::Mesh mesh =
       hatchlight::scene::smooth_normals(repaired.value().positions, repaired.value().indices,
                                         hatchlight::scene::kDefaultCreaseAngleDeg);
-  hatchlight::scene::assign_box_hatch_coordinates(mesh, 2.0f);
+  hatchlight::scene::assign_hatch_coordinates(mesh, 2.0f);
   for (std::uint32_t index : mesh.indices) {
     if (index >= mesh.vertices.size()) std::abort();
   }

@@ -21,3 +21,7 @@ target_compile_definitions(test_model_import_isolation PRIVATE
   CHILD_PROCESS_HELPER="$<TARGET_FILE:child_process_helper>")
 add_dependencies(test_model_import_isolation hatchlight child_process_helper)
 hatchlight_add_gtest(test_picture_file SOURCES picture_file_test.cpp LIBS hl_scene hl_image)
+# Hatching that follows the form (issue 14): curvature on analytic surfaces, charts.
+hatchlight_add_gtest(test_mesh_curvature SOURCES mesh_curvature_test.cpp LIBS hl_scene)
+hatchlight_add_gtest(test_model_hatch_coordinates SOURCES model_hatch_coordinates_test.cpp
+                     LIBS hl_scene)

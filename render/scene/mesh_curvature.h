@@ -1,0 +1,55 @@
+#pragma once
+// The surface's form as a direction field for hatching, pure CPU. Principal curvatures per vertex
+// by Rusinkiewicz's estimator ("Estimating curvatures and their derivatives on triangle
+// meshes", 2004): each face's second fundamental form fitted to its vertex normals'
+// differences along its edges, carried into each vertex's tangent frame and summed with the
+// vertex's Voronoi share of the face, then eigen-decomposed. The hatch field follows the
+// direction of greatest |curvature| (around a cylinder, as hatching conventionally does); where
+// the surface is flat or umbilic (|k1| - |k2| small against the mesh's typical curvature) it
+// leans on a stable direction instead (the up axis in the tangent plane, or x near the poles),
+// and a few passes of line-field averaging (angles doubled: a direction and its opposite are
+// one line) keep strokes from spinning on noise. Adjacency is by vertex index, so a crease's
+// split vertices (mesh_normals.h) keep each side's field apart.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/mesh.h"
+
+namespace hatchlight::scene {
+
+struct PrincipalCurvatures {
+  // Per vertex: the principal curvature of greatest magnitude (1/m, signed: positive where the
+  // surface bends away from its normal, as a sphere with outward normals), the other one, and
+  // the unit tangent direction of the first.
+  std::vector<float> major_per_m;
+  std::vector<float> minor_per_m;
+  std::vector<glm::vec3> major_direction;
+};
+
+PrincipalCurvatures estimate_principal_curvatures(const Mesh& mesh);
+
+struct HatchFieldOptions {
+  glm::vec3 up{0.0f, 1.0f, 0.0f};  // the object's up axis, the fallback's direction
+  int smoothing_passes = 4;
+  // Anisotropy (|k1| - |k2|) / the mesh's typical curvature below `flat_below` follows the
+  // fallback alone, above `anisotropic_above` the principal direction alone.
+  float flat_below = 0.15f;
+  float anisotropic_above = 0.5f;
+};
+
+// Per vertex, a unit tangent: the line strokes should follow (its sign means nothing).
+std::vector<glm::vec3> hatch_direction_field(const Mesh& mesh, const PrincipalCurvatures& curvatures,
+                                             const HatchFieldOptions& options = {});
+
+// The fallback alone: `up` in the tangent plane of `normal`, x where up is within 30 degrees of
+// the normal.
+glm::vec3 fallback_hatch_direction(const glm::vec3& normal, const glm::vec3& up);
+
+// For each triangle's edge k (from corner k to corner k + 1), the triangle across it, or -1
+// where the edge is a border, a crease (split vertices) or shared by more than two triangles.
+std::vector<std::array<std::int32_t, 3>> triangle_neighbours(const Mesh& mesh);
+
+}  // namespace hatchlight::scene
