@@ -363,6 +363,20 @@ std::vector<int> Renderer::read_object_ids() const {
   return ids;
 }
 
+std::vector<float> Renderer::read_hatch_lods() const {
+  const std::vector<GLuint> gbuffer = gl::read_rgba<GLuint>(
+      targets_.gbuffer_framebuffer(), width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);
+  std::vector<float> lods(size_t(width_px()) * size_t(height_px()));
+  // shaders/gbuffer_layout.glsl, w: the level in bits 0-7 (kLodSteps = 32), present in bit 17.
+  constexpr GLuint kPresentBit = 0x20000u;
+  constexpr float kLodSteps = 32.0f;
+  for (size_t i = 0; i < lods.size(); ++i) {
+    const GLuint w = gbuffer[i * 4 + 3];
+    lods[i] = (w & kPresentBit) == 0 ? -1.0f : float(w & 0xFFu) / kLodSteps;
+  }
+  return lods;
+}
+
 std::vector<float> Renderer::read_visibility() const {
   const size_t count = size_t(width_px()) * size_t(height_px());
   // Presence is the G-buffer's (techniques shade only receivers that can be in shadow and

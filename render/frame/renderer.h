@@ -105,6 +105,9 @@ class Renderer {
   // The visible object per pixel (its index in the scene + 1; 0 where no surface is), rows
   // bottom to top.
   std::vector<int> read_object_ids() const;
+  // The tonal art map's mip level per pixel as the G-buffer chose it (gbuffer.frag's
+  // isotropic_lod, in 1/32 steps), rows bottom to top; -1 where no surface is.
+  std::vector<float> read_hatch_lods() const;
   // Visibility per pixel, rows bottom to top; -1 where no surface is.
   std::vector<float> read_visibility() const;
   // The tone the ink was asked to reproduce per pixel (0 black ... 1 paper), rows bottom to

@@ -22,7 +22,8 @@ std::pair<glm::vec3, glm::vec3> tangent_frame(const glm::vec3& n) {
 
 // Rusinkiewicz's rotate_coord_sys: the frame (u, v) turned about the axis that takes its normal
 // onto `new_normal`.
-std::pair<glm::vec3, glm::vec3> rotated_frame(glm::vec3 u, glm::vec3 v, const glm::vec3& new_normal) {
+std::pair<glm::vec3, glm::vec3> rotated_frame(glm::vec3 u, glm::vec3 v,
+                                              const glm::vec3& new_normal) {
   const glm::vec3 old_normal = glm::cross(u, v);
   const float cos_angle = glm::dot(old_normal, new_normal);
   if (cos_angle <= -1.0f + 1e-6f) return {-u, -v};
@@ -64,7 +65,8 @@ std::array<float, 3> corner_areas(const std::array<glm::vec3, 3>& p) {
   }
   for (int k = 0; k < 3; ++k) {
     const int j = (k + 1) % 3, l = (k + 2) % 3;
-    const float to_j = glm::dot(p[j] - p[k], p[j] - p[k]), to_l = glm::dot(p[l] - p[k], p[l] - p[k]);
+    const float to_j = glm::dot(p[j] - p[k], p[j] - p[k]),
+                to_l = glm::dot(p[l] - p[k], p[l] - p[k]);
     out[k] = 0.125f * (to_j * cot[l] + to_l * cot[j]);
   }
   return out;
@@ -110,13 +112,6 @@ glm::vec2 doubled(const glm::vec3& d, const glm::vec3& u, const glm::vec3& v) {
 glm::vec3 undoubled(const glm::vec2& line, const glm::vec3& u, const glm::vec3& v) {
   const float half = 0.5f * std::atan2(line.y, line.x);
   return std::cos(half) * u + std::sin(half) * v;
-}
-
-float median_of(std::vector<float> values) {
-  if (values.empty()) return 0.0f;
-  const auto middle = values.begin() + std::ptrdiff_t(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
 }
 
 }  // namespace
@@ -176,15 +171,16 @@ glm::vec3 fallback_hatch_direction(const glm::vec3& normal, const glm::vec3& up)
   if (glm::dot(on_plane, on_plane) >= kUpNearNormalSin2 * glm::dot(up, up)) {
     return glm::normalize(on_plane);
   }
-  const glm::vec3 side_seed = std::abs(up.x) < 0.9f * glm::length(up) ? glm::vec3(1, 0, 0)
-                                                                       : glm::vec3(0, 0, 1);
+  const glm::vec3 side_seed =
+      std::abs(up.x) < 0.9f * glm::length(up) ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
   const glm::vec3 side = glm::cross(glm::cross(up, side_seed), up);  // side_seed without up
   const glm::vec3 side_on_plane = side - normal * glm::dot(normal, side);
   const float length = glm::length(side_on_plane);
   return length > 0.0f ? side_on_plane / length : tangent_frame(normal).first;
 }
 
-std::vector<glm::vec3> hatch_direction_field(const Mesh& mesh, const PrincipalCurvatures& curvatures,
+std::vector<glm::vec3> hatch_direction_field(const Mesh& mesh,
+                                             const PrincipalCurvatures& curvatures,
                                              const HatchFieldOptions& options) {
   const std::size_t count = mesh.vertices.size();
   std::vector<std::pair<glm::vec3, glm::vec3>> frames(count);
@@ -197,23 +193,44 @@ std::vector<glm::vec3> hatch_direction_field(const Mesh& mesh, const PrincipalCu
     fallback[i] = fallback_hatch_direction(unit, options.up);
     box.expand(mesh.vertices[i].position_m);
   }
-  // The mesh's typical curvature, at least that of a sphere its size, so a mostly flat part's
-  // noise does not count as form.
-  std::vector<float> magnitudes(count);
-  for (std::size_t i = 0; i < count; ++i) magnitudes[i] = std::abs(curvatures.major_per_m[i]);
+  // The mesh's typical curvature: the median of |k1| over its area (a dense spout or handle
+  // does not outvote a large body), at least that of a sphere the mesh's size, so a mostly flat
+  // part's noise does not count as form.
+  std::vector<std::pair<float, float>> magnitude_area(count, {0.0f, 0.0f});
+  double total_area = 0.0;
+  for (std::size_t i = 0; i < count; ++i)
+    magnitude_area[i].first = std::abs(curvatures.major_per_m[i]);
+  for (std::size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
+    const glm::vec3& a = mesh.vertices[mesh.indices[f]].position_m;
+    const float third = glm::length(glm::cross(mesh.vertices[mesh.indices[f + 1]].position_m - a,
+                                               mesh.vertices[mesh.indices[f + 2]].position_m - a)) /
+                        6.0f;
+    for (int k = 0; k < 3; ++k) magnitude_area[mesh.indices[f + k]].second += third;
+    total_area += 3.0 * third;
+  }
+  std::sort(magnitude_area.begin(), magnitude_area.end());
+  float median_per_m = 0.0f;
+  double below = 0.0;
+  for (const auto& [magnitude, area] : magnitude_area) {
+    below += area;
+    median_per_m = magnitude;
+    if (below >= 0.5 * total_area) break;
+  }
   const float radius_m = count > 0 ? box.radius_m() : 0.0f;
-  const float typical_per_m =
-      std::max(median_of(std::move(magnitudes)), radius_m > 0.0f ? 1.0f / radius_m : 1.0f);
+  const float typical_per_m = std::max(median_per_m, radius_m > 0.0f ? 1.0f / radius_m : 1.0f);
 
   // Lines as doubled angles in each vertex's frame, kept with their strength (0 ... 1).
   std::vector<glm::vec3> direction(count);
   std::vector<float> strength(count);
   for (std::size_t i = 0; i < count; ++i) {
+    // Relative to the vertex's own curvature where it bends more than is typical, so a small
+    // tube (a handle, a leg) counts as much as a large one.
+    const float major = std::abs(curvatures.major_per_m[i]);
     const float anisotropy =
-        (std::abs(curvatures.major_per_m[i]) - std::abs(curvatures.minor_per_m[i])) / typical_per_m;
-    const float form = glm::clamp((anisotropy - options.flat_below) /
-                                      (options.anisotropic_above - options.flat_below),
-                                  0.0f, 1.0f);
+        (major - std::abs(curvatures.minor_per_m[i])) / std::max(major, typical_per_m);
+    const float form = glm::clamp(
+        (anisotropy - options.flat_below) / (options.anisotropic_above - options.flat_below), 0.0f,
+        1.0f);
     const auto& [u, v] = frames[i];
     const glm::vec2 line = form * doubled(curvatures.major_direction[i], u, v) +
                            (1.0f - form) * kFallbackFieldWeight * doubled(fallback[i], u, v);
@@ -240,8 +257,8 @@ std::vector<glm::vec3> hatch_direction_field(const Mesh& mesh, const PrincipalCu
     for (std::size_t i = 0; i < count; ++i) {
       const glm::vec2 line = sum[i] / terms[i];
       strength[i] = glm::length(line);
-      direction[i] = strength[i] > 1e-6f ? undoubled(line, frames[i].first, frames[i].second)
-                                         : fallback[i];
+      direction[i] =
+          strength[i] > 1e-6f ? undoubled(line, frames[i].first, frames[i].second) : fallback[i];
     }
   }
   return direction;

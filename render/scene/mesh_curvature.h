@@ -5,7 +5,8 @@
 // differences along its edges, carried into each vertex's tangent frame and summed with the
 // vertex's Voronoi share of the face, then eigen-decomposed. The hatch field follows the
 // direction of greatest |curvature| (around a cylinder, as hatching conventionally does); where
-// the surface is flat or umbilic (|k1| - |k2| small against the mesh's typical curvature) it
+// the surface is flat or umbilic (|k1| - |k2| small against the larger of |k1| and the mesh's
+// typical curvature: the median |k1| over its area) it
 // leans on a stable direction instead (the up axis in the tangent plane, or x near the poles),
 // and a few passes of line-field averaging (angles doubled: a direction and its opposite are
 // one line) keep strokes from spinning on noise. Adjacency is by vertex index, so a crease's
@@ -34,14 +35,15 @@ PrincipalCurvatures estimate_principal_curvatures(const Mesh& mesh);
 struct HatchFieldOptions {
   glm::vec3 up{0.0f, 1.0f, 0.0f};  // the object's up axis, the fallback's direction
   int smoothing_passes = 4;
-  // Anisotropy (|k1| - |k2|) / the mesh's typical curvature below `flat_below` follows the
-  // fallback alone, above `anisotropic_above` the principal direction alone.
+  // Anisotropy (|k1| - |k2|) / max(|k1|, the mesh's typical curvature) below `flat_below`
+  // follows the fallback alone, above `anisotropic_above` the principal direction alone.
   float flat_below = 0.15f;
   float anisotropic_above = 0.5f;
 };
 
 // Per vertex, a unit tangent: the line strokes should follow (its sign means nothing).
-std::vector<glm::vec3> hatch_direction_field(const Mesh& mesh, const PrincipalCurvatures& curvatures,
+std::vector<glm::vec3> hatch_direction_field(const Mesh& mesh,
+                                             const PrincipalCurvatures& curvatures,
                                              const HatchFieldOptions& options = {});
 
 // The fallback alone: `up` in the tangent plane of `normal`, x where up is within 30 degrees of

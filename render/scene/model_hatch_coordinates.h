@@ -9,7 +9,10 @@
 // vertex the chart already placed would land elsewhere (beyond a small share of the edge), or
 // across a crease (split vertices) or border. So within a chart strokes are continuous, evenly
 // spaced in world units and along the form; a chart's border is a seam, its vertices split.
-// Coordinates are metres x strokes_per_m, as a box projection's were (no stretching).
+// Coordinates are metres x strokes_per_m (no stretching), as the box projection's that this
+// replaced were on the plane each triangle was projected to. A seam costs no tonal-art-map level:
+// the G-buffer's derivatives are each triangle's own (a 2x2 quad is one primitive's), so its uv
+// jump never enters them (tests/render/model_hatching_test.cpp holds it).
 #include <cstddef>
 
 #include <glm/glm.hpp>

@@ -1,9 +1,11 @@
 // Model import and preparation (issue 14): time per model and per 10^5 triangles, for the shared
 // real meshes and a generated 1.6M-triangle sphere as binary STL and PLY (what scanners deliver).
 // Each stage separately: import (assimp), repair (weld, drop, orient, topology), normals, hatch
-// coordinates. Not a test: run build/tests/bench/model_preparation_bench by hand.
+// coordinates (and those alone: the curvature field and its charts, `hatch/`). Not a test: run
+// build/tests/bench/model_preparation_bench by hand.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "../unit/scene/model_test_files.h"
@@ -70,6 +72,38 @@ void prepare(benchmark::State& state, const std::string& path, Stage stage) {
                                                       benchmark::Counter::kInvert);
 }
 
+// The curvature field and charts alone, on the prepared mesh (as placement makes them).
+void hatch_only(benchmark::State& state, const std::string& path) {
+  if (path.empty()) {
+    state.SkipWithError("model not found (../shared/data/meshes absent?)");
+    return;
+  }
+  auto model = import_model_file(path, ModelLimits{});
+  if (!model.ok()) {
+    state.SkipWithError(model.error().c_str());
+    return;
+  }
+  auto repaired = repair_mesh(model.value());
+  if (!repaired.ok()) {
+    state.SkipWithError(repaired.error().c_str());
+    return;
+  }
+  const Mesh prepared =
+      smooth_normals(repaired.value().positions, repaired.value().indices, kDefaultCreaseAngleDeg);
+  HatchChartReport report;
+  for (auto _ : state) {
+    Mesh mesh = prepared;
+    report = assign_hatch_coordinates(mesh, kDefaultStrokesPerM);
+    benchmark::DoNotOptimize(mesh.vertices.data());
+  }
+  state.counters["triangles"] = double(report.triangles);
+  state.counters["charts"] = double(report.charts);
+  state.counters["seam_m_per_m2"] = report.seam_length_m / std::max(report.surface_m2, 1e-12);
+  state.counters["per_1e5_triangles"] = benchmark::Counter(
+      double(report.triangles) / 1e5,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // The whole load with the cache off, in this process or in `hatchlight import-model` (spawn,
 // the child's start, the import, its result written and read back): the isolation's cost.
 void load(benchmark::State& state, const std::string& path, bool isolated) {
@@ -104,6 +138,17 @@ void register_all() {
       prepare(s, path, Stage::All);
     })->Unit(benchmark::kMillisecond);
   }
+  for (const char* name : {"spot.obj", "fandisk.obj", "teapot.obj", "suzanne.obj"}) {
+    const std::string path = test::shared_mesh(name);
+    benchmark::RegisterBenchmark((std::string("hatch/") + name).c_str(), [path](
+                                                                             benchmark::State& s) {
+      hatch_only(s, path);
+    })->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RegisterBenchmark("hatch/sphere_1.6M.ply",
+                               [](benchmark::State& s) { hatch_only(s, dense_sphere("ply")); })
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
   for (const char* extension : {"stl", "ply"}) {
     for (auto [stage, label] :
          {std::pair{Stage::Import, "import"}, std::pair{Stage::Repair, "+repair"},

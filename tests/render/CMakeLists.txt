@@ -72,3 +72,9 @@ set_tests_properties(test_model_detail_render PROPERTIES LABELS "render;slow")
 # Pictures from PNG files (issue 14): a ring sprite's shadow against the reference, a checker gobo.
 hatchlight_add_render_test(test_picture_file_render look_test_support.cpp picture_file_test.cpp)
 target_link_libraries(test_picture_file_render PRIVATE hl_reference hl_image)
+# Hatching that follows a model's form (issue 14): tone, temporal coherence and stroke direction
+# on each shared real mesh, 320x180.
+if(TARGET hl_tone_reproduction)
+  hatchlight_add_render_test(test_model_hatching look_test_support.cpp model_hatching_test.cpp)
+  target_link_libraries(test_model_hatching PRIVATE hl_tone_reproduction hl_reference)
+endif()

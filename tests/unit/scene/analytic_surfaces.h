@@ -50,7 +50,8 @@ inline scene::Mesh cylinder_mesh(float radius_m, float height_m, int around, int
 inline scene::Mesh sphere_mesh(float radius_m, int around, int along) {
   auto direction = [](float s, float t) {
     const float a = 6.2831853f * s, polar = 3.14159265f * (0.05f + 0.9f * t);
-    return glm::vec3(std::sin(polar) * std::cos(a), -std::cos(polar), -std::sin(polar) * std::sin(a));
+    return glm::vec3(std::sin(polar) * std::cos(a), -std::cos(polar),
+                     -std::sin(polar) * std::sin(a));
   };
   return grid_mesh(
       around, along, true, [=](float s, float t) { return radius_m * direction(s, t); }, direction);

@@ -59,8 +59,7 @@ TEST(MeshCurvature, SphereIsUmbilicSoTheFieldFallsBackToUp) {
     const glm::vec3 n = mesh.vertices[i].normal;
     if (std::abs(n.y) > 0.95f) continue;  // the cut-off poles' rims
     EXPECT_NEAR(curvatures.major_per_m[i], 1.0f / radius_m, 0.1f / radius_m) << i;
-    anisotropy.push_back(
-        std::abs(curvatures.major_per_m[i]) - std::abs(curvatures.minor_per_m[i]));
+    anisotropy.push_back(std::abs(curvatures.major_per_m[i]) - std::abs(curvatures.minor_per_m[i]));
     // Where the fallback itself turns from up to x (30 degrees from the poles) smoothing blends.
     if (std::abs(n.y) > 0.8f) continue;
     off_fallback.push_back(line_angle_deg(field[i], fallback_hatch_direction(n, {0, 1, 0})));

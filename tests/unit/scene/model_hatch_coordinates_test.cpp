@@ -21,7 +21,7 @@ using testing::sphere_mesh;
 constexpr float kStrokesPerM = 3.0f;
 
 struct ChartQuality {
-  double worst_stretch = 0.0;   // |uv length / (metres x strokes_per_m) - 1|, over all edges
+  double worst_stretch = 0.0;  // |uv length / (metres x strokes_per_m) - 1|, over all edges
   double median_stretch = 0.0;
   std::vector<glm::vec3> u_direction;  // per triangle, unit
 };
@@ -63,8 +63,8 @@ TEST(ModelHatchCoordinates, CylinderStrokesRunAroundIt) {
   Mesh mesh = cylinder_mesh(0.5f, 2.0f, 48, 24);
   const std::size_t triangles = mesh.indices.size() / 3;
   const HatchChartReport report = assign_hatch_coordinates(mesh, kStrokesPerM);
-  std::printf("cylinder: %zu charts, seam %.3f m of %.2f m2\n", report.charts,
-              report.seam_length_m, report.surface_m2);
+  std::printf("cylinder: %zu charts, seam %.3f m of %.2f m2\n", report.charts, report.seam_length_m,
+              report.surface_m2);
   EXPECT_EQ(mesh.indices.size() / 3, triangles);
   EXPECT_LE(report.charts, 3u) << "the field is one loop around the axis";
   const ChartQuality quality = quality_of(mesh);
@@ -100,8 +100,9 @@ TEST(ModelHatchCoordinates, CubeFacesAreChartsOfTheirOwn) {
   EXPECT_LT(quality.worst_stretch, 1e-4);
   for (std::size_t t = 0; t < quality.u_direction.size(); ++t) {
     const glm::vec3& a = mesh.vertices[mesh.indices[3 * t]].position_m;
-    const glm::vec3 n = glm::normalize(glm::cross(mesh.vertices[mesh.indices[3 * t + 1]].position_m - a,
-                                                  mesh.vertices[mesh.indices[3 * t + 2]].position_m - a));
+    const glm::vec3 n =
+        glm::normalize(glm::cross(mesh.vertices[mesh.indices[3 * t + 1]].position_m - a,
+                                  mesh.vertices[mesh.indices[3 * t + 2]].position_m - a));
     // Sides: vertical strokes (up in the plane); top and bottom: along x.
     const glm::vec3 expected = std::abs(n.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
     EXPECT_GT(std::abs(glm::dot(quality.u_direction[t], expected)), 0.9999f) << t;
