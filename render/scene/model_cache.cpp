@@ -13,8 +13,9 @@ namespace hatchlight::scene {
 namespace {
 
 constexpr char kCacheMagic[8] = {'H', 'L', 'M', 'O', 'D', 'E', 'L', '\n'};
-// Bump when the preparation's result changes (weld, repair, normals, this layout).
-constexpr std::uint32_t kCacheFormatVersion = 1;
+// Bump when the preparation's result changes (weld, repair, normals, hatch coordinates, this
+// layout). 2: hatch coordinates are the curvature-following charts (model_hatch_coordinates.h).
+constexpr std::uint32_t kCacheFormatVersion = 2;
 constexpr std::size_t kMaxCachedPathBytes = 4096;
 constexpr std::uint32_t kMaxCachedSources = 1024;
 static_assert(sizeof(Vertex) == 32 && std::is_trivially_copyable_v<Vertex>);

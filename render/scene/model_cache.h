@@ -1,9 +1,9 @@
 #pragma once
-// A prepared model (repaired, with normals) as a cache file, so a kiosk's second start of a
-// scene reads it instead of importing and repairing again. Found by the model file's content
-// hash; never trusted blindly: a header with a format version, the counts and the hashes of the
-// files it was made from, and a checksum over the whole; anything that does not match is
-// ignored (and rebuilt by the caller). Pure: bytes in, bytes out (model_loading.h does the I/O).
+// A prepared model (repaired, with normals and hatch coordinates) as a cache file, so a kiosk's
+// second start of a scene reads it instead of importing and repairing again. Found by the model
+// file's content hash; never trusted blindly: a header with a format version, the counts and the
+// hashes of the files it was made from, and a checksum over the whole; anything that does not match
+// is ignored (and rebuilt by the caller). Pure: bytes in, bytes out (model_loading.h does the I/O).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -17,7 +17,9 @@
 namespace hatchlight::scene {
 
 struct CachedModel {
-  Mesh mesh;  // the file's units and axes; normals; no hatch coordinates
+  // The file's units and axes; normals; hatch coordinates for y up at one stroke per file unit
+  // (split on their seams).
+  Mesh mesh;
   RepairReport repair;
   std::vector<ImportedSource> sources;  // the model file first
 };

@@ -9,6 +9,7 @@
 #include "image/image_files.h"
 #include "scene/content_hash.h"
 #include "scene/mesh_normals.h"
+#include "scene/model_hatch_coordinates.h"
 #include "scene/mesh_repair.h"
 
 namespace hatchlight::scene {
@@ -74,6 +75,9 @@ control::Result<CachedModel, std::string> prepare_model_in_process(const std::st
   model.repair = repaired.value().report;
   model.mesh =
       smooth_normals(repaired.value().positions, repaired.value().indices, kDefaultCreaseAngleDeg);
+  // The dearest step (about 60 ms per 10^5 triangles), so cached: y up, a stroke per file unit.
+  // Charts do not depend on scale, so placement only scales them (model_object.cpp).
+  assign_hatch_coordinates(model.mesh, 1.0f, {0.0f, 1.0f, 0.0f});
   return model;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // A model file made ready to draw: read from the cache when the cache holds this very file,
 // else imported (model_import.h), repaired (mesh_repair.h), given crease normals
-// (mesh_normals.h) and cached. Placement (units, axes, hatch coordinates) comes after, per
-// object (model_object.h), so one cached file serves every scene that uses the model.
+// (mesh_normals.h) and hatch coordinates for y up (model_hatch_coordinates.h), and cached.
+// Placement (units, axes, strokes per metre; the hatch coordinates made again for z up) comes
+// after, per object (model_object.h), so one cached file serves every scene that uses the model.
 #include <optional>
 #include <string>
 

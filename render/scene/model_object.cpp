@@ -48,7 +48,15 @@ PlacedModel place_model(const Mesh& prepared, const ModelPlacement& placement, f
     }
     vertex.position_m *= metres_per_unit;
   }
-  assign_hatch_coordinates(placed.mesh, placement.strokes_per_m);  // y is up now
+  if (placement.z_up) {
+    // The cached charts fell back on the file's y; this object's up is its z (y by now).
+    assign_hatch_coordinates(placed.mesh, placement.strokes_per_m);
+  } else {
+    // The cached charts are isometric at a stroke per file unit, and scale with the model.
+    for (Vertex& vertex : placed.mesh.vertices) {
+      vertex.hatch_uv *= metres_per_unit * placement.strokes_per_m;
+    }
+  }
   const glm::vec3 r = glm::radians(placement.rotate_deg);
   placed.rotation = glm::rotate(glm::mat4(1.0f), r.z, {0, 0, 1}) *
                     glm::rotate(glm::mat4(1.0f), r.y, {0, 1, 0}) *

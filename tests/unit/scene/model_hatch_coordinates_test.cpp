@@ -111,3 +111,27 @@ TEST(ModelHatchCoordinates, CubeFacesAreChartsOfTheirOwn) {
 
 }  // namespace
 }  // namespace hatchlight::scene
+
+namespace hatchlight::scene {
+namespace {
+
+// The cache holds charts at one stroke per file unit and placement scales them
+// (model_object.cpp): that is the same as growing them on the placed mesh.
+TEST(ModelHatchCoordinates, ChartsDoNotDependOnScale) {
+  Mesh file_units = testing::sphere_mesh(1.0f, 32, 16);
+  const float metres_per_unit = 0.037f;
+  Mesh placed = file_units;
+  for (Vertex& v : placed.vertices) v.position_m *= metres_per_unit;
+  const HatchChartReport cached = assign_hatch_coordinates(file_units, 1.0f);
+  const HatchChartReport grown = assign_hatch_coordinates(placed, kStrokesPerM);
+  EXPECT_EQ(cached.charts, grown.charts);
+  ASSERT_EQ(file_units.vertices.size(), placed.vertices.size());
+  ASSERT_EQ(file_units.indices, placed.indices);
+  for (std::size_t i = 0; i < placed.vertices.size(); ++i) {
+    const glm::vec2 scaled = file_units.vertices[i].hatch_uv * metres_per_unit * kStrokesPerM;
+    EXPECT_LT(glm::length(scaled - placed.vertices[i].hatch_uv), 1e-4f) << i;
+  }
+}
+
+}  // namespace
+}  // namespace hatchlight::scene
