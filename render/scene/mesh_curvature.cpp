@@ -167,9 +167,11 @@ PrincipalCurvatures estimate_principal_curvatures(const Mesh& mesh) {
 }
 
 glm::vec3 fallback_hatch_direction(const glm::vec3& normal, const glm::vec3& up) {
+  // Around the up axis, not along it: on a surface of revolution (a vase, the teapot's body) the
+  // fallback then runs the way its curved parts' strokes do, so no switch shows between them.
   const glm::vec3 on_plane = up - normal * glm::dot(normal, up);
   if (glm::dot(on_plane, on_plane) >= kUpNearNormalSin2 * glm::dot(up, up)) {
-    return glm::normalize(on_plane);
+    return glm::normalize(glm::cross(on_plane, normal));
   }
   const glm::vec3 side_seed =
       std::abs(up.x) < 0.9f * glm::length(up) ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);

@@ -33,7 +33,7 @@ struct PrincipalCurvatures {
 PrincipalCurvatures estimate_principal_curvatures(const Mesh& mesh);
 
 struct HatchFieldOptions {
-  glm::vec3 up{0.0f, 1.0f, 0.0f};  // the object's up axis, the fallback's direction
+  glm::vec3 up{0.0f, 1.0f, 0.0f};  // the object's up axis: the fallback runs around it
   int smoothing_passes = 4;
   // Anisotropy (|k1| - |k2|) / max(|k1|, the mesh's typical curvature) below `flat_below`
   // follows the fallback alone, above `anisotropic_above` the principal direction alone.
@@ -46,8 +46,8 @@ std::vector<glm::vec3> hatch_direction_field(const Mesh& mesh,
                                              const PrincipalCurvatures& curvatures,
                                              const HatchFieldOptions& options = {});
 
-// The fallback alone: `up` in the tangent plane of `normal`, x where up is within 30 degrees of
-// the normal.
+// The fallback alone: the horizontal tangent (around `up`: perpendicular to up and `normal`), x in
+// the tangent plane where up is within 30 degrees of the normal.
 glm::vec3 fallback_hatch_direction(const glm::vec3& normal, const glm::vec3& up);
 
 // For each triangle's edge k (from corner k to corner k + 1), the triangle across it, or -1

@@ -1,6 +1,6 @@
 // The principal curvatures and the hatch field on analytic surfaces: a cylinder's greatest
 // curvature runs around it (1/r, 0 along the axis), a sphere is umbilic (the field is the
-// fallback: up in the tangent plane), a saddle's principal directions are its axes with the
+// fallback: around up in the tangent plane), a saddle's principal directions are its axes with the
 // curvatures of z = a x^2 - b y^2, and a plane's field is the fallback exactly.
 #include "scene/mesh_curvature.h"
 
@@ -49,7 +49,7 @@ TEST(MeshCurvature, CylinderCurvesMostAroundItsAxis) {
   EXPECT_GT(checked, 500);
 }
 
-TEST(MeshCurvature, SphereIsUmbilicSoTheFieldFallsBackToUp) {
+TEST(MeshCurvature, SphereIsUmbilicSoTheFieldFallsBackToAroundUp) {
   const float radius_m = 2.0f;
   const Mesh mesh = sphere_mesh(radius_m, 64, 32);
   const PrincipalCurvatures curvatures = estimate_principal_curvatures(mesh);
@@ -60,12 +60,13 @@ TEST(MeshCurvature, SphereIsUmbilicSoTheFieldFallsBackToUp) {
     if (std::abs(n.y) > 0.95f) continue;  // the cut-off poles' rims
     EXPECT_NEAR(curvatures.major_per_m[i], 1.0f / radius_m, 0.1f / radius_m) << i;
     anisotropy.push_back(std::abs(curvatures.major_per_m[i]) - std::abs(curvatures.minor_per_m[i]));
-    // Where the fallback itself turns from up to x (30 degrees from the poles) smoothing blends.
+    // Where the fallback itself turns from around up to x (30 degrees from the poles) smoothing
+    // blends.
     if (std::abs(n.y) > 0.8f) continue;
     off_fallback.push_back(line_angle_deg(field[i], fallback_hatch_direction(n, {0, 1, 0})));
   }
   const glm::vec3 on_equator = fallback_hatch_direction({1, 0, 0}, {0, 1, 0});
-  EXPECT_LT(line_angle_deg(on_equator, {0, 1, 0}), 1e-3) << "up where up is tangent";
+  EXPECT_LT(line_angle_deg(on_equator, {0, 0, 1}), 1e-3) << "around up where up is tangent";
   EXPECT_LT(median(anisotropy) * radius_m, 0.05) << "a sphere's curvatures are equal";
   EXPECT_LT(median(off_fallback), 1.0);
   EXPECT_LT(*std::max_element(off_fallback.begin(), off_fallback.end()), 10.0);
@@ -88,12 +89,12 @@ TEST(MeshCurvature, SaddleFollowsItsStrongerAxis) {
 }
 
 TEST(MeshCurvature, PlaneIsFlatSoTheFieldIsTheFallback) {
-  Mesh mesh = saddle_mesh(0.0f, 0.0f, 1.0f, 8);  // z = 0, normal +z: up (y) lies in it
+  Mesh mesh = saddle_mesh(0.0f, 0.0f, 1.0f, 8);  // z = 0, normal +z: around up (y) is x
   const PrincipalCurvatures curvatures = estimate_principal_curvatures(mesh);
   const std::vector<glm::vec3> field = hatch_direction_field(mesh, curvatures);
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     EXPECT_NEAR(curvatures.major_per_m[i], 0.0f, 1e-5f);
-    EXPECT_LT(line_angle_deg(field[i], {0, 1, 0}), 1e-2) << i;
+    EXPECT_LT(line_angle_deg(field[i], {1, 0, 0}), 1e-2) << i;
   }
   // Up along the normal: x instead.
   EXPECT_LT(line_angle_deg(fallback_hatch_direction({0, 1, 0}, {0, 1, 0}), {1, 0, 0}), 1e-3);

@@ -48,7 +48,7 @@ ChartQuality quality_of(const Mesh& mesh) {
   return out;
 }
 
-TEST(ModelHatchCoordinates, PlaneIsOneChartAlongUp) {
+TEST(ModelHatchCoordinates, PlaneIsOneChartAroundUp) {
   Mesh mesh = saddle_mesh(0.0f, 0.0f, 1.0f, 10);
   const HatchChartReport report = assign_hatch_coordinates(mesh, kStrokesPerM);
   EXPECT_EQ(report.charts, 1u);
@@ -56,7 +56,7 @@ TEST(ModelHatchCoordinates, PlaneIsOneChartAlongUp) {
   EXPECT_EQ(mesh.vertices.size(), 11u * 11u) << "no vertex split";
   const ChartQuality quality = quality_of(mesh);
   EXPECT_LT(quality.worst_stretch, 1e-4);
-  for (const glm::vec3& u : quality.u_direction) EXPECT_GT(std::abs(u.y), 0.9999f);
+  for (const glm::vec3& u : quality.u_direction) EXPECT_GT(std::abs(u.x), 0.9999f);
 }
 
 TEST(ModelHatchCoordinates, CylinderStrokesRunAroundIt) {
@@ -103,8 +103,10 @@ TEST(ModelHatchCoordinates, CubeFacesAreChartsOfTheirOwn) {
     const glm::vec3 n =
         glm::normalize(glm::cross(mesh.vertices[mesh.indices[3 * t + 1]].position_m - a,
                                   mesh.vertices[mesh.indices[3 * t + 2]].position_m - a));
-    // Sides: vertical strokes (up in the plane); top and bottom: along x.
-    const glm::vec3 expected = std::abs(n.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    // Sides: horizontal strokes (around up); top and bottom: along x.
+    const glm::vec3 expected = std::abs(n.y) > 0.5f
+                                   ? glm::vec3(1, 0, 0)
+                                   : glm::normalize(glm::cross(glm::vec3(0, 1, 0), n));
     EXPECT_GT(std::abs(glm::dot(quality.u_direction[t], expected)), 0.9999f) << t;
   }
 }
