@@ -49,7 +49,8 @@ void main() {
   vec2 light_uv = u_light_hatch_rotation * (v_hatch_uv * u_hatch_density);
   vec2 shadow_uv = u_shadow_hatch_rotation * (v_hatch_uv * u_hatch_density);
   uint lod = uint(isotropic_lod(light_uv) * kLodSteps + 0.5);
-  o_gbuffer = uvec4(packUnorm2x16(fract(light_uv)), packUnorm2x16(fract(shadow_uv)),
+  o_gbuffer = uvec4(packUnorm2x16(fract(light_uv / kHatchCoordinatePeriodTiles)),
+                    packUnorm2x16(fract(shadow_uv / kHatchCoordinatePeriodTiles)),
                     packSnorm2x16(octahedral_encode(normal)),
                     min(lod, 255u) | (u_object_id << 8) | (u_receives_shadow ? 0x10000u : 0u) |
                         0x20000u);

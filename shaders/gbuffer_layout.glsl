@@ -1,9 +1,15 @@
 // The camera G-buffer, one RGBA32UI texel per pixel (written by gbuffer.frag):
-//   x: light-hatch coordinates, fract, unorm16 x2   y: shadow-hatch coordinates, same
+//   x: light-hatch coordinates / 16, fract, unorm16 x2   y: shadow-hatch coordinates, same
 //   z: world normal, octahedral, snorm16 x2          w: lod (u8, 1/32 steps) | object id << 8
 //                                                      | receives shadow << 16 | present << 17
 // World position comes from the depth texture and the inverse view-projection.
 const highp float kLodSteps = 32.0;
+// Hatch coordinates (in tiles of the tonal art map) are kept modulo this many tiles, not one:
+// tam_ink.glsl shows each tile of a 16 x 16 block at an offset of its own, so it needs the
+// tile's index. 65536 / 16 = 4096 steps a tile: 4 a texel of the map's finest level (1024
+// texels), which is shown only where a texel is a pixel or more, so a step is a quarter pixel
+// until a texel covers 4 px; 8 a texel a level down, and so on.
+const highp float kHatchCoordinatePeriodTiles = 16.0;
 
 // The fields of the flags word w.
 bool gbuffer_present(highp uint w) { return (w & 0x20000u) != 0u; }

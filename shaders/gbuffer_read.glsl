@@ -33,8 +33,8 @@ Surface read_surface(ivec2 pixel) {
   highp uvec4 texel = texelFetch(u_gbuffer, pixel, 0);
   s.present = gbuffer_present(texel.w);
   s.position_m = surface_position_m(pixel);
-  s.light_uv = unpackUnorm2x16(texel.x);
-  s.shadow_uv = unpackUnorm2x16(texel.y);
+  s.light_uv = unpackUnorm2x16(texel.x) * kHatchCoordinatePeriodTiles;
+  s.shadow_uv = unpackUnorm2x16(texel.y) * kHatchCoordinatePeriodTiles;
   s.normal = gbuffer_normal(texel);
   s.lod = float(texel.w & 0xFFu) / kLodSteps;
   s.object_id = int(gbuffer_object_id(texel.w));

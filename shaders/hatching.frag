@@ -70,7 +70,7 @@ void main() {
   tone += min(environment_light(normal), max(1.0 - tone, 0.0));
 #endif
 
-  float base_ink = tam_ink(unpackUnorm2x16(texel.x), lod, tone);
+  float base_ink = tam_ink(unpackUnorm2x16(texel.x) * kHatchCoordinatePeriodTiles, lod, tone);
   float base_target = u_darkest_ink * (1.0 - tone);
 
   vec2 visibility = texelFetch(u_visibility, pixel, 0).rg;
@@ -83,7 +83,8 @@ void main() {
 #if TONE_TARGET
   o_tone = floatBitsToUint(1.0 - total_target);
 #else
-  float cross_ink = tam_ink(unpackUnorm2x16(texel.y), lod, 1.0 - layer_target * u_inverse_darkest_ink);
+  float cross_ink = tam_ink(unpackUnorm2x16(texel.y) * kHatchCoordinatePeriodTiles, lod,
+                           1.0 - layer_target * u_inverse_darkest_ink);
   float ink = 1.0 - (1.0 - base_ink) * (1.0 - cross_ink);
   o_colour = inked_colour(ink);
 #endif

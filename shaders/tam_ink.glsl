@@ -3,14 +3,81 @@
 uniform mediump sampler2DArray u_tam;  // layer 0: tones 0,1,2,3; layer 1: tones 3,4,5, paper
 uniform mediump sampler2D u_ink_ramp;
 
+// The map is one toroidal tile; laid down as it is, its repeat shows (an autocorrelation of
+// about 1 at the tile's period: a brick pattern where strokes cross). So the plane of hatch
+// coordinates is cut into cells one tile long along the strokes (u) and one tile high (v),
+// each showing the tile at an offset of its own (a hash of the cell): rows of cells whose
+// borders across the strokes are moved by a hash of the row, and again by a hash of each of
+// kTamBorderSteps strips of the row, up to kTamBorderJitter tiles either way. So a border is
+// no straight seam but stroke ends scattered over half a tile, as a hand stops its lines, and
+// no border runs on from one row to the next. A cell is still exactly one tile long in every
+// strip, so nothing repeats inside it.
+// Borders across the strokes are blended over kTamSeamHalfBand tiles each side (an edge a
+// few pixels soft, not a cut that aliases): the two samples are the same tone of a nested
+// map, so the blend keeps the mean ink. Borders along the strokes (constant v) are a hard
+// cut: a stroke cut there is cut lengthwise, which reads as a thinner stroke, not a seam.
+// Cost: two fetches a call instead of one (hatching.frag: four a pixel, both layers; branch
+// free, as llvmpipe would run both sides of a branch), three hashes. Blending the v borders
+// as well would be four fetches a call; the cut is cheaper and not seen.
+// Cells repeat every 16 tiles both ways (the G-buffer keeps fract(uv / 16),
+// kHatchCoordinatePeriodTiles in gbuffer_layout.glsl), a repeat wider than the screen.
+const highp float kTamSeamHalfBand = 0.015;  // tiles; the seam's blend is twice this wide
+const highp float kTamBorderJitter = 0.25;   // tiles, either way
+const highp float kTamBorderSteps = 48.0;    // strips of a row, each with its own border
+const highp int kTamCellMask = 15;           // cells repeat every kTamCellMask + 1 tiles
+
+// lowbias32 (Wellons): a well-mixed 32-bit hash.
+highp uint tam_hash(highp uint x) {
+  x ^= x >> 16;
+  x *= 0x7FEB352Du;
+  x ^= x >> 15;
+  x *= 0x846CA68Bu;
+  x ^= x >> 16;
+  return x;
+}
+
+highp vec2 tam_hash_unit2(highp uint h) {
+  return vec2(float(h & 0xFFFFu), float(h >> 16)) * (1.0 / 65536.0);
+}
+
+// The tile's offset in cell (column, row), in tiles.
+highp vec2 tam_cell_offset(highp float column, highp float row) {
+  highp uvec2 cell = uvec2(ivec2(column, row) & kTamCellMask);
+  return tam_hash_unit2(tam_hash(cell.x | (cell.y << 8) | 0x10000u));
+}
+
+// Where the row's borders across the strokes are at v (tiles, from u = 0): the row's stagger
+// and the strip's jitter.
+highp float tam_border_shift(highp float row, highp float v) {
+  highp uint strip = uint(floor(fract(v) * kTamBorderSteps));
+  highp vec2 h = tam_hash_unit2(tam_hash(uint(int(row) & kTamCellMask) | (strip << 8)));
+  return h.x + (2.0 * h.y - 1.0) * kTamBorderJitter;
+}
+
+// The tonal art map's layer texel at hatch coordinates uv (in tiles, any range): the cells'
+// samples blended across their seams.
+vec4 tam_texel(highp vec2 uv, float layer, float lod) {
+  highp float row = floor(uv.y);
+  highp float along = uv.x - tam_border_shift(row, uv.y);
+  highp float column = floor(along);
+  highp float in_cell = along - column;
+  // The nearer border's neighbour: weight 1/2 at the border, 0 kTamSeamHalfBand from it.
+  highp float side = in_cell < 0.5 ? -1.0 : 1.0;
+  float neighbour_weight =
+      0.5 * clamp(1.0 - min(in_cell, 1.0 - in_cell) * (1.0 / kTamSeamHalfBand), 0.0, 1.0);
+  vec4 own = textureLod(u_tam, vec3(uv + tam_cell_offset(column, row), layer), lod);
+  vec4 neighbour = textureLod(u_tam, vec3(uv + tam_cell_offset(column + side, row), layer), lod);
+  return mix(own, neighbour, neighbour_weight);
+}
+
 // The tonal art map's blend at tone t (tonal_art_map.h: hat weights on the knots 0..6,
 // knot 6 = paper). The two knots around t are in one layer; no branch (llvmpipe would run
-// both sides), one fetch.
-float tam_ink(vec2 uv, float lod, float t) {
+// both sides).
+float tam_ink(highp vec2 uv, float lod, float t) {
   float s = clamp(t, 0.0, 1.0) * 6.0;
   float layer = s >= 3.0 ? 1.0 : 0.0;
   vec4 weights = max(1.0 - abs(s - 3.0 * layer - vec4(0.0, 1.0, 2.0, 3.0)), 0.0);
-  return dot(textureLod(u_tam, vec3(uv, layer), lod), weights);
+  return dot(tam_texel(uv, layer, lod), weights);
 }
 
 // Ink coverage -> sRGB-encoded colour, from a 256-entry ramp made on the CPU.

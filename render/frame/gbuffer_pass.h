@@ -11,9 +11,11 @@ struct GBufferSettings {
   glm::mat4 view_projection{1.0f};
   float light_hatch_angle_deg = 0.0f;
   float shadow_hatch_angle_deg = 90.0f;
-  float hatch_density = 1.0f;  // scales the meshes' hatch coordinates
-  int tam_size_texels = 256;
-  int tam_level_count = 9;
+  // Tiles of the tonal art map per unit of the meshes' hatch coordinates: the style's
+  // hatch_density x npr::tiles_per_hatch_unit.
+  float hatch_density = 1.0f;
+  int tam_size_texels = 1024;
+  int tam_level_count = 11;
   glm::vec4 clip_plane{0.0f, 0.0f, 0.0f, 1.0f};  // view::FrameView::clip_plane
   // A reflection: drawn only on the pixels where `mask_gbuffer` (the camera's G-buffer) shows
   // object `mask_object_id` (index + 1: its mirror); 0 draws everywhere.

@@ -270,7 +270,7 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     GBufferSettings settings{view.view_projection,
                              style().light_hatch_angle_deg,
                              style().shadow_hatch_angle_deg,
-                             style().hatch_density,
+                             style().hatch_density * npr::tiles_per_hatch_unit(tam),
                              tam.size_texels,
                              tonal_art_maps_[style_index_].level_count()};
     gbuffer_pass_.draw(gpu_scene_, targets_.gbuffer_framebuffer(), view.width_px, view.height_px,

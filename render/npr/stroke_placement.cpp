@@ -27,24 +27,30 @@ StrokeSegment segment_in_texels(const HatchStroke& stroke, int size) {
 
 // Calls visit(texel_index, stroke_coverage) once per texel the stroke touches.
 // Coverage is a one-texel linear ramp across the capsule's edge (box-filtered
-// anti-aliasing). The bounding box is walked unwrapped and mapped modulo the
-// size, which visits each texel once as long as the stroke fits inside the
-// image (the generator checks that).
+// anti-aliasing). The bounding box is walked unwrapped, at most one image
+// across, and mapped modulo the size; each texel's offset from the centre is
+// taken to the nearest of the centre's toroidal copies, so a stroke nearly as
+// long as the tile (whose box would overlap itself) still visits each texel
+// once, with the coverage of its nearer end.
 template <typename Visit>
 void for_each_stroke_texel(int size, const HatchStroke& stroke, float width_texels, Visit&& visit) {
   const StrokeSegment seg = segment_in_texels(stroke, size);
   const float radius = 0.5f * width_texels;
   const float reach_x = std::abs(seg.direction_x) * seg.half_length_texels + radius + 1.0f;
   const float reach_y = std::abs(seg.direction_y) * seg.half_length_texels + radius + 1.0f;
+  const float size_texels = float(size);
   const int x_begin = int(std::floor(seg.center_x - reach_x));
-  const int x_end = int(std::floor(seg.center_x + reach_x));
+  const int x_end = std::min(int(std::floor(seg.center_x + reach_x)), x_begin + size - 1);
   const int y_begin = int(std::floor(seg.center_y - reach_y));
-  const int y_end = int(std::floor(seg.center_y + reach_y));
+  const int y_end = std::min(int(std::floor(seg.center_y + reach_y)), y_begin + size - 1);
+  auto nearest_copy = [size_texels](float offset) {
+    return offset - size_texels * std::round(offset / size_texels);
+  };
   for (int y = y_begin; y <= y_end; ++y) {
-    const float offset_y = float(y) + 0.5f - seg.center_y;
+    const float offset_y = nearest_copy(float(y) + 0.5f - seg.center_y);
     const std::size_t row = std::size_t(wrap_index(y, size)) * size;
     for (int x = x_begin; x <= x_end; ++x) {
-      const float offset_x = float(x) + 0.5f - seg.center_x;
+      const float offset_x = nearest_copy(float(x) + 0.5f - seg.center_x);
       const float along = std::clamp(offset_x * seg.direction_x + offset_y * seg.direction_y,
                                      -seg.half_length_texels, seg.half_length_texels);
       const float across_x = offset_x - along * seg.direction_x;

@@ -23,12 +23,16 @@ struct HatchStroke {
   int level = 0;  // mip level it was added at; also present at every finer level (< level)
 };
 
-// How strokes vary so the hatching looks hand-drawn.
+// How strokes vary so the hatching looks hand-drawn. Long, as a pen line or an
+// engraver's burin cut is (Praun et al. 2001 place strokes that span most of
+// the tile): 0.68 ... 0.92 of the tile, so at every mip level a stroke is most
+// of that level's width; their ends, positions and slight angles differ, and
+// tam_ink.glsl lays each tile down at an offset of its own, so no repeat shows.
 struct StrokeStyle {
   float width_texels = 2.0f;             // same at every level
-  float length_fraction = 0.5f;          // mean length, of the texture width
-  float length_jitter_fraction = 0.25f;  // length uniform in mean * (1 ± this)
-  float angle_jitter_radians = 0.04f;    // angle uniform in ± this
+  float length_fraction = 0.8f;          // mean length, of the texture width
+  float length_jitter_fraction = 0.15f;  // length uniform in mean * (1 ± this)
+  float angle_jitter_radians = 0.03f;    // angle uniform in ± this
 };
 
 // Square ink-coverage image of one (tone, level) while it is being built:
@@ -52,7 +56,8 @@ HatchStroke random_stroke(std::mt19937& rng, const StrokeStyle& style);
 double stroke_ink_gain(const CoverageImage& image, const HatchStroke& stroke, float width_texels);
 
 // Draws the stroke (anti-aliased capsule, constant width in texels, wrapping
-// at both edges; max with existing ink) and returns the ink it added.
+// at both edges; max with existing ink) and returns the ink it added. A stroke
+// up to the tile's width long wraps onto its own start, never past it.
 double draw_stroke(CoverageImage& image, const HatchStroke& stroke, float width_texels);
 
 // Mitchell-style best candidate: of candidate_count random strokes, the one

@@ -27,12 +27,14 @@ void validate(const TonalArtMapParams& params) {
       !(stroke.length_jitter_fraction >= 0.0f && stroke.length_jitter_fraction < 1.0f) ||
       params.candidates_per_stroke < 1)
     fail("stroke width, length and candidate count must be positive, length jitter in [0,1)");
-  // A stroke must touch each texel of the coarsest stroke level at most once
-  // (see for_each_stroke_texel); finer levels then fit it too.
+  // A stroke must not reach round the tile past its own start (see for_each_stroke_texel),
+  // and two rows of strokes with their anti-aliased edges and a texel of paper each must fit
+  // across the coarsest stroke level, or its tones could not be told apart.
   const float coarsest = float(params.min_stroke_level_size_texels);
   const float longest = stroke.length_fraction * (1.0f + stroke.length_jitter_fraction);
-  if (longest * coarsest + stroke.width_texels + 3.0f > coarsest)
-    fail("strokes do not fit inside min_stroke_level_size_texels; raise it or shorten the strokes");
+  if (longest > 1.0f) fail("strokes must be no longer than the tile (length x (1 + jitter) <= 1)");
+  if (2.0f * (stroke.width_texels + 3.0f) > coarsest)
+    fail("strokes are too wide for min_stroke_level_size_texels; raise it or thin the strokes");
 }
 
 // Adds best-candidate strokes at `level` (and draws them at every finer
@@ -91,6 +93,10 @@ void store_quantized(const CoverageImage& image, int tone, TamMipLevel& level) {
 }
 
 }  // namespace
+
+float tiles_per_hatch_unit(const TonalArtMapParams& params) {
+  return float(kTamTexelsPerHatchUnit) / float(params.size_texels);
+}
 
 std::vector<float> tone_target_ink(const TonalArtMapParams& params) {
   std::vector<float> targets(std::size_t(params.tone_count));

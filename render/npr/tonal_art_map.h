@@ -34,9 +34,19 @@
 
 namespace hatchlight::npr {
 
+// Texels of the finest level per unit of the meshes' hatch coordinates (times the style's
+// hatch_density): what fixes the strokes' width and spacing on a surface. A tile spans
+// size_texels / kTamTexelsPerHatchUnit units; 1024 texels (four units) give strokes, a
+// fraction of the tile long, four times the length on a surface that a 256-texel tile gave,
+// at the same line spacing (issue 14: strokes that read as pen lines, not dashes; tam_ink.glsl
+// cuts them at the tiles' seams, so a tile must be several times a stroke's wanted length).
+// The cost is memory and start-up: 1024^2 x 2 layers x RGBA8 = 8 MiB (+1/3 for the mips) a
+// style, and the map takes about 0.25 s to make on a desktop core.
+inline constexpr int kTamTexelsPerHatchUnit = 256;
+
 struct TonalArtMapParams {
   int tone_count = 6;                     // >= 2; 6+ for a smooth ramp
-  int size_texels = 256;                  // finest level, power of two
+  int size_texels = 1024;                 // finest level, power of two
   int min_stroke_level_size_texels = 16;  // coarsest level with strokes, power of two
   float darkest_ink_coverage = 0.92f;     // target of tone 0; t = 0 reads near black
   StrokeStyle stroke;                     // width, length and jitter
@@ -70,14 +80,18 @@ struct TonalArtMap {
   std::span<const std::uint8_t> tone_image(int level, int tone) const;
 };
 
+// Tiles of the map per unit of hatch coordinates: kTamTexelsPerHatchUnit / size_texels.
+float tiles_per_hatch_unit(const TonalArtMapParams& params);
+
 // Target mean ink coverage per tone (index 0 darkest), as documented above.
 std::vector<float> tone_target_ink(const TonalArtMapParams& params);
 
 // Throws std::invalid_argument for sizes that are not powers of two,
 // min_stroke_level_size_texels > size_texels, tone_count < 2,
 // darkest_ink_coverage outside (0, 0.98], a non-positive stroke width /
-// length / candidate count, or strokes too long or wide to fit once inside
-// the coarsest stroke level (longest length * size + width + 3 > size).
+// length / candidate count, strokes longer than the tile (longest length
+// fraction > 1) or too wide for the coarsest stroke level
+// (2 * (width + 3) > size).
 TonalArtMap generate_tonal_art_map(const TonalArtMapParams& params);
 
 struct ToneBlendWeights {

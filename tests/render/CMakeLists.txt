@@ -36,6 +36,9 @@ target_link_libraries(test_hard_cases PRIVATE hl_reference hl_bench)
 hatchlight_add_render_test(test_look look_test_support.cpp style_switch_test.cpp outline_test.cpp
                            temporal_coherence_test.cpp penumbra_test.cpp glow_test.cpp)
 target_link_libraries(test_look PRIVATE hl_style)
+# Issue 14: long strokes, no visible tile period; a flat plane at 640x360.
+hatchlight_add_render_test(test_stroke_texture look_test_support.cpp ink_statistics.cpp
+                           stroke_texture_test.cpp)
 hatchlight_add_render_test(test_projector_render look_test_support.cpp projector_test.cpp)
 hatchlight_add_render_test(test_billboard_render look_test_support.cpp billboard_test.cpp)
 if(TARGET hl_tone_reproduction)

@@ -68,7 +68,11 @@ SpriteFrame render_sprites(const std::string& sprite) {
   const InkedFrame frame = read_frame(exhibit);
   EXPECT_TRUE(gl_clean());
   SpriteFrame out;
-  size_t pairs = 0;
+  // Neighbours along x and along y: strokes differ from their neighbours across them,
+  // whichever way they run (long strokes along x differ little along x).
+  size_t pairs[2] = {0, 0};
+  double contrast[2] = {0.0, 0.0};
+  const size_t row = size_t(kWidth);
   for (size_t i = 0; i + 1 < frame.object_ids.size(); ++i) {
     const int id = frame.object_ids[i];
     out.figure_pixels += id == kFigureId;
@@ -76,13 +80,19 @@ SpriteFrame render_sprites(const std::string& sprite) {
     if (id != kTreeId) continue;
     ++out.tree_pixels;
     out.tree_tone += frame.tone[i];
-    if (frame.object_ids[i + 1] == kTreeId) {
-      out.tree_contrast += std::abs(frame.tone[i + 1] - frame.tone[i]);
-      ++pairs;
+    const size_t neighbours[2] = {i + 1, i + row};
+    for (int axis = 0; axis < 2; ++axis) {
+      const size_t j = neighbours[axis];
+      if (j < frame.object_ids.size() && frame.object_ids[j] == kTreeId) {
+        contrast[axis] += std::abs(frame.tone[j] - frame.tone[i]);
+        ++pairs[axis];
+      }
     }
   }
   out.tree_tone /= double(std::max<size_t>(out.tree_pixels, 1));
-  out.tree_contrast /= double(std::max<size_t>(pairs, 1));
+  for (int axis = 0; axis < 2; ++axis)
+    out.tree_contrast = std::max(out.tree_contrast,
+                                 contrast[axis] / double(std::max<size_t>(pairs[axis], 1)));
   return out;
 }
 
@@ -94,6 +104,8 @@ TEST(Billboards, SpritesAreAlphaTestedHatchedAndShadowThroughTheirAlpha) {
       "pixels card/tree-or-figure sprite: tree %zu/%zu, figure %zu/%zu, floor shadow %zu/%zu\n",
       card.tree_pixels, tree.tree_pixels, card.figure_pixels, figure.figure_pixels,
       card.shadow_pixels, tree.shadow_pixels);
+  std::printf("tree sprite: mean tone %.3f, neighbour contrast %.3f\n", tree.tree_tone,
+              tree.tree_contrast);
   ASSERT_GT(card.tree_pixels, 1000u);
   ASSERT_GT(card.figure_pixels, 200u);
   // The sprite's transparent texels are not drawn: fewer pixels than the whole quad.

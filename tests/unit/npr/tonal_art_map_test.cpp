@@ -60,11 +60,11 @@ double block_variance(const std::vector<float>& ink, int size, int block) {
 
 TEST(TonalArtMap, MipChainRunsFromSizeDownToOneTexel) {
   const TonalArtMap& map = default_map();
-  ASSERT_EQ(map.level_count(), 9);
+  ASSERT_EQ(map.level_count(), 11);
   for (int level = 0; level < map.level_count(); ++level) {
-    EXPECT_EQ(map.levels[level].size_texels, 256 >> level);
+    EXPECT_EQ(map.levels[level].size_texels, 1024 >> level);
     EXPECT_EQ(map.levels[level].coverage.size(),
-              std::size_t(map.tone_count()) * (256 >> level) * (256 >> level));
+              std::size_t(map.tone_count()) * (1024 >> level) * (1024 >> level));
   }
 }
 
@@ -200,7 +200,11 @@ TEST(TonalArtMap, SeamColumnsAreNoLessContinuousThanInteriorColumns) {
 // random hatching vary more because strokes clump and leave holes. The random
 // baseline is averaged over several draws so one lucky draw cannot decide.
 TEST(TonalArtMap, BestCandidatePlacementIsMoreEvenThanRandomPlacement) {
-  const TonalArtMap& map = default_map();
+  // A 256-texel map: the placement is the same at any size, and random baselines of the
+  // default 1024 texels would take seconds.
+  TonalArtMapParams params;
+  params.size_texels = 256;
+  const TonalArtMap map = generate_tonal_art_map(params);
   const int size = map.levels[0].size_texels;
   constexpr int kBlockTexels = 16;
   constexpr int kRandomDraws = 8;
@@ -267,13 +271,15 @@ TEST(TonalArtMap, RejectsInvalidParams) {
                std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.tone_count = 1; })),
                std::invalid_argument);
-  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.min_stroke_level_size_texels = 512; })),
+  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.min_stroke_level_size_texels = 2048; })),
                std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.min_stroke_level_size_texels = 8; })),
                std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.darkest_ink_coverage = 1.0f; })),
                std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.stroke.width_texels = 0.0f; })),
+               std::invalid_argument);
+  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.stroke.length_fraction = 0.9f; })),
                std::invalid_argument);
   EXPECT_THROW(tone_blend_weights(0.5f, 0), std::invalid_argument);
 }
