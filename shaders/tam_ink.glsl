@@ -13,7 +13,10 @@ uniform mediump sampler2D u_ink_ramp;
 // no border runs on from one row to the next. A cell is still exactly one tile long in every
 // strip, so nothing repeats inside it.
 // Borders across the strokes are blended over kTamSeamHalfBand tiles each side (an edge a
-// few pixels soft, not a cut that aliases): the two samples are the same tone of a nested
+// few pixels soft, not a cut that aliases), and never less than kTamSeamHalfBandTexels texels
+// of the level shown (where a level's texel covers several pixels - a surface seen edge-on,
+// its level picked by the larger derivative - a narrower band is a hard edge in a blurred
+// picture); the width follows the lod smoothly and the seam stays put. The two samples are the same tone of a nested
 // map, so the blend keeps the mean ink. Borders along the strokes (constant v) are a hard
 // cut: a stroke cut there is cut lengthwise, which reads as a thinner stroke, not a seam.
 // Cost: two fetches a call instead of one (hatching.frag: four a pixel, both layers; branch
@@ -21,7 +24,8 @@ uniform mediump sampler2D u_ink_ramp;
 // as well would be four fetches a call; the cut is cheaper and not seen.
 // Cells repeat every 16 tiles both ways (the G-buffer keeps fract(uv / 16),
 // kHatchCoordinatePeriodTiles in gbuffer_layout.glsl), a repeat wider than the screen.
-const highp float kTamSeamHalfBand = 0.015;  // tiles; the seam's blend is twice this wide
+const highp float kTamSeamHalfBand = 0.015;  // tiles, or ...
+const highp float kTamSeamHalfBandTexels = 1.5;  // ... texels of the level shown, if wider
 const highp float kTamBorderJitter = 0.25;   // tiles, either way
 const highp float kTamBorderSteps = 48.0;    // strips of a row, each with its own border
 const highp int kTamCellMask = 15;           // cells repeat every kTamCellMask + 1 tiles
@@ -61,10 +65,13 @@ vec4 tam_texel(highp vec2 uv, float layer, float lod) {
   highp float along = uv.x - tam_border_shift(row, uv.y);
   highp float column = floor(along);
   highp float in_cell = along - column;
-  // The nearer border's neighbour: weight 1/2 at the border, 0 kTamSeamHalfBand from it.
+  // The nearer border's neighbour: weight 1/2 at the border, 0 half_band from it.
   highp float side = in_cell < 0.5 ? -1.0 : 1.0;
+  highp float level_texel_tiles = exp2(lod) / float(textureSize(u_tam, 0).x);
+  highp float half_band =
+      min(max(kTamSeamHalfBand, kTamSeamHalfBandTexels * level_texel_tiles), 0.25);
   float neighbour_weight =
-      0.5 * clamp(1.0 - min(in_cell, 1.0 - in_cell) * (1.0 / kTamSeamHalfBand), 0.0, 1.0);
+      0.5 * clamp(1.0 - min(in_cell, 1.0 - in_cell) / half_band, 0.0, 1.0);
   vec4 own = textureLod(u_tam, vec3(uv + tam_cell_offset(column, row), layer), lod);
   vec4 neighbour = textureLod(u_tam, vec3(uv + tam_cell_offset(column + side, row), layer), lod);
   return mix(own, neighbour, neighbour_weight);

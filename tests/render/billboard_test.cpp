@@ -91,8 +91,8 @@ SpriteFrame render_sprites(const std::string& sprite) {
   }
   out.tree_tone /= double(std::max<size_t>(out.tree_pixels, 1));
   for (int axis = 0; axis < 2; ++axis)
-    out.tree_contrast = std::max(out.tree_contrast,
-                                 contrast[axis] / double(std::max<size_t>(pairs[axis], 1)));
+    out.tree_contrast =
+        std::max(out.tree_contrast, contrast[axis] / double(std::max<size_t>(pairs[axis], 1)));
   return out;
 }
 

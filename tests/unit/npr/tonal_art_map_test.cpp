@@ -15,8 +15,16 @@ namespace {
 // 0.5 coverage in the stored bytes.
 constexpr std::uint8_t kInkedByte = 128;
 
+// The default map's parameters at 256 texels instead of 1024: what these tests hold (nesting,
+// mip levels, seams, placement) does not depend on the size, and each test runs in a process
+// of its own (a 1024-texel map takes about 0.3 s to make). stroke_length_test.cpp measures
+// the default size.
 const TonalArtMap& default_map() {
-  static const TonalArtMap map = generate_tonal_art_map(TonalArtMapParams{});
+  static const TonalArtMap map = [] {
+    TonalArtMapParams params;
+    params.size_texels = 256;
+    return generate_tonal_art_map(params);
+  }();
   return map;
 }
 
@@ -60,11 +68,11 @@ double block_variance(const std::vector<float>& ink, int size, int block) {
 
 TEST(TonalArtMap, MipChainRunsFromSizeDownToOneTexel) {
   const TonalArtMap& map = default_map();
-  ASSERT_EQ(map.level_count(), 11);
+  ASSERT_EQ(map.level_count(), 9);
   for (int level = 0; level < map.level_count(); ++level) {
-    EXPECT_EQ(map.levels[level].size_texels, 1024 >> level);
+    EXPECT_EQ(map.levels[level].size_texels, 256 >> level);
     EXPECT_EQ(map.levels[level].coverage.size(),
-              std::size_t(map.tone_count()) * (1024 >> level) * (1024 >> level));
+              std::size_t(map.tone_count()) * (256 >> level) * (256 >> level));
   }
 }
 
@@ -200,11 +208,7 @@ TEST(TonalArtMap, SeamColumnsAreNoLessContinuousThanInteriorColumns) {
 // random hatching vary more because strokes clump and leave holes. The random
 // baseline is averaged over several draws so one lucky draw cannot decide.
 TEST(TonalArtMap, BestCandidatePlacementIsMoreEvenThanRandomPlacement) {
-  // A 256-texel map: the placement is the same at any size, and random baselines of the
-  // default 1024 texels would take seconds.
-  TonalArtMapParams params;
-  params.size_texels = 256;
-  const TonalArtMap map = generate_tonal_art_map(params);
+  const TonalArtMap& map = default_map();
   const int size = map.levels[0].size_texels;
   constexpr int kBlockTexels = 16;
   constexpr int kRandomDraws = 8;
@@ -259,6 +263,11 @@ TEST(TonalArtMap, SameSeedGivesIdenticalBytesAndAnotherSeedDoesNot) {
     any_difference |= first.levels[level].coverage != reseeded.levels[level].coverage;
   }
   EXPECT_TRUE(any_difference);
+}
+
+TEST(TonalArtMap, DefaultIsOneThousandTwentyFourTexelsFourHatchUnitsWide) {
+  EXPECT_EQ(TonalArtMapParams{}.size_texels, 1024);
+  EXPECT_FLOAT_EQ(tiles_per_hatch_unit(TonalArtMapParams{}), 0.25f);
 }
 
 TEST(TonalArtMap, RejectsInvalidParams) {
