@@ -16,19 +16,22 @@ uniform mediump sampler2D u_ink_ramp;
 // few pixels soft, not a cut that aliases), and never less than kTamSeamHalfBandTexels texels
 // of the level shown (where a level's texel covers several pixels - a surface seen edge-on,
 // its level picked by the larger derivative - a narrower band is a hard edge in a blurred
-// picture); the width follows the lod smoothly and the seam stays put. The two samples are the same tone of a nested
-// map, so the blend keeps the mean ink. Borders along the strokes (constant v) are a hard
+// picture); the width follows the lod smoothly and the seam stays put. The two samples are
+// the same tone of a nested map, so the blend keeps the mean ink. Borders along the strokes (constant v) are a hard
 // cut: a stroke cut there is cut lengthwise, which reads as a thinner stroke, not a seam.
-// Cost: two fetches a call instead of one (hatching.frag: four a pixel, both layers; branch
-// free, as llvmpipe would run both sides of a branch), three hashes. Blending the v borders
-// as well would be four fetches a call; the cut is cheaper and not seen.
+// Cost: a second fetch a call in the seams' bands (hatching.frag: up to four a pixel, both
+// layers, against two) and three hashes. The second fetch is behind a branch: on a GPU the
+// bands are a few per cent of the pixels, coherent, so most warps skip it; llvmpipe runs both
+// sides (measured the same as branch free). Default exhibit 1280x720 on llvmpipe, hatching
+// pass median 19.1 ms before, 27.5 ms after (render --pass-timing, alternating runs). Blending
+// the v borders as well would be four fetches a call; the cut is cheaper.
 // Cells repeat every 16 tiles both ways (the G-buffer keeps fract(uv / 16),
 // kHatchCoordinatePeriodTiles in gbuffer_layout.glsl), a repeat wider than the screen.
-const highp float kTamSeamHalfBand = 0.015;  // tiles, or ...
+const highp float kTamSeamHalfBand = 0.015;      // tiles, or ...
 const highp float kTamSeamHalfBandTexels = 1.5;  // ... texels of the level shown, if wider
-const highp float kTamBorderJitter = 0.25;   // tiles, either way
-const highp float kTamBorderSteps = 48.0;    // strips of a row, each with its own border
-const highp int kTamCellMask = 15;           // cells repeat every kTamCellMask + 1 tiles
+const highp float kTamBorderJitter = 0.25;       // tiles, either way
+const highp float kTamBorderSteps = 48.0;        // strips of a row, each with its own border
+const highp int kTamCellMask = 15;               // cells repeat every kTamCellMask + 1 tiles
 
 // lowbias32 (Wellons): a well-mixed 32-bit hash.
 highp uint tam_hash(highp uint x) {
@@ -72,9 +75,12 @@ vec4 tam_texel(highp vec2 uv, float layer, float lod) {
       min(max(kTamSeamHalfBand, kTamSeamHalfBandTexels * level_texel_tiles), 0.25);
   float neighbour_weight =
       0.5 * clamp(1.0 - min(in_cell, 1.0 - in_cell) / half_band, 0.0, 1.0);
-  vec4 own = textureLod(u_tam, vec3(uv + tam_cell_offset(column, row), layer), lod);
-  vec4 neighbour = textureLod(u_tam, vec3(uv + tam_cell_offset(column + side, row), layer), lod);
-  return mix(own, neighbour, neighbour_weight);
+  vec4 texel = textureLod(u_tam, vec3(uv + tam_cell_offset(column, row), layer), lod);
+  if (neighbour_weight > 0.0) {
+    vec4 neighbour = textureLod(u_tam, vec3(uv + tam_cell_offset(column + side, row), layer), lod);
+    texel = mix(texel, neighbour, neighbour_weight);
+  }
+  return texel;
 }
 
 // The tonal art map's blend at tone t (tonal_art_map.h: hat weights on the knots 0..6,
