@@ -63,10 +63,15 @@ struct FlatFrame {
   glm::vec2 tile_v_px;  // ... along v
 };
 
+// One exhibit for every frame of the file (opening one makes every style's tonal art map).
+app::Exhibit& flat_plane_exhibit() {
+  static app::Exhibit exhibit = open_test_exhibit(write_temp_scene(flat_plane_scene()), kFrameWidth,
+                                                  kFrameHeight, {"outline.enabled=false"});
+  return exhibit;
+}
+
 FlatFrame render_flat_plane(double tone) {
-  const std::string scene = write_temp_scene(flat_plane_scene());
-  app::Exhibit exhibit =
-      open_test_exhibit(scene, kFrameWidth, kFrameHeight, {"outline.enabled=false"});
+  app::Exhibit& exhibit = flat_plane_exhibit();
   const npr::Style& style = exhibit.renderer->style();
   apply(exhibit,
         {"light.elevation=" + std::to_string(elevation_for_tone_deg(tone, style.ambient_tone))});
