@@ -15,8 +15,16 @@ namespace {
 // 0.5 coverage in the stored bytes.
 constexpr std::uint8_t kInkedByte = 128;
 
+// The default map's parameters at 256 texels instead of 1024: what these tests hold (nesting,
+// mip levels, seams, placement) does not depend on the size, and each test runs in a process
+// of its own (a 1024-texel map takes about 0.3 s to make). stroke_length_test.cpp measures
+// the default size.
 const TonalArtMap& default_map() {
-  static const TonalArtMap map = generate_tonal_art_map(TonalArtMapParams{});
+  static const TonalArtMap map = [] {
+    TonalArtMapParams params;
+    params.size_texels = 256;
+    return generate_tonal_art_map(params);
+  }();
   return map;
 }
 
@@ -257,6 +265,11 @@ TEST(TonalArtMap, SameSeedGivesIdenticalBytesAndAnotherSeedDoesNot) {
   EXPECT_TRUE(any_difference);
 }
 
+TEST(TonalArtMap, DefaultIsOneThousandTwentyFourTexelsFourHatchUnitsWide) {
+  EXPECT_EQ(TonalArtMapParams{}.size_texels, 1024);
+  EXPECT_FLOAT_EQ(tiles_per_hatch_unit(TonalArtMapParams{}), 0.25f);
+}
+
 TEST(TonalArtMap, RejectsInvalidParams) {
   auto with = [](auto change) {
     TonalArtMapParams params;
@@ -267,13 +280,15 @@ TEST(TonalArtMap, RejectsInvalidParams) {
                std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.tone_count = 1; })),
                std::invalid_argument);
-  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.min_stroke_level_size_texels = 512; })),
+  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.min_stroke_level_size_texels = 2048; })),
                std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.min_stroke_level_size_texels = 8; })),
                std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.darkest_ink_coverage = 1.0f; })),
                std::invalid_argument);
   EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.stroke.width_texels = 0.0f; })),
+               std::invalid_argument);
+  EXPECT_THROW(generate_tonal_art_map(with([](auto& p) { p.stroke.length_fraction = 0.9f; })),
                std::invalid_argument);
   EXPECT_THROW(tone_blend_weights(0.5f, 0), std::invalid_argument);
 }
