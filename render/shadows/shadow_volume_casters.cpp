@@ -14,8 +14,10 @@ std::vector<VolumeCaster> volume_casters(const scene::Scene& scene) {
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const scene::SceneObject& object = scene.objects[i];
     if (!object.casts_shadow) continue;
-    // An imported model casts from its coarser caster mesh (scene/model_detail.h).
-    const scene::Mesh& mesh = object.caster_mesh ? *object.caster_mesh : object.mesh;
+    // The drawn mesh, never a model's coarser caster mesh (scene/model_detail.h): z-fail's near
+    // cap is the caster's own lit side, and where the drawn surface dipped inside a coarser cap
+    // it shadowed itself (1.4 % of a scan's pixels off the reference against 0.1 % this way).
+    const scene::Mesh& mesh = object.mesh;
     std::vector<glm::vec3> positions;
     positions.reserve(mesh.vertices.size());
     for (const scene::Vertex& v : mesh.vertices) positions.push_back(v.position_m);

@@ -15,7 +15,7 @@ namespace hatchlight::shadows {
 struct VolumeCaster {
   int object_index = 0;  // in the scene
   glm::mat4 model{1.0f};
-  // The casting mesh's (an imported model's caster mesh, else its mesh), unwelded; its
+  // The drawn mesh's (never a model's coarser caster mesh: see volume_casters), unwelded; its
   // triangles are the volume's caps.
   std::vector<glm::vec3> positions;
   std::vector<uint32_t> indices;

@@ -334,30 +334,26 @@ TEST_P(ModelHardCases, EveryTechniqueFiniteAndWithinItsBound) {
 }
 
 // Bounds as above. The maps and planar as on the shapes: the map's terminator on the bumps,
-// planar's missing self-shadows. z-pass counts only the caster's silhouette, so the coarser
-// caster mesh moves the shadow's edge by at most a pixel. z-fail also draws the caster's lit
-// faces as its near cap, and where the drawn (finer) surface dips inside the coarser caster it
-// shadows itself in patches on its lit side: 1.43 % on the scan here, 0.11 % with the drawn
-// mesh casting (measured by making the volumes use it) — a defect of volumes over a caster mesh
-// that auto meets only when the near plane reaches into a model's shadow, held here so it can
-// only get better.
+// planar's missing self-shadows. Volumes cast from the drawn mesh, not the model's coarser
+// caster: z-fail draws the caster's lit faces as its near cap, and where the drawn surface
+// dipped inside a coarser one it shadowed itself in patches (2.7 % of the scan's pixels).
 const ModelCase kModelCases[] = {
-    // Measured: planar 3.31, maps 0.86–0.91, volume (auto = z-pass) 0.12, z-fail 1.43.
+    // Measured: planar 3.32, maps 0.84–0.92, volume 0.026 in every mode.
     {"scan_mm",
      {{"planar", 4.5},
-      {"volume", 0.3},
-      {"volume volume.mode=zpass", 0.3},
-      {"volume volume.mode=zfail", 2.0},
+      {"volume", 0.1},
+      {"volume volume.mode=zpass", 0.1},
+      {"volume volume.mode=zfail", 0.1},
       {"map", 1.3},
       {"pcf", 1.3},
       {"pcss", 1.3},
       {"area", 1.3}}},
-    // Measured: planar 1.09, maps 0.48–0.50, volume (auto = z-pass) 0.19, z-fail 0.26.
+    // Measured: planar 1.09, maps 0.47–0.49, volume 0.097 in every mode.
     {"teapot_open",
      {{"planar", 1.6},
-      {"volume", 0.4},
-      {"volume volume.mode=zpass", 0.4},
-      {"volume volume.mode=zfail", 0.5},
+      {"volume", 0.2},
+      {"volume volume.mode=zpass", 0.2},
+      {"volume volume.mode=zfail", 0.2},
       {"map", 0.8},
       {"pcf", 0.8},
       {"pcss", 0.8},

@@ -242,13 +242,14 @@ DirectionFigures stroke_directions(const scene::SceneObject& object, const Proje
     }
   }
   // The level the G-buffer should pick from the triangle's own uv derivatives (gbuffer.frag:
-  // the larger screen axis's, in texels of the finest level), against the one it did.
+  // the larger screen axis's, in texels of the finest level: kTamTexelsPerHatchUnit a unit of
+  // hatch coordinates), against the one it did.
   const npr::TonalArtMapParams map;
   const float max_lod = std::log2(float(map.size_texels));
   for (std::size_t at = 0; at < seam.size(); ++at) {
     if (!on_model(at) || lods[at] < 0.0f) continue;
     const float expected =
-        glm::clamp(std::log2(uv_per_px[at] * float(map.size_texels)), 0.0f, max_lod);
+        glm::clamp(std::log2(uv_per_px[at] * float(npr::kTamTexelsPerHatchUnit)), 0.0f, max_lod);
     const bool off = std::abs(lods[at] - expected) > kLodToleranceLevels;
     out.lod_outliers += off;
     ++out.lod_pixels;
