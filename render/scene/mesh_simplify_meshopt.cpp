@@ -15,40 +15,49 @@ constexpr double kSimplifierErrorShare = 0.5;
 
 const float* positions_of(const Mesh& mesh) { return &mesh.vertices[0].position_m.x; }
 
-// Keeps the vertices the indices use, in first-use order.
-void compact_vertices(Mesh& mesh) {
-  if (mesh.indices.empty()) {
-    mesh.vertices.clear();
-    return;
-  }
-  std::vector<Vertex> used(mesh.vertices.size());
-  const size_t count =
-      meshopt_optimizeVertexFetch(used.data(), mesh.indices.data(), mesh.indices.size(),
-                                  mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex));
-  used.resize(count);
-  mesh.vertices = std::move(used);
+// The vertices `indices` use, in first-use order; `indices` renumbered to them. Only the kept
+// vertices are copied: a 1.6-million-triangle scan's full vertex array is not made again.
+std::vector<Vertex> used_vertices(const std::vector<Vertex>& vertices,
+                                  std::vector<uint32_t>& indices) {
+  if (indices.empty()) return {};
+  std::vector<unsigned int> remap(vertices.size());
+  const size_t count = meshopt_optimizeVertexFetchRemap(remap.data(), indices.data(),
+                                                        indices.size(), vertices.size());
+  std::vector<Vertex> used(count);
+  meshopt_remapVertexBuffer(used.data(), vertices.data(), vertices.size(), sizeof(Vertex),
+                            remap.data());
+  meshopt_remapIndexBuffer(indices.data(), indices.data(), indices.size(), remap.data());
+  return used;
+}
+
+// meshopt_simplify over positions `stride` bytes apart: the kept triangles of `source` into
+// `indices` (of the same positions) and the estimated deviation in the positions' units.
+double simplify_indices(const float* positions, size_t vertex_count, size_t stride,
+                        const std::vector<uint32_t>& source, std::vector<uint32_t>& indices,
+                        std::uint64_t target_triangles, double max_error) {
+  const float scale = meshopt_simplifyScale(positions, vertex_count, stride);
+  const float relative_error =
+      scale > 0.0f ? float(kSimplifierErrorShare * max_error / scale) : 0.0f;
+  std::vector<uint32_t> kept(source.size());
+  float result_error = 0.0f;
+  const size_t count = meshopt_simplify(kept.data(), source.data(), source.size(), positions,
+                                        vertex_count, stride, size_t(target_triangles) * 3,
+                                        relative_error, meshopt_SimplifyLockBorder, &result_error);
+  kept.resize(count);
+  kept.shrink_to_fit();
+  indices = std::move(kept);
+  return double(result_error) * scale / kSimplifierErrorShare;
 }
 
 SimplifiedMesh simplified(const Mesh& mesh, std::uint64_t target_triangles, double max_error) {
   SimplifiedMesh out;
-  out.mesh.vertices = mesh.vertices;
   if (mesh.indices.size() / 3 <= target_triangles || mesh.vertices.empty()) {
-    out.mesh.indices = mesh.indices;
+    out.mesh = mesh;
     return out;
   }
-  const float scale =
-      meshopt_simplifyScale(positions_of(mesh), mesh.vertices.size(), sizeof(Vertex));
-  const float relative_error =
-      scale > 0.0f ? float(kSimplifierErrorShare * max_error / scale) : 0.0f;
-  out.mesh.indices.resize(mesh.indices.size());
-  float result_error = 0.0f;
-  const size_t count = meshopt_simplify(
-      out.mesh.indices.data(), mesh.indices.data(), mesh.indices.size(), positions_of(mesh),
-      mesh.vertices.size(), sizeof(Vertex), size_t(target_triangles) * 3, relative_error,
-      meshopt_SimplifyLockBorder, &result_error);
-  out.mesh.indices.resize(count);
-  out.error = double(result_error) * scale / kSimplifierErrorShare;
-  compact_vertices(out.mesh);
+  out.error = simplify_indices(positions_of(mesh), mesh.vertices.size(), sizeof(Vertex),
+                               mesh.indices, out.mesh.indices, target_triangles, max_error);
+  out.mesh.vertices = used_vertices(mesh.vertices, out.mesh.indices);
   return out;
 }
 
@@ -62,29 +71,41 @@ SimplifiedMesh simplify_mesh(const Mesh& mesh, std::uint64_t target_triangles, d
 
 SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles, double max_error) {
   // Welded by position alone: a crease's split vertices become one, so the caster is closed
-  // where the model is and simplifies across its seams.
-  Mesh welded;
-  if (!mesh.vertices.empty()) {
-    std::vector<Vertex> positions(mesh.vertices.size());
-    for (size_t i = 0; i < positions.size(); ++i) {
-      // + 0: -0 and 0 are one position (the weld compares bytes).
-      positions[i] = {mesh.vertices[i].position_m + glm::vec3(0.0f), glm::vec3(0.0f),
-                      glm::vec2(0.0f)};
-    }
-    std::vector<unsigned int> remap(positions.size());
-    const size_t unique =
-        meshopt_generateVertexRemap(remap.data(), mesh.indices.data(), mesh.indices.size(),
-                                    positions.data(), positions.size(), sizeof(Vertex));
-    welded.vertices.resize(unique);
-    welded.indices.resize(mesh.indices.size());
-    meshopt_remapVertexBuffer(welded.vertices.data(), positions.data(), positions.size(),
-                              sizeof(Vertex), remap.data());
-    meshopt_remapIndexBuffer(welded.indices.data(), mesh.indices.data(), mesh.indices.size(),
-                             remap.data());
+  // where the model is and simplifies across its seams. Positions only (12 bytes a vertex, not
+  // a Vertex's 32): the caster is made from the file's full mesh.
+  SimplifiedMesh out;
+  if (mesh.vertices.empty()) return out;
+  std::vector<glm::vec3> positions(mesh.vertices.size());
+  for (size_t i = 0; i < positions.size(); ++i) {
+    positions[i] = mesh.vertices[i].position_m + glm::vec3(0.0f);  // + 0: -0 and 0 are one
   }
-  SimplifiedMesh out = simplified(welded, target_triangles, max_error);
+  std::vector<unsigned int> remap(positions.size());
+  const size_t unique =
+      meshopt_generateVertexRemap(remap.data(), mesh.indices.data(), mesh.indices.size(),
+                                  positions.data(), positions.size(), sizeof(glm::vec3));
+  std::vector<glm::vec3> welded(unique);
+  meshopt_remapVertexBuffer(welded.data(), positions.data(), positions.size(), sizeof(glm::vec3),
+                            remap.data());
+  positions = std::vector<glm::vec3>();
+  std::vector<uint32_t>& indices = out.mesh.indices;
+  indices.resize(mesh.indices.size());
+  meshopt_remapIndexBuffer(indices.data(), mesh.indices.data(), mesh.indices.size(), remap.data());
+  remap = std::vector<unsigned int>();
+  if (indices.size() / 3 > target_triangles) {
+    const std::vector<uint32_t> all = std::move(indices);
+    out.error = simplify_indices(&welded[0].x, welded.size(), sizeof(glm::vec3), all, indices,
+                                 target_triangles, max_error);
+  }
+  // The kept positions, renumbered in first-use order; normals area-weighted from the faces.
+  remap.resize(welded.size());
+  const size_t used =
+      meshopt_optimizeVertexFetchRemap(remap.data(), indices.data(), indices.size(), welded.size());
   std::vector<Vertex>& vertices = out.mesh.vertices;
-  const std::vector<uint32_t>& indices = out.mesh.indices;
+  vertices.resize(used);
+  for (size_t i = 0; i < welded.size(); ++i) {
+    if (remap[i] != ~0u) vertices[remap[i]] = {welded[i], glm::vec3(0.0f), glm::vec2(0.0f)};
+  }
+  meshopt_remapIndexBuffer(indices.data(), indices.data(), indices.size(), remap.data());
   for (size_t t = 0; t + 2 < indices.size(); t += 3) {
     const glm::vec3& a = vertices[indices[t]].position_m;
     const glm::vec3 face = glm::cross(vertices[indices[t + 1]].position_m - a,
@@ -106,7 +127,7 @@ void optimize_vertex_order(Mesh& mesh) {
   meshopt_optimizeOverdraw(mesh.indices.data(), reordered.data(), reordered.size(),
                            positions_of(mesh), mesh.vertices.size(), sizeof(Vertex),
                            kOverdrawThreshold);
-  compact_vertices(mesh);
+  mesh.vertices = used_vertices(mesh.vertices, mesh.indices);
 }
 
 }  // namespace hatchlight::scene

@@ -30,15 +30,9 @@ void fit_object(SceneObject& object, const Camera& camera, int width_px, int hei
   SimplifiedMesh drawn =
       simplify_mesh(object.mesh, target.drawn_triangles, target.drawn_error_m * to_mesh);
   optimize_vertex_order(drawn.mesh);
-  // The caster is made from the drawn mesh: what is left of its bound after the drawn one's
-  // error keeps it within caster_error_m of the file's surface.
-  const double caster_error = std::max(0.0, target.caster_error_m * to_mesh - drawn.error);
-  // Coarser than what is drawn, also where the file is already below the drawn budget.
-  const std::uint64_t caster_triangles = std::max(
-      kMinDrawnTriangles,
-      std::min(target.caster_triangles,
-               std::uint64_t(double(drawn.mesh.indices.size() / 3) * kCasterTriangleShare)));
-  SimplifiedMesh caster = simplify_caster(drawn.mesh, caster_triangles, caster_error);
+  // The caster from the file's mesh, as few triangles as its bound allows (detail_budget.h).
+  SimplifiedMesh caster =
+      simplify_caster(object.mesh, kMinDrawnTriangles, target.caster_error_m * to_mesh);
   optimize_vertex_order(caster.mesh);
   spdlog::info(
       "model {}: {} of {} triangles drawn (budget {}, within {:.2g} m), {} in its shadow caster; "

@@ -32,12 +32,12 @@ glm::vec3 z_up_to_y_up(const glm::vec3& v) { return {v.x, v.z, -v.y}; }
 
 }  // namespace
 
-PlacedModel place_model(const Mesh& prepared, const ModelPlacement& placement, float scale) {
+PlacedModel place_model(Mesh prepared, const ModelPlacement& placement, float scale) {
   PlacedModel placed;
-  placed.mesh = prepared;
+  placed.mesh = std::move(prepared);
   float metres_per_unit = placement.file_units_m;
   if (placement.fit_size_m > 0.0f) {
-    const glm::vec3 extent = prepared.bounds_max() - prepared.bounds_min();
+    const glm::vec3 extent = placed.mesh.bounds_max() - placed.mesh.bounds_min();
     const float largest = std::max({extent.x, extent.y, extent.z});
     metres_per_unit = largest > 0.0f ? placement.fit_size_m / largest : 1.0f;
   }
@@ -102,7 +102,7 @@ void read_model_object(const util::TomlReader& fields, const std::string& scene_
   auto prepared = load_prepared_model(path.string(), ModelLoadOptions{});
   if (!prepared) fail(prepared.error());
   const CachedModel& model = prepared.value().model;
-  PlacedModel placed = place_model(model.mesh, placement, scale);
+  PlacedModel placed = place_model(std::move(prepared.value().model.mesh), placement, scale);
   // A model is fitted to the view later (model_detail.h), where the caps apply to what is drawn.
   const std::optional<std::string> over =
       mesh_simplification_available()

@@ -44,6 +44,7 @@ struct PlacedModel {
   glm::mat4 rotation{1.0f};
   glm::vec3 floor_offset_m{0.0f};
 };
-PlacedModel place_model(const Mesh& prepared, const ModelPlacement& placement, float scale);
+// Takes the mesh (moved in by the scene reader: a big scan is not held twice).
+PlacedModel place_model(Mesh prepared, const ModelPlacement& placement, float scale);
 
 }  // namespace hatchlight::scene
