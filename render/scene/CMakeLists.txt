@@ -5,7 +5,7 @@ add_library(hl_scene STATIC mesh.cpp procedural.cpp scene.cpp scene_file.cpp sce
                             content_hash.cpp
                             mesh_topology.cpp mesh_repair.cpp mesh_normals.cpp mesh_curvature.cpp
                             model_hatch_coordinates.cpp model_cache.cpp model_loading.cpp
-                            model_object.cpp detail_budget.cpp model_detail.cpp
+                            model_object.cpp detail_budget.cpp model_detail.cpp model_detail_cache.cpp
                             model_import_child.cpp picture_file.cpp)
 # The import library stays in its backend file; without it a model is refused with the reason.
 if(HATCHLIGHT_HAVE_ASSIMP)

@@ -6,6 +6,8 @@
 #include <spdlog/spdlog.h>
 
 #include "scene/detail_budget.h"
+#include "scene/model_cache.h"
+#include "scene/model_detail_cache.h"
 #include "scene/mesh_simplify.h"
 #include "scene/scene_totals.h"
 
@@ -27,23 +29,34 @@ void fit_object(SceneObject& object, const Camera& camera, int width_px, int hei
   const double per_unit = largest_scale(object.model);
   const double to_mesh = per_unit > 0.0 ? 1.0 / per_unit : 0.0;
   const std::uint64_t loaded = object.mesh.indices.size() / 3;
-  SimplifiedMesh drawn =
-      simplify_mesh(object.mesh, target.drawn_triangles, target.drawn_error_m * to_mesh);
-  optimize_vertex_order(drawn.mesh);
-  // The caster from the file's mesh, as few triangles as its bound allows (detail_budget.h).
-  SimplifiedMesh caster =
-      simplify_caster(object.mesh, kMinDrawnTriangles, target.caster_error_m * to_mesh);
-  optimize_vertex_order(caster.mesh);
+  const double drawn_error = target.drawn_error_m * to_mesh;
+  const double caster_error = target.caster_error_m * to_mesh;
+  const std::string cache_dir = model_cache_dir();
+  const std::uint64_t key =
+      fitted_meshes_key(object.mesh, target.drawn_triangles, drawn_error, caster_error);
+  std::optional<FittedMeshes> fitted = read_fitted_meshes(cache_dir, key);
+  const bool from_cache = fitted.has_value();
+  if (!fitted) {
+    fitted.emplace();
+    fitted->drawn = simplify_mesh(object.mesh, target.drawn_triangles, drawn_error).mesh;
+    optimize_vertex_order(fitted->drawn);
+    // The caster from the file's mesh, as few triangles as its bound allows (detail_budget.h).
+    fitted->caster = simplify_caster(object.mesh, kMinDrawnTriangles, caster_error).mesh;
+    optimize_vertex_order(fitted->caster);
+    write_fitted_meshes(cache_dir, key, *fitted);
+  }
+  const Mesh& drawn = fitted->drawn;
+  const Mesh& caster = fitted->caster;
   spdlog::info(
       "model {}: {} of {} triangles drawn (budget {}, within {:.2g} m), {} in its shadow caster; "
-      "{:.0f} ms",
-      object.name, count_text(drawn.mesh.indices.size() / 3), count_text(loaded),
+      "{} in {:.0f} ms",
+      object.name, count_text(drawn.indices.size() / 3), count_text(loaded),
       count_text(target.drawn_triangles), target.drawn_error_m,
-      count_text(caster.mesh.indices.size() / 3),
+      count_text(caster.indices.size() / 3), from_cache ? "from the cache" : "fitted",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   object.loaded_triangles = loaded;
-  object.mesh = std::move(drawn.mesh);
-  object.caster_mesh = std::make_shared<const Mesh>(std::move(caster.mesh));
+  object.mesh = std::move(fitted->drawn);
+  object.caster_mesh = std::make_shared<const Mesh>(std::move(fitted->caster));
 }
 
 }  // namespace

@@ -2,9 +2,10 @@
 // "Model only what the scene needs": each imported model simplified to the pixels it covers at
 // the render size (detail_budget.h), its vertex order made for the GPU's caches, and a coarser
 // shadow caster beside it. Done once per scene and render size, off the frame loop (a scene
-// load's worker thread, or the Renderer's constructor). `hatchlight reference` and `export`
-// never call it: they keep the file's full resolution, which the bench measures against.
-// Built-in shapes are left as they are (their size is already chosen).
+// load's worker thread, or the Renderer's constructor), and cached beside the prepared model
+// (model_detail_cache.h), so the next load at that size reads the result. `hatchlight reference`
+// and `export` never call it: they keep the file's full resolution, which the bench measures
+// against. Built-in shapes are left as they are (their size is already chosen).
 #include <cstdint>
 #include <string>
 

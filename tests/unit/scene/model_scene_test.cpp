@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <limits>
 
 #include "model_test_files.h"
@@ -158,6 +160,49 @@ TEST_F(ModelScene, SceneTotalsApplyToWhatIsDrawn) {
     EXPECT_NE(std::string(error.what()).find(where), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("triangles; at most 1 048 576"), std::string::npos);
   }
+}
+
+// A fitted model is cached beside the prepared one: the next load at the same size reads the
+// very meshes the first made; a damaged file is ignored and made again; another size is
+// another fit.
+TEST_F(ModelScene, FittedMeshesAreCachedPerSize) {
+  if (!mesh_simplification_available()) GTEST_SKIP() << "built without meshoptimizer";
+  test::write_binary_stl(folder_.file("ball.stl"), test::uv_sphere(64, 96));
+  const std::string path = scene("ball.stl", "fit_size_m = 1.0\n");
+  auto fitted = [&](int width_px) {
+    Scene scene = load_scene_file(path);
+    fit_models_to_view(scene, width_px, width_px * 9 / 16);
+    return std::move(scene.objects[0]);
+  };
+  auto fitted_files = [&] {
+    std::size_t count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(folder_.file("cache/models"))) {
+      count += entry.is_regular_file();
+    }
+    return count - 1;  // the prepared model's own file
+  };
+  const SceneObject first = fitted(320);
+  ASSERT_TRUE(first.caster_mesh);
+  ASSERT_LT(first.mesh.indices.size(), test::uv_sphere(64, 96).indices.size()) << "simplified";
+  EXPECT_EQ(fitted_files(), 2u) << "drawn and caster";
+  auto same = [](const Mesh& a, const Mesh& b) {
+    return a.indices == b.indices && a.vertices.size() == b.vertices.size() &&
+           std::memcmp(a.vertices.data(), b.vertices.data(), a.vertices.size() * sizeof(Vertex)) ==
+               0;
+  };
+  const SceneObject again = fitted(320);
+  EXPECT_TRUE(same(again.mesh, first.mesh));
+  EXPECT_TRUE(same(*again.caster_mesh, *first.caster_mesh));
+  EXPECT_EQ(fitted_files(), 2u) << "read, not made again";
+  for (const auto& entry : std::filesystem::directory_iterator(folder_.file("cache/models"))) {
+    std::filesystem::resize_file(entry.path(), std::filesystem::file_size(entry.path()) / 2);
+  }
+  const SceneObject damaged = fitted(320);
+  EXPECT_TRUE(same(damaged.mesh, first.mesh));
+  EXPECT_TRUE(same(*damaged.caster_mesh, *first.caster_mesh));
+  const SceneObject larger = fitted(640);
+  EXPECT_GT(larger.mesh.indices.size(), first.mesh.indices.size());
+  EXPECT_EQ(fitted_files(), 4u);
 }
 
 TEST_F(ModelScene, HostileValues) {
