@@ -41,6 +41,8 @@ ScreenCoverage screen_coverage(const Aabb& world_bounds, const Camera& camera, i
 DetailTarget detail_target(const ScreenCoverage& coverage, const Camera& camera, int height_px) {
   DetailTarget target;
   target.drawn_triangles = triangle_budget(coverage.area_px2);
+  target.caster_triangles = std::max(
+      kMinDrawnTriangles, std::uint64_t(double(target.drawn_triangles) * kCasterTriangleShare));
   target.drawn_error_m =
       pixel_footprint_m(kDrawnErrorPx, coverage.nearest_m, camera.fov_y_deg, height_px);
   target.caster_error_m =

@@ -19,13 +19,12 @@ inline constexpr std::uint64_t kMinDrawnTriangles = 64;
 inline constexpr double kDrawnErrorPx = 0.5;
 // The shadow caster (light depth pass, volumes' silhouettes) stays within one pixel of the file's
 // surface: a shadow edge moves by at most 1 px times the shadow's magnification (receiver's
-// distance from the light over the caster's). It is made from the file's mesh (not the drawn
-// one, whose own error would use up half of that pixel) and is as coarse as the pixel allows:
-// its triangles are paid again each frame the light moves (the light's depth pass; each
-// silhouette edge a screen-long sliver of shadow volume), the drawn ones once per camera. The
-// render tests hold a shadow to 2 % of its receiver's pixels on the other side of 0.5 from the
-// exact reference (tests/render/model_detail_render_test.cpp).
+// distance from the light over the caster's). The render tests hold a shadow to 2 % of its
+// receiver's pixels on the other side of 0.5 from the exact reference; a 1.6-million-triangle
+// scan's caster measures 0.05 % there (tests/render/model_detail_render_test.cpp).
 inline constexpr double kCasterErrorPx = 1.0;
+// The caster has at most this share of the drawn triangles.
+inline constexpr double kCasterTriangleShare = 0.25;
 
 // Triangles for a model covering `projected_area_px2` pixels: area / 8, at least 64.
 std::uint64_t triangle_budget(double projected_area_px2);
@@ -46,7 +45,8 @@ ScreenCoverage screen_coverage(const Aabb& world_bounds, const Camera& camera, i
 
 struct DetailTarget {
   std::uint64_t drawn_triangles = 0;
-  double drawn_error_m = 0.0;   // world units: half a pixel at the nearest point
+  double drawn_error_m = 0.0;  // world units: half a pixel at the nearest point
+  std::uint64_t caster_triangles = 0;
   double caster_error_m = 0.0;  // one pixel there
 };
 DetailTarget detail_target(const ScreenCoverage& coverage, const Camera& camera, int height_px);

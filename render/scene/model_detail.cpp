@@ -38,11 +38,22 @@ void fit_object(SceneObject& object, const Camera& camera, int width_px, int hei
   const bool from_cache = fitted.has_value();
   if (!fitted) {
     fitted.emplace();
-    fitted->drawn = simplify_mesh(object.mesh, target.drawn_triangles, drawn_error).mesh;
-    optimize_vertex_order(fitted->drawn);
-    // The caster from the file's mesh, as few triangles as its bound allows (detail_budget.h).
-    fitted->caster = simplify_caster(object.mesh, kMinDrawnTriangles, caster_error).mesh;
+    SimplifiedMesh drawn = simplify_mesh(object.mesh, target.drawn_triangles, drawn_error);
+    optimize_vertex_order(drawn.mesh);
+    // The caster is made from the drawn mesh: what is left of its bound after the drawn one's
+    // error keeps it within caster_error of the file's surface. (Made from the file instead, as
+    // coarse as the whole pixel allows, it cast 2.5x fewer triangles for a 1.6 M scan, but its
+    // z-fail caps stood off the drawn surface: tests/render/hard_cases_test.cpp's scan_mm and
+    // teapot_open went past their bounds.)
+    const double caster_left = std::max(0.0, caster_error - drawn.error);
+    // Coarser than what is drawn, also where the file is already below the drawn budget.
+    const std::uint64_t caster_triangles = std::max(
+        kMinDrawnTriangles,
+        std::min(target.caster_triangles,
+                 std::uint64_t(double(drawn.mesh.indices.size() / 3) * kCasterTriangleShare)));
+    fitted->caster = simplify_caster(drawn.mesh, caster_triangles, caster_left).mesh;
     optimize_vertex_order(fitted->caster);
+    fitted->drawn = std::move(drawn.mesh);
     write_fitted_meshes(cache_dir, key, *fitted);
   }
   const Mesh& drawn = fitted->drawn;

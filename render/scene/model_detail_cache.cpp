@@ -49,10 +49,10 @@ void write_one(const std::string& file, std::uint64_t key, const Mesh& mesh) {
 
 std::uint64_t fitted_meshes_key(const Mesh& placed, std::uint64_t drawn_triangles,
                                 double drawn_error, double caster_error) {
-  std::uint64_t key = content_hash(
-      std::string_view(reinterpret_cast<const char*>(placed.vertices.data()),
-                       placed.vertices.size() * sizeof(Vertex)),
-      kFitRevision);
+  std::uint64_t key =
+      content_hash(std::string_view(reinterpret_cast<const char*>(placed.vertices.data()),
+                                    placed.vertices.size() * sizeof(Vertex)),
+                   kFitRevision);
   key = content_hash(std::string_view(reinterpret_cast<const char*>(placed.indices.data()),
                                       placed.indices.size() * sizeof(std::uint32_t)),
                      key);

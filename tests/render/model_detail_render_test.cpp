@@ -162,8 +162,8 @@ TEST_F(DenseScan, IsSimplifiedToFitAndShadowsThroughItsCaster) {
     EXPECT_GT(shadowed, 500u) << "the scan's shadow is on the floor in view";
     EXPECT_LT(mismatch.floor, 0.02);
     // The scan's shadow on itself differs most near the terminator, by the technique's own
-    // bias: 4.5 % (pcf) and 1.6 % (volume) with the drawn mesh casting; the caster (made from
-    // the file within 1 px, 1 642 triangles here) adds 0.2 and 1.0 points (measured on llvmpipe).
+    // bias: 4.5 % (pcf) and 1.6 % (volume) with the drawn mesh casting; the caster adds 0.1 and
+    // 0.8 points (measured on llvmpipe).
     EXPECT_LT(mismatch.scan, 0.06);
   }
 }

@@ -49,6 +49,7 @@ TEST(DetailBudget, CoverageIsTheBoundingSpheresDiscClippedToTheScreen) {
   EXPECT_EQ(screen_coverage(unit_cube, camera, 400, 200).area_px2, 400.0 * 200.0);
   const DetailTarget target = detail_target(far, Camera{.fov_y_deg = 90.0f}, 200);
   EXPECT_EQ(target.drawn_triangles, triangle_budget(far.area_px2));
+  EXPECT_LT(target.caster_triangles, target.drawn_triangles);
   EXPECT_NEAR(target.drawn_error_m, pixel_footprint_m(0.5, far.nearest_m, 90.0, 200), 1e-12);
   EXPECT_NEAR(target.caster_error_m, 2.0 * target.drawn_error_m, 1e-12);
 }
