@@ -15,12 +15,16 @@ struct SimplifiedMesh {
   // The simplifier's estimate of its deviation (the mesh's units), scaled to what it measured at
   // most; <= the bound asked for.
   double error = 0.0;
+  // Simplified over welded positions: normals and hatch_uv are 0, for the caller to make again
+  // (model_detail.h), since the seams that split them moved.
+  bool positions_only = false;
 };
 
 // Collapses edges until `target_triangles` or until the surface would leave `max_error` (the
-// mesh's units) of the input's, whichever comes first. Open borders are locked, so a scan's
-// holes stay where they are; crease seams (vertices split by normal) stay sharp. Unused
-// vertices are dropped.
+// mesh's units) of the input's, whichever comes first. Positions are welded first, so seams
+// that split vertices (crease normals, hatch charts) simplify like the rest of the surface; open
+// borders are locked, so a scan's holes stay where they are. A mesh already within the target
+// comes back as it is; otherwise positions only (`positions_only`), unused vertices dropped.
 SimplifiedMesh simplify_mesh(const Mesh& mesh, std::uint64_t target_triangles, double max_error);
 
 // A shadow caster: positions only, welded (so a crease's split vertices do not open it and it

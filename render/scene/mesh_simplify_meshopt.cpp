@@ -49,32 +49,15 @@ double simplify_indices(const float* positions, size_t vertex_count, size_t stri
   return double(result_error) * scale / kSimplifierErrorShare;
 }
 
-SimplifiedMesh simplified(const Mesh& mesh, std::uint64_t target_triangles, double max_error) {
-  SimplifiedMesh out;
-  if (mesh.indices.size() / 3 <= target_triangles || mesh.vertices.empty()) {
-    out.mesh = mesh;
-    return out;
-  }
-  out.error = simplify_indices(positions_of(mesh), mesh.vertices.size(), sizeof(Vertex),
-                               mesh.indices, out.mesh.indices, target_triangles, max_error);
-  out.mesh.vertices = used_vertices(mesh.vertices, out.mesh.indices);
-  return out;
-}
+// A mesh's positions welded (crease normals and hatch charts split vertices; unwelded, their
+// seams would be locked as borders) and its triangles over them.
+struct WeldedPositions {
+  std::vector<glm::vec3> positions;
+  std::vector<uint32_t> indices;
+};
 
-}  // namespace
-
-bool mesh_simplification_available() { return true; }
-
-SimplifiedMesh simplify_mesh(const Mesh& mesh, std::uint64_t target_triangles, double max_error) {
-  return simplified(mesh, target_triangles, max_error);
-}
-
-SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles, double max_error) {
-  // Welded by position alone: a crease's split vertices become one, so the caster is closed
-  // where the model is and simplifies across its seams. Positions only (12 bytes a vertex, not
-  // a Vertex's 32): the caster is made from the file's full mesh.
-  SimplifiedMesh out;
-  if (mesh.vertices.empty()) return out;
+WeldedPositions weld_positions(const Mesh& mesh) {
+  WeldedPositions out;
   std::vector<glm::vec3> positions(mesh.vertices.size());
   for (size_t i = 0; i < positions.size(); ++i) {
     positions[i] = mesh.vertices[i].position_m + glm::vec3(0.0f);  // + 0: -0 and 0 are one
@@ -83,29 +66,71 @@ SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles,
   const size_t unique =
       meshopt_generateVertexRemap(remap.data(), mesh.indices.data(), mesh.indices.size(),
                                   positions.data(), positions.size(), sizeof(glm::vec3));
-  std::vector<glm::vec3> welded(unique);
-  meshopt_remapVertexBuffer(welded.data(), positions.data(), positions.size(), sizeof(glm::vec3),
-                            remap.data());
-  positions = std::vector<glm::vec3>();
+  out.positions.resize(unique);
+  meshopt_remapVertexBuffer(out.positions.data(), positions.data(), positions.size(),
+                            sizeof(glm::vec3), remap.data());
+  out.indices.resize(mesh.indices.size());
+  meshopt_remapIndexBuffer(out.indices.data(), mesh.indices.data(), mesh.indices.size(),
+                           remap.data());
+  return out;
+}
+
+// Simplified over the welded positions (error as simplify_indices), zero-area triangles dropped,
+// the kept positions renumbered in first-use order into vertices with no normal or hatch_uv.
+SimplifiedMesh simplified_positions(WeldedPositions welded, std::uint64_t target_triangles,
+                                    double max_error) {
+  SimplifiedMesh out;
   std::vector<uint32_t>& indices = out.mesh.indices;
-  indices.resize(mesh.indices.size());
-  meshopt_remapIndexBuffer(indices.data(), mesh.indices.data(), mesh.indices.size(), remap.data());
-  remap = std::vector<unsigned int>();
+  indices = std::move(welded.indices);
   if (indices.size() / 3 > target_triangles) {
     const std::vector<uint32_t> all = std::move(indices);
-    out.error = simplify_indices(&welded[0].x, welded.size(), sizeof(glm::vec3), all, indices,
-                                 target_triangles, max_error);
+    out.error = simplify_indices(&welded.positions[0].x, welded.positions.size(), sizeof(glm::vec3),
+                                 all, indices, target_triangles, max_error);
   }
-  // The kept positions, renumbered in first-use order; normals area-weighted from the faces.
-  remap.resize(welded.size());
-  const size_t used =
-      meshopt_optimizeVertexFetchRemap(remap.data(), indices.data(), indices.size(), welded.size());
-  std::vector<Vertex>& vertices = out.mesh.vertices;
-  vertices.resize(used);
-  for (size_t i = 0; i < welded.size(); ++i) {
-    if (remap[i] != ~0u) vertices[remap[i]] = {welded[i], glm::vec3(0.0f), glm::vec2(0.0f)};
+  size_t kept = 0;
+  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const glm::vec3& a = welded.positions[indices[t]];
+    const glm::vec3 face =
+        glm::cross(welded.positions[indices[t + 1]] - a, welded.positions[indices[t + 2]] - a);
+    if (!(glm::dot(face, face) > 0.0f)) continue;
+    for (size_t k = 0; k < 3; ++k) indices[kept + k] = indices[t + k];
+    kept += 3;
+  }
+  indices.resize(kept);
+  std::vector<unsigned int> remap(welded.positions.size());
+  const size_t used = meshopt_optimizeVertexFetchRemap(remap.data(), indices.data(), indices.size(),
+                                                       welded.positions.size());
+  out.mesh.vertices.resize(used);
+  for (size_t i = 0; i < welded.positions.size(); ++i) {
+    if (remap[i] != ~0u) {
+      out.mesh.vertices[remap[i]] = {welded.positions[i], glm::vec3(0.0f), glm::vec2(0.0f)};
+    }
   }
   meshopt_remapIndexBuffer(indices.data(), indices.data(), indices.size(), remap.data());
+  return out;
+}
+
+}  // namespace
+
+bool mesh_simplification_available() { return true; }
+
+SimplifiedMesh simplify_mesh(const Mesh& mesh, std::uint64_t target_triangles, double max_error) {
+  if (mesh.indices.size() / 3 <= target_triangles || mesh.vertices.empty()) {
+    SimplifiedMesh out;
+    out.mesh = mesh;
+    return out;
+  }
+  SimplifiedMesh out = simplified_positions(weld_positions(mesh), target_triangles, max_error);
+  out.positions_only = true;
+  return out;
+}
+
+SimplifiedMesh simplify_caster(const Mesh& mesh, std::uint64_t target_triangles, double max_error) {
+  // Positions only (12 bytes a vertex, not a Vertex's 32) while it simplifies.
+  if (mesh.vertices.empty()) return {};
+  SimplifiedMesh out = simplified_positions(weld_positions(mesh), target_triangles, max_error);
+  std::vector<Vertex>& vertices = out.mesh.vertices;
+  const std::vector<uint32_t>& indices = out.mesh.indices;
   for (size_t t = 0; t + 2 < indices.size(); t += 3) {
     const glm::vec3& a = vertices[indices[t]].position_m;
     const glm::vec3 face = glm::cross(vertices[indices[t + 1]].position_m - a,

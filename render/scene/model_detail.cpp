@@ -8,7 +8,9 @@
 #include "scene/detail_budget.h"
 #include "scene/model_cache.h"
 #include "scene/model_detail_cache.h"
+#include "scene/mesh_normals.h"
 #include "scene/mesh_simplify.h"
+#include "scene/model_hatch_coordinates.h"
 #include "scene/scene_totals.h"
 
 namespace hatchlight::scene {
@@ -39,6 +41,14 @@ void fit_object(SceneObject& object, const Camera& camera, int width_px, int hei
   if (!fitted) {
     fitted.emplace();
     SimplifiedMesh drawn = simplify_mesh(object.mesh, target.drawn_triangles, drawn_error);
+    if (drawn.positions_only) {
+      // Its creases and charts made again on what is left, as the file's were (model_loading.h).
+      std::vector<glm::vec3> positions;
+      positions.reserve(drawn.mesh.vertices.size());
+      for (const Vertex& vertex : drawn.mesh.vertices) positions.push_back(vertex.position_m);
+      drawn.mesh = smooth_normals(positions, drawn.mesh.indices, kDefaultCreaseAngleDeg);
+      assign_hatch_coordinates(drawn.mesh, object.imported->strokes_per_m);
+    }
     optimize_vertex_order(drawn.mesh);
     // The caster is made from the drawn mesh: what is left of its bound after the drawn one's
     // error keeps it within caster_error of the file's surface. (Made from the file instead, as

@@ -15,7 +15,7 @@ namespace hatchlight::scene {
 namespace {
 
 // Bump when model_detail.cpp's rule or mesh_simplify's results change.
-constexpr std::uint64_t kFitRevision = 1;
+constexpr std::uint64_t kFitRevision = 2;  // 2: simplified over welded positions, charts remade
 // A fitted mesh is at most the scene totals' 2^20 triangles, each corner its own vertex.
 constexpr std::size_t kMaxFittedFileBytes = std::size_t(160) << 20;
 

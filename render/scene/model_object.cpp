@@ -119,7 +119,7 @@ void read_model_object(const util::TomlReader& fields, const std::string& scene_
                  placed.rotation * glm::scale(glm::mat4(1.0f), glm::vec3(scale));
   object.topology = model.repair.topology;
   object.imported = ModelSummary{path.string(), model.repair, prepared.value().from_cache,
-                                 prepared.value().seconds};
+                                 prepared.value().seconds, placement.strokes_per_m};
 }
 
 }  // namespace hatchlight::scene

@@ -11,7 +11,8 @@ struct ModelSummary {
   std::string path;  // as the scene resolved it
   RepairReport repair;
   bool from_cache = false;
-  double prepare_s = 0.0;  // import and preparation, or reading the cache
+  double prepare_s = 0.0;      // import and preparation, or reading the cache
+  float strokes_per_m = 0.0f;  // its hatch charts' density: a simplified mesh's are made again
 };
 
 }  // namespace hatchlight::scene
