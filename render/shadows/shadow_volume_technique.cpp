@@ -148,8 +148,9 @@ void ShadowVolumeTechnique::render_visibility(const view::FrameView& view,
                         near_clip.may_intersect(caster.centre_m, caster.radius_m));
     const glm::vec4 light_model = glm::inverse(caster.model) * light_world;
     const GLint first = GLint(volume_vertex_data_.size());
-    append_shadow_volume({&caster.adjacency, &caster.positions, &caster.indices}, light_model,
-                         zfail, weights_, silhouette_, volume_vertex_data_);
+    const VolumeMesh& mesh = caster.counted_by(zfail);
+    append_shadow_volume({&mesh.adjacency, &mesh.positions, &mesh.indices}, light_model, zfail,
+                         weights_, silhouette_, volume_vertex_data_);
     const GLsizei count = GLsizei(volume_vertex_data_.size()) - first;
     if (count > 0) ranges_.push_back({&caster, first, count, zfail});
   }

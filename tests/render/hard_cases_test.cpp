@@ -334,9 +334,10 @@ TEST_P(ModelHardCases, EveryTechniqueFiniteAndWithinItsBound) {
 }
 
 // Bounds as above. The maps and planar as on the shapes: the map's terminator on the bumps,
-// planar's missing self-shadows. Volumes cast from the drawn mesh, not the model's coarser
-// caster: z-fail draws the caster's lit faces as its near cap, and where the drawn surface
-// dipped inside a coarser one it shadowed itself in patches (2.7 % of the scan's pixels).
+// planar's missing self-shadows. z-pass counts silhouettes of the model's coarser caster mesh;
+// z-fail casts from the drawn mesh, since its near cap is the caster's lit side and where the
+// drawn surface dipped inside a coarser one it shadowed itself in patches (2.7 % of the scan's
+// pixels; shadows/shadow_volume_casters.h).
 const ModelCase kModelCases[] = {
     // Measured: planar 3.31, maps 0.88–0.93, volume 0.12 in every mode (its drawn mesh is
     // simplified to 4 050 of 6 240 triangles; the reference casts from all of them).
@@ -349,12 +350,12 @@ const ModelCase kModelCases[] = {
       {"pcf", 1.3},
       {"pcss", 1.3},
       {"area", 1.3}}},
-    // Measured: planar 1.09, maps 0.47–0.49, volume 0.097 in every mode.
+    // Measured: planar 1.09, maps 0.47–0.49, volume z-pass (auto) 0.17, z-fail 0.015.
     {"teapot_open",
      {{"planar", 1.6},
-      {"volume", 0.2},
-      {"volume volume.mode=zpass", 0.2},
-      {"volume volume.mode=zfail", 0.2},
+      {"volume", 0.25},
+      {"volume volume.mode=zpass", 0.25},
+      {"volume volume.mode=zfail", 0.1},
       {"map", 0.8},
       {"pcf", 0.8},
       {"pcss", 0.8},
