@@ -272,18 +272,8 @@ DirectionFigures stroke_directions(const scene::SceneObject& object, const Proje
 
 class ModelHatching : public ::testing::TestWithParam<const char*> {
  protected:
-  void SetUp() override {
-    folder_ = std::filesystem::temp_directory_path() /
-              ("hatchlight-model-hatching-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(folder_);
-    ::setenv("HATCHLIGHT_CACHE_DIR", (folder_ / "cache").c_str(), 1);
-  }
-  void TearDown() override {
-    ::unsetenv("HATCHLIGHT_CACHE_DIR");
-    std::error_code error;
-    std::filesystem::remove_all(folder_, error);
-  }
-  std::filesystem::path folder_;
+  ScratchModelCache scratch_{"model-hatching"};
+  const std::filesystem::path& folder_ = scratch_.folder();
 };
 
 TEST_P(ModelHatching, InkFollowsTheFormAndKeepsTheTone) {

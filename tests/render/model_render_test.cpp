@@ -25,17 +25,8 @@ constexpr int kFloorId = 1, kModelId = 2;  // object i has id i + 1
 
 class ModelRender : public ::testing::Test {
  protected:
-  void SetUp() override {
-    folder_ = std::filesystem::temp_directory_path() /
-              ("hatchlight-model-render-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(folder_);
-    ::setenv("HATCHLIGHT_CACHE_DIR", (folder_ / "cache").c_str(), 1);
-  }
-  void TearDown() override {
-    ::unsetenv("HATCHLIGHT_CACHE_DIR");
-    std::error_code error;
-    std::filesystem::remove_all(folder_, error);
-  }
+  ScratchModelCache scratch_{"model-render"};
+  const std::filesystem::path& folder_ = scratch_.folder();
   std::string scene_for(const std::string& model) {
     const std::string path = (folder_ / "model.toml").string();
     std::ofstream(path) << "[camera]\neye_m = [0.0, 1.3, 2.0]\ntarget_m = [0.0, 0.3, -0.3]\n"
@@ -49,7 +40,6 @@ class ModelRender : public ::testing::Test {
                         << "\"\nfit_size_m = 1.0\nrest_on_floor = true\nreceives_shadow = false\n";
     return path;
   }
-  std::filesystem::path folder_;
 };
 
 void expect_drawn_and_shadowed(const std::string& scene) {

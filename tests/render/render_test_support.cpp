@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+
+#include <unistd.h>
 
 namespace hatchlight::testing {
 
@@ -70,6 +73,19 @@ app::Exhibit open_test_exhibit(const std::string& scene, int width, int height,
   options.platform = platform::PlatformKind::Surfaceless;
   options.display.offscreen = {width, height};
   return app::open_exhibit(options);
+}
+
+ScratchModelCache::ScratchModelCache(const std::string& name)
+    : folder_(std::filesystem::temp_directory_path() /
+              ("hatchlight-" + name + "-" + std::to_string(::getpid()))) {
+  std::filesystem::create_directories(folder_);
+  ::setenv("HATCHLIGHT_CACHE_DIR", (folder_ / "cache").c_str(), 1);
+}
+
+ScratchModelCache::~ScratchModelCache() {
+  ::unsetenv("HATCHLIGHT_CACHE_DIR");
+  std::error_code error;
+  std::filesystem::remove_all(folder_, error);
 }
 
 }  // namespace hatchlight::testing

@@ -1,6 +1,8 @@
 #pragma once
 // Shared by the headless render tests: open the default exhibit on llvmpipe and geometry
 // helpers that predict, on the CPU, where things must appear on screen.
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -31,5 +33,19 @@ bool to_window(const glm::mat4& view_projection, const glm::vec3& point, int wid
 
 app::Exhibit open_test_exhibit(const std::string& scene, int width, int height,
                                const std::vector<std::string>& set = {});
+
+// A test's own temporary folder (its scenes) with the model cache in it (HATCHLIGHT_CACHE_DIR),
+// so tests never share ~/.cache or each other's cache files; both gone with it.
+class ScratchModelCache {
+ public:
+  explicit ScratchModelCache(const std::string& name);
+  ~ScratchModelCache();
+  ScratchModelCache(const ScratchModelCache&) = delete;
+  ScratchModelCache& operator=(const ScratchModelCache&) = delete;
+  const std::filesystem::path& folder() const { return folder_; }
+
+ private:
+  std::filesystem::path folder_;
+};
 
 }  // namespace hatchlight::testing
