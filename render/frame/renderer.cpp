@@ -29,10 +29,10 @@ std::vector<int> glowing_object_ids(const scene::Scene& scene) {
   return ids;
 }
 
-std::vector<npr::TonalArtMap> tonal_art_maps(const std::vector<npr::Style>& styles) {
-  std::vector<npr::TonalArtMap> maps;
+std::vector<npr::TamUpload> tonal_art_maps(const std::vector<npr::Style>& styles) {
+  std::vector<npr::TamUpload> maps;
   for (const npr::Style& style : styles) {
-    maps.push_back(npr::generate_tonal_art_map(npr::tonal_art_map_params(style)));
+    maps.push_back(npr::tam_upload(npr::generate_tonal_art_map(npr::tonal_art_map_params(style))));
   }
   return maps;
 }
@@ -106,7 +106,7 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
   if (prepared.tonal_art_maps.size() != styles_.size()) {
     throw std::invalid_argument("Renderer: one tonal art map per style");
   }
-  for (const npr::TonalArtMap& map : prepared.tonal_art_maps) tonal_art_maps_.emplace_back(map);
+  for (const npr::TamUpload& map : prepared.tonal_art_maps) tonal_art_maps_.emplace_back(map);
   if (std::vector<scene::MirrorPlane> planes = camera_mirror_planes(scene_); !planes.empty()) {
     reflections_.emplace(scene_, std::move(planes), width_px, height_px);
     receiver_bounds_ = reflections_->receivers_with_reflected(receiver_bounds_);

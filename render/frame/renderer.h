@@ -42,7 +42,7 @@ struct PassesRun {
 // What a Renderer needs that the CPU alone makes from its scene and styles: a scene load
 // makes it on its worker thread, so the frame loop only uploads.
 struct PreparedScene {
-  std::vector<npr::TonalArtMap> tonal_art_maps;  // one per style, in the styles' order
+  std::vector<npr::TamUpload> tonal_art_maps;  // one per style, in the styles' order
   // Empty: each technique makes its part when it first draws the scene.
   std::optional<shadows::ScenePreparation> techniques;
 };
