@@ -349,30 +349,34 @@ std::vector<uint8_t> Renderer::read_output_rgba() const {
                                 GL_UNSIGNED_BYTE);
 }
 
-std::vector<int> Renderer::read_object_ids() const {
-  const size_t count = size_t(width_px()) * size_t(height_px());
+std::vector<std::uint32_t> Renderer::read_gbuffer_flags() const {
   const std::vector<GLuint> gbuffer = gl::read_rgba<GLuint>(
       targets_.gbuffer_framebuffer(), width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);
-  std::vector<int> ids(count);
-  // shaders/gbuffer_layout.glsl, w: the object id in bits 8-15, present in bit 17.
-  constexpr GLuint kPresentBit = 0x20000u;
-  for (size_t i = 0; i < count; ++i) {
-    const GLuint w = gbuffer[i * 4 + 3];
-    ids[i] = (w & kPresentBit) == 0 ? 0 : int((w >> 8) & 0xFFu);
+  std::vector<std::uint32_t> flags(gbuffer.size() / 4);
+  for (size_t i = 0; i < flags.size(); ++i) flags[i] = gbuffer[i * 4 + 3];
+  return flags;
+}
+
+// shaders/gbuffer_layout.glsl, w: the level in bits 0-7 (1/32 steps), the object id in bits
+// 8-15, present in bit 17.
+constexpr std::uint32_t kGBufferPresentBit = 0x20000u;
+constexpr float kGBufferLodSteps = 32.0f;
+
+std::vector<int> Renderer::read_object_ids() const {
+  std::vector<std::uint32_t> flags = read_gbuffer_flags();
+  std::vector<int> ids(flags.size());
+  for (size_t i = 0; i < flags.size(); ++i) {
+    ids[i] = (flags[i] & kGBufferPresentBit) == 0 ? 0 : int((flags[i] >> 8) & 0xFFu);
   }
   return ids;
 }
 
 std::vector<float> Renderer::read_hatch_lods() const {
-  const std::vector<GLuint> gbuffer = gl::read_rgba<GLuint>(
-      targets_.gbuffer_framebuffer(), width_px(), height_px(), GL_RGBA_INTEGER, GL_UNSIGNED_INT);
-  std::vector<float> lods(size_t(width_px()) * size_t(height_px()));
-  // shaders/gbuffer_layout.glsl, w: the level in bits 0-7 (kLodSteps = 32), present in bit 17.
-  constexpr GLuint kPresentBit = 0x20000u;
-  constexpr float kLodSteps = 32.0f;
-  for (size_t i = 0; i < lods.size(); ++i) {
-    const GLuint w = gbuffer[i * 4 + 3];
-    lods[i] = (w & kPresentBit) == 0 ? -1.0f : float(w & 0xFFu) / kLodSteps;
+  std::vector<std::uint32_t> flags = read_gbuffer_flags();
+  std::vector<float> lods(flags.size());
+  for (size_t i = 0; i < flags.size(); ++i) {
+    lods[i] =
+        (flags[i] & kGBufferPresentBit) == 0 ? -1.0f : float(flags[i] & 0xFFu) / kGBufferLodSteps;
   }
   return lods;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The frame: G-buffer → shadow technique → visibility → ink. Each pass re-runs only when
 // its inputs changed; when nothing changed, render() draws nothing.
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -120,6 +121,8 @@ class Renderer {
   std::size_t mirror_plane_count() const { return reflections_ ? reflections_->plane_count() : 0; }
 
  private:
+  // The G-buffer's flag word w per pixel (shaders/gbuffer_layout.glsl), rows bottom to top.
+  std::vector<std::uint32_t> read_gbuffer_flags() const;
   shadows::ShadowTechnique& technique_for(std::string_view requested);
   void mark_unavailable(std::string_view name, const std::string& why);
   // Runs the requested technique, or the first simpler one that builds and runs.

@@ -20,6 +20,13 @@ glm::vec3 Mesh::bounds_min() const {
   return low;
 }
 
+std::vector<glm::vec3> Mesh::positions() const {
+  std::vector<glm::vec3> out;
+  out.reserve(vertices.size());
+  for (const Vertex& v : vertices) out.push_back(v.position_m);
+  return out;
+}
+
 glm::vec3 Mesh::bounds_max() const {
   glm::vec3 high(-std::numeric_limits<float>::infinity());
   for (const Vertex& v : vertices) high = glm::max(high, v.position_m);

@@ -24,6 +24,7 @@ struct Mesh {
 
   glm::vec3 bounds_min() const;
   glm::vec3 bounds_max() const;
+  std::vector<glm::vec3> positions() const;  // each vertex's, in order
 };
 
 // How big a mesh is, known from a shape's parameters before it is made (procedural.h), so a

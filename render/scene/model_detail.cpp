@@ -43,10 +43,8 @@ void fit_object(SceneObject& object, const Camera& camera, int width_px, int hei
     SimplifiedMesh drawn = simplify_mesh(object.mesh, target.drawn_triangles, drawn_error);
     if (drawn.positions_only) {
       // Its creases and charts made again on what is left, as the file's were (model_loading.h).
-      std::vector<glm::vec3> positions;
-      positions.reserve(drawn.mesh.vertices.size());
-      for (const Vertex& vertex : drawn.mesh.vertices) positions.push_back(vertex.position_m);
-      drawn.mesh = smooth_normals(positions, drawn.mesh.indices, kDefaultCreaseAngleDeg);
+      drawn.mesh =
+          smooth_normals(drawn.mesh.positions(), drawn.mesh.indices, kDefaultCreaseAngleDeg);
       assign_hatch_coordinates(drawn.mesh, object.imported->strokes_per_m);
     }
     optimize_vertex_order(drawn.mesh);

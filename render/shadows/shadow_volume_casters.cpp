@@ -8,9 +8,7 @@ namespace {
 constexpr float kWeldToleranceFraction = 1e-5f;
 
 VolumeMesh volume_mesh(const scene::Mesh& mesh) {
-  std::vector<glm::vec3> positions;
-  positions.reserve(mesh.vertices.size());
-  for (const scene::Vertex& v : mesh.vertices) positions.push_back(v.position_m);
+  std::vector<glm::vec3> positions = mesh.positions();
   const float diagonal_m = glm::distance(mesh.bounds_min(), mesh.bounds_max());
   EdgeAdjacency adjacency(positions, mesh.indices, kWeldToleranceFraction * diagonal_m);
   return VolumeMesh{std::move(positions), mesh.indices, std::move(adjacency)};
