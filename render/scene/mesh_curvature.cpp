@@ -241,18 +241,36 @@ std::vector<glm::vec3> hatch_direction_field(const Mesh& mesh,
   }
   std::vector<glm::vec2> sum(count);
   std::vector<float> terms(count);
+  std::vector<float> self_weight(count);
+  for (std::size_t i = 0; i < count; ++i)
+    self_weight[i] = 2.0f + options.self_weight_per_strength * strength[i];
+  // Edge k of face f (corner k to corner k + 1): its neighbours' weight.
+  std::vector<float> edge_weight(mesh.indices.size(), 1.0f);
+  if (options.smoothing_sigma_share > 0.0f && radius_m > 0.0f) {
+    const float sigma_m = options.smoothing_sigma_share * radius_m;
+    for (std::size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
+      for (int k = 0; k < 3; ++k) {
+        const glm::vec3 d = mesh.vertices[mesh.indices[f + k]].position_m -
+                            mesh.vertices[mesh.indices[f + (k + 1) % 3]].position_m;
+        edge_weight[f + k] = std::exp(-0.5f * glm::dot(d, d) / (sigma_m * sigma_m));
+      }
+    }
+  }
   for (int pass = 0; pass < options.smoothing_passes; ++pass) {
     for (std::size_t i = 0; i < count; ++i) {
-      sum[i] = 2.0f * strength[i] * doubled(direction[i], frames[i].first, frames[i].second);
-      terms[i] = 2.0f;
+      sum[i] =
+          self_weight[i] * strength[i] * doubled(direction[i], frames[i].first, frames[i].second);
+      terms[i] = self_weight[i];
     }
     for (std::size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t i = mesh.indices[f + k];
         for (int other = 1; other < 3; ++other) {
           const std::uint32_t j = mesh.indices[f + (k + other) % 3];
-          sum[i] += strength[j] * doubled(direction[j], frames[i].first, frames[i].second);
-          terms[i] += 1.0f;
+          // other 1: edge k (k, k + 1); other 2: edge k + 2 (k + 2, k).
+          const float w = edge_weight[f + (other == 1 ? k : (k + 2) % 3)];
+          sum[i] += w * strength[j] * doubled(direction[j], frames[i].first, frames[i].second);
+          terms[i] += w;
         }
       }
     }

@@ -9,8 +9,12 @@
 // typical curvature: the median |k1| over its area) it
 // leans on a stable direction instead (the up axis in the tangent plane, or x near the poles),
 // and a few passes of line-field averaging (angles doubled: a direction and its opposite are
-// one line) keep strokes from spinning on noise. Adjacency is by vertex index, so a crease's
-// split vertices (mesh_normals.h) keep each side's field apart.
+// one line) keep strokes from spinning on noise. The averaging reaches by distance, not by
+// rings (a neighbour weighs less the further it is, against the mesh's size), and a vertex
+// whose own form is clear holds its line against its neighbours: on a coarse mesh (suzanne's
+// 967 triangles) four rings span a quarter of the model and blurred its brows and cheeks into
+// one another. Adjacency is by vertex index, so a crease's split vertices (mesh_normals.h)
+// keep each side's field apart.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -35,6 +39,13 @@ PrincipalCurvatures estimate_principal_curvatures(const Mesh& mesh);
 struct HatchFieldOptions {
   glm::vec3 up{0.0f, 1.0f, 0.0f};  // the object's up axis: the fallback runs around it
   int smoothing_passes = 4;
+  // A neighbour weighs exp(-d^2 / 2 sigma^2) at distance d, sigma this share of the mesh's
+  // bounding radius (0: every neighbour 1): 1.6 of spot's or the teapot's median edges (a
+  // neighbour there weighs 0.8), 0.9 of suzanne's (0.5; across its longest edges almost 0).
+  float smoothing_sigma_share = 0.06f;
+  // A vertex's own line weighs 2 + this x its strength (0 ... 1: how clearly it has a form)
+  // against a neighbour's (each face it is in brings two).
+  float self_weight_per_strength = 6.0f;
   // Anisotropy (|k1| - |k2|) / max(|k1|, the mesh's typical curvature) below `flat_below`
   // follows the fallback alone, above `anisotropic_above` the principal direction alone.
   float flat_below = 0.15f;

@@ -46,6 +46,30 @@ Face face_of(const Mesh& mesh, std::size_t t, const std::vector<glm::vec3>& fiel
   return face;
 }
 
+// Where a chart's u should point: its triangles' field angles from the seed's (each within the
+// turn allowed, so a plain mean is the line's), weighted by area, turned no further than keeps
+// every triangle within that turn of u.
+class ChartTurn {
+ public:
+  void add(float angle_rad, float area) {
+    weighted_ += double(angle_rad) * double(area);
+    area_ += double(area);
+    lowest_rad_ = std::min(lowest_rad_, angle_rad);
+    highest_rad_ = std::max(highest_rad_, angle_rad);
+  }
+  float angle(float max_turn_rad) const {
+    if (area_ <= 0.0) return 0.0f;
+    // min over max, not std::clamp: rounding may cross the bounds when the spread is the whole
+    // 2 x max_turn_rad.
+    return std::min(std::max(float(weighted_ / area_), highest_rad_ - max_turn_rad),
+                    lowest_rad_ + max_turn_rad);
+  }
+
+ private:
+  double weighted_ = 0.0, area_ = 0.0;
+  float lowest_rad_ = 0.0f, highest_rad_ = 0.0f;  // the seed's is 0
+};
+
 // One chart grown at a time; per-vertex state is stamped with the chart that wrote it.
 class ChartGrower {
  public:
@@ -57,7 +81,8 @@ class ChartGrower {
         place_(mesh.vertices.size()),
         copy_(mesh.vertices.size()),
         used_(mesh.vertices.size(), false),
-        cos_max_turn_(std::cos(glm::radians(kMaxFieldTurnDeg))) {
+        cos_max_turn_(std::cos(glm::radians(kMaxFieldTurnDeg))),
+        max_turn_rad_(glm::radians(kMaxFieldTurnDeg)) {
     faces_.reserve(chart_of_.size());
     for (std::size_t t = 0; t < chart_of_.size(); ++t) faces_.push_back(face_of(mesh, t, field));
   }
@@ -113,6 +138,8 @@ class ChartGrower {
     }
     chart_of_[seed] = chart;
     triangles_.push_back(seed);
+    turn_ = ChartTurn{};
+    turn_.add(0.0f, face_area(seed));
     for (std::size_t next = 0; next < triangles_.size(); ++next) {
       const std::size_t t = triangles_[next];
       for (int k = 0; k < 3; ++k) {
@@ -155,12 +182,22 @@ class ChartGrower {
     const float length = glm::length(field);
     if (length <= 0.0f || std::abs(field.x) < cos_max_turn_ * length) return false;
     if (stamp_[c] != chart_) place(c, C);
+    turn_.add(std::atan(field.y / field.x), face_area(t));
     return true;
+  }
+
+  float face_area(std::size_t t) const {
+    const glm::vec3& a = mesh_.vertices[corner(t, 0)].position_m;
+    return 0.5f * glm::length(glm::cross(mesh_.vertices[corner(t, 1)].position_m - a,
+                                         mesh_.vertices[corner(t, 2)].position_m - a));
   }
 
   // The chart's vertices get their coordinates: the first chart to use a vertex takes it, a
   // later one a copy.
   void assign(float strokes_per_m) {
+    const float angle = turn_.angle(max_turn_rad_);
+    const float c = std::cos(angle), s = std::sin(angle);
+    const glm::mat2 turn(c, -s, s, c);  // by -angle: the chart's mean field onto +u
     for (std::uint32_t vertex : vertices_) {
       std::uint32_t index = vertex;
       if (used_[vertex]) {
@@ -169,7 +206,7 @@ class ChartGrower {
       }
       used_[vertex] = true;
       copy_[vertex] = index;
-      mesh_.vertices[index].hatch_uv = place_[vertex] * strokes_per_m;
+      mesh_.vertices[index].hatch_uv = (turn * place_[vertex]) * strokes_per_m;
     }
     for (std::size_t t : triangles_) {
       for (std::size_t k = 0; k < 3; ++k) {
@@ -187,9 +224,11 @@ class ChartGrower {
   std::vector<std::uint32_t> copy_;  // the vertex's index in the chart being assigned
   std::vector<bool> used_;
   float cos_max_turn_;
+  float max_turn_rad_;
   std::int32_t chart_ = kNoChart;
   std::vector<std::size_t> triangles_;
   std::vector<std::uint32_t> vertices_;
+  ChartTurn turn_;
 };
 
 }  // namespace

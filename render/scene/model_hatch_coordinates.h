@@ -4,11 +4,14 @@
 // a direction field from the principal curvatures (mesh_curvature.h), then charts grown as in
 // "lapped textures" (Praun et al. 2000, without the blending). From a seed triangle, a chart
 // takes its neighbours breadth first, each unfolded across the shared edge into the chart's
-// plane (isometric: the triangle's own lengths), the chart's u axis along the seed's field. A
-// triangle stays out where the field, unfolded, turns more than kMaxFieldTurnDeg from u, where a
-// vertex the chart already placed would land elsewhere (beyond a small share of the edge), or
-// across a crease (split vertices) or border. So within a chart strokes are continuous, evenly
-// spaced in world units and along the form; a chart's border is a seam, its vertices split.
+// plane (isometric: the triangle's own lengths). A triangle stays out where the field, unfolded,
+// turns more than kMaxFieldTurnDeg from the seed's, where a vertex the chart already placed would
+// land elsewhere (beyond a small share of the edge), or across a crease (split vertices) or
+// border. The chart's u axis is then its triangles' mean field (area weighted), turned no
+// further than keeps every triangle within kMaxFieldTurnDeg of u: on a coarse mesh's small
+// charts the seed's own field is a poor sample of theirs. So within a chart strokes are
+// continuous, evenly spaced in world units and along the form; a chart's border is a seam, its
+// vertices split.
 // Coordinates are metres x strokes_per_m (no stretching), as the box projection's that this
 // replaced were on the plane each triangle was projected to. A seam costs no tonal-art-map level:
 // the G-buffer's derivatives are each triangle's own (a 2x2 quad is one primitive's), so its uv

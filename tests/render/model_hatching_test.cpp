@@ -4,15 +4,18 @@
 // clearly anisotropic (|k1| > 2 |k2|, |k1| above the curvature of a sphere the model's size) the
 // strokes run along the projected direction of greatest curvature: measured per pixel of a CPU
 // z-buffer of the drawn mesh, from the triangles' +u (their uv Jacobian) and from the rendered
-// ink itself (the structure tensor of its tone). The figures are printed.
+// ink itself (the structure tensor of its tone), against the raw (unsmoothed) curvature tensor
+// of the surface, its chart seams closed. The figures are printed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 
 #include "look_test_support.h"
 #include "npr/tonal_art_map.h"
@@ -39,7 +42,7 @@ constexpr double kMaxBinBias = 0.035;
 constexpr int kFrames = 5;
 constexpr double kAzimuthStepDeg = 0.5;
 constexpr float kInkedTone = 0.5f;
-// Issue 14's bound. Measured: suzanne.obj (967 coarse triangles, many small charts) 0.46 %, the
+// Issue 14's bound. Measured: suzanne.obj (967 coarse triangles, many small charts) 0.43 %, the
 // others 0.25-0.38 %.
 constexpr double kMaxFlippedShare = 0.005;
 // Neighbouring pixels whose hatch coordinates differ by more than this many pixel steps: a jump.
@@ -100,6 +103,25 @@ struct Projected {
   }
 };
 
+// The mesh with each set of identical vertices (position and normal) made one; `index` maps
+// the given mesh's vertices to the result's.
+scene::Mesh closed_seams(const scene::Mesh& mesh, std::vector<std::uint32_t>& index) {
+  std::map<std::array<float, 6>, std::uint32_t> first;
+  scene::Mesh out;
+  index.resize(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const scene::Vertex& v = mesh.vertices[i];
+    const std::array<float, 6> key{v.position_m.x, v.position_m.y, v.position_m.z,
+                                   v.normal.x,     v.normal.y,     v.normal.z};
+    const auto [at, added] = first.emplace(key, std::uint32_t(out.vertices.size()));
+    if (added) out.vertices.push_back(v);
+    index[i] = at->second;
+  }
+  out.indices.reserve(mesh.indices.size());
+  for (std::uint32_t i : mesh.indices) out.indices.push_back(index[i]);
+  return out;
+}
+
 struct DirectionFigures {
   double median_u_deg = 180.0, median_ink_deg = 180.0, median_ink_u_deg = 180.0;
   std::size_t pixels = 0, ink_pixels = 0;
@@ -122,7 +144,14 @@ DirectionFigures stroke_directions(const scene::SceneObject& object, const Proje
     v.position_m = glm::vec3(object.model * glm::vec4(v.position_m, 1.0f));
     v.normal = glm::normalize(normal_matrix * v.normal);
   }
-  const scene::PrincipalCurvatures k = scene::estimate_principal_curvatures(world);
+  // The reference is the surface's: estimated over the mesh with its chart seams closed again
+  // (a seam's copies are exact copies; creases, whose copies' normals differ, stay split), so
+  // each vertex's tensor sees all its faces, not one chart's side of them.
+  // Estimated over the drawn mesh as it is, suzanne's (nearly every vertex on a seam) read
+  // 14.8 degrees for what is 9.3 against its surface.
+  std::vector<std::uint32_t> surface_index;
+  const scene::Mesh surface = closed_seams(world, surface_index);
+  const scene::PrincipalCurvatures k = scene::estimate_principal_curvatures(surface);
   const scene::Aabb box = [&] {
     scene::Aabb b = scene::Aabb::empty();
     for (const scene::Vertex& v : world.vertices) b.expand(v.position_m);
@@ -153,9 +182,9 @@ DirectionFigures stroke_directions(const scene::SceneObject& object, const Proje
     glm::vec2 line(0.0f);
     const glm::vec3 centre = (v[0]->position_m + v[1]->position_m + v[2]->position_m) / 3.0f;
     const glm::vec2 reference_dir =
-        camera.direction(centre, k.major_direction[world.indices[t]], step_m);
+        camera.direction(centre, k.major_direction[surface_index[world.indices[t]]], step_m);
     for (int c = 0; c < 3; ++c) {
-      const std::uint32_t i = world.indices[t + std::size_t(c)];
+      const std::uint32_t i = surface_index[world.indices[t + std::size_t(c)]];
       major += std::abs(k.major_per_m[i]) / 3.0f;
       minor += std::abs(k.minor_per_m[i]) / 3.0f;
       glm::vec2 d = camera.direction(centre, k.major_direction[i], step_m);
@@ -344,6 +373,9 @@ TEST_P(ModelHatching, InkFollowsTheFormAndKeepsTheTone) {
   EXPECT_LE(worst_flip, kMaxFlippedShare);
   if (directions.pixels >= 200) {
     EXPECT_LE(directions.median_u_deg, 15.0);
+  }
+  if (directions.ink_pixels >= 200) {
+    EXPECT_LE(directions.median_ink_deg, 15.0);
   }
   // The G-buffer's level comes from each triangle's own derivatives (a 2x2 quad is one
   // primitive's), so a seam's uv jump does not make its pixels coarse.

@@ -57,6 +57,27 @@ inline scene::Mesh sphere_mesh(float radius_m, int around, int along) {
       around, along, true, [=](float s, float t) { return radius_m * direction(s, t); }, direction);
 }
 
+// A corrugated cylinder around y: radius r(y) = radius + ripple cos(2 pi y / wavelength), height
+// h, outward normals; s around, t along.
+inline scene::Mesh corrugated_cylinder_mesh(float radius_m, float ripple_m, float wavelength_m,
+                                            float height_m, int around, int along) {
+  auto radius_at = [=](float y) {
+    return radius_m + ripple_m * std::cos(6.2831853f * y / wavelength_m);
+  };
+  auto slope_at = [=](float y) {  // dr / dy
+    return -ripple_m * 6.2831853f / wavelength_m * std::sin(6.2831853f * y / wavelength_m);
+  };
+  auto point = [=](float s, float t) {
+    const float a = 6.2831853f * s, y = height_m * (t - 0.5f);
+    return glm::vec3(radius_at(y) * std::cos(a), y, -radius_at(y) * std::sin(a));
+  };
+  auto normal = [=](float s, float t) {
+    const float a = 6.2831853f * s, y = height_m * (t - 0.5f);
+    return glm::vec3(std::cos(a), -slope_at(y), -std::sin(a));
+  };
+  return grid_mesh(around, along, true, point, normal);
+}
+
 // z = a x^2 - b y^2 over [-half, half]^2, normal +z-ish: curvature -2a along x, +2b along y at 0.
 inline scene::Mesh saddle_mesh(float a, float b, float half_m, int cells) {
   auto point = [=](float s, float t) {

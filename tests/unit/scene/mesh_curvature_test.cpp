@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "analytic_surfaces.h"
 
@@ -86,6 +87,41 @@ TEST(MeshCurvature, SaddleFollowsItsStrongerAxis) {
   EXPECT_NEAR(curvatures.minor_per_m[centre], 2.0f * b, 0.05f);
   EXPECT_LT(line_angle_deg(curvatures.major_direction[centre], {1, 0, 0}), 2.0);
   EXPECT_LT(line_angle_deg(field[centre], {1, 0, 0}), 2.0);
+}
+
+// A corrugated cylinder's strokes run along it on its crests and troughs (there the ripple
+// bends more than the cylinder) and around it between them: bands a few rows wide on a coarse
+// mesh, as a low-poly model's brows and cheeks are. Smoothing by rings blurred them into one
+// another; by distance, with a clear form holding its own line, the field keeps to them.
+TEST(MeshCurvature, CoarseBandsKeepTheirOwnDirection) {
+  const float radius_m = 0.5f, ripple_m = 0.1f, wavelength_m = 1.0f, height_m = 2.0f;
+  const Mesh mesh =
+      testing::corrugated_cylinder_mesh(radius_m, ripple_m, wavelength_m, height_m, 24, 20);
+  const std::vector<glm::vec3> field =
+      hatch_direction_field(mesh, estimate_principal_curvatures(mesh));
+  constexpr float kTwoPi = 6.2831853f;
+  std::size_t clear = 0, along_form = 0;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const glm::vec3& p = mesh.vertices[i].position_m;
+    if (std::abs(p.y) > 0.8f) continue;  // the open ends' one-sided estimates
+    const float phase = kTwoPi * p.y / wavelength_m;
+    const float slope = -ripple_m * kTwoPi / wavelength_m * std::sin(phase);
+    const float bend =
+        -ripple_m * kTwoPi * kTwoPi / (wavelength_m * wavelength_m) * std::cos(phase);
+    const float stretch = std::sqrt(1.0f + slope * slope);
+    const float meridian_per_m = std::abs(bend) / (stretch * stretch * stretch);
+    const float parallel_per_m = 1.0f / (glm::length(glm::vec2(p.x, p.z)) * stretch);
+    if (std::max(meridian_per_m, parallel_per_m) < 2.0f * std::min(meridian_per_m, parallel_per_m))
+      continue;  // not clearly one way
+    const glm::vec3 around = glm::normalize(glm::cross(glm::vec3(0, 1, 0), p));
+    const glm::vec3 along = glm::normalize(glm::cross(mesh.vertices[i].normal, around));
+    ++clear;
+    along_form += line_angle_deg(field[i], meridian_per_m > parallel_per_m ? along : around) < 10.0;
+  }
+  std::printf("corrugated cylinder: %zu of %zu clear vertices within 10 degrees\n", along_form,
+              clear);
+  ASSERT_GT(clear, 100u);
+  EXPECT_GE(double(along_form), 0.9 * double(clear));
 }
 
 TEST(MeshCurvature, PlaneIsFlatSoTheFieldIsTheFallback) {
