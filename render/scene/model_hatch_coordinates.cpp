@@ -18,6 +18,7 @@ glm::vec2 perpendicular(const glm::vec2& v) { return {-v.y, v.x}; }
 struct Face {
   glm::vec3 normal{0.0f};             // unit, or 0 for a degenerate triangle
   glm::vec3 field{1.0f, 0.0f, 0.0f};  // unit, in the face's plane
+  float area_m2 = 0.0f;
 };
 
 // The face's normal and its field: the line its corners' field directions average to.
@@ -30,6 +31,7 @@ Face face_of(const Mesh& mesh, std::size_t t, const std::vector<glm::vec3>& fiel
   const float area2 = glm::length(cross), edge = glm::length(b - a);
   if (area2 <= 0.0f || edge <= 0.0f) return face;
   face.normal = cross / area2;
+  face.area_m2 = 0.5f * area2;
   const glm::vec3 u = (b - a) / edge, v = glm::cross(face.normal, u);
   glm::vec2 line(0.0f);
   for (int k = 0; k < 3; ++k) {
@@ -139,7 +141,7 @@ class ChartGrower {
     chart_of_[seed] = chart;
     triangles_.push_back(seed);
     turn_ = ChartTurn{};
-    turn_.add(0.0f, face_area(seed));
+    turn_.add(0.0f, face.area_m2);
     for (std::size_t next = 0; next < triangles_.size(); ++next) {
       const std::size_t t = triangles_[next];
       for (int k = 0; k < 3; ++k) {
@@ -182,14 +184,8 @@ class ChartGrower {
     const float length = glm::length(field);
     if (length <= 0.0f || std::abs(field.x) < cos_max_turn_ * length) return false;
     if (stamp_[c] != chart_) place(c, C);
-    turn_.add(std::atan(field.y / field.x), face_area(t));
+    turn_.add(std::atan(field.y / field.x), face.area_m2);
     return true;
-  }
-
-  float face_area(std::size_t t) const {
-    const glm::vec3& a = mesh_.vertices[corner(t, 0)].position_m;
-    return 0.5f * glm::length(glm::cross(mesh_.vertices[corner(t, 1)].position_m - a,
-                                         mesh_.vertices[corner(t, 2)].position_m - a));
   }
 
   // The chart's vertices get their coordinates: the first chart to use a vertex takes it, a
