@@ -36,6 +36,17 @@ option(HATCHLIGHT_SANITIZED_TEST_SUBSET
 
 add_subdirectory(render)
 add_subdirectory(firmware-host)
+# The modules the programs dlopen are built with them: deploy/make-debs.sh and the tests build
+# the programs by name. The renderer loads the image codecs and, for a mixed-reality plate from
+# a file, the file camera plugin; the daemon the file camera plugin.
+foreach(module hatchlight-image-codecs hatchlight-camera-file)
+  if(TARGET ${module})
+    add_dependencies(hatchlight ${module})
+  endif()
+endforeach()
+if(TARGET hatchlight-camera-file)
+  add_dependencies(hatchlight-inputd hatchlight-camera-file)
+endif()
 
 if(HATCHLIGHT_BUILD_TESTS)
   enable_testing()

@@ -13,6 +13,11 @@ else()
   set(HATCHLIGHT_CAMERA_PLUGIN_RELATIVE_DIR lib/hatchlight)
 endif()
 set(HATCHLIGHT_CAMERA_PLUGIN_DIR /usr/${HATCHLIGHT_CAMERA_PLUGIN_RELATIVE_DIR})
+# The other modules the programs dlopen live there too: the file camera plugin
+# (hatchlight-camera-file.so, package hatchlight-inputd) and the image codecs
+# (hatchlight-image-codecs.so, package hatchlight-renderer). The build tree makes them in one
+# folder, where the tests' environment points the programs (cmake/HatchlightTesting.cmake).
+set(HATCHLIGHT_MODULE_BUILD_DIR ${CMAKE_BINARY_DIR}/modules)
 
 set(HATCHLIGHT_CAMERA_PLUGIN_PACKAGE hatchlight-camera-libcamera)
 set(HATCHLIGHT_CAMERA_PLUGIN_SUMMARY "libcamera frame source for Hatchlight's camera")

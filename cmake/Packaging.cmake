@@ -1,11 +1,17 @@
 # Debian packages via CPack: `cpack -G DEB` in the build folder makes
-#   hatchlight-renderer_<version>_<arch>.deb  (hatchlight, scenes, renderer config, units)
-#   hatchlight-inputd_<version>_<arch>.deb    (hatchlight-inputd, mapping, sim timelines, unit, udev rules)
+#   hatchlight-renderer_<version>_<arch>.deb  (hatchlight, scenes, renderer config, units, and
+#     the image codecs module hatchlight-image-codecs.so: OpenCV imgcodecs, loaded on first use)
+#   hatchlight-inputd_<version>_<arch>.deb    (hatchlight-inputd, mapping, sim timelines, unit,
+#     udev rules, and the file camera plugin hatchlight-camera-file.so: OpenCV videoio, loaded
+#     when a camera source or mixed-reality plate is a recording)
 #   hatchlight-camera-libcamera_<version>_<arch>.deb  (the libcamera camera plugin, where built:
 #     the only package that depends on libcamera; the daemon recommends it, the renderer
 #     suggests it, so neither is pinned to one libcamera ABI: cmake/CameraPluginPackage.cmake)
 # Build `hatchlight hatchlight-inputd hatchlight-man hatchlight-camera-libcamera` first (cpack's
-# install step builds nothing: CMAKE_SKIP_INSTALL_ALL_DEPENDENCY).
+# install step builds nothing: CMAKE_SKIP_INSTALL_ALL_DEPENDENCY; the programs' own modules are
+# built with them). The modules are installed beside the libcamera plugin
+# (HATCHLIGHT_CAMERA_PLUGIN_RELATIVE_DIR) by their own folders' lists; dpkg-shlibdeps scans them
+# with the programs, so each package still depends on the OpenCV modules it loads.
 # Each package has its maintainer scripts (deploy/debian/{postinst,prerm,postrm}.in, filled in
 # per package below): the shared `hatchlight` user and group, its units enabled and started
 # as debhelper would, purge removes what the package made. Conffiles: deploy/debian/*/conffiles.
@@ -103,7 +109,9 @@ hatchlight_package(renderer
   SUMMARY "Real-time pen-and-ink shadows for museum exhibits"
   DESCRIPTION "The Hatchlight renderer draws a scene in pen and ink (hatching, outlines)\nwith real-time shadows, fullscreen on a kiosk's display through DRM/KMS, and\nfollows the light and technique set on its control socket. Offscreen, it\nrenders frames and the exact reference visibility, and benchmarks the shadow\ntechniques.\n\nThis package holds the hatchlight program, its scenes and settings, and the\nkiosk's systemd units."
   DEPENDS "${hatchlight_unit_depends}, libgl1-mesa-dri, libegl-mesa0"
-  SUGGESTS ${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE}
+  # hatchlight-inputd ships the file camera plugin, which a mixed-reality plate from a
+  # recording loads.
+  SUGGESTS "${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE}, hatchlight-inputd"
   ENABLE_UNITS hatchlight.service hatchlight-bench.service
   START_UNITS hatchlight.service
   PURGE_DIRS /var/cache/hatchlight)

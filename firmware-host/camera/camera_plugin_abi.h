@@ -1,5 +1,6 @@
 /* The camera plugin's ABI: what a frame source built as a separate shared module (the libcamera
- * one, hatchlight-camera-libcamera.so) exports, and what the programs that dlopen it call. Plain
+ * one, hatchlight-camera-libcamera.so; the recorded one, hatchlight-camera-file.so) exports, and
+ * what the programs that dlopen it call. Plain
  * C, so the module and the programs may be built by different compilers against different
  * libraries: a plugin rebuilt on Raspberry Pi OS against its own libcamera loads into packages
  * built on Debian. No C++ type, exception or allocation crosses it: strings are the caller's
@@ -30,7 +31,14 @@ typedef struct hl_camera_settings {
   int32_t height_px;
 } hl_camera_settings;
 
-/* What open() delivers: frames are width_px × height_px, 8-bit B, G, R. */
+/* What open_file() is asked for: a recording played like a live camera. */
+typedef struct hl_camera_file_settings {
+  const char* path;    /* a video file, or an image sequence such as "shots/frame-%04d.png" */
+  double frames_per_s; /* 0: the file's own rate (30 where it has none) */
+  int32_t loop;        /* non-zero: start again at the end; else the source ends there */
+} hl_camera_file_settings;
+
+/* What open() or open_file() delivers: frames are width_px × height_px, 8-bit B, G, R. */
 typedef struct hl_camera_stream {
   int32_t width_px;
   int32_t height_px;
@@ -70,9 +78,18 @@ typedef struct hl_camera_plugin {
   /* Never blocks. Call after wake_fd polled readable. */
   hl_camera_read_status (*read)(hl_camera_handle* handle, hl_camera_frame* frame, char* error,
                                 size_t error_capacity);
-  /* Stops the camera and frees everything open() made, wake_fd included. */
+  /* Stops the source and frees everything its opener made, wake_fd included. */
   void (*close)(hl_camera_handle* handle);
+  /* Appended (a table whose struct_size ends before it has none): a recording instead of a
+   * camera, read and closed like one. A plugin leaves NULL the opener it does not have: the
+   * libcamera one has no open_file, the file one no open. */
+  hl_camera_handle* (*open_file)(const hl_camera_file_settings* settings, hl_camera_stream* stream,
+                                 char* error, size_t error_capacity);
 } hl_camera_plugin;
+
+/* The first version-1 table ended at close: every table is at least this long. */
+#define HL_CAMERA_PLUGIN_MIN_STRUCT_SIZE \
+  (offsetof(hl_camera_plugin, close) + sizeof(void (*)(hl_camera_handle*)))
 
 typedef const hl_camera_plugin* (*hl_camera_plugin_entry)(void);
 

@@ -4,7 +4,6 @@
 
 #include "camera/camera_plugin.h"
 #include "camera/synthetic_source.h"
-#include "camera/video_file_source.h"
 
 namespace hatchlight::camera {
 
@@ -21,7 +20,11 @@ std::unique_ptr<FrameSource> open_frame_source(const CameraConfig& config, std::
       return std::make_unique<SyntheticSource>(scene, gap, epoch_ns);
     }
     case CameraConfig::Source::File:
-      return std::make_unique<VideoFileSource>(config.path, config.frames_per_s, config.loop);
+      // The file plugin (videoio), loaded now: missing, it throws saying which, like libcamera's.
+      return open_camera_file_plugin(
+          hl_camera_file_settings{.path = config.path.c_str(),
+                                  .frames_per_s = config.frames_per_s.value_or(0.0),
+                                  .loop = config.loop ? 1 : 0});
     case CameraConfig::Source::Libcamera:
       // The plugin, loaded now: absent, of another ABI or missing its libcamera, it throws
       // saying which, and the daemon lists the camera absent with that reason.

@@ -1,6 +1,7 @@
 #pragma once
 // The frame source a [camera] table names. Throws std::runtime_error saying why it cannot be
-// opened (no camera, bad file, the libcamera plugin absent or unusable: CameraPluginUnavailable).
+// opened (no camera, bad file, the libcamera or file plugin absent or unusable:
+// CameraPluginUnavailable).
 #include <cstdint>
 #include <memory>
 

@@ -6,7 +6,6 @@
 
 #include "camera/camera_plugin.h"
 #include "camera/frame_check.h"
-#include "camera/video_file_source.h"
 #include "control/util/monotonic_clock.h"
 #include "reference/scene_view.h"
 
@@ -30,8 +29,16 @@ std::unique_ptr<camera::FrameSource> open_plate_source(const scene::Scene& scene
       throw std::runtime_error(scene.source_path + ": [mixed] camera absent: " + error.what());
     }
   }
-  return std::make_unique<camera::VideoFileSource>(scene.plate->path, scene.plate->frames_per_s,
-                                                   scene.plate->loop);
+  // A recording: the file plugin (OpenCV videoio), loaded now, so a scene without a plate never
+  // maps videoio and its codecs.
+  try {
+    return camera::open_camera_file_plugin(
+        hl_camera_file_settings{.path = scene.plate->path.c_str(),
+                                .frames_per_s = scene.plate->frames_per_s.value_or(0.0),
+                                .loop = scene.plate->loop ? 1 : 0});
+  } catch (const camera::CameraPluginUnavailable& error) {
+    throw std::runtime_error(scene.source_path + ": [mixed] plate absent: " + error.what());
+  }
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
+#include "image/image_codecs.h"
 #include "image/image_files.h"
 
 namespace hatchlight::mr {
@@ -23,19 +23,25 @@ struct MrDetectOptions {
   DetectionParams params;
 };
 
-// Reads an image, or says which file could not be read and why.
-cv::Mat read_image(const std::string& path, int flags, const char* what) {
+// Reads an image through the image codecs module (OpenCV imgcodecs, loaded now), or says which
+// file could not be read and why (the module's absence included).
+cv::Mat read_image(const std::string& path, image::ImageReadMode mode, const char* what) {
   if (!std::filesystem::is_regular_file(path))
     throw std::runtime_error(path + ": " + what + ": no such file");
-  cv::Mat image;
+  image::DecodedImage decoded;
   try {
-    image = cv::imread(path, flags);
-  } catch (const cv::Exception& error) {
+    decoded = image::read_image_file(path, mode);
+  } catch (const std::runtime_error& error) {
     throw std::runtime_error(path + ": " + what + ": " + error.what());
   }
-  if (image.empty())
-    throw std::runtime_error(path + ": " + what + ": not a readable image (empty or corrupt)");
-  return image;
+  const hl_image_pixels& pixels = decoded.pixels;
+  const int type = mode == image::ImageReadMode::Grey8 ? CV_8UC1 : CV_8UC3;
+  if (pixels.bytes_per_channel != 1 || CV_MAT_CN(type) != pixels.channels)
+    throw std::runtime_error(path + ": " + what + ": decoded with an unexpected pixel layout");
+  // A copy of its own: the module's buffer is released when `decoded` goes.
+  return cv::Mat(pixels.height_px, pixels.width_px, type, const_cast<std::uint8_t*>(pixels.data),
+                 pixels.stride_bytes)
+      .clone();
 }
 
 void write_bytes(const std::string& path, std::span<const std::uint8_t> bytes) {
@@ -43,8 +49,8 @@ void write_bytes(const std::string& path, std::span<const std::uint8_t> bytes) {
 }
 
 void run(const MrDetectOptions& options) {
-  const cv::Mat photo = read_image(options.image, cv::IMREAD_COLOR, "--image");
-  const cv::Mat estimate = read_image(options.estimate, cv::IMREAD_GRAYSCALE, "--estimate");
+  const cv::Mat photo = read_image(options.image, image::ImageReadMode::Bgr8, "--image");
+  const cv::Mat estimate = read_image(options.estimate, image::ImageReadMode::Grey8, "--estimate");
   if (estimate.size() != photo.size()) {
     throw std::runtime_error(options.estimate + ": --estimate is " + std::to_string(estimate.cols) +
                              "x" + std::to_string(estimate.rows) + " but " + options.image +
@@ -53,8 +59,17 @@ void run(const MrDetectOptions& options) {
   }
   const ShadowDetection detection = detect_shadow(photo, estimate, options.params);
   std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", detection.mask, png))
-    throw std::runtime_error(options.out + ": cannot encode PNG");
+  try {
+    png = image::encode_png_through_codecs(
+        hl_image_pixels{.width_px = detection.mask.cols,
+                        .height_px = detection.mask.rows,
+                        .channels = detection.mask.channels(),
+                        .bytes_per_channel = static_cast<std::int32_t>(detection.mask.elemSize1()),
+                        .stride_bytes = detection.mask.step[0],
+                        .data = detection.mask.data});
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error(options.out + ": cannot encode PNG: " + error.what());
+  }
   write_bytes(options.out, png);
   std::cout << options.out << "\n";
   if (!options.scale_out.empty()) {

@@ -31,3 +31,6 @@ set_tests_properties(test_bench_command PROPERTIES LABELS render)
 add_test(NAME bench_peers_table
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_peers_table_test.sh
                  ${PROJECT_SOURCE_DIR}/deploy/bench-peers.sh)
+
+# The programs load this build's modules (cmake/HatchlightTesting.cmake).
+hatchlight_tests_use_built_modules()

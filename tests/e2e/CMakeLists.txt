@@ -61,3 +61,6 @@ set_tests_properties(e2e_prepare_models PROPERTIES LABELS e2e TIMEOUT 60)
 
 # Label asan-render: the end-to-end runs .ci/run repeats under ASan + UBSan (reasons there).
 set_property(TEST e2e_sim_to_frame e2e_prepare_models APPEND PROPERTY LABELS asan-render)
+
+# The programs load this build's modules (cmake/HatchlightTesting.cmake).
+hatchlight_tests_use_built_modules()

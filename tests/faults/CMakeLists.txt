@@ -30,3 +30,6 @@ hatchlight_fault_with_tool(control_under_load control_load 60)
 # Label asan-render: the reloads .ci/run repeats under ASan + UBSan (the reasons are there).
 set_property(TEST fault_heavy_scene_reload fault_model_scene_reload
              APPEND PROPERTY LABELS asan-render)
+
+# The programs load this build's modules (cmake/HatchlightTesting.cmake).
+hatchlight_tests_use_built_modules()

@@ -6,7 +6,8 @@ target_include_directories(hl_render_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_
 
 function(hatchlight_add_render_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hl_render_test_support GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE hl_render_test_support hl_test_build_tree_modules
+                                        GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HATCHLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   add_test(NAME ${name}_gles30 COMMAND ${name})

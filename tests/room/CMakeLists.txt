@@ -24,3 +24,6 @@ if(HATCHLIGHT_HAVE_MOSQUITTO)
                    $<TARGET_FILE:hatchlight-inputd> $<TARGET_FILE:room_publish_raw> ${PROJECT_SOURCE_DIR})
   set_tests_properties(room_security PROPERTIES LABELS "e2e;room" TIMEOUT 180 SKIP_RETURN_CODE 77)
 endif()
+
+# The programs load this build's modules (cmake/HatchlightTesting.cmake).
+hatchlight_tests_use_built_modules()

@@ -9,3 +9,6 @@ add_test(NAME soak_render_churn COMMAND soak_test)
 # runs the rest beside it instead of after it.
 set_tests_properties(soak_render_churn PROPERTIES LABELS "slow;render" TIMEOUT 1200
                      ENVIRONMENT "LP_NUM_THREADS=0" COST 1000)
+
+# The programs load this build's modules (cmake/HatchlightTesting.cmake).
+hatchlight_tests_use_built_modules()

@@ -67,6 +67,7 @@ hatchlight_camera_plugin() {
                                        .name = hatchlight::camera::LibcameraCamera::name().c_str(),
                                        .open = open_camera,
                                        .read = read_frame,
-                                       .close = close_camera};
+                                       .close = close_camera,
+                                       .open_file = nullptr};  // a camera, no recordings
   return &plugin;
 }

@@ -15,10 +15,10 @@ hatchlight_add_gtest(test_camera_input
   LABELS input)
 
 # The camera plugin loader against modules built here: the fake plugin (plain C, synthetic
-# frames), the same claiming ABI 99, without its entry, and linking a library that is not found
-# at load time (as a plugin whose libcamera the board lacks); and the real libcamera plugin
-# where it is built.
-foreach(variant "" "_other_abi" "_no_entry" "_missing_library")
+# frames), the same claiming ABI 99, without its entry, linking a library that is not found
+# at load time (as a plugin whose libcamera the board lacks), and with the first version-1
+# table (no open_file); the real libcamera plugin where it is built, and the file plugin.
+foreach(variant "" "_other_abi" "_no_entry" "_missing_library" "_first_table")
   set(module fake_camera_plugin${variant})
   add_library(${module} MODULE fake_camera_plugin.c)
   set_target_properties(${module} PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden)
@@ -26,6 +26,8 @@ foreach(variant "" "_other_abi" "_no_entry" "_missing_library")
 endforeach()
 target_compile_definitions(fake_camera_plugin_other_abi PRIVATE FAKE_ABI_VERSION=99)
 target_compile_definitions(fake_camera_plugin_no_entry PRIVATE FAKE_NO_ENTRY)
+target_compile_definitions(fake_camera_plugin_first_table PRIVATE
+                           FAKE_STRUCT_SIZE=HL_CAMERA_PLUGIN_MIN_STRUCT_SIZE)
 add_library(fake_camera_dependency SHARED fake_camera_dependency.c)
 set_target_properties(fake_camera_dependency PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/not-on-the-load-path)
@@ -37,12 +39,14 @@ hatchlight_add_gtest(test_camera_plugin
   LIBS hl_camera ${CMAKE_DL_LIBS}
   LABELS input)
 add_dependencies(test_camera_plugin fake_camera_plugin fake_camera_plugin_other_abi
-                 fake_camera_plugin_no_entry fake_camera_plugin_missing_library)
+                 fake_camera_plugin_no_entry fake_camera_plugin_missing_library
+                 fake_camera_plugin_first_table)
 target_compile_definitions(test_camera_plugin PRIVATE
   FAKE_CAMERA_PLUGIN="$<TARGET_FILE:fake_camera_plugin>"
   FAKE_CAMERA_PLUGIN_OTHER_ABI="$<TARGET_FILE:fake_camera_plugin_other_abi>"
   FAKE_CAMERA_PLUGIN_NO_ENTRY="$<TARGET_FILE:fake_camera_plugin_no_entry>"
   FAKE_CAMERA_PLUGIN_MISSING_LIBRARY="$<TARGET_FILE:fake_camera_plugin_missing_library>"
+  FAKE_CAMERA_PLUGIN_FIRST_TABLE="$<TARGET_FILE:fake_camera_plugin_first_table>"
   HATCHLIGHT_CAMERA_PLUGIN_DIR="${HATCHLIGHT_CAMERA_PLUGIN_DIR}")
 if(TARGET hatchlight-camera-libcamera)
   add_dependencies(test_camera_plugin hatchlight-camera-libcamera)
@@ -50,8 +54,10 @@ if(TARGET hatchlight-camera-libcamera)
     LIBCAMERA_CAMERA_PLUGIN="$<TARGET_FILE:hatchlight-camera-libcamera>")
 endif()
 
-# Neither program links libcamera (only the plugin does): readelf -d lists no libcamera NEEDED.
-add_test(NAME camera_programs_link_no_libcamera
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_libcamera_needed_test.sh
+# Neither program links libcamera (only its plugin does), nor OpenCV's videoio or imgcodecs
+# (only the file camera plugin and the image codecs module do): readelf -d lists none of them
+# NEEDED.
+add_test(NAME programs_link_no_module_libraries
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/module_libraries_not_needed_test.sh
                  $<TARGET_FILE:hatchlight> $<TARGET_FILE:hatchlight-inputd>)
-set_tests_properties(camera_programs_link_no_libcamera PROPERTIES LABELS input)
+set_tests_properties(programs_link_no_module_libraries PROPERTIES LABELS input)

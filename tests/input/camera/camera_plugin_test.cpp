@@ -129,6 +129,75 @@ TEST(CameraPlugin, TheDefaultPathIsTheInstalledPlugin) {
             std::string(HATCHLIGHT_CAMERA_PLUGIN_DIR) + "/hatchlight-camera-libcamera.so");
 }
 
+// [camera] source = "file" plays through the file plugin (videoio), which hatchlight-inputd
+// ships: without it the camera is absent with the plugin's path and what to do, as for
+// libcamera's.
+TEST(CameraFilePlugin, TheDaemonsFileSourceReportsAMissingPlugin) {
+  const char* built = std::getenv("HATCHLIGHT_CAMERA_FILE_PLUGIN");
+  ASSERT_NE(built, nullptr) << "the tests name this build's file camera plugin";
+  const std::string built_path = built;
+  const std::string missing = std::string(HATCHLIGHT_BINARY_DIR) + "/no-such-file-plugin.so";
+  setenv("HATCHLIGHT_CAMERA_FILE_PLUGIN", missing.c_str(), 1);
+  CameraConfig config;
+  config.source = CameraConfig::Source::File;
+  config.path = "clip.mp4";
+  std::string error;
+  try {
+    open_frame_source(config, 0);
+  } catch (const CameraPluginUnavailable& unavailable) {
+    error = unavailable.what();
+  }
+  setenv("HATCHLIGHT_CAMERA_FILE_PLUGIN", built_path.c_str(), 1);
+  EXPECT_EQ(error, "camera plugin " + missing +
+                       ": not installed (reinstall hatchlight-inputd, which ships it)");
+  unsetenv("HATCHLIGHT_CAMERA_FILE_PLUGIN");
+  EXPECT_EQ(camera_plugin_path(kFilePlugin),
+            std::string(HATCHLIGHT_CAMERA_PLUGIN_DIR) + "/hatchlight-camera-file.so");
+  setenv("HATCHLIGHT_CAMERA_FILE_PLUGIN", built_path.c_str(), 1);
+}
+
+// A plugin built before open_file was appended (its table ends at close) still loads and opens
+// its camera: the appended opener is looked for only within the table's own size.
+TEST(CameraPlugin, APluginOfTheFirstTableStillOpensItsCamera) {
+  PluginPath path(FAKE_CAMERA_PLUGIN_FIRST_TABLE);
+  std::unique_ptr<FrameSource> source =
+      open_camera_plugin({.camera_id = "", .width_px = kWidthPx, .height_px = kHeightPx});
+  pollfd entry{source->fd(), POLLIN, 0};
+  ASSERT_EQ(poll(&entry, 1, 1000), 1);
+  EXPECT_EQ(source->read().status, FrameRead::Status::Frame);
+  try {
+    PluginFrameSource player(
+        CameraPlugin::load(FAKE_CAMERA_PLUGIN_FIRST_TABLE),
+        hl_camera_file_settings{.path = "x.mp4", .frames_per_s = 0, .loop = 1});
+    FAIL() << "a table without open_file played a file";
+  } catch (const CameraPluginUnavailable& error) {
+    EXPECT_NE(std::string(error.what()).find("plays no recordings"), std::string::npos)
+        << error.what();
+  }
+}
+
+// Each plugin has one opener: the file one is refused as a camera, the fake camera as a player.
+TEST(CameraFilePlugin, APluginWithoutTheAskedOpenerSaysSo) {
+  const std::shared_ptr<const CameraPlugin> file =
+      CameraPlugin::load(camera_plugin_path(kFilePlugin), kFilePlugin);
+  try {
+    PluginFrameSource source(file,
+                             hl_camera_settings{.camera_id = "", .width_px = 8, .height_px = 4});
+    FAIL() << "the file plugin opened a camera";
+  } catch (const CameraPluginUnavailable& error) {
+    EXPECT_NE(std::string(error.what()).find("opens no camera"), std::string::npos) << error.what();
+  }
+  try {
+    PluginFrameSource source(
+        CameraPlugin::load(FAKE_CAMERA_PLUGIN),
+        hl_camera_file_settings{.path = "x.mp4", .frames_per_s = 0, .loop = 1});
+    FAIL() << "the fake camera plugin played a file";
+  } catch (const CameraPluginUnavailable& error) {
+    EXPECT_NE(std::string(error.what()).find("plays no recordings"), std::string::npos)
+        << error.what();
+  }
+}
+
 #ifdef LIBCAMERA_CAMERA_PLUGIN
 TEST(LibcameraPlugin, LoadsAndSpeaksThisAbi) {
   const std::shared_ptr<const CameraPlugin> plugin = CameraPlugin::load(LIBCAMERA_CAMERA_PLUGIN);

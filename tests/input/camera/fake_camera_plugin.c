@@ -74,6 +74,11 @@ static void fake_close(hl_camera_handle* handle) {
   --live_handles;
 }
 
+/* A table as the first version-1 plugins were built (it ended at close, before open_file). */
+#ifndef FAKE_STRUCT_SIZE
+#define FAKE_STRUCT_SIZE sizeof(hl_camera_plugin)
+#endif
+
 /* Without the entry: the same table under a name the loader does not look for. */
 #ifdef FAKE_NO_ENTRY
 #define FAKE_ENTRY some_other_camera_plugin
@@ -83,7 +88,7 @@ static void fake_close(hl_camera_handle* handle) {
 __attribute__((visibility("default"))) const hl_camera_plugin* FAKE_ENTRY(void) {
   static const hl_camera_plugin plugin = {
       .abi_version = FAKE_ABI_VERSION,
-      .struct_size = sizeof(hl_camera_plugin),
+      .struct_size = FAKE_STRUCT_SIZE,
       .name = "fake camera plugin",
       .open = fake_open,
       .read = fake_read,

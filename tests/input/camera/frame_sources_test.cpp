@@ -1,6 +1,6 @@
 // Frame sources as the daemon's poll() loop uses them: readable fd, non-blocking read.
-// Synthetic (paced, with a gap), image sequence through VideoCapture (frames, end, loop, bad
-// path), libcamera (skipped without a camera).
+// Synthetic (paced, with a gap), image sequence through the file camera plugin (VideoCapture in
+// hatchlight-camera-file.so, this build's: frames, end, loop, bad path).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,7 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "camera/synthetic_source.h"
-#include "camera/video_file_source.h"
+#include "camera/camera_plugin.h"
 #include "control/util/monotonic_clock.h"
 
 namespace hatchlight::camera {
@@ -74,34 +74,45 @@ class ImageSequence : public testing::Test {
     pattern_ = (dir_ / "frame-%d.png").string();
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::unique_ptr<FrameSource> play(bool loop) const {
+    return open_camera_file_plugin(
+        {.path = pattern_.c_str(), .frames_per_s = 200.0, .loop = loop ? 1 : 0});
+  }
   std::filesystem::path dir_;
   std::string pattern_;
 };
 
 TEST_F(ImageSequence, PlaysEveryFrameThenEnds) {
-  VideoFileSource source(pattern_, 200.0, false);
+  const std::unique_ptr<FrameSource> source = play(false);
+  EXPECT_EQ(source->description(),
+            "file " + pattern_ + " (plugin file (OpenCV " CV_VERSION " videoio))");
   for (int i = 0; i < 3; ++i) {
-    FrameRead read = next(source);
+    FrameRead read = next(*source);
     ASSERT_EQ(read.status, FrameRead::Status::Frame) << "frame " << i << ": " << read.error;
     ASSERT_EQ(read.frame.bgr.size(), cv::Size(80, 60));
     // The disc moved 20 px per frame: the frames are the files, in order.
     EXPECT_EQ(read.frame.bgr.at<cv::Vec3b>(30, 20 + 20 * i), cv::Vec3b(255, 255, 255));
   }
-  EXPECT_EQ(next(source).status, FrameRead::Status::Ended);
+  const FrameRead end = next(*source);
+  EXPECT_EQ(end.status, FrameRead::Status::Ended);
+  EXPECT_EQ(end.error, "file " + pattern_ + ": end of file");
 }
 
 TEST_F(ImageSequence, LoopsBackToTheFirstFrame) {
-  VideoFileSource source(pattern_, 200.0, true);
-  for (int i = 0; i < 3; ++i) ASSERT_EQ(next(source).status, FrameRead::Status::Frame);
-  FrameRead again = next(source);
+  const std::unique_ptr<FrameSource> source = play(true);
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(next(*source).status, FrameRead::Status::Frame);
+  FrameRead again = next(*source);
   ASSERT_EQ(again.status, FrameRead::Status::Frame) << again.error;
   EXPECT_EQ(again.frame.bgr.at<cv::Vec3b>(30, 20), cv::Vec3b(255, 255, 255));
 }
 
 TEST(VideoFileSource, BadPathIsNamed) {
   try {
-    VideoFileSource source("/nonexistent/clip-%04d.png", 30.0, true);
+    open_camera_file_plugin(
+        {.path = "/nonexistent/clip-%04d.png", .frames_per_s = 30.0, .loop = 1});
     FAIL() << "opened a missing file";
+  } catch (const CameraPluginUnavailable& error) {
+    FAIL() << "the plugin is this build's; only the file is missing: " << error.what();
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("/nonexistent/clip-%04d.png"), std::string::npos)
         << error.what();

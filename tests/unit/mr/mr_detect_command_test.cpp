@@ -1,6 +1,7 @@
 // `hatchlight mr-detect` in-process: files in and out, and bad paths named.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -80,6 +81,25 @@ TEST_F(MrDetectCommand, BadInputsAreNamed) {
   const std::string size =
       run({"--image", path("photo.png"), "--estimate", path("small.png"), "--out", path("m.png")});
   EXPECT_NE(size.find("--estimate is 10x10 but"), std::string::npos) << size;
+  EXPECT_FALSE(fs::exists(path("m.png")));
+}
+
+// The photo is read through the image codecs module (dlopened on first use): without it, the
+// error names the photo and the module, and nothing is written.
+TEST_F(MrDetectCommand, AMissingImageCodecsModuleIsNamedWithThePhoto) {
+  const char* built = std::getenv("HATCHLIGHT_IMAGE_CODECS_MODULE");
+  ASSERT_NE(built, nullptr) << "the tests name this build's image codecs module";
+  const std::string built_path = built;
+  const std::string missing = path("no-such-image-codecs.so");
+  setenv("HATCHLIGHT_IMAGE_CODECS_MODULE", missing.c_str(), 1);
+  const std::string error = run(
+      {"--image", path("photo.png"), "--estimate", path("estimate.png"), "--out", path("m.png")});
+  setenv("HATCHLIGHT_IMAGE_CODECS_MODULE", built_path.c_str(), 1);
+  EXPECT_EQ(error.rfind(path("photo.png") + ": --image: image codecs module " + missing +
+                            ": not installed (reinstall hatchlight-renderer",
+                        0),
+            0u)
+      << error;
   EXPECT_FALSE(fs::exists(path("m.png")));
 }
 

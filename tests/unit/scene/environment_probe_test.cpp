@@ -5,6 +5,7 @@
 #include <png.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -150,6 +151,31 @@ TEST_F(EnvironmentProbe, HdrLoadsWhereTheBuildReadsIt) {
   const Scene scene = load("probe = \"sky.hdr\"\n");
   ASSERT_TRUE(scene.environment);
   EXPECT_NEAR(scene.environment->radiance_sh[0].r, uniform_l00(1.0), 0.01);
+}
+
+// The image codecs module (OpenCV imgcodecs, dlopened on first use) missing from an install: the
+// .hdr probe's error names the scene's line, the probe and the module, and what to do.
+TEST_F(EnvironmentProbe, HdrWithoutTheImageCodecsModuleNamesTheProbeAndTheModule) {
+  if (!image::decodes_radiance_hdr()) GTEST_SKIP() << "this build reads no .hdr (no imgcodecs)";
+  const uint8_t one[4] = {128, 128, 128, 129};
+  hdr("sky.hdr", 16, 8, one);
+  // This build's module (tests/build_tree_modules.cpp), put back afterwards.
+  const char* built = std::getenv("HATCHLIGHT_IMAGE_CODECS_MODULE");
+  ASSERT_NE(built, nullptr) << "the tests name this build's image codecs module";
+  const std::string built_path = built;
+  const std::string missing = path("no-such-image-codecs.so");
+  setenv("HATCHLIGHT_IMAGE_CODECS_MODULE", missing.c_str(), 1);
+  const std::string message = error("probe = \"sky.hdr\"\n");
+  setenv("HATCHLIGHT_IMAGE_CODECS_MODULE", built_path.c_str(), 1);
+  EXPECT_EQ(message.rfind(":6: environment.probe: " + path("sky.hdr") +
+                              ": Radiance .hdr pixels are read by the image codecs: image codecs "
+                              "module " +
+                              missing + ": not installed (reinstall hatchlight-renderer",
+                          0),
+            0u)
+      << message;
+  // Once the module is back, the same probe loads: a missing module is not remembered.
+  EXPECT_TRUE(load("probe = \"sky.hdr\"\n").environment);
 }
 
 TEST_F(EnvironmentProbe, BadProbesNameLineFieldAndPath) {

@@ -1,4 +1,4 @@
-#include "camera/video_file_source.h"
+#include "video_file_source.h"
 
 #include <stdexcept>
 
@@ -17,9 +17,19 @@ VideoFileSource::VideoFileSource(const std::string& path, std::optional<double> 
   // An explicit backend: CAP_ANY also tries GStreamer and the camera backends for a path that
   // does not open (slow, and it enumerates USB devices, leaking in libusb).
   const int backend = path.find('%') != std::string::npos ? cv::CAP_IMAGES : cv::CAP_FFMPEG;
-  if (!capture_.open(path, backend) || !capture_.isOpened()) {
-    throw std::runtime_error(path + ": cannot open as a video or image sequence");
+  try {
+    if (!capture_.open(path, backend) || !capture_.isOpened()) {
+      throw std::runtime_error(path + ": cannot open as a video or image sequence");
+    }
+    // The first frame now: its size is the stream's (the caller's buffers are made for it).
+    if (!capture_.read(first_frame_) || first_frame_.empty()) {
+      throw std::runtime_error(path + ": no frame could be read");
+    }
+  } catch (const cv::Exception& error) {  // a decoder choking on a corrupt file
+    throw std::runtime_error(path + ": " + error.what());
   }
+  frame_size_ = first_frame_.size();
+  frames_read_ = 1;
   double rate = frames_per_s.value_or(capture_.get(cv::CAP_PROP_FPS));
   if (!(rate > 0.0 && rate <= 1000.0)) rate = kFallbackFramesPerS;
   pacer_ = std::make_unique<FramePacer>(rate);
@@ -29,6 +39,13 @@ FrameRead VideoFileSource::read() {
   if (pacer_->take_ticks() == 0) return {};
   FrameRead read;
   cv::Mat frame;
+  if (!first_frame_.empty()) {  // read when opening, counted then
+    read.status = FrameRead::Status::Frame;
+    read.frame.bgr = std::move(first_frame_);
+    first_frame_ = cv::Mat();
+    read.frame.t_ns = static_cast<std::int64_t>(control::monotonic_ns());
+    return read;
+  }
   bool got = false;
   try {
     got = capture_.read(frame);
