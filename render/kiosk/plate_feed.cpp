@@ -43,11 +43,14 @@ std::unique_ptr<camera::FrameSource> open_plate_source(const scene::Scene& scene
 
 }  // namespace
 
+// The first frame is due within the timeout from when the source is open, not from `now_ns`:
+// opening a recording loads the file plugin (videoio and its codecs, half a second and more on a
+// loaded board), and a loss reported before a frame was due would be false.
 PlateFeed::PlateFeed(const scene::Scene& scene, float view_aspect, std::int64_t now_ns)
     : scene_(scene),
       source_(open_plate_source(scene)),
       compositor_(scene, view_aspect),
-      watchdog_(kPlateLossTimeoutNs, now_ns) {
+      watchdog_(kPlateLossTimeoutNs, std::max(now_ns, std::int64_t(control::monotonic_ns()))) {
   spdlog::info("mixed reality: plate from {}", source_->description());
 }
 
