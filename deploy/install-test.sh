@@ -167,6 +167,17 @@ for program in hatchlight hatchlight-inputd; do
   check "$program links no libcamera (the plugin does)" \
     test -z "$(in_root ldd /usr/bin/$program | grep libcamera)"
 done
+# OpenCV's I/O modules are loaded only when used, from modules beside the camera plugin: the
+# file camera plugin (videoio, hatchlight-inputd's) and the image codecs (imgcodecs, the
+# renderer's); neither program maps them at start.
+check "file camera plugin installed (hatchlight-inputd)" \
+  test -n "$(find "$chroot_dir"/usr/lib/*/hatchlight -name hatchlight-camera-file.so 2>/dev/null)"
+check "image codecs module installed (hatchlight-renderer)" \
+  test -n "$(find "$chroot_dir"/usr/lib/*/hatchlight -name hatchlight-image-codecs.so 2>/dev/null)"
+for program in hatchlight hatchlight-inputd; do
+  check "$program loads no OpenCV videoio or imgcodecs at start (its modules do, when used)" \
+    test -z "$(in_root ldd /usr/bin/$program | grep -E 'libopencv_(videoio|imgcodecs)')"
+done
 project_version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$build/CMakeCache.txt")
 # The installed programs are the build's: the same version, git description and features.
 for program in render/hatchlight firmware-host/inputd/hatchlight-inputd; do
@@ -211,6 +222,17 @@ fi
 png="$chroot_dir/tmp/x/frame-0000.png"
 check "the rendered PNG exists" test -s "$png"
 check "it is a PNG" test "$(head -c 8 "$png" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a
+# A shipped scene lit by a Radiance .hdr probe: its pixels come through the installed image
+# codecs module, found where the program looks for it.
+say "hatchlight render --scene /usr/share/hatchlight/scenes/hard/environment_sun.toml (a .hdr probe)"
+if chroot --userspec=hatchlight:hatchlight "$chroot_dir" /usr/bin/env -i \
+     PATH=/usr/bin:/bin HOME=/tmp LIBGL_ALWAYS_SOFTWARE=1 /usr/bin/hatchlight render \
+     --scene /usr/share/hatchlight/scenes/hard/environment_sun.toml --width 160 --height 90 \
+     --out /tmp/sun >"$work/render-hdr.log" 2>&1; then
+  say "ok: the .hdr probe read through the installed image codecs module"
+else
+  cat "$work/render-hdr.log"; fail "hatchlight render of a .hdr-lit scene"
+fi
 
 # --- reinstall, with systemd "running" (what the scripts ask is recorded) ----------------
 check "install and upgrade without systemd: no start asked" test ! -s "$calls"
