@@ -5,8 +5,8 @@
 # that plays no recording must not carry).
 
 # hl_frame_sources: where camera frames come from (synthetic, the camera plugins: libcamera and
-# video file / image sequence), their checks and pacing. Both programs link it: the daemon's flashlight
-# tracker and the renderer's mixed-reality plate feed (render/kiosk/plate_feed).
+# video file / image sequence), their checks and pacing. Both programs link it: the daemon's
+# flashlight tracker and the renderer's mixed-reality plate feed (render/kiosk/plate_feed).
 add_library(hl_frame_sources STATIC
   camera_geometry.cpp
   camera_plugin.cpp

@@ -106,6 +106,20 @@ TEST_F(ImageSequence, LoopsBackToTheFirstFrame) {
   EXPECT_EQ(again.frame.bgr.at<cv::Vec3b>(30, 20), cv::Vec3b(255, 255, 255));
 }
 
+// The stream's size is the first frame's (the caller's buffers are made for it): a frame of
+// another size is refused, saying both sizes, and the source plays on.
+TEST_F(ImageSequence, AFrameOfAnotherSizeIsRefusedNamingBoth) {
+  cv::imwrite((dir_ / "frame-3.png").string(), cv::Mat(30, 40, CV_8UC3, cv::Scalar(1, 2, 3)));
+  const std::unique_ptr<FrameSource> source = play(true);
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(next(*source).status, FrameRead::Status::Frame);
+  const FrameRead odd = next(*source);
+  EXPECT_EQ(odd.status, FrameRead::Status::Failed);
+  EXPECT_NE(odd.error.find("a 40x30 frame (type 16) in a recording of 80x60 8-bit BGR"),
+            std::string::npos)
+      << odd.error;
+  EXPECT_EQ(next(*source).status, FrameRead::Status::Frame) << "looped back to the first";
+}
+
 TEST(VideoFileSource, BadPathIsNamed) {
   try {
     open_camera_file_plugin(
