@@ -6,7 +6,6 @@
 
 #include "camera/camera_plugin.h"
 #include "camera/frame_check.h"
-#include "camera/video_file_source.h"
 #include "control/util/monotonic_clock.h"
 #include "reference/scene_view.h"
 
@@ -30,17 +29,28 @@ std::unique_ptr<camera::FrameSource> open_plate_source(const scene::Scene& scene
       throw std::runtime_error(scene.source_path + ": [mixed] camera absent: " + error.what());
     }
   }
-  return std::make_unique<camera::VideoFileSource>(scene.plate->path, scene.plate->frames_per_s,
-                                                   scene.plate->loop);
+  // A recording: the file plugin (OpenCV videoio), loaded now, so a scene without a plate never
+  // maps videoio and its codecs.
+  try {
+    return camera::open_camera_file_plugin(
+        hl_camera_file_settings{.path = scene.plate->path.c_str(),
+                                .frames_per_s = scene.plate->frames_per_s.value_or(0.0),
+                                .loop = scene.plate->loop ? 1 : 0});
+  } catch (const camera::CameraPluginUnavailable& error) {
+    throw std::runtime_error(scene.source_path + ": [mixed] plate absent: " + error.what());
+  }
 }
 
 }  // namespace
 
+// The first frame is due within the timeout from when the source is open, not from `now_ns`:
+// opening a recording loads the file plugin (videoio and its codecs, half a second and more on a
+// loaded board), and a loss reported before a frame was due would be false.
 PlateFeed::PlateFeed(const scene::Scene& scene, float view_aspect, std::int64_t now_ns)
     : scene_(scene),
       source_(open_plate_source(scene)),
       compositor_(scene, view_aspect),
-      watchdog_(kPlateLossTimeoutNs, now_ns) {
+      watchdog_(kPlateLossTimeoutNs, std::max(now_ns, std::int64_t(control::monotonic_ns()))) {
   spdlog::info("mixed reality: plate from {}", source_->description());
 }
 
