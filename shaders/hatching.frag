@@ -33,8 +33,8 @@ uniform highp sampler2D u_visibility;
 uniform highp usampler2D u_ink_cache;
 #endif
 #if OUTLINE
-// The outline mask (outline_edges.frag), laid here in the outline ink: the same picture as its
-// own blended pass after this one (a 0 or 1 mask), without that pass.
+// The outline mask (outline_edges.frag, 0 or 1), laid here in the outline ink: one fetch, not a
+// blended pass of its own after this one.
 uniform mediump sampler2D u_outline_edges;
 uniform vec3 u_outline_ink_srgb;
 #endif

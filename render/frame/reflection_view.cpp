@@ -139,10 +139,11 @@ void ReflectionViews::draw_ink(npr::HatchingPass& hatching, const npr::HatchingI
     ink.visibility_texture = plane.targets.visibility_texture();
     ink.target_framebuffer = plane.targets.output_framebuffer();
     ink.surface_rect = within(surface_bounds_, view, plane.rect);
+    // The reflection's own edges, laid by the hatching as the camera's are.
+    ink.outline_edges =
+        outline != nullptr ? plane.outlines.edges(view.gbuffer, ink.surface_rect, *outline) : 0;
+    if (outline != nullptr) ink.outline_ink_srgb = outline->ink_srgb;
     hatching.draw(ink, style);
-    if (outline != nullptr && !ink.surface_rect.empty()) {
-      plane.outlines.draw(view.gbuffer, ink.target_framebuffer, ink.surface_rect, *outline);
-    }
   });
   for (const std::unique_ptr<Plane>& plane : planes_) {
     MirrorCompositeInputs inputs = composite_inputs(

@@ -307,7 +307,6 @@ PassesRun Renderer::render(const control::ControlState& controls) {
     ink.outline_ink_srgb = outline.ink_srgb;
   }
   hatching_pass_.draw(ink, style());
-  ink.outline_edges = 0;  // the mirrors lay their own
   if (reflections_) {
     reflections_->draw_ink(hatching_pass_, ink, view, style(),
                            frame_settings.ink.outline_enabled ? &outline : nullptr);

@@ -2,14 +2,11 @@
 
 #include <cmath>
 
-#include "view/frame_view.h"
-
 namespace hatchlight::npr {
 
 OutlinePass::OutlinePass(int width_px, int height_px)
     : edges_(gl::ColourTarget::create(GL_R8, width_px, height_px, GL_NEAREST, "outline edges")),
-      find_edges_(gl::Program::from_files("fullscreen.vert", "outline_edges.frag")),
-      composite_(gl::Program::from_files("fullscreen.vert", "outline_composite.frag")) {}
+      find_edges_(gl::Program::from_files("fullscreen.vert", "outline_edges.frag")) {}
 
 GLuint OutlinePass::edges(const view::GBufferInputs& gbuffer, const view::ScreenRect& surface_rect,
                           const OutlineSettings& settings) {
@@ -37,29 +34,6 @@ GLuint OutlinePass::edges(const view::GBufferInputs& gbuffer, const view::Screen
     edges_radius_px_ = radius_px;
   }
   return edges_.texture.get();
-}
-
-void OutlinePass::draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer,
-                       const view::ScreenRect& surface_rect, const OutlineSettings& settings) {
-  if (edges(gbuffer, surface_rect, settings) == 0) return;
-  // Marks lie on surfaces only: stencil and scissor to them.
-  glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(surface_rect.x0, surface_rect.y0, surface_rect.width(), surface_rect.height());
-  glEnable(GL_STENCIL_TEST);
-  glStencilMask(0u);
-  glStencilFunc(GL_EQUAL, GLint(view::kStencilPresent), view::kStencilPresent);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  composite_.use();
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, edges_.texture.get());
-  composite_.set("u_edges", 0);
-  composite_.set("u_ink_srgb", settings.ink_srgb);
-  fullscreen_.draw();
-  glDisable(GL_BLEND);
-  glDisable(GL_STENCIL_TEST);
-  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace hatchlight::npr

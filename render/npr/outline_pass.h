@@ -2,7 +2,8 @@
 // Outlines: silhouettes and creases found in the camera G-buffer (shaders/outline_edges.frag:
 // depth edges as the second difference of 1/z relative to the centre's, so no false edges on
 // a floor at grazing angles; normal discontinuities past a crease angle; surface next to
-// background), a constant width in pixels, laid over the ink in the style's ink colour.
+// background), a constant width in pixels, laid in the style's ink by the hatching pass
+// (HatchingInputs::outline_edges) of the camera and of each mirror's reflection.
 // Trade-off: the edge mask costs ~17 taps a pixel but is kept until the camera, scene, style
 // or width change (a kiosk's camera is still), so a moving light pays one tap a pixel to lay
 // it; the width is rounded to whole pixels (no anti-aliasing: lines are pen-sharp, and
@@ -34,13 +35,9 @@ class OutlinePass {
   OutlinePass(int width_px, int height_px);
   // The G-buffer changed: the next draw finds the edges again.
   void invalidate_edges() { edges_radius_px_ = 0; }
-  // Lays the outlines over `target_framebuffer` (which has the G-buffer's stencil), finding
-  // the edges first when the G-buffer or the width changed since.
-  void draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer,
-            const view::ScreenRect& surface_rect, const OutlineSettings& settings);
-  // The edge mask (R8, 1 on an outline) for a pass that lays it itself (the hatching: one
-  // fetch there instead of a pass of its own), found first when the G-buffer or the width
-  // changed since; 0 when there are none to draw (width below 0.5, no surface).
+  // The edge mask (R8, 1 on an outline) for the hatching to lay (one fetch there instead of a
+  // blended pass of its own), found first when the G-buffer or the width changed since; 0 when
+  // there are none to draw (width below 0.5, no surface).
   GLuint edges(const view::GBufferInputs& gbuffer, const view::ScreenRect& surface_rect,
                const OutlineSettings& settings);
 
@@ -48,7 +45,6 @@ class OutlinePass {
   gl::ColourTarget edges_;
   int edges_radius_px_ = 0;  // the radius edges_ was found with; 0: stale
   gl::Program find_edges_;
-  gl::Program composite_;
   gl::FullscreenTriangle fullscreen_;
 };
 
