@@ -4,7 +4,7 @@
 
 namespace hatchlight::shadows {
 
-LightCubeDepthMap::LightCubeDepthMap() : depth_programs_(caster_depth_programs()) {}
+LightCubeDepthMap::LightCubeDepthMap() = default;
 
 void LightCubeDepthMap::ensure_size(int size_texels) {
   if (size_texels == size_texels_) return;

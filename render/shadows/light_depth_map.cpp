@@ -2,12 +2,21 @@
 
 namespace hatchlight::shadows {
 
-CasterDepthPrograms caster_depth_programs() {
-  return {gl::Program::from_files("shadow_depth.vert", "shadow_depth.frag", "#define SPRITES 0\n"),
-          gl::Program::from_files("shadow_depth.vert", "shadow_depth.frag", "#define SPRITES 1\n")};
+namespace {
+gl::Program caster_depth_program(bool sprites) {
+  return gl::Program::from_files("shadow_depth.vert", "shadow_depth.frag",
+                                 sprites ? "#define SPRITES 1\n" : "#define SPRITES 0\n");
+}
+}  // namespace
+
+CasterDepthPrograms::CasterDepthPrograms() : opaque_(caster_depth_program(false)) {}
+
+const gl::Program& CasterDepthPrograms::sprites() {
+  if (!sprites_) sprites_.emplace(caster_depth_program(true));
+  return *sprites_;
 }
 
-LightDepthMap::LightDepthMap() : depth_programs_(caster_depth_programs()) {}
+LightDepthMap::LightDepthMap() = default;
 
 void LightDepthMap::ensure_size(int size_texels) {
   if (size_texels == size_texels_) return;
@@ -38,7 +47,7 @@ void LightDepthMap::render(const view::FrameView& view, const LightFrustum& frus
   drawn_view_projection_ = frustum.view_projection;
 }
 
-void draw_caster_depth(const CasterDepthPrograms& programs, const view::FrameView& view,
+void draw_caster_depth(CasterDepthPrograms& programs, const view::FrameView& view,
                        const glm::mat4& light_view_projection, int size_texels) {
   // Front and back faces both: closed and open casters alike, the bias handles acne.
   glViewport(0, 0, size_texels, size_texels);
@@ -49,22 +58,22 @@ void draw_caster_depth(const CasterDepthPrograms& programs, const view::FrameVie
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
   glClear(GL_DEPTH_BUFFER_BIT);
-  for (const gl::Program* program : {&programs.sprites, &programs.opaque}) {
-    program->use();
-    program->set("u_light_view_projection", light_view_projection);
-  }
-  const gl::Program* in_use = &programs.opaque;
+  // The light's matrix is set on a program when this draw first uses it (only the sprites'
+  // program where a scene has billboards).
+  const gl::Program* in_use = nullptr;
+  bool opaque_set = false, sprites_set = false;
   view.gpu_scene->draw(view::DrawSet::Casters, [&](const view::DrawnObject& object) {
-    const gl::Program* wanted =
-        object.sprite == scene::Sprite::None ? &programs.opaque : &programs.sprites;
-    if (wanted != in_use) {
-      wanted->use();
-      in_use = wanted;
+    const bool sprite = object.sprite != scene::Sprite::None;
+    const gl::Program& wanted = sprite ? programs.sprites() : programs.opaque();
+    if (&wanted != in_use) {
+      wanted.use();
+      in_use = &wanted;
+      bool& matrix_set = sprite ? sprites_set : opaque_set;
+      if (!matrix_set) wanted.set("u_light_view_projection", light_view_projection);
+      matrix_set = true;
     }
     in_use->set("u_model", object.model);
-    if (in_use == &programs.sprites) {
-      view::set_sprite_uniforms(*in_use, object);  // billboards cast their alpha
-    }
+    if (sprite) view::set_sprite_uniforms(*in_use, object);  // billboards cast their alpha
   });
 }
 

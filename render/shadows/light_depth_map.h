@@ -2,6 +2,8 @@
 // What the shadow-map family (map, pcf, pcss, area) shares: the casters' depth rendered from
 // a fitted light frustum, the constants the visibility shaders need to look a surface point up
 // in it (shaders/light_depth_lookup.glsl), and the receiver-only full-screen pass set-up.
+#include <optional>
+
 #include <glm/glm.hpp>
 
 #include "view/frame_view.h"
@@ -12,12 +14,19 @@
 namespace hatchlight::shadows {
 
 // The casters' depth programs (shadow_depth.vert + .frag): `opaque` for every caster that is
-// not a billboard, `sprites` with the billboards' alpha test.
-struct CasterDepthPrograms {
-  gl::Program opaque;
-  gl::Program sprites;
+// not a billboard, `sprites` with the billboards' alpha test, compiled when a billboard is
+// first drawn (most scenes have none).
+class CasterDepthPrograms {
+ public:
+  CasterDepthPrograms();
+  const gl::Program& opaque() const { return opaque_; }
+  const gl::Program& sprites();
+  bool sprites_compiled() const { return sprites_.has_value(); }
+
+ private:
+  gl::Program opaque_;
+  std::optional<gl::Program> sprites_;
 };
-CasterDepthPrograms caster_depth_programs();
 
 class LightDepthMap {
  public:
@@ -29,6 +38,7 @@ class LightDepthMap {
   void render(const view::FrameView& view, const LightFrustum& frustum, int size_texels);
   GLuint texture() const { return depth_texture_.get(); }
   int size_texels() const { return size_texels_; }
+  bool sprites_compiled() const { return depth_programs_.sprites_compiled(); }
 
  private:
   void ensure_size(int size_texels);
@@ -43,7 +53,7 @@ class LightDepthMap {
 
 // Draws every caster of `view` into the bound framebuffer's depth (cleared first) through
 // `light_view_projection`, on a square viewport of `size_texels`.
-void draw_caster_depth(const CasterDepthPrograms& programs, const view::FrameView& view,
+void draw_caster_depth(CasterDepthPrograms& programs, const view::FrameView& view,
                        const glm::mat4& light_view_projection, int size_texels);
 
 // Binds `depth_texture` on units 0 (through `compare_sampler`, as u_shadow_compare) and 1

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "look_test_support.h"
+#include "shadows/light_depth_map.h"
+#include "view/gpu_scene.h"
 
 namespace hatchlight::testing {
 namespace {
@@ -121,6 +123,30 @@ TEST(Billboards, SpritesAreAlphaTestedHatchedAndShadowThroughTheirAlpha) {
   EXPECT_GT(tree.tree_contrast, 0.04);
   EXPECT_GT(tree.tree_tone, 0.1);
   EXPECT_LT(tree.tree_tone, 0.95);
+}
+
+// Draws a light depth map of `scene`'s casters (a map of its own, beside the renderer's) and
+// says whether it compiled the billboards' alpha-test variant for them.
+bool depth_map_compiles_sprites(const scene::Scene& scene) {
+  const view::GpuScene gpu_scene(scene);
+  view::FrameView view;
+  view.gpu_scene = &gpu_scene;
+  shadows::LightDepthMap map;
+  map.render(view, shadows::LightFrustum{}, 64);
+  EXPECT_TRUE(gl_clean()) << "GL errors";
+  return map.sprites_compiled();
+}
+
+TEST(Billboards, LightDepthMapCompilesTheAlphaTestOnlyForBillboards) {
+  const app::Exhibit exhibit = open_test_exhibit(write_temp_scene(sprite_scene("tree")), 64, 36);
+  scene::Scene without_sprites = exhibit.renderer->scene();
+  std::erase_if(without_sprites.objects, [](const scene::SceneObject& object) {
+    return object.sprite != scene::Sprite::None;
+  });
+  ASSERT_EQ(without_sprites.objects.size(), 1u) << "the floor is left";
+  without_sprites.objects[0].casts_shadow = true;  // so the map draws an opaque caster
+  EXPECT_FALSE(depth_map_compiles_sprites(without_sprites));
+  EXPECT_TRUE(depth_map_compiles_sprites(exhibit.renderer->scene()));
 }
 
 TEST(Billboards, HardCaseCameraDownTheUpAxisIsFiniteAndStable) {
