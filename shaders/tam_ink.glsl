@@ -95,23 +95,31 @@ vec4 tam_unpack_texel(highp uint bits) {
 }
 
 // The tonal art map's blend at tone t (tonal_art_map.h: hat weights on the knots 0..6,
-// knot 6 = paper). The two knots around t are in one layer; no branch (llvmpipe would run
-// both sides).
-float tam_ink(highp vec2 uv, float lod, float t) {
+// knot 6 = paper): the layer holding the two knots around t, and the weights of that layer's
+// four tones. No branch (llvmpipe would run both sides).
+struct TamToneWeights {
+  float layer;
+  vec4 weights;
+};
+
+TamToneWeights tam_tone_weights(float t) {
   float s = clamp(t, 0.0, 1.0) * 6.0;
   float layer = s >= 3.0 ? 1.0 : 0.0;
-  vec4 weights = max(1.0 - abs(s - 3.0 * layer - vec4(0.0, 1.0, 2.0, 3.0)), 0.0);
+  return TamToneWeights(layer, max(1.0 - abs(s - 3.0 * layer - vec4(0.0, 1.0, 2.0, 3.0)), 0.0));
+}
+
+// The blend at tone t from the map at hatch coordinates uv.
+float tam_ink(highp vec2 uv, float lod, float t) {
+  TamToneWeights blend = tam_tone_weights(t);
   // Rounded to unorm8 as hatch_ink_cache.frag keeps it, so a frame drawn from the map and one
   // drawn from the cache are the same picture to the bit.
-  return dot(tam_unpack_texel(tam_pack_texel(tam_texel(uv, layer, lod))), weights);
+  return dot(tam_unpack_texel(tam_pack_texel(tam_texel(uv, blend.layer, lod))), blend.weights);
 }
 
 // The same blend from the two layers' texels as hatch_ink_cache.frag keeps them.
 float tam_ink_from_layers(highp uint layer0, highp uint layer1, float t) {
-  float s = clamp(t, 0.0, 1.0) * 6.0;
-  float layer = s >= 3.0 ? 1.0 : 0.0;
-  vec4 weights = max(1.0 - abs(s - 3.0 * layer - vec4(0.0, 1.0, 2.0, 3.0)), 0.0);
-  return dot(tam_unpack_texel(layer == 1.0 ? layer1 : layer0), weights);
+  TamToneWeights blend = tam_tone_weights(t);
+  return dot(tam_unpack_texel(blend.layer == 1.0 ? layer1 : layer0), blend.weights);
 }
 
 // Ink coverage -> sRGB-encoded colour, from a 256-entry ramp made on the CPU.
