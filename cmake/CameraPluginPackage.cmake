@@ -23,6 +23,21 @@ set(HATCHLIGHT_CAMERA_PLUGIN_DESCRIPTION
 # shlibdeps (libcamera0.0.3 on Debian 12, libcamera0.N on Raspberry Pi OS).
 set(HATCHLIGHT_CAMERA_PLUGIN_RECOMMENDS "libcamera-ipa")
 
+# The package's copyright, `changelog_gz` (its build's changelog.Debian.gz), lintian overrides
+# and control fields (component camera_libcamera): what both builds' packages hold alike.
+macro(hatchlight_camera_plugin_component changelog_gz)
+  install(FILES ${hatchlight_camera_plugin_source_root}/deploy/debian/copyright ${changelog_gz}
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE}
+          COMPONENT camera_libcamera)
+  install(FILES ${hatchlight_camera_plugin_source_root}/deploy/debian/camera-libcamera/lintian-overrides
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides
+          RENAME ${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE} COMPONENT camera_libcamera)
+  set(CPACK_DEBIAN_CAMERA_LIBCAMERA_PACKAGE_NAME ${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE})
+  set(CPACK_DEBIAN_CAMERA_LIBCAMERA_DESCRIPTION
+      "${HATCHLIGHT_CAMERA_PLUGIN_SUMMARY}\n${HATCHLIGHT_CAMERA_PLUGIN_DESCRIPTION}")
+  set(CPACK_DEBIAN_CAMERA_LIBCAMERA_PACKAGE_RECOMMENDS ${HATCHLIGHT_CAMERA_PLUGIN_RECOMMENDS})
+endmacro()
+
 # The plugin's own project packages the module alone: hatchlight-camera-libcamera_
 # VERSION+libcameraX.Y.Z_ARCH.deb, which sorts above the Debian-built one of the same release,
 # so `apt install ./that.deb` replaces it.
@@ -42,12 +57,7 @@ macro(hatchlight_camera_plugin_package_alone)
   find_program(HATCHLIGHT_GZIP gzip REQUIRED)
   execute_process(COMMAND ${HATCHLIGHT_GZIP} -9n -c ${changelog} OUTPUT_FILE ${changelog}.gz
                   COMMAND_ERROR_IS_FATAL ANY)
-  install(FILES ${hatchlight_camera_plugin_source_root}/deploy/debian/copyright ${changelog}.gz
-          DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE}
-          COMPONENT camera_libcamera)
-  install(FILES ${hatchlight_camera_plugin_source_root}/deploy/debian/camera-libcamera/lintian-overrides
-          DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides
-          RENAME ${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE} COMPONENT camera_libcamera)
+  hatchlight_camera_plugin_component(${changelog}.gz)
   set(CPACK_GENERATOR DEB)
   set(CPACK_PACKAGE_NAME ${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE})
   set(CPACK_PACKAGE_VENDOR "Hatchlight")
@@ -56,10 +66,6 @@ macro(hatchlight_camera_plugin_package_alone)
   set(CPACK_DEBIAN_PACKAGE_RELEASE "${HATCHLIGHT_PACKAGE_RELEASE}+libcamera${LIBCAMERA_VERSION}")
   set(CPACK_DEB_COMPONENT_INSTALL ON)
   set(CPACK_COMPONENTS_ALL camera_libcamera)
-  set(CPACK_DEBIAN_CAMERA_LIBCAMERA_PACKAGE_NAME ${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE})
-  set(CPACK_DEBIAN_CAMERA_LIBCAMERA_DESCRIPTION
-      "${HATCHLIGHT_CAMERA_PLUGIN_SUMMARY}\n${HATCHLIGHT_CAMERA_PLUGIN_DESCRIPTION}")
-  set(CPACK_DEBIAN_CAMERA_LIBCAMERA_PACKAGE_RECOMMENDS ${HATCHLIGHT_CAMERA_PLUGIN_RECOMMENDS})
   set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
   set(CPACK_DEBIAN_PACKAGE_SOURCE hatchlight)
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

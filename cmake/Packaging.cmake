@@ -119,16 +119,7 @@ hatchlight_package(daemon
 # The camera plugin: a module, no program, unit or maintainer script; its Depends (libcamera)
 # from shlibdeps, like the others'.
 if(TARGET hatchlight-camera-libcamera)
-  set(plugin_doc ${CMAKE_INSTALL_DATADIR}/doc/${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE})
-  install(FILES deploy/debian/copyright ${PROJECT_BINARY_DIR}/debian/changelog.Debian.gz
-          DESTINATION ${plugin_doc} COMPONENT camera_libcamera)
-  install(FILES deploy/debian/camera-libcamera/lintian-overrides
-          DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides
-          RENAME ${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE} COMPONENT camera_libcamera)
-  set(CPACK_DEBIAN_CAMERA_LIBCAMERA_PACKAGE_NAME ${HATCHLIGHT_CAMERA_PLUGIN_PACKAGE})
-  set(CPACK_DEBIAN_CAMERA_LIBCAMERA_DESCRIPTION
-      "${HATCHLIGHT_CAMERA_PLUGIN_SUMMARY}\n${HATCHLIGHT_CAMERA_PLUGIN_DESCRIPTION}")
-  set(CPACK_DEBIAN_CAMERA_LIBCAMERA_PACKAGE_RECOMMENDS ${HATCHLIGHT_CAMERA_PLUGIN_RECOMMENDS})
+  hatchlight_camera_plugin_component(${PROJECT_BINARY_DIR}/debian/changelog.Debian.gz)
   set(hatchlight_components renderer daemon camera_libcamera)
 else()
   set(hatchlight_components renderer daemon)
