@@ -4,12 +4,7 @@
 # usage: deploy/format.sh [--check]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-if ! command -v clang-format >/dev/null; then
-  as_root=()
-  (( EUID == 0 )) || as_root=(sudo)
-  "${as_root[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends clang-format
-fi
+command -v clang-format >/dev/null || "$root/deploy/install-missing.sh" format clang-format
 cd "$root"
 mapfile -t sources < <(git ls-files '*.cpp' '*.h')
 if [ "${1:-}" = "--check" ]; then

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Installs those of the given Debian packages that are missing (apt-get, as root or through
 # sudo), saying which on stderr under the caller's name: deploy/bootstrap.sh,
-# deploy/cross-test-aarch64.sh and deploy/bench-peers.sh share it.
+# deploy/cross-test-aarch64.sh, deploy/bench-peers.sh and deploy/format.sh share it.
 # usage: deploy/install-missing.sh CALLER PACKAGE...
 set -euo pipefail
 caller=$1
