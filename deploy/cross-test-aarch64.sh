@@ -12,7 +12,10 @@
 # and the OSC backend liblo-dev, neither Multi-Arch: same, so their :arm64 packages would remove
 # the build machine's amd64 ones.
 # AMD64_BUILD (default build/) is the amd64 build the checks compare with; what they need of it
-# is built there if missing (in CI, deploy/test.sh has built it).
+# is built there if missing (in CI, deploy/test.sh has built it). AMD64_DEBS: a folder with that
+# build's _amd64.deb packages to compare with instead of making them again (.ci/run: the install
+# test's, BUILD/install-test/debs, made minutes before in deploy/test.sh); used only if it holds
+# all three and they are newer than the programs they package, else they are made here.
 # HATCHLIGHT_CROSS_ONLY=tools or =sysroot stops after that step (.ci/run prepares the sysroot
 # in the background while the amd64 build runs: it waits on the network, not the cores).
 # HATCHLIGHT_WERROR=1 and HATCHLIGHT_LINE_TABLES=1 as for deploy/build.sh.
@@ -119,10 +122,29 @@ step_done "building hatchlight, hatchlight-inputd and the _arm64.deb packages"
 amd64=${AMD64_BUILD:-$root/build}
 [[ -f $amd64/CMakeCache.txt ]] || cmake --preset default -S "$root" >/dev/null
 cmake --build "$amd64" --target frame-tone-compare hatchlight -j"$jobs" >/dev/null
-JOBS=$jobs "$root/deploy/make-debs.sh" "$amd64" "$amd64/debs-amd64" >/dev/null
-step_done "the amd64 side (frame-tone-compare, _amd64.deb packages)"
+# Whether folder $1 holds the three _amd64.deb packages, each newer than what they package of
+# the amd64 build.
+amd64_debs_current() {
+  local package deb built
+  for package in hatchlight-renderer hatchlight-inputd hatchlight-camera-libcamera; do
+    deb=$(compgen -G "$1/${package}_*_amd64.deb" | head -n 1) || return 1
+    for built in render/hatchlight firmware-host/inputd/hatchlight-inputd \
+        firmware-host/camera/libcamera_plugin/hatchlight-camera-libcamera.so; do
+      [[ $deb -nt $amd64/$built ]] || return 1
+    done
+  done
+}
+if [[ -n ${AMD64_DEBS:-} ]] && amd64_debs_current "$AMD64_DEBS"; then
+  amd64_debs=$AMD64_DEBS
+  step_done "the amd64 side (frame-tone-compare; the _amd64.deb packages of $amd64_debs)"
+else
+  [[ -z ${AMD64_DEBS:-} ]] || echo "cross-test-aarch64: $AMD64_DEBS lacks current packages"
+  amd64_debs=$amd64/debs-amd64
+  JOBS=$jobs "$root/deploy/make-debs.sh" "$amd64" "$amd64_debs" >/dev/null
+  step_done "the amd64 side (frame-tone-compare, _amd64.deb packages)"
+fi
 
-"$root/tests/install/same_packages_test.sh" "$build/debs" "$amd64/debs-amd64" "$sysroot"
+"$root/tests/install/same_packages_test.sh" "$build/debs" "$amd64_debs" "$sysroot"
 step_done "the same files and features in the arm64 and amd64 packages"
 "$root/tests/cross/emulated_frame.sh" "$build/render/hatchlight" "$sysroot" "$amd64" "$root"
 step_done "an arm64 frame under qemu-aarch64 against the golden image"
