@@ -37,6 +37,7 @@ void CameraInput::try_open(std::int64_t now_ns) {
     // and a loss reported before a frame was due would be false.
     watch_from_next_service_ = true;
   } catch (const std::runtime_error& error) {
+    closed_reason_ = error.what();
     if (!warned_unopened_) {
       spdlog::warn("inputd: {} absent ({}); trying again every {} s", kDeviceName, error.what(),
                    kReopenIntervalNs / 1'000'000'000);
@@ -90,6 +91,7 @@ std::vector<mapping::TimedInput> CameraInput::take_frame(camera::FrameRead read,
       return {};
     case Status::Ended:
       spdlog::warn("inputd: {}: {}; keeping the last light", kDeviceName, read.error);
+      closed_reason_ = read.error;
       source_.reset();
       next_open_ns_ = now_ns + kReopenIntervalNs;
       return {};
@@ -139,7 +141,13 @@ void CameraInput::set_quiet(bool quiet, std::int64_t now_ns) {
 }
 
 std::vector<control::DevicePresence> CameraInput::devices() const {
-  return {{kDeviceName, source_ != nullptr && watchdog_.live()}};
+  if (!source_) return {{kDeviceName, false, closed_reason_}};
+  if (!watchdog_.live()) {
+    return {{kDeviceName, false,
+             fmt::format("no frame for {} ms from {}", config_.loss_timeout_ms,
+                         source_->description())}};
+  }
+  return {{kDeviceName, true}};
 }
 
 }  // namespace hatchlight::inputd

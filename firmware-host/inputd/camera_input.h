@@ -51,6 +51,7 @@ class CameraInput : public LiveInputs {
   std::int64_t next_open_ns_ = 0;         // while the source is closed
   std::int64_t lost_since_ns_ = 0;        // while the feed is lost
   bool warned_unopened_ = false;          // "cannot open" said once until it opens
+  std::string closed_reason_;             // why the source is closed (its opener's error, its end)
   bool watch_from_next_service_ = false;  // just opened: the timeout starts at the next service
   camera::BadFrameRun bad_frames_;
   bool quiet_ = false;  // the display is off: the camera is closed, not retried

@@ -252,6 +252,9 @@ void InputDaemon::send_due(std::uint64_t now_ns) {
   if (report_due) {
     link_.reported_devices = present;
     link_.devices_seq = next_seq_;
+    if (link_.devices_without_reasons) {
+      for (control::DevicePresence& device : present) device.absent_reason.clear();
+    }
     send({.command = control::Command::Devices, .devices = std::move(present)}, now_ns);
   }
 }
@@ -296,6 +299,14 @@ void InputDaemon::read_replies(short revents, std::uint64_t now_ns) {
       if (reply.seq == link_.devices_seq) link_.reported_devices.reset();
       spdlog::debug("inputd: the renderer's rate limit refused message {}; sending it again",
                     reply.seq);
+    } else if (error && reply.seq == link_.devices_seq && !link_.devices_without_reasons) {
+      // A renderer older than absence reasons: the same report again without them.
+      spdlog::info(
+          "inputd: the renderer refused the devices report ({}: {}); reporting "
+          "without why devices are absent",
+          reply.error.field, reply.error.message);
+      link_.devices_without_reasons = true;
+      link_.reported_devices.reset();
     } else if (error) {
       ++rejected_;
       spdlog::error("inputd: renderer rejected message {}: {}: {}", reply.seq, reply.error.field,

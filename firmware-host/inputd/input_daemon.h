@@ -158,6 +158,9 @@ class InputDaemon {
     bool answered = false;                  // the renderer replied: it took the connection
     std::optional<control::Error> refusal;  // its `error 0 …` line, if it sent one
     std::uint64_t devices_seq = 0;          // the last devices report's
+    // The renderer refused a report with absence reasons (it is older than them): reports
+    // go without.
+    bool devices_without_reasons = false;
     std::optional<std::vector<control::DevicePresence>> reported_devices;
   };
   Connection link_;

@@ -7,6 +7,6 @@ add_subdirectory(room)
 # hl_control: the contract itself: the control vocabulary (keys, types, ranges, units), the
 # state both sides hold, and the wire protocol's lines.
 add_library(hl_control vocabulary.cpp assignment.cpp control_state.cpp protocol.cpp
-                       scene_reference.cpp)
+                       scene_reference.cpp text_escape.cpp)
 hatchlight_layer(hl_control)
 target_link_libraries(hl_control PUBLIC hl_util)

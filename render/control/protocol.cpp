@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "control/scene_reference.h"
+#include "control/text_escape.h"
 
 namespace hatchlight::control {
 
@@ -72,7 +73,7 @@ bool device_name_char(char c) {
          c == '_' || c == '-';
 }
 
-// "name=connected" or "name=absent".
+// "name=connected", "name=absent" or "name=absent:WHY" (WHY escaped: text_escape.h).
 Result<DevicePresence> parse_device(std::string_view token) {
   const std::size_t equals = token.find('=');
   const std::string_view name = token.substr(0, equals);
@@ -85,11 +86,25 @@ Result<DevicePresence> parse_device(std::string_view token) {
     return Error{std::string(name.substr(0, kQuotedTokenMaxBytes)),
                  "device names are up to 64 of A-Z a-z 0-9 . _ -"};
   }
-  const std::string_view state = token.substr(equals + 1);
+  const std::string_view value = token.substr(equals + 1);
+  const std::size_t colon = value.find(':');
+  const std::string_view state = value.substr(0, colon);
   if (state != "connected" && state != "absent") {
     return Error{std::string(name), "expected connected or absent, got " + quoted(state)};
   }
-  return DevicePresence{std::string(name), state == "connected"};
+  DevicePresence device{std::string(name), state == "connected"};
+  if (colon == std::string_view::npos) return device;
+  if (device.connected) return Error{std::string(name), "only an absent device says why"};
+  std::optional<std::string> reason = unescape_text(value.substr(colon + 1));
+  if (!reason) {
+    return Error{std::string(name), "why: expected %XX (two hex digits) after '%', and ',' as %2C"};
+  }
+  if (reason->size() > kMaxAbsentReasonBytes) {
+    return Error{std::string(name),
+                 "why is longer than " + std::to_string(kMaxAbsentReasonBytes) + " bytes"};
+  }
+  device.absent_reason = std::move(*reason);
+  return device;
 }
 
 // Fills request.assignments or request.keys from the tokens after the command name.
@@ -226,6 +241,10 @@ std::string encode_request(const Request& request) {
   if (request.command == Command::Devices) {
     for (const DevicePresence& device : request.devices) {
       line += " " + device.name + (device.connected ? "=connected" : "=absent");
+      if (!device.connected && !device.absent_reason.empty()) {
+        line += ":" + escape_text(
+                          std::string_view(device.absent_reason).substr(0, kMaxAbsentReasonBytes));
+      }
     }
   }
   return line;

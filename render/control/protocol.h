@@ -7,7 +7,7 @@
 //             hatchlight/1 <seq> <t_ns> get k [k ...]
 //             hatchlight/1 <seq> <t_ns> status
 //             hatchlight/1 <seq> <t_ns> screenshot
-//             hatchlight/1 <seq> <t_ns> devices [name=connected|absent ...]
+//             hatchlight/1 <seq> <t_ns> devices [name=connected|absent[:why] ...]
 //   reply:    ok <seq> [k=v ...]
 //             error <seq> <field> <message>
 //             png <seq> <nbytes>        followed by exactly nbytes of PNG data
@@ -17,7 +17,10 @@
 // shown one, and the reply comes once it is shown (`ok <seq> scene=NAME`) or failed to load
 // (`error <seq> scene <why>`, the shown scene stays). The set's other pairs apply at once.
 // devices: the sender's configured input devices and whether each is open now, the whole list
-// each time (it replaces what that connection said before); `ctl status` shows them. Its reply
+// each time (it replaces what that connection said before); `ctl status` shows them. An absent
+// device may say why after a ':', escaped (control/text_escape.h): `camera.flashlight=absent:
+// camera%20plugin%20...`; a renderer older than that rejects the report, and the daemon sends
+// it again without (inputd/input_daemon.cpp). Its reply
 // carries `power=on|off`, the renderer's display (off in closed hours), and a change of it is
 // sent at once as the notice above, so an input daemon knows when to stay quiet.
 // seq: uint64 chosen by the client, echoed in the reply. t_ns: CLOCK_MONOTONIC nanoseconds of
@@ -48,9 +51,13 @@ std::string_view command_name(Command command);
 struct DevicePresence {
   std::string name;
   bool connected = false;
+  // Why an absent device is absent, as its daemon says ("camera plugin PATH: not installed");
+  // empty when connected or not known. At most kMaxAbsentReasonBytes (a longer one is cut).
+  std::string absent_reason = {};
   bool operator==(const DevicePresence&) const = default;
 };
 inline constexpr std::size_t kMaxDeviceNameBytes = 64;
+inline constexpr std::size_t kMaxAbsentReasonBytes = 256;
 
 struct Request {
   std::uint64_t seq = 0;

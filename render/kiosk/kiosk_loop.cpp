@@ -12,6 +12,7 @@
 
 #include "kiosk/auto_technique.h"
 #include "control/scene_reference.h"
+#include "control/text_escape.h"
 #include "control/util/build_version.h"
 #include "control/util/monotonic_clock.h"
 #include "frame/frame_settings.h"
@@ -147,6 +148,18 @@ std::string KioskLoop::devices_field() const {
   return comma_list(entries);
 }
 
+std::string KioskLoop::absent_reasons_field() const {
+  // NAME:WHY for each absent device whose daemon said why (WHY escaped: commas cannot split it).
+  std::vector<std::string> entries;
+  for (const auto& [client, devices] : devices_) {
+    for (const control::DevicePresence& device : devices) {
+      if (device.connected || device.absent_reason.empty()) continue;
+      entries.push_back(device.name + ":" + control::escape_text(device.absent_reason));
+    }
+  }
+  return comma_list(entries);
+}
+
 std::vector<control::ReplyField> KioskLoop::status_fields() const {
   uint64_t now = control::monotonic_ns();
   return {
@@ -163,6 +176,7 @@ std::vector<control::ReplyField> KioskLoop::status_fields() const {
       {"clients", fmt::format("{}", server_.client_count())},
       {"clients_output_bytes", fmt::format("{}", server_.output_bytes())},
       {"devices", devices_field()},
+      {"devices_absent_why", absent_reasons_field()},
       {"platform", std::string(exhibit_.display->name())},
       {"scene", shown_scene_},
       {"triangles", scene::triangles_field(exhibit_.renderer->scene())},  // drawn/loaded

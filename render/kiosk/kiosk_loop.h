@@ -91,8 +91,9 @@ class KioskLoop final : public control::RequestHandler {
   void follow_power();
   void answer_screenshots();
   std::vector<control::ReplyField> status_fields() const;
-  std::string devices_field() const;      // "gpio.knob0:connected,hid.dial:absent", or "none"
-  std::string unavailable_field() const;  // techniques that failed to build here, or "none"
+  std::string devices_field() const;         // "gpio.knob0:connected,hid.dial:absent", or "none"
+  std::string absent_reasons_field() const;  // "camera.flashlight:camera%20plugin...", or "none"
+  std::string unavailable_field() const;     // techniques that failed to build here, or "none"
   // Applies what the room's control topic brought, publishes this kiosk's status when due.
   void service_room(const std::vector<pollfd>& fds);
 #ifdef HATCHLIGHT_HAVE_MIXED

@@ -1,7 +1,8 @@
 #!/bin/bash
 # No camera plugin installed ($HATCHLIGHT_CAMERA_PLUGIN names a file that is not there): the
 # daemon with [camera] source = "libcamera" says once why the camera is absent, connects and the
-# renderer lists camera.flashlight absent; a knob's set still arrives. The kiosk on a mixed
+# renderer lists camera.flashlight absent, with the reason in `ctl status`; a knob's set still
+# arrives. The kiosk on a mixed
 # scene whose plate is the camera says why and shows the hatched scene (a screenshot is taken).
 # usage: camera_plugin_absent.sh HATCHLIGHT INPUTD SOURCE_DIR
 set -euo pipefail
@@ -36,6 +37,11 @@ for _ in $(seq 50); do [[ $(devices) == *camera.flashlight:absent* ]] && break; 
 [[ $(devices) == *camera.flashlight:absent* ]] || fail "camera not listed absent: $(devices)"
 grep -qF "camera.flashlight absent ($reason" "$work/inputd.log" \
   || fail "the daemon did not say why the camera is absent"
+# ... and the renderer's status says it too: devices_absent_why=NAME:WHY, WHY %-escaped.
+why=$("$hatchlight" ctl --socket "$socket" status | sed -n 's/^devices_absent_why=camera\.flashlight://p')
+[[ -n $why ]] || fail "ctl status has no devices_absent_why for the camera"
+printf -v why '%b' "${why//%/\\x}"
+[[ $why == "$reason"* ]] || fail "ctl status gives why the camera is absent as '$why'"
 sleep 2.5  # past one retry: the reason is said once, not at every retry
 said=$(grep -cF "$reason" "$work/inputd.log")
 (( said == 1 )) || fail "the reason was said $said times, expected once"

@@ -172,7 +172,9 @@ TEST_F(CameraInputTest, StalledFeedKeepsTheLightReportsOnceAndRecovers) {
   // No frames for 2 s: lost once (not once per check), absent, the light unchanged.
   for (int step = 0; step < 40; ++step) idle(*input, t += 50'000'000);
   EXPECT_EQ(count(log(), "no frame for 500 ms"), 1) << log();
-  EXPECT_EQ(input->devices(), (std::vector<control::DevicePresence>{{"camera.flashlight", false}}));
+  EXPECT_EQ(input->devices(),
+            (std::vector<control::DevicePresence>{
+                {"camera.flashlight", false, "no frame for 500 ms from scripted"}}));
   EXPECT_EQ(mapping_->full_state(), before);
   // While lost, the next wake-up is the reopen, 5 s after the loss (not every frame time).
   ASSERT_TRUE(input->next_deadline_ns());
@@ -214,7 +216,9 @@ TEST_F(CameraInputTest, FeedLostForLongIsReopened) {
   EXPECT_EQ(opened, 2);
   EXPECT_EQ(count(log(), "reopening scripted"), 1) << log();
   // Still absent until a frame comes, and the loss is not said again.
-  EXPECT_EQ(input.devices(), (std::vector<control::DevicePresence>{{"camera.flashlight", false}}));
+  EXPECT_EQ(input.devices(),
+            (std::vector<control::DevicePresence>{
+                {"camera.flashlight", false, "no frame for 500 ms from scripted"}}));
   idle(input, t += 1'000'000'000);
   EXPECT_EQ(count(log(), "no frame for"), 1) << log();
   EXPECT_EQ(opened, 2);
@@ -231,7 +235,8 @@ TEST_F(CameraInputTest, UnopenableSourceIsAbsentAndRetried) {
         throw std::runtime_error("libcamera: no camera found");
       },
       0);
-  EXPECT_EQ(input.devices(), (std::vector<control::DevicePresence>{{"camera.flashlight", false}}));
+  EXPECT_EQ(input.devices(), (std::vector<control::DevicePresence>{
+                                 {"camera.flashlight", false, "libcamera: no camera found"}}));
   ASSERT_TRUE(input.next_deadline_ns());
   idle(input, *input.next_deadline_ns() - 1);
   EXPECT_EQ(attempts, 1);
@@ -248,7 +253,13 @@ TEST_F(CameraInputTest, MissingCameraPluginIsAbsentWithTheReason) {
   config_.source = camera::CameraConfig::Source::Libcamera;
   CameraInput input(
       config_, [this] { return camera::open_frame_source(config_, 0); }, 0);
-  EXPECT_EQ(input.devices(), (std::vector<control::DevicePresence>{{"camera.flashlight", false}}));
+  const std::vector<control::DevicePresence> devices = input.devices();
+  ASSERT_EQ(devices.size(), 1u);
+  EXPECT_EQ(devices[0].name, "camera.flashlight");
+  EXPECT_FALSE(devices[0].connected);
+  // The renderer's `ctl status` shows this reason (devices_absent_why).
+  EXPECT_TRUE(devices[0].absent_reason.starts_with("camera plugin " + missing + ": not installed"))
+      << devices[0].absent_reason;
   idle(input, *input.next_deadline_ns());
   unsetenv("HATCHLIGHT_CAMERA_PLUGIN");
   EXPECT_EQ(count(log(), "camera.flashlight absent (camera plugin " + missing + ": not installed"),

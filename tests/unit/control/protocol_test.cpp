@@ -78,6 +78,13 @@ INSTANTIATE_TEST_SUITE_P(
         Rejected{"hatchlight/1 1 0 devices hid.dial=present", "hid.dial"},
         Rejected{"hatchlight/1 1 0 devices hid/dial=absent", "hid/dial"},
         Rejected{"hatchlight/1 1 0 devices a=absent a=connected", "a"},
+        Rejected{"hatchlight/1 1 0 devices cam=connected:why", "cam"},
+        Rejected{"hatchlight/1 1 0 devices cam=absent:50%", "cam"},
+        Rejected{"hatchlight/1 1 0 devices cam=absent:%4", "cam"},
+        Rejected{"hatchlight/1 1 0 devices cam=absent:%zz", "cam"},
+        Rejected{"hatchlight/1 1 0 devices cam=absent:a,b", "cam"},
+        Rejected{"hatchlight/1 1 0 devices cam=absent:" + std::string(257, 'x'), "cam"},
+        Rejected{"hatchlight/1 1 0 devices cam=absentx", "cam"},
         Rejected{"hatchlight/1 1 0 set scene=", "scene"},
         Rejected{"hatchlight/1 1 0 set scene=a scene=b", "scene"},
         Rejected{"hatchlight/1 1 0 set scene=hard//x", "scene"},
@@ -130,6 +137,7 @@ TEST(RequestAccepted, Table) {
            "hatchlight/1 1 0 set scene=/srv/exhibit/scenes/hall.toml",
            "hatchlight/1 1 0 set scene=./local.toml",
            "hatchlight/1 1 0 devices gpio.knob0=connected hid.dial-2=absent sim_timeline=connected",
+           "hatchlight/1 1 0 devices camera.flashlight=absent:no%20camera%2C%20busy",
        }) {
     Result<Request, RequestError> parsed = parse_request(line);
     EXPECT_TRUE(parsed.ok()) << line << ": " << (parsed ? "" : parsed.error().error.message);
@@ -160,6 +168,12 @@ TEST(RequestRoundTrip, ParseOfEncodeIsIdentity) {
        .t_ns = 0,
        .command = Command::Devices,
        .devices = {{"gpio.knob0", true}, {"hid.dial", false}}},
+      {.seq = 9,
+       .t_ns = 0,
+       .command = Command::Devices,
+       .devices = {{"camera.flashlight", false,
+                    "camera plugin /opt/x y.so: ABI 2, expected 1 (100% sure)\t\x80"},
+                   {"hid.dial", false, std::string(kMaxAbsentReasonBytes, ',')}}},
   };
   for (const Request& request : requests) {
     const std::string line = encode_request(request);
@@ -168,6 +182,27 @@ TEST(RequestRoundTrip, ParseOfEncodeIsIdentity) {
     EXPECT_EQ(parsed.value(), request) << line;
     EXPECT_EQ(encode_request(parsed.value()), line);
   }
+}
+
+TEST(RequestAccepted, AnAbsentDeviceSaysWhyInOneTokenOfEveryByte) {
+  const std::string why = "camera plugin /tmp/a b.so: not installed, 100%";
+  const std::string line =
+      encode_request({.seq = 1,
+                      .command = Command::Devices,
+                      .devices = {{"camera.flashlight", false, why}, {"gpio.knob0", true}}});
+  EXPECT_EQ(line,
+            "hatchlight/1 1 0 devices camera.flashlight=absent:camera%20plugin%20/tmp/a%20b.so:"
+            "%20not%20installed%2C%20100%25 gpio.knob0=connected");
+  Result<Request, RequestError> parsed = parse_request(line);
+  ASSERT_TRUE(parsed.ok()) << parsed.error().error.message;
+  EXPECT_EQ(parsed.value().devices[0].absent_reason, why);
+  // A reason longer than the cap is cut to it; a connected device's is not sent.
+  const std::string cut =
+      encode_request({.command = Command::Devices,
+                      .devices = {{"a", false, std::string(kMaxAbsentReasonBytes + 9, 'x')},
+                                  {"b", true, "ignored"}}});
+  EXPECT_EQ(cut, "hatchlight/1 0 0 devices a=absent:" + std::string(kMaxAbsentReasonBytes, 'x') +
+                     " b=connected");
 }
 
 TEST(RequestAccepted, SceneTravelsBesideTheAssignments) {
