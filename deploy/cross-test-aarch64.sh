@@ -129,7 +129,8 @@ amd64_debs_current() {
   for package in hatchlight-renderer hatchlight-inputd hatchlight-camera-libcamera; do
     deb=$(compgen -G "$1/${package}_*_amd64.deb" | head -n 1) || return 1
     for built in render/hatchlight firmware-host/inputd/hatchlight-inputd \
-        firmware-host/camera/libcamera_plugin/hatchlight-camera-libcamera.so; do
+        firmware-host/camera/libcamera_plugin/hatchlight-camera-libcamera.so \
+        modules/hatchlight-camera-file.so modules/hatchlight-image-codecs.so; do
       [[ $deb -nt $amd64/$built ]] || return 1
     done
   done
