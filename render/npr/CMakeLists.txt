@@ -1,7 +1,8 @@
 # The pen-and-ink look. npr/ reads the visibility texture only, never a technique.
 
 # Pure CPU pieces: tonal art maps, stroke placement, styles, ink tone. Testable without GL.
-add_library(hl_tam STATIC tonal_art_map.cpp tam_upload.cpp stroke_placement.cpp style.cpp ink_tone.cpp
+add_library(hl_tam STATIC tonal_art_map.cpp tam_upload.cpp stroke_placement.cpp ink_windows.cpp
+                          style.cpp ink_tone.cpp
                           gaussian_kernel.cpp)
 hatchlight_layer(hl_tam)
 target_link_libraries(hl_tam PUBLIC glm::glm PRIVATE hl_image)

@@ -98,6 +98,34 @@ float mean_squared_gap(const CoverageImage& image, const HatchStroke& stroke) {
   return total / kSamples;
 }
 
+// Moves the stroke along u by the whole number of blocks that puts the largest mean window
+// weight under its centre line (sampled at evenly spaced points) and returns that mean.
+double shift_to_largest_weight(const InkWindows& windows, HatchStroke& stroke) {
+  constexpr int kSamples = 16;
+  const int blocks = windows.blocks_per_side();
+  const StrokeSegment seg = segment_in_texels(stroke, blocks);  // in blocks
+  int block_x[kSamples], block_y[kSamples];
+  for (int i = 0; i < kSamples; ++i) {
+    const float along = (2.0f * (float(i) + 0.5f) / kSamples - 1.0f) * seg.half_length_texels;
+    block_x[i] = wrap_index(int(std::floor(seg.center_x + along * seg.direction_x)), blocks);
+    block_y[i] = wrap_index(int(std::floor(seg.center_y + along * seg.direction_y)), blocks);
+  }
+  int best_shift = 0;
+  double best_sum = -1e300;
+  for (int shift = 0; shift < blocks; ++shift) {
+    double sum = 0.0;
+    for (int i = 0; i < kSamples; ++i)
+      sum += windows.block_weight((block_x[i] + shift) % blocks, block_y[i]);
+    if (sum > best_sum) {
+      best_sum = sum;
+      best_shift = shift;
+    }
+  }
+  const float u = stroke.center_u + float(best_shift) / float(blocks);
+  stroke.center_u = u - std::floor(u);
+  return best_sum / kSamples;
+}
+
 }  // namespace
 
 double CoverageImage::mean() const {
@@ -123,13 +151,15 @@ double stroke_ink_gain(const CoverageImage& image, const HatchStroke& stroke, fl
   return gain;
 }
 
-double draw_stroke(CoverageImage& image, const HatchStroke& stroke, float width_texels) {
+double draw_stroke(CoverageImage& image, const HatchStroke& stroke, float width_texels,
+                   InkWindows* windows) {
   double gain = 0.0;
   for_each_stroke_texel(image.size_texels, stroke, width_texels,
                         [&](std::size_t index, float coverage) {
                           float& ink = image.ink[index];
                           if (coverage > ink) {
                             gain += coverage - ink;
+                            if (windows != nullptr) windows->add(index, coverage - ink);
                             ink = coverage;
                           }
                         });
@@ -149,6 +179,34 @@ HatchStroke best_candidate_stroke(const CoverageImage& image, std::mt19937& rng,
     }
   }
   return best;
+}
+
+HatchStroke balanced_candidate_stroke(const CoverageImage& image, const InkWindows& windows,
+                                      std::mt19937& rng, const StrokeStyle& style,
+                                      int candidate_count, float width_texels,
+                                      float balance_weight) {
+  // The ink a stroke across a quarter-tile window adds to it (a stroke's coverage sums to
+  // about its width across).
+  const double quantum = double(width_texels) * 4.0 / double(image.size_texels);
+  std::vector<HatchStroke> candidates(std::size_t(std::max(candidate_count, 1)));
+  std::vector<double> gaps(candidates.size()), weights(candidates.size());
+  double widest_gap = 1e-6;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    candidates[i] = random_stroke(rng, style);
+    weights[i] = shift_to_largest_weight(windows, candidates[i]);
+    gaps[i] = std::sqrt(double(mean_squared_gap(image, candidates[i])));
+    widest_gap = std::max(widest_gap, gaps[i]);
+  }
+  std::size_t best = 0;
+  double best_score = -1e300;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const double score = gaps[i] / widest_gap + double(balance_weight) * weights[i] / quantum;
+    if (score > best_score) {
+      best = i;
+      best_score = score;
+    }
+  }
+  return candidates[best];
 }
 
 }  // namespace hatchlight::npr

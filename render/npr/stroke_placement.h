@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "npr/ink_windows.h"
+
 namespace hatchlight::npr {
 
 // Coverage at or above this counts as "inked" (gap search, nesting tests).
@@ -58,7 +60,9 @@ double stroke_ink_gain(const CoverageImage& image, const HatchStroke& stroke, fl
 // Draws the stroke (anti-aliased capsule, constant width in texels, wrapping
 // at both edges; max with existing ink) and returns the ink it added. A stroke
 // up to the tile's width long wraps onto its own start, never past it.
-double draw_stroke(CoverageImage& image, const HatchStroke& stroke, float width_texels);
+// With `windows`, the ink it adds is added to their blocks too.
+double draw_stroke(CoverageImage& image, const HatchStroke& stroke, float width_texels,
+                   InkWindows* windows = nullptr);
 
 // Mitchell-style best candidate: of candidate_count random strokes, the one
 // whose centre line lies farthest from existing ink in the v direction
@@ -67,5 +71,17 @@ double draw_stroke(CoverageImage& image, const HatchStroke& stroke, float width_
 // largest gap rather than squeeze past one nearby stroke.
 HatchStroke best_candidate_stroke(const CoverageImage& image, std::mt19937& rng,
                                   const StrokeStyle& style, int candidate_count);
+
+// Best candidate that also keeps the mean ink of the tile's windows (ink_windows.h): each
+// random candidate is first moved along u, by whole blocks of the windows, to where the
+// windows' weight along its centre line is largest (its ink where they fall short, its gap
+// where they have ink to spare; strokes span most of the tile, so where the gap lies decides
+// a window's share), then scored by its gap as above, relative to the best candidate's, plus
+// balance_weight times that mean weight in units of the ink one stroke adds to a quarter-tile
+// window (which also sends it to the rows that fall short).
+HatchStroke balanced_candidate_stroke(const CoverageImage& image, const InkWindows& windows,
+                                      std::mt19937& rng, const StrokeStyle& style,
+                                      int candidate_count, float width_texels,
+                                      float balance_weight);
 
 }  // namespace hatchlight::npr

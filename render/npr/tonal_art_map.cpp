@@ -9,6 +9,10 @@
 namespace hatchlight::npr {
 namespace {
 
+// Blocks across a level's image for its windows' mean ink (ink_windows.h): windows slide by
+// 1/32 of the tile (fewer blocks at levels under 32 texels).
+constexpr int kInkWindowBlocks = 32;
+
 void validate(const TonalArtMapParams& params) {
   auto fail = [](const char* what) {
     throw std::invalid_argument(std::string("tonal art map: ") + what);
@@ -27,6 +31,8 @@ void validate(const TonalArtMapParams& params) {
       !(stroke.length_jitter_fraction >= 0.0f && stroke.length_jitter_fraction < 1.0f) ||
       params.candidates_per_stroke < 1)
     fail("stroke width, length and candidate count must be positive, length jitter in [0,1)");
+  if (!(params.window_balance_weight >= 0.0f && std::isfinite(params.window_balance_weight)))
+    fail("window_balance_weight must be finite and not negative");
   // A stroke must not reach round the tile past its own start (see for_each_stroke_texel),
   // and two rows of strokes with their anti-aliased edges and a texel of paper each must fit
   // across the coarsest stroke level, or its tones could not be told apart.
@@ -40,7 +46,9 @@ void validate(const TonalArtMapParams& params) {
 // Adds best-candidate strokes at `level` (and draws them at every finer
 // level) until that level's mean ink is as close to target as one more stroke
 // could get it: stop when the next stroke would overshoot by more than the
-// shortfall it removes.
+// shortfall it removes. Each goes where the level's quarter- and half-tile
+// windows fall short of the target (balanced_candidate_stroke), unless
+// window_balance_weight is 0.
 void fill_level_to_target(std::vector<CoverageImage>& images, std::vector<double>& ink_sums,
                           int tone, int level, float target, const TonalArtMapParams& params,
                           std::mt19937& rng, std::vector<HatchStroke>& strokes) {
@@ -50,15 +58,24 @@ void fill_level_to_target(std::vector<CoverageImage>& images, std::vector<double
   // Guard for a target the strokes cannot reach; far above what any valid
   // parameter set needs.
   const std::size_t max_strokes = image.ink.size();
+  const float balance = params.window_balance_weight;
+  InkWindows windows(image.size_texels, std::min(kInkWindowBlocks, image.size_texels));
+  for (std::size_t i = 0; i < image.ink.size(); ++i) windows.add(i, image.ink[i]);
+  windows.update(target);
   for (std::size_t added = 0; ink_sums[level] < target_sum && added < max_strokes; ++added) {
     HatchStroke stroke =
-        best_candidate_stroke(image, rng, params.stroke, params.candidates_per_stroke);
+        balance > 0.0f
+            ? balanced_candidate_stroke(image, windows, rng, params.stroke,
+                                        params.candidates_per_stroke, width, balance)
+            : best_candidate_stroke(image, rng, params.stroke, params.candidates_per_stroke);
     stroke.tone = tone;
     stroke.level = level;
     const double shortfall = target_sum - ink_sums[level];
     if (stroke_ink_gain(image, stroke, width) - shortfall > shortfall) break;
     for (int finer = level; finer >= 0; --finer)
-      ink_sums[finer] += draw_stroke(images[finer], stroke, width);
+      ink_sums[finer] +=
+          draw_stroke(images[finer], stroke, width, finer == level ? &windows : nullptr);
+    windows.update(target);
     strokes.push_back(stroke);
   }
 }

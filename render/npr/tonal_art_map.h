@@ -51,7 +51,11 @@ struct TonalArtMapParams {
   float darkest_ink_coverage = 0.92f;     // target of tone 0; t = 0 reads near black
   StrokeStyle stroke;                     // width, length and jitter
   int candidates_per_stroke = 32;         // best-candidate K
-  std::uint32_t seed = 0x4A7C11u;         // std::mt19937 seed
+  // How much a candidate's share of the windows' shortfall counts against its gap
+  // (balanced_candidate_stroke); 0: plain best candidate, whose quarter-tile windows' mean
+  // ink strays up to 0.04 (finest level) and 0.085 (the next) from the tone.
+  float window_balance_weight = 0.6f;
+  std::uint32_t seed = 0x4A7C11u;  // std::mt19937 seed
 };
 
 // One mip level: tone_count images of size_texels^2 texels back to back

@@ -1,0 +1,73 @@
+#include "npr/ink_windows.h"
+
+#include <algorithm>
+#include <bit>
+#include <stdexcept>
+
+namespace hatchlight::npr {
+namespace {
+
+int wrap_block(int index, int blocks) { return ((index % blocks) + blocks) % blocks; }
+
+// Sums of `w` consecutive blocks of `field` (n x n, wrapping) along x then along y: entry
+// (bx, by) sums the blocks from (bx + first, by + first) on, `first` blocks away (may be < 0).
+std::vector<double> window_sums(const std::vector<double>& field, int n, int w, int first) {
+  std::vector<double> rows(field.size()), out(field.size());
+  auto at = [n](const std::vector<double>& image, int x, int y) {
+    return image[std::size_t(wrap_block(y, n)) * std::size_t(n) + std::size_t(wrap_block(x, n))];
+  };
+  for (int by = 0; by < n; ++by) {
+    double sum = 0.0;
+    for (int i = 0; i < w; ++i) sum += at(field, first + i, by);
+    for (int bx = 0; bx < n; ++bx) {
+      rows[std::size_t(by) * n + bx] = sum;
+      sum += at(field, bx + first + w, by) - at(field, bx + first, by);
+    }
+  }
+  for (int bx = 0; bx < n; ++bx) {
+    double sum = 0.0;
+    for (int i = 0; i < w; ++i) sum += at(rows, bx, first + i);
+    for (int by = 0; by < n; ++by) {
+      out[std::size_t(by) * n + bx] = sum;
+      sum += at(rows, bx, by + first + w) - at(rows, bx, by + first);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+InkWindows::InkWindows(int size_texels, int blocks_per_side)
+    : size_texels_(size_texels),
+      blocks_(blocks_per_side),
+      block_texels_(blocks_per_side > 0 ? size_texels / blocks_per_side : 0) {
+  if (blocks_per_side < 4 || !std::has_single_bit(unsigned(blocks_per_side)) ||
+      size_texels % blocks_per_side != 0)
+    throw std::invalid_argument(
+        "ink windows: blocks_per_side must be a power of two of at least 4 dividing the size");
+  block_ink_.assign(std::size_t(blocks_) * std::size_t(blocks_), 0.0);
+  weight_.assign(block_ink_.size(), 0.0);
+}
+
+void InkWindows::add(std::size_t texel_index, double ink) {
+  const std::size_t x = texel_index % std::size_t(size_texels_);
+  const std::size_t y = texel_index / std::size_t(size_texels_);
+  block_ink_[y / std::size_t(block_texels_) * std::size_t(blocks_) +
+             x / std::size_t(block_texels_)] += ink;
+}
+
+void InkWindows::update(double target_ink) {
+  std::fill(weight_.begin(), weight_.end(), 0.0);
+  for (const int divisor : kInkWindowTileDivisors) {
+    const int w = std::max(1, blocks_ / divisor);
+    const double window_texels = double(w * block_texels_) * double(w * block_texels_);
+    // Shortfall of the window whose lower corner is each block ...
+    std::vector<double> shortfall = window_sums(block_ink_, blocks_, w, 0);
+    for (double& sum : shortfall) sum = target_ink - sum / window_texels;
+    // ... and its mean over the windows holding each block: corners from w - 1 blocks before.
+    const std::vector<double> holding = window_sums(shortfall, blocks_, w, 1 - w);
+    for (std::size_t i = 0; i < weight_.size(); ++i) weight_[i] += holding[i] / double(w * w);
+  }
+}
+
+}  // namespace hatchlight::npr
