@@ -31,10 +31,13 @@ constexpr int kFrameWidth = 640;
 constexpr int kFrameHeight = 360;
 constexpr std::size_t kMinBinPixels = 300;
 constexpr double kSigmaStrokeSpacings = 2.5;
-// The default exhibit's bound is 0.03. A cube fitted to 1 m shows about one tonal-art-map tile
-// (four hatch units) a face, so each face's mean samples where that tile's long strokes lie
-// rather than the tile's mean: Cube.gltf's lit face measured 0.030 (-0.026 with a blur twice as
-// wide), where spot, the teapot and suzanne keep to 0.024.
+// The default exhibit's bound is 0.03. Every chart's hatch coordinates start at 0 at its seed
+// vertex, so all of a model's charts show the same part of the tonal art map's tile (a quarter to
+// a half of it for a cube's face, less for small charts) and a bin's mean is that part's, not
+// the tile's. The map keeps its quarter- and half-tile windows at the tone (TamWindows), which
+// took Cube.gltf from 0.030 to 0.012, but small charts' windows are a few strokes: shifting
+// every model's hatch coordinates by a constant moved spot's and suzanne's worst bin between
+// 0.02 and 0.07, so here the bound is 0.035 (fandisk measured 0.034).
 constexpr double kMaxBinBias = 0.035;
 constexpr int kFrames = 5;
 constexpr double kAzimuthStepDeg = 0.5;
