@@ -15,8 +15,9 @@ namespace {
 constexpr char kCacheMagic[8] = {'H', 'L', 'M', 'O', 'D', 'E', 'L', '\n'};
 // Bump when the preparation's result changes (weld, repair, normals, hatch coordinates, this
 // layout). 2: hatch coordinates are the curvature-following charts (model_hatch_coordinates.h).
-// 3: the field smoothed by distance, charts turned to their mean field.
-constexpr std::uint32_t kCacheFormatVersion = 3;
+// 3: the field smoothed by distance, charts turned to their mean field. 4: charts' coordinates
+// projected from the mesh's origin, not each seed.
+constexpr std::uint32_t kCacheFormatVersion = 4;
 constexpr std::size_t kMaxCachedPathBytes = 4096;
 constexpr std::uint32_t kMaxCachedSources = 1024;
 static_assert(sizeof(Vertex) == 32 && std::is_trivially_copyable_v<Vertex>);

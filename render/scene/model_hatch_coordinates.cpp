@@ -129,13 +129,15 @@ class ChartGrower {
     vertices_.clear();
     const Face& face = faces_[seed];
     // u along the seed's field, v completing a frame whose normal is the face's: the chart keeps
-    // the triangles' winding.
+    // the triangles' winding. Its coordinates are the projection of the positions themselves
+    // (the mesh's origin), not of their offsets from the seed: each chart starts where its
+    // place on the model falls in the tile, so the charts together show all of it
+    // (model_hatch_coordinates.h).
     const glm::vec3 u = face.field;
     const glm::vec3 v =
         glm::length(face.normal) > 0.0f ? glm::cross(face.normal, u) : glm::vec3(0.0f, 1.0f, 0.0f);
-    const glm::vec3 origin = mesh_.vertices[corner(seed, 0)].position_m;
     for (int k = 0; k < 3; ++k) {
-      const glm::vec3 p = mesh_.vertices[corner(seed, k)].position_m - origin;
+      const glm::vec3& p = mesh_.vertices[corner(seed, k)].position_m;
       place(corner(seed, k), {glm::dot(p, u), glm::dot(p, v)});
     }
     chart_of_[seed] = chart;

@@ -12,10 +12,17 @@
 // charts the seed's own field is a poor sample of theirs. So within a chart strokes are
 // continuous, evenly spaced in world units and along the form; a chart's border is a seam, its
 // vertices split.
-// Coordinates are metres x strokes_per_m (no stretching), as the box projection's that this
-// replaced were on the plane each triangle was projected to. A seam costs no tonal-art-map level:
-// the G-buffer's derivatives are each triangle's own (a 2x2 quad is one primitive's), so its uv
-// jump never enters them (tests/render/model_hatching_test.cpp holds it).
+// A chart's coordinates are the projection of the positions themselves (from the mesh's origin)
+// onto its plane's (u, v), the seed's included: started at 0 at each seed, every chart showed the
+// same part of the tonal art map's tile and a model's tone bins that part's mean (suzanne.obj's
+// worst 10 % bin 0.038 from its tone); projected, the charts land where their places on the model
+// fall and together cover the tile (measured over 8 constant shifts of all charts, the worst bin of
+// the six shared meshes 0.032 at most; a per-chart R2 sequence offset instead 0.035; seed origins,
+// 5 shifts, 0.053). The origin is a constant per chart: continuity and spacing inside it are
+// untouched. Coordinates are metres x strokes_per_m (no stretching), as the box projection's that
+// this replaced were on the plane each triangle was projected to. A seam costs no tonal-art-map
+// level: the G-buffer's derivatives are each triangle's own (a 2x2 quad is one primitive's), so its
+// uv jump never enters them (tests/render/model_hatching_test.cpp holds it).
 #include <cstddef>
 
 #include <glm/glm.hpp>

@@ -34,19 +34,18 @@ constexpr int kFrameWidth = 640;
 constexpr int kFrameHeight = 360;
 constexpr std::size_t kMinBinPixels = 300;
 constexpr double kSigmaStrokeSpacings = 2.5;
-// The default exhibit's bound is 0.03. Every chart's hatch coordinates start at 0 at its seed
-// vertex, so all of a model's charts show the same part of the tonal art map's tile (a quarter to
-// a half of it for a cube's face, less for small charts) and a bin's mean is that part's, not
-// the tile's. The map keeps its quarter- and half-tile windows at the tone (TamWindows), which
-// took Cube.gltf from 0.030 to 0.012, but small charts' windows are a few strokes: shifting
-// every model's hatch coordinates by a constant moved spot's and suzanne's worst bin between
-// 0.02 and 0.07, so here the bound is 0.035 (fandisk measured 0.034).
+// The default exhibit's bound is 0.03. A chart's hatch coordinates are the projection of its
+// positions (model_hatch_coordinates.h), so charts show different parts of the tonal art map's
+// tile and a bin's mean is several parts', not one part's; but a 1 m model spans about half a
+// tile and a few large charts still carry a bin. Measured: suzanne.obj 0.029, fandisk 0.027,
+// the others 0.005-0.019; shifting every chart by a constant (8 shifts) moved the six models'
+// worst between 0.022 and 0.032, so here the bound is 0.035.
 constexpr double kMaxBinBias = 0.035;
 constexpr int kFrames = 5;
 constexpr double kAzimuthStepDeg = 0.5;
 constexpr float kInkedTone = 0.5f;
-// Issue 14's bound. Measured: suzanne.obj (967 coarse triangles, many small charts) 0.43 %, the
-// others 0.25-0.38 %.
+// Issue 14's bound. Measured: suzanne.obj (967 coarse triangles, many small charts) 0.47 %, the
+// others 0.24-0.41 % (suzanne 0.42-0.59 % over 8 constant shifts of the charts).
 constexpr double kMaxFlippedShare = 0.005;
 // Neighbouring pixels whose hatch coordinates differ by more than this many pixel steps: a jump.
 constexpr float kSeamJumpSteps = 4.0f;
