@@ -7,12 +7,15 @@
 namespace hatchlight::npr {
 namespace {
 
-int wrap_block(int index, int blocks) { return ((index % blocks) + blocks) % blocks; }
+// n is a power of two (the constructor checks), so the mask wraps negative indices too.
+int wrap_block(int index, int blocks) { return index & (blocks - 1); }
 
-// Sums of `w` consecutive blocks of `field` (n x n, wrapping) along x then along y: entry
-// (bx, by) sums the blocks from (bx + first, by + first) on, `first` blocks away (may be < 0).
-std::vector<double> window_sums(const std::vector<double>& field, int n, int w, int first) {
-  std::vector<double> rows(field.size()), out(field.size());
+// Sums of `w` consecutive blocks of `field` (n x n, wrapping) along x then along y into `out`:
+// entry (bx, by) sums the blocks from (bx + first, by + first) on, `first` blocks away (may be
+// < 0). `rows` is scratch; both are field's size. Called after every stroke, so nothing is
+// allocated here.
+void window_sums(const std::vector<double>& field, int n, int w, int first,
+                 std::vector<double>& rows, std::vector<double>& out) {
   auto at = [n](const std::vector<double>& image, int x, int y) {
     return image[std::size_t(wrap_block(y, n)) * std::size_t(n) + std::size_t(wrap_block(x, n))];
   };
@@ -32,7 +35,6 @@ std::vector<double> window_sums(const std::vector<double>& field, int n, int w, 
       sum += at(rows, bx, by + first + w) - at(rows, bx, by + first);
     }
   }
-  return out;
 }
 
 }  // namespace
@@ -47,6 +49,9 @@ InkWindows::InkWindows(int size_texels, int blocks_per_side)
         "ink windows: blocks_per_side must be a power of two of at least 4 dividing the size");
   block_ink_.assign(std::size_t(blocks_) * std::size_t(blocks_), 0.0);
   weight_.assign(block_ink_.size(), 0.0);
+  rows_.assign(block_ink_.size(), 0.0);
+  shortfall_.assign(block_ink_.size(), 0.0);
+  holding_.assign(block_ink_.size(), 0.0);
 }
 
 void InkWindows::add(std::size_t texel_index, double ink) {
@@ -62,11 +67,11 @@ void InkWindows::update(double target_ink) {
     const int w = std::max(1, blocks_ / divisor);
     const double window_texels = double(w * block_texels_) * double(w * block_texels_);
     // Shortfall of the window whose lower corner is each block ...
-    std::vector<double> shortfall = window_sums(block_ink_, blocks_, w, 0);
-    for (double& sum : shortfall) sum = target_ink - sum / window_texels;
+    window_sums(block_ink_, blocks_, w, 0, rows_, shortfall_);
+    for (double& sum : shortfall_) sum = target_ink - sum / window_texels;
     // ... and its mean over the windows holding each block: corners from w - 1 blocks before.
-    const std::vector<double> holding = window_sums(shortfall, blocks_, w, 1 - w);
-    for (std::size_t i = 0; i < weight_.size(); ++i) weight_[i] += holding[i] / double(w * w);
+    window_sums(shortfall_, blocks_, w, 1 - w, rows_, holding_);
+    for (std::size_t i = 0; i < weight_.size(); ++i) weight_[i] += holding_[i] / double(w * w);
   }
 }
 

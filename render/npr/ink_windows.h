@@ -41,6 +41,8 @@ class InkWindows {
   int block_texels_;
   std::vector<double> block_ink_;  // [by * blocks + bx]
   std::vector<double> weight_;     // [by * blocks + bx]
+  // update()'s scratch, kept so that it allocates nothing: update runs after every stroke.
+  std::vector<double> rows_, shortfall_, holding_;
 };
 
 }  // namespace hatchlight::npr

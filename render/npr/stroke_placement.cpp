@@ -115,7 +115,7 @@ double shift_to_largest_weight(const InkWindows& windows, HatchStroke& stroke) {
   for (int shift = 0; shift < blocks; ++shift) {
     double sum = 0.0;
     for (int i = 0; i < kSamples; ++i)
-      sum += windows.block_weight((block_x[i] + shift) % blocks, block_y[i]);
+      sum += windows.block_weight((block_x[i] + shift) & (blocks - 1), block_y[i]);
     if (sum > best_sum) {
       best_sum = sum;
       best_shift = shift;

@@ -34,13 +34,13 @@ constexpr int kFrameWidth = 640;
 constexpr int kFrameHeight = 360;
 constexpr std::size_t kMinBinPixels = 300;
 constexpr double kSigmaStrokeSpacings = 2.5;
-// The default exhibit's bound is 0.03. A chart's hatch coordinates are the projection of its
-// positions (model_hatch_coordinates.h), so charts show different parts of the tonal art map's
-// tile and a bin's mean is several parts', not one part's; but a 1 m model spans about half a
-// tile and a few large charts still carry a bin. Measured: suzanne.obj 0.029, fandisk 0.027,
+// The bound, the default exhibit's 0.03. A chart's hatch coordinates are the projection
+// of its positions (model_hatch_coordinates.h), so charts show different parts of the tonal art
+// map's tile and a bin's mean is several parts', not one part's; but a 1 m model spans about half
+// a tile and a few large charts still carry a bin. Measured: suzanne.obj 0.029, fandisk 0.027,
 // the others 0.005-0.019; shifting every chart by a constant (8 shifts) moved the six models'
-// worst between 0.022 and 0.032, so here the bound is 0.035.
-constexpr double kMaxBinBias = 0.035;
+// worst between 0.022 and 0.032, so a change of layout can take a model past it.
+constexpr double kMaxBinBias = 0.03;
 constexpr int kFrames = 5;
 constexpr double kAzimuthStepDeg = 0.5;
 constexpr float kInkedTone = 0.5f;
