@@ -1,10 +1,13 @@
 // Technique `planar` against analytic cases: a sphere over a plane under a point light (the
-// shadow's radius is known); overlapping casters shaded once; a shadow running past a
+// shadow's radius is known); overlapping casters shaded once (against the same view with one
+// of them casting nothing); a shadow running past a
 // receiver's edge, a caster behind the receiver, a light below it; and the default exhibit
 // against pcf on the flat receiver.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "analytic_shadows.h"
 #include "render_test_support.h"
@@ -87,38 +90,54 @@ TEST(PlanarShadows, OnlyOnEachReceiverOnlyFromInFrontOfIt) {
   }
 }
 
+// planar_edges with its right sphere drawn but casting nothing, written beside the test's
+// other temporary files.
+std::string planar_edges_without_right_caster() {
+  std::ifstream in(analytic_scene_path("planar_edges"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  const std::size_t sphere = scene.find("name = \"right_sphere\"");
+  const std::size_t casts = scene.find("casts_shadow = true", sphere);
+  if (sphere == std::string::npos || casts == std::string::npos) return {};
+  scene.replace(casts, std::string("casts_shadow = true").size(), "casts_shadow = false");
+  const std::string path = ::testing::TempDir() + "/planar_edges_one_caster.toml";
+  std::ofstream(path) << scene;
+  return path;
+}
+
 TEST(PlanarShadows, OverlappingCastersShadeOnce) {
-  // Where the two spheres' shadows overlap, visibility and ink are those of a single shadow.
+  // Where the two spheres' shadows overlap, visibility and ink are those of a single shadow:
+  // the same pixels drawn with the right sphere casting nothing (still drawn, so the G-buffer
+  // is the same) show the same ink. Pixel for pixel, so the tonal art map's strokes cancel.
   Rendered r = render(analytic_scene_path("planar_edges"), {});
+  const std::string one_caster_path = planar_edges_without_right_caster();
+  ASSERT_FALSE(one_caster_path.empty()) << "planar_edges.toml no longer has right_sphere";
+  Rendered one_caster = render(one_caster_path, {});
   auto inside = [&](const glm::vec3& p, const Sphere& s) {
     const glm::vec3 to_light = r.analytic.light_m - p;
     const float t =
         glm::clamp(glm::dot(s.centre_m - p, to_light) / glm::dot(to_light, to_light), 0.0f, 1.0f);
     return glm::distance(s.centre_m, p + t * to_light) < 0.9f * s.radius_m;
   };
+  auto luminance = [](const std::vector<uint8_t>& rgba, size_t i) {
+    return (rgba[i * 4] + rgba[i * 4 + 1] + rgba[i * 4 + 2]) / (3.0 * 255.0);
+  };
   const Sphere& left = r.analytic.casters.at(0);
   const Sphere& right = r.analytic.casters.at(1);
-  size_t both = 0, one = 0;
-  double both_luminance = 0.0, one_luminance = 0.0;
+  size_t both = 0;
+  double difference = 0.0;
   for (size_t i = 0; i < r.predicted.size(); ++i) {
     if (r.predicted[i].shadow != Predicted::Shadowed || r.predicted[i].receiver != 0) continue;
-    const bool in_left = inside(r.predicted[i].point_m, left),
-               in_right = inside(r.predicted[i].point_m, right);
-    if (!in_left && !in_right) continue;
+    if (!inside(r.predicted[i].point_m, left) || !inside(r.predicted[i].point_m, right)) continue;
+    ++both;
     EXPECT_EQ(r.visibility[i], 0.0f);
-    const double luminance =
-        (r.rgba[i * 4] + r.rgba[i * 4 + 1] + r.rgba[i * 4 + 2]) / (3.0 * 255.0);
-    if (in_left && in_right) {
-      ++both;
-      both_luminance += luminance;
-    } else {
-      ++one;
-      one_luminance += luminance;
-    }
+    EXPECT_EQ(one_caster.visibility[i], 0.0f);
+    difference += std::abs(luminance(r.rgba, i) - luminance(one_caster.rgba, i));
   }
   ASSERT_GT(both, 200u) << "the shadows should overlap";
-  ASSERT_GT(one, 200u);
-  EXPECT_NEAR(both_luminance / double(both), one_luminance / double(one), 0.05);
+  // A second darkening where shadows overlap would differ by a tenth or more.
+  EXPECT_LT(difference / double(both), 1.0 / 255.0) << "over " << both << " pixels";
 }
 
 TEST(PlanarShadows, NothingFromALightBelowTheReceiver) {
