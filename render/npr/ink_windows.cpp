@@ -44,9 +44,12 @@ InkWindows::InkWindows(int size_texels, int blocks_per_side)
       blocks_(blocks_per_side),
       block_texels_(blocks_per_side > 0 ? size_texels / blocks_per_side : 0) {
   if (blocks_per_side < 4 || !std::has_single_bit(unsigned(blocks_per_side)) ||
-      size_texels % blocks_per_side != 0)
+      !std::has_single_bit(unsigned(size_texels)) || size_texels < blocks_per_side)
     throw std::invalid_argument(
-        "ink windows: blocks_per_side must be a power of two of at least 4 dividing the size");
+        "ink windows: the size and blocks_per_side must be powers of two, blocks_per_side at "
+        "least 4 and no more than the size");
+  size_shift_ = std::countr_zero(unsigned(size_texels));
+  block_shift_ = std::countr_zero(unsigned(block_texels_));
   block_ink_.assign(std::size_t(blocks_) * std::size_t(blocks_), 0.0);
   weight_.assign(block_ink_.size(), 0.0);
   rows_.assign(block_ink_.size(), 0.0);
@@ -55,10 +58,10 @@ InkWindows::InkWindows(int size_texels, int blocks_per_side)
 }
 
 void InkWindows::add(std::size_t texel_index, double ink) {
-  const std::size_t x = texel_index % std::size_t(size_texels_);
-  const std::size_t y = texel_index / std::size_t(size_texels_);
-  block_ink_[y / std::size_t(block_texels_) * std::size_t(blocks_) +
-             x / std::size_t(block_texels_)] += ink;
+  // Shifts, not divisions: this runs for every texel a stroke inks.
+  const std::size_t x = texel_index & (std::size_t(size_texels_) - 1);
+  const std::size_t y = texel_index >> size_shift_;
+  block_ink_[(y >> block_shift_) * std::size_t(blocks_) + (x >> block_shift_)] += ink;
 }
 
 void InkWindows::update(double target_ink) {

@@ -15,8 +15,9 @@ inline constexpr std::array<int, 2> kInkWindowTileDivisors = {4, 2};
 
 class InkWindows {
  public:
-  // Ink is summed over square blocks, blocks_per_side of them across the image (a power of two
-  // of at least 4 dividing size_texels); windows slide a block at a time and wrap.
+  // Ink is summed over square blocks, blocks_per_side of them across the image (the image's
+  // size and blocks_per_side powers of two, as the tonal art map's levels are; blocks_per_side
+  // at least 4 and at most the size); windows slide a block at a time and wrap.
   InkWindows(int size_texels, int blocks_per_side);
 
   // Adds ink (coverage) to the block holding texel `texel_index` (row-major [y * size + x],
@@ -39,6 +40,8 @@ class InkWindows {
   int size_texels_;
   int blocks_;
   int block_texels_;
+  int size_shift_ = 0;             // log2(size_texels_)
+  int block_shift_ = 0;            // log2(block_texels_)
   std::vector<double> block_ink_;  // [by * blocks + bx]
   std::vector<double> weight_;     // [by * blocks + bx]
   // update()'s scratch, kept so that it allocates nothing: update runs after every stroke.
