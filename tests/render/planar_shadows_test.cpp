@@ -1,13 +1,15 @@
 // Technique `planar` against analytic cases: a sphere over a plane under a point light (the
 // shadow's radius is known); overlapping casters shaded once (against the same view with one
-// of them casting nothing); a shadow running past a
-// receiver's edge, a caster behind the receiver, a light below it; and the default exhibit
-// against pcf on the flat receiver.
+// of them casting nothing); a shadow running past a receiver's edge, a caster behind the
+// receiver, a light below it; and the default exhibit against pcf on the flat receiver.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "analytic_shadows.h"
 #include "render_test_support.h"
@@ -101,7 +103,9 @@ std::string planar_edges_without_right_caster() {
   const std::size_t casts = scene.find("casts_shadow = true", sphere);
   if (sphere == std::string::npos || casts == std::string::npos) return {};
   scene.replace(casts, std::string("casts_shadow = true").size(), "casts_shadow = false");
-  const std::string path = ::testing::TempDir() + "/planar_edges_one_caster.toml";
+  // This process's own file: the test and its _gles30 twin run side by side.
+  const std::string path =
+      ::testing::TempDir() + "/planar_edges_one_caster_" + std::to_string(getpid()) + ".toml";
   std::ofstream(path) << scene;
   return path;
 }
