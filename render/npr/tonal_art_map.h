@@ -41,7 +41,8 @@ namespace hatchlight::npr {
 // at the same line spacing (issue 14: strokes that read as pen lines, not dashes; tam_ink.glsl
 // cuts them at the tiles' seams, so a tile must be several times a stroke's wanted length).
 // The cost is memory and start-up: 1024^2 x 2 layers x RGBA8 = 8 MiB (+1/3 for the mips) a
-// style, and the map takes about 0.25 s to make on a desktop core.
+// style, and the map takes about 0.35 s to make on one core of the 2-core CI machine (0.27 s
+// before its strokes were placed for the windows, ink_windows.h).
 inline constexpr int kTamTexelsPerHatchUnit = 256;
 
 struct TonalArtMapParams {
