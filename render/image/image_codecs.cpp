@@ -31,8 +31,7 @@ const hl_image_codecs& load_codecs(const std::string& path) {
   auto entry = reinterpret_cast<hl_image_codecs_entry>(dlsym(module, HL_IMAGE_CODECS_ENTRY));
   const hl_image_codecs* table = entry ? entry() : nullptr;
   if (table == nullptr || table->abi_version != HL_IMAGE_CODECS_ABI_VERSION ||
-      table->struct_size < sizeof(hl_image_codecs) || !table->read_file || !table->encode_png ||
-      !table->release) {
+      table->struct_size < sizeof(hl_image_codecs) || !table->read_file || !table->release) {
     const std::string found = entry == nullptr
                                   ? std::string("no ") + HL_IMAGE_CODECS_ENTRY + " symbol"
                               : table == nullptr ? "no table"
@@ -86,18 +85,6 @@ DecodedImage read_image_file(const std::string& path, ImageReadMode mode) {
   }
   image.holder = held(table, buffer);
   return image;
-}
-
-std::vector<std::uint8_t> encode_png_through_codecs(const hl_image_pixels& pixels) {
-  const hl_image_codecs& table = codecs();
-  const std::uint8_t* bytes = nullptr;
-  std::size_t size_bytes = 0;
-  std::array<char, kCodecsErrorBytes> error{};
-  hl_image_buffer* buffer =
-      table.encode_png(&pixels, &bytes, &size_bytes, error.data(), error.size());
-  if (buffer == nullptr) throw std::runtime_error(error[0] ? error.data() : "cannot encode PNG");
-  const std::shared_ptr<hl_image_buffer> holder = held(table, buffer);
-  return std::vector<std::uint8_t>(bytes, bytes + size_bytes);
 }
 
 }  // namespace hatchlight::image

@@ -38,7 +38,4 @@ struct DecodedImage {
 // `path`, which the caller's error names.
 DecodedImage read_image_file(const std::string& path, ImageReadMode mode);
 
-// 8-bit grey (channels 1) or B, G, R (3) pixels as PNG bytes. Throws like read_image_file.
-std::vector<std::uint8_t> encode_png_through_codecs(const hl_image_pixels& pixels);
-
 }  // namespace hatchlight::image

@@ -38,7 +38,7 @@ typedef struct hl_image_pixels {
   const uint8_t* data;
 } hl_image_pixels;
 
-/* What a call made (decoded pixels, encoded bytes); valid until release(). */
+/* What a call made (decoded pixels); valid until release(). */
 typedef struct hl_image_buffer hl_image_buffer;
 
 /* abi_version and struct_size stay the first two fields in every version of the ABI. */
@@ -50,10 +50,6 @@ typedef struct hl_image_codecs {
    * (NUL-terminated, at most error_capacity; it does not repeat the path). */
   hl_image_buffer* (*read_file)(const char* path, hl_image_read_mode mode, hl_image_pixels* pixels,
                                 char* error, size_t error_capacity);
-  /* 8-bit grey or B, G, R pixels as PNG file bytes in *bytes, *size_bytes long. NULL on
-   * failure, with the reason in `error`. */
-  hl_image_buffer* (*encode_png)(const hl_image_pixels* pixels, const uint8_t** bytes,
-                                 size_t* size_bytes, char* error, size_t error_capacity);
   void (*release)(hl_image_buffer* buffer);
 } hl_image_codecs;
 

@@ -17,9 +17,10 @@ namespace hatchlight::image {
 
 namespace {
 
-// channels: 3 (RGB) or 4 (RGBA) of each RGBA8 texel.
-std::vector<uint8_t> encode_png(std::span<const uint8_t> rgba_bottom_up, int width, int height,
-                                int channels) {
+// channels: 1 (grey), 3 (RGB) or 4 (RGBA); fill_row(y, row) writes output row y (top to
+// bottom) of width x channels bytes.
+template <typename FillRow>
+std::vector<uint8_t> encode_png(int width, int height, int channels, FillRow fill_row) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   std::vector<uint8_t> out;
@@ -36,17 +37,17 @@ std::vector<uint8_t> encode_png(std::span<const uint8_t> rgba_bottom_up, int wid
       },
       nullptr);
   png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8,
-               channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               channels == 4   ? PNG_COLOR_TYPE_RGB_ALPHA
+               : channels == 3 ? PNG_COLOR_TYPE_RGB
+                               : PNG_COLOR_TYPE_GRAY,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 1);
   png_set_filter(png, 0, PNG_FILTER_SUB);
-  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  // A grey image here is data (a mask), not a picture.
+  if (channels != 1) png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
-  for (int y = height - 1; y >= 0; --y) {
-    const uint8_t* source = rgba_bottom_up.data() + size_t(y) * size_t(width) * 4;
-    for (int x = 0; x < width; ++x) {
-      std::memcpy(&row[size_t(x) * size_t(channels)], source + size_t(x) * 4, size_t(channels));
-    }
+  for (int y = 0; y < height; ++y) {
+    fill_row(y, row.data());
     png_write_row(png, row.data());
   }
   png_write_end(png, nullptr);
@@ -54,16 +55,34 @@ std::vector<uint8_t> encode_png(std::span<const uint8_t> rgba_bottom_up, int wid
   return out;
 }
 
+// The first `channels` of each RGBA8 texel, rows turned top to bottom.
+std::vector<uint8_t> encode_png_from_rgba(std::span<const uint8_t> rgba_bottom_up, int width,
+                                          int height, int channels) {
+  return encode_png(width, height, channels, [&](int y, uint8_t* row) {
+    const uint8_t* source = rgba_bottom_up.data() + size_t(height - 1 - y) * size_t(width) * 4;
+    for (int x = 0; x < width; ++x) {
+      std::memcpy(&row[size_t(x) * size_t(channels)], source + size_t(x) * 4, size_t(channels));
+    }
+  });
+}
+
 }  // namespace
 
 std::vector<uint8_t> encode_png_rgb(std::span<const uint8_t> rgba_bottom_up, int width,
                                     int height) {
-  return encode_png(rgba_bottom_up, width, height, 3);
+  return encode_png_from_rgba(rgba_bottom_up, width, height, 3);
 }
 
 std::vector<uint8_t> encode_png_rgba(std::span<const uint8_t> rgba_bottom_up, int width,
                                      int height) {
-  return encode_png(rgba_bottom_up, width, height, 4);
+  return encode_png_from_rgba(rgba_bottom_up, width, height, 4);
+}
+
+std::vector<uint8_t> encode_png_grey(const uint8_t* grey_top_down, std::size_t stride_bytes,
+                                     int width, int height) {
+  return encode_png(width, height, 1, [&](int y, uint8_t* row) {
+    std::memcpy(row, grey_top_down + size_t(y) * stride_bytes, size_t(width));
+  });
 }
 
 std::vector<uint8_t> encode_pfm(std::span<const float> values_bottom_up, int width, int height) {

@@ -14,6 +14,9 @@ std::vector<uint8_t> encode_png_rgb(std::span<const uint8_t> rgba_bottom_up, int
 // The same with its alpha kept (RGBA PNG): sprites' cut-outs.
 std::vector<uint8_t> encode_png_rgba(std::span<const uint8_t> rgba_bottom_up, int width,
                                      int height);
+// 8-bit grey pixels, rows top to bottom `stride_bytes` apart → a grey PNG: mr-detect's mask.
+std::vector<uint8_t> encode_png_grey(const uint8_t* grey_top_down, std::size_t stride_bytes,
+                                     int width, int height);
 
 // Greyscale PFM ("Pf"), little-endian, scale -1.0, rows bottom to top (docs/architecture.md,
 // "Formats").

@@ -60,13 +60,8 @@ void run(const MrDetectOptions& options) {
   const ShadowDetection detection = detect_shadow(photo, estimate, options.params);
   std::vector<std::uint8_t> png;
   try {
-    png = image::encode_png_through_codecs(
-        hl_image_pixels{.width_px = detection.mask.cols,
-                        .height_px = detection.mask.rows,
-                        .channels = detection.mask.channels(),
-                        .bytes_per_channel = static_cast<std::int32_t>(detection.mask.elemSize1()),
-                        .stride_bytes = detection.mask.step[0],
-                        .data = detection.mask.data});
+    png = image::encode_png_grey(detection.mask.data, detection.mask.step[0], detection.mask.cols,
+                                 detection.mask.rows);
   } catch (const std::runtime_error& error) {
     throw std::runtime_error(options.out + ": cannot encode PNG: " + error.what());
   }

@@ -63,32 +63,6 @@ hl_image_buffer* read_file(const char* path, hl_image_read_mode mode, hl_image_p
   return nullptr;
 }
 
-hl_image_buffer* encode_png(const hl_image_pixels* pixels, const uint8_t** bytes,
-                            size_t* size_bytes, char* error, size_t error_capacity) {
-  if (pixels == nullptr || bytes == nullptr || size_bytes == nullptr || pixels->data == nullptr ||
-      pixels->bytes_per_channel != 1 || (pixels->channels != 1 && pixels->channels != 3)) {
-    set_error(error, error_capacity, "image codecs: encode_png() takes 8-bit grey or BGR pixels");
-    return nullptr;
-  }
-  try {
-    // A view of the caller's pixels: imencode only reads them.
-    const cv::Mat view(pixels->height_px, pixels->width_px, CV_8UC(pixels->channels),
-                       const_cast<uint8_t*>(pixels->data), pixels->stride_bytes);
-    auto* buffer = new hl_image_buffer{};
-    if (!cv::imencode(".png", view, buffer->bytes)) {
-      delete buffer;
-      set_error(error, error_capacity, "cannot encode PNG");
-      return nullptr;
-    }
-    *bytes = buffer->bytes.data();
-    *size_bytes = buffer->bytes.size();
-    return buffer;
-  } catch (const std::exception& failure) {
-    set_error(error, error_capacity, failure.what());
-  }
-  return nullptr;
-}
-
 void release(hl_image_buffer* buffer) { delete buffer; }
 
 }  // namespace
@@ -98,7 +72,6 @@ extern "C" __attribute__((visibility("default"))) const hl_image_codecs* hatchli
                                       .struct_size = sizeof(hl_image_codecs),
                                       .name = "OpenCV " CV_VERSION " imgcodecs",
                                       .read_file = read_file,
-                                      .encode_png = encode_png,
                                       .release = release};
   return &codecs;
 }
