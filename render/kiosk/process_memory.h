@@ -6,8 +6,8 @@
 // of them. Measured on llvmpipe, render at 1280x720: 226 -> 213 MB peak with these two calls.
 namespace hatchlight::app {
 
-// Blocks of 256 KiB and more straight from the kernel and back to it when freed; call once,
-// first thing in main().
+// Blocks of 256 KiB and more straight from the kernel and back to it when freed, and a few MB
+// of freed heap kept for the next frame's driver memory; call once, first thing in main().
 void return_large_blocks_to_the_kernel();
 
 // Gives the heap's free pages back to the kernel (malloc_trim): after a scene load.
