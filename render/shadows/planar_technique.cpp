@@ -8,13 +8,18 @@ namespace {
 // A mesh is flat when every vertex lies this close to one plane (fraction of its size).
 constexpr float kPlanarToleranceFraction = 1e-5f;
 // The visibility stencil's bit for "this receiver pixel is already shadowed" (the
-// G-buffer's bits are the low ones, frame_view.h); cleared before and after the pass.
+// G-buffer's bits are the low ones, frame_view.h). Every other stencil test masks it out, so
+// it is cleared only where this pass tests it, before the pass: a masked clear is a full-screen
+// read-modify-write quad on llvmpipe (about 1 ms at 1280x720 each, 2.5 ms after the casters'
+// draws), and the one after the pass was never read.
 constexpr GLuint kShadowedStencilBit = 0x80u;
 
-void clear_shadowed_bit() {
+void clear_shadowed_bit(const view::ScreenRect& rect) {
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect.x0, rect.y0, rect.width(), rect.height());
   glStencilMask(kShadowedStencilBit);
   glClearStencil(0);
-  glClear(GL_STENCIL_BUFFER_BIT);  // only the masked bit
+  glClear(GL_STENCIL_BUFFER_BIT);  // only the masked bit, only inside `rect`
 }
 
 }  // namespace
@@ -50,7 +55,7 @@ void PlanarTechnique::render_visibility(const view::FrameView& view, const Shado
   glClear(GL_COLOR_BUFFER_BIT);
   const view::ScreenRect& rect = view.receiver_rect;
   if (receivers_.empty() || rect.empty()) return;
-  clear_shadowed_bit();
+  clear_shadowed_bit(rect);  // leaves the scissor on `rect` for the casters' draws
 
   const bool directional = view.light.type == scene::LightType::Directional;
   const gl::Program& p = directional ? directional_program_ : point_program_;
@@ -59,8 +64,6 @@ void PlanarTechnique::render_visibility(const view::FrameView& view, const Shado
   p.set("u_view_projection", view.view_projection);
   p.set("u_inverse_occluder_range_m", 1.0f / view::kOccluderRangeM);
   if (!directional) p.set("u_light_position_m", view.light.position_m);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(rect.x0, rect.y0, rect.width(), rect.height());
   glEnable(GL_STENCIL_TEST);
   // Receiver pixels not yet shadowed pass, and become shadowed: each is shaded once.
   const GLuint receiver = view::kStencilPresent | view::kStencilReceiver;
@@ -82,7 +85,6 @@ void PlanarTechnique::render_visibility(const view::FrameView& view, const Shado
                          [&](const view::DrawnObject& object) { p.set("u_model", object.model); });
   }
   glDisable(GL_SCISSOR_TEST);
-  clear_shadowed_bit();
   glStencilMask(0u);
   glDisable(GL_STENCIL_TEST);
 }
