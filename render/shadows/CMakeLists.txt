@@ -14,6 +14,7 @@ add_library(hl_shadows STATIC
   near_clip_volume.cpp
   shadow_volume_casters.cpp
   shadow_volume_technique.cpp
+  one_sided_casters.cpp
   scene_preparation.cpp
   planar_receivers.cpp
   planar_technique.cpp

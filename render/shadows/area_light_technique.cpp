@@ -1,5 +1,7 @@
 #include "shadows/area_light_technique.h"
 
+#include "shadows/scene_preparation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -147,6 +149,11 @@ void AreaLightTechnique::render_visibility(const view::FrameView& view,
   resolve_program_.set("u_units_per_sample", float(kSamplesPerChannel) / float(samples));
   fullscreen_.draw();
   end_receiver_pass();
+}
+
+void AreaLightTechnique::use_preparation(const scene::Scene& scene,
+                                         const ScenePreparation& prepared) {
+  depth_map_.use_one_sided_casters(scene, prepared.one_sided_casters);
 }
 
 }  // namespace hatchlight::shadows

@@ -34,6 +34,8 @@ class AreaLightTechnique final : public ShadowTechnique {
   AreaLightTechnique();
   std::string_view name() const override { return control::kAreaTechnique; }
   void render_visibility(const view::FrameView& view, const ShadowSettings& settings) override;
+  // Culls the back faces of closed casters in the light depth pass (one_sided_casters.h).
+  void use_preparation(const scene::Scene& scene, const ScenePreparation& prepared) override;
 
  private:
   // The blocked-count target: an RGBA8 screen texture sharing the visibility target's

@@ -41,15 +41,34 @@ void LightDepthMap::render(const view::FrameView& view, const LightFrustum& frus
     return;
   }
   ensure_size(size_texels);
+  const std::vector<OneSidedCaster>& one_sided = one_sided_casters_of(*view.scene);
+  cull_back_faces_.assign(one_sided.size(), false);
+  for (size_t i = 0; i < one_sided.size(); ++i) {
+    cull_back_faces_[i] = may_cull_back_faces(one_sided[i], frustum);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, depth_framebuffer_.get());
-  draw_caster_depth(depth_programs_, view, frustum.view_projection, size_texels_);
+  draw_caster_depth(depth_programs_, view, frustum.view_projection, size_texels_,
+                    &cull_back_faces_);
   drawn_scene_ = view.gpu_scene;
   drawn_view_projection_ = frustum.view_projection;
 }
 
+const std::vector<OneSidedCaster>& LightDepthMap::one_sided_casters_of(const scene::Scene& scene) {
+  if (&scene == prepared_scene_ && prepared_one_sided_ != nullptr) return *prepared_one_sided_;
+  if (&scene != own_one_sided_scene_) {
+    own_one_sided_ = one_sided_casters(scene);
+    own_one_sided_scene_ = &scene;
+  }
+  return own_one_sided_;
+}
+
 void draw_caster_depth(CasterDepthPrograms& programs, const view::FrameView& view,
-                       const glm::mat4& light_view_projection, int size_texels) {
-  // Front and back faces both: closed and open casters alike, the bias handles acne.
+                       const glm::mat4& light_view_projection, int size_texels,
+                       const std::vector<bool>* cull_back_faces) {
+  // Front and back faces both (open casters, billboards; the bias handles acne), or the
+  // light-facing side alone of a closed caster the light is outside of (one_sided_casters.h):
+  // the same nearest depth for half the rasterising. The light's projection does not mirror;
+  // a mirror's reflection pass may have set clockwise front faces, restored after.
   glViewport(0, 0, size_texels, size_texels);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_STENCIL_TEST);
@@ -57,6 +76,12 @@ void draw_caster_depth(CasterDepthPrograms& programs, const view::FrameView& vie
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
+  GLint front_face = GL_CCW;
+  if (cull_back_faces != nullptr) {
+    glGetIntegerv(GL_FRONT_FACE, &front_face);
+    glFrontFace(GL_CCW);
+    glCullFace(GL_BACK);
+  }
   glClear(GL_DEPTH_BUFFER_BIT);
   // The light's matrix is set on a program when this draw first uses it (only the sprites'
   // program where a scene has billboards).
@@ -74,7 +99,20 @@ void draw_caster_depth(CasterDepthPrograms& programs, const view::FrameView& vie
     }
     in_use->set("u_model", object.model);
     if (sprite) view::set_sprite_uniforms(*in_use, object);  // billboards cast their alpha
+    if (cull_back_faces != nullptr) {
+      const bool cull = size_t(object.index) < cull_back_faces->size() &&
+                        (*cull_back_faces)[size_t(object.index)];
+      if (cull) {
+        glEnable(GL_CULL_FACE);
+      } else {
+        glDisable(GL_CULL_FACE);
+      }
+    }
   });
+  if (cull_back_faces != nullptr) {
+    glDisable(GL_CULL_FACE);
+    glFrontFace(GLenum(front_face));
+  }
 }
 
 namespace {

@@ -3,6 +3,7 @@
 // a fitted light frustum, the constants the visibility shaders need to look a surface point up
 // in it (shaders/light_depth_lookup.glsl), and the receiver-only full-screen pass set-up.
 #include <optional>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -10,6 +11,7 @@
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "shadows/light_frustum_fit.h"
+#include "shadows/one_sided_casters.h"
 
 namespace hatchlight::shadows {
 
@@ -36,12 +38,20 @@ class LightDepthMap {
   // scene, the frustum and the size are those it was drawn with (meshes do not move): a
   // mirror's reflection, fitted to the same bounds, reuses the camera's.
   void render(const view::FrameView& view, const LightFrustum& frustum, int size_texels);
+  // `scene`'s casters that may be drawn one-sided (ScenePreparation::one_sided_casters; both
+  // outlive this map); a scene not given here has its own made when first drawn.
+  void use_one_sided_casters(const scene::Scene& scene,
+                             const std::vector<OneSidedCaster>& casters) {
+    prepared_scene_ = &scene;
+    prepared_one_sided_ = &casters;
+  }
   GLuint texture() const { return depth_texture_.get(); }
   int size_texels() const { return size_texels_; }
   bool sprites_compiled() const { return depth_programs_.sprites_compiled(); }
 
  private:
   void ensure_size(int size_texels);
+  const std::vector<OneSidedCaster>& one_sided_casters_of(const scene::Scene& scene);
 
   CasterDepthPrograms depth_programs_;
   gl::Texture depth_texture_;
@@ -49,12 +59,19 @@ class LightDepthMap {
   int size_texels_ = 0;
   const view::GpuScene* drawn_scene_ = nullptr;  // what the map holds
   glm::mat4 drawn_view_projection_{0.0f};
+  const scene::Scene* prepared_scene_ = nullptr;
+  const std::vector<OneSidedCaster>* prepared_one_sided_ = nullptr;
+  const scene::Scene* own_one_sided_scene_ = nullptr;  // any other (the warm-up's stand-in)
+  std::vector<OneSidedCaster> own_one_sided_;
+  std::vector<bool> cull_back_faces_;  // by object index, for the frustum being drawn
 };
 
 // Draws every caster of `view` into the bound framebuffer's depth (cleared first) through
-// `light_view_projection`, on a square viewport of `size_texels`.
+// `light_view_projection`, on a square viewport of `size_texels`: both sides of each, or only
+// its light-facing side where `cull_back_faces` (by object index) says so.
 void draw_caster_depth(CasterDepthPrograms& programs, const view::FrameView& view,
-                       const glm::mat4& light_view_projection, int size_texels);
+                       const glm::mat4& light_view_projection, int size_texels,
+                       const std::vector<bool>* cull_back_faces = nullptr);
 
 // Binds `depth_texture` on units 0 (through `compare_sampler`, as u_shadow_compare) and 1
 // (through `raw_sampler`, as u_shadow_depth) for a program that reads both; the samplers stay

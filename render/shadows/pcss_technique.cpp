@@ -1,5 +1,7 @@
 #include "shadows/pcss_technique.h"
 
+#include "shadows/scene_preparation.h"
+
 #include <algorithm>
 #include <string>
 
@@ -89,6 +91,10 @@ void PcssTechnique::render_visibility(const view::FrameView& view, const ShadowS
   glBindSampler(0, 0);
   glBindSampler(1, 0);
   end_receiver_pass();
+}
+
+void PcssTechnique::use_preparation(const scene::Scene& scene, const ScenePreparation& prepared) {
+  depth_map_.use_one_sided_casters(scene, prepared.one_sided_casters);
 }
 
 }  // namespace hatchlight::shadows

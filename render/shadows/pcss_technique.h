@@ -48,6 +48,8 @@ class PcssTechnique final : public ShadowTechnique {
   PcssTechnique();
   std::string_view name() const override { return control::kPcssTechnique; }
   void render_visibility(const view::FrameView& view, const ShadowSettings& settings) override;
+  // Culls the back faces of closed casters in the light depth pass (one_sided_casters.h).
+  void use_preparation(const scene::Scene& scene, const ScenePreparation& prepared) override;
 
   const LightFrustum& frustum() const { return frustum_; }
 

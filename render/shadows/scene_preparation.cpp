@@ -2,6 +2,10 @@
 
 namespace hatchlight::shadows {
 
-ScenePreparation prepare_scene(const scene::Scene& scene) { return {volume_casters(scene)}; }
+ScenePreparation prepare_scene(const scene::Scene& scene) {
+  ScenePreparation prepared{volume_casters(scene), {}};
+  prepared.one_sided_casters = one_sided_casters(prepared.volume_casters, scene.objects.size());
+  return prepared;
+}
 
 }  // namespace hatchlight::shadows

@@ -6,12 +6,16 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "shadows/one_sided_casters.h"
 #include "shadows/shadow_volume_casters.h"
 
 namespace hatchlight::shadows {
 
 struct ScenePreparation {
   std::vector<VolumeCaster> volume_casters;  // the volume technique's
+  // By scene object: which casters' light depth needs only their light-facing side (the
+  // shadow-map family's depth pass).
+  std::vector<OneSidedCaster> one_sided_casters;
 };
 
 ScenePreparation prepare_scene(const scene::Scene& scene);

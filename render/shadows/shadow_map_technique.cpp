@@ -1,5 +1,7 @@
 #include "shadows/shadow_map_technique.h"
 
+#include "shadows/scene_preparation.h"
+
 #include <algorithm>
 #include <string>
 
@@ -100,6 +102,11 @@ bool AmongCastersStandIn::render_if_needed(const view::FrameView& view,
   if (!pcf_) pcf_.emplace(ShadowMapOptions{});
   pcf_->render_visibility(view, settings);
   return true;
+}
+
+void ShadowMapTechnique::use_preparation(const scene::Scene& scene,
+                                         const ScenePreparation& prepared) {
+  depth_map_.use_one_sided_casters(scene, prepared.one_sided_casters);
 }
 
 }  // namespace hatchlight::shadows

@@ -38,6 +38,8 @@ class ShadowMapTechnique final : public ShadowTechnique {
     return options_.filtered ? control::kPcfTechnique : control::kMapTechnique;
   }
   void render_visibility(const view::FrameView& view, const ShadowSettings& settings) override;
+  // Culls the back faces of closed casters in the light depth pass (one_sided_casters.h).
+  void use_preparation(const scene::Scene& scene, const ScenePreparation& prepared) override;
 
   // The frustum of the last frame (tests and the bench read it); with a cube map, its depth
   // range and texel size.
