@@ -9,9 +9,9 @@ namespace {
 constexpr float kPlanarToleranceFraction = 1e-5f;
 // The visibility stencil's bit for "this receiver pixel is already shadowed" (the
 // G-buffer's bits are the low ones, frame_view.h). Every other stencil test masks it out, so
-// it is cleared only where this pass tests it, before the pass: a masked clear is a full-screen
-// read-modify-write quad on llvmpipe (about 1 ms at 1280x720 each, 2.5 ms after the casters'
-// draws), and the one after the pass was never read.
+// it is cleared only where this pass tests it, before the pass: Mesa clears a masked stencil
+// by drawing a read-modify-write quad (1280x720 on llvmpipe: 1.0-1.3 ms of CPU before the
+// casters' draw, 2.7-3.1 ms after it), and the clear that followed the pass was never read.
 constexpr GLuint kShadowedStencilBit = 0x80u;
 
 void clear_shadowed_bit(const view::ScreenRect& rect) {
