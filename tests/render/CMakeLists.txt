@@ -40,7 +40,8 @@ target_link_libraries(test_reflection PRIVATE hl_reference)
 target_link_libraries(test_hard_cases PRIVATE hl_reference hl_bench)
 # The pen-and-ink look (issue 3): styles, outlines, temporal coherence, penumbrae; 320x180.
 hatchlight_add_render_test(test_look look_test_support.cpp style_switch_test.cpp outline_test.cpp
-                           temporal_coherence_test.cpp penumbra_test.cpp glow_test.cpp)
+                           temporal_coherence_test.cpp penumbra_test.cpp glow_test.cpp
+                           ink_cache_test.cpp)
 target_link_libraries(test_look PRIVATE hl_style)
 # Issue 14: long strokes, no visible tile period; a flat plane at 640x360.
 hatchlight_add_render_test(test_stroke_texture look_test_support.cpp ink_statistics.cpp
