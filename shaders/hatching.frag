@@ -11,9 +11,11 @@
 // against.
 // ENVIRONMENT 1 (scenes with an [environment]): the probe's irradiance adds to the tone
 // (environment.glsl); 0: that code is not compiled in, and the frame is as before.
-// INK_CACHE 1 (a still camera, from its second frame on): the tonal art map's texels come from
-// u_ink_cache (hatch_ink_cache.frag), one integer fetch for both hatch layers, instead of the
-// map itself; the same ink to 1/255 of each texel.
+// INK_CACHE 1 (a still camera, from its second frame on): the tonal art map's texels, the
+// normal and the outline mask come from u_ink_cache (hatch_ink_cache.frag,
+// ink_cache_layout.glsl), one integer fetch instead of the map's two to four, the G-buffer's
+// and the mask's; the same picture to the bit (the map's texels are rounded to unorm8 either
+// way).
 precision highp float;
 precision highp int;
 precision highp usampler2D;
@@ -27,15 +29,20 @@ precision highp usampler2D;
 #include "environment.glsl"
 #endif
 #include "tam_ink.glsl"
+#if INK_CACHE
+#include "ink_cache_layout.glsl"
+#endif
 
 uniform highp sampler2D u_visibility;
 #if INK_CACHE
 uniform highp usampler2D u_ink_cache;
 #endif
 #if OUTLINE
-// The outline mask (outline_edges.frag, 0 or 1), laid here in the outline ink: one fetch, not a
-// blended pass of its own after this one.
+// The outline mask (outline_edges.frag, 0 or 1), laid here in the outline ink: one fetch (none
+// with the cache, which holds it), not a blended pass of its own after this one.
+#if !INK_CACHE
 uniform mediump sampler2D u_outline_edges;
+#endif
 uniform vec3 u_outline_ink_srgb;
 #endif
 #if DIRECTIONAL_LIGHT
@@ -62,9 +69,14 @@ layout(location = 0) out vec4 o_colour;
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
+#if INK_CACHE
+  highp uvec4 cached = texelFetch(u_ink_cache, pixel, 0);
+  vec3 normal = octahedral_decode(unpackSnorm2x16(cached.w));
+#else
   highp uvec4 texel = texelFetch(u_gbuffer, pixel, 0);
   vec3 normal = gbuffer_normal(texel);
   float lod = float(texel.w & 0xFFu) * (1.0 / kLodSteps);
+#endif
 #if DIRECTIONAL_LIGHT
   vec3 to_light = u_to_light;
   float lambert = max(dot(normal, to_light), 0.0);
@@ -83,8 +95,8 @@ void main() {
 #endif
 
 #if INK_CACHE
-  highp uvec4 cached = texelFetch(u_ink_cache, pixel, 0);
-  float base_ink = tam_ink_from_layers(cached.x, cached.y, tone);
+  highp uint light_knots_4_5 = cached.z & 0xFFFFu;
+  float base_ink = tam_ink_from_layers(cached.x, ink_cache_layer1(cached.x, light_knots_4_5), tone);
 #else
   float base_ink = tam_ink(unpackUnorm2x16(texel.x) * kHatchCoordinatePeriodTiles, lod, tone);
 #endif
@@ -102,13 +114,16 @@ void main() {
 #else
   float cross_tone = 1.0 - layer_target * u_inverse_darkest_ink;
 #if INK_CACHE
-  float cross_ink = tam_ink_from_layers(cached.z, cached.w, cross_tone);
+  float cross_ink = tam_ink_from_layers(cached.y, ink_cache_layer1(cached.y, cached.z >> 16),
+                                        cross_tone);
 #else
   float cross_ink = tam_ink(unpackUnorm2x16(texel.y) * kHatchCoordinatePeriodTiles, lod, cross_tone);
 #endif
   float ink = 1.0 - (1.0 - base_ink) * (1.0 - cross_ink);
   o_colour = inked_colour(ink);
-#if OUTLINE
+#if OUTLINE && INK_CACHE
+  if (ink_cache_outline(cached)) o_colour = vec4(u_outline_ink_srgb, 1.0);
+#elif OUTLINE
   if (texelFetch(u_outline_edges, pixel, 0).r > 0.5) o_colour = vec4(u_outline_ink_srgb, 1.0);
 #endif
 #endif

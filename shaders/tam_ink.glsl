@@ -116,7 +116,8 @@ float tam_ink(highp vec2 uv, float lod, float t) {
   return dot(tam_unpack_texel(tam_pack_texel(tam_texel(uv, blend.layer, lod))), blend.weights);
 }
 
-// The same blend from the two layers' texels as hatch_ink_cache.frag keeps them.
+// The same blend from the two layers' texels as tam_pack_texel packs them (the hatching's
+// cache, ink_cache_layout.glsl).
 float tam_ink_from_layers(highp uint layer0, highp uint layer1, float t) {
   TamToneWeights blend = tam_tone_weights(t);
   return dot(tam_unpack_texel(blend.layer == 1.0 ? layer1 : layer0), blend.weights);

@@ -142,6 +142,7 @@ void ReflectionViews::draw_ink(npr::HatchingPass& hatching, const npr::HatchingI
     // The reflection's own edges, laid by the hatching as the camera's are.
     ink.outline_edges =
         outline != nullptr ? plane.outlines.edges(view.gbuffer, ink.surface_rect, *outline) : 0;
+    ink.outline_edges_version = plane.outlines.edges_version();
     if (outline != nullptr) ink.outline_ink_srgb = outline->ink_srgb;
     hatching.draw(ink, style);
   });

@@ -304,6 +304,7 @@ PassesRun Renderer::render(const control::ControlState& controls) {
   if (frame_settings.ink.outline_enabled) {
     // Laid by the hatching itself (one fetch there, not a blended pass of its own).
     ink.outline_edges = outline_pass_.edges(view.gbuffer, ink.surface_rect, outline);
+    ink.outline_edges_version = outline_pass_.edges_version();
     ink.outline_ink_srgb = outline.ink_srgb;
   }
   hatching_pass_.draw(ink, style());

@@ -5,7 +5,8 @@
 namespace hatchlight::npr {
 
 HatchInkCache::HatchInkCache()
-    : program_(gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag")) {}
+    : program_(gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag",
+                                       "#define OUTLINE 0\n")) {}
 
 void HatchInkCache::invalidate() {
   for (Entry& entry : entries_) {
@@ -15,7 +16,8 @@ void HatchInkCache::invalidate() {
 }
 
 GLuint HatchInkCache::texture_for(const view::GBufferInputs& gbuffer,
-                                  const view::ScreenRect& surface_rect, const TamTextures& tam) {
+                                  const view::ScreenRect& surface_rect, const TamTextures& tam,
+                                  GLuint outline_edges, std::uint64_t outline_version) {
   auto found = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& entry) {
     return entry.gbuffer_texture == gbuffer.gbuffer_texture;
   });
@@ -25,8 +27,10 @@ GLuint HatchInkCache::texture_for(const view::GBufferInputs& gbuffer,
     found = entries_.end() - 1;
   }
   Entry& entry = *found;
-  if (entry.valid && (entry.tam != &tam || entry.rect != surface_rect ||
-                      entry.width_px != gbuffer.width_px || entry.height_px != gbuffer.height_px)) {
+  if (entry.valid &&
+      (entry.tam != &tam || entry.rect != surface_rect || entry.outline_edges != outline_edges ||
+       entry.outline_version != outline_version || entry.width_px != gbuffer.width_px ||
+       entry.height_px != gbuffer.height_px)) {
     entry.valid = false;
     entry.asks = 0;
   }
@@ -40,6 +44,8 @@ GLuint HatchInkCache::texture_for(const view::GBufferInputs& gbuffer,
   }
   entry.tam = &tam;
   entry.rect = surface_rect;
+  entry.outline_edges = outline_edges;
+  entry.outline_version = outline_version;
   fill(entry, gbuffer);
   entry.valid = true;
   return entry.target.texture.get();
@@ -55,11 +61,21 @@ void HatchInkCache::fill(Entry& entry, const view::GBufferInputs& gbuffer) {
   glDisable(GL_BLEND);
   glEnable(GL_SCISSOR_TEST);
   glScissor(entry.rect.x0, entry.rect.y0, entry.rect.width(), entry.rect.height());
-  program_.use();
+  if (entry.outline_edges != 0 && outline_program_.get() == 0) {
+    outline_program_ =
+        gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag", "#define OUTLINE 1\n");
+  }
+  const gl::Program& program = entry.outline_edges != 0 ? outline_program_ : program_;
+  program.use();
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D_ARRAY, entry.tam->array_texture());
-  program_.set("u_tam", 1);
-  view::bind_gbuffer_inputs(program_, gbuffer, 3);
+  program.set("u_tam", 1);
+  if (entry.outline_edges != 0) {
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, entry.outline_edges);
+    program.set("u_outline_edges", 2);
+  }
+  view::bind_gbuffer_inputs(program, gbuffer, 3);
   fullscreen_.draw();
   glDisable(GL_SCISSOR_TEST);
 }

@@ -1,10 +1,13 @@
 #pragma once
-// The tonal art map's texels at each surface pixel, kept while a G-buffer is unchanged
-// (shaders/hatch_ink_cache.frag): the hatch coordinates, their level and the map do not move
-// with the light, only the tone that picks among the texels does. One RGBA32UI texel a pixel
-// (both layers of both hatches, unorm8 x4 each) replaces two to four trilinear fetches of the
-// map in each frame of a moving light. Made on the second frame drawn over the same G-buffer:
-// a moving camera redraws the G-buffer every frame and would pay for a cache it never reads.
+// What the hatching reads at each surface pixel that does not move with the light, kept while
+// a G-buffer is unchanged (shaders/hatch_ink_cache.frag, layout in ink_cache_layout.glsl): the
+// tonal art map's texels at the hatch coordinates and their level (only the tone that picks
+// among them changes), the normal, and the outline mask. One RGBA32UI texel a pixel (both
+// hatches' six knots, unorm8 each; the normal or an outline mark) replaces two to four
+// trilinear fetches of the map, the G-buffer's fetch and the mask's in each frame of a moving
+// light. Made on the second frame drawn over the same G-buffer: a moving camera redraws the
+// G-buffer every frame and would pay for a cache it never reads.
+#include <cstdint>
 #include <vector>
 
 #include "gl/colour_target.h"
@@ -21,11 +24,12 @@ class HatchInkCache {
   HatchInkCache();
   // Every G-buffer was redrawn (camera, scene or style changed): no cached texel holds.
   void invalidate();
-  // The cache of `gbuffer` with `tam`, made now if this is the second ask since the G-buffer
-  // was drawn; 0 (draw from the map) on the first. Leaves the framebuffer and units 1, 3 and 4
-  // bound to its own pass; the caller binds its own afterwards.
+  // The cache of `gbuffer` with `tam` and the outline mask `outline_edges` (0: none) as it is
+  // at `outline_version` (npr/outline_pass.h), made now if this is the second ask since the
+  // G-buffer was drawn or the mask changed; 0 (draw from the map) on the first. Leaves the
+  // framebuffer and units 1 to 4 bound to its own pass; the caller binds its own afterwards.
   GLuint texture_for(const view::GBufferInputs& gbuffer, const view::ScreenRect& surface_rect,
-                     const TamTextures& tam);
+                     const TamTextures& tam, GLuint outline_edges, std::uint64_t outline_version);
 
  private:
   struct Entry {
@@ -35,12 +39,15 @@ class HatchInkCache {
     gl::ColourTarget target;
     const TamTextures* tam = nullptr;  // what the cached texels were read from
     view::ScreenRect rect;             // where (the surfaces' bounds)
-    int asks = 0;                      // since the G-buffer was drawn
+    GLuint outline_edges = 0;          // the mask marked in it, 0: none
+    std::uint64_t outline_version = 0;
+    int asks = 0;  // since the G-buffer was drawn
     bool valid = false;
   };
   void fill(Entry& entry, const view::GBufferInputs& gbuffer);
 
-  gl::Program program_;
+  gl::Program program_;          // no outline
+  gl::Program outline_program_;  // with the mask, made when first asked
   gl::FullscreenTriangle fullscreen_;
   std::vector<Entry> entries_;  // one per G-buffer (the camera's, each mirror's)
 };

@@ -126,7 +126,8 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
   const GLuint ink_cache =
       tone_target || inputs.surface_rect.empty()
           ? 0
-          : ink_cache_.texture_for(inputs.gbuffer, inputs.surface_rect, *inputs.tam);
+          : ink_cache_.texture_for(inputs.gbuffer, inputs.surface_rect, *inputs.tam,
+                                   inputs.outline_edges, inputs.outline_edges_version);
   glBindFramebuffer(GL_FRAMEBUFFER, inputs.target_framebuffer);
   glViewport(0, 0, inputs.gbuffer.width_px, inputs.gbuffer.height_px);
   glDisable(GL_DEPTH_TEST);
@@ -191,9 +192,11 @@ void HatchingPass::draw(const HatchingInputs& inputs, const Style& style, Hatchi
   glBindTexture(GL_TEXTURE_2D, ink_ramp_.get());
   p.set("u_ink_ramp", 5);
   if (outline) {
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, inputs.outline_edges);
-    p.set("u_outline_edges", 2);
+    if (ink_cache == 0) {  // else the cache holds the mask
+      glActiveTexture(GL_TEXTURE2);
+      glBindTexture(GL_TEXTURE_2D, inputs.outline_edges);
+      p.set("u_outline_edges", 2);
+    }
     p.set("u_outline_ink_srgb", inputs.outline_ink_srgb);
   }
   if (ink_cache != 0) {

@@ -29,6 +29,7 @@ struct HatchingInputs {
   // The outline mask (npr/outline_pass.h, R8) laid in the outline ink by this pass (its own
   // pass would cost a full-screen blend); 0: none.
   GLuint outline_edges = 0;
+  std::uint64_t outline_edges_version = 0;  // OutlinePass::edges_version() of the mask
   glm::vec3 outline_ink_srgb{0.0f};
 };
 

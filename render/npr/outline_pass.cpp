@@ -32,6 +32,7 @@ GLuint OutlinePass::edges(const view::GBufferInputs& gbuffer, const view::Screen
     find_edges_.set("u_radius_px", radius_px);
     fullscreen_.draw();
     edges_radius_px_ = radius_px;
+    ++edges_version_;
   }
   return edges_.texture.get();
 }

@@ -8,6 +8,8 @@
 // or width change (a kiosk's camera is still), so a moving light pays one tap a pixel to lay
 // it; the width is rounded to whole pixels (no anti-aliasing: lines are pen-sharp, and
 // mixing a binary mask in sRGB is exact).
+#include <cstdint>
+
 #include <glm/glm.hpp>
 
 #include "view/gbuffer_inputs.h"
@@ -40,10 +42,14 @@ class OutlinePass {
   // there are none to draw (width below 0.5, no surface).
   GLuint edges(const view::GBufferInputs& gbuffer, const view::ScreenRect& surface_rect,
                const OutlineSettings& settings);
+  // Changes each time edges() finds the edges again (what the hatching's cache holds of them,
+  // npr/hatch_ink_cache.h, is then stale).
+  std::uint64_t edges_version() const { return edges_version_; }
 
  private:
   gl::ColourTarget edges_;
   int edges_radius_px_ = 0;  // the radius edges_ was found with; 0: stale
+  std::uint64_t edges_version_ = 0;
   gl::Program find_edges_;
   gl::FullscreenTriangle fullscreen_;
 };
