@@ -29,6 +29,23 @@ std::vector<int> glowing_object_ids(const scene::Scene& scene) {
   return ids;
 }
 
+// The pixels the glowing objects can cover: their boxes on screen (a billboard turns to face
+// the camera, so its mesh's box does not bound it: then the whole screen).
+view::ScreenRect glowing_rect(const scene::Scene& scene, const view::FrameView& view) {
+  scene::Aabb box = scene::Aabb::empty();
+  for (const scene::SceneObject& object : scene.objects) {
+    if (!object.glow) continue;
+    if (object.sprite != scene::Sprite::None)
+      return view::full_screen(view.width_px, view.height_px);
+    const scene::Aabb world =
+        scene::transform_bounds({object.mesh.bounds_min(), object.mesh.bounds_max()}, object.model);
+    box.expand(world.min_m);
+    box.expand(world.max_m);
+  }
+  return view::project_box_to_screen(box.min_m, box.max_m, view.view_projection, view.width_px,
+                                     view.height_px);
+}
+
 std::vector<npr::TamUpload> tonal_art_maps(const std::vector<npr::Style>& styles) {
   std::vector<npr::TamUpload> maps;
   for (const npr::Style& style : styles) {
@@ -316,7 +333,8 @@ PassesRun Renderer::render(const control::ControlState& controls) {
   // before the glow (a halo shines over the photo too).
   if (frame_settings.mode == FrameMode::Mixed) draw_plate(view);
   if (frame_settings.ink.glow_enabled) {
-    glow_pass_.draw(view.gbuffer, ink.target_framebuffer, style().glow_srgb);
+    glow_pass_.draw(view.gbuffer, ink.target_framebuffer, style().glow_srgb,
+                    glowing_rect(scene_, view));
   }
   ran.shading = true;
   ran.shading_ms = lap_ms();

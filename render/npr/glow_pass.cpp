@@ -46,7 +46,7 @@ void GlowPass::blur_pass(const gl::ColourTarget& source, const gl::ColourTarget&
 }
 
 void GlowPass::draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer,
-                    const glm::vec3& glow_srgb) {
+                    const glm::vec3& glow_srgb, const view::ScreenRect& glowing_rect) {
   if (!has_glowing_objects()) return;
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_STENCIL_TEST);
@@ -69,8 +69,20 @@ void GlowPass::draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffe
     blur_pass(across_, mask_, {0, 1});
     blurred_ = true;
   }
+  // The blurred mask is nonzero within the kernel's radius (glow texels) of a glowing pixel's
+  // texel, and the composite's bilinear tap reaches one texel further: in picture pixels,
+  // twice that (and a pixel for the rounding of an odd size), beyond which the tint's alpha is
+  // exactly zero.
+  const int reach_px = 2 * (int(kernel_.size()) + 1) + 2;
+  const view::ScreenRect tinted =
+      view::intersect({glowing_rect.x0 - reach_px, glowing_rect.y0 - reach_px,
+                       glowing_rect.x1 + reach_px, glowing_rect.y1 + reach_px},
+                      view::full_screen(gbuffer.width_px, gbuffer.height_px));
+  if (tinted.empty()) return;
   glViewport(0, 0, gbuffer.width_px, gbuffer.height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(tinted.x0, tinted.y0, tinted.width(), tinted.height());
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   composite_program_.use();
@@ -83,6 +95,7 @@ void GlowPass::draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffe
                                                           1.0f / float(gbuffer.height_px)));
   fullscreen_.draw();
   glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace hatchlight::npr

@@ -3,12 +3,15 @@
 // the G-buffer's object ids, a separable Gaussian blur at half resolution, laid over the
 // picture as a tint towards the style's glow colour. Trade-offs: the mask and blur (about
 // 2 x 25 taps at a quarter of the pixels) are kept until the G-buffer changes, so a moving
-// light pays one filtered tap a pixel; half resolution is invisible in a halo this soft.
+// light pays one filtered tap a pixel, and only inside the glowing objects' screen bounds
+// grown by the blur's reach (the mask is exactly zero beyond, where the tint would leave the
+// picture as it is); half resolution is invisible in a halo this soft.
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "view/gbuffer_inputs.h"
+#include "view/screen_bounds.h"
 #include "gl/colour_target.h"
 #include "gl/fullscreen_triangle.h"
 #include "gl/program.h"
@@ -25,8 +28,10 @@ class GlowPass {
   bool has_glowing_objects() const { return !glowing_ids_.empty(); }
   // The G-buffer changed: the next draw makes the mask and blur again.
   void invalidate() { blurred_ = false; }
+  // `glowing_rect`: the pixels the glowing objects can cover (their boxes on screen); the
+  // tint is laid over them and as far round as the blur reaches.
   void draw(const view::GBufferInputs& gbuffer, GLuint target_framebuffer,
-            const glm::vec3& glow_srgb);
+            const glm::vec3& glow_srgb, const view::ScreenRect& glowing_rect);
 
  private:
   void blur_pass(const gl::ColourTarget& source, const gl::ColourTarget& target, glm::ivec2 step);
