@@ -5,8 +5,8 @@
 namespace hatchlight::npr {
 
 HatchInkCache::HatchInkCache()
-    : program_(gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag",
-                                       "#define OUTLINE 0\n")) {}
+    : outline_program_(gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag",
+                                               "#define OUTLINE 1\n")) {}
 
 void HatchInkCache::invalidate() {
   for (Entry& entry : entries_) {
@@ -61,9 +61,9 @@ void HatchInkCache::fill(Entry& entry, const view::GBufferInputs& gbuffer) {
   glDisable(GL_BLEND);
   glEnable(GL_SCISSOR_TEST);
   glScissor(entry.rect.x0, entry.rect.y0, entry.rect.width(), entry.rect.height());
-  if (entry.outline_edges != 0 && outline_program_.get() == 0) {
-    outline_program_ =
-        gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag", "#define OUTLINE 1\n");
+  if (entry.outline_edges == 0 && program_.get() == 0) {
+    program_ =
+        gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag", "#define OUTLINE 0\n");
   }
   const gl::Program& program = entry.outline_edges != 0 ? outline_program_ : program_;
   program.use();

@@ -46,8 +46,10 @@ class HatchInkCache {
   };
   void fill(Entry& entry, const view::GBufferInputs& gbuffer);
 
-  gl::Program program_;          // no outline
-  gl::Program outline_program_;  // with the mask, made when first asked
+  // Made at once with the outline mask (outlines are on by default), without it when first
+  // asked: a shader compiled in a frame would cost that frame.
+  gl::Program outline_program_;
+  gl::Program program_;
   gl::FullscreenTriangle fullscreen_;
   std::vector<Entry> entries_;  // one per G-buffer (the camera's, each mirror's)
 };
