@@ -11,6 +11,7 @@
 #include "kiosk/auto_technique.h"
 #include "kiosk/control_sweep.h"
 #include "kiosk/exhibit.h"
+#include "kiosk/process_memory.h"
 #ifdef HATCHLIGHT_HAVE_MIXED
 #include "kiosk/plate_feed.h"
 #endif
@@ -95,6 +96,8 @@ int run_render(const RenderOptions& options) {
           ran.gbuffer_ms, ran.visibility_ms, ran.shading_ms);
     }
     stats.add_frame_ms(double(control::monotonic_ns() - start_ns) / 1e6);
+    // What the first frame's shader compiles freed, before the second frame's ink cache.
+    if (i == 0) release_freed_memory();
     if (options.out_dir.empty()) continue;
     std::string stem = fmt::format("{}/{{}}-{:04d}", options.out_dir, i);
     // The frame as the screen shows it; the --aux buffers are the picture's, not turned.

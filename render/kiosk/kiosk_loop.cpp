@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "kiosk/auto_technique.h"
+#include "kiosk/process_memory.h"
 #include "control/scene_reference.h"
 #include "control/text_escape.h"
 #include "control/util/build_version.h"
@@ -49,6 +50,7 @@ int open_signal_fd() {
 // Before the socket opens: the first input must not wait for shader compiles.
 Exhibit warmed_up(Exhibit exhibit) {
   exhibit.renderer->warm_up_techniques(exhibit.controls);
+  release_freed_memory();  // what the compiles freed, before the first frame's targets fill
   return exhibit;
 }
 
