@@ -10,22 +10,24 @@
 namespace hatchlight::frame {
 namespace {
 
-gl::Renderbuffer depth_stencil_renderbuffer(int width, int height) {
+// The passes' stencil: only its stencil is used (they test no depth).
+gl::Renderbuffer stencil_renderbuffer(GLenum format, int width, int height) {
   gl::Renderbuffer renderbuffer = gl::Renderbuffer::create();
   glBindRenderbuffer(GL_RENDERBUFFER, renderbuffer.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+  glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
   return renderbuffer;
 }
 
-// depth_stencil = 0: colour only; a texture, or a renderbuffer when `renderbuffer`.
+// depth_stencil = 0: colour only; a packed depth-stencil texture, or a renderbuffer attached
+// as stencil when `renderbuffer`.
 gl::Framebuffer framebuffer(GLuint colour, GLuint depth_stencil, const char* what,
                             bool renderbuffer = false) {
   gl::Framebuffer fbo = gl::Framebuffer::create();
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour, 0);
   if (depth_stencil != 0 && renderbuffer) {
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                               depth_stencil);
   } else if (depth_stencil != 0) {
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D,
@@ -48,10 +50,21 @@ RenderTargets::RenderTargets(int width_px, int height_px)
       gbuffer_(gl::clamped_texture(GL_RGBA32UI, width_px, height_px, GL_NEAREST)),
       visibility_(gl::clamped_texture(GL_RGBA8, width_px, height_px, GL_NEAREST)),
       output_(gl::clamped_texture(GL_RGBA8, width_px, height_px, GL_NEAREST)),
-      pass_stencil_(depth_stencil_renderbuffer(width_px, height_px)) {
+      pass_stencil_(stencil_renderbuffer(GL_STENCIL_INDEX8, width_px, height_px)) {
   gbuffer_fbo_ = framebuffer(gbuffer_.get(), depth_stencil_.get(), "G-buffer");
   visibility_fbo_ = framebuffer(visibility_.get(), pass_stencil_.get(), "visibility", true);
   output_fbo_ = framebuffer(output_.get(), pass_stencil_.get(), "output", true);
+  // A byte a pixel, not four (2.8 MB less at 1280x720), where the driver blits the G-buffer's
+  // packed stencil into it: Mesa does (the stencil bits match), GLES 3.0 asks for equal formats,
+  // so a driver that refuses gets the packed format.
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  copy_gbuffer_stencil();
+  if (glGetError() != GL_NO_ERROR) {
+    pass_stencil_ = stencil_renderbuffer(GL_DEPTH24_STENCIL8, width_px, height_px);
+    visibility_fbo_ = framebuffer(visibility_.get(), pass_stencil_.get(), "visibility", true);
+    output_fbo_ = framebuffer(output_.get(), pass_stencil_.get(), "output", true);
+  }
 }
 
 void RenderTargets::copy_gbuffer_stencil() const {

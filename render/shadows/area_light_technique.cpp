@@ -64,12 +64,13 @@ void AreaLightTechnique::ensure_count_target(const view::FrameView& view) {
   glBindFramebuffer(GL_FRAMEBUFFER, count_framebuffer_.get());
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, count_texture_.get(),
                          0);
-  // The packed depth-stencil of the G-buffer: only its stencil bits are used (no depth test).
+  // The visibility target's stencil (a copy of the G-buffer's): only stencil bits are used (no
+  // depth test), so it is attached as stencil whether it is packed with depth or not.
   if (stencil_type == GL_RENDERBUFFER) {
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                               GLuint(stencil_name));
   } else if (stencil_type == GL_TEXTURE) {
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D,
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_TEXTURE_2D,
                            GLuint(stencil_name), 0);
   }
   count_width_px_ = view.width_px;
