@@ -89,7 +89,7 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
       gpu_scene_(scene_),
       warm_up_scene_(warm_up_stand_in(scene_.camera)),
       warm_up_gpu_scene_(warm_up_scene_),
-      hatching_pass_(scene_.projector, scene_.environment),
+      hatching_pass_(scene_.projector, scene_.environment, scene_.light.type),
       outline_pass_(width_px, height_px),
       glow_pass_(width_px, height_px, glowing_object_ids(scene_)),
       caster_bounds_(scene_.bounds(true, false)),

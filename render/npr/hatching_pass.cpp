@@ -89,7 +89,8 @@ gl::Texture make_gobo_texture(const scene::Projector& projector) {
 }  // namespace
 
 HatchingPass::HatchingPass(const std::optional<scene::Projector>& projector,
-                           const std::optional<scene::Environment>& environment)
+                           const std::optional<scene::Environment>& environment,
+                           scene::LightType light)
     : projector_(projector) {
   if (projector_) gobo_ = make_gobo_texture(*projector_);
   if (environment) {
@@ -97,8 +98,7 @@ HatchingPass::HatchingPass(const std::optional<scene::Projector>& projector,
     environment_scale_ = environment->intensity / std::numbers::pi_v<float>;
     if (!environment->irradiance_only) backdrop_.emplace(*environment);
   }
-  program(0);
-  program(kVariantDirectional);
+  program((light == scene::LightType::Directional ? kVariantDirectional : 0u) | kVariantOutline);
 }
 
 const gl::Program& HatchingPass::program(unsigned variant) {

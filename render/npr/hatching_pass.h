@@ -40,9 +40,12 @@ class HatchingPass {
  public:
   // With a projector the shader adds its slide's light (shaders/projector.glsl), with an
   // environment its probe's irradiance (shaders/environment.glsl; irradiance_only = false: the
-  // probe is the backdrop too); without, that code is not compiled in.
+  // probe is the backdrop too); without, that code is not compiled in. `light`: the scene's
+  // light type (fixed for the scene), whose first-frame variant is built here, so a shader that
+  // fails to build fails the scene's load, not a frame.
   explicit HatchingPass(const std::optional<scene::Projector>& projector,
-                        const std::optional<scene::Environment>& environment = std::nullopt);
+                        const std::optional<scene::Environment>& environment = std::nullopt,
+                        scene::LightType light = scene::LightType::Point);
   void draw(const HatchingInputs& inputs, const Style& style,
             HatchingOutput output = HatchingOutput::Ink);
   // The G-buffers were redrawn: the tonal art map's texels kept for them (hatch_ink_cache.h)
@@ -53,8 +56,9 @@ class HatchingPass {
   gl::Texture ink_ramp_;
   Style ramp_style_;  // the style ink_ramp_ was made for
   std::array<uint8_t, 4> paper_rgba_{};
-  // The shader's variants by kVariant* bits (hatching_pass.cpp); point and directional
-  // ink from the map made at once, the rest when first asked.
+  // The shader's variants by kVariant* bits (hatching_pass.cpp): the scene light's ink with
+  // outlines from the map made at once, the rest when first asked (each linked program holds
+  // about 1.5 MB in the driver, so none is made that the scene cannot draw).
   const gl::Program& program(unsigned variant);
   std::map<unsigned, gl::Program> programs_;
   HatchInkCache ink_cache_;
