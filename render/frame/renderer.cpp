@@ -20,6 +20,12 @@
 namespace hatchlight::frame {
 namespace {
 
+// The warm-up compiles each technique's programs; it draws with maps and a view this small, so
+// the techniques a visitor never picks hold no frame-sized targets (about 14 MB at 1280x720
+// with 768-texel maps).
+constexpr int kWarmUpViewPx = 64;
+constexpr int kWarmUpMapSizeTexels = 64;
+
 // G-buffer ids (index + 1) of the objects marked glow = true.
 std::vector<int> glowing_object_ids(const scene::Scene& scene) {
   std::vector<int> ids;
@@ -199,6 +205,12 @@ void Renderer::warm_up_techniques(const control::ControlState& controls) {
 
 view::FrameView Renderer::warm_up_view(const scene::LightControls& light) const {
   view::FrameView view = frame_view(light);
+  // A corner of the frame: what a technique sizes to the view (the volume's depth-stencil, the
+  // area light's count target) is made small here and at the frame's size when first drawn.
+  view.width_px = std::min(view.width_px, kWarmUpViewPx);
+  view.height_px = std::min(view.height_px, kWarmUpViewPx);
+  view.gbuffer.width_px = view.width_px;
+  view.gbuffer.height_px = view.height_px;
   view.scene = &warm_up_scene_;
   view.gpu_scene = &warm_up_gpu_scene_;
   view.caster_bounds = warm_up_scene_.bounds(true, false);
@@ -222,7 +234,9 @@ bool Renderer::warm_up_next_technique(const control::ControlState& controls) {
     }
   }
   if (techniques_warmed_ < names.size()) {
-    const FrameSettings settings = resolve_frame_settings(controls);
+    FrameSettings settings = resolve_frame_settings(controls);
+    // The programs do not depend on the map's size; the maps are made at theirs when first drawn.
+    settings.shadow.map.map_size_texels = kWarmUpMapSizeTexels;
     render_visibility(warm_up_view(settings.light), settings.shadow, names[techniques_warmed_++]);
   }
   stale_.visibility = true;

@@ -64,7 +64,8 @@ class Renderer {
   // Runs the stale passes with the given controls; returns what ran (nothing when idle).
   PassesRun render(const control::ControlState& controls);
   // Creates every technique of the build and runs it once with these controls (programs
-  // compiled, maps allocated), so a visitor's first switch to one never stalls a frame. It
+  // compiled; its maps and targets made small, at their size when first drawn for the frame), so
+  // a visitor's first switch to one never stalls a frame on a compile. It
   // runs on a few stand-in triangles, not the scene: as short for a 2^20-triangle scene as for
   // a cube (a scene load warms up one technique per turn of the frame loop); a renderer built
   // without a PreparedScene's techniques part makes it first, on this thread. The next
