@@ -159,6 +159,7 @@ int run_bench(const BenchOptions& options) {
   exhibit_options.set = options.view.set;
   exhibit_options.platform = platform::parse_platform_kind(options.platform);
   exhibit_options.display.offscreen = {options.view.width_px, options.view.height_px};
+  exhibit_options.shown_style_only = true;  // the sweep's rows set techniques, never the style
   Exhibit exhibit = open_exhibit(exhibit_options);
 
   bench::BenchTable table;

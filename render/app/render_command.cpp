@@ -50,6 +50,7 @@ int run_render(const RenderOptions& options) {
   if (!options.sweep.empty()) sweep = parse_control_sweep(options.sweep);
   ExhibitOptions exhibit_options = options.exhibit;
   exhibit_options.platform = platform::parse_platform_kind(options.platform);
+  exhibit_options.shown_style_only = true;  // no control a frame changes is the style
   exhibit_options.display.transform = options.transform.over({});
   Exhibit exhibit = open_exhibit(exhibit_options);
   platform::DisplayPlatform& display = *exhibit.display;

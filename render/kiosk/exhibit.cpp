@@ -1,6 +1,7 @@
 #include "kiosk/exhibit.h"
 
 #include <stdexcept>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
@@ -47,6 +48,11 @@ Exhibit open_exhibit(const ExhibitOptions& options) {
                gl_device_name(), display.connector_name(), display.mode_name(),
                display.transform().rotation_deg, platform::mirror_name(display.transform().mirror),
                picture.width_px, picture.height_px);
+  if (options.shown_style_only) {
+    std::erase_if(styles, [&](const npr::Style& style) {
+      return style.name != exhibit.controls.text("style");
+    });
+  }
   exhibit.renderer = std::make_unique<frame::Renderer>(std::move(scene), picture.width_px,
                                                        picture.height_px, std::move(styles));
   release_freed_memory();  // the tonal art maps' CPU copies, now in the driver

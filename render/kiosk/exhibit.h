@@ -17,6 +17,10 @@ struct ExhibitOptions {
   std::string technique;         // empty: keep the scene's / default
   platform::PlatformKind platform = platform::PlatformKind::Surfaceless;
   platform::DisplaySettings display;  // the offscreen size, kms connector and mode, the turn
+  // Only the style the controls name gets a tonal art map (11 MB each at 1024 texels, half a
+  // second to make): for frames that never switch style (`render`, `bench`). The kiosk makes
+  // every style's, so a visitor's switch shows within the frame.
+  bool shown_style_only = false;
 };
 
 struct Exhibit {
