@@ -7,10 +7,10 @@ namespace {
 
 // Below a tonal art map level's layer (64 KiB at 128 texels and up), above most small objects.
 constexpr int kDirectBlockBytes = 256 * 1024;
-// Free memory kept at the heap's top before it is given back. With the dynamic threshold off,
-// glibc's default (128 KiB) gave llvmpipe's per-frame bin memory (about 1 MB at 1280x720) back
-// every frame and faulted it in again the next: 280 page faults a frame, about 10 % of a frame's
-// time in the kernel. Loads still return everything (release_freed_memory).
+// Free space the heap keeps at its top. Fixing the mmap threshold fixes glibc's trim threshold
+// at 128 KiB too, and a frame's transient allocations (1-2 MB at 1280x720, mostly the driver's)
+// were then handed back with brk at the end of each frame and faulted in (zeroed by the kernel)
+// again in the next: ~30 brk calls a frame and a third of the process's system time.
 constexpr int kKeptHeapTopBytes = 4 * 1024 * 1024;
 
 }  // namespace
