@@ -1,7 +1,7 @@
 #pragma once
 // Times a stretch of GL work: with GL_EXT_disjoint_timer_query where the driver has it (the
-// GPU's own clock, no stall in the measured work), else wall time around glFinish (llvmpipe
-// has no timer queries; there the GPU is the CPU, so wall time is what a frame costs).
+// GPU's own clock, no stall in the measured work; Mesa's llvmpipe has it too, its figures a few
+// per cent below wall time), else wall time around glFinish.
 #include "gl/gl.h"
 
 namespace hatchlight::gl {
