@@ -250,6 +250,8 @@ bool Renderer::warm_up_next_technique(const control::ControlState& controls) {
       technique->use_preparation(scene_, *technique_preparation_);
     }
   }
+  // The first step also links the ink a still camera's first light move draws.
+  if (techniques_warmed_ == 0) hatching_pass_.link_ink_cache_variant(scene_.light.type);
   if (techniques_warmed_ < names.size()) {
     FrameSettings settings = resolve_frame_settings(controls);
     // The programs do not depend on the map's size; the maps are made at theirs when first drawn.

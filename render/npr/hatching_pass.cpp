@@ -68,6 +68,10 @@ gl::Program hatching_program(unsigned variant, bool projector, bool environment)
                                      define("OUTLINE", (variant & kVariantOutline) != 0));
 }
 
+unsigned light_variant(scene::LightType light) {
+  return light == scene::LightType::Directional ? kVariantDirectional : 0u;
+}
+
 // The built-in slide by its name, or the scene's PNG (its luminance).
 gl::Texture make_gobo_texture(const scene::Projector& projector) {
   scene::Picture slide;
@@ -98,7 +102,11 @@ HatchingPass::HatchingPass(const std::optional<scene::Projector>& projector,
     environment_scale_ = environment->intensity / std::numbers::pi_v<float>;
     if (!environment->irradiance_only) backdrop_.emplace(*environment);
   }
-  program((light == scene::LightType::Directional ? kVariantDirectional : 0u) | kVariantOutline);
+  program(light_variant(light) | kVariantOutline);
+}
+
+void HatchingPass::link_ink_cache_variant(scene::LightType light) {
+  program(light_variant(light) | kVariantOutline | kVariantInkCache);
 }
 
 const gl::Program& HatchingPass::program(unsigned variant) {

@@ -52,6 +52,10 @@ class HatchingPass {
   // The G-buffers were redrawn: the tonal art map's texels kept for them (hatch_ink_cache.h)
   // are read again.
   void invalidate_ink_cache() { ink_cache_.invalidate(); }
+  // Builds the variant that draws from the ink cache (the scene light's, with outlines): what
+  // a still camera's second frame, the first light move after a load, draws. The kiosk's
+  // warm-up calls it, so a visitor's first turn of the knob links no shader.
+  void link_ink_cache_variant(scene::LightType light);
 
  private:
   gl::Texture ink_ramp_;

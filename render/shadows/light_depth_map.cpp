@@ -41,10 +41,14 @@ void LightDepthMap::render(const view::FrameView& view, const LightFrustum& frus
     return;
   }
   ensure_size(size_texels);
-  const std::vector<OneSidedCaster>& one_sided = one_sided_casters_of(*view.scene);
-  cull_back_faces_.assign(one_sided.size(), false);
-  for (size_t i = 0; i < one_sided.size(); ++i) {
-    cull_back_faces_[i] = may_cull_back_faces(one_sided[i], frustum);
+  // A view without a scene (a test's bare GPU scene) has no closed casters to know of.
+  cull_back_faces_.clear();
+  if (view.scene != nullptr) {
+    const std::vector<OneSidedCaster>& one_sided = one_sided_casters_of(*view.scene);
+    cull_back_faces_.assign(one_sided.size(), false);
+    for (size_t i = 0; i < one_sided.size(); ++i) {
+      cull_back_faces_[i] = may_cull_back_faces(one_sided[i], frustum);
+    }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, depth_framebuffer_.get());
   draw_caster_depth(depth_programs_, view, frustum.view_projection, size_texels_,

@@ -17,15 +17,30 @@ bool mesh_closed_and_wound_outward(const scene::Mesh& mesh) {
 
 bool closed_and_wound_outward(const EdgeAdjacency& adjacency) {
   if (!adjacency.closed() || adjacency.triangles().empty()) return false;
-  // Six times the signed volume: positive when the triangles wind counter-clockwise seen
-  // from outside (GL's front faces). Summed in double: a large mesh's terms cancel.
+  // Each shell (triangles joined through their corners; closed, as every edge cancels) on its
+  // own: one wound inwards inside a positive total would write its far side into the map.
   const std::vector<glm::vec3>& p = adjacency.welded_positions();
-  double six_volume = 0.0;
+  std::vector<uint32_t> shell(p.size());
+  for (uint32_t v = 0; v < shell.size(); ++v) shell[v] = v;
+  const auto root = [&](uint32_t v) {
+    while (shell[v] != v) v = shell[v] = shell[shell[v]];
+    return v;
+  };
+  for (const glm::uvec3& t : adjacency.triangles()) {
+    shell[root(t.y)] = root(t.x);
+    shell[root(t.z)] = root(t.x);
+  }
+  // Six times each shell's signed volume: positive when its triangles wind counter-clockwise
+  // seen from outside (GL's front faces). Summed in double: a large shell's terms cancel.
+  std::vector<double> six_volume(p.size(), 0.0);
   for (const glm::uvec3& t : adjacency.triangles()) {
     const glm::dvec3 a(p[t.x]), b(p[t.y]), c(p[t.z]);
-    six_volume += glm::dot(a, glm::cross(b, c));
+    six_volume[root(t.x)] += glm::dot(a, glm::cross(b, c));
   }
-  return six_volume > 0.0;
+  for (const glm::uvec3& t : adjacency.triangles()) {
+    if (!(six_volume[root(t.x)] > 0.0)) return false;
+  }
+  return true;
 }
 
 std::vector<OneSidedCaster> one_sided_casters(const std::vector<VolumeCaster>& casters,
@@ -47,9 +62,10 @@ std::vector<OneSidedCaster> one_sided_casters(const scene::Scene& scene) {
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const scene::SceneObject& object = scene.objects[i];
     if (!object.casts_shadow) continue;
-    const scene::Aabb world =
-        scene::transform_bounds({object.mesh.bounds_min(), object.mesh.bounds_max()}, object.model);
     const scene::Mesh& depth_mesh = object.caster_mesh ? *object.caster_mesh : object.mesh;
+    // The drawn mesh's bounds: a simplified caster mesh may stand a little outside the model's.
+    const scene::Aabb world = scene::transform_bounds(
+        {depth_mesh.bounds_min(), depth_mesh.bounds_max()}, object.model);
     by_object[i] = {
         mesh_closed_and_wound_outward(depth_mesh) && glm::determinant(object.model) > 0.0f,
         world.centre(), world.radius_m()};

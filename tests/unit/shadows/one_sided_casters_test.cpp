@@ -38,6 +38,27 @@ TEST(OneSidedCasters, InsideOutAndOpenMeshesDoNot) {
   EXPECT_FALSE(closed_and_wound_outward(adjacency_of(scene::make_disc({.rings = 2}))));
 }
 
+// Two shells in one mesh: `outer` as it is, and `inner` moved by `offset_m`.
+scene::Mesh two_shells(scene::Mesh outer, const scene::Mesh& inner, const glm::vec3& offset_m) {
+  const auto base = uint32_t(outer.vertices.size());
+  for (scene::Vertex vertex : inner.vertices) {
+    vertex.position_m += offset_m;
+    outer.vertices.push_back(vertex);
+  }
+  for (uint32_t index : inner.indices) outer.indices.push_back(base + index);
+  return outer;
+}
+
+TEST(OneSidedCasters, EveryShellMustBeWoundOutward) {
+  const scene::Mesh big = scene::make_sphere({.radius_m = 1.0f});
+  const scene::Mesh small = scene::make_sphere({.radius_m = 0.3f});
+  const glm::vec3 apart_m(3.0f, 0.0f, 0.0f);
+  EXPECT_TRUE(closed_and_wound_outward(adjacency_of(two_shells(big, small, apart_m))));
+  // The total signed volume is still positive, but the small shell faces inwards: its far
+  // side would be the nearest depth the light sees of it.
+  EXPECT_FALSE(closed_and_wound_outward(adjacency_of(two_shells(big, reversed(small), apart_m))));
+}
+
 scene::SceneObject object_of(scene::Mesh mesh, const glm::mat4& model, bool casts) {
   scene::SceneObject object;
   object.mesh = std::move(mesh);
