@@ -64,8 +64,8 @@ std::vector<OneSidedCaster> one_sided_casters(const scene::Scene& scene) {
     if (!object.casts_shadow) continue;
     const scene::Mesh& depth_mesh = object.caster_mesh ? *object.caster_mesh : object.mesh;
     // The drawn mesh's bounds: a simplified caster mesh may stand a little outside the model's.
-    const scene::Aabb world = scene::transform_bounds(
-        {depth_mesh.bounds_min(), depth_mesh.bounds_max()}, object.model);
+    const scene::Aabb world =
+        scene::transform_bounds({depth_mesh.bounds_min(), depth_mesh.bounds_max()}, object.model);
     by_object[i] = {
         mesh_closed_and_wound_outward(depth_mesh) && glm::determinant(object.model) > 0.0f,
         world.centre(), world.radius_m()};
