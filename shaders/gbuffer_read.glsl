@@ -26,7 +26,10 @@ highp vec3 surface_position_m(ivec2 pixel) {
   return world.xyz / world.w;
 }
 
-highp vec3 gbuffer_normal(highp uvec4 texel) { return octahedral_decode(unpackSnorm2x16(texel.z)); }
+// The normal from its bits (the G-buffer texel's z; the hatching's cache keeps them too).
+highp vec3 normal_from_bits(highp uint bits) { return octahedral_decode(unpackSnorm2x16(bits)); }
+
+highp vec3 gbuffer_normal(highp uvec4 texel) { return normal_from_bits(texel.z); }
 
 Surface read_surface(ivec2 pixel) {
   Surface s;

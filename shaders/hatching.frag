@@ -71,7 +71,7 @@ void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
 #if INK_CACHE
   highp uvec4 cached = texelFetch(u_ink_cache, pixel, 0);
-  vec3 normal = octahedral_decode(unpackSnorm2x16(cached.w));
+  vec3 normal = normal_from_bits(cached.w);
 #else
   highp uvec4 texel = texelFetch(u_gbuffer, pixel, 0);
   vec3 normal = gbuffer_normal(texel);

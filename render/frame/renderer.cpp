@@ -35,21 +35,19 @@ std::vector<int> glowing_object_ids(const scene::Scene& scene) {
   return ids;
 }
 
-// The pixels the glowing objects can cover: their boxes on screen (a billboard turns to face
-// the camera, so its mesh's box does not bound it: then the whole screen).
-view::ScreenRect glowing_rect(const scene::Scene& scene, const view::FrameView& view) {
+// The world box of the glowing objects; none where a glowing billboard turns to face the
+// camera, so that its mesh's box does not bound it (the whole screen may glow).
+std::optional<scene::Aabb> glowing_bounds(const scene::Scene& scene) {
   scene::Aabb box = scene::Aabb::empty();
   for (const scene::SceneObject& object : scene.objects) {
     if (!object.glow) continue;
-    if (object.sprite != scene::Sprite::None)
-      return view::full_screen(view.width_px, view.height_px);
+    if (object.sprite != scene::Sprite::None) return std::nullopt;
     const scene::Aabb world =
         scene::transform_bounds({object.mesh.bounds_min(), object.mesh.bounds_max()}, object.model);
     box.expand(world.min_m);
     box.expand(world.max_m);
   }
-  return view::project_box_to_screen(box.min_m, box.max_m, view.view_projection, view.width_px,
-                                     view.height_px);
+  return box;
 }
 
 std::vector<npr::TamUpload> tonal_art_maps(const std::vector<npr::Style>& styles) {
@@ -119,7 +117,8 @@ Renderer::Renderer(scene::Scene scene, int width_px, int height_px, std::vector<
       receiver_bounds_(shadows::receivers_in_view(
           scene_.bounds(false, true),
           scene_.camera.projection(float(width_px) / float(height_px)) * scene_.camera.view())),
-      surface_bounds_(scene_.bounds(true, true)) {
+      surface_bounds_(scene_.bounds(true, true)),
+      glowing_bounds_(glowing_bounds(scene_)) {
   if (styles_.empty()) throw std::invalid_argument("Renderer: no style");
   // The scene file refuses more; a scene built in code is held to the same G-buffer ids.
   if (scene_.objects.size() > scene::kMaxSceneObjects) {
@@ -349,8 +348,13 @@ PassesRun Renderer::render(const control::ControlState& controls) {
   // before the glow (a halo shines over the photo too).
   if (frame_settings.mode == FrameMode::Mixed) draw_plate(view);
   if (frame_settings.ink.glow_enabled) {
-    glow_pass_.draw(view.gbuffer, ink.target_framebuffer, style().glow_srgb,
-                    glowing_rect(scene_, view));
+    // The pixels the glowing objects can cover.
+    const view::ScreenRect glowing_rect =
+        glowing_bounds_
+            ? view::project_box_to_screen(glowing_bounds_->min_m, glowing_bounds_->max_m,
+                                          view.view_projection, view.width_px, view.height_px)
+            : view::full_screen(view.width_px, view.height_px);
+    glow_pass_.draw(view.gbuffer, ink.target_framebuffer, style().glow_srgb, glowing_rect);
   }
   ran.shading = true;
   ran.shading_ms = lap_ms();

@@ -166,6 +166,7 @@ class Renderer {
   scene::Aabb caster_bounds_;
   scene::Aabb receiver_bounds_;
   scene::Aabb surface_bounds_;
+  std::optional<scene::Aabb> glowing_bounds_;  // none: a glowing billboard (the whole screen)
   StalePasses stale_ = StalePasses::all();
   std::optional<ReflectionViews> reflections_;    // only in a scene with mirrors
   std::optional<PlateCompositePass> plate_pass_;  // made with the first plate

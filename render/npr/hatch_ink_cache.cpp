@@ -3,10 +3,16 @@
 #include <algorithm>
 
 namespace hatchlight::npr {
+namespace {
 
-HatchInkCache::HatchInkCache()
-    : outline_program_(gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag",
-                                               "#define OUTLINE 1\n")) {}
+gl::Program ink_cache_program(bool outline) {
+  return gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag",
+                                 outline ? "#define OUTLINE 1\n" : "#define OUTLINE 0\n");
+}
+
+}  // namespace
+
+HatchInkCache::HatchInkCache() : outline_program_(ink_cache_program(true)) {}
 
 void HatchInkCache::invalidate() {
   for (Entry& entry : entries_) {
@@ -61,10 +67,7 @@ void HatchInkCache::fill(Entry& entry, const view::GBufferInputs& gbuffer) {
   glDisable(GL_BLEND);
   glEnable(GL_SCISSOR_TEST);
   glScissor(entry.rect.x0, entry.rect.y0, entry.rect.width(), entry.rect.height());
-  if (entry.outline_edges == 0 && program_.get() == 0) {
-    program_ =
-        gl::Program::from_files("fullscreen.vert", "hatch_ink_cache.frag", "#define OUTLINE 0\n");
-  }
+  if (entry.outline_edges == 0 && program_.get() == 0) program_ = ink_cache_program(false);
   const gl::Program& program = entry.outline_edges != 0 ? outline_program_ : program_;
   program.use();
   glActiveTexture(GL_TEXTURE1);

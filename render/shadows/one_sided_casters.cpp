@@ -3,14 +3,15 @@
 namespace hatchlight::shadows {
 namespace {
 
-// As volume_casters()'s welding: seam duplicates differ by float rounding, real vertices by
-// far more (a fraction of the mesh's bounding-box diagonal).
-constexpr float kOneSidedWeldToleranceFraction = 1e-5f;
-
-bool mesh_closed_and_wound_outward(const scene::Mesh& mesh) {
-  const float diagonal_m = glm::distance(mesh.bounds_min(), mesh.bounds_max());
-  return closed_and_wound_outward(
-      EdgeAdjacency(mesh.positions(), mesh.indices, kOneSidedWeldToleranceFraction * diagonal_m));
+// `object`'s entry, from the adjacency of the mesh its light depth is drawn from.
+OneSidedCaster one_sided_caster(const scene::SceneObject& object,
+                                const EdgeAdjacency& depth_adjacency) {
+  const scene::Mesh& depth_mesh = object.caster_mesh ? *object.caster_mesh : object.mesh;
+  const scene::Aabb world =
+      scene::transform_bounds({depth_mesh.bounds_min(), depth_mesh.bounds_max()}, object.model);
+  // A mirroring placement turns the winding inside out.
+  return {closed_and_wound_outward(depth_adjacency) && glm::determinant(object.model) > 0.0f,
+          world.centre(), world.radius_m()};
 }
 
 }  // namespace
@@ -43,16 +44,13 @@ bool closed_and_wound_outward(const EdgeAdjacency& adjacency) {
   return true;
 }
 
-std::vector<OneSidedCaster> one_sided_casters(const std::vector<VolumeCaster>& casters,
-                                              size_t object_count) {
-  std::vector<OneSidedCaster> by_object(object_count);
+std::vector<OneSidedCaster> one_sided_casters(const scene::Scene& scene,
+                                              const std::vector<VolumeCaster>& casters) {
+  std::vector<OneSidedCaster> by_object(scene.objects.size());
   for (const VolumeCaster& caster : casters) {
-    if (caster.object_index < 0 || size_t(caster.object_index) >= object_count) continue;
     const VolumeMesh& depth_mesh = caster.coarse ? *caster.coarse : caster.drawn;
-    // A mirroring placement turns the winding inside out.
-    const bool outward =
-        closed_and_wound_outward(depth_mesh.adjacency) && glm::determinant(caster.model) > 0.0f;
-    by_object[size_t(caster.object_index)] = {outward, caster.centre_m, caster.radius_m};
+    by_object[size_t(caster.object_index)] =
+        one_sided_caster(scene.objects[size_t(caster.object_index)], depth_mesh.adjacency);
   }
   return by_object;
 }
@@ -63,12 +61,7 @@ std::vector<OneSidedCaster> one_sided_casters(const scene::Scene& scene) {
     const scene::SceneObject& object = scene.objects[i];
     if (!object.casts_shadow) continue;
     const scene::Mesh& depth_mesh = object.caster_mesh ? *object.caster_mesh : object.mesh;
-    // The drawn mesh's bounds: a simplified caster mesh may stand a little outside the model's.
-    const scene::Aabb world =
-        scene::transform_bounds({depth_mesh.bounds_min(), depth_mesh.bounds_max()}, object.model);
-    by_object[i] = {
-        mesh_closed_and_wound_outward(depth_mesh) && glm::determinant(object.model) > 0.0f,
-        world.centre(), world.radius_m()};
+    by_object[i] = one_sided_caster(object, welded_adjacency(depth_mesh, depth_mesh.positions()));
   }
   return by_object;
 }

@@ -29,14 +29,14 @@ struct OneSidedCaster {
 // Closed (every edge's orientations cancel) and enclosing a positive signed volume.
 bool closed_and_wound_outward(const EdgeAdjacency& adjacency);
 
-// One per scene object (by index; non-casters stay two-sided), for the mesh the depth pass
-// draws: an imported model's coarser caster mesh where it has one.
-std::vector<OneSidedCaster> one_sided_casters(const std::vector<VolumeCaster>& casters,
-                                              size_t object_count);
+// One per object of `scene` (by index; non-casters stay two-sided), for the mesh the depth
+// pass draws (an imported model's coarser caster mesh where it has one), from the adjacency
+// `casters` (volume_casters(scene)) already holds.
+std::vector<OneSidedCaster> one_sided_casters(const scene::Scene& scene,
+                                              const std::vector<VolumeCaster>& casters);
 
-// The same made from `scene` itself, for a renderer given no ScenePreparation (the render
-// and bench commands): welds and walks the edges of each caster's depth mesh, as
-// volume_casters() does for its meshes.
+// The same made from `scene` alone, for a renderer given no ScenePreparation (the render and
+// bench commands): welds and walks the edges of each caster's depth mesh only.
 std::vector<OneSidedCaster> one_sided_casters(const scene::Scene& scene);
 
 // Whether `caster`'s faces turned away from the light may be culled in a depth pass through

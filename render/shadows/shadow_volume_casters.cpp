@@ -9,12 +9,16 @@ constexpr float kWeldToleranceFraction = 1e-5f;
 
 VolumeMesh volume_mesh(const scene::Mesh& mesh) {
   std::vector<glm::vec3> positions = mesh.positions();
-  const float diagonal_m = glm::distance(mesh.bounds_min(), mesh.bounds_max());
-  EdgeAdjacency adjacency(positions, mesh.indices, kWeldToleranceFraction * diagonal_m);
+  EdgeAdjacency adjacency = welded_adjacency(mesh, positions);
   return VolumeMesh{std::move(positions), mesh.indices, std::move(adjacency)};
 }
 
 }  // namespace
+
+EdgeAdjacency welded_adjacency(const scene::Mesh& mesh, const std::vector<glm::vec3>& positions) {
+  const float diagonal_m = glm::distance(mesh.bounds_min(), mesh.bounds_max());
+  return EdgeAdjacency(positions, mesh.indices, kWeldToleranceFraction * diagonal_m);
+}
 
 std::vector<VolumeCaster> volume_casters(const scene::Scene& scene) {
   std::vector<VolumeCaster> casters;

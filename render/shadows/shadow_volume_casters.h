@@ -13,6 +13,9 @@
 
 namespace hatchlight::shadows {
 
+// `mesh`'s edge adjacency, its seam duplicates welded (`positions`: mesh.positions()).
+EdgeAdjacency welded_adjacency(const scene::Mesh& mesh, const std::vector<glm::vec3>& positions);
+
 // A mesh's positions (unwelded: its triangles are the volume's caps) and welded adjacency.
 struct VolumeMesh {
   std::vector<glm::vec3> positions;

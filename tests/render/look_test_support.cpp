@@ -1,10 +1,5 @@
 #include "look_test_support.h"
 
-#include <filesystem>
-#include <fstream>
-#include <unistd.h>
-
-#include "image/image_files.h"
 #include "npr/ink_tone.h"
 #include "scene/scene_controls.h"
 
@@ -29,20 +24,6 @@ bool gl_clean() {
   bool clean = true;
   while (glGetError() != GL_NO_ERROR) clean = false;
   return clean;
-}
-
-std::string write_temp_scene(const std::string& text) {
-  static int counter = 0;
-  const std::string path =
-      (std::filesystem::temp_directory_path() /
-       ("hatchlight_look_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".toml"))
-          .string();
-  std::ofstream(path) << text;
-  return path;
-}
-
-std::string read_text_file(const std::string& path) {
-  return image::read_whole_file(path).value_or("");
 }
 
 std::string without_table(const std::string& text, const std::string& name) {

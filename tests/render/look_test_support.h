@@ -28,12 +28,6 @@ void apply(app::Exhibit& exhibit, const std::vector<std::string>& tokens);
 // True when GL has no error queued (and clears the queue).
 bool gl_clean();
 
-// Writes `text` to a fresh .toml in the temp folder; returns its path.
-std::string write_temp_scene(const std::string& text);
-
-// The whole text of a file (a scene to vary).
-std::string read_text_file(const std::string& path);
-
 // A scene file's text without its table `name` ("projector" drops [projector]), the tables
 // after it kept: the same scene without one effect.
 std::string without_table(const std::string& text, const std::string& name);

@@ -5,11 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
-
-#include <unistd.h>
 
 #include "analytic_shadows.h"
 #include "render_test_support.h"
@@ -92,22 +88,14 @@ TEST(PlanarShadows, OnlyOnEachReceiverOnlyFromInFrontOfIt) {
   }
 }
 
-// planar_edges with its right sphere drawn but casting nothing, written beside the test's
-// other temporary files.
+// planar_edges with its right sphere drawn but casting nothing, as a temporary scene file.
 std::string planar_edges_without_right_caster() {
-  std::ifstream in(analytic_scene_path("planar_edges"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string scene = text.str();
+  std::string scene = read_text_file(analytic_scene_path("planar_edges"));
   const std::size_t sphere = scene.find("name = \"right_sphere\"");
   const std::size_t casts = scene.find("casts_shadow = true", sphere);
   if (sphere == std::string::npos || casts == std::string::npos) return {};
   scene.replace(casts, std::string("casts_shadow = true").size(), "casts_shadow = false");
-  // This process's own file: the test and its _gles30 twin run side by side.
-  const std::string path =
-      ::testing::TempDir() + "/planar_edges_one_caster_" + std::to_string(getpid()) + ".toml";
-  std::ofstream(path) << scene;
-  return path;
+  return write_temp_scene(scene);
 }
 
 TEST(PlanarShadows, OverlappingCastersShadeOnce) {

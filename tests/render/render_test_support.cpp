@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 
 #include <unistd.h>
+
+#include "image/image_files.h"
 
 namespace hatchlight::testing {
 
@@ -86,6 +89,20 @@ ScratchModelCache::~ScratchModelCache() {
   ::unsetenv("HATCHLIGHT_CACHE_DIR");
   std::error_code error;
   std::filesystem::remove_all(folder_, error);
+}
+
+std::string write_temp_scene(const std::string& text) {
+  static int counter = 0;
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("hatchlight_test_scene_" + std::to_string(getpid()) + "_" +
+                             std::to_string(counter++) + ".toml"))
+                               .string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string read_text_file(const std::string& path) {
+  return image::read_whole_file(path).value_or("");
 }
 
 }  // namespace hatchlight::testing

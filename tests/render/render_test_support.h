@@ -48,4 +48,10 @@ class ScratchModelCache {
   std::filesystem::path folder_;
 };
 
+// Writes `text` to a fresh .toml in the temp folder; returns its path.
+std::string write_temp_scene(const std::string& text);
+
+// The whole text of a file (a scene to vary).
+std::string read_text_file(const std::string& path);
+
 }  // namespace hatchlight::testing
